@@ -1,0 +1,48 @@
+# fgraphics: every target bootstraps itself (a .venv with .[all], and Debian's libllvm19 for the drjit fast
+# paths where the machine lacks libLLVM >= 16 and we may install it). Re-running is cheap and idempotent.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.fgraphics-installed
+
+.PHONY: setup llvm test conformance bench docs catalogue clean
+
+setup: $(STAMP) llvm
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+
+$(STAMP): pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[all]'
+	touch $(STAMP)
+
+# drjit's LLVM backend aborts the process with libLLVM 15; 16+ is needed (Debian offers 19).
+llvm:
+	@if ls /usr/lib/*/libLLVM*.so* /usr/lib/llvm-*/lib/libLLVM*.so* 2>/dev/null \
+	     | grep -Eq 'libLLVM(-|\.so\.)(1[6-9]|[2-9][0-9])'; then \
+	   echo "libLLVM >= 16 found: drjit fast paths enabled"; \
+	 elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
+	   echo "installing Debian's libllvm19 for the drjit fast paths"; \
+	   (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libllvm19 >/dev/null) \
+	     || echo "could not install libllvm19: the drjit fast paths will be skipped"; \
+	 else \
+	   echo "no libLLVM >= 16 and no root apt-get: the drjit fast paths will be skipped"; \
+	 fi
+
+test: setup
+	$(BIN)/python -m pytest
+
+conformance: setup
+	@mkdir -p build
+	$(BIN)/fgraphics conformance --json build/conformance.json --markdown build/conformance.md
+
+bench: setup
+	$(BIN)/python -m benchmarks --json benchmarks/results/latest.json
+
+catalogue docs: setup
+	$(BIN)/fgraphics catalogue --markdown docs/catalogue.md --json build/catalogue.json
+	$(BIN)/python -m pytest -q --doctest-modules fgraphics -p no:cacheprovider
+
+clean:
+	rm -rf build .pytest_cache .hypothesis

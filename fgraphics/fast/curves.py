@@ -1,0 +1,116 @@
+"""drjit fast paths of :mod:`fgraphics.curves` (same signatures, float64 kernels, same errors).
+
+Inputs are validated by the reference's own checks; the kernels compute the same closed forms as the reference
+(T̂ = γ'/s', B̂ = γ' × γ''/‖γ' × γ''‖, N̂ = B̂ × T̂, κ = ‖γ' × γ''‖/s'³, τ = B̂·γ'''/‖γ' × γ''‖), and the
+degenerate points (zero speed, zero curvature) are reported by the reference's checks on the kernels' norms.
+Agreement with the reference: float64 rounding only (the kernels may fuse multiply-adds), see the registry.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import curves as reference
+from . import array_types, backend, warn_fallback
+
+__all__ = ["speed", "unit_tangent", "curvature", "torsion", "frenet_frame"]
+
+
+def _to_dr(x: np.ndarray):
+    _Float64, Array3f64 = array_types()
+    return Array3f64(np.ascontiguousarray(x.reshape(-1, 3).T))
+
+
+def _to_np(x, batch: tuple[int, ...]) -> np.ndarray:
+    a = np.asarray(x)
+    return a.T.reshape(batch + (3,)) if a.ndim == 2 else a.reshape(batch)
+
+
+def _kernel(d1: np.ndarray, d2: np.ndarray | None = None, d3: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """Evaluate the closed forms for the given derivative arrays; returns numpy arrays shaped like the batch."""
+    import drjit as dr
+
+    batch = d1.shape[:-1]
+    g1 = _to_dr(d1)
+    s = dr.norm(g1)
+    out = {"speed": s, "T": g1 / s}
+    if d2 is not None:
+        g2 = _to_dr(d2)
+        c = dr.cross(g1, g2)
+        cn = dr.norm(c)
+        B = c / cn
+        out.update(second_norm=dr.norm(g2), c_norm=cn, B=B, N=dr.cross(B, out["T"]), kappa=cn / (s * s * s))
+        if d3 is not None:
+            out["tau"] = dr.dot(B, _to_dr(d3)) / cn
+    dr.eval(*out.values())
+    return {k: _to_np(x, batch) for k, x in out.items()}
+
+
+def _checked(k: dict, t, undefined: str, *, turning: bool) -> dict:
+    reference.check_moving(k["speed"], t, undefined)
+    if turning:
+        # ‖γ''⊥‖ = ‖γ' × γ''‖ / s': the reference's zero-curvature test on the same quantity
+        with np.errstate(invalid="ignore", divide="ignore"):
+            perp_norm = reference.check_turning(k["c_norm"] / k["speed"], k["second_norm"], t, undefined)
+        for name in ("N", "B"):
+            k[name] = np.where(np.isnan(perp_norm)[..., None], np.nan, k[name])
+        if "tau" in k:
+            k["tau"] = np.where(np.isnan(perp_norm), np.nan, k["tau"])
+    return k
+
+
+def speed(gamma_prime, *, t=None):
+    """Fast :func:`fgraphics.curves.speed` (Notes: Definition 1.1.2)."""
+    if not backend():
+        warn_fallback("curves.speed")
+        return reference.speed(gamma_prime, t=t)
+    (d1,) = reference.derivatives(t, ("gamma_prime", gamma_prime), dim=3)
+    return _kernel(d1)["speed"]
+
+
+def unit_tangent(gamma_prime, *, t=None, undefined="raise"):
+    """Fast :func:`fgraphics.curves.unit_tangent` (Notes: Definition 1.1.3)."""
+    if not backend():
+        warn_fallback("curves.unit_tangent")
+        return reference.unit_tangent(gamma_prime, t=t, undefined=undefined)
+    reference.check_undefined(undefined)
+    (d1,) = reference.derivatives(t, ("gamma_prime", gamma_prime), dim=3)
+    return _checked(_kernel(d1), t, undefined, turning=False)["T"]
+
+
+def curvature(gamma_prime, gamma_second, *, t=None, undefined="raise"):
+    """Fast :func:`fgraphics.curves.curvature` for space curves (Notes: §1.1.3)."""
+    if not backend():
+        warn_fallback("curves.curvature")
+        return reference.curvature(gamma_prime, gamma_second, t=t, undefined=undefined)
+    reference.check_undefined(undefined)
+    d1, d2 = reference.derivatives(t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second), dim=3)
+    k = _checked(_kernel(d1, d2), t, undefined, turning=False)
+    return reference.check_finite(k["kappa"], "the curvature", t, undefined)
+
+
+def torsion(gamma_prime, gamma_second, gamma_third, *, t=None, undefined="raise"):
+    """Fast :func:`fgraphics.curves.torsion` (Notes: Definition 1.1.8)."""
+    if not backend():
+        warn_fallback("curves.torsion")
+        return reference.torsion(gamma_prime, gamma_second, gamma_third, t=t, undefined=undefined)
+    return _frenet_frame(gamma_prime, gamma_second, gamma_third, t, undefined).tau
+
+
+def frenet_frame(gamma_prime, gamma_second, gamma_third, *, t=None, undefined="raise"):
+    """Fast :func:`fgraphics.curves.frenet_frame` (Notes: Definitions 1.1.3–1.1.8, §1.1.3)."""
+    if not backend():
+        warn_fallback("curves.frenet_frame")
+        return reference.frenet_frame(gamma_prime, gamma_second, gamma_third, t=t, undefined=undefined)
+    return _frenet_frame(gamma_prime, gamma_second, gamma_third, t, undefined)
+
+
+def _frenet_frame(gamma_prime, gamma_second, gamma_third, t, undefined):
+    reference.check_undefined(undefined)
+    d1, d2, d3 = reference.derivatives(
+        t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second), ("gamma_third", gamma_third), dim=3
+    )
+    k = _checked(_kernel(d1, d2, d3), t, undefined, turning=True)
+    kappa = reference.check_finite(k["kappa"], "the curvature", t, undefined)
+    tau = reference.check_finite(k["tau"], "the torsion", t, undefined)
+    return reference.FrenetFrame(k["T"], k["N"], k["B"], kappa, tau, k["speed"])
