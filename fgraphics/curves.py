@@ -30,6 +30,7 @@ __all__ = [
     "arc_length",
     "ArcLengthParameterization",
     "unit_speed_reparameterization",
+    "parameter_at_arc_length",
     "unit_tangent",
     "unit_normal",
     "signed_unit_normal",
@@ -256,7 +257,8 @@ class ArcLengthParameterization:
     def parameter(self, s, *, tol: float = 1e-13, max_iter: int = 50) -> np.ndarray:
         """φ(σ) = s⁻¹(σ): the original parameter t at arc length σ ∈ [0, length]."""
         sigma = v.finite_array(s, "s")
-        if np.any((sigma < 0) | (sigma > self.length * (1 + 1e-15))):
+        # arc lengths computed elsewhere (another quadrature) may exceed ours by its relative error, ~1e-12
+        if np.any((sigma < 0) | (sigma > self.length * (1 + 1e-12))):
             raise ValueError(f"s: expected values in [0, {self.length}], got [{sigma.min()}, {sigma.max()}]")
         sigma = np.minimum(sigma, self.length)
         k = np.clip(np.searchsorted(self._s_knots, sigma, side="right") - 1, 0, len(self._knots) - 2)
@@ -293,6 +295,22 @@ def unit_speed_reparameterization(gamma_prime: Callable, a, b, *, panels: int = 
     1.478942857544
     """
     return ArcLengthParameterization(gamma_prime, a, b, panels=panels)
+
+
+def parameter_at_arc_length(gamma_prime: Callable, a, b, s) -> np.ndarray:
+    """t = φ(s): the parameter at which the arc length measured from a reaches s (inverse of §1.1.1's s(t)).
+
+    Notes: Definition 1.1.5 (the reparameterisation map φ of the unit-speed curve γ̃ = γ ∘ φ).
+    One-shot form of ``unit_speed_reparameterization(gamma_prime, a, b).parameter(s)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> circle_prime = lambda t: np.stack([-2 * np.sin(t), 2 * np.cos(t)], -1)  # radius 2: s = 2t
+    >>> round(float(parameter_at_arc_length(circle_prime, 0.0, np.pi, 1.0)), 12)
+    0.5
+    """
+    return ArcLengthParameterization(gamma_prime, a, b).parameter(s)
 
 
 def unit_tangent(gamma_prime, *, t=None, undefined: Undefined = "raise") -> np.ndarray:

@@ -1,0 +1,137 @@
+"""The ``fgraphics`` command line (layer 5)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Sequence
+
+from . import __version__
+
+EPILOG_CONFORMANCE = """\
+examples:
+  fgraphics conformance                                  every derivation, every oracle and fast path
+  fgraphics conformance --id def-1.1 --against sympy     one section, one oracle
+  fgraphics conformance --id sec-1.1.3-curvature --subject mymodule:curvature
+      check your own function: it is called like the reference (here curvature(gamma_prime, gamma_second))
+      on the same cases; on failure the smallest failing input is printed with the expected value.
+exit status: 0 when nothing failed or errored, 1 otherwise, 2 on bad usage."""
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="fgraphics", description="Reference implementation of the Further Graphics "
+                                "notes: conformance runs and the catalogue of the notes.")
+    p.add_argument("--version", action="version", version=f"fgraphics {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    c = sub.add_parser("conformance", help="run derivations against oracles, fast paths or your own function",
+                       epilog=EPILOG_CONFORMANCE, formatter_class=argparse.RawDescriptionHelpFormatter)
+    c.add_argument("--id", action="append", metavar="ID", help="an item id or a prefix (def-1.1, sec-1.1.3); repeatable")
+    c.add_argument("--against", action="append", metavar="NAME",
+                   help="only these oracles/fast paths (sympy, fgraphics.fast, libigl, ...); repeatable")
+    c.add_argument("--cases", type=int, default=20, metavar="N", help="random cases per derivation, besides the "
+                   "fixed closed-form and edge cases (default 20)")
+    c.add_argument("--seed", type=int, default=0, help="seed of the case generators (default 0)")
+    c.add_argument("--subject", metavar="PKG.MODULE:FUNCTION", help="check this function against the reference")
+    c.add_argument("--json", nargs="?", const="-", metavar="FILE", help="write the JSON report (to stdout with no FILE)")
+    c.add_argument("--markdown", metavar="FILE", help="write the markdown report")
+    c.add_argument("--quiet", action="store_true", help="no progress bar and no table")
+
+    k = sub.add_parser("catalogue", help="every item of the notes with its functions, tests, oracles and status")
+    k.add_argument("--json", nargs="?", const="-", metavar="FILE", help="write the JSON catalogue (stdout with no FILE)")
+    k.add_argument("--markdown", metavar="FILE", help="write the markdown catalogue (docs/catalogue.md)")
+    k.add_argument("--tests", default="tests", metavar="DIR", help="where to look for tests (default tests)")
+    return p
+
+
+def _progress(total: int, enabled: bool):
+    """A rich progress bar on stderr (or nothing), as (callback, close)."""
+    if not enabled:
+        return (lambda d: None), (lambda: None)
+    try:
+        from rich.console import Console
+        from rich.progress import Progress
+    except ImportError:
+        return (lambda d: print(f"  {d.id}", file=sys.stderr)), (lambda: None)
+    progress = Progress(console=Console(stderr=True), transient=True)
+    task = progress.add_task("conformance", total=total)
+    progress.start()
+
+    def advance(d):
+        progress.update(task, advance=1, description=d.id)
+
+    return advance, progress.stop
+
+
+def _conformance(args) -> int:
+    from . import conformance, registry
+
+    if args.cases < 0:
+        raise ValueError(f"--cases: expected a non-negative integer, got {args.cases}")
+    items = conformance.select(registry.derivations(), args.id)
+    subject = None
+    if args.subject:
+        if not args.id:
+            raise ValueError("--subject needs --id: the item whose reference your function is compared with")
+        subject = conformance.load_subject(args.subject)
+    advance, close = _progress(len(items), not args.quiet and sys.stderr.isatty())
+    try:
+        results = conformance.run(items, against=args.against, n_cases=args.cases, seed=args.seed,
+                                  subject=subject, subject_name=args.subject or conformance.SUBJECT,
+                                  progress=advance)
+    finally:
+        close()
+    if args.json == "-":
+        json.dump(conformance.as_json(results), sys.stdout, indent=2, ensure_ascii=False)
+        print()
+    elif args.json:
+        conformance.write_json(results, args.json)
+    if args.markdown:
+        conformance.write_markdown(results, args.markdown)
+    if not args.quiet:
+        console = None
+        if args.json == "-":
+            from rich.console import Console
+
+            console = Console(stderr=True)
+        conformance.print_table(results, console=console)
+        for r in results:
+            if r.counterexample:
+                out = sys.stderr if args.json == "-" else sys.stdout
+                ce = r.counterexample
+                print(f"\n{r.against} fails {r.id} ({r.notes}): {ce['why']}\n  smallest failing case: {ce['case']}\n"
+                      f"  input:    {ce['input']}\n  expected: {ce['expected']}\n  got:      {ce['got']}", file=out)
+    if not results:
+        print("nothing to run: no implemented item matches", file=sys.stderr)
+    return 1 if any(r.status in ("fail", "error") for r in results) else 0
+
+
+def _catalogue(args) -> int:
+    from . import catalogue
+
+    data = catalogue.write(json_path=None if args.json in (None, "-") else args.json,
+                           markdown_path=args.markdown, tests_dir=args.tests)
+    if args.json == "-":
+        json.dump(data, sys.stdout, indent=2, ensure_ascii=False)
+        print()
+    elif not args.json and not args.markdown:
+        from .registry import derivations
+
+        print(catalogue.coverage(derivations()))
+        for item in data["items"]:
+            print(f"{item['id']:36} {item['status']:18} {item['title']}")
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return {"conformance": _conformance, "catalogue": _catalogue}[args.command](args)
+    except ValueError as exc:
+        print(f"fgraphics {args.command}: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
