@@ -216,9 +216,9 @@ class ArcLengthParameterization:
             raise ValueError(f"gamma_prime: expected a callable t -> γ'(t), got {type(gamma_prime).__name__}")
         self._gamma_prime = gamma_prime
         self._knots = np.linspace(self.a, self.b, panels + 1)
-        scalar = _scalar_speed(gamma_prime)
         pieces = [
-            integrate.quad(scalar, lo, hi, epsabs=0.0, epsrel=1e-13, limit=200)[0]
+            integrate.quad(lambda x: float(self.speed(np.array([x]))[0]), lo, hi, epsabs=0.0, epsrel=1e-13,
+                           limit=200)[0]
             for lo, hi in zip(self._knots[:-1], self._knots[1:])
         ]
         if not all(p > 0 for p in pieces):
