@@ -53,6 +53,14 @@ Undefined = Literal["raise", "nan"]
 PARALLEL_RTOL = 64 * np.finfo(np.float64).eps
 
 
+def norm(x: np.ndarray) -> np.ndarray:
+    """Euclidean norm over the last axis, scaled by the largest component so that tiny or huge vectors
+    (components below 1e-154 or above 1e154) do not underflow to 0 or overflow to inf when squared."""
+    m = np.max(np.abs(x), axis=-1)
+    safe = np.where(m > 0, m, 1.0)
+    return m * np.sqrt(np.sum((x / safe[..., None]) ** 2, axis=-1))
+
+
 def check_undefined(undefined: str) -> None:
     """``undefined`` must be "raise" or "nan"."""
     if undefined not in ("raise", "nan"):
@@ -68,7 +76,7 @@ def derivatives(t, *named: tuple[str, object], dim=None) -> list[np.ndarray]:
 
 def _tangent_parts(gamma_prime: np.ndarray, t, undefined: Undefined):
     """s' = ‖γ'‖ and T̂ = γ'/s', with zero speed reported (or NaN)."""
-    s_prime = np.linalg.norm(gamma_prime, axis=-1)
+    s_prime = norm(gamma_prime)
     check_moving(s_prime, t, undefined)
     with np.errstate(invalid="ignore", divide="ignore"):
         T = gamma_prime / s_prime[..., None]
@@ -79,7 +87,7 @@ def _normal_parts(gamma_prime, gamma_second, t, undefined: Undefined):
     """s', T̂, and γ''⊥ = γ'' − (γ''·T̂)T̂ = s' T̂' (the part of the acceleration that turns the tangent)."""
     s_prime, T = _tangent_parts(gamma_prime, t, undefined)
     perp = gamma_second - np.sum(gamma_second * T, axis=-1, keepdims=True) * T
-    perp_norm = check_turning(np.linalg.norm(perp, axis=-1), np.linalg.norm(gamma_second, axis=-1), t, undefined)
+    perp_norm = check_turning(norm(perp), norm(gamma_second), t, undefined)
     return s_prime, T, perp, perp_norm
 
 
@@ -127,7 +135,7 @@ def speed(gamma_prime, *, t=None) -> np.ndarray:
     5.0
     """
     (gamma_prime,) = derivatives(t, ("gamma_prime", gamma_prime))
-    return np.linalg.norm(gamma_prime, axis=-1)
+    return norm(gamma_prime)
 
 
 def _scalar_speed(gamma_prime: Callable, name: str = "gamma_prime") -> Callable[[float], float]:
@@ -387,7 +395,7 @@ def binormal(gamma_prime, gamma_second, *, t=None, undefined: Undefined = "raise
     d1, d2 = derivatives(t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second))
     _s, _T, _perp, perp_norm = _normal_parts(d1, d2, t, undefined)
     c = np.cross(d1, d2)
-    return c / np.where(np.isnan(perp_norm), np.nan, np.linalg.norm(c, axis=-1))[..., None]
+    return c / np.where(np.isnan(perp_norm), np.nan, norm(c))[..., None]
 
 
 def signed_curvature(gamma_prime, gamma_second, *, t=None, undefined: Undefined = "raise") -> np.ndarray:
@@ -434,7 +442,7 @@ def curvature(gamma_prime, gamma_second, *, t=None, undefined: Undefined = "rais
     s_prime, T = _tangent_parts(d1, t, undefined)
     perp = d2 - np.sum(d2 * T, axis=-1, keepdims=True) * T
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        k = np.linalg.norm(perp, axis=-1) / s_prime**2
+        k = norm(perp) / s_prime**2
     return check_finite(k, "the curvature", t, undefined)
 
 
@@ -492,7 +500,7 @@ def frenet_frame(gamma_prime, gamma_second, gamma_third, *, t=None, undefined: U
     )
     s_prime, T, _perp, perp_norm = _normal_parts(d1, d2, t, undefined)
     c = np.cross(d1, d2)
-    c_norm = np.linalg.norm(c, axis=-1)
+    c_norm = norm(c)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         B = c / np.where(np.isnan(perp_norm), np.nan, c_norm)[..., None]
         N = np.cross(B, T)
@@ -540,7 +548,7 @@ def frenet_serret_residual(gamma_prime, gamma_second, gamma_third, *, t=None, un
     dT = (d2 - np.sum(d2 * f.T, -1, keepdims=True) * f.T) / f.speed[..., None]
     c_prime = np.cross(d1, d3)
     with np.errstate(invalid="ignore", divide="ignore"):
-        dB = (c_prime - np.sum(c_prime * f.B, -1, keepdims=True) * f.B) / np.linalg.norm(np.cross(d1, d2), axis=-1)[
+        dB = (c_prime - np.sum(c_prime * f.B, -1, keepdims=True) * f.B) / norm(np.cross(d1, d2))[
             ..., None
         ]
     dN = np.cross(dB, f.T) + np.cross(f.B, dT)
