@@ -1,0 +1,98 @@
+"""The conformance runner: statuses, isolation of fragile oracles, subjects and the JSON contract."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from fgraphics import conformance, registry
+from fgraphics.registry import Derivation, Oracle, Tolerance
+from subjects import aborting_oracle, raising_oracle, right_curvature, wrong_curvature
+
+TESTS = Path(__file__).parent
+CURVATURE = registry.get("sec-1.1.3-curvature")
+JSON_KEYS = ["id", "notes", "title", "against", "status", "cases", "max_error", "tolerance", "seconds", "detail"]
+
+
+def _with_oracles(d: Derivation, *oracles: Oracle) -> Derivation:
+    return Derivation(d.id, d.notes, d.title, d.status, reference=d.reference, cases=d.cases,
+                      tolerance=d.tolerance, oracles=oracles)
+
+
+def test_an_aborting_oracle_is_an_error_and_the_run_goes_on():
+    tol = Tolerance(1e-12, "test")
+    fragile = _with_oracles(CURVATURE, Oracle("aborts", aborting_oracle, tol, isolate=True))
+    results = conformance.run([fragile, registry.get("def-1.1.2")], n_cases=1, against=["aborts", "sympy"])
+    by = {(r.id, r.against): r for r in results}
+    aborted = by[("sec-1.1.3-curvature", "aborts")]
+    assert aborted.status == "error" and "SIGABRT" in aborted.detail
+    assert by[("def-1.1.2", "sympy")].status == "pass"
+
+
+def test_a_raising_oracle_is_an_error():
+    d = _with_oracles(CURVATURE, Oracle("raises", raising_oracle, Tolerance(1e-12, "test")))
+    (r,) = conformance.run_derivation(d, n_cases=1)
+    assert r.status == "error" and "this oracle is broken" in r.detail
+
+
+def test_a_missing_oracle_is_skipped_never_passed():
+    d = _with_oracles(CURVATURE, Oracle("nowhere", raising_oracle, Tolerance(1e-12, "test"),
+                                        requires=("a_module_that_is_not_installed",)))
+    (r,) = conformance.run_derivation(d, n_cases=1)
+    assert r.status == "skipped" and "a_module_that_is_not_installed" in r.detail
+
+
+def test_a_wrong_subject_fails_with_its_smallest_failing_case():
+    (r,) = conformance.run_derivation(CURVATURE, n_cases=5, subject=wrong_curvature)
+    assert r.status == "fail" and r.counterexample is not None
+    # the smallest failing input by size and magnitude, among the failures
+    assert "expected" in r.detail and r.counterexample["input"].startswith("gamma_prime=")
+    assert r.max_error > CURVATURE.tolerance.value
+
+
+def test_a_right_subject_passes_including_the_edge_cases():
+    (r,) = conformance.run_derivation(CURVATURE, n_cases=5, subject=right_curvature)
+    assert r.status == "pass", r.detail
+
+
+def test_load_subject_errors():
+    with pytest.raises(ValueError, match="expected package.module:function"):
+        conformance.load_subject("nocolon")
+    with pytest.raises(ValueError, match="cannot import"):
+        conformance.load_subject("no_such_module_xyz:f")
+    with pytest.raises(ValueError, match="has no attribute"):
+        conformance.load_subject("subjects:nothing_here")
+
+
+def _cli(*args, env_path=True):
+    env = {"PYTHONPATH": str(TESTS), "PATH": "/usr/bin:/bin"}
+    return subprocess.run([sys.executable, "-m", "fgraphics", *args], capture_output=True, text=True,
+                          env=env if env_path else None, timeout=300)
+
+
+def test_cli_subject_failure_exits_one_and_prints_the_case():
+    p = _cli("conformance", "--id", "sec-1.1.3-curvature", "--subject", "subjects:wrong_curvature", "--cases", "3")
+    assert p.returncode == 1, p.stderr
+    assert "smallest failing case" in p.stdout and "expected" in p.stdout
+
+
+def test_cli_json_contract(tmp_path):
+    out = tmp_path / "c.json"
+    md = tmp_path / "c.md"
+    p = _cli("conformance", "--id", "def-1.1.3", "--cases", "2", "--json", str(out), "--markdown", str(md))
+    assert p.returncode == 0, p.stdout + p.stderr
+    data = json.loads(out.read_text())
+    assert set(data) == {"version", "results"}
+    rows = data["results"]
+    assert {r["against"] for r in rows} >= {"sympy"}
+    for r in rows:
+        assert list(r) == JSON_KEYS
+        assert r["status"] in ("pass", "fail", "skipped", "error")
+    assert "| `def-1.1.3` |" in md.read_text()
+
+
+def test_cli_bad_usage_exits_two():
+    assert _cli("conformance", "--id", "def-9.9.9").returncode == 2
+    assert _cli("conformance", "--subject", "subjects:right_curvature").returncode == 2

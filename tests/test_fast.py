@@ -1,0 +1,97 @@
+"""The drjit fast paths: the backend guard, the fallback, and agreement with the reference."""
+
+import os
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+
+from fgraphics import curves, fast
+from fgraphics.fast import curves as fast_curves
+from strategies import curves as curve_strategy
+from strategies import jet
+
+needs_backend = pytest.mark.skipif(not fast.available()[0], reason=f"no drjit backend: {fast.available()[1]}")
+
+
+@pytest.fixture
+def fresh_backend():
+    fast.backend.cache_clear()
+    yield
+    fast.backend.cache_clear()
+
+
+def test_available_gives_a_reason():
+    ok, why = fast.available()
+    assert isinstance(ok, bool) and why
+
+
+def test_switched_off_falls_back_with_a_warning(monkeypatch, fresh_backend):
+    monkeypatch.setenv("FGRAPHICS_FAST", "0")
+    d = jet(__import__("fgraphics.registry.curves", fromlist=["helix"]).helix(2.0, 1.0), np.linspace(0, 1, 5))
+    with pytest.warns(fast.FastPathUnavailable, match="FGRAPHICS_FAST=0"):
+        f = fast_curves.frenet_frame(*d)
+    assert_allclose(f.kappa, 0.4)
+
+
+def test_llvm_15_is_refused_before_any_kernel(monkeypatch, fresh_backend):
+    # libLLVM 15 passes drjit's own initialisation and aborts at the first kernel: the guard reads the version
+    drjit_detail = pytest.importorskip("drjit.detail")
+    drjit = pytest.importorskip("drjit")
+    monkeypatch.setattr(drjit, "has_backend", lambda b: b == drjit.JitBackend.LLVM)
+    monkeypatch.setattr(drjit_detail, "llvm_version", lambda: (15, 0, 6))
+    b = fast.backend()
+    assert not b and "libLLVM 15.0.6" in b.reason and "16+" in b.reason
+
+
+LLVM15 = Path("/usr/lib/x86_64-linux-gnu/libLLVM-15.so.1")
+
+
+@pytest.mark.skipif(not LLVM15.exists(), reason="no libLLVM 15 on this machine")
+def test_a_real_llvm_15_does_not_kill_the_process():
+    # the process must survive and answer from the reference (drjit with LLVM 15 aborts on fminimum kernels)
+    pytest.importorskip("drjit")
+    code = ("import warnings, numpy as np\n"
+            "from fgraphics.fast import curves\n"
+            "with warnings.catch_warnings(record=True) as w:\n"
+            "    warnings.simplefilter('always')\n"
+            "    k = curves.curvature(np.array([[0.0, 2.0, 1.0]]), np.array([[-2.0, 0.0, 0.0]]))\n"
+            "print(round(float(k[0]), 12), w[0].category.__name__)\n")
+    env = dict(os.environ, DRJIT_LIBLLVM_PATH=str(LLVM15))
+    p = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.split() == ["0.4", "FastPathUnavailable"]
+
+
+@needs_backend
+@settings(max_examples=20)
+@given(st.lists(curve_strategy(), min_size=1, max_size=3), st.integers(1, 50))
+def test_fast_frame_agrees_with_the_reference(cs, m):
+    t = np.linspace(-1, 1, m)
+    d = [np.concatenate(x) for x in zip(*(jet(c, t) for c in cs))]
+    ref = curves.frenet_frame(*d, undefined="nan")
+    got = fast_curves.frenet_frame(*d, undefined="nan")
+    # conditioning as the reference; the kernels differ from numpy only in operation order and FMA
+    good = np.isfinite(ref.tau) & (ref.kappa * ref.speed**2 > 1e-6 * np.linalg.norm(d[1], axis=-1))
+    for a, b in zip(got, ref):
+        assert_allclose(a[good], b[good], rtol=1e-9, atol=1e-9)
+        assert np.array_equal(np.isnan(a[~good]), np.isnan(b[~good])) or not np.any(~good)
+
+
+@needs_backend
+def test_fast_paths_raise_the_reference_errors():
+    with pytest.raises(ValueError, match=r"zero speed.*at t = 0\.0"):
+        fast_curves.unit_tangent([0.0, 0.0, 0.0], t=0.0)
+    with pytest.raises(ValueError, match="zero curvature"):
+        fast_curves.torsion([1.0, 0, 0], [2.0, 0, 0], [0, 0, 1.0])
+    with pytest.raises(ValueError, match="expected finite values"):
+        fast_curves.curvature([np.nan, 0, 0], [0, 1.0, 0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert fast_curves.speed([3.0, 4.0, 0.0]) == pytest.approx(5.0)

@@ -1,0 +1,80 @@
+"""The registry: completeness against the notes, integrity, and every implemented item against its oracles."""
+
+import importlib
+import inspect
+
+import pytest
+
+from fgraphics import conformance, fast, registry
+
+ITEMS = registry.derivations()
+IMPLEMENTED = [d for d in ITEMS if d.status == "implemented"]
+
+
+def test_every_numbered_item_of_the_notes_is_registered():
+    # the notes number 61 definitions (1.1.1 … 4.2.3) and 13 theorems
+    definitions = {d.id for d in ITEMS if d.id.startswith("def-")}
+    theorems = {d.id for d in ITEMS if d.id.startswith("thm-")}
+    assert len(definitions) == 61 and len(theorems) == 13
+    assert {"def-1.1.1", "def-3.4.11", "def-4.2.3", "thm-1.6.1", "thm-3.4.4"} <= definitions | theorems
+
+
+def test_ids_are_unique_and_statuses_valid():
+    ids = [d.id for d in ITEMS]
+    assert len(ids) == len(set(ids))
+    assert all(d.status in ("implemented", "planned", "not computational") for d in ITEMS)
+    assert all(d.reason for d in ITEMS if d.status != "implemented")
+
+
+def _resolve(dotted: str):
+    module, _, name = dotted.rpartition(".")
+    while module:
+        try:
+            obj = importlib.import_module(module)
+            break
+        except ImportError:
+            module, _, parent = module.rpartition(".")
+            name = f"{parent}.{name}"
+    for part in name.split("."):
+        obj = getattr(obj, part)
+    return obj
+
+
+@pytest.mark.parametrize("d", IMPLEMENTED, ids=lambda d: d.id)
+def test_implemented_items_cite_the_notes(d):
+    assert d.oracles, f"{d.id} has no oracle"
+    for name in d.function_names:
+        obj = _resolve(name)
+        doc = inspect.getdoc(obj) or ""
+        assert "Notes:" in doc, f"{name} does not cite the notes"
+        assert d.notes.split()[-1] in doc or d.notes.startswith("§"), f"{name} does not cite {d.notes}"
+
+
+def test_every_public_curve_function_is_registered():
+    from fgraphics import curves
+
+    registered = {n for d in ITEMS for n in d.function_names}
+    helpers = {"FrenetFrame", "OsculatingCircle"}  # result types, documented with their functions
+    for name in curves.__all__:
+        if name not in helpers:
+            assert f"fgraphics.curves.{name}" in registered, f"fgraphics.curves.{name} is in no registry entry"
+
+
+def test_cases_are_deterministic_and_include_edge_cases():
+    for d in IMPLEMENTED:
+        a, b = d.cases(2, 7), d.cases(2, 7)
+        assert [c.name for c in a] == [c.name for c in b]
+    assert any(c.undefined for c in registry.get("def-1.1.4").cases(2, 0))
+
+
+TARGETS = [(d, name) for d in IMPLEMENTED for name in conformance.runner.targets(d, None)]
+
+
+@pytest.mark.parametrize("d, against", TARGETS, ids=[f"{d.id}-{a}" for d, a in TARGETS])
+def test_implemented_item_agrees_with_oracle_and_fast_path(d, against):
+    if against == conformance.FAST and not fast.available()[0]:
+        pytest.skip(f"no drjit backend: {fast.available()[1]}")
+    (r,) = conformance.run_derivation(d, against=[against], n_cases=2, seed=1)
+    if r.status == "skipped":
+        pytest.skip(r.detail)
+    assert r.status == "pass", r.detail
