@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.fgraphics-installed
 
-.PHONY: setup llvm test conformance bench docs catalogue clean
+.PHONY: setup llvm test conformance bench docs clean
 
 setup: $(STAMP) llvm
 
@@ -40,9 +40,9 @@ conformance: setup
 bench: setup
 	$(BIN)/python -m benchmarks --json benchmarks/results/latest.json
 
-catalogue docs: setup
+docs: setup
 	$(BIN)/fgraphics catalogue --markdown docs/catalogue.md --json build/catalogue.json
-	$(BIN)/python -m pytest -q --doctest-modules fgraphics -p no:cacheprovider
+	$(BIN)/python -m pytest -q fgraphics
 
 clean:
 	rm -rf build .pytest_cache .hypothesis

@@ -167,3 +167,19 @@ class SymbolicCurve:
             return sp.Integral(integrand, (self.t, a, b)).evalf(30)
         return sp.simplify(result)
 
+
+def curve_derivatives(gamma, t_values, orders=(1, 2, 3), t=None) -> tuple[np.ndarray, ...]:
+    """γ⁽ʳ⁾(t) for each r in ``orders`` as float64 arrays, from a curve given exactly.
+
+    Notes: Definition 1.1.1 (γ ∈ Cʳ: the curve and its derivatives), differentiated exactly by sympy.
+    Shorthand for ``SymbolicCurve(gamma, t).derivatives(t_values, orders)``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> u = sp.Symbol("u", real=True)
+    >>> [d.tolist() for d in curve_derivatives([u, u**2, u**3], 2.0, orders=(1, 2))]
+    [[1.0, 4.0, 12.0], [0.0, 2.0, 12.0]]
+    """
+    return SymbolicCurve(gamma, t).derivatives(t_values, orders)
+

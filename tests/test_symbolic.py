@@ -69,6 +69,7 @@ def test_bad_curves():
 polynomial_curves = st.lists(st.tuples(*[st.integers(-8, 8)] * 3), min_size=4, max_size=4)
 
 
+@pytest.mark.notes("def-1.1.1")
 @settings(max_examples=15)
 @given(polynomial_curves, st.integers(-4, 4))
 def test_exact_answers_agree_with_the_float_reference(coefficients, t_quarters):

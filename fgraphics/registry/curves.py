@@ -7,10 +7,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import curves
+from .. import curves, symbolic
 from ..fast import curves as fast_curves
-from ..oracles import sympy_curves
-from .core import Case, Derivation, Oracle, Tolerance, not_computational
+from ..oracles import scipy_curves, sympy_curves
+from .core import Case, Derivation, Oracle, Tolerance
 
 # ---------------------------------------------------------------------------------------------------- curve family
 
@@ -190,6 +190,17 @@ def _interval_cases(with_s: bool):
     return cases
 
 
+def _exact_curve_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """The curve as a sympy expression (what a person writes) and the derivative orders to return."""
+    import sympy as sp
+
+    u = sp.Symbol("t", real=True)
+    return [
+        Case(name, {"gamma": sample.curve.sympy(u), "t_values": sample.t, "orders": (1, 2, 3), "t": u}, data=sample)
+        for name, sample, regularity in curve_samples(n, seed, 3)
+    ]
+
+
 def _sympy(function, value: float = 1e-10) -> Oracle:
     return Oracle(
         "sympy",
@@ -205,10 +216,15 @@ _FAST = Tolerance(1e-12, "drjit float64 kernels: rounding and fused multiply-add
 D1, D12, D123 = ("gamma_prime",), ("gamma_prime", "gamma_second"), ("gamma_prime", "gamma_second", "gamma_third")
 
 DERIVATIONS = (
-    not_computational(
-        "def-1.1.1", "Definition 1.1.1", "Parameterised curve",
-        "defines the object itself: every §1.1 function takes γ as derivative arrays γ', γ'', γ''' "
-        "(or, exactly, as a sympy expression through fgraphics.symbolic)",
+    Derivation(
+        "def-1.1.1", "Definition 1.1.1", "Parameterised curve and its derivatives (exact)", "implemented",
+        reference=symbolic.curve_derivatives,
+        functions=("fgraphics.symbolic.curve_derivatives", "fgraphics.symbolic.SymbolicCurve"),
+        cases=_exact_curve_cases,
+        tolerance=_FLOAT64,
+        oracles=(Oracle("scipy", scipy_curves.curve_derivatives,
+                        Tolerance(1e-9, "adaptive finite differences asked for 1e-11 relative accuracy"),
+                        requires=("scipy.differentiate", "sympy")),),
     ),
     Derivation(
         "def-1.1.2", "Definition 1.1.2", "Velocity vector and speed", "implemented",

@@ -1,0 +1,29 @@
+"""fgraphics benchmarks: ``python -m benchmarks [--only NAME ...] [--json F] [--runs N]``.
+
+Each benchmark times our implementations and its anchor in one process: one warm-up call each, then ``runs``
+rounds in which the implementations alternate, so drift of the machine affects all alike; the median is quoted
+and ratios are taken against the anchor measured in the same run. Performance is shown here, never asserted in
+tests.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+
+@dataclass(frozen=True)
+class Implementation:
+    name: str  # "fgraphics", "fgraphics.fast", or the anchor's package name
+    role: str  # "ours" or "anchor"
+    run: Callable[..., Any]
+    available: Callable[[], tuple[bool, str]] = lambda: (True, "")
+
+
+@dataclass(frozen=True)
+class Benchmark:
+    name: str
+    size: int
+    setup: Callable[[], tuple]
+    implementations: tuple[Implementation, ...] = field(default_factory=tuple)
+    description: str = ""

@@ -1,0 +1,82 @@
+"""Run the benchmarks and write ``benchmarks/results/latest.json``."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import pkgutil
+import statistics
+import sys
+import time
+from pathlib import Path
+
+from . import Benchmark
+
+RESULTS = Path(__file__).parent / "results" / "latest.json"
+
+
+def discover() -> list[Benchmark]:
+    found = []
+    for info in pkgutil.iter_modules([str(Path(__file__).parent)]):
+        if not info.name.startswith("_"):
+            found += list(getattr(importlib.import_module(f"{__package__}.{info.name}"), "BENCHMARKS", ()))
+    return found
+
+
+def measure(bench: Benchmark, runs: int) -> list[dict]:
+    args = bench.setup()
+    usable = []
+    for impl in bench.implementations:
+        ok, why = impl.available()
+        if ok:
+            usable.append(impl)
+        else:
+            print(f"  {bench.name}: {impl.name} skipped ({why})", file=sys.stderr)
+    for impl in usable:  # warm-up: imports, JIT compilation, caches
+        impl.run(*args)
+    times = {impl.name: [] for impl in usable}
+    for _ in range(runs):
+        for impl in usable:  # alternate, so slow drift of the machine hits every implementation alike
+            start = time.perf_counter()
+            impl.run(*args)
+            times[impl.name].append(time.perf_counter() - start)
+    return [
+        {"benchmark": bench.name, "size": bench.size, "implementation": impl.name, "role": impl.role,
+         "median_s": statistics.median(times[impl.name]), "runs": runs}
+        for impl in usable
+    ]
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
+    p.add_argument("--only", nargs="+", action="extend", metavar="NAME", help="run only these benchmarks")
+    p.add_argument("--json", default=str(RESULTS), metavar="FILE", help=f"where to write results ({RESULTS})")
+    p.add_argument("--runs", type=int, default=7, help="timed runs per implementation (at least 5; default 7)")
+    args = p.parse_args(argv)
+    if args.runs < 5:
+        p.error("--runs: at least 5 timed runs are needed for a median worth quoting")
+    benches = discover()
+    if args.only:
+        unknown = set(args.only) - {b.name for b in benches}
+        if unknown:
+            p.error(f"--only: unknown benchmark(s) {', '.join(sorted(unknown))}; have {', '.join(b.name for b in benches)}")
+        benches = [b for b in benches if b.name in args.only]
+    results = []
+    for bench in benches:
+        rows = measure(bench, args.runs)
+        results += rows
+        anchor = next((r for r in rows if r["role"] == "anchor"), None)
+        for r in rows:
+            ratio = f"  {anchor['median_s'] / r['median_s']:.2f}x the anchor's speed" if anchor and r is not anchor else ""
+            print(f"{r['benchmark']:16} n={r['size']:<9} {r['implementation']:16} {r['role']:6} "
+                  f"median {r['median_s'] * 1e3:9.2f} ms over {r['runs']} runs{ratio}")
+    out = Path(args.json)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"results": results}, indent=2) + "\n")
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

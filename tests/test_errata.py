@@ -1,0 +1,90 @@
+"""Each erratum of docs/errata.md: the notes' form fails numerically, the corrected form holds."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from fgraphics import curves
+from fgraphics.registry.curves import circle, helix
+from strategies import jet
+
+R = 2.0
+T_VALUES = np.linspace(0.0, 2 * np.pi, 13)
+
+
+def _unit_speed_circle(R, t):
+    """The notes' example γ(t) = (R cos(t/R), R sin(t/R)) and its derivatives."""
+    u = t / R
+    g1 = np.stack([-np.sin(u), np.cos(u)], -1)
+    g2 = -np.stack([np.cos(u), np.sin(u)], -1) / R
+    return g1, g2
+
+
+@pytest.mark.notes("def-1.1.6")
+def test_erratum_counter_clockwise_is_positive():
+    # notes: "clockwise is positive". Their own example circle runs counter-clockwise (the tangential angle
+    # φ = atan2(y', x') increases) and they conclude κ_s = +1/R: counter-clockwise turning is positive.
+    g1, g2 = _unit_speed_circle(R, T_VALUES)
+    phi = np.unwrap(np.arctan2(g1[:, 1], g1[:, 0]))
+    assert np.all(np.diff(phi) > 0)  # counter-clockwise
+    assert_allclose(curves.signed_curvature(g1, g2), 1 / R, rtol=1e-14)
+    g1c, g2c = jet(circle(R, dim=2, clockwise=True), T_VALUES, (1, 2))
+    assert np.all(curves.signed_curvature(g1c, g2c) < 0)  # clockwise is negative
+
+
+@pytest.mark.notes("def-1.1.6", "def-1.1.4")
+def test_erratum_circle_acceleration_sign():
+    # notes: γ''(t) = −(1/R) N̂(t) "hence κ_s = 1/R". With N̂ = T̂'/‖T̂'‖ (Def 1.1.4) = −(cos, sin),
+    # γ'' = +(1/R) N̂, which is what T̂' = s' κ_s N̂ with κ_s = 1/R requires.
+    g1, g2 = _unit_speed_circle(R, T_VALUES)
+    N = curves.unit_normal(g1, g2)
+    assert np.abs(g2 - (-1 / R) * N).max() > 0.9 / R  # the notes' form is off by 2/R
+    assert_allclose(g2, (1 / R) * N, atol=1e-15)
+
+
+@pytest.mark.notes("def-1.1.6", "def-1.1.4")
+def test_erratum_signed_curvature_needs_the_signed_normal():
+    # notes (Def 1.1.6): T̂' = s' κ_s N̂ with N̂ = T̂'/‖T̂'‖ from Def 1.1.4. Then κ_s = ‖T̂'‖/s' ≥ 0 always:
+    # no sign. For a clockwise circle the coefficient along Def 1.1.4's N̂ is +1/R, the signed curvature −1/R;
+    # the sign comes from the normal N̂_s = (−T̂_y, T̂_x), with T̂' = s' κ_s N̂_s.
+    g1, g2 = jet(circle(R, dim=2, clockwise=True), T_VALUES, (1, 2))
+    s = curves.speed(g1)
+    dT = (g2 - np.sum(g2 * curves.unit_tangent(g1), -1, keepdims=True) * curves.unit_tangent(g1)) / s[:, None]
+    coefficient_on_def_114_normal = np.sum(dT * curves.unit_normal(g1, g2), -1) / s
+    assert np.all(coefficient_on_def_114_normal > 0)
+    k_s = curves.signed_curvature(g1, g2)
+    assert_allclose(k_s, -1 / R, rtol=1e-14)
+    assert_allclose(dT, (s * k_s)[:, None] * curves.signed_unit_normal(g1), atol=1e-15)
+
+
+@pytest.mark.notes("def-1.1.6")
+def test_erratum_tangential_angle_rate_is_per_arc_length():
+    # notes: "κ(t) = φ'(t)". Only for unit speed: in general κ_s = φ'(t)/s'(t). The circle (R cos t, R sin t)
+    # has φ'(t) = 1 for every R, and κ_s = 1/R.
+    g1, g2 = jet(circle(R, dim=2), T_VALUES, (1, 2))
+    phi_rate = (g1[:, 0] * g2[:, 1] - g1[:, 1] * g2[:, 0]) / np.sum(g1 * g1, -1)  # dφ/dt of atan2(y', x')
+    assert_allclose(phi_rate, 1.0, rtol=1e-14)
+    assert_allclose(curves.signed_curvature(g1, g2), phi_rate / curves.speed(g1), rtol=1e-14)
+    assert not np.allclose(curves.signed_curvature(g1, g2), phi_rate)
+
+
+@pytest.mark.notes("sec-1.1.3-frenet-serret")
+def test_erratum_tangent_derivative_is_along_the_normal_not_its_derivative():
+    # notes: "N̂'(t) = T̂'(t)/‖T̂'(t)‖. Hence T̂'(t) = ‖T̂'(t)‖ N̂'(t)". It is N̂, not N̂': for a helix
+    # N̂' = −s'κT̂ + s'τB̂ is perpendicular to T̂' = s'κN̂.
+    d = jet(helix(2.0, 1.0), T_VALUES)
+    f = curves.frenet_frame(*d)
+    dT = (f.speed * f.kappa)[:, None] * f.N
+    dN = (f.speed * -f.kappa)[:, None] * f.T + (f.speed * f.tau)[:, None] * f.B
+    assert_allclose(np.sum(dT * dN, -1), 0.0, atol=1e-15)
+    assert np.abs(dT - np.linalg.norm(dT, axis=-1)[:, None] * dN).max() > 0.1
+    assert_allclose(dT, np.linalg.norm(dT, axis=-1)[:, None] * f.N, atol=1e-15)
+
+
+@pytest.mark.notes("def-1.1.8")
+def test_erratum_torsion_identity_is_a_scalar():
+    # notes: (γ' × γ'')·γ''' = (s')⁶ κ_s² τ B̂ — a scalar equated with a vector. Correct: (s')⁶ κ² τ.
+    d = jet(helix(2.0, 1.0), T_VALUES)
+    f = curves.frenet_frame(*d)
+    lhs = np.sum(np.cross(d[0], d[1]) * d[2], -1)
+    assert_allclose(lhs, f.speed**6 * f.kappa**2 * f.tau, rtol=1e-13)

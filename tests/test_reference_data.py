@@ -1,0 +1,43 @@
+"""The float reference against the golden data in reference/ (works without the oracles installed)."""
+
+import hashlib
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fgraphics import registry
+from fgraphics.conformance.compare import mixed_error
+
+REFERENCE = Path(__file__).parent.parent / "reference"
+MANIFEST = json.loads((REFERENCE / "manifest.json").read_text())
+GOLDEN = json.loads((REFERENCE / "curves-sympy.json").read_text())
+
+
+def _decode(value):
+    if isinstance(value, dict):
+        return tuple(_decode(v) for v in value["tuple"])
+    return None if value is None else np.asarray(value, dtype=np.float64)
+
+
+def test_manifest_matches_the_files():
+    for name, entry in MANIFEST["files"].items():
+        digest = hashlib.sha256((REFERENCE / name).read_bytes()).hexdigest()
+        assert digest == entry["sha256"], f"reference/{name} changed without reference/regenerate.py"
+
+
+@pytest.mark.parametrize("item", sorted(GOLDEN["items"]))
+def test_reference_matches_the_golden_sympy_values(item):
+    d = registry.get(item)
+    cases = {c.name: c for c in d.cases(0, 0)}
+    tolerance = next(o.tolerance.value for o in d.oracles if o.name == "sympy")
+    assert {row["case"] for row in GOLDEN["items"][item]} == set(cases), "the fixed cases changed: regenerate"
+    for row in GOLDEN["items"][item]:
+        case = cases[row["case"]]
+        if "undefined" in row:
+            assert case.undefined
+            with pytest.raises(ValueError):
+                d.reference(**case.inputs)
+        else:
+            assert mixed_error(d.reference(**case.inputs), _decode(row["value"])) <= tolerance, row["case"]
