@@ -20,7 +20,7 @@ def tests_by_id(tests_dir: str | Path = "tests") -> dict[str, list[str]]:
     for path in sorted(root.rglob("test_*.py")) if root.is_dir() else []:
         for match in _MARK.finditer(path.read_text(encoding="utf-8")):
             for item in re.findall(r"""["']([a-z0-9.\-]+)["']""", match.group(1)):
-                found[item][path.as_posix()] += 1
+                found[item][path.relative_to(root.parent).as_posix()] += 1
     return {k: [f"{f} ({n})" for f, n in sorted(v.items())] for k, v in found.items()}
 
 

@@ -299,8 +299,8 @@ def unit_speed_reparameterization(gamma_prime: Callable, a, b, *, panels: int = 
     --------
     >>> import numpy as np
     >>> phi = unit_speed_reparameterization(lambda t: np.stack([np.ones_like(t), 2 * t], -1), 0.0, 1.0)
-    >>> round(phi.length, 12)  # ∫₀¹ √(1 + 4t²) dt
-    1.478942857544
+    >>> round(phi.length, 12)  # ∫₀¹ √(1 + 4t²) dt = (2√5 + asinh 2)/4
+    1.478942857545
     """
     return ArcLengthParameterization(gamma_prime, a, b, panels=panels)
 
@@ -388,8 +388,8 @@ def binormal(gamma_prime, gamma_second, *, t=None, undefined: Undefined = "raise
 
     Examples
     --------
-    >>> binormal([0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]).tolist()  # counter-clockwise unit circle in z = 0
-    [0.0, 0.0, 1.0]
+    >>> binormal([0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]) + 0.0  # counter-clockwise unit circle in z = 0
+    array([0., 0., 1.])
     """
     check_undefined(undefined)
     d1, d2 = derivatives(t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second))

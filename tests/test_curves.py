@@ -174,18 +174,24 @@ def test_frenet_serret_equations_hold(c, t):
 @pytest.mark.notes("sec-1.1.3-frenet-serret")
 @given(curve_strategy(), st.floats(-0.8, 0.8))
 def test_frenet_serret_by_finite_differences(c, t):
-    # an independent check of the equations: central differences of the frame along t (error O(h²))
-    h = 1e-4
-    ts = np.array([t - h, t, t + h])
-    d = jet(c, ts)
-    assume(all(well_conditioned(d[0][i], d[1][i], min_sine=5e-2) for i in range(3)))
-    f = curves.frenet_frame(*d)
-    F = np.stack([f.T, f.N, f.B], axis=-2)
-    dF = (F[2] - F[0]) / (2 * h)
-    A = curves.frenet_serret_matrix(d[0][1], d[1][1], d[2][1])
-    # truncation h²/6 ‖F'''‖ plus rounding eps/h; F''' is bounded by (s'(κ + |τ|) + ...)³ on these curves
-    bound = 1e-6 * (1 + np.abs(A).max()) ** 3
-    assert np.abs(dF - A @ F[1]).max() <= bound
+    # an independent check of the equations: central differences D(h) of the frame along t converge to A F at
+    # the rate O(h²) — halving h divides the error by ~4. A wrong A (say, without the speed) leaves an error
+    # that does not shrink.
+    def frame_at(ts):
+        f = curves.frenet_frame(*jet(c, ts))
+        return np.stack([f.T, f.N, f.B], axis=-2)
+
+    d0 = jet(c, t)
+    assume(well_conditioned(d0[0], d0[1], min_sine=5e-2))
+    AF = curves.frenet_serret_matrix(*d0) @ frame_at(t)
+    errors = []
+    for h in (1e-3, 5e-4):
+        ts = np.array([t - h, t + h])
+        d1, d2 = jet(c, ts, (1, 2))
+        assume(all(well_conditioned(d1[i], d2[i], min_sine=5e-2) for i in range(2)))
+        F = frame_at(ts)
+        errors.append(np.abs((F[1] - F[0]) / (2 * h) - AF).max())
+    assert errors[1] <= errors[0] / 3 or errors[1] < 1e-8 * (1 + np.abs(AF).max())
 
 
 @pytest.mark.notes("sec-1.1.1-arc-length")
