@@ -8,6 +8,7 @@ import numpy as np
 
 from fgraphics import curves, fast
 from fgraphics.fast import curves as fast_curves
+from fgraphics.registry.curves import helix
 
 from . import Benchmark, Implementation
 
@@ -15,14 +16,10 @@ SIZE = 1_000_000
 
 
 def setup():
+    """The derivatives of the registry's helix a = 2, b = 1 at 10⁶ parameter values."""
     t = np.linspace(0.0, 100.0, SIZE)
-    a, b = 2.0, 1.0
-    c, s = np.cos(t), np.sin(t)
-    zero = np.zeros_like(t)
-    d1 = np.stack([-a * s, a * c, b + zero], -1)
-    d2 = np.stack([-a * c, -a * s, zero], -1)
-    d3 = np.stack([a * s, -a * c, zero], -1)
-    return d1, d2, d3
+    curve = helix(2.0, 1.0)
+    return tuple(curve.derivative(t, r) for r in (1, 2, 3))
 
 
 BENCHMARKS = (

@@ -78,3 +78,16 @@ def test_implemented_item_agrees_with_oracle_and_fast_path(d, against):
     if r.status == "skipped":
         pytest.skip(r.detail)
     assert r.status == "pass", r.detail
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("d, against", TARGETS, ids=[f"{d.id}-{a}" for d, a in TARGETS])
+def test_implemented_item_agrees_on_many_random_cases(d, against):
+    # the long run: 100 random curves per item and target, on seeds other than the default suite's
+    if against == conformance.FAST and not fast.available()[0]:
+        pytest.skip(f"no drjit backend: {fast.available()[1]}")
+    for seed in (11, 12):
+        (r,) = conformance.run_derivation(d, against=[against], n_cases=50, seed=seed)
+        if r.status == "skipped":
+            pytest.skip(r.detail)
+        assert r.status == "pass", r.detail

@@ -1,0 +1,33 @@
+"""The benchmark harness runs and writes the contract's JSON shape (timings are never asserted)."""
+
+import numpy as np
+import pytest
+
+from benchmarks import Benchmark
+from benchmarks import __main__ as harness
+from benchmarks import curve_frames
+
+KEYS = ["benchmark", "size", "implementation", "role", "median_s", "runs"]
+
+
+def test_measure_gives_one_row_per_usable_implementation():
+    full = curve_frames.BENCHMARKS[0]
+    small = Benchmark(full.name, 100, lambda: tuple(x[:100] for x in curve_frames.setup()), full.implementations)
+    rows = harness.measure(small, runs=5)
+    assert rows and all(list(r) == KEYS for r in rows)
+    assert {r["role"] for r in rows} <= {"ours", "anchor"} and any(r["role"] == "anchor" for r in rows)
+    assert all(r["runs"] == 5 and r["median_s"] > 0 for r in rows)
+
+
+def test_benchmarks_are_discovered_and_unknown_names_refused(tmp_path):
+    assert "curve_frames" in {b.name for b in harness.discover()}
+    with pytest.raises(SystemExit):
+        harness.main(["--only", "no_such_benchmark", "--json", str(tmp_path / "x.json")])
+    with pytest.raises(SystemExit):
+        harness.main(["--runs", "3"])
+
+
+def test_setup_is_the_registry_helix():
+    d1, d2, d3 = curve_frames.setup()
+    assert d1.shape == (curve_frames.SIZE, 3)
+    assert np.allclose(np.linalg.norm(d1[:10], axis=-1), np.sqrt(5.0))
