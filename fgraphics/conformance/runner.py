@@ -40,7 +40,7 @@ class Result:
         keys = ("id", "notes", "title", "against", "status", "cases", "max_error", "tolerance", "seconds", "detail")
         row = {k: getattr(self, k) for k in keys}
         if row["max_error"] is not None and not np.isfinite(row["max_error"]):
-            row["max_error"] = None if np.isnan(row["max_error"]) else "inf"
+            row["max_error"] = None  # JSON has no infinity: a shape mismatch; the detail says which
         return row
 
 
@@ -259,16 +259,14 @@ def run_derivation(
 
 def select(all_items: Sequence[Derivation], ids: Sequence[str] | None) -> list[Derivation]:
     """Implemented derivations whose id equals, or starts with, one of ``ids`` (all when ``ids`` is empty)."""
-    chosen = []
-    for d in all_items:
-        if ids and not any(d.id == i or d.id.startswith(i) for i in ids):
-            continue
-        chosen.append(d)
-    if ids:
-        for i in ids:
-            if not any(d.id == i or d.id.startswith(i) for d in all_items):
-                raise ValueError(f"--id: no registered item matches {i!r}")
-    return [d for d in chosen if d.status == "implemented"]
+
+    def matches(d: Derivation, i: str) -> bool:
+        return d.id == i or d.id.startswith(i)
+
+    for i in ids or ():
+        if not any(matches(d, i) for d in all_items):
+            raise ValueError(f"--id: no registered item matches {i!r}")
+    return [d for d in all_items if d.status == "implemented" and (not ids or any(matches(d, i) for i in ids))]
 
 
 def run(
