@@ -1,0 +1,378 @@
+"""Quaternions: Hamilton product, conjugate, norm, inverse, the rotation operator, exp, log and power (§3.3).
+
+Quaternions are ``(..., 4)`` float64 arrays, **scalar-first** as in the notes: q = q0 + q1 i + q2 j + q3 k is
+``(q0, q1, q2, q3)``; q0 is the scalar part and **q** = (q1, q2, q3) the vector part. Products are Hamilton's
+(i² = j² = k² = ijk = −1). Vectors are columns; rotations are right-handed (counter-clockwise about the axis).
+
+Conventions
+-----------
+* q and −q give the same rotation (L_{−q} = L_q, antipodality); :func:`canonical` picks q0 ≥ 0, and
+  :func:`same_rotation` compares up to sign. Conversions *to* quaternions return the q0 ≥ 0 representative.
+* Angles: θ = 2·atan2(‖**q**‖, q0) ∈ [0, 2π) for a unit quaternion cos(θ/2) + û sin(θ/2) (Thm 3.3.1); never a
+  raw acos, so θ is accurate near 0 and π.
+* exp, log and power are stable near the identity (‖**q**‖ → 0 by series, no 0/0).
+* Functions that need a unit quaternion (the rotation operator, conversions) check ``| |q| − 1 | ≤ 1e-9`` and
+  raise ``ValueError`` otherwise; pass ``normalize=True`` to divide by |q| instead. A zero quaternion always raises.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _validate as v
+
+__all__ = [
+    "multiply",
+    "conjugate",
+    "norm",
+    "inverse",
+    "normalize",
+    "pure",
+    "canonical",
+    "same_rotation",
+    "rotate",
+    "rotate_sandwich",
+    "quaternion_from_axis_angle",
+    "axis_angle_from_quaternion",
+    "rotation_vector_from_quaternion",
+    "matrix_from_quaternion",
+    "quaternion_from_matrix",
+    "exp",
+    "log",
+    "power",
+]
+
+#: Tolerance of the unit-norm check | |q| − 1 |.
+UNIT_ATOL = 1e-9
+#: Below this ‖**q**‖ (relative to |q|) exp/log use their Taylor series: the series' next term is below
+#: 1e-17 relative there (x⁴/120 for sin x / x at x = 1e-4).
+SERIES_BELOW = 1e-4
+
+
+def _q(q, name="q") -> np.ndarray:
+    return v.vectors(q, name, 4)
+
+
+def _nonzero(q: np.ndarray, name: str) -> np.ndarray:
+    n = np.linalg.norm(q, axis=-1)
+    v.nonzero_where(n > 0, f"{name}: the zero quaternion has no inverse, direction or rotation")
+    return n
+
+
+def _unit(q, name="q", normalize=False) -> np.ndarray:
+    q = _q(q, name)
+    n = _nonzero(q, name)
+    if normalize:
+        return q / n[..., None]
+    return v.unit_vectors(q, name, 4, atol=UNIT_ATOL)
+
+
+def _join(scalar: np.ndarray, vector: np.ndarray) -> np.ndarray:
+    """(..., 1) scalar parts and (..., 3) vector parts, broadcast on the leading axes, as (..., 4)."""
+    lead = np.broadcast_shapes(scalar.shape[:-1], vector.shape[:-1])
+    return np.concatenate([np.broadcast_to(scalar, lead + (1,)), np.broadcast_to(vector, lead + (3,))], axis=-1)
+
+
+def multiply(p, q) -> np.ndarray:
+    """Hamilton product pq = p0q0 − **p**·**q** + p0**q** + q0**p** + **p** × **q**.
+
+    Notes: Definition 3.3.1 (the product, from i² = j² = k² = ijk = −1).
+
+    Parameters
+    ----------
+    p, q : (..., 4) arrays, broadcast against each other.
+
+    Examples
+    --------
+    >>> i, j = [0.0, 1, 0, 0], [0.0, 0, 1, 0]
+    >>> multiply(i, j).tolist()  # ij = k
+    [0.0, 0.0, 0.0, 1.0]
+    """
+    p, q = _q(p, "p"), _q(q, "q")
+    p0, pv = p[..., :1], p[..., 1:]
+    q0, qv = q[..., :1], q[..., 1:]
+    scalar = p0 * q0 - np.sum(pv * qv, axis=-1, keepdims=True)
+    vector = p0 * qv + q0 * pv + np.cross(pv, qv)
+    return _join(scalar, vector)
+
+
+def conjugate(q) -> np.ndarray:
+    """Conjugate q* = q0 − **q**.
+
+    Notes: Definition 3.3.2; (q*)* = q, q + q* = 2q0, q*q = qq*, (pq)* = q*p*.
+
+    Examples
+    --------
+    >>> conjugate([1.0, 2, 3, 4]).tolist()
+    [1.0, -2.0, -3.0, -4.0]
+    """
+    q = _q(q)
+    return q * np.array([1.0, -1.0, -1.0, -1.0])
+
+
+def norm(q) -> np.ndarray:
+    """Norm |q| = √(q*q) = √(q0² + q1² + q2² + q3²).
+
+    Notes: Definition 3.3.3; |pq| = |p||q|.
+
+    Examples
+    --------
+    >>> float(norm([1.0, 2, 2, 4]))
+    5.0
+    """
+    return np.linalg.norm(_q(q), axis=-1)
+
+
+def inverse(q) -> np.ndarray:
+    """Inverse q⁻¹ = q*/|q|² (q*/1 = q* for a unit quaternion); ``ValueError`` for q = 0.
+
+    Notes: Definition 3.3.4; q⁻¹q = qq⁻¹ = 1.
+
+    Examples
+    --------
+    >>> inverse([0.0, 2, 0, 0]).tolist()  # (2i)⁻¹ = −i/2
+    [0.0, -0.5, -0.0, -0.0]
+    """
+    q = _q(q)
+    n = _nonzero(q, "q")
+    return conjugate(q) / (n**2)[..., None]
+
+
+def normalize(q) -> np.ndarray:
+    """q/|q|; ``ValueError`` for q = 0."""
+    q = _q(q)
+    return q / _nonzero(q, "q")[..., None]
+
+
+def pure(vector) -> np.ndarray:
+    """The pure quaternion 0 + **v** of a vector **v** ∈ ℝ³.
+
+    Notes: §3.3.2 ("a vector v ∈ ℝ³ is a pure quaternion q = 0 + v").
+    """
+    vec = v.vectors(vector, "vector", 3)
+    return np.concatenate([np.zeros(vec.shape[:-1] + (1,)), vec], axis=-1)
+
+
+def canonical(q) -> np.ndarray:
+    """The representative of ±q with q0 ≥ 0 (first non-zero component positive when q0 = 0).
+
+    Conventions: q and −q are the same rotation (antipodality, §3.5.2); this picks one.
+    """
+    q = _q(q)
+    nz = q != 0
+    first = np.take_along_axis(q, np.argmax(nz, axis=-1)[..., None], axis=-1)
+    return np.where(first < 0, -q, q)
+
+
+def same_rotation(p, q, atol: float = 1e-12) -> np.ndarray:
+    """Whether unit quaternions p and q are the same rotation: p = ±q within ``atol``."""
+    p, q = _q(p, "p"), _q(q, "q")
+    return np.minimum(np.abs(p - q).max(axis=-1), np.abs(p + q).max(axis=-1)) <= atol
+
+
+def rotate(q, vector, *, normalize: bool = False) -> np.ndarray:
+    """Rotation operator L_q(**v**) = (q0² − ‖**q**‖²)**v** + 2(**q**·**v**)**q** + 2q0(**q** × **v**), |q| = 1.
+
+    Notes: Definition 3.3.5 (the expanded form of q**v**q*); Theorem 3.3.1 (for q = cos(θ/2) + û sin(θ/2) it is
+    the right-handed rotation by θ about û). L_q ∘ L_p = L_{qp}.
+
+    Parameters
+    ----------
+    q : (..., 4) unit quaternions.
+    vector : (..., 3), broadcast against q.
+    normalize : divide q by |q| instead of requiring |q| = 1.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> q = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # 90° about z
+    >>> np.round(rotate(q, [1.0, 0, 0]), 12).tolist()
+    [0.0, 1.0, 0.0]
+    """
+    q = _unit(q, "q", normalize)
+    vec = v.vectors(vector, "vector", 3)
+    q0, qv = q[..., :1], q[..., 1:]
+    return ((q0**2 - np.sum(qv * qv, -1, keepdims=True)) * vec + 2 * np.sum(qv * vec, -1, keepdims=True) * qv
+            + 2 * q0 * np.cross(qv, vec))
+
+
+def rotate_sandwich(q, vector, *, normalize: bool = False) -> np.ndarray:
+    """L_q(**v**) = q **v** q* by two Hamilton products (the definition; :func:`rotate` is its expansion).
+
+    Notes: Definition 3.3.5.
+    """
+    q = _unit(q, "q", normalize)
+    return multiply(multiply(q, pure(vector)), conjugate(q))[..., 1:]
+
+
+def quaternion_from_axis_angle(axis, angle) -> np.ndarray:
+    """q = cos(θ/2) + û sin(θ/2) for a rotation by θ about the axis û (normalised here; zero axis → ValueError).
+
+    Notes: Theorem 3.3.1.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.round(quaternion_from_axis_angle([0, 0, 2.0], np.pi), 12).tolist()
+    [0.0, 0.0, 0.0, 1.0]
+    """
+    axis = v.vectors(axis, "axis", 3)
+    angle = v.finite_array(angle, "angle")
+    n = np.linalg.norm(axis, axis=-1)
+    v.nonzero_where(n > 0, "axis: a rotation axis must be non-zero")
+    u = axis / n[..., None]
+    half = 0.5 * angle[..., None]
+    return _join(np.cos(half), np.sin(half) * u)
+
+
+def rotation_vector_from_quaternion(q, *, normalize: bool = False) -> np.ndarray:
+    """The rotation vector θû of a unit quaternion, with θ = 2·atan2(‖**q**‖, q0) ∈ [0, π] after choosing q0 ≥ 0.
+
+    Notes: Theorem 3.3.1 read backwards; θû = 2 ln q for q0 ≥ 0 (§3.3.3). Zero at the identity (no 0/0).
+    """
+    q = canonical(_unit(q, "q", normalize))
+    return 2.0 * _log_vector(q, np.ones(q.shape[:-1]))
+
+
+def axis_angle_from_quaternion(q, *, normalize: bool = False, undefined: str = "raise"):
+    """(û, θ) with q = cos(θ/2) + û sin(θ/2), θ ∈ [0, π] (the q0 ≥ 0 representative).
+
+    Notes: Theorem 3.3.1.
+
+    Conventions
+    -----------
+    At the identity θ = 0 and the axis is undefined: ``ValueError``, or with ``undefined="nan"`` a NaN axis.
+    """
+    if undefined not in ("raise", "nan"):
+        raise ValueError(f"undefined: expected 'raise' or 'nan', got {undefined!r}")
+    rv = rotation_vector_from_quaternion(q, normalize=normalize)
+    theta = np.linalg.norm(rv, axis=-1)
+    if undefined == "raise":
+        v.nonzero_where(theta > 0, "q: the identity rotation has no axis")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        axis = rv / np.where(theta > 0, theta, np.nan)[..., None]
+    return axis, theta
+
+
+def matrix_from_quaternion(q, *, normalize: bool = False) -> np.ndarray:
+    """The 3 × 3 rotation matrix R with R **v** = L_q(**v**) (column vectors).
+
+    Notes: Definition 3.3.5 written as a matrix: the columns are L_q(e₁), L_q(e₂), L_q(e₃).
+    """
+    q = _unit(q, "q", normalize)
+    w, x, y, z = np.moveaxis(q, -1, 0)
+    return np.stack(
+        [
+            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+        ],
+        -2,
+    )
+
+
+def quaternion_from_matrix(R, *, atol: float = 1e-9) -> np.ndarray:
+    """The unit quaternion (q0 ≥ 0) of a rotation matrix, by Shepperd's method (largest diagonal pivot).
+
+    Notes: inverse of Definition 3.3.5's matrix. ``ValueError`` unless RᵀR = I and det R = +1 within ``atol``.
+
+    References: Shepperd, S. W. (1978), doi:10.2514/3.55767b.
+    """
+    R = v.finite_array(R, "R")
+    if R.ndim < 2 or R.shape[-2:] != (3, 3):
+        raise ValueError(f"R: expected shape (..., 3, 3), got shape {R.shape}")
+    ortho = np.abs(np.swapaxes(R, -1, -2) @ R - np.eye(3)).max(axis=(-2, -1))
+    det = np.linalg.det(R)
+    v.nonzero_where((ortho <= atol) & (np.abs(det - 1) <= atol), "R: not a rotation (RᵀR = I, det R = +1)")
+    tr = np.trace(R, axis1=-2, axis2=-1)
+    diag = np.diagonal(R, axis1=-2, axis2=-1)
+    candidates = np.stack([tr, diag[..., 0], diag[..., 1], diag[..., 2]], -1)
+    k = np.argmax(candidates, axis=-1)
+    r = lambda i, j: R[..., i, j]  # noqa: E731
+    # 4 q_k² = 1 + 2·candidate_k − tr for the pivot k; the other components follow from off-diagonal sums
+    rows = [
+        np.stack([1 + tr, r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)], -1),
+        np.stack([r(2, 1) - r(1, 2), 1 + 2 * r(0, 0) - tr, r(0, 1) + r(1, 0), r(0, 2) + r(2, 0)], -1),
+        np.stack([r(0, 2) - r(2, 0), r(0, 1) + r(1, 0), 1 + 2 * r(1, 1) - tr, r(1, 2) + r(2, 1)], -1),
+        np.stack([r(1, 0) - r(0, 1), r(0, 2) + r(2, 0), r(1, 2) + r(2, 1), 1 + 2 * r(2, 2) - tr], -1),
+    ]
+    q = np.take_along_axis(np.stack(rows, -2), k[..., None, None], axis=-2)[..., 0, :]
+    return canonical(q / np.linalg.norm(q, axis=-1, keepdims=True))
+
+
+def _sinc(x: np.ndarray) -> np.ndarray:
+    """sin x / x, exact at 0."""
+    return np.sinc(x / np.pi)
+
+
+def exp(q) -> np.ndarray:
+    """e^q = e^{q0}(cos θ + û sin θ) with **q** = ûθ, θ = ‖**q**‖.
+
+    Notes: Definition 3.3.6 (the series Σ qᵏ/k!) and Theorem 3.3.2 (its closed form). Stable at **q** = 0
+    (û sin θ = **q** · sin θ/θ).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.round(exp([0.0, 0, 0, np.pi / 2]), 12).tolist()  # e^{kπ/2} = k
+    [0.0, 0.0, 0.0, 1.0]
+    """
+    q = _q(q)
+    q0, qv = q[..., :1], q[..., 1:]
+    theta = np.linalg.norm(qv, axis=-1, keepdims=True)
+    with np.errstate(over="ignore"):
+        scale = np.exp(q0)
+    out = scale * np.concatenate([np.cos(theta), qv * _sinc(theta)], axis=-1)
+    v.nonzero_where(np.all(np.isfinite(out), axis=-1), "q: e^{q0} overflows float64")
+    return out
+
+
+def _log_vector(q: np.ndarray, modulus: np.ndarray) -> np.ndarray:
+    """ûθ with θ = atan2(‖**q**‖, q0) ∈ [0, π]; atan2(n, q0)/n by its series 1/q0·(1 − (n/q0)²/3) as n → 0
+    with q0 > 0 (n = 0 with q0 < 0 is refused by the callers)."""
+    q0, qv = q[..., 0], q[..., 1:]
+    n = np.linalg.norm(qv, axis=-1)
+    small = (n <= SERIES_BELOW * modulus) & (q0 > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(small, (1.0 - (n / q0) ** 2 / 3.0) / q0, np.arctan2(n, q0) / n)
+    return qv * ratio[..., None]
+
+
+def log(q) -> np.ndarray:
+    """ln q = ln|q| + ûθ with θ = atan2(‖**q**‖, q0) ∈ [0, π] (the principal logarithm, e^{ln q} = q).
+
+    Notes: §3.3.3 (ln q = ln|q| + ûθ, θ = arccos q0/|q|, computed here with atan2).
+
+    Conventions
+    -----------
+    ``ValueError`` for q = 0, and for a negative real q (**q** = 0, q0 < 0: θ = π with no axis). ln(−q) ≠ ln q:
+    choose the hemisphere first (:func:`canonical`) when q stands for a rotation.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.round(log([0.0, 0, 0, 1.0]), 12).tolist()  # ln k = kπ/2
+    [0.0, 0.0, 0.0, 1.570796326795]
+    """
+    q = _q(q)
+    modulus = _nonzero(q, "q")
+    n = np.linalg.norm(q[..., 1:], axis=-1)
+    v.nonzero_where((n > 0) | (q[..., 0] > 0),
+                    "q: a negative real quaternion has no principal logarithm (θ = π, axis undefined)")
+    return np.concatenate([np.log(modulus)[..., None], _log_vector(q, modulus)], axis=-1)
+
+
+def power(q, rho) -> np.ndarray:
+    """q^ρ = |q|^ρ (cos ρθ + û sin ρθ) = e^{ρ ln q}, ρ ∈ ℝ.
+
+    Notes: Definition 3.3.7. The same limits as :func:`log`: q = 0 and negative real q raise ``ValueError``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> q = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # 90° about z
+    >>> np.round(power(q, 0.5), 12).tolist()  # 45° about z
+    [0.923879532511, 0.0, 0.0, 0.382683432365]
+    """
+    rho = v.finite_array(rho, "rho")
+    return exp(rho[..., None] * log(q))
