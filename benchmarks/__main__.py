@@ -66,9 +66,10 @@ def main(argv=None) -> int:
     for bench in benches:
         rows = measure(bench, args.runs)
         results += rows
-        anchor = next((r for r in rows if r["role"] == "anchor"), None)
+        anchor = next((r for r in rows if r["role"] == "anchor"), None)  # the first anchor listed
         for r in rows:
-            ratio = f"  {anchor['median_s'] / r['median_s']:.2f}x the anchor's speed" if anchor and r is not anchor else ""
+            ratio = (f"  {r['median_s'] / anchor['median_s']:.2f}x the time of {anchor['implementation']}"
+                     if anchor and r is not anchor else "")
             print(f"{r['benchmark']:16} n={r['size']:<9} {r['implementation']:16} {r['role']:6} "
                   f"median {r['median_s'] * 1e3:9.2f} ms over {r['runs']} runs{ratio}")
     out = Path(args.json)

@@ -18,6 +18,7 @@ __all__ = [
     "same_leading_shape",
     "faces",
     "unit_vectors",
+    "unit_norms",
     "positive_scalar",
     "finite_scalar",
     "nonzero_where",
@@ -91,14 +92,19 @@ def faces(f, name: str, n_vertices: int | None = None) -> np.ndarray:
 def unit_vectors(x, name: str, dim: int = 3, *, atol: float = 1e-9) -> np.ndarray:
     """``(..., dim)`` array of unit vectors: ``| ‖x‖ − 1 | ≤ atol`` for each."""
     a = vectors(x, name, dim)
-    err = np.abs(np.linalg.norm(a, axis=-1) - 1.0)
+    unit_norms(np.sqrt(np.einsum("...i,...i->...", a, a)), name, atol=atol)
+    return a
+
+
+def unit_norms(norms: np.ndarray, name: str, *, atol: float = 1e-9) -> None:
+    """Raise unless every ``| norm − 1 | ≤ atol``; the message gives the worst norm and where it is."""
+    err = np.abs(np.asarray(norms) - 1.0)
     if np.any(err > atol):
         i = np.unravel_index(int(np.argmax(err)), err.shape) if err.ndim else ()
         raise ValueError(
-            f"{name}: expected unit norm (tolerance {atol:g}), got norm {np.linalg.norm(a[i]):.17g}"
+            f"{name}: expected unit norm (tolerance {atol:g}), got norm {float(np.asarray(norms)[i]):.17g}"
             + (f" at index {tuple(int(k) for k in i)}" if i else "")
         )
-    return a
 
 
 def finite_scalar(x, name: str) -> float:

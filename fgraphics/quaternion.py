@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate as v
+from ._linalg import cross, dot
 
 __all__ = [
     "multiply",
@@ -54,17 +55,20 @@ def _q(q, name="q") -> np.ndarray:
 
 
 def _nonzero(q: np.ndarray, name: str) -> np.ndarray:
-    n = np.linalg.norm(q, axis=-1)
+    """|q|, refusing the zero quaternion."""
+    n = np.sqrt(dot(q, q))
     v.nonzero_where(n > 0, f"{name}: the zero quaternion has no inverse, direction or rotation")
     return n
 
 
 def _unit(q, name="q", normalize=False) -> np.ndarray:
+    """q checked to be a unit quaternion (or divided by |q| when ``normalize``)."""
     q = _q(q, name)
     n = _nonzero(q, name)
     if normalize:
         return q / n[..., None]
-    return v.unit_vectors(q, name, 4, atol=UNIT_ATOL)
+    v.unit_norms(n, name, atol=UNIT_ATOL)
+    return q
 
 
 def _join(scalar: np.ndarray, vector: np.ndarray) -> np.ndarray:
@@ -91,8 +95,8 @@ def multiply(p, q) -> np.ndarray:
     p, q = _q(p, "p"), _q(q, "q")
     p0, pv = p[..., :1], p[..., 1:]
     q0, qv = q[..., :1], q[..., 1:]
-    scalar = p0 * q0 - np.sum(pv * qv, axis=-1, keepdims=True)
-    vector = p0 * qv + q0 * pv + np.cross(pv, qv)
+    scalar = p0 * q0 - dot(pv, qv)[..., None]
+    vector = p0 * qv + q0 * pv + cross(pv, qv)
     return _join(scalar, vector)
 
 
@@ -139,7 +143,10 @@ def inverse(q) -> np.ndarray:
 
 
 def normalize(q) -> np.ndarray:
-    """q/|q|; ``ValueError`` for q = 0."""
+    """q/|q|, the unit quaternion in the direction of q; ``ValueError`` for q = 0.
+
+    Notes: Definition 3.3.3 (|q/|q|| = 1).
+    """
     q = _q(q)
     return q / _nonzero(q, "q")[..., None]
 
@@ -147,7 +154,7 @@ def normalize(q) -> np.ndarray:
 def pure(vector) -> np.ndarray:
     """The pure quaternion 0 + **v** of a vector **v** ∈ ℝ³.
 
-    Notes: §3.3.2 ("a vector v ∈ ℝ³ is a pure quaternion q = 0 + v").
+    Notes: Definition 3.3.1 with q0 = 0; §3.3.2 ("a vector v ∈ ℝ³ is a pure quaternion q = 0 + v").
     """
     vec = v.vectors(vector, "vector", 3)
     return np.concatenate([np.zeros(vec.shape[:-1] + (1,)), vec], axis=-1)
@@ -156,7 +163,7 @@ def pure(vector) -> np.ndarray:
 def canonical(q) -> np.ndarray:
     """The representative of ±q with q0 ≥ 0 (first non-zero component positive when q0 = 0).
 
-    Conventions: q and −q are the same rotation (antipodality, §3.5.2); this picks one.
+    Notes: Definition 3.3.5 (L_{−q} = L_q: q and −q are the same rotation; antipodality, §3.5.2).
     """
     q = _q(q)
     nz = q != 0
@@ -165,7 +172,10 @@ def canonical(q) -> np.ndarray:
 
 
 def same_rotation(p, q, atol: float = 1e-12) -> np.ndarray:
-    """Whether unit quaternions p and q are the same rotation: p = ±q within ``atol``."""
+    """Whether unit quaternions p and q are the same rotation: p = ±q within ``atol``.
+
+    Notes: Definition 3.3.5 (L_{−q} = L_q).
+    """
     p, q = _q(p, "p"), _q(q, "q")
     return np.minimum(np.abs(p - q).max(axis=-1), np.abs(p + q).max(axis=-1)) <= atol
 
@@ -192,8 +202,10 @@ def rotate(q, vector, *, normalize: bool = False) -> np.ndarray:
     q = _unit(q, "q", normalize)
     vec = v.vectors(vector, "vector", 3)
     q0, qv = q[..., :1], q[..., 1:]
-    return ((q0**2 - np.sum(qv * qv, -1, keepdims=True)) * vec + 2 * np.sum(qv * vec, -1, keepdims=True) * qv
-            + 2 * q0 * np.cross(qv, vec))
+    # with q0² + ‖q‖² = 1 and q × (q × v) = (q·v)q − ‖q‖²v the notes' expansion is v + 2q0 t + q × t, t = 2 q × v:
+    # the same value in two cross products (the sandwich form is rotate_sandwich)
+    t = 2.0 * cross(qv, vec)
+    return vec + q0 * t + cross(qv, t)
 
 
 def rotate_sandwich(q, vector, *, normalize: bool = False) -> np.ndarray:
@@ -320,9 +332,8 @@ def exp(q) -> np.ndarray:
     q = _q(q)
     q0, qv = q[..., :1], q[..., 1:]
     theta = np.linalg.norm(qv, axis=-1, keepdims=True)
-    with np.errstate(over="ignore"):
-        scale = np.exp(q0)
-    out = scale * np.concatenate([np.cos(theta), qv * _sinc(theta)], axis=-1)
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = np.exp(q0) * np.concatenate([np.cos(theta), qv * _sinc(theta)], axis=-1)
     v.nonzero_where(np.all(np.isfinite(out), axis=-1), "q: e^{q0} overflows float64")
     return out
 
@@ -333,7 +344,7 @@ def _log_vector(q: np.ndarray, modulus: np.ndarray) -> np.ndarray:
     q0, qv = q[..., 0], q[..., 1:]
     n = np.linalg.norm(qv, axis=-1)
     small = (n <= SERIES_BELOW * modulus) & (q0 > 0)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         ratio = np.where(small, (1.0 - (n / q0) ** 2 / 3.0) / q0, np.arctan2(n, q0) / n)
     return qv * ratio[..., None]
 

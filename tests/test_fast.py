@@ -95,3 +95,40 @@ def test_fast_paths_raise_the_reference_errors():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert fast_curves.speed([3.0, 4.0, 0.0]) == pytest.approx(5.0)
+
+
+# ------------------------------------------------------------------------------------------------ quaternions
+
+from fgraphics import quaternion as Q  # noqa: E402
+from fgraphics.fast import quaternion as fast_q  # noqa: E402
+
+
+@needs_backend
+@settings(max_examples=20)
+@given(st.integers(1, 200), st.integers(0, 2**32 - 1))
+def test_fast_quaternion_kernels_agree_with_the_reference(m, seed):
+    rng = np.random.default_rng(seed)
+    q = rng.normal(size=(m, 4))
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    p, vec = rng.normal(size=(m, 4)), rng.normal(size=(m, 3))
+    assert_allclose(fast_q.multiply(p, q), Q.multiply(p, q), rtol=1e-14, atol=1e-14)
+    assert_allclose(fast_q.rotate(q, vec), Q.rotate(q, vec), rtol=1e-14, atol=1e-14)
+    # float32: a handful of operations at ε₃₂ = 6e-8 on values of size ~|v| ≤ 5
+    assert_allclose(fast_q.rotate(q, vec, precision="float32"), Q.rotate(q, vec), atol=5e-6)
+    assert_allclose(fast_q.multiply(p, q, precision="float32"), Q.multiply(p, q), atol=5e-6)
+    assert_allclose(fast_q.rotate(3 * q, vec, normalize=True), Q.rotate(q, vec), rtol=1e-14, atol=1e-14)
+
+
+@needs_backend
+def test_fast_quaternion_paths_raise_the_reference_errors():
+    with pytest.raises(ValueError, match="q: expected unit norm"):
+        fast_q.rotate([1.0, 1, 0, 0], [1.0, 0, 0])
+    with pytest.raises(ValueError, match="q: expected unit norm"):
+        fast_q.rotate([1.0, 1e-4, 0, 0], [1.0, 0, 0], precision="float32")  # |q| − 1 = 5e-9
+    with pytest.raises(ValueError, match="p: expected finite values"):
+        fast_q.multiply([np.nan, 0, 0, 0], [1.0, 0, 0, 0])
+    with pytest.raises(ValueError, match="zero quaternion"):
+        fast_q.rotate([0.0, 0, 0, 0], [1.0, 0, 0], normalize=True)
+    with pytest.raises(ValueError, match="precision"):
+        fast_q.rotate([1.0, 0, 0, 0], [1.0, 0, 0], precision="half")
+    assert fast_q.rotate([1.0, 0, 0, 0], [[1.0, 2, 3]] * 4).shape == (4, 3)

@@ -50,14 +50,14 @@ def test_implemented_items_cite_the_notes(d):
         assert d.notes.split()[-1] in doc or d.notes.startswith("§"), f"{name} does not cite {d.notes}"
 
 
-def test_every_public_curve_function_is_registered():
-    from fgraphics import curves
-
+@pytest.mark.parametrize("module_name", ["curves", "quaternion"])
+def test_every_public_function_is_registered(module_name):
+    module = importlib.import_module(f"fgraphics.{module_name}")
     registered = {n for d in ITEMS for n in d.function_names}
     helpers = {"FrenetFrame", "OsculatingCircle"}  # result types, documented with their functions
-    for name in curves.__all__:
+    for name in module.__all__:
         if name not in helpers:
-            assert f"fgraphics.curves.{name}" in registered, f"fgraphics.curves.{name} is in no registry entry"
+            assert f"fgraphics.{module_name}.{name}" in registered, f"fgraphics.{module_name}.{name} is in no entry"
 
 
 def test_cases_are_deterministic_and_include_edge_cases():

@@ -193,6 +193,9 @@ def _run_oracle(d: Derivation, oracle: Oracle, cases, expected) -> Result:
     if missing:
         return _skipped(d, oracle.name, f"{missing} is not installed (pip install 'fgraphics[oracles]')",
                         oracle.tolerance)
+    if oracle.domain is not None:
+        kept = [i for i, case in enumerate(cases) if oracle.domain(case)]
+        cases, expected = [cases[i] for i in kept], [expected[i] for i in kept]
     start = time.perf_counter()
     if oracle.isolate:
         got = _run_isolated(oracle.function, cases)

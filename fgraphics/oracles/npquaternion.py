@@ -33,7 +33,8 @@ def norm(case):
 
 
 def inverse(case):
-    return _f(np.reciprocal(_h(case.inputs["q"])))
+    with np.errstate(invalid="ignore", divide="ignore"):  # 1/0 is NaN: the undefined edge case
+        return _f(np.reciprocal(_h(case.inputs["q"])))
 
 
 def rotate(case):

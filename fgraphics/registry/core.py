@@ -52,7 +52,8 @@ class Oracle:
     """An independent implementation: ``function(case)`` returns the reference's output shape and conventions.
 
     ``requires`` are the importable modules it needs (missing → the run is *skipped*, never passed). ``isolate``
-    runs it in a child process, for native libraries known to abort or segfault the interpreter.
+    runs it in a child process, for native libraries known to abort or segfault the interpreter. ``domain``, when
+    given, says which cases the oracle can answer (a library's documented limits); the others are not run for it.
     """
 
     name: str
@@ -60,6 +61,7 @@ class Oracle:
     tolerance: Tolerance
     requires: tuple[str, ...] = ()
     isolate: bool = False
+    domain: Callable[[Case], bool] | None = None
 
     def missing(self) -> str | None:
         """The first required module that cannot be imported, or None."""

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from .. import quaternion
-from ..oracles import npquaternion, pytransform3d_rotations, scipy_rotations
+from ..fast import quaternion as fast_quaternion
+from ..oracles import drjit_rotations, npquaternion, pytransform3d_rotations, scipy_rotations
 from .core import Case, Derivation, Oracle, Tolerance, planned
 
 _D = "planned: the quaternion issue (fgraphics/dual.py, fgraphics/dualquat.py)"
@@ -121,19 +122,28 @@ _ROUNDING = Tolerance(1e-12, "float64 rounding of a few products and sums")
 _SCIPY = "scipy"
 _PT3D = "pytransform3d"
 _NPQ = "numpy-quaternion"
+_DRJIT = "drjit"
+_FAST = Tolerance(1e-12, "drjit float64 kernels of the same formulas: rounding only")
 
 
-def _oracle(name, function, value=1e-12, reason="float64 rounding; same quantity computed independently"):
-    requires = {_SCIPY: ("scipy.spatial.transform",), _PT3D: ("pytransform3d.rotations",), _NPQ: ("quaternion",)}
-    return Oracle(name, function, Tolerance(value, reason), requires=requires[name])
+def _has_vector_part(case: Case) -> bool:
+    """drjit's exp/log are NaN where **q** = 0 (they divide by ‖**q**‖)."""
+    return bool(np.all(np.linalg.norm(np.asarray(case.inputs["q"])[..., 1:], axis=-1) > 0))
+
+
+def _oracle(name, function, value=1e-12, reason="float64 rounding; same quantity computed independently", domain=None):
+    requires = {_SCIPY: ("scipy.spatial.transform",), _PT3D: ("pytransform3d.rotations",), _NPQ: ("quaternion",),
+                _DRJIT: ("drjit.scalar",)}
+    return Oracle(name, function, Tolerance(value, reason), requires=requires[name], domain=domain)
 
 
 DERIVATIONS = (
     Derivation(
         "def-3.3.1", "Definition 3.3.1", "Quaternion and the Hamilton product", "implemented",
         reference=quaternion.multiply, functions=("fgraphics.quaternion.multiply", "fgraphics.quaternion.pure"),
-        cases=_product_cases(unit=False), tolerance=_ROUNDING,
-        oracles=(_oracle(_PT3D, pytransform3d_rotations.multiply), _oracle(_NPQ, npquaternion.multiply)),
+        cases=_product_cases(unit=False), tolerance=_ROUNDING, fast=fast_quaternion.multiply, fast_tolerance=_FAST,
+        oracles=(_oracle(_PT3D, pytransform3d_rotations.multiply), _oracle(_NPQ, npquaternion.multiply),
+                 _oracle(_DRJIT, drjit_rotations.multiply)),
     ),
     Derivation(
         "sec-3.3.2-composition", "§3.3.2", "Composition of rotations L_q ∘ L_p = L_qp", "implemented",
@@ -165,7 +175,7 @@ DERIVATIONS = (
         reference=quaternion.rotate,
         functions=("fgraphics.quaternion.rotate", "fgraphics.quaternion.rotate_sandwich",
                    "fgraphics.quaternion.canonical", "fgraphics.quaternion.same_rotation"),
-        cases=_rotate_cases, tolerance=_ROUNDING,
+        cases=_rotate_cases, tolerance=_ROUNDING, fast=fast_quaternion.rotate, fast_tolerance=_FAST,
         oracles=(_oracle(_SCIPY, scipy_rotations.rotate), _oracle(_PT3D, pytransform3d_rotations.rotate),
                  _oracle(_NPQ, npquaternion.rotate)),
     ),
@@ -204,14 +214,14 @@ DERIVATIONS = (
     Derivation(
         "thm-3.3.2", "Theorem 3.3.2", "Closed form e^q = e^{q0}(cos θ + û sin θ)", "implemented",
         reference=quaternion.exp, cases=_q_cases(False, True), tolerance=_ROUNDING,
-        oracles=(_oracle(_NPQ, npquaternion.exp),),
+        oracles=(_oracle(_NPQ, npquaternion.exp), _oracle(_DRJIT, drjit_rotations.exp, domain=_has_vector_part)),
     ),
     Derivation(
         "sec-3.3.3-logarithm", "§3.3.3", "Quaternion logarithm ln q = ln|q| + ûθ", "implemented",
         reference=quaternion.log, cases=_log_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_rotations.log, 1e-9,
                          "scipy.linalg.logm (inverse scaling and squaring) is accurate to ~1e-12 relative"),
-                 _oracle(_NPQ, npquaternion.log)),
+                 _oracle(_NPQ, npquaternion.log), _oracle(_DRJIT, drjit_rotations.log, domain=_has_vector_part)),
     ),
     Derivation(
         "def-3.3.7", "Definition 3.3.7", "Quaternion power q^ρ = |q|^ρ(cos ρθ + û sin ρθ)", "implemented",

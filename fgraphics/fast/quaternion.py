@@ -1,0 +1,97 @@
+"""drjit fast paths of :mod:`fgraphics.quaternion`: batched Hamilton product and rotation of vectors.
+
+Same signatures as the reference plus ``precision`` ("float64", the default, or "float32"). The kernels evaluate
+the reference's formulas on structure-of-arrays drjit types and, in the same pass, the input checks (finite
+values, unit norms); when a check fails, the reference's own validation runs to raise its exact ``ValueError``.
+Agreement with the reference: rounding only in float64; in float32 a relative error ~1e-6 (a few float32
+operations, ε = 6e-8).
+"""
+
+from __future__ import annotations
+
+import importlib
+
+import numpy as np
+
+from .. import _validate as v
+from .. import quaternion as reference
+from . import backend, warn_fallback
+
+__all__ = ["multiply", "rotate"]
+
+
+def _float(precision: str):
+    if precision not in ("float64", "float32"):
+        raise ValueError(f"precision: expected 'float64' or 'float32', got {precision!r}")
+    module = importlib.import_module(f"drjit.{backend().name}")
+    return (module.Float64, np.float64) if precision == "float64" else (module.Float, np.float32)
+
+
+def _columns(a, name: str, width: int, lead: tuple[int, ...], Float, dtype):
+    """The components of ``a`` (shape check only; values are checked in the kernel) as drjit arrays."""
+    a = v.vectors(a, name, width, finite=False)
+    rows = np.ascontiguousarray(np.broadcast_to(a, lead + (width,)).reshape(-1, width).T, dtype=dtype)
+    return [Float(rows[i]) for i in range(width)]
+
+
+def _lead(*arrays_and_widths) -> tuple[int, ...]:
+    return np.broadcast_shapes(*(np.shape(a)[:-1] for a in arrays_and_widths))
+
+
+def _result(columns, lead: tuple[int, ...], ok) -> np.ndarray | None:
+    """numpy (lead + (k,)) view of the kernel's outputs, or None when the in-kernel check ``ok`` failed."""
+    import drjit as dr
+
+    dr.eval(ok, *columns)
+    if not bool(dr.all(ok)):
+        return None
+    out = np.stack([np.asarray(c) for c in columns])  # (k, N), one copy
+    return out.T.reshape(lead + (len(columns),)).astype(np.float64, copy=False)
+
+
+def multiply(p, q, *, precision: str = "float64") -> np.ndarray:
+    """Fast :func:`fgraphics.quaternion.multiply` (Notes: Definition 3.3.1)."""
+    if not backend():
+        warn_fallback("quaternion.multiply")
+        return reference.multiply(p, q)
+    import drjit as dr
+
+    Float, dtype = _float(precision)
+    lead = _lead(np.asarray(p), np.asarray(q))
+    p0, p1, p2, p3 = _columns(p, "p", 4, lead, Float, dtype)
+    q0, q1, q2, q3 = _columns(q, "q", 4, lead, Float, dtype)
+    ok = dr.isfinite(p0 + p1 + p2 + p3 + q0 + q1 + q2 + q3)
+    out = _result([
+        p0 * q0 - p1 * q1 - p2 * q2 - p3 * q3,
+        p0 * q1 + q0 * p1 + p2 * q3 - p3 * q2,
+        p0 * q2 + q0 * p2 + p3 * q1 - p1 * q3,
+        p0 * q3 + q0 * p3 + p1 * q2 - p2 * q1,
+    ], lead, ok)
+    return reference.multiply(p, q) if out is None else out  # the reference raises the precise error
+
+
+def rotate(q, vector, *, normalize: bool = False, precision: str = "float64") -> np.ndarray:
+    """Fast :func:`fgraphics.quaternion.rotate` (Notes: Definition 3.3.5): v + q0 t + **q** × t, t = 2 **q** × v."""
+    if not backend():
+        warn_fallback("quaternion.rotate")
+        return reference.rotate(q, vector, normalize=normalize)
+    import drjit as dr
+
+    Float, dtype = _float(precision)
+    lead = _lead(np.asarray(q), np.asarray(vector))
+    w, x, y, z = _columns(q, "q", 4, lead, Float, dtype)
+    a, b, c = _columns(vector, "vector", 3, lead, Float, dtype)
+    if precision == "float32":
+        # |q| − 1 within 1e-9 cannot be judged in float32: validate the float64 input as the reference does
+        reference._unit(q, "q", normalize)
+        v.vectors(vector, "vector", 3)
+    n = dr.sqrt(w * w + x * x + y * y + z * z)
+    ok = dr.isfinite(n + a + b + c) & (n > 0)
+    if normalize:
+        w, x, y, z = w / n, x / n, y / n, z / n
+    elif precision == "float64":
+        ok &= dr.abs(n - 1) <= reference.UNIT_ATOL
+    tx, ty, tz = 2 * (y * c - z * b), 2 * (z * a - x * c), 2 * (x * b - y * a)
+    out = _result([a + w * tx + (y * tz - z * ty), b + w * ty + (z * tx - x * tz), c + w * tz + (x * ty - y * tx)],
+                  lead, ok)
+    return reference.rotate(q, vector, normalize=normalize) if out is None else out

@@ -1,0 +1,237 @@
+"""§3.3 quaternions: closed forms, the identities of the notes as properties, limits and bad input."""
+
+import numpy as np
+import pytest
+from hypothesis import assume, given
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+
+from fgraphics import quaternion as Q
+
+finite = st.floats(-3, 3, allow_nan=False)
+quaternions = st.tuples(finite, finite, finite, finite).map(np.array)
+vectors3 = st.tuples(finite, finite, finite).map(np.array)
+
+
+@st.composite
+def unit_quaternions(draw):
+    q = draw(quaternions)
+    assume(np.linalg.norm(q) > 1e-3)
+    return q / np.linalg.norm(q)
+
+
+I, J, K, ONE = (np.eye(4)[i] for i in (1, 2, 3, 0))
+
+
+# ------------------------------------------------------------------------------------------------ closed forms
+
+
+@pytest.mark.notes("def-3.3.1")
+def test_fundamental_identity():
+    # i² = j² = k² = ijk = −1, ij = k, jk = i, ki = j, ji = −k
+    for x in (I, J, K):
+        assert_allclose(Q.multiply(x, x), -ONE)
+    assert_allclose(Q.multiply(Q.multiply(I, J), K), -ONE)
+    assert_allclose(Q.multiply(I, J), K)
+    assert_allclose(Q.multiply(J, K), I)
+    assert_allclose(Q.multiply(K, I), J)
+    assert_allclose(Q.multiply(J, I), -K)
+
+
+@pytest.mark.notes("def-3.3.1", "def-3.3.2", "def-3.3.3", "def-3.3.4")
+def test_small_worked_example():
+    # p = 1 + 2i + 3j + 4k, q = 5 − i + 2k: pq = (5 + 2 − 8) + (10 − 1 + 6)i + ... by the notes' formula
+    # p0q0 − p·q = 5 − (−2 + 0 + 8) = −1; p0q + q0p + p × q = (−1, 0, 2) + (10, 15, 20) + (6, −8, 3)
+    p, q = np.array([1.0, 2, 3, 4]), np.array([5.0, -1, 0, 2])
+    assert_allclose(Q.multiply(p, q), [-1.0, 15.0, 7.0, 25.0])
+    assert_allclose(Q.conjugate(p), [1.0, -2, -3, -4])
+    assert Q.norm(p) == pytest.approx(np.sqrt(30))
+    assert_allclose(Q.inverse(p), np.array([1.0, -2, -3, -4]) / 30)
+
+
+@pytest.mark.notes("def-3.3.5", "thm-3.3.1")
+def test_quarter_turn_about_z():
+    q = Q.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 2)
+    assert_allclose(Q.rotate(q, [1.0, 0, 0]), [0, 1, 0], atol=1e-15)  # right-handed: x → y
+    assert_allclose(Q.rotate_sandwich(q, [1.0, 0, 0]), [0, 1, 0], atol=1e-15)
+    assert_allclose(Q.matrix_from_quaternion(q), [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-15)
+    axis, angle = Q.axis_angle_from_quaternion(q)
+    assert_allclose(axis, [0, 0, 1]) and angle == pytest.approx(np.pi / 2)
+
+
+@pytest.mark.notes("def-3.3.6", "thm-3.3.2", "sec-3.3.3-logarithm", "def-3.3.7")
+def test_exp_log_power_closed_forms():
+    assert_allclose(Q.exp([1.0, 0, 0, 0]), [np.e, 0, 0, 0])
+    assert_allclose(Q.exp([0.0, np.pi, 0, 0]), [-1.0, 0, 0, 0], atol=1e-15)  # e^{iπ} = −1
+    assert_allclose(Q.log([2.0, 0, 0, 0]), [np.log(2), 0, 0, 0])
+    assert_allclose(Q.log([0.0, 0, 3.0, 0]), [np.log(3), 0, np.pi / 2, 0])
+    assert_allclose(Q.power([0.0, 0, 0, 1.0], 2), [-1.0, 0, 0, 0], atol=1e-15)  # k² = −1
+    assert_allclose(Q.power([4.0, 0, 0, 0], 0.5), [2.0, 0, 0, 0])
+
+
+# ----------------------------------------------------------------------------------------------- properties
+
+
+@pytest.mark.notes("def-3.3.3")
+@given(quaternions, quaternions)
+def test_norm_is_multiplicative(p, q):
+    assert Q.norm(Q.multiply(p, q)) == pytest.approx(Q.norm(p) * Q.norm(q), rel=1e-13, abs=1e-13)
+
+
+@pytest.mark.notes("def-3.3.2")
+@given(quaternions, quaternions)
+def test_conjugate_of_a_product_reverses(p, q):
+    assert_allclose(Q.conjugate(Q.multiply(p, q)), Q.multiply(Q.conjugate(q), Q.conjugate(p)), atol=1e-12)
+    assert_allclose(Q.multiply(Q.conjugate(q), q), Q.multiply(q, Q.conjugate(q)), atol=1e-12)
+    assert_allclose(Q.conjugate(Q.conjugate(q)), q)
+
+
+@pytest.mark.notes("def-3.3.1")
+@given(quaternions, quaternions, quaternions)
+def test_product_is_associative_and_not_commutative(p, q, r):
+    assert_allclose(Q.multiply(Q.multiply(p, q), r), Q.multiply(p, Q.multiply(q, r)), atol=1e-11)
+    # pq − qp = 2 p × q (vector parts)
+    assert_allclose((Q.multiply(p, q) - Q.multiply(q, p))[1:], 2 * np.cross(p[1:], q[1:]), atol=1e-12)
+
+
+@pytest.mark.notes("def-3.3.4")
+@given(quaternions)
+def test_inverse(q):
+    assume(Q.norm(q) > 1e-3)
+    assert_allclose(Q.multiply(Q.inverse(q), q), ONE, atol=1e-12)
+    assert_allclose(Q.multiply(q, Q.inverse(q)), ONE, atol=1e-12)
+
+
+@pytest.mark.notes("def-3.3.5", "thm-3.3.1")
+@given(unit_quaternions(), vectors3)
+def test_rotation_operator_is_a_rotation(q, vec):
+    R = Q.matrix_from_quaternion(q)
+    assert_allclose(R.T @ R, np.eye(3), atol=1e-13)
+    assert np.linalg.det(R) == pytest.approx(1.0, abs=1e-13)
+    assert_allclose(Q.rotate(q, vec), R @ vec, atol=1e-12)
+    assert_allclose(Q.rotate(q, vec), Q.rotate_sandwich(q, vec), atol=1e-12)
+    assert np.linalg.norm(Q.rotate(q, vec)) == pytest.approx(np.linalg.norm(vec), rel=1e-13, abs=1e-13)
+    assert_allclose(Q.rotate(q, 2.5 * q[1:]), 2.5 * q[1:], atol=1e-12)  # the axis is fixed
+    assert_allclose(Q.rotate(-q, vec), Q.rotate(q, vec), atol=1e-12)  # L_{−q} = L_q
+
+
+@pytest.mark.notes("sec-3.3.2-composition")
+@given(unit_quaternions(), unit_quaternions(), vectors3)
+def test_composition(q, p, vec):
+    # (L_q ∘ L_p)(v) = L_qp(v): p is applied first
+    assert_allclose(Q.rotate(q, Q.rotate(p, vec)), Q.rotate(Q.multiply(q, p), vec), atol=1e-12)
+
+
+@pytest.mark.notes("thm-3.3.1")
+@given(vectors3, st.floats(-2 * np.pi, 2 * np.pi))
+def test_axis_angle_rotation_is_rodrigues(axis, theta):
+    # Theorem 3.3.1: L_q(v) = v cos θ + (û × v) sin θ + û(û·v)(1 − cos θ) (Rodrigues)
+    assume(np.linalg.norm(axis) > 1e-3)
+    u = axis / np.linalg.norm(axis)
+    q = Q.quaternion_from_axis_angle(axis, theta)
+    vec = np.array([0.3, -1.2, 2.0])
+    rodrigues = vec * np.cos(theta) + np.cross(u, vec) * np.sin(theta) + u * (u @ vec) * (1 - np.cos(theta))
+    assert_allclose(Q.rotate(q, vec), rodrigues, atol=1e-12)
+    axis_back, angle_back = Q.axis_angle_from_quaternion(q, undefined="nan")
+    if angle_back > 1e-6:
+        assert_allclose(Q.rotate(Q.quaternion_from_axis_angle(axis_back, angle_back), vec), rodrigues, atol=1e-10)
+
+
+@pytest.mark.notes("sec-3.3.2-rotation-matrix", "sec-3.3.2-quaternion-from-matrix")
+@given(unit_quaternions())
+def test_matrix_round_trip(q):
+    back = Q.quaternion_from_matrix(Q.matrix_from_quaternion(q))
+    assert Q.same_rotation(back, q, atol=1e-12) and back[0] >= 0
+
+
+@pytest.mark.notes("def-3.3.6", "sec-3.3.3-logarithm")
+@given(quaternions)
+def test_exp_of_log_is_the_identity(q):
+    assume(Q.norm(q) > 1e-3 and (np.linalg.norm(q[1:]) > 1e-9 or q[0] > 0))
+    assert_allclose(Q.exp(Q.log(q)), q, rtol=1e-12, atol=1e-12 * Q.norm(q))
+
+
+@pytest.mark.notes("def-3.3.6")
+@given(quaternions)
+def test_exp_is_the_series(q):
+    # Definition 3.3.6 summed term by term (|q| ≤ 6: 60 terms leave < 1e-30)
+    term, total = ONE.copy(), ONE.copy()
+    for k in range(1, 60):
+        term = Q.multiply(term, q) / k
+        total = total + term
+    assert_allclose(Q.exp(q), total, rtol=1e-12, atol=1e-12 * np.abs(total).max())
+
+
+@pytest.mark.notes("def-3.3.7")
+@given(unit_quaternions(), st.floats(-2, 2), st.floats(-2, 2))
+def test_powers_add(q, a, b):
+    assume(np.linalg.norm(q[1:]) > 1e-6 or q[0] > 0)
+    assert_allclose(Q.multiply(Q.power(q, a), Q.power(q, b)), Q.power(q, a + b), atol=1e-12)
+    assert_allclose(Q.power(q, 1.0), q, atol=1e-12)
+    assert_allclose(Q.power(q, -1.0), Q.inverse(q), atol=1e-12)
+
+
+@pytest.mark.notes("def-3.3.6", "sec-3.3.3-logarithm")
+@given(st.floats(1e-15, 1e-3), vectors3)
+def test_stable_near_the_identity(theta, axis):
+    # tiny rotations: log/exp/power keep full relative accuracy (no 1/sin blow-up, no acos)
+    assume(np.linalg.norm(axis) > 1e-3)
+    u = axis / np.linalg.norm(axis)
+    q = Q.quaternion_from_axis_angle(u, theta)
+    tiny = 1e-13 * theta  # relative to the size of the result; components may be subnormal
+    assert_allclose(Q.log(q)[1:], 0.5 * theta * u, rtol=1e-12, atol=tiny)
+    assert_allclose(Q.rotation_vector_from_quaternion(q), theta * u, rtol=1e-12, atol=tiny)
+    assert_allclose(Q.power(q, 0.5)[1:], np.sin(theta / 4) * u, rtol=1e-12, atol=tiny)
+    assert_allclose(Q.exp(np.r_[0.0, 0.5 * theta * u]), q, rtol=1e-15, atol=tiny)
+
+
+# ------------------------------------------------------------------------------------------------- limits and bad input
+
+
+@pytest.mark.notes("def-3.3.4", "sec-3.3.3-logarithm")
+def test_undefined_points_raise():
+    with pytest.raises(ValueError, match="zero quaternion"):
+        Q.inverse([0.0, 0, 0, 0])
+    with pytest.raises(ValueError, match="zero quaternion"):
+        Q.log([0.0, 0, 0, 0])
+    with pytest.raises(ValueError, match="negative real"):
+        Q.log([-2.0, 0, 0, 0])
+    with pytest.raises(ValueError, match="identity rotation has no axis"):
+        Q.axis_angle_from_quaternion([1.0, 0, 0, 0])
+    axis, angle = Q.axis_angle_from_quaternion([1.0, 0, 0, 0], undefined="nan")
+    assert angle == 0 and np.all(np.isnan(axis))
+    assert_allclose(Q.rotation_vector_from_quaternion([1.0, 0, 0, 0]), 0.0)  # the limit value
+    with pytest.raises(ValueError, match="axis: a rotation axis must be non-zero"):
+        Q.quaternion_from_axis_angle([0.0, 0, 0], 1.0)  # pytransform3d returns the identity here
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: Q.rotate([1.0, 1, 0, 0], [1.0, 0, 0]), "q: expected unit norm"),
+        (lambda: Q.rotate([np.nan, 0, 0, 0], [1.0, 0, 0]), "q: expected finite values"),
+        (lambda: Q.rotate([1.0, 0, 0], [1.0, 0, 0]), r"q: expected shape \(\.\.\., 4\)"),
+        (lambda: Q.multiply([1.0, 0, 0, 0], [1.0, 0, 0]), r"q: expected shape \(\.\.\., 4\)"),
+        (lambda: Q.quaternion_from_matrix(np.diag([1.0, 1, -1])), "R: not a rotation"),
+        (lambda: Q.quaternion_from_matrix(np.eye(4)), r"R: expected shape \(\.\.\., 3, 3\)"),
+        (lambda: Q.exp([800.0, 0, 0, 0]), "overflows"),
+        (lambda: Q.power([1.0, 0, 0, 0], np.inf), "rho: expected finite values"),
+    ],
+)
+def test_bad_input(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_normalize_on_request():
+    assert_allclose(Q.rotate([2.0, 0, 0, 0], [1.0, 2, 3], normalize=True), [1.0, 2, 3])
+    assert_allclose(Q.normalize([0.0, 3, 0, 4]), [0, 0.6, 0, 0.8])
+
+
+def test_batches_broadcast():
+    q = Q.quaternion_from_axis_angle([0, 0, 1.0], np.linspace(0, np.pi, 5))
+    assert Q.rotate(q, [1.0, 0, 0]).shape == (5, 3)
+    assert Q.multiply(q, q[0]).shape == (5, 4)
+    assert Q.matrix_from_quaternion(q).shape == (5, 3, 3)
+    assert Q.power(q, 0.5).shape == (5, 4)
+    assert Q.canonical(-q)[..., 0].min() >= 0
