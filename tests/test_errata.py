@@ -88,3 +88,19 @@ def test_erratum_torsion_identity_is_a_scalar():
     f = curves.frenet_frame(*d)
     lhs = np.sum(np.cross(d[0], d[1]) * d[2], -1)
     assert_allclose(lhs, f.speed**6 * f.kappa**2 * f.tau, rtol=1e-13)
+
+
+@pytest.mark.notes("thm-3.3.1")
+def test_erratum_rotation_proof_projects_on_the_unit_axis():
+    # notes (proof of Thm 3.3.1): v = (v·q)q + (v·n_q)n_q with q the vector part of q = cos(θ/2) + û sin(θ/2).
+    # ‖q‖ = sin(θ/2) ≠ 1, so (v·q)q = sin²(θ/2)(v·û)û is not the axial part of v; the decomposition needs û.
+    from fgraphics import quaternion as Q
+
+    u, theta, vec = np.array([0.0, 0.0, 1.0]), np.pi / 2, np.array([1.0, 2.0, 3.0])
+    qv = Q.quaternion_from_axis_angle(u, theta)[1:]
+    n = np.array([1.0, 2.0, 0.0]) / np.sqrt(5)  # the unit normal to the axis in the plane of v
+    notes_form = (vec @ qv) * qv + (vec @ n) * n
+    assert np.abs(notes_form - vec).max() > 1.0  # off by (1 − sin²(θ/2)) (v·û) = 1.5 along the axis
+    assert_allclose((vec @ u) * u + (vec @ n) * n, vec, atol=1e-15)
+    # and with û the rest of the proof holds: the axial part is fixed, the normal part turns by θ
+    assert_allclose(Q.rotate(Q.quaternion_from_axis_angle(u, theta), vec), [-2.0, 1.0, 3.0], atol=1e-15)
