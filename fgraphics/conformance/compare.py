@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 import numpy as np
@@ -11,9 +12,11 @@ UNDEFINED_EXCEPTIONS = (ValueError, ArithmeticError)
 
 
 def leaves(value: Any) -> list:
-    """Flatten tuples, lists and NamedTuples into their array/scalar/None leaves, in order."""
+    """Flatten tuples, lists, NamedTuples and dataclasses (e.g. a dual number) into array/scalar/None leaves."""
     if isinstance(value, (tuple, list)):
         return [leaf for item in value for leaf in leaves(item)]
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return [leaf for f in dataclasses.fields(value) for leaf in leaves(getattr(value, f.name))]
     return [value]
 
 
