@@ -112,8 +112,8 @@ def composite_conjugate(sigma) -> np.ndarray:
 def norm(sigma) -> np.ndarray:
     """The dual-number norm ‖σ‖ = √(σσ*) = |p| + ε (p0q0 + **p**·**q**)/|p|, as ``(..., 2)`` (real, dual).
 
-    Notes: Definition 3.4.5 (σσ* is the dual number |p|² + 2ε(p0q0 + **p**·**q**)) and the square root of a dual
-    number (§3.4.1). ``ValueError`` when p = 0 (√ of a dual number with zero real part is undefined).
+    Notes: Definitions 3.4.5 and 3.4.7 (σσ* is the dual number |p|² + 2ε(p0q0 + **p**·**q**), equal to 1 for a
+    unit σ) and the square root of a dual number (§3.4.1). ``ValueError`` when p = 0 (√ of a dual number with zero real part is undefined).
     """
     p, q = _parts(_dq(sigma))
     n = np.sqrt(dot(p, p))

@@ -104,3 +104,44 @@ def test_erratum_rotation_proof_projects_on_the_unit_axis():
     assert_allclose((vec @ u) * u + (vec @ n) * n, vec, atol=1e-15)
     # and with û the rest of the proof holds: the axial part is fixed, the normal part turns by θ
     assert_allclose(Q.rotate(Q.quaternion_from_axis_angle(u, theta), vec), [-2.0, 1.0, 3.0], atol=1e-15)
+
+
+@pytest.mark.notes("sec-3.4.1-dual-functions")
+def test_erratum_dual_taylor_expansion_uses_the_first_derivative():
+    # notes: f(a + εb) = f(a) + εb f''(a)/1! + ε²b² f''(a)/2! + … — the ε¹ term carries f'(a), not f''(a)
+    from fgraphics import dual
+
+    a, b = 0.7, 2.0
+    out = dual.sin(dual.Dual(a, b))
+    assert out.b == pytest.approx(b * np.cos(a), rel=1e-15)  # f' = cos
+    assert abs(out.b - b * -np.sin(a)) > 1.0  # f'' = −sin: the printed form is far off
+
+
+@pytest.mark.notes("thm-3.4.2", "thm-3.4.3")
+def test_erratum_screw_moment_sign():
+    # Thm 3.4.2 states m = ½(t × l̂ − l̂ × (l̂ × t) cot θ/2); its proof's last line (and Thm 3.4.3's first line)
+    # print "+". Only the statement's m is the moment of the axis: points l̂ × m on it satisfy R p + t = p + d l̂.
+    from fgraphics import dualquat, quaternion as Q
+
+    r = Q.quaternion_from_axis_angle([1.0, 2.0, 2.0], 1.1)
+    t = np.array([0.5, -1.0, 2.0])
+    l_hat, m, theta, d = dualquat.screw_from_transform(r, t)
+    printed = 0.5 * (np.cross(t, l_hat) + np.cross(l_hat, np.cross(l_hat, t)) / np.tan(theta / 2))
+
+    def axis_error(moment):
+        p = np.cross(l_hat, moment)
+        return np.abs(Q.rotate(r, p) + t - (p + d * l_hat)).max()
+
+    assert axis_error(m) < 1e-14
+    assert axis_error(printed) > 0.5
+
+
+@pytest.mark.notes("def-3.4.7")
+def test_erratum_unit_dual_quaternion_is_a_product_condition():
+    # notes: "σ is unit if σ × σ* = 1" — the (dual quaternion) product σσ* is meant; for σ = r + (ε/2) t r,
+    # σσ* = 1 exactly, while the cross product of the vector parts is not even a dual quaternion condition.
+    from fgraphics import dualquat
+
+    s = dualquat.dualquat_from_rotation_translation([np.cos(0.3), np.sin(0.3), 0.0, 0.0], [1.0, 2.0, 3.0])
+    assert_allclose(dualquat.multiply(s, dualquat.quaternion_conjugate(s)), np.eye(8)[0], atol=1e-15)
+    assert np.abs(np.cross(s[1:4], -s[1:4])).max() == 0  # p × p* vanishes for every σ: no test at all
