@@ -183,6 +183,10 @@ def test_frenet_serret_by_finite_differences(c, t):
 
     d0 = jet(c, t)
     assume(well_conditioned(d0[0], d0[1], min_sine=5e-2))
+    # the frame turns smoothly over [t - h, t + h] only if the turning acceleration |gamma''_perp| dominates
+    # h |gamma'''| (near an inflection N flips inside the stencil)
+    turning = np.linalg.norm(np.cross(d0[0], d0[1])) / np.linalg.norm(d0[0])
+    assume(turning >= 1e-2 * (1 + np.linalg.norm(d0[2])))
     AF = curves.frenet_serret_matrix(*d0) @ frame_at(t)
     errors = []
     for h in (1e-3, 5e-4):

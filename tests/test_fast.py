@@ -132,3 +132,33 @@ def test_fast_quaternion_paths_raise_the_reference_errors():
     with pytest.raises(ValueError, match="precision"):
         fast_q.rotate([1.0, 0, 0, 0], [1.0, 0, 0], precision="half")
     assert fast_q.rotate([1.0, 0, 0, 0], [[1.0, 2, 3]] * 4).shape == (4, 3)
+
+
+# ------------------------------------------------------------------------------------------- dual quaternions
+
+from fgraphics import dualquat as DQ  # noqa: E402
+from fgraphics.fast import dualquat as fast_dq  # noqa: E402
+
+
+@needs_backend
+@settings(max_examples=20)
+@given(st.integers(1, 200), st.integers(0, 2**32 - 1))
+def test_fast_dualquat_transform_agrees_with_the_reference(m, seed):
+    rng = np.random.default_rng(seed)
+    r = rng.normal(size=(m, 4))
+    r /= np.linalg.norm(r, axis=-1, keepdims=True)
+    s = DQ.dualquat_from_rotation_translation(r, rng.normal(size=(m, 3)))
+    x = rng.normal(size=(m, 3))
+    assert_allclose(fast_dq.transform(s, x), DQ.transform(s, x), rtol=1e-13, atol=1e-13)
+    # float32: ~10 float32 operations on values of size ≤ ~10
+    assert_allclose(fast_dq.transform(s, x, precision="float32"), DQ.transform(s, x), atol=2e-5)
+
+
+@needs_backend
+def test_fast_dualquat_paths_raise_the_reference_errors():
+    with pytest.raises(ValueError, match="not a unit dual quaternion"):
+        fast_dq.transform([1.0, 0, 0, 0, 1, 0, 0, 0], [0, 0, 0.0])
+    with pytest.raises(ValueError, match="expected unit norm"):
+        fast_dq.transform([2.0, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0.0], precision="float32")
+    with pytest.raises(ValueError, match=r"expected shape \(\.\.\., 8\)"):
+        fast_dq.transform([1.0, 0, 0, 0], [0, 0, 0.0])

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import dual, dualquat, quaternion
+from ..fast import dualquat as fast_dualquat
 from ..fast import quaternion as fast_quaternion
 from ..oracles import (drjit_rotations, npquaternion, pytransform3d_dualquat, pytransform3d_rotations,
                        scipy_dualquat, scipy_rotations, sympy_dual)
@@ -379,8 +380,8 @@ DUAL_DERIVATIONS = (
         "def-3.4.8", "Definition 3.4.8", "Dual quaternion operator L_σ(v) = 𝔇⁻¹(σ 𝔇(v) σ°)", "implemented",
         reference=dualquat.transform,
         functions=("fgraphics.dualquat.transform", "fgraphics.dualquat.transform_sandwich"),
-        cases=_dq_unit_cases(_rotate_points), tolerance=_ROUNDING,
-        oracles=(_dq_oracle(pytransform3d_dualquat.transform),),
+        cases=_dq_unit_cases(_rotate_points), tolerance=_ROUNDING, fast=fast_dualquat.transform,
+        fast_tolerance=_FAST, oracles=(_dq_oracle(pytransform3d_dualquat.transform),),
     ),
     Derivation(
         "thm-3.4.1", "Theorem 3.4.1", "σ = r + (ε/2) t r is the rigid motion L_r(x) + t", "implemented",
