@@ -404,7 +404,8 @@ DUAL_DERIVATIONS = (
     Derivation(
         "thm-3.4.2", "Theorem 3.4.2", "Screw axis (l̂, m), angle θ and translation d of a rigid motion",
         "implemented", reference=dualquat.screw_from_dualquat,
-        functions=("fgraphics.dualquat.screw_from_dualquat", "fgraphics.dualquat.screw_from_transform"),
+        functions=("fgraphics.dualquat.screw_from_dualquat", "fgraphics.dualquat.screw_from_transform",
+                   "fgraphics.interop.screw_to_pytransform3d", "fgraphics.interop.screw_from_pytransform3d"),
         cases=_screw_cases, tolerance=Tolerance(1e-9, "cot(θ/2) amplifies rounding near θ = 0"),
         # pytransform3d gives the identity the axis (1, 0, 0) by convention; we raise: not asked of it
         oracles=(_dq_oracle(pytransform3d_dualquat.screw_from_dualquat, 1e-9,
@@ -448,7 +449,10 @@ DUAL_DERIVATIONS = (
 DERIVATIONS = (
     Derivation(
         "def-3.3.1", "Definition 3.3.1", "Quaternion and the Hamilton product", "implemented",
-        reference=quaternion.multiply, functions=("fgraphics.quaternion.multiply", "fgraphics.quaternion.pure"),
+        reference=quaternion.multiply,
+        functions=("fgraphics.quaternion.multiply", "fgraphics.quaternion.pure",
+                   "fgraphics.interop.quaternion_to_scalar_last", "fgraphics.interop.quaternion_from_scalar_last",
+                   "fgraphics.interop.to_numpy_quaternion", "fgraphics.interop.from_numpy_quaternion"),
         cases=_product_cases(unit=False), tolerance=_ROUNDING, fast=fast_quaternion.multiply, fast_tolerance=_FAST,
         oracles=(_oracle(_PT3D, pytransform3d_rotations.multiply), _oracle(_NPQ, npquaternion.multiply),
                  _oracle(_DRJIT, drjit_rotations.multiply)),
@@ -482,7 +486,8 @@ DERIVATIONS = (
         "def-3.3.5", "Definition 3.3.5", "Quaternion rotation operator L_q(v) = q v q*", "implemented",
         reference=quaternion.rotate,
         functions=("fgraphics.quaternion.rotate", "fgraphics.quaternion.rotate_sandwich",
-                   "fgraphics.quaternion.canonical", "fgraphics.quaternion.same_rotation"),
+                   "fgraphics.quaternion.canonical", "fgraphics.quaternion.same_rotation",
+                   "fgraphics.interop.to_scipy_rotation", "fgraphics.interop.from_scipy_rotation"),
         cases=_rotate_cases, tolerance=_ROUNDING, fast=fast_quaternion.rotate, fast_tolerance=_FAST,
         oracles=(_oracle(_SCIPY, scipy_rotations.rotate), _oracle(_PT3D, pytransform3d_rotations.rotate),
                  _oracle(_NPQ, npquaternion.rotate)),

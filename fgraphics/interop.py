@@ -1,0 +1,116 @@
+"""Conversions to and from the layouts of other libraries (scipy, drjit, numpy-quaternion, pytransform3d).
+
+fgraphics is scalar-first (q0, q1, q2, q3) and writes screw motions as (l̂, m, θ, d) with d the translation along
+the axis (the notes' "pitch"). The adapters below are exact re-orderings or the closed-form changes of
+parameters; the optional libraries are imported only by the functions that return their objects.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _validate as v
+from . import dualquat
+from ._linalg import cross
+
+__all__ = [
+    "quaternion_to_scalar_last",
+    "quaternion_from_scalar_last",
+    "to_scipy_rotation",
+    "from_scipy_rotation",
+    "to_numpy_quaternion",
+    "from_numpy_quaternion",
+    "screw_to_pytransform3d",
+    "screw_from_pytransform3d",
+]
+
+
+def quaternion_to_scalar_last(q) -> np.ndarray:
+    """(q0, q1, q2, q3) → (q1, q2, q3, q0): the layout of scipy's ``Rotation.as_quat()`` and of drjit's storage.
+
+    Notes: Definition 3.3.1 (q = q0 + q1 i + q2 j + q3 k); the convention table is in ``docs/conventions.md``.
+    """
+    q = v.vectors(q, "q", 4)
+    return np.concatenate([q[..., 1:], q[..., :1]], axis=-1)
+
+
+def quaternion_from_scalar_last(xyzw) -> np.ndarray:
+    """(x, y, z, w) → (w, x, y, z).
+
+    Notes: Definition 3.3.1.
+    """
+    a = v.vectors(xyzw, "xyzw", 4)
+    return np.concatenate([a[..., 3:], a[..., :3]], axis=-1)
+
+
+def to_scipy_rotation(q):
+    """A ``scipy.spatial.transform.Rotation`` of unit quaternions q (scalar-first here, scalar-last in scipy).
+
+    Notes: Definition 3.3.5 (L_q and scipy's ``apply`` are the same rotation; scipy normalises its input).
+    """
+    from scipy.spatial.transform import Rotation
+
+    from .quaternion import _unit
+
+    return Rotation.from_quat(quaternion_to_scalar_last(_unit(q)))
+
+
+def from_scipy_rotation(rotation) -> np.ndarray:
+    """The unit quaternions (scalar-first, q0 ≥ 0) of a scipy ``Rotation``.
+
+    Notes: Definition 3.3.5.
+    """
+    from .quaternion import canonical
+
+    return canonical(quaternion_from_scalar_last(rotation.as_quat()))
+
+
+def to_numpy_quaternion(q):
+    """A numpy-quaternion array (dtype ``quaternion``, scalar-first like us).
+
+    Notes: Definition 3.3.1.
+    """
+    import quaternion as npq
+
+    return npq.from_float_array(v.vectors(q, "q", 4))
+
+
+def from_numpy_quaternion(h) -> np.ndarray:
+    """Float array (..., 4) of a numpy-quaternion array.
+
+    Notes: Definition 3.3.1.
+    """
+    import quaternion as npq
+
+    return npq.as_float_array(h).astype(np.float64)
+
+
+def screw_to_pytransform3d(l_hat, m, theta, d):
+    """(l̂, m, θ, d) → pytransform3d's (q, s, h, θ): the axis point nearest the origin q = l̂ × m, direction s = l̂,
+    pitch h = d/θ; a pure translation (θ = 0) becomes h = ∞ with the distance d in θ, as pytransform3d writes it.
+
+    Notes: Theorem 3.4.2 (d = t·l̂ is what the notes call the pitch) and Definition 3.4.9 (m = p × l̂).
+    """
+    l_hat = v.unit_vectors(l_hat, "l_hat", 3, atol=dualquat.UNIT_ATOL)
+    m = v.vectors(m, "m", 3)
+    theta = v.finite_scalar(theta, "theta")
+    d = v.finite_scalar(d, "d")
+    if theta == 0:
+        return np.zeros(3), l_hat, np.inf, d
+    return cross(l_hat, m), l_hat, d / theta, theta
+
+
+def screw_from_pytransform3d(q, s, h, theta):
+    """pytransform3d's (q, s, h, θ) → (l̂, m, θ, d) with m = q × ŝ and d = hθ (h = ∞: θ = 0, d = the given θ).
+
+    Notes: Theorem 3.4.2 and Definition 3.4.9.
+    """
+    q = v.vectors(q, "q", 3)
+    l_hat = v.unit_vectors(s, "s", 3, atol=dualquat.UNIT_ATOL)
+    theta = v.finite_scalar(theta, "theta")
+    h = float(h)
+    if np.isinf(h):
+        return l_hat, np.zeros(3), 0.0, theta
+    if not np.isfinite(h):
+        raise ValueError(f"h: expected a finite pitch or inf (pure translation), got {h}")
+    return l_hat, cross(q, l_hat), theta, h * theta
