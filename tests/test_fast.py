@@ -162,3 +162,17 @@ def test_fast_dualquat_paths_raise_the_reference_errors():
         fast_dq.transform([2.0, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0.0], precision="float32")
     with pytest.raises(ValueError, match=r"expected shape \(\.\.\., 8\)"):
         fast_dq.transform([1.0, 0, 0, 0], [0, 0, 0.0])
+
+
+@needs_backend
+@settings(max_examples=20)
+@given(st.integers(1, 100), st.integers(0, 2**32 - 1), st.floats(1e-15, 1e-3))
+def test_fast_exp_log_agree_including_near_the_identity(m, seed, tiny):
+    rng = np.random.default_rng(seed)
+    q = rng.normal(size=(m, 4))
+    q[0] = [1.0, tiny, -tiny, 0.5 * tiny]  # the series branch
+    assert_allclose(fast_q.exp(q), Q.exp(q), rtol=1e-13, atol=1e-13 * np.abs(Q.exp(q)).max())
+    assert_allclose(fast_q.log(q), Q.log(q), rtol=1e-13, atol=1e-13)
+    assert_allclose(fast_q.log(q, precision="float32"), Q.log(q), atol=1e-5 * (1 + np.abs(Q.log(q)).max()))
+    with pytest.raises(ValueError, match="negative real"):
+        fast_q.log([-3.0, 0, 0, 0])

@@ -17,7 +17,7 @@ from .. import _validate as v
 from .. import quaternion as reference
 from . import backend, warn_fallback
 
-__all__ = ["multiply", "rotate"]
+__all__ = ["multiply", "rotate", "exp", "log"]
 
 
 def _float(precision: str):
@@ -95,3 +95,43 @@ def rotate(q, vector, *, normalize: bool = False, precision: str = "float64") ->
     out = _result([a + w * tx + (y * tz - z * ty), b + w * ty + (z * tx - x * tz), c + w * tz + (x * ty - y * tx)],
                   lead, ok)
     return reference.rotate(q, vector, normalize=normalize) if out is None else out
+
+
+def exp(q, *, precision: str = "float64") -> np.ndarray:
+    """Fast :func:`fgraphics.quaternion.exp` (Notes: Definition 3.3.6, Theorem 3.3.2), with the same series
+    sin θ/θ = 1 − θ²/6 below θ = 1e-4."""
+    if not backend():
+        warn_fallback("quaternion.exp")
+        return reference.exp(q)
+    import drjit as dr
+
+    Float, dtype = _float(precision)
+    lead = _lead(np.asarray(q))
+    w, x, y, z = _columns(q, "q", 4, lead, Float, dtype)
+    theta = dr.sqrt(x * x + y * y + z * z)
+    sinc = dr.select(theta < reference.SERIES_BELOW, 1 - theta * theta / 6, dr.sin(theta) / theta)
+    scale = dr.exp(w)
+    out = [scale * dr.cos(theta), scale * sinc * x, scale * sinc * y, scale * sinc * z]
+    ok = dr.isfinite(out[0] + out[1] + out[2] + out[3])
+    result = _result(out, lead, ok)
+    return reference.exp(q) if result is None else result
+
+
+def log(q, *, precision: str = "float64") -> np.ndarray:
+    """Fast :func:`fgraphics.quaternion.log` (Notes: §3.3.3): ln|q| + **q** atan2(‖**q**‖, q0)/‖**q**‖, with the
+    reference's series near the identity; zero and negative real q get the reference's ``ValueError``."""
+    if not backend():
+        warn_fallback("quaternion.log")
+        return reference.log(q)
+    import drjit as dr
+
+    Float, dtype = _float(precision)
+    lead = _lead(np.asarray(q))
+    w, x, y, z = _columns(q, "q", 4, lead, Float, dtype)
+    n = dr.sqrt(x * x + y * y + z * z)
+    modulus = dr.sqrt(w * w + n * n)
+    small = (n <= reference.SERIES_BELOW * modulus) & (w > 0)
+    ratio = dr.select(small, (1 - (n / w) * (n / w) / 3) / w, dr.atan2(n, w) / n)
+    ok = dr.isfinite(modulus) & (modulus > 0) & ((n > 0) | (w > 0))
+    result = _result([dr.log(modulus), ratio * x, ratio * y, ratio * z], lead, ok)
+    return reference.log(q) if result is None else result

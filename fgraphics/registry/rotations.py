@@ -521,6 +521,7 @@ DERIVATIONS = (
     Derivation(
         "def-3.3.6", "Definition 3.3.6", "Quaternion exponential (the series)", "implemented",
         reference=quaternion.exp, cases=_q_cases(False, True), tolerance=_ROUNDING,
+        fast=fast_quaternion.exp, fast_tolerance=_FAST,
         oracles=(_oracle(_SCIPY, scipy_rotations.exp, 1e-12,
                          "the series summed by scipy.linalg.expm (Padé, scaling and squaring): ~1e-15"),),
     ),
@@ -532,6 +533,7 @@ DERIVATIONS = (
     Derivation(
         "sec-3.3.3-logarithm", "§3.3.3", "Quaternion logarithm ln q = ln|q| + ûθ", "implemented",
         reference=quaternion.log, cases=_log_cases, tolerance=_ROUNDING,
+        fast=fast_quaternion.log, fast_tolerance=_FAST,
         oracles=(_oracle(_SCIPY, scipy_rotations.log, 1e-9,
                          "scipy.linalg.logm (inverse scaling and squaring) is accurate to ~1e-12 relative"),
                  _oracle(_NPQ, npquaternion.log), _oracle(_DRJIT, drjit_rotations.log, domain=_has_vector_part)),
