@@ -9,9 +9,8 @@ from ..fast import dualquat as fast_dualquat
 from ..fast import quaternion as fast_quaternion
 from ..oracles import (drjit_rotations, npquaternion, pytransform3d_dualquat, pytransform3d_rotations,
                        scipy_dualquat, scipy_rotations, sympy_dual)
-from .core import Case, Derivation, Oracle, Tolerance, planned
+from .core import Case, Derivation, Oracle, Tolerance
 
-_D = "planned: the quaternion issue (fgraphics/dual.py, fgraphics/dualquat.py)"
 
 # ------------------------------------------------------------------------------------------------------- cases
 
@@ -54,14 +53,6 @@ def _general_cases(make, n: int, seed: int, *, zero_undefined: bool) -> list[Cas
     zero = make("zero quaternion", np.zeros(4), rng)
     out.append(Case(zero.name, zero.inputs, zero.data, undefined=zero_undefined))
     return out
-
-
-def _one(name):
-    def cases(n: int = 20, seed: int = 0) -> list[Case]:
-        return _general_cases(lambda label, q, rng: Case(label, {name: q}), n, seed,
-                              zero_undefined=name == "q_inverse")
-
-    return cases
 
 
 def _product_cases(unit: bool):
