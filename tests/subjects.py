@@ -8,7 +8,8 @@ import numpy as np
 def wrong_curvature(gamma_prime, gamma_second):
     """‖γ' × γ''‖ / ‖γ'‖² — one power of the speed short: right only at unit speed."""
     d1, d2 = np.asarray(gamma_prime), np.asarray(gamma_second)
-    return np.linalg.norm(np.cross(d1, d2), axis=-1) / np.linalg.norm(d1, axis=-1) ** 2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.linalg.norm(np.cross(d1, d2), axis=-1) / np.linalg.norm(d1, axis=-1) ** 2
 
 
 def right_curvature(gamma_prime, gamma_second):
