@@ -63,8 +63,11 @@ def _nonzero(q: np.ndarray, name: str) -> np.ndarray:
 
 def _unit(q, name="q", normalize=False) -> np.ndarray:
     """q checked to be a unit quaternion (or divided by |q| when ``normalize``)."""
-    q = _q(q, name)
-    n = _nonzero(q, name)
+    q = v.vectors(q, name, 4, finite=False)
+    n = np.sqrt(dot(q, q))
+    if not np.all(np.isfinite(n)):  # |q| is finite exactly when q is (short of overflow): one check, not four
+        v.finite_array(q, name)
+    v.nonzero_where(n > 0, f"{name}: the zero quaternion has no inverse, direction or rotation")
     if normalize:
         return q / n[..., None]
     v.unit_norms(n, name, atol=UNIT_ATOL)
@@ -204,8 +207,12 @@ def rotate(q, vector, *, normalize: bool = False) -> np.ndarray:
     q0, qv = q[..., :1], q[..., 1:]
     # with q0² + ‖q‖² = 1 and q × (q × v) = (q·v)q − ‖q‖²v the notes' expansion is v + 2q0 t + q × t, t = 2 q × v:
     # the same value in two cross products (the sandwich form is rotate_sandwich)
-    t = 2.0 * cross(qv, vec)
-    return vec + q0 * t + cross(qv, t)
+    t = cross(qv, vec)
+    t *= 2.0
+    out = cross(qv, t)
+    out += vec
+    out += q0 * t
+    return out
 
 
 def rotate_sandwich(q, vector, *, normalize: bool = False) -> np.ndarray:

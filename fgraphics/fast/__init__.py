@@ -12,11 +12,16 @@ Set ``FGRAPHICS_FAST=0`` to switch the fast paths off.
 from __future__ import annotations
 
 import functools
+import importlib
 import os
 import warnings
 from dataclasses import dataclass
 
-__all__ = ["Backend", "available", "backend", "FastPathUnavailable", "MIN_LLVM_MAJOR"]
+import numpy as np
+
+from .. import _validate as v
+
+__all__ = ["Backend", "Batch", "available", "backend", "FastPathUnavailable", "MIN_LLVM_MAJOR"]
 
 #: The first libLLVM major version drjit's LLVM backend runs with (15 aborts the process).
 MIN_LLVM_MAJOR = 16
@@ -78,11 +83,53 @@ def warn_fallback(function: str) -> None:
     )
 
 
-def array_types():
-    """(Float64, Array3f64) of the selected backend; call only when :func:`backend` is usable."""
-    b = backend()
-    if b.name == "cuda":
-        from drjit.cuda import Array3f64, Float64
-    else:
-        from drjit.llvm import Array3f64, Float64
-    return Float64, Array3f64
+class Batch:
+    """Moves (lead..., k) numpy arrays in and out of drjit without transposing: the kernel gathers each component
+    from the flat array-of-structures buffer and scatters its results into one, so numpy sees its own layout."""
+
+    def __init__(self, precision: str, *arrays):
+        if precision not in ("float64", "float32"):
+            raise ValueError(f"precision: expected 'float64' or 'float32', got {precision!r}")
+        module = importlib.import_module(f"drjit.{backend().name}")
+        self.Float = module.Float64 if precision == "float64" else module.Float
+        self.dtype = np.float64 if precision == "float64" else np.float32
+        self.lead = np.broadcast_shapes(*(np.shape(a)[:-1] for a in arrays))
+        self.n = int(np.prod(self.lead, dtype=np.int64))
+        self.index = module.UInt32 if self.n < 2**32 // 8 else module.UInt64
+        import drjit as dr
+
+        self.i = dr.arange(self.index, self.n)
+
+    def columns(self, a, name: str, width: int):
+        """The components of ``a`` (shape checked here; values are checked in the kernel)."""
+        import drjit as dr
+
+        a = v.vectors(a, name, width, finite=False)
+        flat = np.ascontiguousarray(np.broadcast_to(a, self.lead + (width,)), dtype=self.dtype).reshape(-1)
+        buffer = self.Float(flat)
+        return [dr.gather(self.Float, buffer, self.i * width + k) for k in range(width)]
+
+    def result(self, columns, ok=True) -> np.ndarray | None:
+        """The outputs as a (lead..., k) float64 array, or None when the in-kernel check ``ok`` failed."""
+        out = self.results([columns], ok)
+        return None if out is None else out[0]
+
+    def results(self, groups, ok=True) -> list[np.ndarray] | None:
+        """Several outputs in one kernel: each group of k columns becomes a (lead..., k) array; a group given as a
+        single drjit array (not a list) becomes a (lead...) array."""
+        import drjit as dr
+
+        buffers = []
+        for group in groups:
+            columns = group if isinstance(group, (list, tuple)) else [group]
+            k = len(columns)
+            out = dr.zeros(self.Float, self.n * k)
+            for j, c in enumerate(columns):
+                dr.scatter(out, c, self.i * k + j)
+            buffers.append((out, k, isinstance(group, (list, tuple))))
+        ok = ok if not isinstance(ok, bool) else dr.full(dr.mask_t(self.Float), ok, self.n)
+        dr.eval(ok, *(b for b, _, _ in buffers))
+        if not bool(dr.all(ok)):
+            return None
+        return [np.asarray(b).reshape(self.lead + ((k,) if vector else ())).astype(np.float64, copy=False)
+                for b, k, vector in buffers]

@@ -8,42 +8,36 @@ Agreement with the reference: float64 rounding only (the kernels may fuse multip
 
 from __future__ import annotations
 
+import importlib
+
 import numpy as np
 
 from .. import curves as reference
-from . import array_types, backend, warn_fallback
+from . import Batch, backend, warn_fallback
 
 __all__ = ["speed", "unit_tangent", "curvature", "torsion", "frenet_frame"]
-
-
-def _to_dr(x: np.ndarray):
-    _Float64, Array3f64 = array_types()
-    return Array3f64(np.ascontiguousarray(x.reshape(-1, 3).T))
-
-
-def _to_np(x, batch: tuple[int, ...]) -> np.ndarray:
-    a = np.asarray(x)
-    return a.T.reshape(batch + (3,)) if a.ndim == 2 else a.reshape(batch)
 
 
 def _kernel(d1: np.ndarray, d2: np.ndarray | None = None, d3: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """Evaluate the closed forms for the given derivative arrays; returns numpy arrays shaped like the batch."""
     import drjit as dr
 
-    batch = d1.shape[:-1]
-    g1 = _to_dr(d1)
+    given = [d for d in (d1, d2, d3) if d is not None]
+    batch = Batch("float64", *given)
+    Vector = importlib.import_module(f"drjit.{backend().name}").Array3f64
+    g1, g2, g3 = (Vector(*batch.columns(d, "gamma", 3)) if d is not None else None for d in (d1, d2, d3))
     s = dr.norm(g1)
     out = {"speed": s, "T": g1 / s}
-    if d2 is not None:
-        g2 = _to_dr(d2)
+    if g2 is not None:
         c = dr.cross(g1, g2)
         cn = dr.norm(c)
         B = c / cn
         out.update(second_norm=dr.norm(g2), c_norm=cn, B=B, N=dr.cross(B, out["T"]), kappa=cn / (s * s * s))
-        if d3 is not None:
-            out["tau"] = dr.dot(B, _to_dr(d3)) / cn
-    dr.eval(*out.values())
-    return {k: _to_np(x, batch) for k, x in out.items()}
+        if g3 is not None:
+            out["tau"] = dr.dot(B, g3) / cn
+    names = list(out)
+    groups = [[x.x, x.y, x.z] if isinstance(x, Vector) else x for x in out.values()]
+    return dict(zip(names, batch.results(groups)))
 
 
 def _checked(k: dict, t, undefined: str, *, turning: bool) -> dict:

@@ -10,8 +10,7 @@ import numpy as np
 
 from .. import _validate as v
 from .. import dualquat as reference
-from . import backend, warn_fallback
-from .quaternion import _columns, _float, _lead, _result
+from . import Batch, backend, warn_fallback
 
 __all__ = ["transform"]
 
@@ -24,10 +23,9 @@ def transform(sigma, points, *, normalize: bool = False, precision: str = "float
         return reference.transform(sigma, points, normalize=normalize)
     import drjit as dr
 
-    Float, dtype = _float(precision)
-    lead = _lead(np.asarray(sigma), np.asarray(points))
-    w, x, y, z, qw, qx, qy, qz = _columns(sigma, "sigma", 8, lead, Float, dtype)
-    a, b, c = _columns(points, "points", 3, lead, Float, dtype)
+    batch = Batch(precision, np.asarray(sigma), np.asarray(points))
+    w, x, y, z, qw, qx, qy, qz = batch.columns(sigma, "sigma", 8)
+    a, b, c = batch.columns(points, "points", 3)
     if precision == "float32":
         reference._unit(sigma)  # the 1e-9 unit test needs the float64 input
         v.vectors(points, "points", 3)
@@ -41,6 +39,6 @@ def transform(sigma, points, *, normalize: bool = False, precision: str = "float
     ty = 2 * (-qw * y + w * qy - (qz * x - qx * z))
     tz = 2 * (-qw * z + w * qz - (qx * y - qy * x))
     ux, uy, uz = 2 * (y * c - z * b), 2 * (z * a - x * c), 2 * (x * b - y * a)
-    out = _result([a + w * ux + (y * uz - z * uy) + tx, b + w * uy + (z * ux - x * uz) + ty,
-                   c + w * uz + (x * uy - y * ux) + tz], lead, ok)
+    out = batch.result([a + w * ux + (y * uz - z * uy) + tx, b + w * uy + (z * ux - x * uz) + ty,
+                        c + w * uz + (x * uy - y * ux) + tz], ok)
     return reference.transform(sigma, points) if out is None else out

@@ -9,44 +9,13 @@ operations, ε = 6e-8).
 
 from __future__ import annotations
 
-import importlib
-
 import numpy as np
 
 from .. import _validate as v
 from .. import quaternion as reference
-from . import backend, warn_fallback
+from . import Batch, backend, warn_fallback
 
 __all__ = ["multiply", "rotate", "exp", "log"]
-
-
-def _float(precision: str):
-    if precision not in ("float64", "float32"):
-        raise ValueError(f"precision: expected 'float64' or 'float32', got {precision!r}")
-    module = importlib.import_module(f"drjit.{backend().name}")
-    return (module.Float64, np.float64) if precision == "float64" else (module.Float, np.float32)
-
-
-def _columns(a, name: str, width: int, lead: tuple[int, ...], Float, dtype):
-    """The components of ``a`` (shape check only; values are checked in the kernel) as drjit arrays."""
-    a = v.vectors(a, name, width, finite=False)
-    rows = np.ascontiguousarray(np.broadcast_to(a, lead + (width,)).reshape(-1, width).T, dtype=dtype)
-    return [Float(rows[i]) for i in range(width)]
-
-
-def _lead(*arrays_and_widths) -> tuple[int, ...]:
-    return np.broadcast_shapes(*(np.shape(a)[:-1] for a in arrays_and_widths))
-
-
-def _result(columns, lead: tuple[int, ...], ok) -> np.ndarray | None:
-    """numpy (lead + (k,)) view of the kernel's outputs, or None when the in-kernel check ``ok`` failed."""
-    import drjit as dr
-
-    dr.eval(ok, *columns)
-    if not bool(dr.all(ok)):
-        return None
-    out = np.stack([np.asarray(c) for c in columns])  # (k, N), one copy
-    return out.T.reshape(lead + (len(columns),)).astype(np.float64, copy=False)
 
 
 def multiply(p, q, *, precision: str = "float64") -> np.ndarray:
@@ -56,17 +25,16 @@ def multiply(p, q, *, precision: str = "float64") -> np.ndarray:
         return reference.multiply(p, q)
     import drjit as dr
 
-    Float, dtype = _float(precision)
-    lead = _lead(np.asarray(p), np.asarray(q))
-    p0, p1, p2, p3 = _columns(p, "p", 4, lead, Float, dtype)
-    q0, q1, q2, q3 = _columns(q, "q", 4, lead, Float, dtype)
+    batch = Batch(precision, np.asarray(p), np.asarray(q))
+    p0, p1, p2, p3 = batch.columns(p, "p", 4)
+    q0, q1, q2, q3 = batch.columns(q, "q", 4)
     ok = dr.isfinite(p0 + p1 + p2 + p3 + q0 + q1 + q2 + q3)
-    out = _result([
+    out = batch.result([
         p0 * q0 - p1 * q1 - p2 * q2 - p3 * q3,
         p0 * q1 + q0 * p1 + p2 * q3 - p3 * q2,
         p0 * q2 + q0 * p2 + p3 * q1 - p1 * q3,
         p0 * q3 + q0 * p3 + p1 * q2 - p2 * q1,
-    ], lead, ok)
+    ], ok)
     return reference.multiply(p, q) if out is None else out  # the reference raises the precise error
 
 
@@ -77,10 +45,9 @@ def rotate(q, vector, *, normalize: bool = False, precision: str = "float64") ->
         return reference.rotate(q, vector, normalize=normalize)
     import drjit as dr
 
-    Float, dtype = _float(precision)
-    lead = _lead(np.asarray(q), np.asarray(vector))
-    w, x, y, z = _columns(q, "q", 4, lead, Float, dtype)
-    a, b, c = _columns(vector, "vector", 3, lead, Float, dtype)
+    batch = Batch(precision, np.asarray(q), np.asarray(vector))
+    w, x, y, z = batch.columns(q, "q", 4)
+    a, b, c = batch.columns(vector, "vector", 3)
     if precision == "float32":
         # |q| − 1 within 1e-9 cannot be judged in float32: validate the float64 input as the reference does
         reference._unit(q, "q", normalize)
@@ -92,8 +59,8 @@ def rotate(q, vector, *, normalize: bool = False, precision: str = "float64") ->
     elif precision == "float64":
         ok &= dr.abs(n - 1) <= reference.UNIT_ATOL
     tx, ty, tz = 2 * (y * c - z * b), 2 * (z * a - x * c), 2 * (x * b - y * a)
-    out = _result([a + w * tx + (y * tz - z * ty), b + w * ty + (z * tx - x * tz), c + w * tz + (x * ty - y * tx)],
-                  lead, ok)
+    out = batch.result([a + w * tx + (y * tz - z * ty), b + w * ty + (z * tx - x * tz),
+                        c + w * tz + (x * ty - y * tx)], ok)
     return reference.rotate(q, vector, normalize=normalize) if out is None else out
 
 
@@ -105,15 +72,14 @@ def exp(q, *, precision: str = "float64") -> np.ndarray:
         return reference.exp(q)
     import drjit as dr
 
-    Float, dtype = _float(precision)
-    lead = _lead(np.asarray(q))
-    w, x, y, z = _columns(q, "q", 4, lead, Float, dtype)
+    batch = Batch(precision, np.asarray(q))
+    w, x, y, z = batch.columns(q, "q", 4)
     theta = dr.sqrt(x * x + y * y + z * z)
     sinc = dr.select(theta < reference.SERIES_BELOW, 1 - theta * theta / 6, dr.sin(theta) / theta)
     scale = dr.exp(w)
     out = [scale * dr.cos(theta), scale * sinc * x, scale * sinc * y, scale * sinc * z]
     ok = dr.isfinite(out[0] + out[1] + out[2] + out[3])
-    result = _result(out, lead, ok)
+    result = batch.result(out, ok)
     return reference.exp(q) if result is None else result
 
 
@@ -125,13 +91,12 @@ def log(q, *, precision: str = "float64") -> np.ndarray:
         return reference.log(q)
     import drjit as dr
 
-    Float, dtype = _float(precision)
-    lead = _lead(np.asarray(q))
-    w, x, y, z = _columns(q, "q", 4, lead, Float, dtype)
+    batch = Batch(precision, np.asarray(q))
+    w, x, y, z = batch.columns(q, "q", 4)
     n = dr.sqrt(x * x + y * y + z * z)
     modulus = dr.sqrt(w * w + n * n)
     small = (n <= reference.SERIES_BELOW * modulus) & (w > 0)
     ratio = dr.select(small, (1 - (n / w) * (n / w) / 3) / w, dr.atan2(n, w) / n)
     ok = dr.isfinite(modulus) & (modulus > 0) & ((n > 0) | (w > 0))
-    result = _result([dr.log(modulus), ratio * x, ratio * y, ratio * z], lead, ok)
+    result = batch.result([dr.log(modulus), ratio * x, ratio * y, ratio * z], ok)
     return reference.log(q) if result is None else result
