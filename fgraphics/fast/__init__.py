@@ -21,7 +21,7 @@ import numpy as np
 
 from .. import _validate as v
 
-__all__ = ["Backend", "Batch", "available", "backend", "FastPathUnavailable", "MIN_LLVM_MAJOR"]
+__all__ = ["Backend", "Batch", "available", "backend", "falls_back_to", "FastPathUnavailable", "MIN_LLVM_MAJOR"]
 
 #: The first libLLVM major version drjit's LLVM backend runs with (15 aborts the process).
 MIN_LLVM_MAJOR = 16
@@ -74,13 +74,30 @@ def available() -> tuple[bool, str]:
     return bool(b), b.reason
 
 
-def warn_fallback(function: str) -> None:
-    """Warn that ``function`` falls back to the reference."""
-    warnings.warn(
-        f"fgraphics.fast.{function}: no usable drjit backend ({backend().reason}); using the numpy reference",
-        FastPathUnavailable,
-        stacklevel=3,
-    )
+def falls_back_to(reference_function):
+    """Decorator of a fast function: when no drjit backend is usable, warn (:class:`FastPathUnavailable`) and
+    return ``reference_function`` of the same arguments (less the fast path's own ``precision``)."""
+
+    def decorate(fast_function):
+        @functools.wraps(fast_function)
+        def run(*args, **kwargs):
+            precision = kwargs.get("precision", "float64")
+            if precision not in ("float64", "float32"):
+                raise ValueError(f"precision: expected 'float64' or 'float32', got {precision!r}")
+            if backend():
+                return fast_function(*args, **kwargs)
+            warnings.warn(
+                f"{fast_function.__module__}.{fast_function.__name__}: no usable drjit backend "
+                f"({backend().reason}); using the numpy reference",
+                FastPathUnavailable,
+                stacklevel=2,
+            )
+            kwargs.pop("precision", None)
+            return reference_function(*args, **kwargs)
+
+        return run
+
+    return decorate
 
 
 class Batch:
@@ -88,8 +105,6 @@ class Batch:
     from the flat array-of-structures buffer and scatters its results into one, so numpy sees its own layout."""
 
     def __init__(self, precision: str, *arrays):
-        if precision not in ("float64", "float32"):
-            raise ValueError(f"precision: expected 'float64' or 'float32', got {precision!r}")
         module = importlib.import_module(f"drjit.{backend().name}")
         self.Float = module.Float64 if precision == "float64" else module.Float
         self.dtype = np.float64 if precision == "float64" else np.float32

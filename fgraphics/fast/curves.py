@@ -13,7 +13,7 @@ import importlib
 import numpy as np
 
 from .. import curves as reference
-from . import Batch, backend, warn_fallback
+from . import Batch, backend, falls_back_to
 
 __all__ = ["speed", "unit_tangent", "curvature", "torsion", "frenet_frame"]
 
@@ -53,49 +53,39 @@ def _checked(k: dict, t, undefined: str, *, turning: bool) -> dict:
     return k
 
 
+@falls_back_to(reference.speed)
 def speed(gamma_prime, *, t=None):
     """Fast :func:`fgraphics.curves.speed` (Notes: Definition 1.1.2)."""
-    if not backend():
-        warn_fallback("curves.speed")
-        return reference.speed(gamma_prime, t=t)
     (d1,) = reference.derivatives(t, ("gamma_prime", gamma_prime), dim=3)
     return _kernel(d1)["speed"]
 
 
+@falls_back_to(reference.unit_tangent)
 def unit_tangent(gamma_prime, *, t=None, undefined="raise"):
     """Fast :func:`fgraphics.curves.unit_tangent` (Notes: Definition 1.1.3)."""
-    if not backend():
-        warn_fallback("curves.unit_tangent")
-        return reference.unit_tangent(gamma_prime, t=t, undefined=undefined)
     reference.check_undefined(undefined)
     (d1,) = reference.derivatives(t, ("gamma_prime", gamma_prime), dim=3)
     return _checked(_kernel(d1), t, undefined, turning=False)["T"]
 
 
+@falls_back_to(reference.curvature)
 def curvature(gamma_prime, gamma_second, *, t=None, undefined="raise"):
     """Fast :func:`fgraphics.curves.curvature` for space curves (Notes: §1.1.3)."""
-    if not backend():
-        warn_fallback("curves.curvature")
-        return reference.curvature(gamma_prime, gamma_second, t=t, undefined=undefined)
     reference.check_undefined(undefined)
     d1, d2 = reference.derivatives(t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second), dim=3)
     k = _checked(_kernel(d1, d2), t, undefined, turning=False)
     return reference.check_finite(k["kappa"], "the curvature", t, undefined)
 
 
+@falls_back_to(reference.torsion)
 def torsion(gamma_prime, gamma_second, gamma_third, *, t=None, undefined="raise"):
     """Fast :func:`fgraphics.curves.torsion` (Notes: Definition 1.1.8)."""
-    if not backend():
-        warn_fallback("curves.torsion")
-        return reference.torsion(gamma_prime, gamma_second, gamma_third, t=t, undefined=undefined)
     return _frenet_frame(gamma_prime, gamma_second, gamma_third, t, undefined).tau
 
 
+@falls_back_to(reference.frenet_frame)
 def frenet_frame(gamma_prime, gamma_second, gamma_third, *, t=None, undefined="raise"):
     """Fast :func:`fgraphics.curves.frenet_frame` (Notes: Definitions 1.1.3–1.1.8, §1.1.3)."""
-    if not backend():
-        warn_fallback("curves.frenet_frame")
-        return reference.frenet_frame(gamma_prime, gamma_second, gamma_third, t=t, undefined=undefined)
     return _frenet_frame(gamma_prime, gamma_second, gamma_third, t, undefined)
 
 

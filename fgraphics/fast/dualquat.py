@@ -10,17 +10,16 @@ import numpy as np
 
 from .. import _validate as v
 from .. import dualquat as reference
-from . import Batch, backend, warn_fallback
+from . import Batch, falls_back_to
 
 __all__ = ["transform"]
 
 
+@falls_back_to(reference.transform)
 def transform(sigma, points, *, normalize: bool = False, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.dualquat.transform` (Notes: Definition 3.4.8, Theorem 3.4.1)."""
-    if not backend() or normalize:
-        if not backend():
-            warn_fallback("dualquat.transform")
-        return reference.transform(sigma, points, normalize=normalize)
+    if normalize:  # the dual-number normalisation stays in numpy
+        return reference.transform(sigma, points, normalize=True)
     import drjit as dr
 
     batch = Batch(precision, np.asarray(sigma), np.asarray(points))

@@ -13,16 +13,14 @@ import numpy as np
 
 from .. import _validate as v
 from .. import quaternion as reference
-from . import Batch, backend, warn_fallback
+from . import Batch, falls_back_to
 
 __all__ = ["multiply", "rotate", "exp", "log"]
 
 
+@falls_back_to(reference.multiply)
 def multiply(p, q, *, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.quaternion.multiply` (Notes: Definition 3.3.1)."""
-    if not backend():
-        warn_fallback("quaternion.multiply")
-        return reference.multiply(p, q)
     import drjit as dr
 
     batch = Batch(precision, np.asarray(p), np.asarray(q))
@@ -38,11 +36,9 @@ def multiply(p, q, *, precision: str = "float64") -> np.ndarray:
     return reference.multiply(p, q) if out is None else out  # the reference raises the precise error
 
 
+@falls_back_to(reference.rotate)
 def rotate(q, vector, *, normalize: bool = False, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.quaternion.rotate` (Notes: Definition 3.3.5): v + q0 t + **q** × t, t = 2 **q** × v."""
-    if not backend():
-        warn_fallback("quaternion.rotate")
-        return reference.rotate(q, vector, normalize=normalize)
     import drjit as dr
 
     batch = Batch(precision, np.asarray(q), np.asarray(vector))
@@ -64,12 +60,10 @@ def rotate(q, vector, *, normalize: bool = False, precision: str = "float64") ->
     return reference.rotate(q, vector, normalize=normalize) if out is None else out
 
 
+@falls_back_to(reference.exp)
 def exp(q, *, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.quaternion.exp` (Notes: Definition 3.3.6, Theorem 3.3.2), with the same series
     sin θ/θ = 1 − θ²/6 below θ = 1e-4."""
-    if not backend():
-        warn_fallback("quaternion.exp")
-        return reference.exp(q)
     import drjit as dr
 
     batch = Batch(precision, np.asarray(q))
@@ -83,12 +77,10 @@ def exp(q, *, precision: str = "float64") -> np.ndarray:
     return reference.exp(q) if result is None else result
 
 
+@falls_back_to(reference.log)
 def log(q, *, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.quaternion.log` (Notes: §3.3.3): ln|q| + **q** atan2(‖**q**‖, q0)/‖**q**‖, with the
     reference's series near the identity; zero and negative real q get the reference's ``ValueError``."""
-    if not backend():
-        warn_fallback("quaternion.log")
-        return reference.log(q)
     import drjit as dr
 
     batch = Batch(precision, np.asarray(q))
