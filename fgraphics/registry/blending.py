@@ -1,15 +1,165 @@
 """Registry, chapter 3.5 (and §3.1.1): blending rigid transformations and skinning."""
 
-from .core import planned
+from __future__ import annotations
 
-_ISSUE = "planned: the blending issue (fgraphics/blending.py)"
+import numpy as np
+
+from .. import blending, dualquat, quaternion
+from ..oracles import blending_oracles as bo
+from .core import Case, Derivation, Oracle, Tolerance, planned
+from .rotations import random_quaternions, random_rigid
+
+_ROUNDING = Tolerance(1e-12, "float64 rounding of the same blend computed independently")
+_TAUS = (0.0, 0.25, 0.5, 1.0)
+
+
+def _oracle(name, function, requires, value=1e-12, reason="float64 rounding; independent implementation"):
+    return Oracle(name, function, Tolerance(value, reason), requires=requires)
+
+
+def _pairs(n: int, seed: int, unit_keys, near) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """Named key pairs at the limits (identical, antipodal, ``near(a)``) and random pairs (both hemispheres)."""
+    rng = np.random.default_rng(seed)
+    a = unit_keys(rng)
+    out = [("identical keys", a, a.copy()), ("antipodal keys (the same rotation)", a, -a),
+           ("keys 2e-9 apart", a, near(a))]
+    out += [(f"random pair #{i}", unit_keys(rng), unit_keys(rng)) for i in range(n)]
+    return out
+
+
+def _rotation_key(rng):
+    return random_quaternions(rng, 1, True)[0]
+
+
+def _near_rotation(r):
+    return quaternion.multiply(r, quaternion.quaternion_from_axis_angle([1.0, 2, 3], 2e-9))
+
+
+def _near_rigid(s):
+    step = dualquat.dualquat_from_rotation_translation(quaternion.quaternion_from_axis_angle([1.0, 2, 3], 2e-9),
+                                                       [1e-9, 0, 0])
+    return dualquat.multiply(s, step)
+
+
+def _slerp_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = []
+    for name, r1, r2 in _pairs(n, seed, _rotation_key, _near_rotation):
+        for tau in _TAUS:
+            out.append(Case(f"{name}, τ = {tau}", {"r1": r1, "r2": r2, "tau": tau}))
+    r1, r2 = _pairs(1, seed + 1, _rotation_key, _near_rotation)[-1][1:]
+    out.append(Case("random pair at 7 values of τ", {"r1": r1, "r2": r2, "tau": np.linspace(0, 1, 7)}))
+    return out
+
+
+def _naive_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Single τ (scipy's geometric_slerp is called per case); no antipodal axes (undefined, tested apart)."""
+    return [c for c in _slerp_cases(n, seed) if np.ndim(c.inputs["tau"]) == 0 and "antipodal" not in c.name]
+
+
+def _rigid_key(rng):
+    return random_rigid(rng)
+
+
+def _dq_pair_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = []
+    for name, s1, s2 in _pairs(n, seed, _rigid_key, _near_rigid):
+        for tau in _TAUS:
+            out.append(Case(f"{name}, τ = {tau}", {"sigma1": s1, "sigma2": s2, "tau": tau}))
+    return out
+
+
+def _weights(rng, shape):
+    w = rng.random(shape) ** 2
+    return w / w.sum(axis=-1, keepdims=True)
+
+
+def _qlb_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = [Case("one key with weight 1", {"weights": np.array([1.0, 0.0]),
+                                          "rotations": random_quaternions(rng, 2, True)})]
+    out += [Case(f"{k} random keys #{i}", {"weights": _weights(rng, k), "rotations": random_quaternions(rng, k, True)})
+            for i in range(n) for k in (2 + i % 4,)]
+    return out
+
+
+def _matrix_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(n + 1):
+        k = 2 + i % 3
+        T = dualquat.matrix_from_dualquat(random_rigid(rng, k))
+        out.append(Case(f"{k} rigid keys #{i}", {"weights": _weights(rng, k), "matrices": T}))
+    return out
+
+
+def _skinning_cases(dual: bool):
+    def cases(n: int = 20, seed: int = 0) -> list[Case]:
+        rng = np.random.default_rng(seed)
+        out = []
+        for i in range(max(1, n // 4)):
+            bones = 2 + i % 3
+            sigmas = random_rigid(rng, bones)
+            inputs = {"vertices": rng.normal(size=(25, 3)), "weights": _weights(rng, (25, bones))}
+            inputs["sigmas" if dual else "transforms"] = sigmas if dual else dualquat.matrix_from_dualquat(sigmas)
+            out.append(Case(f"25 vertices, {bones} bones #{i}", inputs))
+        return out
+
+    return cases
+
+
+_SCIPY, _PT3D, _NPQ = ("scipy.spatial.transform",), ("pytransform3d.transformations",), ("quaternion",)
 
 DERIVATIONS = (
-    planned("def-3.1.1", "Definition 3.1.1", "Rigid-body transformation", "planned: the ICP issue (rigid transform type)"),
-    planned("sec-3.5.1-matrix-blending", "§3.5.1", "Homogeneous matrix blending", _ISSUE),
-    planned("sec-3.5.2-naive-interpolation", "§3.5.2", "Naive axis–angle interpolation", _ISSUE),
-    planned("sec-3.5.2-slerp", "§3.5.2", "Slerp", _ISSUE),
-    planned("sec-3.5.2-qlb", "§3.5.2", "Quaternion linear blending (QLB)", _ISSUE),
-    planned("sec-3.5.3-sclerp", "§3.5.3", "Screw linear interpolation (ScLERP)", _ISSUE),
-    planned("sec-3.5.3-dlb", "§3.5.3", "Dual quaternion linear blending (DLB)", _ISSUE),
+    planned("def-3.1.1", "Definition 3.1.1", "Rigid-body transformation",
+            "planned: the ICP issue (rigid transform type)"),
+    Derivation(
+        "sec-3.5.1-matrix-blending", "§3.5.1", "Homogeneous matrix blending Σ wᵢTᵢ", "implemented",
+        reference=blending.matrix_blend,
+        functions=("fgraphics.blending.matrix_blend", "fgraphics.blending.rigidity_defect"),
+        cases=_matrix_cases, tolerance=_ROUNDING,
+        oracles=(_oracle("sympy", bo.matrix_blend_sympy, ("sympy",), 1e-14, "exact rational arithmetic"),),
+    ),
+    Derivation(
+        "sec-3.5.1-linear-blend-skinning", "§3.5.1", "Linear blend skinning", "implemented",
+        reference=blending.linear_blend_skinning, cases=_skinning_cases(False), tolerance=_ROUNDING,
+        oracles=(_oracle("libigl", bo.lbs_libigl, ("igl",)),),
+    ),
+    Derivation(
+        "sec-3.5.2-naive-interpolation", "§3.5.2", "Naive axis–angle interpolation", "implemented",
+        reference=blending.naive_interpolation, cases=_naive_cases,
+        tolerance=Tolerance(1e-9, "the axis of a key 2e-9 from another is conditioned like 1/θ"),
+        oracles=(_oracle("scipy", bo.naive_scipy, ("scipy.spatial",), 1e-9,
+                         "geometric_slerp on S²; axes of nearly equal keys are ill-conditioned"),),
+    ),
+    Derivation(
+        "sec-3.5.2-slerp", "§3.5.2", "Slerp (sin form and power form, shortest path)", "implemented",
+        reference=blending.slerp, functions=("fgraphics.blending.slerp", "fgraphics.blending.slerp_power"),
+        cases=_slerp_cases, tolerance=_ROUNDING,
+        oracles=(_oracle("scipy", bo.slerp_scipy, _SCIPY),
+                 _oracle("pytransform3d", bo.slerp_pytransform3d, ("pytransform3d.rotations",)),
+                 _oracle("numpy-quaternion", bo.slerp_numpy_quaternion, _NPQ)),
+    ),
+    Derivation(
+        "sec-3.5.2-qlb", "§3.5.2", "Quaternion linear blending (normalised)", "implemented",
+        reference=blending.qlb, cases=_qlb_cases, tolerance=_ROUNDING,
+        oracles=(_oracle("numpy-quaternion", bo.qlb_numpy_quaternion, _NPQ),),
+    ),
+    Derivation(
+        "sec-3.5.3-sclerp", "§3.5.3", "Screw linear interpolation (ScLERP)", "implemented",
+        reference=blending.sclerp, cases=_dq_pair_cases,
+        tolerance=Tolerance(1e-9, "through the screw parameters; cot(θ/2) near θ = 0"),
+        oracles=(_oracle("pytransform3d", bo.sclerp_pytransform3d, _PT3D, 1e-9,
+                         "pytransform3d goes through (q, s, h, θ): rounding grows as θ → 0"),),
+    ),
+    Derivation(
+        "sec-3.5.3-dlb", "§3.5.3", "Dual quaternion linear blending (dual-number norm)", "implemented",
+        reference=blending.dlb, functions=("fgraphics.blending.dlb", "fgraphics.blending.dlb_n"),
+        cases=_dq_pair_cases, tolerance=_ROUNDING,
+        oracles=(_oracle("pytransform3d", bo.dlb_pytransform3d, _PT3D),),
+    ),
+    Derivation(
+        "sec-3.5.3-dual-quaternion-skinning", "§3.5.3", "Dual quaternion skinning", "implemented",
+        reference=blending.dual_quaternion_skinning, cases=_skinning_cases(True), tolerance=_ROUNDING,
+        oracles=(_oracle("pytransform3d", bo.dqs_pytransform3d, _PT3D),),
+    ),
 )

@@ -1,0 +1,284 @@
+"""Blending rigid transformations and skinning (§3.5): matrices, naive, slerp, QLB, ScLERP, DLB, LBS and DQS.
+
+Quaternions are scalar-first ``(..., 4)``, dual quaternions ``(..., 8)`` (real part first), homogeneous matrices
+``(..., 4, 4)`` acting on column vectors — as in :mod:`fgraphics.quaternion` and :mod:`fgraphics.dualquat`.
+
+Conventions
+-----------
+* τ ∈ [0, 1] (``ValueError`` outside, unless ``extrapolate=True``); τ = 0 gives the first key.
+* **Shortest path** (the notes' sgn rule, §3.5.2): before interpolating, the second key is replaced by its
+  antipode when r₁·r₂ < 0 (for dual quaternions: when the real parts have a negative 4-D dot product). Pass
+  ``shortest=False`` to interpolate the keys exactly as given and see the antipodality artefact.
+* **n-way blends** (QLB, DLB) align every key to the hemisphere of a **pivot** before summing: the key of largest
+  weight by default (``pivot="heaviest"``), or the index given. The rule changes the answer when keys lie on both
+  sides; Kavan et al. (2008) use the same choice.
+* Weights are validated: finite, ≥ 0, summing to 1 within 1e-9 (``ValueError`` otherwise).
+
+References
+----------
+Shoemake, K. (1985), doi:10.1145/325165.325242. Kavan, L. et al. (2008), doi:10.1145/1409625.1409627.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _validate as v
+from . import dualquat as dq
+from . import quaternion as quat
+from ._linalg import dot
+
+__all__ = [
+    "matrix_blend",
+    "rigidity_defect",
+    "naive_interpolation",
+    "slerp",
+    "slerp_power",
+    "qlb",
+    "sclerp",
+    "dlb",
+    "dlb_n",
+    "linear_blend_skinning",
+    "dual_quaternion_skinning",
+]
+
+WEIGHT_ATOL = 1e-9
+
+
+def _tau(tau, extrapolate: bool) -> np.ndarray:
+    tau = v.finite_array(tau, "tau")
+    if not extrapolate and np.any((tau < 0) | (tau > 1)):
+        raise ValueError(f"tau: expected values in [0, 1] (or extrapolate=True), got [{tau.min()}, {tau.max()}]")
+    return tau
+
+
+def _weights(w, n_keys: int | None = None) -> np.ndarray:
+    """(..., n) convex weights: finite, non-negative, summing to one."""
+    w = v.vectors(w, "weights", None)
+    if n_keys is not None and w.shape[-1] != n_keys:
+        raise ValueError(f"weights: expected {n_keys} weights per row (one per key), got {w.shape[-1]}")
+    v.nonzero_where(np.all(w >= 0, axis=-1), "weights: expected non-negative weights")
+    v.nonzero_where(np.abs(w.sum(axis=-1) - 1) <= WEIGHT_ATOL, "weights: expected weights summing to 1")
+    return w
+
+
+def matrix_blend(weights, matrices) -> np.ndarray:
+    """T = Σ wᵢ Tᵢ for homogeneous 4 × 4 matrices (the blend need not be rigid: see :func:`rigidity_defect`).
+
+    Notes: §3.5 and §3.5.1 (homogeneous matrices; coordinate invariant, not shortest-path, candy-wrapper).
+
+    Parameters
+    ----------
+    weights : (..., n) convex weights.
+    matrices : (n, 4, 4) key transformations.
+    """
+    T = v.finite_array(matrices, "matrices")
+    if T.ndim != 3 or T.shape[1:] != (4, 4):
+        raise ValueError(f"matrices: expected shape (n, 4, 4), got shape {T.shape}")
+    w = _weights(weights, T.shape[0])
+    return np.einsum("...i,ijk->...jk", w, T)
+
+
+def rigidity_defect(T) -> tuple[np.ndarray, np.ndarray]:
+    """How far a 4 × 4 (or 3 × 3) blend is from rigid: the polar decomposition A = U P of its linear part gives
+    the stretch P; returns (‖P − I‖₂, det P) — (0, 1) exactly for a rotation.
+
+    Notes: §3.5.1 (the blended matrix "may contain scale / shear factors").
+    """
+    T = v.finite_array(T, "T")
+    if T.ndim < 2 or T.shape[-2:] not in ((4, 4), (3, 3)):
+        raise ValueError(f"T: expected shape (..., 4, 4) or (..., 3, 3), got shape {T.shape}")
+    A = T[..., :3, :3]
+    # P = (AᵀA)^½ via the symmetric eigen-decomposition (the polar factor of A)
+    evals, evecs = np.linalg.eigh(np.swapaxes(A, -1, -2) @ A)
+    s = np.sqrt(np.clip(evals, 0, None))
+    stretch = np.abs(s - 1).max(axis=-1)
+    return stretch, np.prod(s, axis=-1)
+
+
+def _align(q: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """±q, whichever has a non-negative 4-D dot product with ``reference`` (the shortest-path sign)."""
+    return np.where((dot(q, reference) < 0)[..., None], -q, q)
+
+
+def naive_interpolation(r1, r2, tau, *, extrapolate: bool = False) -> np.ndarray:
+    """r(τ) = cos(θ(τ)/2) + û(τ) sin(θ(τ)/2) with θ(τ) = (1 − τ)θ₁ + τθ₂ and û(τ) the slerp of the axes on S².
+
+    Notes: §3.5.2 ("naive interpolation"; the axes move on the sphere S² of directions — the notes say S³).
+
+    Conventions: each key's (û, θ) is its q0 ≥ 0 axis–angle (θ ∈ [0, π]); an identity key (no axis) takes the
+    other key's axis. Two identity keys give the identity.
+    """
+    tau = _tau(tau, extrapolate)[..., None]
+    (u1, t1), (u2, t2) = (quat.axis_angle_from_quaternion(r, undefined="nan") for r in (r1, r2))
+    u1 = np.where(np.isnan(u1), u2, u1)
+    u2 = np.where(np.isnan(u2), u1, u2)
+    v.nonzero_where(~(dot(u1, u2) <= -1 + 1e-12), "the rotation axes are opposite: their slerp on S² is not unique")
+    both_identity = np.isnan(u1[..., 0])
+    u1 = np.where(both_identity[..., None], np.array([1.0, 0, 0]), u1)
+    u2 = np.where(both_identity[..., None], np.array([1.0, 0, 0]), u2)
+    u = _slerp_unit(u1, u2, tau)
+    theta = (1 - tau[..., 0]) * t1 + tau[..., 0] * t2
+    return quat._join(np.cos(0.5 * theta)[..., None], np.sin(0.5 * theta)[..., None] * u)
+
+
+def _slerp_unit(a: np.ndarray, b: np.ndarray, tau: np.ndarray) -> np.ndarray:
+    """sin((1 − τ)φ)/sin φ a + sin(τφ)/sin φ b for unit vectors of any length, φ = angle(a, b) by atan2; the
+    limit φ → 0 (weights 1 − τ, τ) by the series of sin(xφ)/sin φ; antipodal a = −b is refused by the callers."""
+    c = np.clip(dot(a, b), -1.0, 1.0)
+    s = np.linalg.norm(a - c[..., None] * b, axis=-1)  # |sin φ|, accurate for small φ
+    phi = np.arctan2(s, c)[..., None]
+    small = phi < 1e-6
+    # sin(xφ)/sin φ = x(1 + (1 − x²)φ²/6 + O(φ⁴)) below φ = 1e-6, where φ⁴ < 1e-24
+    with np.errstate(divide="ignore", invalid="ignore"):
+        wa = np.where(small, (1 - tau) * (1 + (1 - (1 - tau) ** 2) * phi**2 / 6), np.sin((1 - tau) * phi) / np.sin(phi))
+        wb = np.where(small, tau * (1 + (1 - tau**2) * phi**2 / 6), np.sin(tau * phi) / np.sin(phi))
+    out = wa * a + wb * b
+    return out / np.linalg.norm(out, axis=-1, keepdims=True)  # unit up to rounding; renormalised against drift
+
+
+def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
+    """Slerp(τ; r₁, r₂) = sin((1 − τ)φ)/sin φ r₁ + sin(τφ)/sin φ r₂, cos φ = r₁·r₂ (the sin form).
+
+    Notes: §3.5.2 (spherical linear interpolation on the unit 3-sphere, shortest path by the sign of r₂).
+
+    Conventions
+    -----------
+    Identical keys (φ = 0) give r₁ (the series limit, no 0/0). Antipodal keys r₂ = −r₁ are the same rotation and
+    give r₁ with ``shortest=True``; with ``shortest=False`` the great circle between them is not unique:
+    ``ValueError``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> r = slerp([1.0, 0, 0, 0], [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)], 0.5)  # half of 90° about z
+    >>> np.round(r, 12).tolist()
+    [0.923879532511, 0.0, 0.0, 0.382683432365]
+    """
+    r1 = quat._unit(r1, "r1")
+    r2 = quat._unit(r2, "r2")
+    tau = _tau(tau, extrapolate)[..., None]
+    if shortest:
+        r2 = _align(r2, r1)
+    else:
+        v.nonzero_where(dot(r1, r2) > -1 + 1e-15, "r2: antipodal to r1: the slerp path is not unique")
+    return _slerp_unit(r1, r2, tau)
+
+
+def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
+    """Slerp(τ; r₁, r₂) = r₁ (r₁⁻¹ r₂)^τ (the power form; equal to :func:`slerp`).
+
+    Notes: §3.5.2 ("Slerp may be written as r₁(r₁⁻¹r₂)^τ = (r₂r₁⁻¹)^τ r₁").
+    """
+    r1 = quat._unit(r1, "r1")
+    r2 = quat._unit(r2, "r2")
+    tau = _tau(tau, extrapolate)
+    if shortest:
+        r2 = _align(r2, r1)
+    relative = quat.multiply(quat.conjugate(r1), r2)
+    if not shortest:
+        v.nonzero_where(relative[..., 0] > -1 + 1e-15, "r2: antipodal to r1: the slerp path is not unique")
+    return quat.multiply(r1, quat.power(relative, tau))
+
+
+def _pivot_index(w: np.ndarray, pivot) -> np.ndarray:
+    if pivot == "heaviest":
+        return np.argmax(w, axis=-1)
+    if isinstance(pivot, (int, np.integer)) and 0 <= pivot < w.shape[-1]:
+        return np.full(w.shape[:-1], int(pivot))
+    raise ValueError(f"pivot: expected 'heaviest' or a key index in [0, {w.shape[-1]}), got {pivot!r}")
+
+
+def qlb(weights, rotations, *, pivot="heaviest") -> np.ndarray:
+    """QLB(w; r₁, …, rₙ) = Σ wᵢ rᵢ / ‖Σ wᵢ rᵢ‖, every rᵢ first aligned to the pivot's hemisphere.
+
+    Notes: §3.5.2 (QLB). The notes omit the normalisation; without it L_q scales vectors by |Σ wᵢrᵢ|²
+    (``docs/errata.md``). ``ValueError`` where the sum vanishes.
+    """
+    R = quat._unit(rotations, "rotations")
+    if R.ndim != 2:
+        raise ValueError(f"rotations: expected shape (n, 4), got shape {R.shape}")
+    w = _weights(weights, R.shape[0])
+    ref = R[_pivot_index(w, pivot)]
+    aligned = _align(R, ref[..., None, :])  # (..., n, 4)
+    s = np.einsum("...i,...ij->...j", w, aligned)
+    n = np.linalg.norm(s, axis=-1)
+    v.nonzero_where(n > 1e-12, "the weighted quaternion sum vanishes: QLB is undefined")
+    return s / n[..., None]
+
+
+def sclerp(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
+    """ScLERP(τ; σ₁, σ₂) = σ₁ (σ₁⁻¹ σ₂)^τ: the screw motion from σ₁ to σ₂ at constant speed.
+
+    Notes: §3.5.3. With ``shortest`` σ₂ is replaced by −σ₂ when their real parts point apart.
+    """
+    s1 = dq._unit(sigma1, "sigma1")
+    s2 = dq._unit(sigma2, "sigma2")
+    tau = _tau(tau, extrapolate)
+    if shortest:
+        s2 = np.where((dot(s1[..., :4], s2[..., :4]) < 0)[..., None], -s2, s2)
+    relative = dq.multiply(dq.quaternion_conjugate(s1), s2)  # σ₁⁻¹ = σ₁* for a unit σ₁
+    return dq.multiply(s1, dq.power(relative, tau))
+
+
+def dlb(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
+    """DLB(τ; σ₁, σ₂) = ((1 − τ)σ₁ + τσ₂) / ‖(1 − τ)σ₁ + τσ₂‖ with the dual-number norm √(σσ*).
+
+    Notes: §3.5.3. The notes write |·|; only the dual-number norm makes the result a unit dual quaternion
+    (``docs/errata.md``).
+    """
+    s1 = dq._unit(sigma1, "sigma1")
+    s2 = dq._unit(sigma2, "sigma2")
+    tau = _tau(tau, extrapolate)[..., None]
+    if shortest:
+        s2 = np.where((dot(s1[..., :4], s2[..., :4]) < 0)[..., None], -s2, s2)
+    return _normalized((1 - tau) * s1 + tau * s2)
+
+
+def _normalized(s: np.ndarray) -> np.ndarray:
+    n = np.linalg.norm(s[..., :4], axis=-1)
+    v.nonzero_where(n > 1e-12, "the blended dual quaternion has a vanishing real part: DLB is undefined")
+    return dq.normalize(s)
+
+
+def dlb_n(weights, sigmas, *, pivot="heaviest") -> np.ndarray:
+    """n-way DLB(w; σ₁, …, σₙ) = Σ wᵢσᵢ / ‖Σ wᵢσᵢ‖ (dual-number norm), keys aligned to the pivot's hemisphere.
+
+    Notes: §3.5.3 (DLB for n transformations, as in dual quaternion skinning).
+    """
+    S = dq._unit(sigmas, "sigmas")
+    if S.ndim != 2:
+        raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
+    w = _weights(weights, S.shape[0])
+    ref = S[_pivot_index(w, pivot)]
+    flip = dot(S[..., :4], ref[..., None, :4]) < 0  # (..., n)
+    aligned = np.where(flip[..., None], -S, S)
+    return _normalized(np.einsum("...i,...ij->...j", w, aligned))
+
+
+def linear_blend_skinning(vertices, weights, transforms) -> np.ndarray:
+    """LBS: x' = (Σⱼ wᵢⱼ Tⱼ) xᵢ for each vertex i with its bone weights.
+
+    Notes: §3.5 (T = Σ wᵢ Tᵢ applied to p ∈ M) and §3.5.1.
+
+    Parameters
+    ----------
+    vertices : (m, 3). weights : (m, n) convex per vertex. transforms : (n, 4, 4) bone (skinning) transforms.
+    """
+    x = v.vectors(vertices, "vertices", 3)
+    T = matrix_blend(weights, transforms)
+    if T.shape[:-2] != x.shape[:-1]:
+        raise ValueError(f"weights: expected one row per vertex ({x.shape[:-1]}), got {T.shape[:-2]}")
+    return np.einsum("...ij,...j->...i", T[..., :3, :3], x) + T[..., :3, 3]
+
+
+def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest") -> np.ndarray:
+    """DQS: x' = L_σᵢ(xᵢ) with σᵢ = DLB(wᵢ; σ₁, …, σₙ) per vertex.
+
+    Notes: §3.5.3 (DLB used for skinning). One bone with weight 1 equals LBS with that bone.
+    """
+    x = v.vectors(vertices, "vertices", 3)
+    s = dlb_n(weights, sigmas, pivot=pivot)
+    if s.shape[:-1] != x.shape[:-1]:
+        raise ValueError(f"weights: expected one row per vertex ({x.shape[:-1]}), got {s.shape[:-1]}")
+    return dq.transform(s, x)
