@@ -145,3 +145,43 @@ def test_erratum_unit_dual_quaternion_is_a_product_condition():
     s = dualquat.dualquat_from_rotation_translation([np.cos(0.3), np.sin(0.3), 0.0, 0.0], [1.0, 2.0, 3.0])
     assert_allclose(dualquat.multiply(s, dualquat.quaternion_conjugate(s)), np.eye(8)[0], atol=1e-15)
     assert np.abs(np.cross(s[1:4], -s[1:4])).max() == 0  # p × p* vanishes for every σ: no test at all
+
+
+@pytest.mark.notes("sec-3.5.2-qlb")
+def test_erratum_qlb_needs_normalising():
+    # notes: QLB(w, r) = Σ wᵢrᵢ. Unnormalised, L_q scales vectors by |Σ wᵢrᵢ|² (here cos²(π/8) ≈ 0.85)
+    from fgraphics import blending, quaternion as Q
+
+    keys = np.stack([[1.0, 0, 0, 0], Q.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 2)])
+    w = np.array([0.5, 0.5])
+    raw = w @ keys
+    vec = np.array([1.0, 0, 0])
+    scaled = Q.rotate(raw, vec, normalize=True) * Q.norm(raw) ** 2  # q v q* for the raw, non-unit q
+    assert_allclose(Q.multiply(Q.multiply(raw, Q.pure(vec)), Q.conjugate(raw))[1:], scaled, atol=1e-15)
+    assert np.linalg.norm(scaled) == pytest.approx(np.cos(np.pi / 8) ** 2)
+    assert np.linalg.norm(Q.rotate(blending.qlb(w, keys), vec)) == pytest.approx(1.0)
+
+
+@pytest.mark.notes("sec-3.5.3-dlb")
+def test_erratum_dlb_needs_the_dual_number_norm():
+    # notes: DLB divides by |(1 − τ)σ₁ + τσ₂|. Dividing by the real part's norm leaves p·q ≠ 0: not a unit dual
+    # quaternion, so L_σ is not rigid; the dual-number norm √(σσ*) gives σσ* = 1.
+    from fgraphics import blending, dualquat, quaternion as Q
+
+    s1 = dualquat.dualquat_from_rotation_translation([1.0, 0, 0, 0], [0.0, 0, 0])
+    s2 = dualquat.dualquat_from_rotation_translation(Q.quaternion_from_axis_angle([0, 0, 1.0], 2.0), [3.0, 0, 1.5])
+    blend = 0.5 * s1 + 0.5 * s2
+    by_real_norm = blend / np.linalg.norm(blend[:4])
+    assert abs(by_real_norm[:4] @ by_real_norm[4:]) > 0.1
+    assert not dualquat.is_unit(by_real_norm)
+    assert dualquat.is_unit(blending.dlb(s1, s2, 0.5))
+
+
+@pytest.mark.notes("sec-3.5.2-naive-interpolation")
+def test_erratum_naive_axis_identity_precedence():
+    # notes: û₁ × n̂ = cos φ û₁ − û₂ / sin φ. It is (cos φ û₁ − û₂)/sin φ, with n̂ = û₁ × û₂/‖û₁ × û₂‖
+    u1, u2 = np.array([1.0, 0, 0]), np.array([np.cos(1.0), np.sin(1.0), 0])
+    phi = 1.0
+    n = np.cross(u1, u2) / np.linalg.norm(np.cross(u1, u2))
+    assert np.abs(np.cross(u1, n) - (np.cos(phi) * u1 - u2 / np.sin(phi))).max() > 0.1
+    assert_allclose(np.cross(u1, n), (np.cos(phi) * u1 - u2) / np.sin(phi), atol=1e-15)
