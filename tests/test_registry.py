@@ -50,7 +50,7 @@ def test_implemented_items_cite_the_notes(d):
         assert d.notes.split()[-1] in doc or d.notes.startswith("§"), f"{name} does not cite {d.notes}"
 
 
-@pytest.mark.parametrize("module_name", ["curves", "quaternion", "dual", "dualquat", "interop", "blending"])
+@pytest.mark.parametrize("module_name", ["curves", "quaternion", "dual", "dualquat", "interop", "blending", "splines"])
 def test_every_public_function_is_registered(module_name):
     module = importlib.import_module(f"fgraphics.{module_name}")
     registered = {n for d in ITEMS for n in d.function_names}
