@@ -176,3 +176,33 @@ def test_fast_exp_log_agree_including_near_the_identity(m, seed, tiny):
     assert_allclose(fast_q.log(q, precision="float32"), Q.log(q), atol=1e-5 * (1 + np.abs(Q.log(q)).max()))
     with pytest.raises(ValueError, match="negative real"):
         fast_q.log([-3.0, 0, 0, 0])
+
+
+# ------------------------------------------------------------------------------------------------ blending
+
+from fgraphics import blending as BL  # noqa: E402
+from fgraphics.fast import blending as fast_bl  # noqa: E402
+
+
+@needs_backend
+@settings(max_examples=15)
+@given(st.integers(1, 200), st.integers(1, 6), st.integers(0, 2**32 - 1))
+def test_fast_blending_agrees_with_the_reference(m, bones, seed):
+    rng = np.random.default_rng(seed)
+    r1, r2 = (Q.normalize(rng.normal(size=(m, 4))) for _ in range(2))
+    r2[0] = r1[0]  # identical keys: the series branch
+    tau = rng.random(m)
+    assert_allclose(fast_bl.slerp(r1, r2, tau), BL.slerp(r1, r2, tau), atol=1e-13)
+    S = DQ.dualquat_from_rotation_translation(Q.normalize(rng.normal(size=(bones, 4))), rng.normal(size=(bones, 3)))
+    W = rng.random((m, bones))
+    W /= W.sum(axis=1, keepdims=True)
+    V = rng.normal(size=(m, 3))
+    assert_allclose(fast_bl.dual_quaternion_skinning(V, W, S), BL.dual_quaternion_skinning(V, W, S), atol=1e-12)
+
+
+@needs_backend
+def test_fast_blending_raises_the_reference_errors():
+    with pytest.raises(ValueError, match="summing to 1"):
+        fast_bl.dual_quaternion_skinning(np.zeros((2, 3)), np.ones((2, 2)), np.tile(np.eye(8)[0], (2, 1)))
+    with pytest.raises(ValueError, match=r"tau: expected values in \[0, 1\]"):
+        fast_bl.slerp([1.0, 0, 0, 0], [1.0, 0, 0, 0], 2.0)

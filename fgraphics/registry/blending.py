@@ -5,11 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 from .. import blending, dualquat, quaternion
+from ..fast import blending as fast_blending
 from ..oracles import blending_oracles as bo
 from .core import Case, Derivation, Oracle, Tolerance, planned
 from .rotations import random_quaternions, random_rigid
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of the same blend computed independently")
+_FAST = Tolerance(1e-12, "drjit float64 kernels of the same formulas: rounding only")
 _TAUS = (0.0, 0.25, 0.5, 1.0)
 
 
@@ -134,7 +136,7 @@ DERIVATIONS = (
     Derivation(
         "sec-3.5.2-slerp", "§3.5.2", "Slerp (sin form and power form, shortest path)", "implemented",
         reference=blending.slerp, functions=("fgraphics.blending.slerp", "fgraphics.blending.slerp_power"),
-        cases=_slerp_cases, tolerance=_ROUNDING,
+        cases=_slerp_cases, tolerance=_ROUNDING, fast=fast_blending.slerp, fast_tolerance=_FAST,
         oracles=(_oracle("scipy", bo.slerp_scipy, _SCIPY),
                  _oracle("pytransform3d", bo.slerp_pytransform3d, ("pytransform3d.rotations",)),
                  _oracle("numpy-quaternion", bo.slerp_numpy_quaternion, _NPQ)),
@@ -160,6 +162,7 @@ DERIVATIONS = (
     Derivation(
         "sec-3.5.3-dual-quaternion-skinning", "§3.5.3", "Dual quaternion skinning", "implemented",
         reference=blending.dual_quaternion_skinning, cases=_skinning_cases(True), tolerance=_ROUNDING,
+        fast=fast_blending.dual_quaternion_skinning, fast_tolerance=_FAST,
         oracles=(_oracle("pytransform3d", bo.dqs_pytransform3d, _PT3D),),
     ),
 )

@@ -1,0 +1,87 @@
+"""drjit fast paths of :mod:`fgraphics.blending`: slerp of batches of pairs and dual quaternion skinning.
+
+Validation is the reference's (unit keys, τ range, convex weights) before the kernels run; the kernels evaluate
+the reference's formulas: slerp's sin form with the same series below φ = 1e-6, and DQS as the pivot-aligned
+weighted sum, the dual-number normalisation and L_σ(v) = L_r(v) + t.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import blending as reference
+from .. import dualquat
+from .. import quaternion as quat
+from . import Batch, falls_back_to
+
+__all__ = ["slerp", "dual_quaternion_skinning"]
+
+
+@falls_back_to(reference.slerp)
+def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False, precision: str = "float64"):
+    """Fast :func:`fgraphics.blending.slerp` (Notes: §3.5.2)."""
+    import drjit as dr
+
+    r1 = quat._unit(r1, "r1")
+    r2 = quat._unit(r2, "r2")
+    tau = reference._tau(tau, extrapolate)
+    if not shortest:  # the antipodal refusal is the reference's
+        return reference.slerp(r1, r2, tau, shortest=False, extrapolate=extrapolate)
+    batch = Batch(precision, r1, r2, tau[..., None])
+    a = batch.columns(r1, "r1", 4)
+    b = batch.columns(r2, "r2", 4)
+    (t,) = batch.columns(tau[..., None], "tau", 1)
+    c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+    sign = dr.select(c < 0, -1.0, 1.0)
+    b = [sign * x for x in b]
+    c = dr.minimum(dr.abs(c), 1.0)
+    d = [x - c * y for x, y in zip(a, b)]
+    s = dr.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + d[3] * d[3])
+    phi = dr.atan2(s, c)
+    small = phi < 1e-6
+    wa = dr.select(small, (1 - t) * (1 + (1 - (1 - t) * (1 - t)) * phi * phi / 6), dr.sin((1 - t) * phi) / dr.sin(phi))
+    wb = dr.select(small, t * (1 + (1 - t * t) * phi * phi / 6), dr.sin(t * phi) / dr.sin(phi))
+    out = [wa * x + wb * y for x, y in zip(a, b)]
+    n = dr.sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3])
+    return batch.result([x / n for x in out])
+
+
+@falls_back_to(reference.dual_quaternion_skinning)
+def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", precision: str = "float64"):
+    """Fast :func:`fgraphics.blending.dual_quaternion_skinning` (Notes: §3.5.3)."""
+    import drjit as dr
+
+    x = reference.v.vectors(vertices, "vertices", 3)
+    S = dualquat._unit(sigmas, "sigmas")
+    if S.ndim != 2:
+        raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
+    w = reference._weights(weights, S.shape[0])
+    if w.shape[:-1] != x.shape[:-1]:
+        raise ValueError(f"weights: expected one row per vertex ({x.shape[:-1]}), got {w.shape[:-1]}")
+    pivots = S[reference._pivot_index(w, pivot)]  # (m, 8), numpy: a gather of n ≤ a few dozen rows
+    batch = Batch(precision, x, w, pivots)
+    px = batch.columns(x, "vertices", 3)
+    wc = batch.columns(w, "weights", w.shape[-1])
+    pv = batch.columns(pivots, "pivots", 8)
+    acc = [dr.zeros(batch.Float, batch.n) for _ in range(8)]
+    for j, s in enumerate(S):
+        side = sum(float(s[k]) * pv[k] for k in range(4))
+        coeff = dr.select(side < 0, -wc[j], wc[j])
+        acc = [acc[k] + coeff * float(s[k]) for k in range(8)]
+    p, q = acc[:4], acc[4:]
+    a = dr.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3])
+    b = (p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]) / a
+    ok = a > 1e-12
+    r = [pk / a for pk in p]
+    d = [qk / a - b * pk / (a * a) for qk, pk in zip(q, p)]
+    w0, r1, r2, r3 = r
+    d0, d1, d2, d3 = d
+    # t = 2 d r* (vector part), then v + r0 u + r × u with u = 2 r × v, plus t
+    tx = 2 * (-d0 * r1 + w0 * d1 - (d2 * r3 - d3 * r2))
+    ty = 2 * (-d0 * r2 + w0 * d2 - (d3 * r1 - d1 * r3))
+    tz = 2 * (-d0 * r3 + w0 * d3 - (d1 * r2 - d2 * r1))
+    vx, vy, vz = px
+    ux, uy, uz = 2 * (r2 * vz - r3 * vy), 2 * (r3 * vx - r1 * vz), 2 * (r1 * vy - r2 * vx)
+    out = batch.result([vx + w0 * ux + (r2 * uz - r3 * uy) + tx, vy + w0 * uy + (r3 * ux - r1 * uz) + ty,
+                        vz + w0 * uz + (r1 * uy - r2 * ux) + tz], ok)
+    return reference.dual_quaternion_skinning(x, w, S, pivot=pivot) if out is None else out
