@@ -125,16 +125,18 @@ def naive_interpolation(r1, r2, tau, *, extrapolate: bool = False) -> np.ndarray
 def _slerp_unit(a: np.ndarray, b: np.ndarray, tau: np.ndarray) -> np.ndarray:
     """sin((1 − τ)φ)/sin φ a + sin(τφ)/sin φ b for unit vectors of any length, φ = angle(a, b) by atan2; the
     limit φ → 0 (weights 1 − τ, τ) by the series of sin(xφ)/sin φ; antipodal a = −b is refused by the callers."""
-    c = np.clip(dot(a, b), -1.0, 1.0)
-    s = np.linalg.norm(a - c[..., None] * b, axis=-1)  # |sin φ|, accurate for small φ
-    phi = np.arctan2(s, c)[..., None]
+    c = np.clip(dot(a, b), -1.0, 1.0)[..., None]
+    perp = a - c * b
+    sin_phi = np.sqrt(dot(perp, perp))[..., None]  # ‖a − (a·b)b‖ = sin φ, accurate for small φ
+    phi = np.arctan2(sin_phi, c)
     small = phi < 1e-6
     # sin(xφ)/sin φ = x(1 + (1 − x²)φ²/6 + O(φ⁴)) below φ = 1e-6, where φ⁴ < 1e-24
     with np.errstate(divide="ignore", invalid="ignore"):
-        wa = np.where(small, (1 - tau) * (1 + (1 - (1 - tau) ** 2) * phi**2 / 6), np.sin((1 - tau) * phi) / np.sin(phi))
-        wb = np.where(small, tau * (1 + (1 - tau**2) * phi**2 / 6), np.sin(tau * phi) / np.sin(phi))
+        wa = np.where(small, (1 - tau) * (1 + (1 - (1 - tau) ** 2) * phi**2 / 6), np.sin((1 - tau) * phi) / sin_phi)
+        wb = np.where(small, tau * (1 + (1 - tau**2) * phi**2 / 6), np.sin(tau * phi) / sin_phi)
     out = wa * a + wb * b
-    return out / np.linalg.norm(out, axis=-1, keepdims=True)  # unit up to rounding; renormalised against drift
+    out /= np.sqrt(dot(out, out))[..., None]  # unit up to rounding; renormalised against drift
+    return out
 
 
 def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
