@@ -206,3 +206,18 @@ def test_fast_blending_raises_the_reference_errors():
         fast_bl.dual_quaternion_skinning(np.zeros((2, 3)), np.ones((2, 2)), np.tile(np.eye(8)[0], (2, 1)))
     with pytest.raises(ValueError, match=r"tau: expected values in \[0, 1\]"):
         fast_bl.slerp([1.0, 0, 0, 0], [1.0, 0, 0, 0], 2.0)
+
+
+@needs_backend
+@settings(max_examples=15)
+@given(st.integers(1, 100), st.integers(0, 2**32 - 1), st.floats(1e-12, 1e-3))
+def test_fast_dualquat_exp_log_agree_including_near_the_identity(m, seed, tiny):
+    rng = np.random.default_rng(seed)
+    s = DQ.dualquat_from_rotation_translation(Q.normalize(rng.normal(size=(m, 4))), rng.normal(size=(m, 3)))
+    s[0] = DQ.dualquat_from_rotation_translation(Q.quaternion_from_axis_angle([1.0, 2, 3], tiny), [0.5, 0, 1])
+    s = np.where(s[:, :1] < 0, -s, s)
+    assert_allclose(fast_dq.log(s), DQ.log(s), atol=1e-12)
+    g = rng.normal(size=(m, 8))
+    assert_allclose(fast_dq.exp(g), DQ.exp(g), rtol=1e-13, atol=1e-13 * np.abs(DQ.exp(g)).max())
+    with pytest.raises(ValueError, match="negative real"):
+        fast_dq.log(np.r_[-1.0, 0, 0, 0, 0, 0, 0, 0])

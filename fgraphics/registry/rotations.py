@@ -412,6 +412,7 @@ DUAL_DERIVATIONS = (
     Derivation(
         "def-3.4.10", "Definition 3.4.10", "Dual quaternion exponential (the series)", "implemented",
         reference=dualquat.exp, cases=_dq_exp_cases, tolerance=_ROUNDING,
+        fast=fast_dualquat.exp, fast_tolerance=_FAST,
         oracles=(Oracle("scipy", scipy_dualquat.exp,
                         Tolerance(1e-12, "the series summed by scipy.linalg.expm of the 8 × 8 product matrix"),
                         requires=("scipy",)),),
@@ -426,6 +427,7 @@ DUAL_DERIVATIONS = (
     Derivation(
         "sec-3.4.5-logarithm", "§3.4.5", "Dual quaternion logarithm ln σ = (θ̄/2) l", "implemented",
         reference=dualquat.log, cases=_canonical_sigma(_dq_unit_cases()), tolerance=_ROUNDING,
+        fast=fast_dualquat.log, fast_tolerance=_FAST,
         oracles=(Oracle("scipy", scipy_dualquat.log,
                         Tolerance(1e-8, "scipy.linalg.logm of a defective 8 × 8 matrix: ~1e-9 relative"),
                         requires=("scipy",)),),
