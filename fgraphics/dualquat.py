@@ -347,12 +347,13 @@ def exp(sigma) -> np.ndarray:
     dx = 2.0 * dot(pv, qv)
     theta = np.sqrt(x)
     small = theta < 1e-4
-    # C(x) = cos √x, S(x) = sin √x / √x and their derivatives in x, by series where √x < 1e-4
+    # C(x) = cos √x, S(x) = sin √x / √x and their derivatives in x. S' = (C − S)/(2x) cancels as √x → 0 (relative
+    # error ε/x), so it takes its series below √x = 0.1, where the first omitted term x⁴/3991680 is < 3e-15 x⁰.
     with np.errstate(divide="ignore", invalid="ignore"):
         C = np.cos(theta)
         S = np.where(small, 1 - x / 6 + x**2 / 120, np.sin(theta) / theta)
         dC = np.where(small, -0.5 + x / 24, -np.sin(theta) / (2 * theta))
-        dS = np.where(small, -1 / 6 + x / 60, (np.cos(theta) - S) / (2 * x))
+        dS = np.where(theta < 0.1, -1 / 6 + x / 60 - x**2 / 1680 + x**3 / 90720, (np.cos(theta) - S) / (2 * x))
     # e^{v̄} = C(x̄) + v̄ S(x̄), with f(x̄) = f(x) + ε dx f'(x)
     real = _cat(C[..., None], pv * S[..., None])
     dual = _cat((dC * dx)[..., None], qv * S[..., None] + pv * (dS * dx)[..., None])
@@ -380,7 +381,11 @@ def log(sigma, *, normalize: bool = False) -> np.ndarray:
     omega = 2.0 * half[..., 1:]
     theta = np.linalg.norm(omega, axis=-1)
     k = _cot_half_series(theta)
-    c = np.where(theta < 1e-4, 1 / 24 + theta**2 / 1440, (0.5 - 0.25 * k) / np.where(theta > 0, theta, 1.0) ** 2)
+    # c = (½ − ¼θcot(θ/2))/θ² cancels as θ → 0 (relative error ε/θ²): its series below θ = 0.1, where the first
+    # omitted term θ⁸/95800320 is < 1e-16
+    t2 = theta**2
+    c = np.where(theta < 0.1, 1 / 24 + t2 / 1440 + t2**2 / 60480 + t2**3 / 2419200,
+                 (0.5 - 0.25 * k) / np.where(theta > 0, t2, 1.0))
     w = 0.25 * cross(t, omega) + 0.25 * k[..., None] * t + (c * dot(t, omega))[..., None] * omega
     return _join(_cat(np.zeros(theta.shape + (1,)), half[..., 1:]), _cat(np.zeros(theta.shape + (1,)), w))
 

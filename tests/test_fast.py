@@ -78,7 +78,9 @@ def test_fast_frame_agrees_with_the_reference(cs, m):
     ref = curves.frenet_frame(*d, undefined="nan")
     got = fast_curves.frenet_frame(*d, undefined="nan")
     # conditioning as the reference; the kernels differ from numpy only in operation order and FMA
-    good = np.isfinite(ref.tau) & (ref.kappa * ref.speed**2 > 1e-6 * np.linalg.norm(d[1], axis=-1))
+    # τ = (γ' × γ'')·γ'''/‖γ' × γ''‖² loses ε‖γ'''‖/‖γ''⊥‖ relative: compare where that is small
+    scale = np.linalg.norm(d[1], axis=-1) + np.linalg.norm(d[2], axis=-1)
+    good = np.isfinite(ref.tau) & (ref.kappa * ref.speed**2 > 1e-6 * scale)
     for a, b in zip(got, ref):
         assert_allclose(a[good], b[good], rtol=1e-9, atol=1e-9)
         assert np.array_equal(np.isnan(a[~good]), np.isnan(b[~good])) or not np.any(~good)

@@ -46,7 +46,7 @@ def transform(sigma, points, *, normalize: bool = False, precision: str = "float
 @falls_back_to(reference.exp)
 def exp(sigma, *, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.dualquat.exp` (Notes: Definition 3.4.10, Theorem 3.4.4), with the reference's series
-    for cos √x and sin √x/√x below √x = 1e-4 (x = ‖**p**‖²)."""
+    (x = ‖**p**‖²)."""
     import drjit as dr
 
     batch = Batch(precision, np.asarray(sigma))
@@ -58,7 +58,7 @@ def exp(sigma, *, precision: str = "float64") -> np.ndarray:
     C = dr.cos(theta)
     S = dr.select(small, 1 - x / 6 + x * x / 120, dr.sin(theta) / theta)
     dC = dr.select(small, -0.5 + x / 24, -dr.sin(theta) / (2 * theta))
-    dS = dr.select(small, -1 / 6 + x / 60, (dr.cos(theta) - S) / (2 * x))
+    dS = dr.select(theta < 0.1, -1 / 6 + x / 60 - x * x / 1680 + x * x * x / 90720, (dr.cos(theta) - S) / (2 * x))
     real = [C, p1 * S, p2 * S, p3 * S]
     dual = [dC * dx, q1 * S + p1 * dS * dx, q2 * S + p2 * dS * dx, q3 * S + p3 * dS * dx]
     es = dr.exp(sa)
@@ -94,7 +94,8 @@ def log(sigma, *, precision: str = "float64") -> np.ndarray:
     ty = 2 * (-qw * y + w * qy - (qz * x - qx * z))
     tz = 2 * (-qw * z + w * qz - (qx * y - qy * x))
     k = dr.select(theta < 1e-4, 2 - theta * theta / 6, theta / dr.tan(0.5 * theta))  # θ cot(θ/2)
-    c = dr.select(theta < 1e-4, 1 / 24 + theta * theta / 1440, (0.5 - 0.25 * k) / (theta * theta))
+    t2 = theta * theta
+    c = dr.select(theta < 0.1, 1 / 24 + t2 / 1440 + t2 * t2 / 60480 + t2 * t2 * t2 / 2419200, (0.5 - 0.25 * k) / t2)
     td = tx * ox + ty * oy + tz * oz
     wx = 0.25 * (ty * oz - tz * oy) + 0.25 * k * tx + c * td * ox
     wy = 0.25 * (tz * ox - tx * oz) + 0.25 * k * ty + c * td * oy
