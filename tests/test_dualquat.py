@@ -208,3 +208,24 @@ def test_normalize_on_request_and_batches():
     batch = DQ.dualquat_from_rotation_translation(np.tile([1.0, 0, 0, 0], (5, 1)), np.eye(3)[[0, 1, 2, 0, 1]])
     assert DQ.transform(batch, [0, 0, 0.0]).shape == (5, 3)
     assert DQ.power(batch, 0.5).shape == (5, 8)
+
+
+@pytest.mark.notes("sec-3.4.5-logarithm", "def-3.4.10")
+@pytest.mark.parametrize("theta", [1e-3, 1e-2, 0.0999, 0.1001, 0.7])
+def test_log_and_exp_keep_full_accuracy_at_small_angles(theta):
+    # the dual part w of ln σ against 40-digit arithmetic: no cancellation in (½ − ¼θcot(θ/2))/θ² or in S'
+    mpmath = pytest.importorskip("mpmath")
+    u = np.array([1.0, 2.0, 2.0]) / 3
+    t = np.array([0.3, -1.0, 2.0])
+    s = DQ.dualquat_from_rotation_translation(Q.quaternion_from_axis_angle(u, theta), t)
+    with mpmath.workdps(40):
+        th = mpmath.mpf(theta)
+        k = th * mpmath.cot(th / 2)
+        c = (mpmath.mpf(1) / 2 - k / 4) / th**2
+        om = [th * mpmath.mpf(x) for x in u]
+        tt = [mpmath.mpf(x) for x in t]
+        td = sum(a * b for a, b in zip(tt, om))
+        cr = [tt[1] * om[2] - tt[2] * om[1], tt[2] * om[0] - tt[0] * om[2], tt[0] * om[1] - tt[1] * om[0]]
+        w = [float(cr[i] / 4 + k / 4 * tt[i] + c * td * om[i]) for i in range(3)]
+    assert_allclose(DQ.log(s)[5:], w, rtol=1e-14, atol=1e-15)
+    assert_allclose(DQ.exp(DQ.log(s)), s, atol=2e-15)
