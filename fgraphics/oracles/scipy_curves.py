@@ -18,7 +18,7 @@ def curve_derivatives(case) -> tuple[np.ndarray, ...]:
     for r in case.inputs["orders"]:
         columns = []
         for i in range(curve.dim):
-            res = derivative(lambda x, i=i: curve.derivative(x, r - 1)[..., i], t,
+            res = derivative(lambda x, i=i, r=r: curve.derivative(x, r - 1)[..., i], t,
                              tolerances=dict(rtol=1e-11, atol=1e-12), maxiter=20)
             if not np.all(res.success):
                 raise ArithmeticError(f"scipy.differentiate did not converge for γ^({r})")

@@ -176,7 +176,7 @@ def _interval_cases(with_s: bool):
     def cases(n: int = 20, seed: int = 0) -> list[Case]:
         out = []
         rng = np.random.default_rng(seed)
-        for name, sample, regularity in curve_samples(n, seed, 3):
+        for _name, sample, regularity in curve_samples(n, seed, 3):
             if regularity != "regular" or np.ndim(sample.t):
                 continue
             a, b = sorted((float(sample.t), float(sample.t) + float(np.round(rng.uniform(0.5, 2.0), 3))))
