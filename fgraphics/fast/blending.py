@@ -7,7 +7,6 @@ weighted sum, the dual-number normalisation and L_σ(v) = L_r(v) + t.
 
 from __future__ import annotations
 
-import numpy as np
 
 from .. import blending as reference
 from .. import dualquat
