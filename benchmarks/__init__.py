@@ -27,3 +27,16 @@ class Benchmark:
     setup: Callable[[], tuple]
     implementations: tuple[Implementation, ...] = field(default_factory=tuple)
     description: str = ""
+
+
+def requires(module: str) -> Callable[[], tuple[bool, str]]:
+    """An ``Implementation.available`` check: whether ``module`` imports, and why not."""
+
+    def check() -> tuple[bool, str]:
+        try:
+            __import__(module)
+        except ImportError:
+            return False, f"{module} is not installed"
+        return True, ""
+
+    return check

@@ -7,21 +7,10 @@ import numpy as np
 from fgraphics import blending, dualquat, fast, quaternion
 from fgraphics.fast import blending as fast_blending
 
-from . import Benchmark, Implementation
+from . import Benchmark, Implementation, requires
 
 PAIRS = 1_000_000
 VERTICES = 100_000
-
-
-def _has(module):
-    def check():
-        try:
-            __import__(module)
-        except ImportError:
-            return False, f"{module} is not installed"
-        return True, ""
-
-    return check
 
 
 def setup_slerp():
@@ -66,7 +55,7 @@ def _skinning(bones: int) -> Benchmark:
     return Benchmark(
         f"dqs_skinning_{bones}_bones", VERTICES, setup_skinning(bones),
         (
-            Implementation("libigl", "anchor", _lbs_libigl, _has("igl")),
+            Implementation("libigl", "anchor", _lbs_libigl, requires("igl")),
             Implementation("fgraphics", "ours", blending.dual_quaternion_skinning),
             Implementation("fgraphics.fast", "ours", fast_blending.dual_quaternion_skinning, fast.available),
             Implementation("fgraphics[lbs]", "ours", _lbs_ours),
@@ -79,7 +68,7 @@ BENCHMARKS = (
     Benchmark(
         "slerp", PAIRS, setup_slerp,
         (
-            Implementation("numpy-quaternion", "anchor", _slerp_numpy_quaternion, _has("quaternion")),
+            Implementation("numpy-quaternion", "anchor", _slerp_numpy_quaternion, requires("quaternion")),
             Implementation("fgraphics", "ours", blending.slerp),
             Implementation("fgraphics.fast", "ours", fast_blending.slerp, fast.available),
         ),

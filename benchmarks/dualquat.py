@@ -6,7 +6,7 @@ import numpy as np
 from fgraphics import dualquat, fast
 from fgraphics.fast import dualquat as fast_dualquat
 
-from . import Benchmark, Implementation
+from . import Benchmark, Implementation, requires
 
 SIZE = 1_000_000
 
@@ -24,19 +24,11 @@ def _pytransform3d(sigma, points):
     return batch_dq_prod_vector(sigma, points)
 
 
-def _available():
-    try:
-        import pytransform3d.trajectories  # noqa: F401
-    except ImportError:
-        return False, "pytransform3d is not installed"
-    return True, ""
-
-
 BENCHMARKS = (
     Benchmark(
         "dq_transform_points", SIZE, setup,
         (
-            Implementation("pytransform3d", "anchor", _pytransform3d, _available),
+            Implementation("pytransform3d", "anchor", _pytransform3d, requires("pytransform3d.trajectories")),
             Implementation("fgraphics", "ours", dualquat.transform),
             Implementation("fgraphics.fast", "ours", fast_dualquat.transform, fast.available),
             Implementation("fgraphics.fast[float32]", "ours",

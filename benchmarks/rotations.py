@@ -9,7 +9,7 @@ import numpy as np
 from fgraphics import fast, quaternion
 from fgraphics.fast import quaternion as fast_quaternion
 
-from . import Benchmark, Implementation
+from . import Benchmark, Implementation, requires
 
 SIZE = 1_000_000
 
@@ -33,17 +33,6 @@ def _numpy_quaternion(q, vec):
     return npq.as_vector_part(h * npq.from_vector_part(vec) * np.conjugate(h))
 
 
-def _has(module):
-    def check():
-        try:
-            __import__(module)
-        except ImportError:
-            return False, f"{module} is not installed"
-        return True, ""
-
-    return check
-
-
 BENCHMARKS = (
     Benchmark(
         "rotate_vectors", SIZE, setup,
@@ -53,7 +42,7 @@ BENCHMARKS = (
             Implementation("fgraphics.fast", "ours", fast_quaternion.rotate, fast.available),
             Implementation("fgraphics.fast[float32]", "ours",
                            lambda q, vec: fast_quaternion.rotate(q, vec, precision="float32"), fast.available),
-            Implementation("numpy-quaternion", "anchor", _numpy_quaternion, _has("quaternion")),
+            Implementation("numpy-quaternion", "anchor", _numpy_quaternion, requires("quaternion")),
         ),
         "L_q(v) for one quaternion per vector",
     ),

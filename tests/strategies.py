@@ -1,6 +1,7 @@
 """Hypothesis strategies shared by the tests: random curves of the registry's family, rotations, parameters."""
 
 import numpy as np
+from hypothesis import assume
 from hypothesis import strategies as st
 
 from fgraphics.registry.curves import TrigPolyCurve
@@ -48,3 +49,23 @@ def well_conditioned(d1, d2, *, min_speed=1e-2, min_sine=1e-3) -> bool:
         return False
     cross = np.linalg.norm(np.cross(d1, d2)) if d1.shape[-1] == 3 else abs(d1[0] * d2[1] - d1[1] * d2[0])
     return cross > min_sine * s * a
+
+
+finite = st.floats(-3, 3, allow_nan=False)
+vec3 = st.tuples(finite, finite, finite).map(np.array)
+
+
+@st.composite
+def unit_quaternions(draw) -> np.ndarray:
+    """Unit quaternions from a 4-D box, both hemispheres (norm ≥ 1e-2 before normalising)."""
+    q = np.array(draw(st.lists(finite, min_size=4, max_size=4)))
+    assume(np.linalg.norm(q) > 1e-2)
+    return q / np.linalg.norm(q)
+
+
+@st.composite
+def rigid_motions(draw) -> np.ndarray:
+    """Unit dual quaternions r + (ε/2) t r of a random rotation and translation."""
+    from fgraphics.dualquat import dualquat_from_rotation_translation
+
+    return dualquat_from_rotation_translation(draw(unit_quaternions()), draw(vec3))

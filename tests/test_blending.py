@@ -9,22 +9,8 @@ from numpy.testing import assert_allclose
 from fgraphics import blending as B
 from fgraphics import dualquat as DQ
 from fgraphics import quaternion as Q
-
-finite = st.floats(-3, 3, allow_nan=False)
-vec3 = st.tuples(finite, finite, finite).map(np.array)
-
-
-@st.composite
-def unit_q(draw):
-    q = np.array(draw(st.lists(finite, min_size=4, max_size=4)))
-    assume(np.linalg.norm(q) > 1e-2)
-    return q / np.linalg.norm(q)
-
-
-@st.composite
-def rigid(draw):
-    return DQ.dualquat_from_rotation_translation(draw(unit_q()), draw(vec3))
-
+from strategies import rigid_motions as rigid
+from strategies import unit_quaternions as unit_q
 
 TAUS = np.linspace(0, 1, 11)
 

@@ -8,22 +8,12 @@ from numpy.testing import assert_allclose
 
 from fgraphics import dualquat as DQ
 from fgraphics import quaternion as Q
+from strategies import rigid_motions as rigid
+from strategies import unit_quaternions as rotations
 
 finite = st.floats(-3, 3, allow_nan=False)
 vec3 = st.tuples(finite, finite, finite).map(np.array)
 dq_general = st.lists(finite, min_size=8, max_size=8).map(np.array)
-
-
-@st.composite
-def rotations(draw):
-    q = np.array(draw(st.lists(finite, min_size=4, max_size=4)))
-    assume(np.linalg.norm(q) > 1e-2)
-    return q / np.linalg.norm(q)
-
-
-@st.composite
-def rigid(draw):
-    return DQ.dualquat_from_rotation_translation(draw(rotations()), draw(vec3))
 
 
 def matrix(s):

@@ -9,15 +9,9 @@ from numpy.testing import assert_allclose
 from fgraphics import dualquat as DQ
 from fgraphics import interop
 from fgraphics import quaternion as Q
+from strategies import unit_quaternions as unit_q
 
 finite = st.floats(-3, 3, allow_nan=False)
-
-
-@st.composite
-def unit_q(draw):
-    q = np.array(draw(st.lists(finite, min_size=4, max_size=4)))
-    assume(np.linalg.norm(q) > 1e-2)
-    return q / np.linalg.norm(q)
 
 
 @pytest.mark.notes("def-3.3.1")

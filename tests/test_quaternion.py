@@ -7,17 +7,11 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from fgraphics import quaternion as Q
+from strategies import unit_quaternions
 
 finite = st.floats(-3, 3, allow_nan=False)
 quaternions = st.tuples(finite, finite, finite, finite).map(np.array)
 vectors3 = st.tuples(finite, finite, finite).map(np.array)
-
-
-@st.composite
-def unit_quaternions(draw):
-    q = draw(quaternions)
-    assume(np.linalg.norm(q) > 1e-3)
-    return q / np.linalg.norm(q)
 
 
 I, J, K, ONE = (np.eye(4)[i] for i in (1, 2, 3, 0))
