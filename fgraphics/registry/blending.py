@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import blending, dualquat, quaternion
+from .. import blending, dualquat, quaternion, rigid
 from ..fast import blending as fast_blending
 from ..oracles import blending_oracles as bo
-from .core import Case, Derivation, Oracle, Tolerance, planned
+from ..oracles import registration_oracles as ro
+from .core import Case, Derivation, Oracle, Tolerance
 from .rotations import random_quaternions, random_rigid
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of the same blend computed independently")
@@ -15,8 +16,34 @@ _FAST = Tolerance(1e-12, "drjit float64 kernels of the same formulas: rounding o
 _TAUS = (0.0, 0.25, 0.5, 1.0)
 
 
-def _oracle(name, function, requires, value=1e-12, reason="float64 rounding; independent implementation"):
-    return Oracle(name, function, Tolerance(value, reason), requires=requires)
+def _oracle(name, function, requires, value=1e-12, reason="float64 rounding; independent implementation",
+            domain=None):
+    return Oracle(name, function, Tolerance(value, reason), requires=requires, domain=domain)
+
+
+def _rigid_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Motions in 3-D (single, batched) and 2-D; a reflection and a scaled rotation, which are not rigid motions."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(n):
+        r = quaternion.matrix_from_quaternion(random_quaternions(rng, 1, True)[0])
+        out.append(Case(f"random motion #{i}", {"R": r, "t": rng.normal(size=3),
+                                                 "points": rng.normal(size=(int(rng.integers(1, 6)), 3))}))
+    batch = quaternion.matrix_from_quaternion(random_quaternions(rng, 4, True))
+    out.append(Case("batch of 4 motions, one point each", {"R": batch, "t": rng.normal(size=(4, 3)),
+                                                           "points": rng.normal(size=(4, 3))}))
+    c, s = np.cos(0.7), np.sin(0.7)
+    out.append(Case("2-D rotation by 0.7", {"R": np.array([[c, -s], [s, c]]), "t": np.array([1.0, -2.0]),
+                                             "points": rng.normal(size=(3, 2))}))
+    out.append(Case("reflection (det −1)", {"R": np.diag([1.0, 1.0, -1.0]), "t": np.zeros(3),
+                                            "points": np.ones((1, 3))}, undefined=True))
+    out.append(Case("scaled rotation", {"R": 2 * np.eye(3), "t": np.zeros(3), "points": np.ones((1, 3))},
+                    undefined=True))
+    return out
+
+
+def _proper_3d(case: Case) -> bool:
+    return not case.undefined and np.shape(case.inputs["R"]) == (3, 3)
 
 
 def _pairs(n: int, seed: int, unit_keys, near) -> list[tuple[str, np.ndarray, np.ndarray]]:
@@ -112,8 +139,16 @@ def _skinning_cases(dual: bool):
 _SCIPY, _PT3D, _NPQ = ("scipy.spatial.transform",), ("pytransform3d.transformations",), ("quaternion",)
 
 DERIVATIONS = (
-    planned("def-3.1.1", "Definition 3.1.1", "Rigid-body transformation",
-            "planned: the ICP issue (rigid transform type)"),
+    Derivation(
+        "def-3.1.1", "Definition 3.1.1", "Rigid-body transformation T(x) = R x + t (proper: det R = +1)",
+        "implemented", reference=rigid.apply,
+        functions=("fgraphics.rigid.apply", "fgraphics.rigid.check_rigid", "fgraphics.rigid.compose",
+                   "fgraphics.rigid.inverse", "fgraphics.rigid.homogeneous", "fgraphics.rigid.from_homogeneous"),
+        cases=_rigid_cases, tolerance=_ROUNDING,
+        oracles=(_oracle("scipy", ro.apply_scipy, ("scipy",), 1e-13, "RigidTransform.apply: rounding", _proper_3d),
+                 _oracle("pytransform3d", ro.apply_pytransform3d, ("pytransform3d",), 1e-13,
+                         "homogeneous 4 × 4 product: rounding", _proper_3d)),
+    ),
     Derivation(
         "sec-3.5.1-matrix-blending", "§3.5.1", "Homogeneous matrix blending Σ wᵢTᵢ", "implemented",
         reference=blending.matrix_blend,
