@@ -1,0 +1,108 @@
+"""Generated triangle meshes with known geometry: a parametric surface sampled on a (u, v) grid, the UV sphere
+and the torus.
+
+Conventions: faces are counter-clockwise seen from the side ψ_u × ψ_v points to (outward for the sphere and the
+torus below); periodic directions are stitched, so a torus grid is closed; sphere poles are single vertices.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import _validate as v
+
+__all__ = ["grid_mesh", "uv_sphere", "torus", "bumpy_torus"]
+
+
+def _count(n, name: str, least: int) -> int:
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < least:
+        raise ValueError(f"{name}: expected an integer ≥ {least}, got {n!r}")
+    return int(n)
+
+
+def _grid_faces(nu: int, nv: int, periodic_u: bool, periodic_v: bool) -> np.ndarray:
+    """Two counter-clockwise triangles per cell of an nu × nv vertex grid (vertex (i, j) is i·nv + j)."""
+    cu, cv = (nu if periodic_u else nu - 1), (nv if periodic_v else nv - 1)
+    i, j = np.meshgrid(np.arange(cu), np.arange(cv), indexing="ij")
+    a = i * nv + j
+    b = ((i + 1) % nu) * nv + j
+    c = ((i + 1) % nu) * nv + (j + 1) % nv
+    d = i * nv + (j + 1) % nv
+    return np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)])
+
+
+def grid_mesh(psi, u_range, v_range, nu: int, nv: int, *, periodic_u: bool = False,
+              periodic_v: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """Triangulate ψ(u, v) on an nu × nv grid of [u0, u1] × [v0, v1]: (V, F), two triangles per cell.
+
+    Notes: Definition 2.1.3 (a triangle mesh) sampling a parametric surface (Definition 1.2.3). ``psi`` maps two
+    equal-shape arrays u, v to a ``(..., 3)`` array. A periodic direction leaves out its end value and stitches
+    the last column to the first.
+    """
+    nu, nv = _count(nu, "nu", 2 + periodic_u), _count(nv, "nv", 2 + periodic_v)
+    (u0, u1), (v0, v1) = (tuple(v.finite_array(r, name)) for r, name in ((u_range, "u_range"), (v_range, "v_range")))
+    u = np.linspace(u0, u1, nu, endpoint=not periodic_u)
+    w = np.linspace(v0, v1, nv, endpoint=not periodic_v)
+    U, W = np.meshgrid(u, w, indexing="ij")
+    V = v.vectors(psi(U, W), "psi(u, v)", 3).reshape(-1, 3)
+    return V, _grid_faces(nu, nv, periodic_u, periodic_v)
+
+
+def uv_sphere(radius: float = 1.0, n_latitude: int = 16, n_longitude: int = 32) -> tuple[np.ndarray, np.ndarray]:
+    """A sphere of the given radius: ``n_latitude − 1`` rings of ``n_longitude`` vertices plus the two poles.
+
+    Notes: Definition 2.1.3; the sphere ψ(θ, φ) = r (sin θ cos φ, sin θ sin φ, cos θ) with outward faces.
+    """
+    r = v.positive_scalar(radius, "radius")
+    nt, nphi = _count(n_latitude, "n_latitude", 2), _count(n_longitude, "n_longitude", 3)
+    theta = np.linspace(0.0, np.pi, nt + 1)[1:-1]
+    phi = np.linspace(0.0, 2 * np.pi, nphi, endpoint=False)
+    T, P = np.meshgrid(theta, phi, indexing="ij")
+    rings = r * np.stack([np.sin(T) * np.cos(P), np.sin(T) * np.sin(P), np.cos(T)], -1).reshape(-1, 3)
+    north, south = len(rings), len(rings) + 1
+    V = np.concatenate([rings, [[0.0, 0.0, r], [0.0, 0.0, -r]]])
+    j = np.arange(nphi)
+    caps = [np.stack([np.full(nphi, north), j, (j + 1) % nphi], -1),
+            np.stack([np.full(nphi, south), (nt - 2) * nphi + (j + 1) % nphi, (nt - 2) * nphi + j], -1)]
+    # ring i at colatitude θ_i: (θ, φ) → (i, j) has ψ_θ × ψ_φ outward, so the grid's (a, b, c) order is outward
+    F = np.concatenate([_grid_faces(nt - 1, nphi, False, True), *caps]) if nt > 2 else np.concatenate(caps)
+    return V, F
+
+
+def torus(R: float = 2.0, r: float = 1.0, nu: int = 32, nv: int = 16) -> tuple[np.ndarray, np.ndarray]:
+    """The closed torus ψ(u, v) = ((R + r cos v) cos u, (R + r cos v) sin u, r sin v), R > r > 0.
+
+    Notes: Definition 2.1.3 sampling the torus of §1.4 (elliptic outside, hyperbolic inside).
+    """
+    R, r = v.positive_scalar(R, "R"), v.positive_scalar(r, "r")
+    if not R > r:
+        raise ValueError(f"R, r: expected R > r for a torus without self-intersection, got R = {R}, r = {r}")
+
+    def psi(u, w):
+        return np.stack([(R + r * np.cos(w)) * np.cos(u), (R + r * np.cos(w)) * np.sin(u), r * np.sin(w)], -1)
+
+    return grid_mesh(psi, (0.0, 2 * np.pi), (0.0, 2 * np.pi), nu, nv, periodic_u=True, periodic_v=True)
+
+
+def bumpy_torus(nu: int = 48, nv: int = 24, seed: int = 5) -> tuple[np.ndarray, np.ndarray]:
+    """A closed genus-1 surface with no symmetry: a torus with four Gaussian bumps, squashed and sheared, sampled
+    on a (u, v) grid jittered by up to 0.4 cells (seeded) so that no grid shift is a near-symmetry of the vertices.
+
+    Notes: Definition 2.1.3; test data for registration (§2.2.1), where symmetric shapes and regular samplings
+    give ICP spurious local minima.
+    """
+    nu, nv = _count(nu, "nu", 3), _count(nv, "nv", 3)
+    jitter = np.random.default_rng(seed)
+    bumps = ((0.5, 1.0, 0.5, 0.3), (0.3, 3.0, 2.0, 0.5), (0.4, 4.5, -1.0, 0.2), (-0.2, 2.0, 3.0, 0.6))
+
+    def wrap(x):
+        return np.angle(np.exp(1j * x))
+
+    def psi(u, w):
+        u = u + jitter.uniform(-0.4, 0.4, u.shape) * 2 * np.pi / nu
+        w = w + jitter.uniform(-0.4, 0.4, w.shape) * 2 * np.pi / nv
+        r = 0.6 + sum(a * np.exp(-(wrap(u - u0) ** 2 + wrap(w - w0) ** 2) / s2) for a, u0, w0, s2 in bumps)
+        return np.stack([(2 + r * np.cos(w)) * np.cos(u) * 1.2 + 0.3 * np.sin(w),
+                         (2 + r * np.cos(w)) * np.sin(u), 0.8 * r * np.sin(w)], -1)
+
+    return grid_mesh(psi, (0, 2 * np.pi), (0, 2 * np.pi), nu, nv, periodic_u=True, periodic_v=True)
