@@ -27,6 +27,7 @@ class Benchmark:
     setup: Callable[[], tuple]
     implementations: tuple[Implementation, ...] = field(default_factory=tuple)
     description: str = ""
+    available: Callable[[], tuple[bool, str]] = lambda: (True, "")  # the data its setup needs
 
 
 def requires(module: str) -> Callable[[], tuple[bool, str]]:

@@ -25,6 +25,10 @@ def discover() -> list[Benchmark]:
 
 
 def measure(bench: Benchmark, runs: int) -> list[dict]:
+    ok, why = bench.available()
+    if not ok:
+        print(f"  {bench.name}: skipped ({why})", file=sys.stderr)
+        return []
     args = bench.setup()
     usable = []
     for impl in bench.implementations:

@@ -31,3 +31,8 @@ def test_setup_is_the_registry_helix():
     d1, d2, d3 = curve_frames.setup()
     assert d1.shape == (curve_frames.SIZE, 3)
     assert np.allclose(np.linalg.norm(d1[:10], axis=-1), np.sqrt(5.0))
+
+
+def test_a_benchmark_without_its_data_is_skipped():
+    missing = Benchmark("needs_data", 1, lambda: 1 / 0, (), "", lambda: (False, "no sample meshes"))
+    assert harness.measure(missing, runs=5) == []

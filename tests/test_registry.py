@@ -50,11 +50,13 @@ def test_implemented_items_cite_the_notes(d):
         assert d.notes.split()[-1] in doc or d.notes.startswith("§"), f"{name} does not cite {d.notes}"
 
 
-@pytest.mark.parametrize("module_name", ["curves", "quaternion", "dual", "dualquat", "interop", "blending", "splines"])
+@pytest.mark.parametrize("module_name", ["curves", "quaternion", "dual", "dualquat", "interop", "blending", "splines",
+                                         "rigid", "icp", "mesh.normals"])
 def test_every_public_function_is_registered(module_name):
     module = importlib.import_module(f"fgraphics.{module_name}")
     registered = {n for d in ITEMS for n in d.function_names}
-    helpers = {"FrenetFrame", "OsculatingCircle"}  # result types, documented with their functions
+    helpers = {"FrenetFrame", "OsculatingCircle", "RigidTransform", "ICPResult"}  # result types, documented
+    # with their functions
     for name in module.__all__:
         if name not in helpers:
             assert f"fgraphics.{module_name}.{name}" in registered, f"fgraphics.{module_name}.{name} is in no entry"

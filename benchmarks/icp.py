@@ -1,0 +1,109 @@
+"""icp_iteration: ten point-to-point ICP iterations (Notes §2.2.1) from a 10° / 5% start, on pymeshlab's bunny
+(28k vertices) and range scan (85k points) — anchor Open3D's ``registration_icp`` (not a dependency:
+``pip install open3d``, which needs Debian's libusb-1.0 here), libigl's and pymeshlab's ICP for comparison.
+
+Every implementation runs exactly ten iterations: uniform weights, no early stop (ours: ``threshold=-1``,
+``relative_tolerance=0``; Open3D: relative criteria 0). libigl and pymeshlab sample the source (all its points
+here) and match against the target *mesh*, so they do different work per iteration; Open3D and ours find the
+same nearest vertices and return the same transform (checked in ``check_agreement``).
+"""
+
+import numpy as np
+
+from fgraphics import fast, icp, quaternion
+from fgraphics.fast import icp as fast_icp
+from fgraphics.rigid import RigidTransform
+
+from . import Benchmark, Implementation, requires
+
+ITERATIONS = 10
+
+
+def _meshes_available():
+    for module in ("pymeshlab", "trimesh"):
+        ok, why = requires(module)()
+        if not ok:
+            return ok, why
+    return True, ""
+
+
+def _setup(name):
+    def setup():
+        from fgraphics.mesh import io
+
+        V, F = io.load_mesh(io.sample_mesh_path(name))
+        used = np.unique(F)  # range scans hold points in no triangle
+        remap = np.full(len(V), -1)
+        remap[used] = np.arange(len(used))
+        V, F = V[used], remap[F]
+        c = V.mean(0)
+        R = quaternion.matrix_from_quaternion(quaternion.quaternion_from_axis_angle([1.0, 2.0, 0.5], np.radians(10)))
+        T = RigidTransform(R, c - R @ c + 0.05 * np.ptp(V, axis=0))
+        return V, F, T(V)
+
+    return setup
+
+
+def _ours(solver):
+    def run(V, F, Q):
+        return solver(V, Q, weights="uniform", max_iterations=ITERATIONS, threshold=-1.0, relative_tolerance=0.0)
+
+    return run
+
+
+def _open3d(V, F, Q):
+    import open3d as o3d
+
+    reg = o3d.pipelines.registration
+    source = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(V))
+    target = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(Q))
+    criteria = reg.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0, max_iteration=ITERATIONS)
+    diagonal = float(np.linalg.norm(np.ptp(Q, axis=0)))
+    return reg.registration_icp(source, target, diagonal, np.eye(4), reg.TransformationEstimationPointToPoint(),
+                                criteria).transformation
+
+
+def _libigl(V, F, Q):
+    import igl
+
+    return igl.iterative_closest_point(V, F, Q, F, num_samples=len(V), max_iters=ITERATIONS)
+
+
+def _pymeshlab(V, F, Q):
+    import pymeshlab
+
+    from fgraphics.oracles.registration_oracles import _native_stdout_silenced
+
+    ms = pymeshlab.MeshSet()
+    ms.add_mesh(pymeshlab.Mesh(Q, F.astype(np.int32)))
+    ms.add_mesh(pymeshlab.Mesh(V, F.astype(np.int32)))
+    with _native_stdout_silenced():
+        ms.compute_matrix_by_icp_between_meshes(referencemesh=0, sourcemesh=1, samplenum=len(V),
+                                                mindistabs=float(np.linalg.norm(np.ptp(Q, axis=0))),
+                                                trgdistabs=0.0, maxiternum=ITERATIONS, passhifilter=1.0)
+    return ms.mesh(1).transform_matrix()
+
+
+def check_agreement(name="bunny.obj") -> float:
+    """max |T_ours − T_open3d| over the 4 × 4 entries after the same ten iterations."""
+    V, F, Q = _setup(name)()
+    ours = _ours(icp.icp)(V, F, Q).transform.matrix()
+    return float(np.max(np.abs(ours - np.asarray(_open3d(V, F, Q)))))
+
+
+def _implementations():
+    return (
+        Implementation("open3d", "anchor", _open3d, requires("open3d")),
+        Implementation("fgraphics", "ours", _ours(icp.icp)),
+        Implementation("fgraphics.fast", "ours", _ours(fast_icp.icp), fast.available),
+        Implementation("libigl", "anchor", _libigl, requires("igl")),
+        Implementation("pymeshlab", "anchor", _pymeshlab, requires("pymeshlab")),
+    )
+
+
+BENCHMARKS = (
+    Benchmark("icp_iteration", 28088, _setup("bunny.obj"), _implementations(),
+              f"{ITERATIONS} point-to-point iterations, bunny (28k vertices)", _meshes_available),
+    Benchmark("icp_iteration_scan", 85182, _setup("rangemaps/face000.ply"), _implementations(),
+              f"{ITERATIONS} point-to-point iterations, range scan face000 (85k points)", _meshes_available),
+)

@@ -1,0 +1,109 @@
+"""drjit fast path of Horn's registration (:mod:`fgraphics.icp`): Λ accumulated in drjit, for one problem or a
+batch of equal-size problems, then the symmetric eigen-solve.
+
+Λ is accumulated from the 3 × 3 weighted cross-covariance S = Σ wᵢ p'ᵢ q'ᵢᵀ (two block sums: the centroids,
+then S about them, so no large-offset cancellation) and assembled in closed form (Horn 1987's N matrix,
+identical to the notes' Σ wᵢ Pᵢᵀ Qᵢ — 9 sums per point instead of 64 products). The 4 × 4 eigen-solve is
+numpy's batched ``eigh`` (LAPACK): drjit has no symmetric eigensolver, and four-by-four solves are not where the
+time goes. Correspondences stay with ``cKDTree``, as in the reference loop.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from .. import _validate as v
+from .. import icp as reference
+from .. import quaternion
+from ..rigid import RigidTransform
+from . import Batch, falls_back_to
+
+__all__ = ["horn_matrix", "horn", "icp"]
+
+
+def _problems(p, q, w):
+    """Shapes checked in numpy: ``(..., n, 3)`` pairs, ``(..., n)`` weights ≥ 0 (1 when omitted)."""
+    p = v.vectors(p, "p", 3)
+    q = v.vectors(q, "q", 3)
+    if p.ndim < 2:
+        raise ValueError(f"p: expected shape (..., n, 3), got shape {p.shape}")
+    v.same_leading_shape(p=p, q=q)
+    w = np.ones(p.shape[:-1]) if w is None else v.finite_array(w, "w")
+    if w.shape != p.shape[:-1]:
+        raise ValueError(f"w: expected shape {p.shape[:-1]}, got shape {w.shape}")
+    v.nonzero_where(w >= 0, "w: expected non-negative weights, got a negative weight")
+    v.nonzero_where(np.count_nonzero(w, axis=-1) >= 3, "p, q: a rotation needs at least 3 corresponding points "
+                                                       "with positive weight")
+    return p, q, w
+
+
+def _cross_covariance(p, q, w, precision):
+    """Per problem: Σw, the weighted centroids p̄, q̄ and S = Σ wᵢ (pᵢ − p̄)(qᵢ − q̄)ᵀ, by drjit block sums."""
+    import drjit as dr
+
+    n = p.shape[-2]
+    batch = Batch(precision, p, q, w[..., None])
+    p1, p2, p3 = batch.columns(p, "p", 3)
+    q1, q2, q3 = batch.columns(q, "q", 3)
+    (wi,) = batch.columns(w[..., None], "w", 1)
+    sums = [dr.block_sum(x, n) for x in (wi, wi * p1, wi * p2, wi * p3, wi * q1, wi * q2, wi * q3)]
+    W = sums[0]
+    block = batch.i // n
+    pb = [dr.gather(batch.Float, s / W, block) for s in sums[1:4]]
+    qb = [dr.gather(batch.Float, s / W, block) for s in sums[4:7]]
+    pc = [p1 - pb[0], p2 - pb[1], p3 - pb[2]]
+    qc = [q1 - qb[0], q2 - qb[1], q3 - qb[2]]
+    S = [dr.block_sum(wi * a * b, n) for a in pc for b in qc]
+    dr.eval(W, *sums, *S)
+    lead = p.shape[:-2]
+    out = [np.asarray(x, dtype=np.float64).reshape(lead) for x in (W, *sums[1:], *S)]
+    W, centroids, S = out[0], np.stack(out[1:7], -1) / out[0][..., None], np.stack(out[7:], -1)
+    return W, centroids[..., :3], centroids[..., 3:], S.reshape(lead + (3, 3))
+
+
+def _lambda_from_cross_covariance(S) -> np.ndarray:
+    """Λ from S (Horn 1987, eq. 40): the notes' Σ wᵢ Pᵢᵀ Qᵢ written with the nine sums S_ab = Σ wᵢ p'_a q'_b."""
+    (xx, xy, xz), (yx, yy, yz), (zx, zy, zz) = np.moveaxis(S, (-2, -1), (0, 1))
+    rows = ((xx + yy + zz, yz - zy, zx - xz, xy - yx),
+            (yz - zy, xx - yy - zz, xy + yx, zx + xz),
+            (zx - xz, xy + yx, -xx + yy - zz, yz + zy),
+            (xy - yx, zx + xz, yz + zy, -xx - yy + zz))
+    return np.stack([np.stack(row, -1) for row in rows], -2)
+
+
+@falls_back_to(reference.horn_matrix)
+def horn_matrix(p, q, w=None, *, precision: str = "float64") -> np.ndarray:
+    """Fast :func:`fgraphics.icp.horn_matrix` (Notes: Theorem 2.2.1), batched: ``(..., n, 3)`` → ``(..., 4, 4)``."""
+    p, q, w = _problems(p, q, w)
+    return _lambda_from_cross_covariance(_cross_covariance(p, q, w, precision)[3])
+
+
+def _batched_horn(p, q, w, precision):
+    """(R, t) of every problem of the batch, with the reference's eigen-gap check per problem."""
+    p, q, w = _problems(p, q, w)
+    W, p_bar, q_bar, S = _cross_covariance(p, q, w, precision)
+    Lam = _lambda_from_cross_covariance(S)
+    lam, V = np.linalg.eigh(Lam)
+    scale = 0.5 * np.einsum("...n,...n->...", w, np.sum((p - p_bar[..., None, :]) ** 2, -1)
+                            + np.sum((q - q_bar[..., None, :]) ** 2, -1))
+    v.nonzero_where(lam[..., 3] - lam[..., 2] > reference.GAP_RTOL * scale,
+                    "Lambda: the two largest eigenvalues coincide: the optimal rotation is not unique — the points "
+                    "are collinear, coincident or too few, problem")
+    R = quaternion.matrix_from_quaternion(V[..., :, 3], normalize=True)
+    return R, q_bar - np.einsum("...ij,...j->...i", R, p_bar)
+
+
+@falls_back_to(reference.horn)
+def horn(p, q, w=None, *, precision: str = "float64"):
+    """Fast :func:`fgraphics.icp.horn` (Notes: Theorem 2.2.1): a ``RigidTransform`` for ``(n, 3)`` inputs, and
+    ``(R, t)`` arrays of shapes ``(..., 3, 3)`` and ``(..., 3)`` for a batch ``(..., n, 3)`` of problems."""
+    R, t = _batched_horn(p, q, w, precision)
+    return RigidTransform(R, t) if R.ndim == 2 else (R, t)
+
+
+@falls_back_to(reference.icp)
+def icp(source, target, *, precision: str = "float64", **options) -> reference.ICPResult:
+    """Fast :func:`fgraphics.icp.icp` (Notes: §2.2.1): the reference loop with the drjit Horn step."""
+    return reference.iterate(functools.partial(horn, precision=precision), source, target, **options)

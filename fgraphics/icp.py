@@ -1,0 +1,347 @@
+"""Registration: Horn's closed-form absolute orientation and the iterative closest point loop (§2.2).
+
+Conventions
+-----------
+* Points are rows of ``(n, 3)`` arrays; the motion T(x) = R x + t (column vectors, :mod:`fgraphics.rigid`)
+  maps the **source P onto the target Q**: T(pᵢ) ≈ qᵢ.
+* Quaternions are scalar-first (q0, q1, q2, q3) with the Hamilton product; R = L_q, x ↦ q x q*; the optimal q is
+  returned with q0 ≥ 0 (q and −q are the same rotation).
+* Weights wᵢ ≥ 0 enter Λ, the centroids and the error alike: p̄ = Σ wᵢ pᵢ / Σ wᵢ. The notes weight Λ and E but
+  take unweighted centroids, which is not optimal for the weighted error (docs/errata.md, E2.2-3).
+* Degeneracy: when the top two eigenvalues of Λ are closer than ``GAP_RTOL`` times the scale
+  s = ½ Σ wᵢ (‖p'ᵢ‖² + ‖q'ᵢ‖²) — collinear or coincident points, fewer than three points with weight — the rotation
+  is not determined and a ``ValueError`` says so; no arbitrary rotation is returned as "the optimum".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _validate as v
+from . import quaternion
+from .rigid import RigidTransform
+
+__all__ = [
+    "centroid",
+    "correspondence_matrices",
+    "horn_matrix",
+    "optimal_quaternion",
+    "horn",
+    "registration_error",
+    "correspondence_weights",
+    "icp",
+    "ICPResult",
+]
+
+#: Relative eigen-gap (λ1 − λ2)/s below which the optimal rotation is refused as not unique. The eigenvector's
+#: error is about (rounding of Λ)/(λ1 − λ2) ≈ 1e-16 s / gap, so at this gap q is still known to ~1e-8.
+GAP_RTOL = 1e-8
+
+
+def _pairs(p, q, w):
+    p = v.vectors(p, "p", 3)
+    q = v.vectors(q, "q", 3)
+    if p.ndim != 2:
+        raise ValueError(f"p: expected shape (n, 3), got shape {p.shape}")
+    v.same_leading_shape(p=p, q=q)
+    if w is None:
+        w = np.ones(len(p))
+    else:
+        w = v.finite_array(w, "w")
+        if w.shape != (len(p),):
+            raise ValueError(f"w: expected shape ({len(p)},), got shape {w.shape}")
+        v.nonzero_where(w >= 0, "w: expected non-negative weights, got a negative weight")
+    if np.count_nonzero(w) < 3:
+        raise ValueError(f"p, q: a rotation needs at least 3 corresponding points with positive weight, got "
+                         f"{np.count_nonzero(w)}")
+    return p, q, w
+
+
+def centroid(x, w=None) -> np.ndarray:
+    """The (weighted) centroid x̄ = Σ wᵢ xᵢ / Σ wᵢ of ``(n, d)`` points; w = 1 gives the notes' (1/n) Σ xᵢ.
+
+    Notes: §2.2.1 step 2 (p̄ and q̄; with weights, the weighted mean makes Thm 2.2.1's cross term vanish).
+    """
+    x = v.vectors(x, "x", None)
+    if x.ndim != 2 or len(x) == 0:
+        raise ValueError(f"x: expected shape (n, d) with n ≥ 1, got shape {x.shape}")
+    w = np.ones(len(x)) if w is None else v.finite_array(w, "w")
+    if w.shape != (len(x),) or np.any(w < 0) or not np.sum(w) > 0:
+        raise ValueError(f"w: expected {len(x)} non-negative weights with a positive sum")
+    return w @ x / np.sum(w)
+
+
+def correspondence_matrices(p_prime, q_prime) -> tuple[np.ndarray, np.ndarray]:
+    """The 4 × 4 matrices Pᵢ and Qᵢ of Thm 2.2.1's proof: Pᵢ q = q p'ᵢ and Qᵢ q = q'ᵢ q (Hamilton products,
+    p'ᵢ and q'ᵢ as pure quaternions).
+
+    Notes: Theorem 2.2.1 (proof). For p' = (p1, p2, p3) and q' = (r1, r2, r3)::
+
+        P = [[0, −p1, −p2, −p3], [p1, 0, p3, −p2], [p2, −p3, 0, p1], [p3, p2, −p1, 0]]
+        Q = [[0, −r1, −r2, −r3], [r1, 0, −r3, r2], [r2, r3, 0, −r1], [r3, −r2, r1, 0]]
+
+    Both are skew-symmetric and commute, so Pᵢᵀ Qᵢ is symmetric with trace 0. Inputs ``(..., 3)``, outputs
+    ``(..., 4, 4)``.
+    """
+    p = v.vectors(p_prime, "p_prime", 3)
+    r = v.vectors(q_prime, "q_prime", 3)
+    v.same_leading_shape(p_prime=p, q_prime=r)
+    (p1, p2, p3), (r1, r2, r3), z = np.moveaxis(p, -1, 0), np.moveaxis(r, -1, 0), np.zeros(p.shape[:-1])
+    P = np.stack([np.stack(row, -1) for row in
+                  ((z, -p1, -p2, -p3), (p1, z, p3, -p2), (p2, -p3, z, p1), (p3, p2, -p1, z))], -2)
+    Q = np.stack([np.stack(row, -1) for row in
+                  ((z, -r1, -r2, -r3), (r1, z, -r3, r2), (r2, r3, z, -r1), (r3, -r2, r1, z))], -2)
+    return P, Q
+
+
+def horn_matrix(p, q, w=None) -> np.ndarray:
+    """Λ = Σᵢ wᵢ Pᵢᵀ Qᵢ built from the centred points p'ᵢ = pᵢ − p̄, q'ᵢ = qᵢ − q̄ (weighted centroids).
+
+    Notes: Theorem 2.2.1 and §2.2.1 step 3. Λ is symmetric with trace 0 and in general indefinite;
+    qᵀ Λ q = Σ wᵢ L_q(p'ᵢ) · q'ᵢ for a unit q.
+    """
+    p, q, w = _pairs(p, q, w)
+    P, Q = correspondence_matrices(p - centroid(p, w), q - centroid(q, w))
+    # Σᵢ wᵢ Pᵢᵀ Qᵢ as one matrix product: stack the rows of every Pᵢ (4n × 4) against those of wᵢ Qᵢ
+    Lam = P.reshape(-1, 4).T @ (w[:, None, None] * Q).reshape(-1, 4)
+    return 0.5 * (Lam + Lam.T)  # exactly symmetric (it is, up to the rounding of the sum)
+
+
+def optimal_quaternion(Lam, *, scale: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The unit quaternion maximising qᵀ Λ q: the eigenvector of Λ's **largest algebraic** eigenvalue λ1.
+
+    Notes: Theorem 2.2.1 (q = v₁). The notes' §2.2.1 says "use SVD": Λ is indefinite (trace 0), and the top
+    singular vector belongs to the eigenvalue of largest *magnitude*, a different vector whenever −λ4 > λ1
+    (docs/errata.md, E2.2-2). A symmetric eigensolver (``numpy.linalg.eigh``) is used instead.
+
+    Returns ``(q, eigenvalues)`` with q0 ≥ 0 and λ1 ≥ λ2 ≥ λ3 ≥ λ4. Raises ``ValueError`` when λ1 − λ2 ≤
+    ``GAP_RTOL`` · scale (the maximiser is not unique); ``scale`` defaults to max |λ|.
+    """
+    Lam = v.finite_array(Lam, "Lambda")
+    if Lam.shape != (4, 4):
+        raise ValueError(f"Lambda: expected shape (4, 4), got shape {Lam.shape}")
+    if np.max(np.abs(Lam - Lam.T)) > 1e-12 * max(1.0, np.max(np.abs(Lam))):
+        raise ValueError("Lambda: expected a symmetric matrix")
+    lam, V = np.linalg.eigh(Lam)
+    lam, V = lam[::-1], V[:, ::-1]
+    s = float(np.max(np.abs(lam))) if scale is None else scale
+    if not lam[0] - lam[1] > GAP_RTOL * s:
+        raise ValueError(
+            f"Lambda: the two largest eigenvalues coincide (λ1 − λ2 = {lam[0] - lam[1]:.3g}, scale {s:.3g}): the "
+            "optimal rotation is not unique — the points are collinear, coincident or too few")
+    return quaternion.canonical(V[:, 0]), lam
+
+
+def horn(p, q, w=None) -> RigidTransform:
+    """The rigid motion T(x) = R x + t minimising Σ wᵢ ‖T(pᵢ) − qᵢ‖² (P onto Q), in closed form.
+
+    Notes: Theorem 2.2.1. R = L_q with q the top eigenvector of Λ (:func:`optimal_quaternion`) and
+    t = q̄ − R p̄, i.e. T(x) = L_q(x − p̄) + q̄. The notes print t = R p̄ − q̄, which moves the centroid to
+    2 R p̄ − q̄ instead of q̄ (docs/errata.md, E2.2-1).
+
+    ``p``, ``q``: ``(n, 3)`` corresponding points, n ≥ 3, not collinear; ``w``: optional ``(n,)`` weights ≥ 0.
+    """
+    p, q, w = _pairs(p, q, w)
+    p_bar, q_bar = centroid(p, w), centroid(q, w)
+    scale = 0.5 * float(w @ (np.sum((p - p_bar) ** 2, -1) + np.sum((q - q_bar) ** 2, -1)))
+    r, _ = optimal_quaternion(horn_matrix(p, q, w), scale=scale)
+    R = quaternion.matrix_from_quaternion(r, normalize=True)
+    return RigidTransform(R, q_bar - R @ p_bar)
+
+
+def registration_error(R, t, p, q, w=None) -> float:
+    """E(T) = Σᵢ wᵢ ‖T(pᵢ) − qᵢ‖² over corresponding points, T(x) = R x + t.
+
+    Notes: Definition 2.2.1 and §2.2.1 step 5. With w = 1 this is d_{‖·‖²}(T(P), Q) summed over the
+    *correspondences* (pᵢ, qᵢ): the notes write a double sum over all pairs, Σ_{p∈P} Σ_{q∈Q}, which depends on the
+    rotation only through R p̄ and so cannot register anything (docs/errata.md, E2.2-4).
+    """
+    T = RigidTransform(R, t)
+    p = v.vectors(p, "p", 3)
+    q = v.vectors(q, "q", 3)
+    v.same_leading_shape(p=p, q=q)
+    if p.ndim != 2:
+        raise ValueError(f"p: expected shape (n, 3), got shape {p.shape}")
+    w = np.ones(len(p)) if w is None else v.finite_array(w, "w")
+    if w.shape != (len(p),):
+        raise ValueError(f"w: expected shape ({len(p)},), got shape {w.shape}")
+    return float(w @ np.sum((T(p) - q) ** 2, -1))
+
+
+def correspondence_weights(d) -> np.ndarray:
+    """The notes' weights wᵢ = 1 − dᵢ² / maxⱼ dⱼ² for correspondence distances dᵢ = ‖pᵢ − qᵢ‖.
+
+    Notes: §2.2.1 step 1. The farthest pair gets weight 0. Limits: all dᵢ = 0 (already aligned) gives wᵢ = 1;
+    all dᵢ equal and positive makes every notes weight 0, and uniform weights wᵢ = 1 are returned instead.
+    """
+    d = v.finite_array(d, "d")
+    if d.ndim != 1 or len(d) == 0 or np.any(d < 0):
+        raise ValueError(f"d: expected a non-empty (n,) array of distances ≥ 0, got shape {d.shape}")
+    d2 = d * d
+    top = np.max(d2)
+    w = 1.0 - d2 / top if top > 0 else np.ones_like(d)
+    return w if np.sum(w) > 0 else np.ones_like(d)
+
+
+@dataclass(frozen=True)
+class ICPResult:
+    """Outcome of :func:`icp`: the motion (source → target), the notes' error E after each iteration, the
+    number of iterations, why it stopped (``"threshold"``, ``"relative change"`` or ``"max iterations"``), and the
+    final correspondences (target index per source point, −1 where rejected by distance or trimming)."""
+
+    transform: RigidTransform
+    errors: np.ndarray
+    iterations: int
+    converged: bool
+    reason: str
+    correspondences: np.ndarray = field(repr=False)
+
+
+def _points(x, name: str) -> np.ndarray:
+    """Vertices of a mesh (an object with ``.vertices``, or a ``(V, F)`` pair) or an ``(n, 3)`` point array."""
+    if hasattr(x, "vertices"):
+        x = x.vertices
+    elif isinstance(x, tuple) and len(x) == 2:
+        x = x[0]
+    a = v.vectors(x, name, 3)
+    if a.ndim != 2 or len(a) < 3:
+        raise ValueError(f"{name}: expected an (n, 3) point array with n ≥ 3, got shape {a.shape}")
+    return a
+
+
+def _point_to_plane_step(x, q, n, w):
+    """Linearised point-to-plane update (Chen–Medioni; Low 2004) about the centroid c of the xᵢ: minimise
+    Σ wᵢ ((R (xᵢ − c) + c + t' − qᵢ)·nᵢ)² with R ≈ I + [α]×, the 6 × 6 weighted least squares
+    [(xᵢ − c) × nᵢ, nᵢ] (α, t') = (qᵢ − xᵢ)·nᵢ; R is then the exact rotation by the vector α and
+    t = c + t' − R c."""
+    c = centroid(x, w)
+    sw = np.sqrt(w)[:, None]
+    A = np.concatenate([np.cross(x - c, n), n], axis=1) * sw
+    b = np.sum((q - x) * n, axis=1) * sw[:, 0]
+    sv = np.linalg.svd(A, compute_uv=False)
+    if not sv[-1] > GAP_RTOL * sv[0]:
+        raise ValueError("point-to-plane: the correspondences do not constrain all six degrees of freedom "
+                         "(a plane, a sphere or a surface of revolution slides on itself)")
+    xi = np.linalg.lstsq(A, b, rcond=None)[0]
+    angle = float(np.linalg.norm(xi[:3]))
+    axis = xi[:3] if angle > 0 else np.array([1.0, 0.0, 0.0])
+    R = quaternion.matrix_from_quaternion(quaternion.quaternion_from_axis_angle(axis, angle))
+    return RigidTransform(R, c + xi[3:] - R @ c)
+
+
+def _nearest(tree, X, Q, previous, max_distance, workers):
+    """Exact nearest neighbours in Q of the rows of X within ``max_distance`` (inf and len(Q) beyond it).
+
+    Pruned by the last iteration's matches (−1: none): uᵢ = ‖Xᵢ − Q[previousᵢ]‖ bounds the nearest distance from
+    above, so a first query bounded by the 90th percentile of u answers most points and the rest are asked again with
+    their largest uᵢ — the same neighbours as one unbounded query, found with less search.
+    """
+    if np.all(previous < 0):
+        return tree.query(X, workers=workers, distance_upper_bound=max_distance)
+    u = np.where(previous >= 0, np.linalg.norm(X - Q[previous], axis=1) * (1 + 1e-12) + 1e-300, np.inf)
+    first = min(float(np.quantile(u, 0.9)), max_distance)
+    d, j = tree.query(X, workers=workers, distance_upper_bound=first)
+    miss = ~np.isfinite(d)
+    second = min(float(np.max(u[miss], initial=0.0)), max_distance)
+    if np.any(miss) and second > first:
+        d[miss], j[miss] = tree.query(X[miss], workers=workers, distance_upper_bound=second)
+    return d, j
+
+
+def icp(source, target, *, weights: str = "notes", max_iterations: int = 100, threshold: float | None = None,
+        relative_tolerance: float = 1e-10, max_distance: float | None = None, trim: float | None = None,
+        initial: RigidTransform | None = None, method: str = "point-to-point", target_normals=None,
+        workers: int = -1) -> ICPResult:
+    """Iterative closest point: find T (source P → target Q) by alternating correspondences and Horn's step.
+
+    Notes: §2.2.1. Each iteration: (1) for every pᵢ the nearest qᵢ ∈ Q (``scipy.spatial.cKDTree`` on Q, built
+    once), with weights wᵢ (``weights="notes"``: 1 − dᵢ²/max d², :func:`correspondence_weights`; ``"uniform"``:
+    1); (2–3) the optimal increment by Thm 2.2.1 (:func:`horn`); (4) apply it; (5) E(T) = Σ wᵢ ‖T pᵢ − qᵢ‖².
+    Stops when E ≤ ``threshold`` (the notes' rule; by default n · (1e-12 · D)², D the diagonal of the target's
+    bounding box: an RMS residual at rounding level, where the relative change is noise), when
+    |ΔE| ≤ ``relative_tolerance`` · E_prev, or after ``max_iterations``.
+
+    Beyond the notes: ``max_distance`` rejects pairs farther apart; ``trim`` ∈ (0, 1] keeps that fraction of the
+    closest pairs (partial overlap); ``initial`` starts from a given motion; ``method="point-to-plane"``
+    minimises Σ wᵢ ((T pᵢ − qᵢ)·nᵢ)² with ``target_normals`` (taken from the target's ``vertex_normals`` when it
+    is a mesh object). ``source`` and ``target`` are ``(n, 3)`` arrays, ``(V, F)`` pairs or mesh objects.
+
+    With uniform weights and no rejection the error never increases from one iteration to the next.
+    Raises ``ValueError`` for fewer than three matched pairs (no overlap), degenerate (collinear) matches and bad
+    input.
+    """
+    return iterate(horn, source, target, weights=weights, max_iterations=max_iterations, threshold=threshold,
+                   relative_tolerance=relative_tolerance, max_distance=max_distance, trim=trim, initial=initial,
+                   method=method, target_normals=target_normals, workers=workers)
+
+
+def iterate(solve, source, target, *, weights="notes", max_iterations=100, threshold=None, relative_tolerance=1e-10,
+            max_distance=None, trim=None, initial=None, method="point-to-point", target_normals=None,
+            workers=-1) -> ICPResult:
+    """The loop of :func:`icp` with the point-to-point step ``solve(p, q, w) -> RigidTransform`` as a parameter
+    (the fast path passes its own Horn solver); same arguments and result as :func:`icp`."""
+    from scipy.spatial import cKDTree
+
+    P = _points(source, "source")
+    Q = _points(target, "target")
+    if weights not in ("notes", "uniform"):
+        raise ValueError(f"weights: expected 'notes' or 'uniform', got {weights!r}")
+    if method not in ("point-to-point", "point-to-plane"):
+        raise ValueError(f"method: expected 'point-to-point' or 'point-to-plane', got {method!r}")
+    if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) or max_iterations < 1:
+        raise ValueError(f"max_iterations: expected a positive integer, got {max_iterations!r}")
+    rms_floor = 1e-12 * float(np.linalg.norm(np.ptp(Q, axis=0)))
+    threshold = None if threshold is None else v.finite_scalar(threshold, "threshold")
+    relative_tolerance = v.finite_scalar(relative_tolerance, "relative_tolerance")
+    if max_distance is not None:
+        max_distance = v.positive_scalar(max_distance, "max_distance")
+    if trim is not None and not (v.finite_scalar(trim, "trim") > 0 and trim <= 1):
+        raise ValueError(f"trim: expected a fraction in (0, 1], got {trim}")
+    if method == "point-to-plane":
+        if target_normals is None and hasattr(target, "vertex_normals"):
+            target_normals = target.vertex_normals
+        if target_normals is None:
+            raise ValueError("target_normals: point-to-plane needs one normal per target point")
+        N = v.unit_vectors(target_normals, "target_normals", 3, atol=1e-6)
+        if N.shape != Q.shape:
+            raise ValueError(f"target_normals: expected shape {Q.shape}, got shape {N.shape}")
+    T = RigidTransform.identity() if initial is None else initial
+    if not isinstance(T, RigidTransform):
+        raise ValueError(f"initial: expected a RigidTransform, got {type(T).__name__}")
+
+    tree = cKDTree(Q, compact_nodes=False)  # faster queries from far-off starts (measured: 2×)
+    errors: list[float] = []
+    reason = "max iterations"
+    index = matched = np.full(len(P), -1)
+    for _ in range(max_iterations):
+        X = T(P)
+        d, j = _nearest(tree, X, Q, matched, np.inf if max_distance is None else max_distance, workers)
+        keep = np.isfinite(d)
+        if trim is not None:
+            keep &= d <= np.quantile(d[keep], trim) if np.any(keep) else keep
+        if np.count_nonzero(keep) < 3:
+            raise ValueError(f"icp: only {np.count_nonzero(keep)} correspondences left (max_distance "
+                             f"{max_distance}, trim {trim}): the point sets do not overlap")
+        x, y = X[keep], Q[j[keep]]
+        w = correspondence_weights(d[keep]) if weights == "notes" else np.ones(len(x))
+        if method == "point-to-point":
+            step = solve(x, y, w)
+            residual = x @ step.R.T + step.t - y
+            error = float(w @ np.einsum("ij,ij->i", residual, residual))  # E(T), as registration_error
+        else:
+            n = N[j[keep]]
+            step = _point_to_plane_step(x, y, n, w)
+            error = float(w @ np.einsum("ij,ij->i", x @ step.R.T + step.t - y, n) ** 2)
+        T = step @ T
+        index = np.where(keep, j, -1)
+        matched = np.where(np.isfinite(d), j, -1)
+        errors.append(error)
+        if error <= (len(x) * rms_floor**2 if threshold is None else threshold):
+            reason = "threshold"
+            break
+        if len(errors) > 1 and abs(errors[-2] - error) <= relative_tolerance * errors[-2]:
+            reason = "relative change"
+            break
+    return ICPResult(T, np.array(errors), len(errors), reason != "max iterations", reason, index)
