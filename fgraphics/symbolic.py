@@ -183,3 +183,116 @@ def curve_derivatives(gamma, t_values, orders=(1, 2, 3), t=None) -> tuple[np.nda
     """
     return SymbolicCurve(gamma, t).derivatives(t_values, orders)
 
+
+
+@dataclass(frozen=True)
+class SurfaceAnswer:
+    """The §1.2–§1.4 quantities at one (u, v), exactly (``exact``, sympy) and as floats (:meth:`numeric`).
+
+    Keys: ``psi``, ``N`` (Gauss map), ``E F G`` (first form), ``e f g`` (second form, N̂·ψ_ij), ``K``, ``H``,
+    ``kappa1``, ``kappa2`` (κ1 ≥ κ2, real: H ± √(H² − K)). At a singular point only ``psi`` is given.
+    """
+
+    u: Any
+    v: Any
+    exact: dict[str, Any]
+    undefined: dict[str, str]
+
+    def numeric(self) -> dict[str, float | np.ndarray]:
+        return CurveAnswer(self.u, self.exact, self.undefined).numeric()
+
+
+class SymbolicSurface:
+    """ψ(u, v) known exactly.
+
+    Notes: Definition 1.2.5 and §1.3–§1.4 (a parameterised surface, differentiated exactly).
+
+    Parameters
+    ----------
+    psi : sympy Matrix, sequence of three expressions, or callable of two sympy symbols
+    u, v : sympy Symbols, optional (made when ``psi`` is a callable; found when it has exactly two free symbols)
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> u, v = sp.symbols("u v", real=True)
+    >>> paraboloid = SymbolicSurface([u, v, u**2 + v**2], u, v)
+    >>> a = paraboloid.at(0, 0)
+    >>> a.exact["K"], a.exact["H"]
+    (4, 2)
+    """
+
+    def __init__(self, psi, u=None, v=None):
+        sp = _sympy()
+        if callable(psi) and not isinstance(psi, sp.Basic):
+            u = u if u is not None else sp.Symbol("u", real=True)
+            v = v if v is not None else sp.Symbol("v", real=True)
+            try:
+                psi = psi(u, v)
+            except TypeError as exc:
+                raise ValueError(f"psi: the callable could not be evaluated on sympy symbols ({exc}); write it with "
+                                 "sympy functions") from None
+        try:
+            components = sp.Matrix(list(psi))
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"psi: expected the three components of ψ(u, v), got {psi!r} ({exc})") from None
+        if components.shape != (3, 1):
+            raise ValueError(f"psi: expected 3 components, got {components.shape[0]}")
+        free = components.free_symbols
+        if u is None or v is None:
+            if len(free) != 2:
+                raise ValueError(f"u, v: the parameters are ambiguous (free symbols {sorted(map(str, free))}); pass "
+                                 "u= and v=")
+            u, v = sorted(free, key=str)
+        elif not free <= {u, v}:
+            raise ValueError(f"psi: free symbols other than {u}, {v}: {sorted(map(str, free - {u, v}))}")
+        self.u, self.v, self.psi = u, v, components
+
+    def derivative(self, order_u: int, order_v: int):
+        """∂^(i+j) ψ / ∂uⁱ ∂vʲ as a sympy column Matrix."""
+        out = self.psi
+        for _ in range(order_u):
+            out = out.diff(self.u)
+        for _ in range(order_v):
+            out = out.diff(self.v)
+        return out
+
+    def numeric(self):
+        """A :class:`fgraphics.surfaces.ParametricSurface` of float64 callables (lambdified exact derivatives)."""
+        sp = _sympy()
+        from .surfaces import ParametricSurface
+
+        def compiled(i, j):
+            f = sp.lambdify((self.u, self.v), list(self.derivative(i, j)), modules="numpy")
+
+            def evaluate(u, v):
+                u, v = np.broadcast_arrays(np.asarray(u, dtype=np.float64), np.asarray(v, dtype=np.float64))
+                return np.stack([np.broadcast_to(np.asarray(c, dtype=np.float64), u.shape) for c in f(u, v)], -1)
+
+            return evaluate
+
+        return ParametricSurface(*(compiled(i, j) for i, j in ((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2))))
+
+    def at(self, u0, v0) -> SurfaceAnswer:
+        """Every §1.2–§1.4 quantity at (u0, v0), exactly (sympy numbers such as ``sp.pi / 4`` are kept exact)."""
+        sp = _sympy()
+        u0, v0 = (sp.nsimplify(x) if not isinstance(x, sp.Basic) else x for x in (u0, v0))
+        at = {self.u: u0, self.v: v0}
+        pu, pv, puu, puv, pvv = (sp.simplify(self.derivative(i, j).subs(at))
+                                 for i, j in ((1, 0), (0, 1), (2, 0), (1, 1), (0, 2)))
+        exact: dict[str, Any] = {"psi": sp.simplify(self.psi.subs(at))}
+        n = pu.cross(pv)
+        n2 = sp.simplify(n.dot(n))
+        if n2 == 0:
+            reason = "singular parameterisation: ψ_u × ψ_v = 0"
+            return SurfaceAnswer(u0, v0, exact, {k: reason for k in ("N", "E", "F", "G", "e", "f", "g", "K", "H",
+                                                                       "kappa1", "kappa2")})
+        N = n / sp.sqrt(n2)
+        E, F, G = (sp.simplify(x) for x in (pu.dot(pu), pu.dot(pv), pv.dot(pv)))
+        e, f, g = (sp.simplify(N.dot(x)) for x in (puu, puv, pvv))
+        K = sp.simplify((e * g - f**2) / (E * G - F**2))
+        H = sp.simplify((e * G - 2 * f * F + g * E) / (2 * (E * G - F**2)))
+        root = sp.sqrt(sp.simplify(H**2 - K))
+        exact.update(N=sp.simplify(N), E=E, F=F, G=G, e=e, f=f, g=g, K=K, H=H,
+                     kappa1=sp.simplify(H + root), kappa2=sp.simplify(H - root))
+        return SurfaceAnswer(u0, v0, exact, {})

@@ -35,8 +35,6 @@ def _defined(case: Case) -> bool:
 
 
 DERIVATIONS = (
-    planned("def-1.6.1", "Definition 1.6.1", "The Laplacian and the Laplace–Beltrami operator", _ISSUE),
-    planned("thm-1.6.1", "Theorem 1.6.1", "Laplace–Beltrami of the coordinates is 2H N̂ (sign convention)", _ISSUE),
     planned("sec-1.6.1-uniform-laplacian", "§1.6.1", "Uniform discrete Laplacian", _ISSUE),
     planned("sec-1.6.1-cotangent-laplacian", "§1.6.1", "Cotangent discrete Laplacian and mass matrices", _ISSUE),
     planned("sec-1.6.1-discrete-curvature", "§1.6.1", "Discrete mean and Gaussian curvature", _ISSUE),

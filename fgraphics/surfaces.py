@@ -1,0 +1,656 @@
+"""Parametric surfaces ψ(u, v) in ℝ³: tangent spaces, the Gauss map, the fundamental forms, curvatures, curves on
+surfaces and geodesics (§1.2–§1.5), and the Laplace–Beltrami operator in coordinates (Def 1.6.1, Thm 1.6.1).
+
+Conventions
+-----------
+* A surface is given at each point by its partial derivatives, ``(..., 3)`` float64 arrays batched alike:
+  ``psi_u, psi_v`` (first order) and ``psi_uu, psi_uv, psi_vv`` (second order). :class:`ParametricSurface` holds
+  callables that produce them (``fgraphics.symbolic.SymbolicSurface`` differentiates a formula exactly).
+* The normal is the notes' Gauss map N̂ = ψ_u × ψ_v / ‖ψ_u × ψ_v‖: the orientation follows the chart. With it,
+  L_ij = N̂·ψ_ij (= −N̂_j·ψ_i), κ_n(x) = II(x)/I(x), the shape operator is the matrix −g⁻¹L of d_pN̂ in the basis
+  (ψ_u, ψ_v), H = ½ tr(g⁻¹L) = −½ tr(d_pN̂) and K = det(g⁻¹L). On a sphere with outward N̂ this gives
+  κ1 = κ2 = H = −1/r: **normal curvature is negative where the surface bends away from N̂**. K does not depend on
+  the orientation; H, κ_n and the principal curvatures change sign with it.
+* Tangent directions are coordinate vectors x = (x1, x2) for x1 ψ_u + x2 ψ_v unless a name says otherwise;
+  principal directions are returned as unit vectors in ℝ³.
+* Singular points of the chart (ψ_u × ψ_v = 0, e.g. a sphere's pole) raise ``ValueError`` naming the point; so
+  do NaN or inf and mismatched shapes. Umbilics (κ1 = κ2) have no principal directions: ``umbilic="nan"`` returns
+  NaN directions there instead of raising.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Literal, NamedTuple
+
+import numpy as np
+
+from . import _validate as v
+
+__all__ = [
+    "differential",
+    "differential_map",
+    "tangent_basis",
+    "tangent_projector",
+    "gauss_map",
+    "first_fundamental_form",
+    "area_element",
+    "second_fundamental_form",
+    "shape_operator",
+    "normal_curvature",
+    "principal_curvatures",
+    "gaussian_curvature",
+    "mean_curvature",
+    "euler_formula",
+    "mean_of_normal_curvatures",
+    "christoffel_symbols",
+    "christoffel_symbols_from_metric",
+    "brioschi_gaussian_curvature",
+    "laplace_beltrami",
+    "laplace_beltrami_of_position",
+    "curve_on_surface",
+    "darboux_frame",
+    "curve_normal_curvature",
+    "geodesic_curvature",
+    "geodesic_torsion",
+    "darboux_matrix",
+    "is_geodesic",
+    "geodesic",
+    "surface_integral",
+    "surface_area",
+    "total_gaussian_curvature",
+    "ParametricSurface",
+    "SurfaceJet",
+    "PrincipalCurvatures",
+    "DarbouxFrame",
+    "SurfaceCurveJet",
+    "Geodesic",
+]
+
+#: ‖ψ_u × ψ_v‖ ≤ SINGULAR_RTOL ‖ψ_u‖ ‖ψ_v‖ marks a singular point of the chart (the tangent vectors are parallel
+#: to rounding: sin of their angle below 1e-12).
+SINGULAR_RTOL = 1e-12
+#: κ1 − κ2 ≤ UMBILIC_RTOL max(1, |κ1|, |κ2|) marks an umbilic: the principal directions are not determined.
+UMBILIC_RTOL = 1e-9
+
+Umbilic = Literal["raise", "nan"]
+
+
+# ----------------------------------------------------------------------------------------------------- input
+
+
+def _first(psi_u, psi_v):
+    a = v.vectors(psi_u, "psi_u", 3)
+    b = v.vectors(psi_v, "psi_v", 3)
+    v.same_leading_shape(psi_u=a, psi_v=b)
+    n = np.cross(a, b)
+    length = np.linalg.norm(n, axis=-1)
+    v.nonzero_where(length > SINGULAR_RTOL * np.linalg.norm(a, axis=-1) * np.linalg.norm(b, axis=-1),
+                    "psi_u, psi_v: singular parameterisation (ψ_u × ψ_v = 0, no tangent plane or normal)")
+    return a, b, n / length[..., None]
+
+
+def _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
+    a, b, N = _first(psi_u, psi_v)
+    second = [v.vectors(x, name, 3) for x, name in ((psi_uu, "psi_uu"), (psi_uv, "psi_uv"), (psi_vv, "psi_vv"))]
+    v.same_leading_shape(psi_u=a, psi_uu=second[0], psi_uv=second[1], psi_vv=second[2])
+    return a, b, N, second
+
+
+def _matrix(a11, a12, a21, a22):
+    return np.stack([np.stack([a11, a12], -1), np.stack([a21, a22], -1)], -2)
+
+
+def _dot(x, y):
+    return np.sum(x * y, axis=-1)
+
+
+# ---------------------------------------------------------------------------------------------- §1.2 manifolds
+
+
+def differential(f: Callable, x, *, step: float | None = None) -> np.ndarray:
+    """The differential (Jacobian) d_x f = (∂fⁱ/∂x_j) of f : ℝⁿ → ℝᵐ at x, an m × n matrix.
+
+    Notes: Definition 1.2.4 (and the chain rule d(g∘f) = dg ∘ df). ``f`` maps an ``(n,)`` array to an ``(m,)``
+    array. Fourth-order central differences, (−f(x+2h) + 8f(x+h) − 8f(x−h) + f(x−2h)) / 12h, with
+    h = ε^(1/5) max(1, |x_j|): error about 1e-12 relative for smooth f (truncation h⁴ f⁽⁵⁾/30, rounding ε/h).
+    For exact Jacobians use :mod:`fgraphics.symbolic`.
+    """
+    x = v.vectors(x, "x", None)
+    if x.ndim != 1:
+        raise ValueError(f"x: expected one point of shape (n,), got shape {x.shape}")
+    f0 = v.finite_array(f(x), "f(x)")
+    if f0.ndim != 1:
+        raise ValueError(f"f(x): expected a vector of shape (m,), got shape {f0.shape}")
+    columns = []
+    for j in range(len(x)):
+        h = (step if step is not None else np.finfo(float).eps ** 0.2) * max(1.0, abs(x[j]))
+        e = np.zeros_like(x)
+        e[j] = h
+        values = [v.finite_array(f(x + k * e), "f(x)") for k in (2, 1, -1, -2)]
+        columns.append((-values[0] + 8 * values[1] - 8 * values[2] + values[3]) / (12 * h))
+    return np.stack(columns, axis=-1)
+
+
+def differential_map(dpsi, df_coordinates, dpsi_tilde) -> np.ndarray:
+    """d_p f = d₀ψ̃ ∘ d₀f' ∘ (d₀ψ)⁻¹ : T_pM → T_f(p)N, as an ℓ × k matrix acting on ambient tangent vectors.
+
+    Notes: Definition 1.2.6. ``dpsi`` (k × n) is d₀ψ of M's chart, ``df_coordinates`` (m × n) is d₀f' of the map
+    in coordinates f' = φ̃ ∘ f ∘ ψ, ``dpsi_tilde`` (ℓ × m) is d₀ψ̃ of N's chart. (d₀ψ)⁻¹ is the inverse on the
+    tangent space, the pseudo-inverse (d₀ψᵀ d₀ψ)⁻¹ d₀ψᵀ; ψ must be an immersion (rank n).
+    """
+    A = v.finite_array(dpsi, "dpsi")
+    B = v.finite_array(df_coordinates, "df_coordinates")
+    C = v.finite_array(dpsi_tilde, "dpsi_tilde")
+    if A.ndim != 2 or B.ndim != 2 or C.ndim != 2 or B.shape[1] != A.shape[1] or C.shape[1] != B.shape[0]:
+        raise ValueError(f"expected dpsi (k, n), df_coordinates (m, n), dpsi_tilde (ℓ, m); got {A.shape}, {B.shape}, "
+                         f"{C.shape}")
+    s = np.linalg.svd(A, compute_uv=False)
+    if not s[-1] > SINGULAR_RTOL * s[0]:
+        raise ValueError("dpsi: the chart is singular here (d₀ψ has rank < n): no tangent space")
+    return C @ B @ np.linalg.pinv(A)
+
+
+def tangent_basis(psi_u, psi_v) -> np.ndarray:
+    """The basis {ψ_u, ψ_v} of T_pM, as ``(..., 2, 3)`` rows; ``ValueError`` where ψ_u × ψ_v = 0.
+
+    Notes: Theorem 1.2.2 (the basis (∂ψ/∂x_i)₀ of T_pM) and Definition 1.2.5 (T_pM = d₀ψ(ℝ²)).
+    """
+    a, b, _ = _first(psi_u, psi_v)
+    return np.stack([a, b], axis=-2)
+
+
+def tangent_projector(psi_u, psi_v) -> np.ndarray:
+    """The orthogonal projector P = I − N̂N̂ᵀ onto T_pM, ``(..., 3, 3)``: the chart-free form of the tangent plane.
+
+    Notes: Theorem 1.2.1 — T_pM does not depend on the chart, so two parameterisations of the same surface give
+    the same P at the same point. Definition 1.2.5.
+    """
+    _, _, N = _first(psi_u, psi_v)
+    return np.eye(3) - N[..., :, None] * N[..., None, :]
+
+
+def gauss_map(psi_u, psi_v) -> np.ndarray:
+    """N̂ = ψ_u × ψ_v / ‖ψ_u × ψ_v‖, a point of the unit sphere S² (the notes print S³).
+
+    Notes: Definition 1.2.7 (docs/errata.md, E1.2-1).
+    """
+    return _first(psi_u, psi_v)[2]
+
+
+# --------------------------------------------------------------------------------------- §1.3 fundamental forms
+
+
+def first_fundamental_form(psi_u, psi_v) -> np.ndarray:
+    """g = [[E, F], [F, G]] = [[ψ_u·ψ_u, ψ_u·ψ_v], [ψ_v·ψ_u, ψ_v·ψ_v]], ``(..., 2, 2)``.
+
+    Notes: Definition 1.3.1; I_p(x, y) = xᵀ g y, (ds)² = E du² + 2F du dv + G dv².
+    """
+    a, b, _ = _first(psi_u, psi_v)
+    F = _dot(a, b)
+    return _matrix(_dot(a, a), F, F, _dot(b, b))
+
+
+def area_element(psi_u, psi_v) -> np.ndarray:
+    """dA/(du dv) = √(EG − F²) = ‖ψ_u × ψ_v‖ (computed as the latter: no cancellation when EG ≈ F²).
+
+    Notes: Definition 1.3.1 (the area element √det g).
+    """
+    a, b, _ = _first(psi_u, psi_v)
+    return np.linalg.norm(np.cross(a, b), axis=-1)
+
+
+def second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
+    """L = [[e, f], [f, g]] = [[N̂·ψ_uu, N̂·ψ_uv], [N̂·ψ_vu, N̂·ψ_vv]], ``(..., 2, 2)``; II_p(x) = xᵀ L x.
+
+    Notes: Definition 1.3.2. The notes' expansion ends "= −Σ x_i L_ij x_j", the opposite sign of their own
+    II_p(x) = xᵀLx and L_ij = −N̂_j·ψ_i (docs/errata.md, E1.3-1); xᵀLx is right.
+    """
+    _, _, N, (uu, uv, vv) = _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    f = _dot(N, uv)
+    return _matrix(_dot(N, uu), f, f, _dot(N, vv))
+
+
+def shape_operator(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
+    """The matrix a = −g⁻¹L of the shape operator d_pN̂ in the basis (ψ_u, ψ_v): d_pN̂(x) = a x.
+
+    Notes: Definition 1.3.2 (end of §1.3) and §1.2.2. The columns hold N̂_u and N̂_v in the basis:
+    N̂_j = a_j¹ ψ_u + a_j² ψ_v; −L = g a (the notes' "−L_ij = Σ_ℓ a_i^ℓ g_ℓj" is its transpose, the same
+    equation because g and L are symmetric).
+    """
+    g = first_fundamental_form(psi_u, psi_v)
+    L = second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    return -np.linalg.solve(g, L)
+
+
+# ------------------------------------------------------------------------------------------ §1.4 curvatures
+
+
+def normal_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv, direction) -> np.ndarray:
+    """κ_n in the tangent direction x = x1 ψ_u + x2 ψ_v: κ_n = II(x)/I(x) = xᵀLx / xᵀgx.
+
+    Notes: Definition 1.4.1 and Theorem 1.4.1 (κ_n(0) = II_p(x̂) for a unit x̂; any length here).
+    ``direction`` is ``(..., 2)`` coordinates; ``ValueError`` for the zero direction.
+    """
+    g = first_fundamental_form(psi_u, psi_v)
+    L = second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    x = v.vectors(direction, "direction", 2)
+    Ix = np.einsum("...i,...ij,...j->...", x, g, x)
+    v.nonzero_where(Ix > 0, "direction: the zero vector has no normal curvature")
+    return np.einsum("...i,...ij,...j->...", x, L, x) / Ix
+
+
+class PrincipalCurvatures(NamedTuple):
+    """κ1 ≥ κ2 ``(...)`` and the unit principal directions e1, e2 ``(..., 3)`` (NaN at umbilics if asked)."""
+
+    kappa1: np.ndarray
+    kappa2: np.ndarray
+    e1: np.ndarray
+    e2: np.ndarray
+
+
+def principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv, *, umbilic: Umbilic = "raise") -> PrincipalCurvatures:
+    """κ1 ≥ κ2 and e1, e2: the eigen-pairs of the shape operator S = g⁻¹L (L x = κ g x), not of L alone.
+
+    Notes: Definition 1.4.2. The notes say "the principal directions are the eigenvectors of the second
+    fundamental form": that holds only where g = I (docs/errata.md, E1.4-1). Computed symmetrically: with
+    g = C Cᵀ (Cholesky), C⁻¹ L C⁻ᵀ y = κ y and x = C⁻ᵀ y, so e1 ⟂ e2 in ℝ³ (I-orthogonal coordinates).
+
+    Signs: e1·ψ_u > 0 (e1·ψ_v > 0 if e1 ⟂ ψ_u) and e2 = N̂ × e1, so (e1, e2, N̂) is right-handed. At an umbilic
+    (κ1 − κ2 ≤ 1e-9 max(1, |κ|)) every direction is principal: ``ValueError``, or NaN directions with
+    ``umbilic="nan"``.
+    """
+    if umbilic not in ("raise", "nan"):
+        raise ValueError(f"umbilic: expected 'raise' or 'nan', got {umbilic!r}")
+    a, b, _ = _first(psi_u, psi_v)
+    g = first_fundamental_form(a, b)
+    L = second_fundamental_form(a, b, psi_uu, psi_uv, psi_vv)
+    C = np.linalg.cholesky(g)
+    Ci = np.linalg.inv(C)
+    kappa, Y = np.linalg.eigh(Ci @ L @ np.swapaxes(Ci, -1, -2))
+    X = np.swapaxes(Ci, -1, -2) @ Y  # columns: coordinate eigenvectors, ascending κ
+    directions = X[..., 0, :, None] * a[..., None, :] + X[..., 1, :, None] * b[..., None, :]  # (..., 2, 3)
+    directions /= np.linalg.norm(directions, axis=-1, keepdims=True)
+    k1, k2 = kappa[..., 1], kappa[..., 0]
+    e1 = directions[..., 1, :]
+    # sign: e1·ψ_u > 0 (e1·ψ_v > 0 when e1 ⟂ ψ_u), and e2 = N̂ × e1 so that (e1, e2, N̂) is right-handed
+    s = _dot(e1, a)
+    s = np.where(np.abs(s) > 1e-12 * np.linalg.norm(a, axis=-1), s, _dot(e1, b))
+    e1 = np.where((s < 0)[..., None], -e1, e1)
+    e2 = np.cross(np.cross(a, b) / np.linalg.norm(np.cross(a, b), axis=-1, keepdims=True), e1)
+    is_umbilic = k1 - k2 <= UMBILIC_RTOL * np.maximum(1.0, np.maximum(abs(k1), abs(k2)))
+    if umbilic == "raise":
+        v.nonzero_where(~is_umbilic, "umbilic point (κ1 = κ2): every tangent direction is principal")
+    else:
+        e1 = np.where(is_umbilic[..., None], np.nan, e1)
+        e2 = np.where(is_umbilic[..., None], np.nan, e2)
+    return PrincipalCurvatures(k1, k2, e1, e2)
+
+
+def gaussian_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
+    """K = κ1 κ2 = det(g⁻¹L) = (eg − f²)/(EG − F²) = det d_pN̂.
+
+    Notes: Definition 1.4.3. Independent of the orientation of N̂.
+    """
+    g = first_fundamental_form(psi_u, psi_v)
+    L = second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    return np.linalg.det(L) / np.linalg.det(g)
+
+
+def mean_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
+    """H = (κ1 + κ2)/2 = ½ tr(g⁻¹L) = (eG − 2fF + gE) / (2(EG − F²)) = −½ tr d_pN̂.
+
+    Notes: Definition 1.4.3. Changes sign with the orientation of N̂ (negative on a sphere with outward N̂).
+    """
+    g = first_fundamental_form(psi_u, psi_v)
+    L = second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    return 0.5 * np.trace(np.linalg.solve(g, L), axis1=-2, axis2=-1)
+
+
+def euler_formula(kappa1, kappa2, theta) -> np.ndarray:
+    """κ_n(θ) = κ1 cos²θ + κ2 sin²θ, θ the angle from the principal direction e1 (e1 ⟂ e2).
+
+    Notes: Theorem 1.4.2.
+    """
+    k1 = v.finite_array(kappa1, "kappa1")
+    k2 = v.finite_array(kappa2, "kappa2")
+    t = v.finite_array(theta, "theta")
+    return k1 * np.cos(t) ** 2 + k2 * np.sin(t) ** 2
+
+
+def mean_of_normal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
+    """(1/2π) ∫₀^2π κ_n(θ) dθ over the unit tangent directions, which equals H.
+
+    Notes: Definition 1.4.3 (H = (1/2π) ∫ κ_n(θ) dθ). κ_n(θ) is a trigonometric polynomial of degree 2 in θ, so
+    the 8-point trapezoid rule over an orthonormal tangent frame (ψ_u/‖ψ_u‖, N̂ × that) is exact.
+    """
+    a, b, N = _first(psi_u, psi_v)
+    t1 = a / np.linalg.norm(a, axis=-1, keepdims=True)
+    t2 = np.cross(N, t1)
+    g = first_fundamental_form(a, b)
+    # coordinates of t1 and t2 in the basis (ψ_u, ψ_v): solve g x = (t·ψ_u, t·ψ_v)
+    c1 = np.linalg.solve(g, np.stack([_dot(t1, a), _dot(t1, b)], -1)[..., None])[..., 0]
+    c2 = np.linalg.solve(g, np.stack([_dot(t2, a), _dot(t2, b)], -1)[..., None])[..., 0]
+    theta = 2 * np.pi * np.arange(8) / 8
+    x = np.cos(theta)[:, None] * c1[..., None, :] + np.sin(theta)[:, None] * c2[..., None, :]
+    expand = [np.asarray(z)[..., None, :] for z in (a, b, psi_uu, psi_uv, psi_vv)]
+    return np.mean(normal_curvature(*expand, x), axis=-1)
+
+
+# ------------------------------------------------------------------------- intrinsic geometry, Laplace–Beltrami
+
+
+def christoffel_symbols(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
+    """Γᵏᵢⱼ = g^{kℓ} ψ_ij·ψ_ℓ (the tangential part of ψ_ij), as ``(..., 2, 2, 2)`` indexed [k, i, j].
+
+    Notes: §1.5.2 (the geodesic equation u_k'' + Γᵏᵢⱼ u_i' u_j' = 0 makes κ_g = 0, Def 1.5.4).
+    """
+    a, b, _, (uu, uv, vv) = _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    g = first_fundamental_form(a, b)
+    second = np.stack([np.stack([uu, uv], -2), np.stack([uv, vv], -2)], -3)  # (..., i, j, 3)
+    basis = np.stack([a, b], -2)  # (..., l, 3)
+    lowered = np.einsum("...ijx,...lx->...lij", second, basis)
+    return np.einsum("...kl,...lij->...kij", np.linalg.inv(g), lowered)
+
+
+def christoffel_symbols_from_metric(g, g_u, g_v) -> np.ndarray:
+    """Γᵏᵢⱼ = ½ g^{kℓ} (∂_i g_jℓ + ∂_j g_iℓ − ∂_ℓ g_ij) from I and its derivatives alone (intrinsic).
+
+    Notes: §1.5.2; the same symbols as :func:`christoffel_symbols`, without the embedding. ``g``, ``g_u``,
+    ``g_v`` are ``(..., 2, 2)`` (g positive definite).
+    """
+    g = v.finite_array(g, "g")
+    dg = np.stack([v.finite_array(g_u, "g_u"), v.finite_array(g_v, "g_v")], -3)  # (..., m, i, j): ∂_m g_ij
+    if g.shape[-2:] != (2, 2) or dg.shape[-3:] != (2, 2, 2) or dg.shape[:-3] != g.shape[:-2]:
+        raise ValueError(f"g, g_u, g_v: expected three (..., 2, 2) arrays of one shape, got {g.shape}, {dg.shape}")
+    v.nonzero_where(np.linalg.det(g) > 0, "g: expected a positive definite first fundamental form")
+    lowered = 0.5 * (np.einsum("...ijl->...lij", dg) + np.einsum("...jil->...lij", dg) - dg)  # [l, i, j]
+    return np.einsum("...kl,...lij->...kij", np.linalg.inv(g), lowered)
+
+
+def brioschi_gaussian_curvature(E, F, G, E_u, E_v, F_u, F_v, G_u, G_v, E_vv, F_uv, G_uu) -> np.ndarray:
+    """K from the first fundamental form alone (Brioschi's formula; Gauss's Theorema Egregium):
+
+    K = (det A − det B) / (EG − F²)², A = [[−E_vv/2 + F_uv − G_uu/2, E_u/2, F_u − E_v/2],
+    [F_v − G_u/2, E, F], [G_v/2, F, G]], B = [[0, E_v/2, G_u/2], [E_v/2, E, F], [G_u/2, F, G]].
+
+    Notes: Definition 1.4.3 (K), computed intrinsically — equal to det(g⁻¹L), a strong check of both.
+    """
+    names = ("E", "F", "G", "E_u", "E_v", "F_u", "F_v", "G_u", "G_v", "E_vv", "F_uv", "G_uu")
+    E, F, G, Eu, Ev, Fu, Fv, Gu, Gv, Evv, Fuv, Guu = np.broadcast_arrays(
+        *(v.finite_array(x, name) for x, name in zip((E, F, G, E_u, E_v, F_u, F_v, G_u, G_v, E_vv, F_uv, G_uu),
+                                                     names)))
+    det_g = E * G - F * F
+    v.nonzero_where(det_g > 0, "E, F, G: expected EG − F² > 0 (a regular chart)")
+
+    def det3(m):
+        return np.linalg.det(np.moveaxis(np.array(m), (0, 1), (-2, -1)))
+
+    A = [[-Evv / 2 + Fuv - Guu / 2, Eu / 2, Fu - Ev / 2], [Fv - Gu / 2, E, F], [Gv / 2, F, G]]
+    zero = np.zeros_like(E)
+    B = [[zero, Ev / 2, Gu / 2], [Ev / 2, E, F], [Gu / 2, F, G]]
+    return (det3(A) - det3(B)) / det_g**2
+
+
+def laplace_beltrami(f_u, f_v, f_uu, f_uv, f_vv, psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
+    """Δ_M f = g^{ij} (f_ij − Γᵏᵢⱼ f_k) = (1/√det g) ∂_i(√det g g^{ij} ∂_j f) in the chart's coordinates.
+
+    Notes: Definition 1.6.1 (Δ_M f = div_M ∇_M f). ``f_*`` are the partial derivatives of f ∘ ψ, ``(..., d)``
+    for a d-vector-valued f (d = 1 for a scalar).
+    """
+    Gamma = christoffel_symbols(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    g_inv = np.linalg.inv(first_fundamental_form(psi_u, psi_v))
+    fu, fv, fuu, fuv, fvv = (v.vectors(x, name, None) for x, name in
+                             ((f_u, "f_u"), (f_v, "f_v"), (f_uu, "f_uu"), (f_uv, "f_uv"), (f_vv, "f_vv")))
+    v.same_leading_shape(f_u=fu, f_v=fv, f_uu=fuu, f_uv=fuv, f_vv=fvv)
+    hessian = np.stack([np.stack([fuu, fuv], -2), np.stack([fuv, fvv], -2)], -3)  # (..., i, j, d)
+    gradient = np.stack([fu, fv], -2)  # (..., k, d)
+    covariant = hessian - np.einsum("...kij,...kd->...ijd", Gamma, gradient)
+    return np.einsum("...ij,...ijd->...d", g_inv, covariant)
+
+
+def laplace_beltrami_of_position(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
+    """Δ_M x for the position x = ψ: equals 2H N̂ with the notes' κ_n convention (the notes print −2H N̂).
+
+    Notes: Theorem 1.6.1 (docs/errata.md, E1.6-1). g^{ij}(ψ_ij − Γᵏᵢⱼ ψ_k) keeps the normal part of ψ_ij:
+    g^{ij} L_ij N̂ = tr(g⁻¹L) N̂ = 2H N̂.
+    """
+    return laplace_beltrami(psi_u, psi_v, psi_uu, psi_uv, psi_vv, psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+
+
+# ------------------------------------------------------------------------------------- §1.5 curves on surfaces
+
+
+class SurfaceCurveJet(NamedTuple):
+    """γ', γ'' and N̂, N̂' (= dN̂/dt) along γ(t) = ψ(u(t), v(t)), each ``(..., 3)``."""
+
+    gamma_1: np.ndarray
+    gamma_2: np.ndarray
+    normal: np.ndarray
+    normal_1: np.ndarray
+
+
+def curve_on_surface(psi_u, psi_v, psi_uu, psi_uv, psi_vv, du, dv, ddu, ddv) -> SurfaceCurveJet:
+    """The jet of γ(t) = ψ(u(t), v(t)) from the surface's derivatives and the parameter curve's:
+
+    γ' = u'ψ_u + v'ψ_v, γ'' = u'²ψ_uu + 2u'v'ψ_uv + v'²ψ_vv + u''ψ_u + v''ψ_v, N̂' = d_pN̂(u', v') = [ψ_u ψ_v] a (u', v')
+    with a = −g⁻¹L (the shape operator).
+
+    Notes: §1.3 (γ' = (d ψ)(u', v'), the chain rule) and §1.5, for Defs 1.5.1–1.5.3.
+    """
+    a, b, N, (uu, uv, vv) = _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    lead = a.shape[:-1]
+    du, dv, ddu, ddv = (np.broadcast_to(v.finite_array(x, name), lead) for x, name in
+                        ((du, "du"), (dv, "dv"), (ddu, "ddu"), (ddv, "ddv")))
+    e = lambda x: x[..., None]  # noqa: E731
+    gamma_1 = e(du) * a + e(dv) * b
+    gamma_2 = e(du * du) * uu + 2 * e(du * dv) * uv + e(dv * dv) * vv + e(ddu) * a + e(ddv) * b
+    coefficients = np.einsum("...ij,...j->...i", shape_operator(a, b, uu, uv, vv), np.stack([du, dv], -1))
+    normal_1 = e(coefficients[..., 0]) * a + e(coefficients[..., 1]) * b
+    return SurfaceCurveJet(gamma_1, gamma_2, N, normal_1)
+
+
+class DarbouxFrame(NamedTuple):
+    """T̂, Û = N̂ × T̂, N̂, each ``(..., 3)``: a right-handed orthonormal frame along the curve."""
+
+    T: np.ndarray
+    U: np.ndarray
+    N: np.ndarray
+
+
+def _tangent_curve(gamma_1, normal):
+    d1 = v.vectors(gamma_1, "gamma_1", 3)
+    N = v.unit_vectors(normal, "normal", 3)
+    v.same_leading_shape(gamma_1=d1, normal=N)
+    s = np.linalg.norm(d1, axis=-1)
+    v.nonzero_where(s > 0, "gamma_1: zero speed (γ' = 0): the curve has no tangent")
+    T = d1 / s[..., None]
+    v.nonzero_where(np.abs(_dot(T, N)) <= 1e-9, "gamma_1: γ' is not tangent to the surface (γ'·N̂ ≠ 0)")
+    return d1, s, T, N
+
+
+def darboux_frame(gamma_1, normal) -> DarbouxFrame:
+    """{T̂, Û, N̂} with T̂ = γ'/‖γ'‖, Û = N̂ × T̂ (so N̂ = T̂ × Û and T̂ = Û × N̂).
+
+    Notes: Definition 1.5.1. ``normal`` is the Gauss map at γ(t); γ' must be tangent to it.
+    """
+    _, _, T, N = _tangent_curve(gamma_1, normal)
+    return DarbouxFrame(T, np.cross(N, T), N)
+
+
+def curve_normal_curvature(gamma_1, gamma_2, normal) -> np.ndarray:
+    """κ_n = T̂'·N̂ / s' = γ''·N̂ / s'² along a curve on the surface.
+
+    Notes: Definition 1.4.1 (equal to II(T̂) by Thm 1.4.1).
+    """
+    d1, s, _, N = _tangent_curve(gamma_1, normal)
+    d2 = v.vectors(gamma_2, "gamma_2", 3)
+    v.same_leading_shape(gamma_1=d1, gamma_2=d2)
+    return _dot(d2, N) / s**2
+
+
+def geodesic_curvature(gamma_1, gamma_2, normal) -> np.ndarray:
+    """κ_g = [T̂', N̂, T̂] / s' = T̂'·Û / s' = γ''·(N̂ × T̂) / s'².
+
+    Notes: Definition 1.5.2. κ_s² = κ_n² + κ_g².
+    """
+    d1, s, T, N = _tangent_curve(gamma_1, normal)
+    d2 = v.vectors(gamma_2, "gamma_2", 3)
+    v.same_leading_shape(gamma_1=d1, gamma_2=d2)
+    return _dot(d2, np.cross(N, T)) / s**2
+
+
+def geodesic_torsion(gamma_1, normal, normal_1) -> np.ndarray:
+    """τ_g = Û'·N̂ / s' = −Û·N̂' / s' (Û·N̂ = 0), with N̂' = dN̂/dt along the curve.
+
+    Notes: Definition 1.5.3. (The notes' "rate of change N̂' in the direction Û" is −s'τ_g.)
+    """
+    d1, s, T, N = _tangent_curve(gamma_1, normal)
+    dN = v.vectors(normal_1, "normal_1", 3)
+    v.same_leading_shape(gamma_1=d1, normal_1=dN)
+    return -_dot(np.cross(N, T), dN) / s
+
+
+def darboux_matrix(kappa_g, kappa_n, tau_g, speed) -> np.ndarray:
+    """s' [[0, κ_g, κ_n], [−κ_g, 0, τ_g], [−κ_n, −τ_g, 0]], so that d/dt [T̂; Û; N̂] = this @ [T̂; Û; N̂].
+
+    Notes: §1.5.1 (the Darboux equations, after Def 1.5.3).
+    """
+    kg, kn, tg, s = np.broadcast_arrays(*(v.finite_array(x, name) for x, name in
+                                          ((kappa_g, "kappa_g"), (kappa_n, "kappa_n"), (tau_g, "tau_g"),
+                                           (speed, "speed"))))
+    z = np.zeros_like(kg)
+    return s[..., None, None] * np.stack([np.stack([z, kg, kn], -1), np.stack([-kg, z, tg], -1),
+                                          np.stack([-kn, -tg, z], -1)], -2)
+
+
+def is_geodesic(gamma_1, gamma_2, normal, *, atol: float = 1e-9) -> np.ndarray:
+    """Whether κ_g = 0 (to ``atol`` · max(1, κ_s)) at each point: the geodesic test.
+
+    Notes: Definition 1.5.4.
+    """
+    kg = geodesic_curvature(gamma_1, gamma_2, normal)
+    d1 = np.asarray(gamma_1, dtype=np.float64)
+    d2 = np.asarray(gamma_2, dtype=np.float64)
+    s = np.linalg.norm(d1, axis=-1)
+    kappa = np.linalg.norm(np.cross(d1, d2), axis=-1) / s**3
+    return np.abs(kg) <= v.positive_scalar(atol, "atol") * np.maximum(1.0, kappa)
+
+
+# ------------------------------------------------------------------------- surfaces as callables, integrals
+
+
+class SurfaceJet(NamedTuple):
+    """ψ and its partial derivatives at some (u, v), each ``(..., 3)``."""
+
+    psi: np.ndarray
+    psi_u: np.ndarray
+    psi_v: np.ndarray
+    psi_uu: np.ndarray
+    psi_uv: np.ndarray
+    psi_vv: np.ndarray
+
+    @property
+    def second(self) -> tuple[np.ndarray, ...]:
+        """(ψ_u, ψ_v, ψ_uu, ψ_uv, ψ_vv): the arguments of the second-order functions of this module."""
+        return self.psi_u, self.psi_v, self.psi_uu, self.psi_uv, self.psi_vv
+
+
+@dataclass(frozen=True)
+class ParametricSurface:
+    """ψ(u, v) with its first and second partial derivatives as vectorised callables ``(u, v) -> (..., 3)``.
+
+    Build one from a formula with ``fgraphics.symbolic.SymbolicSurface(...).numeric()``.
+    """
+
+    psi: Callable
+    psi_u: Callable
+    psi_v: Callable
+    psi_uu: Callable
+    psi_uv: Callable
+    psi_vv: Callable
+
+    def jet(self, u, v) -> SurfaceJet:
+        u, w = np.broadcast_arrays(np.asarray(u, dtype=np.float64), np.asarray(v, dtype=np.float64))
+        parts = [np.broadcast_to(np.asarray(f(u, w), dtype=np.float64), u.shape + (3,))
+                 for f in (self.psi, self.psi_u, self.psi_v, self.psi_uu, self.psi_uv, self.psi_vv)]
+        return SurfaceJet(*parts)
+
+
+class Geodesic(NamedTuple):
+    """A geodesic sampled at ``t``: parameters ``u``, ``v``, their rates ``du``, ``dv``, and the points ``x``."""
+
+    t: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    du: np.ndarray
+    dv: np.ndarray
+    x: np.ndarray
+
+
+def geodesic(surface: ParametricSurface, u0, v0, du0, dv0, t_end, *, n: int = 101, rtol: float = 1e-12,
+             atol: float = 1e-12) -> Geodesic:
+    """Integrate the geodesic equation u_k'' = −Γᵏᵢⱼ u_i' u_j' from (u0, v0) with velocity (du0, dv0) to t_end.
+
+    Notes: Definition 1.5.4 and Theorem 1.5.1. The solutions have κ_g = 0 and constant speed. scipy's
+    ``solve_ivp`` (DOP853, ``rtol``, ``atol``), sampled at ``n`` equally spaced t. Geodesics are only *locally*
+    length-minimising: a great circle beyond the antipode is a geodesic and not the shortest path (the notes'
+    Thm 1.5.1 says "if and only if": docs/errata.md, E1.5-1). ``ValueError`` if the path meets a singular point.
+    """
+    from scipy.integrate import solve_ivp
+
+    start = [v.finite_scalar(x, name) for x, name in ((u0, "u0"), (v0, "v0"), (du0, "du0"), (dv0, "dv0"))]
+    t_end = v.finite_scalar(t_end, "t_end")
+    if start[2] == 0 and start[3] == 0:
+        raise ValueError("du0, dv0: a geodesic needs a non-zero initial velocity")
+
+    def rhs(_, y):
+        jet = surface.jet(y[0], y[1])
+        Gamma = christoffel_symbols(*jet.second)
+        w = y[2:]
+        return np.r_[w, -np.einsum("kij,i,j->k", Gamma, w, w)]
+
+    t = np.linspace(0.0, t_end, n)
+    solution = solve_ivp(rhs, (0.0, t_end), start, method="DOP853", t_eval=t, rtol=rtol, atol=atol)
+    if not solution.success:
+        raise ValueError(f"geodesic: the integration failed ({solution.message})")
+    u, w, du, dv = solution.y
+    return Geodesic(t, u, w, du, dv, surface.jet(u, w).psi)
+
+
+def _rule(n: int, lo: float, hi: float):
+    x, w = np.polynomial.legendre.leggauss(n)
+    return 0.5 * (hi - lo) * x + 0.5 * (hi + lo), 0.5 * (hi - lo) * w
+
+
+def surface_integral(surface: ParametricSurface, integrand: Callable[[SurfaceJet], np.ndarray], u_range, v_range,
+                     *, n: int = 64) -> float:
+    """∫∫ f dA = ∫∫ f(u, v) √(EG − F²) du dv over [u0, u1] × [v0, v1], by n × n Gauss–Legendre quadrature.
+
+    Notes: Definition 1.3.1 (dA = √det g du dv). ``integrand(jet)`` returns the values of f at the nodes;
+    the nodes avoid the rectangle's edges (a sphere's poles). Spectrally accurate for smooth integrands.
+    """
+    (u0, u1), (v0, v1) = (tuple(v.finite_array(r, name)) for r, name in ((u_range, "u_range"), (v_range, "v_range")))
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise ValueError(f"n: expected a positive integer, got {n!r}")
+    (u, wu), (w, wv) = _rule(n, u0, u1), _rule(n, v0, v1)
+    U, W = np.meshgrid(u, w, indexing="ij")
+    jet = surface.jet(U, W)
+    values = v.finite_array(integrand(jet), "integrand")
+    return float(np.einsum("i,j,ij->", wu, wv, values * area_element(jet.psi_u, jet.psi_v)))
+
+
+def surface_area(surface: ParametricSurface, u_range, v_range, *, n: int = 64) -> float:
+    """A = ∫∫ ‖ψ_u × ψ_v‖ du dv = ∫∫ √(EG − F²) du dv.
+
+    Notes: Definition 1.3.1 (area).
+    """
+    return surface_integral(surface, lambda jet: np.ones(jet.psi.shape[:-1]), u_range, v_range, n=n)
+
+
+def total_gaussian_curvature(surface: ParametricSurface, u_range, v_range, *, n: int = 64) -> float:
+    """∫∫ K dA: 2πχ on a closed surface (Gauss–Bonnet; 4π on a sphere, 0 on a torus).
+
+    Notes: Definition 1.4.3 (K), integrated (beyond the notes: the Gauss–Bonnet theorem).
+    """
+    return surface_integral(surface, lambda jet: gaussian_curvature(*jet.second), u_range, v_range, n=n)
