@@ -408,3 +408,29 @@ def test_erratum_differential_map_diagram():
     assert dpf.shape == (3, 3)
     R, p = case.data
     assert_allclose(dpf, R @ (np.eye(3) - np.outer(p, p)), atol=1e-12)
+
+
+# ------------------------------------------------------------------------------------------------- fast path
+
+
+@pytest.mark.notes("def-1.4.2")
+def test_fast_principal_curvatures_agree_and_keep_the_checks():
+    from fgraphics import fast
+    from fgraphics.fast import surfaces as fast_surfaces
+
+    if not fast.available()[0]:
+        pytest.skip(fast.available()[1])
+    rng = np.random.default_rng(1)
+    j = jet("torus R = 2, r = 1", rng.uniform(0, 6, 500), rng.uniform(0, 6, 500))
+    ref, got = surfaces.principal_curvatures(*j), fast_surfaces.principal_curvatures(*j)
+    for a, b in zip(ref, got):
+        assert_allclose(b, a, atol=1e-12)
+    # float32 kernels: ~1e-7 relative rounding of O(1) curvatures
+    for a, b in zip(ref, fast_surfaces.principal_curvatures(*j, precision="float32")):
+        assert_allclose(b, a, atol=5e-6)
+    sphere = jet("sphere r = 2", 0.7, 0.3)
+    with pytest.raises(ValueError, match="umbilic"):
+        fast_surfaces.principal_curvatures(*sphere)
+    assert np.all(np.isnan(fast_surfaces.principal_curvatures(*sphere, umbilic="nan").e1))
+    with pytest.raises(ValueError, match="singular"):
+        fast_surfaces.principal_curvatures(*jet("sphere r = 2", 0.0, 0.3))

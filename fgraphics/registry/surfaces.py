@@ -7,6 +7,7 @@ import functools
 import numpy as np
 
 from .. import implicit, surfaces
+from ..fast import surfaces as fast_surfaces
 from ..oracles import sympy_surfaces as so
 from ..oracles.sympy_surfaces import SurfaceData
 from .core import Case, Derivation, Oracle, Tolerance, not_computational, planned
@@ -102,7 +103,8 @@ def _surface_cases(extra=lambda rng, name, u, v: {}, *, exclude=(), first_order=
             inputs = {k: inputs[k] for k in ("psi_u", "psi_v")}
         more = extra(rng, name, u[0], v[0])
         if not more:
-            out.append(Case(f"{name}, a batch of {len(u)} points", inputs, SurfaceData(name, FAMILY[name][0], u, v, {})))
+            data = SurfaceData(name, FAMILY[name][0], u, v, {})
+            out.append(Case(f"{name}, a batch of {len(u)} points", inputs, data))
         pole = _jet_inputs("sphere r = 2", 0.0, 0.4)
         if first_order:
             pole = {k: pole[k] for k in ("psi_u", "psi_v")}
@@ -132,6 +134,10 @@ def _scalar_field(rng, name, u, v):
 
 def _principal_adapter(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
     return tuple(surfaces.principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv))
+
+
+def _fast_principal_adapter(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
+    return tuple(fast_surfaces.principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv))
 
 
 def _euler_adapter(psi_u, psi_v, psi_uu, psi_uv, psi_vv, theta):
@@ -306,7 +312,7 @@ def _chart_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """One point of the sphere seen by two charts: spherical angles and the inverse stereographic projection."""
     rng = np.random.default_rng(seed)
     out = []
-    for i in range(max(3, n // 4)):
+    for _ in range(max(3, n // 4)):
         th, ph = rng.uniform(0.3, 2.8), rng.uniform(-3, 3)
         k = np.tan(th / 2)  # the stereographic coordinates of (θ, φ): (a, b) = cot(θ/2)... from the north pole
         a, b = np.cos(ph) / k, np.sin(ph) / k
@@ -327,8 +333,9 @@ def _differential_cases(n: int = 20, seed: int = 0) -> list[Case]:
                                                       np.cos(x[0])]),
                                  lambda sp, x: [sp.sin(x[0]) * sp.cos(x[1]), sp.sin(x[0]) * sp.sin(x[1]),
                                                 sp.cos(x[0])], 2),
-        "(x, y, z) → (x y e^z, sin(x) + z²)": (lambda x: np.array([x[0] * x[1] * np.exp(x[2]), np.sin(x[0]) + x[2] ** 2]),
-                                                lambda sp, x: [x[0] * x[1] * sp.exp(x[2]), sp.sin(x[0]) + x[2] ** 2], 3),
+        "(x, y, z) → (x y e^z, sin(x) + z²)": (
+            lambda x: np.array([x[0] * x[1] * np.exp(x[2]), np.sin(x[0]) + x[2] ** 2]),
+            lambda sp, x: [x[0] * x[1] * sp.exp(x[2]), sp.sin(x[0]) + x[2] ** 2], 3),
     }
     out = []
     for name, (f, f_sympy, dim) in maps.items():
@@ -452,8 +459,11 @@ DERIVATIONS = (
                reference=surfaces.normal_curvature, cases=_surface_cases(_direction), tolerance=_CURVATURE,
                oracles=_sympy(so.normal_curvature_along_curve, _CURVATURE, _defined_scalar_points)),
     Derivation("def-1.4.2", "Definition 1.4.2", "Principal curvatures and directions (eigen-pairs of g⁻¹L)",
-               "implemented", reference=_principal_adapter, functions=("fgraphics.surfaces.principal_curvatures",),
-               cases=_surface_cases(umbilic_undefined=True), tolerance=_CURVATURE,
+               "implemented", reference=_principal_adapter,
+               functions=("fgraphics.surfaces.principal_curvatures", "fgraphics.fast.surfaces.principal_curvatures"),
+               cases=_surface_cases(umbilic_undefined=True), tolerance=_CURVATURE, fast=_fast_principal_adapter,
+               fast_tolerance=Tolerance(1e-9, "closed-form 2 × 2 eigen-pairs vs LAPACK: rounding, amplified by "
+                                              "1/(κ1 − κ2) in the directions"),
                oracles=_sympy(so.principal_curvatures, _CURVATURE)),
     Derivation("thm-1.4.2", "Theorem 1.4.2", "Euler's formula κ_n = κ1 cos²θ + κ2 sin²θ", "implemented",
                reference=_euler_adapter, functions=("fgraphics.surfaces.euler_formula",),
@@ -490,7 +500,8 @@ DERIVATIONS = (
                oracles=_sympy(so.is_geodesic)),
     Derivation("sec-1.5.2-christoffel-symbols", "§1.5.2", "Christoffel symbols Γᵏᵢⱼ (extrinsic and intrinsic)",
                "implemented", reference=surfaces.christoffel_symbols,
-               functions=("fgraphics.surfaces.christoffel_symbols", "fgraphics.surfaces.christoffel_symbols_from_metric"),
+               functions=("fgraphics.surfaces.christoffel_symbols",
+                          "fgraphics.surfaces.christoffel_symbols_from_metric"),
                cases=_surface_cases(), tolerance=_CURVATURE,
                oracles=_sympy(so.christoffel_from_metric, _CURVATURE)
                + (Oracle("intrinsic-formula", lambda c: _christoffel_metric_adapter(**c.inputs), _CURVATURE, (),
@@ -509,7 +520,8 @@ DERIVATIONS = (
                tolerance=_CURVATURE, oracles=_sympy(so.laplace_beltrami_of_position, _CURVATURE)),
     Derivation("def-2.1.1", "Definition 2.1.1", "Implicit surface: normal, tangent plane, sign test, curvature",
                "implemented", reference=_implicit_adapter,
-               functions=("fgraphics.implicit.implicit_gaussian_curvature", "fgraphics.implicit.implicit_mean_curvature",
+               functions=("fgraphics.implicit.implicit_gaussian_curvature",
+                          "fgraphics.implicit.implicit_mean_curvature",
                           "fgraphics.implicit.implicit_principal_curvatures", "fgraphics.implicit.implicit_normal",
                           "fgraphics.implicit.tangent_plane_residual", "fgraphics.implicit.classify",
                           "fgraphics.implicit.union", "fgraphics.implicit.intersection",
