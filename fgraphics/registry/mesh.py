@@ -2,11 +2,12 @@
 
 import numpy as np
 
-from ..mesh import generate, normals
+from .. import pointset
+from ..mesh import curvature, generate, laplacian, normals, topology
 from ..oracles import mesh_normals
-from .core import Case, Derivation, Oracle, Tolerance, planned
+from ..oracles import mesh_oracles as mo
+from .core import Case, Derivation, Oracle, Tolerance
 
-_ISSUE = "planned: the mesh issue (fgraphics/mesh/, fgraphics/pointset.py)"
 
 
 
@@ -34,10 +35,141 @@ def _defined(case: Case) -> bool:
     return not case.undefined
 
 
+def _mesh_cases(n: int = 20, seed: int = 0, *, closed_only: bool = False) -> list[Case]:
+    """Small closed and open meshes with known geometry, noisy copies, and a degenerate face (undefined)."""
+    rng = np.random.default_rng(seed)
+    meshes = [("UV sphere", generate.uv_sphere(1.0, 6, 10)), ("torus", generate.torus(2.0, 0.6, 12, 8)),
+              ("bumpy torus", generate.bumpy_torus(14, 8))]
+    if not closed_only:
+        meshes.append(("open saddle patch", generate.grid_mesh(
+            lambda u, v: np.stack([u, v, 0.4 * u * u - 0.3 * v * v + 0.2 * u * v], -1), (-1, 1), (-1, 1), 7, 6)))
+    for i in range(max(1, n // 10)):
+        V, F = generate.uv_sphere(1.0, 5, 8)
+        meshes.append((f"noisy sphere #{i}", (V + rng.normal(scale=0.03, size=V.shape), F)))
+    out = [Case(name, {"V": V, "F": F}) for name, (V, F) in meshes]
+    flat = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0]])
+    out.append(Case("a degenerate (collinear) face", {"V": flat, "F": np.array([[0, 1, 2], [0, 1, 3]])},
+                    undefined=True))
+    return out
+
+
+def _topology_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = [c for c in _mesh_cases(n, seed) if not c.undefined]
+    V, F = generate.torus(2.0, 0.6, 8, 6)
+    out.append(Case("torus with a fin (an edge in three faces)", {"V": np.r_[V, [[0.0, 0.0, 3.0]]],
+                                                                  "F": np.r_[F, [[F[0, 0], F[0, 1], len(V)]]]}))
+    bowtie = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0]])
+    out.append(Case("bowtie (two fans at one vertex)", {"V": bowtie, "F": np.array([[0, 1, 2], [0, 3, 4]])}))
+    return out
+
+
+def _topology(V, F):
+    """(non-manifold edges, non-manifold vertices, χ) as counts."""
+    return np.array([len(topology.non_manifold_edges(F)), len(topology.non_manifold_vertices(F, len(V))),
+                     topology.euler_characteristic(F)])
+
+
+def _dense(function):
+    def dense(V, F, **options):
+        return function(V, F, **options).toarray()
+
+    dense.__name__ = dense.__qualname__ = f"dense_{function.__name__}"
+    return dense
+
+
+def _mass_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    return [Case(f"{c.name}, {kind}", {**c.inputs, "kind": kind}, undefined=c.undefined)
+            for c in _mesh_cases(n, seed) for kind in ("voronoi", "barycentric")]
+
+
+def _defect_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    return [Case(f"{c.name}, boundary rule {rule}", {**c.inputs, "boundary": rule}, undefined=c.undefined)
+            for c in _mesh_cases(n, seed) for rule in ("gauss-bonnet", "interior")]
+
+
+def _interior_rule(case: Case) -> bool:
+    return not case.undefined and case.inputs["boundary"] == "interior"
+
+
+def _mls_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Points on the unit sphere (a 6000-point Fibonacci lattice); query points off the surface; too few
+    neighbours."""
+    rng = np.random.default_rng(seed)
+    k = np.arange(6000) + 0.5
+    z, phi = 1 - 2 * k / 6000, np.pi * (1 + 5**0.5) * k
+    S = np.stack([np.sqrt(1 - z * z) * np.cos(phi), np.sqrt(1 - z * z) * np.sin(phi), z], -1)
+    out = []
+    for i in range(max(2, n // 5)):
+        q = rng.normal(size=(4, 3))
+        q *= rng.uniform(0.9, 1.1, (4, 1)) / np.linalg.norm(q, axis=1, keepdims=True)
+        out.append(Case(f"unit sphere, 4 points off it #{i}", {"points": S, "r": q, "h": 0.12}))
+    out.append(Case("bandwidth far too small", {"points": S, "r": np.array([1.0, 0, 0]), "h": 1e-4}, undefined=True))
+    return out
+
+
+def _mls_points(points, r, h):
+    return pointset.mls_project(points, r, h)[0]
+
+
 DERIVATIONS = (
-    planned("sec-1.6.1-uniform-laplacian", "§1.6.1", "Uniform discrete Laplacian", _ISSUE),
-    planned("sec-1.6.1-cotangent-laplacian", "§1.6.1", "Cotangent discrete Laplacian and mass matrices", _ISSUE),
-    planned("sec-1.6.1-discrete-curvature", "§1.6.1", "Discrete mean and Gaussian curvature", _ISSUE),
+    Derivation("sec-1.6.1-uniform-laplacian", "§1.6.1", "Uniform discrete Laplacian L_u = D⁻¹A − I", "implemented",
+               reference=_dense(laplacian.uniform_laplacian), functions=("fgraphics.mesh.laplacian.uniform_laplacian",),
+               cases=_mesh_cases, tolerance=Tolerance(1e-14, "1/degree: exact up to one rounding"),
+               oracles=(Oracle("libigl", mo.uniform_laplacian_libigl, Tolerance(1e-14, "adjacency_matrix: rounding"),
+                               ("igl",), domain=_defined),)),
+    Derivation("sec-1.6.1-cotangent-laplacian", "§1.6.1", "Cotangent Laplacian (stiffness C, the notes' M⁻¹C)",
+               "implemented", reference=_dense(laplacian.cotangent_laplacian),
+               functions=("fgraphics.mesh.laplacian.cotangent_laplacian", "fgraphics.mesh.laplacian.cotangent_weights",
+                          "fgraphics.mesh.laplacian.cotangent_laplace_beltrami"),
+               cases=_mesh_cases, tolerance=Tolerance(1e-11, "cotangents of thin triangles: rounding × cot"),
+               oracles=(Oracle("libigl", mo.cotmatrix_libigl, Tolerance(1e-11, "cotmatrix: the same weights, "
+                                                                              "rounding"), ("igl",),
+                               domain=_defined),)),
+    Derivation("sec-1.6.1-mass-matrix", "§1.6.1", "Mass matrices: mixed Voronoi A(v) and barycentric", "implemented",
+               reference=_dense(laplacian.mass_matrix), functions=("fgraphics.mesh.laplacian.mass_matrix",),
+               cases=_mass_cases, tolerance=Tolerance(1e-13, "sums of a few areas: rounding"),
+               oracles=(Oracle("libigl", mo.massmatrix_libigl, Tolerance(1e-13, "massmatrix: rounding"), ("igl",),
+                               domain=_defined),)),
+    Derivation("sec-1.6.1-discrete-curvature", "§1.6.1", "Angle deficit (integrated Gaussian curvature)",
+               "implemented", reference=curvature.angle_defect,
+               functions=("fgraphics.mesh.curvature.angle_defect", "fgraphics.mesh.curvature.gaussian_curvature",
+                          "fgraphics.mesh.curvature.principal_curvatures",
+                          "fgraphics.mesh.curvature.gauss_bonnet_defect"),
+               cases=_defect_cases, tolerance=Tolerance(1e-12, "sums of arctangents: rounding"),
+               oracles=(Oracle("libigl", mo.angle_defect_libigl, Tolerance(1e-12, "gaussian_curvature (2π − Σθ "
+                                                                                 "everywhere): rounding"),
+                               ("igl",), domain=_interior_rule),)),
+    Derivation("sec-1.6.1-mean-curvature-normal", "§1.6.1", "Mean-curvature normal Δx = M⁻¹Cx = 2H N̂ and H",
+               "implemented", reference=curvature.mean_curvature_normal,
+               functions=("fgraphics.mesh.curvature.mean_curvature_normal", "fgraphics.mesh.curvature.mean_curvature"),
+               cases=_mesh_cases, tolerance=Tolerance(1e-10, "cotangents over areas: rounding"),
+               oracles=(Oracle("libigl", mo.mean_curvature_normal_libigl,
+                               Tolerance(1e-10, "cotmatrix and massmatrix: rounding"), ("igl",), domain=_defined),)),
+    Derivation("def-2.1.3", "Definition 2.1.3", "Triangle mesh: edges, boundary, manifoldness, χ, genus",
+               "implemented", reference=_topology,
+               functions=("fgraphics.mesh.topology.edges", "fgraphics.mesh.topology.edge_faces",
+                          "fgraphics.mesh.topology.boundary_loops", "fgraphics.mesh.topology.non_manifold_edges",
+                          "fgraphics.mesh.topology.non_manifold_vertices", "fgraphics.mesh.topology.self_intersections",
+                          "fgraphics.mesh.topology.euler_characteristic", "fgraphics.mesh.topology.genus",
+                          "fgraphics.mesh.topology.is_manifold"),
+               cases=_topology_cases, tolerance=Tolerance(0.5, "integer counts: any difference is at least 1"),
+               oracles=(Oracle("libigl", mo.topology_libigl, Tolerance(0.5, "integer counts"), ("igl",)),
+                        Oracle("pymeshlab", mo.topology_pymeshlab, Tolerance(0.5, "integer counts"), ("pymeshlab",),
+                               domain=lambda c: "fin" not in c.name))),
+    Derivation("def-2.1.4", "Definition 2.1.4", "Point set surface S_P (the MLS surface of samples)", "implemented",
+               reference=_mls_points, functions=("fgraphics.pointset.mls_project",), cases=_mls_cases,
+               tolerance=Tolerance(1e-9, "fixed point to 1e-10 h"),
+               oracles=(Oracle("analytic-sphere", mo.mls_sphere,
+                               Tolerance(1e-4, "MLS bias on 6000 lattice samples with h = 0.12 (the lattice's "
+                                               "irregularity tilts the fit): measured 5e-5"),
+                               (),
+                               domain=_defined),)),
+    Derivation("sec-2.1.4-mls-projection", "§2.1.4", "Moving least squares projection step", "implemented",
+               reference=pointset.mls_step, cases=_mls_cases, tolerance=Tolerance(1e-12, "one weighted fit: rounding"),
+               oracles=(Oracle("analytic-sphere", mo.mls_sphere,
+                               Tolerance(1e-4, "one step from 10% off the sphere already lands within 5e-5 "
+                                               "(measured); the iteration then settles the fixed point"), (),
+                               domain=_defined),)),
     Derivation(
         "sec-1.6.1-vertex-normals", "§1.6.1", "Face and vertex normals (area, angle, uniform weights)",
         "implemented", reference=normals.vertex_normals,
@@ -50,7 +182,4 @@ DERIVATIONS = (
                         Tolerance(1e-12, "angle weights, summed in another order: rounding"), ("trimesh",),
                         domain=lambda c: c.inputs["weighting"] == "angle" and not c.undefined)),
     ),
-    planned("def-2.1.3", "Definition 2.1.3", "Triangle mesh (topology, manifoldness)", _ISSUE),
-    planned("def-2.1.4", "Definition 2.1.4", "Point set surface", _ISSUE),
-    planned("sec-2.1.4-mls-projection", "§2.1.4", "Moving least squares projection", _ISSUE),
 )

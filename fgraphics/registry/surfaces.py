@@ -12,8 +12,6 @@ from ..oracles import sympy_surfaces as so
 from ..oracles.sympy_surfaces import SurfaceData
 from .core import Case, Derivation, Oracle, Tolerance, not_computational, planned
 
-_ISSUE = "planned: the surfaces issue (fgraphics/surfaces.py, fgraphics/implicit.py)"
-
 
 # ------------------------------------------------------------------------------------------ the surface family
 
@@ -406,8 +404,10 @@ DERIVATIONS = (
         "a set-theoretic structure (open sets) with nothing to compute; the combinatorial topology of a mesh "
         "(Def 2.1.3) is its computational counterpart",
     ),
-    planned("def-1.2.2", "Definition 1.2.2", "Manifold", "planned: the mesh issue reads it as the manifold test of a "
-            "triangle mesh (edges in ≤ 2 faces, one fan per vertex)"),
+    not_computational("def-1.2.2", "Definition 1.2.2", "Manifold",
+                      "a topological space locally homeomorphic to ℝⁿ: nothing to compute for a given chart; its "
+                      "discrete counterpart, the manifold test of a triangle mesh, is def-2.1.3 "
+                      "(fgraphics.mesh.topology.is_manifold)"),
     not_computational("def-1.2.3", "Definition 1.2.3", "Differentiable manifold",
                       "a property of an atlas (C^k charts); what it licenses — Jacobians of charts and of transition "
                       "maps — is computed by def-1.2.4 and checked chart against chart by thm-1.2.1"),
@@ -531,5 +531,6 @@ DERIVATIONS = (
                                Tolerance(1e-9, "the chart's K, H at 30 digits vs Goldman's formulas in float64"),
                                ("sympy", "mpmath"), domain=lambda c: not c.undefined),)),
     planned("def-2.1.2", "Definition 2.1.2", "Parameterised curve and surface (representation)",
-            "sampled by fgraphics.mesh.generate.grid_mesh; registered with the mesh issue (Def 2.1.3)"),
+            "the representation itself; sampling it on a grid is fgraphics.mesh.generate.grid_mesh (tested in "
+            "tests/mesh/test_generate.py), not registered yet: no independent sampler chosen as its oracle"),
 )

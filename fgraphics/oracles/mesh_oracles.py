@@ -1,0 +1,86 @@
+"""Oracles for §1.6.1, Def 2.1.3 and §2.1.4: libigl (cotmatrix, massmatrix, gaussian_curvature, adjacency,
+is_edge_manifold, is_vertex_manifold, euler_characteristic), pymeshlab (topological measures) and the analytic
+sphere for MLS.
+
+Conventions at the boundary: libigl's ``cotmatrix`` is our stiffness C (negative semi-definite, ½ cot); its
+``gaussian_curvature`` is the angle deficit 2π − Σθ at every vertex (our ``boundary="interior"``);
+``is_edge_manifold``'s last output BE is True on *manifold* edges; ``is_vertex_manifold`` is True on manifold
+vertices and also on vertices in no face. pymeshlab's ``get_topological_measures()`` counts non-manifold edges and
+vertices its own way (a vertex joining two fans counts once).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def _VF(case):
+    return np.asarray(case.inputs["V"], dtype=np.float64), np.asarray(case.inputs["F"], dtype=np.int64)
+
+
+def cotmatrix_libigl(case):
+    import igl
+
+    return igl.cotmatrix(*_VF(case)).toarray()
+
+
+def massmatrix_libigl(case):
+    import igl
+
+    kind = {"voronoi": igl.MASSMATRIX_TYPE_VORONOI, "barycentric": igl.MASSMATRIX_TYPE_BARYCENTRIC}
+    return igl.massmatrix(*_VF(case), kind[case.inputs.get("kind", "voronoi")]).toarray()
+
+
+def uniform_laplacian_libigl(case):
+    """D⁻¹A − I from libigl's ``adjacency_matrix``."""
+    import igl
+
+    V, F = _VF(case)
+    A = igl.adjacency_matrix(F).toarray().astype(np.float64)
+    A = np.pad(A, ((0, len(V) - len(A)), (0, len(V) - len(A))))
+    return A / A.sum(axis=1, keepdims=True) - np.eye(len(V))
+
+
+def angle_defect_libigl(case):
+    import igl
+
+    return igl.gaussian_curvature(*_VF(case))
+
+
+def mean_curvature_normal_libigl(case):
+    """M⁻¹ C x with libigl's cotmatrix and Voronoi massmatrix."""
+    import igl
+
+    V, F = _VF(case)
+    C = igl.cotmatrix(V, F)
+    M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI)
+    return (C @ V) / M.diagonal()[:, None]
+
+
+def topology_libigl(case):
+    """(non-manifold edges, non-manifold vertices, χ) from libigl."""
+    import igl
+
+    V, F = _VF(case)
+    BE = igl.is_edge_manifold(F)[4]
+    vertex_ok = np.asarray(igl.is_vertex_manifold(F), dtype=bool)
+    referenced = np.zeros(len(vertex_ok), dtype=bool)
+    referenced[F.reshape(-1)] = True
+    return np.array([np.count_nonzero(~BE), np.count_nonzero(~vertex_ok & referenced), igl.euler_characteristic(F)])
+
+
+def topology_pymeshlab(case):
+    import pymeshlab
+
+    V, F = _VF(case)
+    ms = pymeshlab.MeshSet()
+    ms.add_mesh(pymeshlab.Mesh(V, F.astype(np.int32)))
+    m = ms.get_topological_measures()
+    chi = m["vertices_number"] - m["unreferenced_vertices"] - m["edges_number"] + m["faces_number"]
+    return np.array([m["non_two_manifold_edges"], m["non_two_manifold_vertices"], chi])
+
+
+def mls_sphere(case):
+    """The analytic projection onto the unit sphere the points were sampled from: r/‖r‖."""
+    r = np.asarray(case.inputs["r"], dtype=np.float64)
+    return r / np.linalg.norm(r, axis=-1, keepdims=True)

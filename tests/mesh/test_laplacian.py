@@ -1,0 +1,146 @@
+"""§1.6.1 discrete Laplacians and curvature: closed forms, the operators' identities, convergence, errata."""
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+
+from fgraphics.mesh import curvature, generate, laplacian
+from strategies import rotations
+
+EQUILATERAL = (np.array([[0.0, 0, 0], [1, 0, 0], [0.5, np.sqrt(3) / 2, 0]]), np.array([[0, 1, 2]]))
+
+
+def noisy_sphere(seed, n=6, scale=0.05):
+    V, F = generate.uv_sphere(1.0, n, 2 * n)
+    return V + np.random.default_rng(seed).normal(scale=scale, size=V.shape), F
+
+
+@pytest.mark.notes("sec-1.6.1-cotangent-laplacian", "sec-1.6.1-mass-matrix")
+def test_one_equilateral_triangle():
+    # every angle is 60°: each edge has one cotangent 1/√3, so C_ij = 1/(2√3), C_ii = −1/√3;
+    # area √3/4, non-obtuse: each vertex's Voronoi part is a third, √3/12
+    V, F = EQUILATERAL
+    C = laplacian.cotangent_laplacian(V, F).toarray()
+    c = 1 / (2 * np.sqrt(3))
+    assert_allclose(C, [[-2 * c, c, c], [c, -2 * c, c], [c, c, -2 * c]], rtol=1e-14)
+    assert_allclose(laplacian.mass_matrix(V, F).diagonal(), np.sqrt(3) / 12, rtol=1e-14)
+    E, w = laplacian.cotangent_weights(V, F)
+    assert E.tolist() == [[0, 1], [0, 2], [1, 2]] and np.allclose(w, c)
+    assert_allclose(laplacian.uniform_laplacian(V, F).toarray(), [[-1, .5, .5], [.5, -1, .5], [.5, .5, -1]])
+
+
+@pytest.mark.notes("sec-1.6.1-mass-matrix")
+def test_obtuse_triangle_uses_the_mixed_rule():
+    # angle at vertex 0 is obtuse: it gets half the area, the others a quarter each (Meyer et al. 2003)
+    V, F = np.array([[0.0, 0, 0], [1, 0.2, 0], [-1, 0.2, 0]]), np.array([[0, 1, 2]])
+    area = 0.5 * 2 * 0.2
+    assert_allclose(laplacian.mass_matrix(V, F).diagonal(), [area / 2, area / 4, area / 4], rtol=1e-14)
+
+
+@pytest.mark.notes("sec-1.6.1-mass-matrix")
+def test_erratum_pure_voronoi_areas_fail_on_obtuse_triangles():
+    # notes: A(v) "the Voronoi area around v". In an obtuse triangle the circumcentre lies outside: the Voronoi
+    # formula ⅛(|PR|² cot Q + |PQ|² cot R) is negative at the acute corners. Meyer's mixed rule keeps A(v) > 0.
+    V = np.array([[0.0, 0, 0], [1, 0.2, 0], [-1, 0.2, 0]])
+    T = V[[0, 1, 2]]
+    cot = lambda a, b, c: np.dot(b - a, c - a) / np.linalg.norm(np.cross(b - a, c - a))  # noqa: E731  (angle at a)
+    P, Q, R = T[1], T[2], T[0]  # corner 1 (acute) with the obtuse corner R = vertex 0
+    pure = (np.sum((P - R) ** 2) * cot(Q, R, P) + np.sum((P - Q) ** 2) * cot(R, P, Q)) / 8
+    assert pure < 0
+    assert np.all(laplacian.mass_matrix(V, [[0, 1, 2]]).diagonal() > 0)
+
+
+@pytest.mark.notes("sec-1.6.1-cotangent-laplacian", "sec-1.6.1-mass-matrix")
+@given(st.integers(0, 1000), rotations(), st.floats(0.1, 10))
+def test_operator_identities_and_invariances(seed, R, s):
+    V, F = noisy_sphere(seed)
+    C = laplacian.cotangent_laplacian(V, F)
+    assert abs(C - C.T).max() < 1e-14  # symmetric
+    assert np.abs(C @ np.ones(len(V))).max() < 1e-12  # rows sum to 0 (constants are harmonic)
+    x = np.random.default_rng(seed).normal(size=len(V))
+    assert x @ (C @ x) <= 1e-12  # negative semi-definite
+    # rigid motions change nothing; uniform scaling by s leaves C, scales M by s² and Δx by 1/s
+    W = s * V @ R.T + 1.0
+    assert abs(laplacian.cotangent_laplacian(W, F) - C).max() < 1e-9 * abs(C).max()
+    assert_allclose(laplacian.mass_matrix(W, F).diagonal(), s * s * laplacian.mass_matrix(V, F).diagonal(),
+                    rtol=1e-10)
+    assert_allclose(curvature.mean_curvature_normal(W, F), curvature.mean_curvature_normal(V, F) @ R.T / s,
+                    atol=1e-9 * max(1, 1 / s) * np.abs(curvature.mean_curvature_normal(V, F)).max())
+    # both mass matrices sum to the surface area
+    T = V[F]
+    area = 0.5 * np.linalg.norm(np.cross(T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]), axis=1).sum()
+    for kind in ("voronoi", "barycentric"):
+        assert_allclose(laplacian.mass_matrix(V, F, kind).diagonal().sum(), area, rtol=1e-12)
+
+
+@pytest.mark.notes("sec-1.6.1-discrete-curvature", "def-2.1.3")
+@given(st.integers(0, 1000))
+def test_gauss_bonnet_on_closed_and_open_meshes(seed):
+    V, F = noisy_sphere(seed)
+    assert abs(curvature.gauss_bonnet_defect(V, F)) < 1e-11  # Σ Θ = 4π
+    V, F = generate.bumpy_torus(12, 6, seed=seed)
+    assert abs(np.sum(curvature.angle_defect(V, F))) < 1e-11  # Σ Θ = 0 on a torus
+    rng = np.random.default_rng(seed)
+    c = rng.normal(size=3)
+    V, F = generate.grid_mesh(lambda u, v: np.stack([u, v, c[0] * u * u + c[1] * u * v + c[2] * v * v], -1),
+                              (-1, 1), (-1, 1), 6, 7)
+    assert abs(curvature.gauss_bonnet_defect(V, F)) < 1e-11  # π − Σθ at the rim: Σ Θ = 2π (a disk)
+    libigl_rule = np.sum(curvature.angle_defect(V, F, boundary="interior"))
+    assert abs(libigl_rule - 2 * np.pi) > 1.0  # 2π − Σθ at the rim breaks Gauss–Bonnet on open meshes
+
+
+@pytest.mark.notes("sec-1.6.1-mean-curvature-normal", "sec-1.6.1-discrete-curvature", "thm-1.6.1")
+def test_sphere_convergence_and_the_uniform_laplacian_erratum():
+    # UV spheres of radius 1 refined: H → −1 (outward normals, E1.6-1's sign) and K → 1 at second order;
+    # ½‖L_u x‖, which the notes equate with |H|, goes to 0 like h² (E1.6-2)
+    errors_H, errors_K, uniform = [], [], []
+    for n in (8, 16, 32, 64):
+        V, F = generate.uv_sphere(1.0, n, 2 * n)
+        errors_H.append(np.max(np.abs(curvature.mean_curvature(V, F) + 1)))
+        errors_K.append(np.max(np.abs(curvature.gaussian_curvature(V, F) - 1)))
+        uniform.append(np.median(0.5 * np.linalg.norm(laplacian.uniform_laplacian(V, F) @ V, axis=1)))
+        assert_allclose(np.abs(curvature.mean_curvature(V, F, signed=False)), np.abs(curvature.mean_curvature(V, F)),
+                        rtol=1e-2)
+    order = lambda e: np.log2(np.array(e[:-1]) / e[1:])  # noqa: E731
+    # measured: H 0.0122, 0.0035, 0.0010, 0.00027 (order 1.8–1.9); K 0.035, 0.0090, 0.0023, 0.00058 (2.0)
+    assert np.all(order(errors_H) > 1.7) and np.all(order(errors_K) > 1.9)
+    assert uniform[-1] < 1e-3 and np.all(order(uniform) > 1.9)  # not |H| = 1: it vanishes at second order
+    k1, k2 = curvature.principal_curvatures(*generate.uv_sphere(1.0, 64, 128))
+    assert np.max(np.abs(k1 + 1)) < 0.05 and np.max(np.abs(k2 + 1)) < 0.05
+
+
+@pytest.mark.notes("sec-1.6.1-discrete-curvature", "sec-1.6.1-mean-curvature-normal")
+def test_pymeshlab_converges_to_the_same_curvatures():
+    # pymeshlab (float32 inside, its own discretisation; H with the opposite sign) agrees more closely as the
+    # sphere is refined, as both approach H = −1, K = 1
+    pymeshlab = pytest.importorskip("pymeshlab")
+    gaps = []
+    for n in (12, 24, 48):
+        V, F = generate.uv_sphere(1.0, n, 2 * n)
+        values = {}
+        for kind in ("Mean Curvature", "Gaussian Curvature"):
+            ms = pymeshlab.MeshSet()
+            ms.add_mesh(pymeshlab.Mesh(V, F.astype(np.int32)))
+            ms.compute_scalar_by_discrete_curvature_per_vertex(curvaturetype=kind)
+            values[kind] = ms.current_mesh().vertex_scalar_array()
+        gaps.append((np.max(np.abs(-values["Mean Curvature"] - curvature.mean_curvature(V, F))),
+                     np.max(np.abs(values["Gaussian Curvature"] - curvature.gaussian_curvature(V, F)))))
+        assert np.max(np.abs(values["Gaussian Curvature"] - 1)) < 0.1
+    assert gaps[-1][0] < 1e-3 and gaps[-1][1] < 1e-3, gaps
+
+
+@pytest.mark.notes("sec-1.6.1-cotangent-laplacian")
+def test_degenerate_and_unreferenced_input():
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0]])
+    with pytest.raises(ValueError, match="degenerate"):
+        laplacian.cotangent_laplacian(V, [[0, 1, 2], [0, 1, 3]])
+    with pytest.raises(ValueError, match="zero area"):
+        laplacian.cotangent_laplace_beltrami(np.r_[EQUILATERAL[0], [[5.0, 5, 5]]], EQUILATERAL[1])
+    with pytest.raises(ValueError, match="in no face"):
+        laplacian.uniform_laplacian(np.r_[EQUILATERAL[0], [[5.0, 5, 5]]], EQUILATERAL[1])
+    with pytest.raises(ValueError, match="kind"):
+        laplacian.mass_matrix(*EQUILATERAL, kind="hybrid")
+    with pytest.raises(ValueError, match="boundary"):
+        curvature.angle_defect(*EQUILATERAL, boundary="pymeshlab")

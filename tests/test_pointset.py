@@ -1,0 +1,60 @@
+"""§2.1.4 MLS projection: planes exactly, spheres to O(h⁴), idempotence, noise, bad input."""
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+
+from fgraphics import pointset
+from strategies import rotations
+
+
+def fibonacci_sphere(n):
+    k = np.arange(n) + 0.5
+    z, phi = 1 - 2 * k / n, np.pi * (1 + 5**0.5) * k
+    return np.stack([np.sqrt(1 - z * z) * np.cos(phi), np.sqrt(1 - z * z) * np.sin(phi), z], -1)
+
+
+@pytest.mark.notes("sec-2.1.4-mls-projection", "def-2.1.4")
+@given(rotations(), st.tuples(*[st.floats(-0.3, 0.3)] * 3))
+def test_planes_are_reproduced_exactly(R, r):
+    rng = np.random.default_rng(0)
+    P = np.c_[rng.uniform(-1, 1, (800, 2)), np.zeros(800)] @ R.T
+    y, n = pointset.mls_project(P, np.asarray(r) @ R.T, 0.25)
+    assert abs(y @ R[:, 2]) < 1e-12  # on the plane
+    assert abs(abs(n @ R[:, 2]) - 1) < 1e-12
+
+
+@pytest.mark.notes("def-2.1.4")
+def test_sphere_convergence_idempotence_and_noise():
+    rng = np.random.default_rng(1)
+    q = rng.normal(size=(30, 3))
+    q *= rng.uniform(0.9, 1.1, (30, 1)) / np.linalg.norm(q, axis=1, keepdims=True)
+    errors = []
+    for n, h in ((2000, 0.3), (8000, 0.15), (32000, 0.075)):
+        S = fibonacci_sphere(n)
+        y, normals = pointset.mls_project(S, q, h)
+        errors.append(np.max(np.abs(np.linalg.norm(y, axis=1) - 1)))
+        again, _ = pointset.mls_project(S, y, h)
+        assert_allclose(again, y, atol=1e-9 * h)  # F(F(r)) = F(r) to the fixed-point tolerance
+        assert_allclose(np.abs(np.sum(normals * y, axis=1)), 1, atol=1e-2)
+    # the notes promise nothing; degree-2 MLS on a sphere: measured order ≈ 4 (h → h/2 divides the error by ~16)
+    assert errors[-1] < 1e-4 and np.all(np.log2(np.array(errors[:-1]) / errors[1:]) > 2), errors
+    noisy = fibonacci_sphere(8000) + np.random.default_rng(2).normal(scale=0.01, size=(8000, 3))
+    y, _ = pointset.mls_project(noisy, q, 0.15)
+    assert np.max(np.abs(np.linalg.norm(y, axis=1) - 1)) < 0.006  # noise σ = 0.01 is smoothed out
+
+
+@pytest.mark.notes("sec-2.1.4-mls-projection")
+def test_bad_input():
+    S = fibonacci_sphere(500)
+    with pytest.raises(ValueError, match="neighbours"):
+        pointset.mls_project(S, [1.0, 0, 0], 1e-4)
+    line = np.outer(np.linspace(-1, 1, 50), [1.0, 0, 0])
+    with pytest.raises(ValueError, match="collinear"):
+        pointset.mls_step(line, [0.0, 0.1, 0], 0.5)
+    with pytest.raises(ValueError, match="positive"):
+        pointset.mls_project(S, [1.0, 0, 0], -1.0)
+    with pytest.raises(ValueError, match="degree"):
+        pointset.mls_project(S, [1.0, 0, 0], 0.3, degree=7)
