@@ -38,18 +38,19 @@ def _mesh(V, F):
 
 
 def _corner_cotangents(V, F) -> np.ndarray:
-    """cot of the angle at corner k of each face, ``(n_faces, 3)``; ``ValueError`` at a zero-area face."""
-    T = V[F]
-    doubled_area = np.linalg.norm(np.cross(T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]), axis=1)
+    """cot of the angle at corner k of each face, ``(n_faces, 3)``; ``ValueError`` at a zero-area face.
+
+    With dₖ the edge opposite corner k (d₀ = x₂ − x₁, d₁ = x₀ − x₂, d₂ = x₁ − x₀): cot θₖ = −dₖ₊₁·dₖ₊₂ / 2A and
+    2A = ‖d₁ × d₂‖.
+    """
+    x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    d = (x2 - x1, x0 - x2, x1 - x0)
+    doubled_area = np.linalg.norm(np.cross(d[1], d[2]), axis=1)
     scale = np.max(np.ptp(V, axis=0)) if len(V) > 1 else 1.0
     v.nonzero_where(doubled_area > 1e-14 * scale * scale, "F: a degenerate (zero-area) face has no cotangent weights:"
                                                            " face")
-    cot = np.empty(F.shape)
-    for k in range(3):
-        e1 = T[:, (k + 1) % 3] - T[:, k]
-        e2 = T[:, (k + 2) % 3] - T[:, k]
-        cot[:, k] = np.sum(e1 * e2, axis=1) / doubled_area
-    return cot
+    dots = [np.einsum("ij,ij->i", d[(k + 1) % 3], d[(k + 2) % 3]) for k in range(3)]
+    return -np.stack(dots, -1) / doubled_area[:, None]
 
 
 def uniform_laplacian(V, F):
@@ -86,18 +87,17 @@ def cotangent_laplacian(V, F):
 
     Notes: §1.6.1 (the cotangent discrete Laplacian, weak form: L_cot = M⁻¹ C). Equal to libigl's ``cotmatrix``.
     """
-    from scipy.sparse import coo_matrix
+    from scipy.sparse import coo_matrix, diags
 
     V, F = _mesh(V, F)
-    cot = _corner_cotangents(V, F)
+    half_cot = 0.5 * _corner_cotangents(V, F)
     n = len(V)
-    rows, cols, vals = [], [], []
-    for k in range(3):  # the angle at corner k is opposite the edge (k+1, k+2)
-        i, j = F[:, (k + 1) % 3], F[:, (k + 2) % 3]
-        rows += [i, j, i, j]
-        cols += [j, i, i, j]
-        vals += [0.5 * cot[:, k], 0.5 * cot[:, k], -0.5 * cot[:, k], -0.5 * cot[:, k]]
-    return coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)).tocsr()
+    # the angle at corner k is opposite the edge (k+1, k+2): its weight goes to (i, j) and (j, i)
+    i = F[:, [1, 2, 0]].T.reshape(-1)
+    j = F[:, [2, 0, 1]].T.reshape(-1)
+    w = half_cot.T.reshape(-1)
+    off = coo_matrix((np.r_[w, w], (np.r_[i, j], np.r_[j, i])), shape=(n, n)).tocsr()
+    return (off - diags(np.asarray(off.sum(axis=1)).ravel())).tocsr()
 
 
 def mass_matrix(V, F, kind: str = "voronoi"):
@@ -113,14 +113,15 @@ def mass_matrix(V, F, kind: str = "voronoi"):
     V, F = _mesh(V, F)
     if kind not in ("voronoi", "barycentric"):
         raise ValueError(f"kind: expected 'voronoi' or 'barycentric', got {kind!r}")
-    T = V[F]
-    area = 0.5 * np.linalg.norm(np.cross(T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]), axis=1)
+    x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    d = (x2 - x1, x0 - x2, x1 - x0)  # dₖ: the edge opposite corner k
+    area = 0.5 * np.linalg.norm(np.cross(d[1], d[2]), axis=1)
     if kind == "barycentric":
         corner = np.repeat(area[:, None] / 3, 3, axis=1)
     else:
         cot = _corner_cotangents(V, F)
-        squared = np.stack([np.sum((T[:, (k + 2) % 3] - T[:, (k + 1) % 3]) ** 2, axis=1) for k in range(3)], -1)
-        # squared[:, k]: the edge opposite corner k; Voronoi part of corner k: ⅛ Σ over its two edges |e|² cot(opposite)
+        squared = np.stack([np.einsum("ij,ij->i", x, x) for x in d], -1)
+        # Voronoi part of corner k: ⅛ Σ over its two edges |e|² cot(the angle opposite e)
         voronoi = np.stack([(squared[:, (k + 1) % 3] * cot[:, (k + 1) % 3]
                              + squared[:, (k + 2) % 3] * cot[:, (k + 2) % 3]) / 8 for k in range(3)], -1)
         obtuse = cot < 0
