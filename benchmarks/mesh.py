@@ -4,6 +4,8 @@ libigl (the anchor) and, for the curvatures, pymeshlab's discrete curvature filt
 
 import numpy as np
 
+from fgraphics import fast
+from fgraphics.fast import mesh as fast_mesh
 from fgraphics.mesh import curvature, laplacian
 
 from . import Benchmark, Implementation, requires
@@ -56,17 +58,26 @@ def _pymeshlab(kind):
     return run
 
 
-def _bench(name, ours, anchor, extra=()):
+def _bench(name, ours, fast_ours, anchor, extra=()):
     return Benchmark(name, SIZE, setup, (Implementation("libigl", "anchor", anchor, requires("igl")),
-                                         Implementation("fgraphics", "ours", ours), *extra),
+                                         Implementation("fgraphics", "ours", ours),
+                                         Implementation("fgraphics.fast", "ours", fast_ours, fast.available), *extra),
                      f"{name} on the twice-upsampled bunny", _available)
 
 
+def _interior(module):
+    return lambda V, F: module.angle_defect(V, F, boundary="interior")
+
+
+def _unsigned(module):
+    return lambda V, F: module.mean_curvature(V, F, signed=False)
+
+
 BENCHMARKS = (
-    _bench("cotangent_laplacian", laplacian.cotangent_laplacian, _igl("cot")),
-    _bench("mass_voronoi", laplacian.mass_matrix, _igl("mass")),
-    _bench("gaussian_curvature", lambda V, F: curvature.angle_defect(V, F, boundary="interior"), _igl("gauss"),
+    _bench("cotangent_laplacian", laplacian.cotangent_laplacian, fast_mesh.cotangent_laplacian, _igl("cot")),
+    _bench("mass_voronoi", laplacian.mass_matrix, fast_mesh.mass_matrix, _igl("mass")),
+    _bench("gaussian_curvature", _interior(curvature), _interior(fast_mesh), _igl("gauss"),
            (Implementation("pymeshlab", "anchor", _pymeshlab("Gaussian Curvature"), requires("pymeshlab")),)),
-    _bench("mean_curvature", lambda V, F: curvature.mean_curvature(V, F, signed=False), _igl("mean"),
+    _bench("mean_curvature", _unsigned(curvature), _unsigned(fast_mesh), _igl("mean"),
            (Implementation("pymeshlab", "anchor", _pymeshlab("Mean Curvature"), requires("pymeshlab")),)),
 )

@@ -35,6 +35,8 @@ __all__ = [
     "gauss_map",
     "first_fundamental_form",
     "area_element",
+    "first_form_speed",
+    "length_on_surface",
     "second_fundamental_form",
     "shape_operator",
     "normal_curvature",
@@ -198,6 +200,31 @@ def area_element(psi_u, psi_v) -> np.ndarray:
     """
     a, b, _ = _first(psi_u, psi_v)
     return np.linalg.norm(np.cross(a, b), axis=-1)
+
+
+def first_form_speed(psi_u, psi_v, du, dv) -> np.ndarray:
+    """ds/dt = √(E u'² + 2F u'v' + G v'²) = √I(α', α') for a curve α(t) = (u(t), v(t)) in the chart.
+
+    Notes: Definition 1.3.1 ((ds)² = E du² + 2F du dv + G dv²).
+    """
+    g = first_fundamental_form(psi_u, psi_v)
+    w = np.stack(np.broadcast_arrays(v.finite_array(du, "du"), v.finite_array(dv, "dv")), -1)
+    return np.sqrt(np.einsum("...i,...ij,...j->...", w, g, w))
+
+
+def length_on_surface(surface: ParametricSurface, alpha: Callable, alpha_prime: Callable, t_range, *,
+                      n: int = 64) -> float:
+    """s = ∫ √(E u'² + 2F u'v' + G v'²) dt along α(t) = (u(t), v(t)), by n-point Gauss–Legendre quadrature.
+
+    Notes: Definition 1.3.1 (arc length through the first fundamental form). ``alpha(t)`` and ``alpha_prime(t)``
+    return the pairs (u, v) and (u', v') for an array t.
+    """
+    t0, t1 = v.finite_array(t_range, "t_range")
+    t, w = _rule(n, float(t0), float(t1))
+    u, vv = alpha(t)
+    du, dv = alpha_prime(t)
+    jet = surface.jet(u, vv)
+    return float(w @ first_form_speed(jet.psi_u, jet.psi_v, du, dv))
 
 
 def second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:

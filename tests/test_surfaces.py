@@ -105,6 +105,22 @@ def test_areas_and_gauss_bonnet():
     assert abs(surfaces.total_gaussian_curvature(torus, (0, 2 * np.pi), (0, 2 * np.pi))) < 1e-12
 
 
+@pytest.mark.notes("def-1.3.1")
+def test_lengths_through_the_first_fundamental_form():
+    # a latitude circle u = u0 on the sphere r = 2 is 2π r sin u0 long; a helix (t, t/2) on the unit cylinder
+    # has ds/dt = √(1 + ¼); on the torus the outer equator (t, 0) is 2π(R + r)
+    sphere, cylinder, torus = (_numeric(k) for k in ("sphere r = 2", "cylinder r = 1", "torus R = 2, r = 1"))
+    lat = surfaces.length_on_surface(sphere, lambda t: (1.0 + 0 * t, t), lambda t: (0 * t, 1 + 0 * t), (0, 2 * np.pi))
+    assert_allclose(lat, 2 * np.pi * 2 * np.sin(1.0), rtol=1e-14)
+    helix = surfaces.length_on_surface(cylinder, lambda t: (t, t / 2), lambda t: (1 + 0 * t, 0.5 + 0 * t), (0, 3.0))
+    assert_allclose(helix, 3 * np.sqrt(1.25), rtol=1e-14)
+    eq = surfaces.length_on_surface(torus, lambda t: (t, 0 * t), lambda t: (1 + 0 * t, 0 * t), (0, 2 * np.pi))
+    assert_allclose(eq, 2 * np.pi * 3, rtol=1e-14)
+    # the speed through I equals ‖γ'‖ of the curve in ℝ³
+    j = jet("torus R = 2, r = 1", 0.3, 1.1)
+    assert_allclose(surfaces.first_form_speed(j[0], j[1], 0.7, -0.4), np.linalg.norm(0.7 * j[0] - 0.4 * j[1]))
+
+
 @pytest.mark.notes("def-1.5.2", "def-1.5.4")
 def test_great_and_latitude_circles():
     sphere = _numeric("sphere r = 2")

@@ -37,6 +37,13 @@ def _mesh(V, F):
     return V, F
 
 
+def check_faces(V, doubled_area) -> None:
+    """``ValueError`` at the first face whose area is zero to rounding (2A ≤ 1e-14 · size²): no cotangents."""
+    scale = np.max(np.ptp(V, axis=0)) if len(V) > 1 else 1.0
+    v.nonzero_where(doubled_area > 1e-14 * scale * scale, "F: a degenerate (zero-area) face has no cotangent weights:"
+                                                           " face")
+
+
 def _corner_cotangents(V, F) -> np.ndarray:
     """cot of the angle at corner k of each face, ``(n_faces, 3)``; ``ValueError`` at a zero-area face.
 
@@ -46,9 +53,7 @@ def _corner_cotangents(V, F) -> np.ndarray:
     x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
     d = (x2 - x1, x0 - x2, x1 - x0)
     doubled_area = np.linalg.norm(np.cross(d[1], d[2]), axis=1)
-    scale = np.max(np.ptp(V, axis=0)) if len(V) > 1 else 1.0
-    v.nonzero_where(doubled_area > 1e-14 * scale * scale, "F: a degenerate (zero-area) face has no cotangent weights:"
-                                                           " face")
+    check_faces(V, doubled_area)
     dots = [np.einsum("ij,ij->i", d[(k + 1) % 3], d[(k + 2) % 3]) for k in range(3)]
     return -np.stack(dots, -1) / doubled_area[:, None]
 

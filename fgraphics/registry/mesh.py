@@ -3,6 +3,7 @@
 import numpy as np
 
 from .. import pointset
+from ..fast import mesh as fast_mesh
 from ..mesh import curvature, generate, laplacian, normals, topology
 from ..oracles import mesh_normals
 from ..oracles import mesh_oracles as mo
@@ -33,6 +34,9 @@ def _normal_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 def _defined(case: Case) -> bool:
     return not case.undefined
+
+
+_FAST = Tolerance(1e-10, "drjit float64 per-face kernels and scatter-adds: the same sums in another order")
 
 
 def _mesh_cases(n: int = 20, seed: int = 0, *, closed_only: bool = False) -> list[Case]:
@@ -78,7 +82,8 @@ def _dense(function):
 
 
 def _mass_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    return [Case(f"{c.name}, {kind}", {**c.inputs, "kind": kind}, undefined=c.undefined)
+    """Both kinds; a degenerate face has no Voronoi area (cotangents) but a barycentric one (zero)."""
+    return [Case(f"{c.name}, {kind}", {**c.inputs, "kind": kind}, undefined=c.undefined and kind == "voronoi")
             for c in _mesh_cases(n, seed) for kind in ("voronoi", "barycentric")]
 
 
@@ -120,29 +125,36 @@ DERIVATIONS = (
     Derivation("sec-1.6.1-cotangent-laplacian", "§1.6.1", "Cotangent Laplacian (stiffness C, the notes' M⁻¹C)",
                "implemented", reference=_dense(laplacian.cotangent_laplacian),
                functions=("fgraphics.mesh.laplacian.cotangent_laplacian", "fgraphics.mesh.laplacian.cotangent_weights",
-                          "fgraphics.mesh.laplacian.cotangent_laplace_beltrami"),
+                          "fgraphics.mesh.laplacian.cotangent_laplace_beltrami",
+                          "fgraphics.fast.mesh.cotangent_laplacian"),
                cases=_mesh_cases, tolerance=Tolerance(1e-11, "cotangents of thin triangles: rounding × cot"),
+               fast=_dense(fast_mesh.cotangent_laplacian), fast_tolerance=_FAST,
                oracles=(Oracle("libigl", mo.cotmatrix_libigl, Tolerance(1e-11, "cotmatrix: the same weights, "
                                                                               "rounding"), ("igl",),
                                domain=_defined),)),
     Derivation("sec-1.6.1-mass-matrix", "§1.6.1", "Mass matrices: mixed Voronoi A(v) and barycentric", "implemented",
-               reference=_dense(laplacian.mass_matrix), functions=("fgraphics.mesh.laplacian.mass_matrix",),
+               reference=_dense(laplacian.mass_matrix),
+               functions=("fgraphics.mesh.laplacian.mass_matrix", "fgraphics.fast.mesh.mass_matrix"),
                cases=_mass_cases, tolerance=Tolerance(1e-13, "sums of a few areas: rounding"),
+               fast=_dense(fast_mesh.mass_matrix), fast_tolerance=_FAST,
                oracles=(Oracle("libigl", mo.massmatrix_libigl, Tolerance(1e-13, "massmatrix: rounding"), ("igl",),
                                domain=_defined),)),
     Derivation("sec-1.6.1-discrete-curvature", "§1.6.1", "Angle deficit (integrated Gaussian curvature)",
                "implemented", reference=curvature.angle_defect,
                functions=("fgraphics.mesh.curvature.angle_defect", "fgraphics.mesh.curvature.gaussian_curvature",
                           "fgraphics.mesh.curvature.principal_curvatures",
-                          "fgraphics.mesh.curvature.gauss_bonnet_defect"),
+                          "fgraphics.mesh.curvature.gauss_bonnet_defect", "fgraphics.fast.mesh.angle_defect"),
                cases=_defect_cases, tolerance=Tolerance(1e-12, "sums of arctangents: rounding"),
+               fast=fast_mesh.angle_defect, fast_tolerance=_FAST,
                oracles=(Oracle("libigl", mo.angle_defect_libigl, Tolerance(1e-12, "gaussian_curvature (2π − Σθ "
                                                                                  "everywhere): rounding"),
                                ("igl",), domain=_interior_rule),)),
     Derivation("sec-1.6.1-mean-curvature-normal", "§1.6.1", "Mean-curvature normal Δx = M⁻¹Cx = 2H N̂ and H",
                "implemented", reference=curvature.mean_curvature_normal,
-               functions=("fgraphics.mesh.curvature.mean_curvature_normal", "fgraphics.mesh.curvature.mean_curvature"),
+               functions=("fgraphics.mesh.curvature.mean_curvature_normal", "fgraphics.mesh.curvature.mean_curvature",
+                          "fgraphics.fast.mesh.mean_curvature_normal", "fgraphics.fast.mesh.mean_curvature"),
                cases=_mesh_cases, tolerance=Tolerance(1e-10, "cotangents over areas: rounding"),
+               fast=fast_mesh.mean_curvature_normal, fast_tolerance=_FAST,
                oracles=(Oracle("libigl", mo.mean_curvature_normal_libigl,
                                Tolerance(1e-10, "cotmatrix and massmatrix: rounding"), ("igl",), domain=_defined),)),
     Derivation("def-2.1.3", "Definition 2.1.3", "Triangle mesh: edges, boundary, manifoldness, χ, genus",

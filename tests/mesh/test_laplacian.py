@@ -144,3 +144,23 @@ def test_degenerate_and_unreferenced_input():
         laplacian.mass_matrix(*EQUILATERAL, kind="hybrid")
     with pytest.raises(ValueError, match="boundary"):
         curvature.angle_defect(*EQUILATERAL, boundary="pymeshlab")
+
+
+@pytest.mark.notes("sec-1.6.1-cotangent-laplacian", "sec-1.6.1-discrete-curvature", "sec-1.6.1-mean-curvature-normal")
+def test_fast_paths_agree_and_keep_the_checks():
+    from fgraphics import fast
+    from fgraphics.fast import mesh as fast_mesh
+
+    if not fast.available()[0]:
+        pytest.skip(fast.available()[1])
+    V, F = generate.grid_mesh(lambda u, v: np.stack([u, v, np.sin(u) * v], -1), (0, 2), (0, 1), 9, 7)  # open
+    assert abs(fast_mesh.cotangent_laplacian(V, F) - laplacian.cotangent_laplacian(V, F)).max() < 1e-12
+    for kind in ("voronoi", "barycentric"):
+        assert abs(fast_mesh.mass_matrix(V, F, kind) - laplacian.mass_matrix(V, F, kind)).max() < 1e-15
+    for rule in ("gauss-bonnet", "interior"):
+        assert_allclose(fast_mesh.angle_defect(V, F, boundary=rule), curvature.angle_defect(V, F, boundary=rule),
+                        atol=1e-13)
+    assert_allclose(fast_mesh.mean_curvature(V, F), curvature.mean_curvature(V, F), atol=1e-11)
+    flat = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0]])
+    with pytest.raises(ValueError, match="degenerate"):
+        fast_mesh.angle_defect(flat, [[0, 1, 2], [0, 1, 3]])
