@@ -20,9 +20,33 @@ examples:
 exit status: 0 when nothing failed or errored, 1 otherwise, 2 on bad usage."""
 
 
+EPILOG_HOMEWORK = """\
+examples:
+  fgraphics curve "(cos(t), sin(t), t)" --at 0.5             T, N, B, κ, τ of a helix at t = 1/2, exactly
+  fgraphics curve "(2*cos(t), 2*sin(t), t)" --at pi/3 --expect kappa=2/5 --expect tau=1/5
+  fgraphics surface "(u, v, u*v)" --at 0,0                   N, E F G, e f g, K, H, κ1, κ2 at (0, 0)
+  fgraphics quat rotate "cos(pi/4) + sin(pi/4) k" --vector 1,0,0
+  fgraphics quat mul "1 + 2i - 3j + k" --with "i"
+formulas: numbers, the parameter (t; u and v), pi, e, + - * / **, sin cos tan exp log sqrt sinh cosh tanh asin acos
+atan atan2 abs; quaternions as q0 + q1 i + q2 j + q3 k. --expect NAME=VALUE checks an answer: PASS or FAIL.
+exit status: 0 (all checks pass), 1 (a check failed), 2 (bad input)."""
+
+
+def _homework_options(parser, *, at: str | None):
+    if at:
+        parser.add_argument("--at", required=True, metavar=at,
+                            help=f"where to evaluate ({at}, exact formulas allowed)")
+    parser.add_argument("--expect", action="append", default=[], metavar="NAME=VALUE",
+                        help="check a quantity (repeatable): PASS/FAIL, exit status 1 on a failure")
+    parser.add_argument("--tolerance", type=float, default=1e-9,
+                        help="|got − expected| ≤ tolerance · max(1, |expected|) (default 1e-9)")
+    parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="fgraphics", description="Reference implementation of the Further Graphics "
-                                "notes: conformance runs and the catalogue of the notes.")
+                                "notes: answers for curves, surfaces and quaternions, conformance runs and the "
+                                "catalogue of the notes.")
     p.add_argument("--version", action="version", version=f"fgraphics {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
@@ -38,6 +62,24 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--json", nargs="?", const="-", metavar="FILE", help="write the JSON report (to stdout with no FILE)")
     c.add_argument("--markdown", metavar="FILE", help="write the markdown report")
     c.add_argument("--quiet", action="store_true", help="no progress bar and no table")
+
+    h = dict(epilog=EPILOG_HOMEWORK, formatter_class=argparse.RawDescriptionHelpFormatter)
+    cu = sub.add_parser("curve", help="§1.1 quantities of a curve at a point, exactly", **h)
+    cu.add_argument("formula", help='the curve, e.g. "(cos(t), sin(t), t)" (2 or 3 components)')
+    cu.add_argument("--parameter", default="t", help="the parameter's name (default t)")
+    _homework_options(cu, at="T")
+    su = sub.add_parser("surface", help="§1.2–§1.4 quantities of a surface at a point, exactly", **h)
+    su.add_argument("formula", help='the surface ψ(u, v), e.g. "(u, v, u*v)"')
+    _homework_options(su, at="U,V")
+    qu = sub.add_parser("quat", help="quaternion arithmetic, exactly (scalar first, Hamilton product)", **h)
+    from .homework import QUATERNION_OPERATIONS
+
+    qu.add_argument("operation", choices=QUATERNION_OPERATIONS)
+    qu.add_argument("q", help='a quaternion, e.g. "1 + 2i - 3j + k" or "cos(pi/4) + sin(pi/4) k"')
+    qu.add_argument("--with", dest="other", metavar="Q", help="the second factor of mul")
+    qu.add_argument("--vector", metavar="X,Y,Z", help="the vector that rotate turns")
+    qu.add_argument("--rho", metavar="R", help="the exponent of pow")
+    _homework_options(qu, at=None)
 
     k = sub.add_parser("catalogue", help="every item of the notes with its functions, tests, oracles and status")
     k.add_argument("--json", nargs="?", const="-", metavar="FILE", help="write the JSON catalogue (stdout with no FILE)")
@@ -125,12 +167,43 @@ def _catalogue(args) -> int:
     return 0
 
 
+def _homework(args) -> int:
+    from . import homework
+
+    if args.command == "curve":
+        answers = homework.curve_answer(args.formula, args.at, args.parameter)
+    elif args.command == "surface":
+        answers = homework.surface_answer(args.formula, args.at)
+    else:
+        answers = homework.quaternion_answer(args.operation, args.q, args.other, args.vector, args.rho)
+    checks = homework.check(answers, args.expect, args.tolerance)
+    if args.json:
+        json.dump({"command": args.command, "results": answers, "checks": checks}, sys.stdout, indent=2,
+                  ensure_ascii=False)
+        print()
+    else:
+        width = max(len(name) for name in answers)
+        for name, a in answers.items():
+            value = a["value"]
+            shown = "—" if value is None else (f"{value:.17g}" if not isinstance(value, list)
+                                               else "(" + ", ".join(f"{x:.17g}" for x in value) + ")")
+            print(f"{name:{width}}  {a['exact']:40}  {shown}" + (f"  ({a['why']})" if a.get("why") else ""))
+        for c in checks:
+            verdict = "PASS" if c["ok"] else "FAIL"
+            detail = (f"difference {c['difference']:.3g} (tolerance {c['tolerance']:g})" if c.get("difference")
+                      is not None else c.get("why", ""))
+            print(f"{verdict} {c['name']} = {c['expected']}: {detail}")
+    return 0 if all(c["ok"] for c in checks) else 1
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     if hasattr(signal, "SIGPIPE"):  # `fgraphics catalogue | head`: stop quietly when the reader goes away
         signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     args = _parser().parse_args(argv)
     try:
-        return {"conformance": _conformance, "catalogue": _catalogue}[args.command](args)
+        commands = {"conformance": _conformance, "catalogue": _catalogue, "curve": _homework, "surface": _homework,
+                    "quat": _homework}
+        return commands[args.command](args)
     except ValueError as exc:
         print(f"fgraphics {args.command}: {exc}", file=sys.stderr)
         return 2

@@ -198,7 +198,8 @@ def _curve_jet(surface, curve, t):
     import sympy as sp
 
     s = sp.Symbol("t", real=True)
-    uv = [sp.sympify(x) for x in curve(sp, s)]
+    uv = [x if isinstance(x, sp.Basic) else sp.Float(x) if isinstance(x, float) else sp.Integer(x)
+          for x in curve(sp, s)]
     f = sp.lambdify(s, [uv[0], uv[1], uv[0].diff(s), uv[1].diff(s), uv[0].diff(s, 2), uv[1].diff(s, 2)])
     t = np.asarray(t, dtype=np.float64)
     u, v, du, dv, ddu, ddv = (np.broadcast_to(np.asarray(x, dtype=np.float64), t.shape) for x in f(t))

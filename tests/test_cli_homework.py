@@ -1,0 +1,50 @@
+"""The homework commands, run as a user runs them (a subprocess), with their table, JSON and exit status."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+pytest.importorskip("sympy")
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "fgraphics", *args], capture_output=True, text=True, timeout=120)
+
+
+@pytest.mark.notes("def-1.1.6", "def-1.1.8")
+def test_curve_exact_answers_and_checks():
+    r = run("curve", "(2*cos(t), 2*sin(t), t)", "--at", "pi/3", "--expect", "kappa=2/5", "--expect", "tau=0.2")
+    assert r.returncode == 0, r.stderr
+    assert "PASS kappa = 2/5" in r.stdout and "PASS tau = 0.2" in r.stdout
+    data = json.loads(run("curve", "(cos(t), sin(t), t)", "--at", "0.5", "--json").stdout)
+    assert data["results"]["kappa"]["exact"] == "1/2" and data["results"]["tau"]["value"] == 0.5
+    r = run("curve", "(t, t**2)", "--at", "0", "--expect", "kappa_s=3")  # κ_s = 2 at the vertex of y = x²
+    assert r.returncode == 1 and "FAIL kappa_s = 3" in r.stdout
+
+
+@pytest.mark.notes("def-1.4.3")
+def test_surface_and_its_undefined_points():
+    data = json.loads(run("surface", "(u, v, u*v)", "--at", "0,0", "--json").stdout)
+    assert data["results"]["K"]["exact"] == "-1" and data["results"]["H"]["value"] == 0.0
+    r = run("surface", "(sin(u)*cos(v), sin(u)*sin(v), cos(u))", "--at", "0,0", "--expect", "K=1")
+    assert r.returncode == 1 and "singular" in r.stdout  # the pole: K is undefined there, the check fails
+
+
+@pytest.mark.notes("def-3.3.1")
+def test_quaternion_commands():
+    data = json.loads(run("quat", "rotate", "cos(pi/4) + sin(pi/4) k", "--vector", "1,0,0", "--json").stdout)
+    assert data["results"]["result"]["exact"] == "(0, 1, 0)"
+    data = json.loads(run("quat", "mul", "1 + 2i - 3j + k", "--with", "i", "--json").stdout)
+    assert data["results"]["result"]["value"] == [-2.0, 1.0, 1.0, 3.0]  # (1 + 2i − 3j + k) i = −2 + i + j + 3k
+    assert run("quat", "norm", "1 + i + j + k", "--expect", "result=2").returncode == 0
+    assert run("quat", "rotate", "1 + i", "--vector", "1,0,0").returncode == 2  # not a unit quaternion
+
+
+def test_hostile_input_is_a_usage_error():
+    for args in (["curve", "(__import__('os').system('echo hacked'), t)", "--at", "0"],
+                 ["quat", "norm", "().__class__"], ["surface", "(u, v, u**u)", "--at", "0,0"]):
+        r = run(*args)
+        assert r.returncode == 2 and "hacked" not in r.stdout
+        assert r.stderr.startswith("fgraphics ")
