@@ -1,9 +1,132 @@
 """Registry, chapter 4: radiometry, BRDFs, the rendering equation and its estimators."""
 
-from .core import planned
+from __future__ import annotations
+
+import numpy as np
+
+from ..oracles import mitsuba_rendering as mr
+from ..rendering import brdf, estimators, sampling
+from .core import Case, Derivation, Oracle, Tolerance, planned
 
 _R1 = "planned: the rendering I issue (fgraphics/rendering/)"
 _R2 = "planned: the rendering II issue (fgraphics/rendering/integrators.py)"
+_FLOAT32 = Tolerance(1e-5, "Mitsuba's warps run in float32 (scalar_rgb): ~1e-7 relative, amplified near the "
+                           "horizon by the square root")
+
+
+def _square_cases(n: int = 20, seed: int = 0, **extra) -> list[Case]:
+    """Uniform [0, 1]² samples: the corners, the centre, the diagonals (where the concentric map switches), random."""
+    rng = np.random.default_rng(seed)
+    fixed = np.array([[0.5, 0.5], [0.0, 0.0], [1.0, 1.0], [0.3, 0.7], [0.7, 0.3], [0.25, 0.25], [0.9, 0.1]])
+    out = [Case(f"u = {tuple(u)}", {"u": u, **extra}) for u in fixed]
+    out.append(Case(f"batch of {max(n, 2)} random u", {"u": rng.uniform(size=(max(n, 2), 2)), **extra}))
+    out.append(Case("u outside [0, 1]²", {"u": np.array([1.5, 0.2]), **extra}, undefined=True))
+    return out
+
+
+def _triangle_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    corners = {"p0": np.array([0.0, 0, 0]), "p1": np.array([2.0, 0, 1]), "p2": np.array([0.0, 1, -1])}
+    out = _square_cases(n, seed, **corners)
+    out.append(Case("a degenerate triangle", {"u": rng.uniform(size=2), "p0": np.zeros(3), "p1": np.ones(3),
+                                              "p2": 2 * np.ones(3)}, undefined=True))
+    return out
+
+
+def _diffuse_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(3, n // 4)):
+        wi = sampling.sample_uniform_sphere(rng.uniform(size=(6, 2)))  # half below the horizon: f_r = 0 there
+        wr = sampling.sample_cosine_hemisphere(rng.uniform(size=(6, 2)))
+        out.append(Case(f"ρ random, 6 direction pairs #{i}", {"rho": float(rng.uniform()), "wi": wi, "wr": wr}))
+    out.append(Case("ρ = 1.2 (not an albedo)", {"rho": 1.2, "wi": np.array([0, 0, 1.0]), "wr": np.array([0, 0, 1.0])},
+                    undefined=True))
+    return out
+
+
+# estimators against closed forms: N = 10⁶ samples keep every standard error below 5e-4
+
+
+def _white_furnace(seed, rho=0.7):
+    return (lambda wi: brdf.diffuse(rho, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            lambda wi: np.ones(wi.shape[:-1]), rho)
+
+
+def _sky(seed):
+    """f_r = ρ/π under L_f(ω) = 1 + cos θ: L_r = ρ (1 + 2/3)."""
+    rho = 0.5
+    return (lambda wi: brdf.diffuse(rho, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            lambda wi: 1 + wi[..., 2], rho * (1 + 2 / 3))
+
+
+def _estimator_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = []
+    for k in range(max(2, n // 10)):
+        out.append(Case(f"white furnace ρ = 0.7 (L_r = ρ), seed {seed + k}", {"scene": "furnace", "seed": seed + k}))
+        out.append(Case(f"sky L_f = 1 + cos θ, ρ = 0.5 (L_r = 5/6), seed {seed + k}",
+                        {"scene": "sky", "seed": seed + k}))
+    out.append(Case("N = 1 sample (no variance)", {"scene": "furnace", "seed": 0, "n": 1}, undefined=True))
+    return out
+
+
+_SCENES = {"furnace": _white_furnace, "sky": _sky}
+
+
+def _uniform(scene, seed, n=1_000_000):
+    f, L, _ = _SCENES[scene](seed)
+    return estimators.estimate_uniform(f, L, n, np.random.default_rng(seed)).value
+
+
+def _cosine(scene, seed, n=1_000_000):
+    f, L, _ = _SCENES[scene](seed)
+    return estimators.estimate_cosine(f, L, n, np.random.default_rng(seed)).value
+
+
+def _stratified(scene, seed, n=1_000_000):
+    f, L, _ = _SCENES[scene](seed)
+    side = int(np.sqrt(n))
+    return estimators.estimate_stratified(f, L, side, side, np.random.default_rng(seed)).value if n > 1 else \
+        estimators.estimate_stratified(f, L, 1, 1, np.random.default_rng(seed)).value
+
+
+def _closed_form(case):
+    return _SCENES[case.inputs["scene"]](case.inputs["seed"])[2]
+
+
+def _ao_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = []
+    for k in range(max(2, n // 10)):
+        for alpha in (0.0, 0.4, 1.0):
+            out.append(Case(f"open only beyond θ > {alpha} (A = cos²{alpha}), cosine, seed {seed + k}",
+                            {"alpha": alpha, "seed": seed + k, "sampling_kind": "cosine"}))
+        out.append(Case(f"half space x < 0 occluded (A = 1/2), uniform, seed {seed + k}",
+                        {"alpha": -1.0, "seed": seed + k, "sampling_kind": "uniform"}))
+    out.append(Case("unknown sampling", {"alpha": 0.0, "seed": 0, "sampling_kind": "stratified"}, undefined=True))
+    return out
+
+
+def _ao(alpha, seed, sampling_kind, n=1_000_000):
+    def visible(wi):
+        if alpha < 0:
+            return wi[..., 0] >= 0
+        return np.arccos(np.clip(wi[..., 2], -1, 1)) > alpha
+
+    return estimators.ambient_occlusion(visible, n, np.random.default_rng(seed), sampling_kind=sampling_kind).value
+
+
+def _ao_closed_form(case):
+    alpha = case.inputs["alpha"]
+    return 0.5 if alpha < 0 else np.cos(alpha) ** 2
+
+
+_MC = Tolerance(3e-3, "N = 10⁶ samples: standard errors ≤ 5e-4 here (AO: √(p(1 − p)/N); furnace: 2ρ√(1/12N)); "
+                      "3e-3 is 6 of them")
+
+
+def _closed(function, name="closed-form"):
+    return (Oracle(name, function, _MC, (), domain=lambda c: not c.undefined),)
+
 
 DERIVATIONS = (
     planned("def-4.1.1", "Definition 4.1.1", "Spectral energy distribution", _R1),
@@ -11,14 +134,72 @@ DERIVATIONS = (
     planned("def-4.1.3", "Definition 4.1.3", "Radiant intensity", _R1),
     planned("def-4.1.4", "Definition 4.1.4", "Radiance", _R1),
     planned("def-4.1.5", "Definition 4.1.5", "Surface and field radiance", _R1),
-    planned("def-4.1.6", "Definition 4.1.6", "BRDF", _R1),
+    Derivation("def-4.1.6", "Definition 4.1.6", "BRDF: diffuse ρ/π, the notes' lobe, the perfect mirror",
+               "implemented", reference=brdf.diffuse,
+               functions=("fgraphics.rendering.brdf.diffuse", "fgraphics.rendering.brdf.lobe",
+                          "fgraphics.rendering.brdf.lobe_albedo_bound", "fgraphics.rendering.brdf.reflect",
+                          "fgraphics.rendering.brdf.sample_mirror"),
+               cases=_diffuse_cases, tolerance=Tolerance(1e-15, "ρ/π: one division"),
+               oracles=(Oracle("mitsuba", mr.diffuse_bsdf, _FLOAT32, ("mitsuba",), domain=lambda c: not c.undefined),)),
+    Derivation("sec-4.2.1-hemisphere-sampling", "§4.2.1", "Uniform and cosine-weighted hemisphere warps and pdfs",
+               "implemented", reference=sampling.sample_cosine_hemisphere,
+               functions=("fgraphics.rendering.sampling.sample_cosine_hemisphere",
+                          "fgraphics.rendering.sampling.cosine_hemisphere_pdf",
+                          "fgraphics.rendering.sampling.invert_cosine_hemisphere",
+                          "fgraphics.rendering.sampling.square_to_disk_concentric",
+                          "fgraphics.rendering.sampling.disk_concentric_to_square",
+                          "fgraphics.rendering.sampling.stratified_samples", "fgraphics.rendering.sampling.frame",
+                          "fgraphics.rendering.sampling.sample_lobe", "fgraphics.rendering.sampling.lobe_pdf",
+                          "fgraphics.rendering.sampling.invert_lobe"),
+               cases=_square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
+               oracles=(Oracle("mitsuba", mr.cosine_hemisphere, _FLOAT32, ("mitsuba",),
+                               domain=lambda c: not c.undefined),)),
+    Derivation("sec-4.2.1-uniform-hemisphere-sampling", "§4.2.1", "Uniform hemisphere warp and pdf 1/2π",
+               "implemented", reference=sampling.sample_uniform_hemisphere,
+               functions=("fgraphics.rendering.sampling.sample_uniform_hemisphere",
+                          "fgraphics.rendering.sampling.uniform_hemisphere_pdf",
+                          "fgraphics.rendering.sampling.invert_uniform_hemisphere"),
+               cases=_square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
+               oracles=(Oracle("mitsuba", mr.uniform_hemisphere, _FLOAT32, ("mitsuba",),
+                               domain=lambda c: not c.undefined),)),
+    Derivation("sec-4.2.1-sphere-sampling", "§4.2.1", "Uniform sphere warp and pdf 1/4π", "implemented",
+               reference=sampling.sample_uniform_sphere,
+               functions=("fgraphics.rendering.sampling.sample_uniform_sphere",
+                          "fgraphics.rendering.sampling.uniform_sphere_pdf",
+                          "fgraphics.rendering.sampling.invert_uniform_sphere"),
+               cases=_square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
+               oracles=(Oracle("mitsuba", mr.uniform_sphere, _FLOAT32, ("mitsuba",),
+                               domain=lambda c: not c.undefined),)),
+    Derivation("sec-4.1.3-area-sampling", "§4.1.3", "Area sampling of emitters (triangle, parallelogram), dω ↔ dA",
+               "implemented", reference=sampling.sample_uniform_triangle,
+               functions=("fgraphics.rendering.sampling.sample_uniform_triangle",
+                          "fgraphics.rendering.sampling.uniform_triangle_pdf",
+                          "fgraphics.rendering.sampling.sample_parallelogram",
+                          "fgraphics.rendering.sampling.parallelogram_pdf",
+                          "fgraphics.rendering.sampling.solid_angle_pdf"),
+               cases=_triangle_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
+               oracles=(Oracle("mitsuba", mr.uniform_triangle, _FLOAT32, ("mitsuba",),
+                               domain=lambda c: not c.undefined),)),
     planned("sec-4.1.3-rendering-equation", "§4.1.3", "Reflection and rendering equations (area form)", _R2),
     planned("def-4.2.1", "Definition 4.2.1", "Direct illumination", _R2),
     planned("def-4.2.2", "Definition 4.2.2", "Global illumination", _R2),
-    planned("def-4.2.3", "Definition 4.2.3", "Ambient occlusion", _R1),
-    planned("sec-4.2.1-uniform-estimator", "§4.2.1", "Uniform hemisphere estimator", _R1),
-    planned("sec-4.2.1-stratified-estimator", "§4.2.1", "Stratified estimator", _R1),
-    planned("sec-4.2.1-importance-estimator", "§4.2.1", "Importance-sampled estimators", _R1),
+    Derivation("def-4.2.3", "Definition 4.2.3", "Ambient occlusion A = (1/π) ∫ V cos θ dω", "implemented",
+               reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",), cases=_ao_cases,
+               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(_ao_closed_form)),
+    Derivation("sec-4.2.1-uniform-estimator", "§4.2.1", "Uniform hemisphere estimator (2π/N) Σ f L cos θ",
+               "implemented", reference=_uniform, functions=("fgraphics.rendering.estimators.estimate_uniform",),
+               cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
+               oracles=_closed(_closed_form)),
+    Derivation("sec-4.2.1-stratified-estimator", "§4.2.1", "Stratified (jittered) estimator", "implemented",
+               reference=_stratified, functions=("fgraphics.rendering.estimators.estimate_stratified",),
+               cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
+               oracles=_closed(_closed_form)),
+    Derivation("sec-4.2.1-importance-estimator", "§4.2.1", "Importance-sampled estimators (cosine, BRDF lobe)",
+               "implemented", reference=_cosine,
+               functions=("fgraphics.rendering.estimators.estimate_cosine",
+                          "fgraphics.rendering.estimators.estimate_lobe"),
+               cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
+               oracles=_closed(_closed_form)),
     planned("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing", _R2),
     planned("sec-4.2.2-path-tracing", "§4.2.2", "Path tracing", _R2),
 )
