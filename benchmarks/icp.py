@@ -8,6 +8,10 @@ here) and match against the target *mesh*, so they do different work per iterati
 same nearest vertices and return the same transform (checked in ``check_agreement``).
 """
 
+import contextlib
+import os
+import sys
+
 import numpy as np
 
 from fgraphics import fast, icp, quaternion
@@ -17,6 +21,20 @@ from fgraphics.rigid import RigidTransform
 from . import Benchmark, Implementation, requires
 
 ITERATIONS = 10
+
+
+@contextlib.contextmanager
+def _native_stdout_silenced():
+    """pymeshlab's ICP prints its progress from C++ to file descriptor 1: send it to /dev/null meanwhile."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
 
 
 def _meshes_available():
@@ -71,8 +89,6 @@ def _libigl(V, F, Q):
 
 def _pymeshlab(V, F, Q):
     import pymeshlab
-
-    from fgraphics.oracles.registration_oracles import _native_stdout_silenced
 
     ms = pymeshlab.MeshSet()
     ms.add_mesh(pymeshlab.Mesh(Q, F.astype(np.int32)))

@@ -1,34 +1,14 @@
 """Oracles for §2.2 and Def 3.1.1: scipy (``Rotation.align_vectors``, ``RigidTransform``), an SVD (Kabsch)
-solver, pytransform3d, libigl's and pymeshlab's ICP.
+solver, pytransform3d and libigl's ICP. (pymeshlab's ICP is not an oracle: its sampling is unseeded and from
+≤ 5° starts it stopped 6e-2 away from the exact registration in 1 case of 12; see docs/conventions.md.)
 
 Conventions at the boundary: ``align_vectors(a, b)`` returns R with a ≈ R b, so the target goes first and the
-centring is ours. libigl uses row vectors — ``VX @ R + t ≈ VY`` — so our R is its transpose. pymeshlab's
-``compute_matrix_by_icp_between_meshes`` returns nothing: the column-vector 4 × 4 transform is left in the
-source mesh's ``transform_matrix()``; its defaults stop early and discard far pairs, so ``trgdistabs=1e-6``,
-``maxiternum=300``, 5000 samples, the whole diagonal as the start distance and no high-pass filter.
+centring is ours. libigl uses row vectors — ``VX @ R + t ≈ VY`` — so our R is its transpose.
 """
 
 from __future__ import annotations
 
-import contextlib
-import os
-import sys
-
 import numpy as np
-
-
-@contextlib.contextmanager
-def _native_stdout_silenced():
-    """pymeshlab's ICP prints its progress from C++ to file descriptor 1: send it to /dev/null meanwhile."""
-    sys.stdout.flush()
-    saved = os.dup(1)
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-            yield
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
 
 
 def _weights(case):
@@ -96,17 +76,3 @@ def icp_libigl(case):
                                        np.asarray(VY, dtype=np.float64), np.asarray(FY, dtype=np.int64),
                                        num_samples=2000, max_iters=200)
     return np.asarray(R).T, np.asarray(t).reshape(3)
-
-
-def icp_pymeshlab(case):
-    import pymeshlab
-
-    ms = pymeshlab.MeshSet()
-    for V, F in (case.data["target"], case.data["source"]):
-        ms.add_mesh(pymeshlab.Mesh(np.asarray(V, dtype=np.float64), np.asarray(F, dtype=np.int32)))
-    diagonal = float(np.linalg.norm(np.ptp(np.asarray(case.data["target"][0]), axis=0)))
-    with _native_stdout_silenced():
-        ms.compute_matrix_by_icp_between_meshes(referencemesh=0, sourcemesh=1, samplenum=5000, mindistabs=diagonal,
-                                                trgdistabs=1e-6, maxiternum=300, passhifilter=1.0)
-    T = np.asarray(ms.mesh(1).transform_matrix())
-    return T[:3, :3], T[:3, 3]

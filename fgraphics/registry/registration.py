@@ -118,11 +118,6 @@ def _meshes(case: Case) -> bool:
     return not case.undefined
 
 
-def _small_motion(case: Case) -> bool:
-    """pymeshlab's ICP comes near the truth from ≤ 5° here; from 20° it stalls (measured: 0.14 off in R)."""
-    return not case.undefined and "≤ 5°" in case.name
-
-
 _ICP_ORACLE = Tolerance(1e-9, "each converges to the exact registration of an exact copy (E = 0); libigl samples "
                               "the source and stops on its own criterion: measured 5e-16 from it")
 
@@ -156,10 +151,6 @@ DERIVATIONS = (
                                                     "over up to 500 iterations"),
         fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "the drjit Horn step differs by rounding per "
                                                               "iteration; both converge to the exact registration"),
-        oracles=(Oracle("libigl", ro.icp_libigl, _ICP_ORACLE, ("igl",), domain=_meshes),
-                 Oracle("pymeshlab", ro.icp_pymeshlab,
-                        Tolerance(1e-2, "a weak check: pymeshlab's sampling is unseeded and it stops on a sampled "
-                                        "distance; measured from 5e-16 to 3e-3 off the truth over 27 runs"),
-                        ("pymeshlab",), domain=_small_motion)),
+        oracles=(Oracle("libigl", ro.icp_libigl, _ICP_ORACLE, ("igl",), domain=_meshes),),
     ),
 )
