@@ -53,13 +53,13 @@ def test_implemented_items_cite_the_notes(d):
 @pytest.mark.parametrize("module_name", ["curves", "quaternion", "dual", "dualquat", "interop", "blending", "splines",
                                          "rigid", "icp", "mesh.normals", "surfaces", "implicit", "mesh.topology",
                                          "mesh.laplacian", "mesh.curvature", "pointset", "rendering.sampling",
-                                         "rendering.brdf", "rendering.estimators"])
+                                         "rendering.brdf", "rendering.estimators", "rendering.radiometry"])
 def test_every_public_function_is_registered(module_name):
     module = importlib.import_module(f"fgraphics.{module_name}")
     registered = {n for d in ITEMS for n in d.function_names}
     helpers = {"FrenetFrame", "OsculatingCircle", "RigidTransform", "ICPResult", "ParametricSurface", "SurfaceJet",
                "PrincipalCurvatures", "DarbouxFrame", "SurfaceCurveJet", "Geodesic", "ManifoldReport", "Estimate",
-               "MirrorSample"}  # result types, documented
+               "MirrorSample", "AreaLight"}  # result types, documented
     # with their functions
     for name in module.__all__:
         if name not in helpers:

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..oracles import mitsuba_rendering as mr
-from ..rendering import brdf, estimators, sampling
+from ..oracles import scipy_radiometry as sr
+from ..rendering import brdf, estimators, radiometry, sampling
 from .core import Case, Derivation, Oracle, Tolerance, planned
 
 _R1 = "planned: the rendering I issue (fgraphics/rendering/)"
@@ -120,6 +121,105 @@ def _ao_closed_form(case):
     return 0.5 if alpha < 0 else np.cos(alpha) ** 2
 
 
+def _planck(lam, T):
+    """Blackbody spectral radiance B_λ(T) in W m⁻³ sr⁻¹."""
+    h, c, k = radiometry.PLANCK, radiometry.LIGHT_SPEED, 1.380649e-23
+    with np.errstate(over="ignore"):  # e^(hc/λkT) overflows far in the UV: B_λ = 0 there
+        return 2 * h * c**2 / lam**5 / np.expm1(h * c / (lam * k * T))
+
+
+def _spectrum_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Planck spectra of a few temperatures on a fine log-spaced grid (10 nm – 1 m), and bad grids."""
+    out = []
+    for T in (300.0, 1000.0, 5778.0)[: max(1, min(3, n))]:
+        lam = np.geomspace(1e-8, 1.0, 40_000)
+        out.append(Case(f"blackbody T = {T} K", {"wavelengths": lam, "values": _planck(lam, T)}, {"T": T}))
+    out.append(Case("decreasing wavelengths", {"wavelengths": np.array([2.0, 1.0]), "values": np.ones(2)},
+                    undefined=True))
+    return out
+
+
+def _photon_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = [Case("green, 550 nm", {"wavelength": 550e-9}), Case("visible band", {"wavelength": np.linspace(380e-9,
+                                                                                                        780e-9, 9)})]
+    out.append(Case(f"{n} random wavelengths", {"wavelength": rng.uniform(1e-9, 1e-3, max(n, 1))}))
+    out.append(Case("zero wavelength", {"wavelength": 0.0}, undefined=True))
+    return out
+
+
+def _radiosity_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    return [Case("L = 1", {"radiance": 1.0}), Case("random radiances", {"radiance": rng.uniform(0, 100, 5)}),
+            Case("NaN radiance", {"radiance": np.nan}, undefined=True)]
+
+
+def _cone_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(2, n // 5)):
+        L, R, d = rng.uniform(0.5, 5), rng.uniform(0.1, 2), rng.uniform(0.2, 3)
+        out.append(Case(f"disk #{i}", {"radiance": L, "radius": R, "distance": d}, "disk"))
+    out.append(Case("disk at distance 0", {"radiance": 1.0, "radius": 1.0, "distance": 0.0}, "disk", undefined=True))
+    return out
+
+
+def _sphere_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(2, n // 5)):
+        r = rng.uniform(0.1, 1)
+        out.append(Case(f"sphere #{i}", {"radiance": rng.uniform(0.5, 5), "radius": r,
+                                         "distance": r + rng.uniform(0.05, 3)}, "sphere"))
+    out.append(Case("inside the sphere", {"radiance": 1.0, "radius": 1.0, "distance": 0.5}, "sphere", undefined=True))
+    return out
+
+
+def _polygon_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Convex quads and triangles above the point (all vertices at z > 0), seen counter-clockwise."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(2, n // 5)):
+        k = 3 + i % 2
+        angles = np.sort(rng.uniform(0, 2 * np.pi, k))
+        a, b = rng.uniform(0.3, 1.5, 2)  # vertices on an ellipse: a convex polygon
+        P = np.stack([np.cos(angles) * a + rng.uniform(-0.5, 0.5), np.sin(angles) * b + rng.uniform(-0.5, 0.5),
+                      np.full(k, 1.0)], -1)
+        tilt = rng.uniform(-0.3, 0.3)
+        P[:, 2] += tilt * P[:, 0]
+        out.append(Case(f"{'triangle' if k == 3 else 'quad'} #{i}", {"radiance": rng.uniform(0.5, 3), "vertices": P,
+                                                                   "x": np.zeros(3), "n": np.array([0, 0, 1.0])}))
+    return out
+
+
+def _point_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = [Case(f"I, d, θ random #{i}", {"intensity": rng.uniform(0.1, 10), "distance": rng.uniform(0.1, 5),
+                                         "cos_theta": rng.uniform(0, 1)}) for i in range(max(2, n // 4))]
+    out.append(Case("distance 0", {"intensity": 1.0, "distance": 0.0, "cos_theta": 1.0}, undefined=True))
+    return out
+
+
+def _small_patch(case):
+    """I·Ω(patch)/A(patch) for a 1e-4·d square patch tilted by θ: the flux density through it (→ I cos θ / d²)."""
+    i = case.inputs
+    d, c = float(i["distance"]), float(i["cos_theta"])
+    s = 1e-4 * d
+    normal = np.array([np.sqrt(1 - c * c), 0.0, c])
+    e1 = np.cross(normal, [0.0, 1.0, 0.0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(normal, e1)
+    centre = np.array([0.0, 0.0, d])
+    corners = [centre + s / 2 * (a * e1 + b * e2) for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+
+    def triangle_solid_angle(a, b, cc):
+        a, b, cc = (x / np.linalg.norm(x) for x in (a, b, cc))
+        return 2 * np.arctan2(abs(a @ np.cross(b, cc)), 1 + a @ b + b @ cc + cc @ a)
+
+    omega = triangle_solid_angle(*corners[:3]) + triangle_solid_angle(corners[0], corners[2], corners[3])
+    return float(i["intensity"]) * omega / s**2
+
+
 _MC = Tolerance(3e-3, "N = 10⁶ samples: standard errors ≤ 5e-4 here (AO: √(p(1 − p)/N); furnace: 2ρ√(1/12N)); "
                       "3e-3 is 6 of them")
 
@@ -129,11 +229,53 @@ def _closed(function, name="closed-form"):
 
 
 DERIVATIONS = (
-    planned("def-4.1.1", "Definition 4.1.1", "Spectral energy distribution", _R1),
-    planned("def-4.1.2", "Definition 4.1.2", "Radiant power (flux)", _R1),
-    planned("def-4.1.3", "Definition 4.1.3", "Radiant intensity", _R1),
-    planned("def-4.1.4", "Definition 4.1.4", "Radiance", _R1),
-    planned("def-4.1.5", "Definition 4.1.5", "Surface and field radiance", _R1),
+    Derivation("sec-4.1.1-photon-energy", "§4.1.1", "Photon energy q = hf = hc/λ", "implemented",
+               reference=radiometry.photon_energy, cases=_photon_cases,
+               tolerance=Tolerance(1e-15, "one division"),
+               oracles=(Oracle("scipy", sr.photon_energy, Tolerance(1e-15, "scipy.constants h, c (exact SI)"),
+                               ("scipy",), domain=lambda c: not c.undefined),)),
+    Derivation("def-4.1.1", "Definition 4.1.1", "Spectral energy distribution: Q[λ₀, λ₁] = ∫ Q_λ dλ",
+               "implemented", reference=radiometry.integrate_spectrum, cases=_spectrum_cases,
+               tolerance=Tolerance(1e-12, "a sum of 40 000 terms: rounding"),
+               oracles=(Oracle("scipy", sr.trapezoid, Tolerance(1e-12, "scipy.integrate.trapezoid: rounding"),
+                               ("scipy",), domain=lambda c: not c.undefined),)),
+    Derivation("def-4.1.2", "Definition 4.1.2", "Radiant power Φ = ∫ Φ_λ dλ (the Stefan–Boltzmann check)",
+               "implemented", reference=radiometry.integrate_spectrum,
+               functions=("fgraphics.rendering.radiometry.integrate_spectrum",), cases=_spectrum_cases,
+               tolerance=Tolerance(1e-12, "rounding"),
+               oracles=(Oracle("stefan-boltzmann", sr.stefan_boltzmann_radiance,
+                               Tolerance(1e-6, "trapezoid on 40 000 log-spaced samples from 10 nm to 1 m: "
+                                               "discretisation and truncated tails, measured 3.5e-8 relative"),
+                               ("scipy",), domain=lambda c: not c.undefined),)),
+    Derivation("def-4.1.3", "Definition 4.1.3", "Radiant intensity and the inverse square law H = I cos θ / d²",
+               "implemented", reference=radiometry.point_source_irradiance, cases=_point_cases,
+               tolerance=Tolerance(1e-15, "two operations"),
+               oracles=(Oracle("small-patch", _small_patch,
+                               Tolerance(1e-7, "I Ω/A for a patch of side 1e-4 d: O((s/d)²) = 1e-8 from the limit"), (),
+                               domain=lambda c: not c.undefined),)),
+    Derivation("def-4.1.4", "Definition 4.1.4", "Radiance: irradiance from a disk (∫ L cos θ dω)",
+               "implemented", reference=radiometry.disk_irradiance,
+               functions=("fgraphics.rendering.radiometry.disk_irradiance",
+                          "fgraphics.rendering.radiometry.sphere_irradiance",
+                          "fgraphics.rendering.radiometry.polygon_irradiance"),
+               cases=_cone_cases, tolerance=Tolerance(1e-14, "a few operations"),
+               oracles=(Oracle("scipy-quadrature", sr.cone_irradiance, Tolerance(1e-10, "dblquad at 1e-13"),
+                               ("scipy",), domain=lambda c: not c.undefined),)),
+    Derivation("sec-4.1.1-sphere-irradiance", "§4.1.1", "Irradiance facing a spherical source π L (r/d)²",
+               "implemented", reference=radiometry.sphere_irradiance, cases=_sphere_cases,
+               tolerance=Tolerance(1e-14, "a few operations"),
+               oracles=(Oracle("scipy-quadrature", sr.cone_irradiance, Tolerance(1e-10, "dblquad at 1e-13"),
+                               ("scipy",), domain=lambda c: not c.undefined),)),
+    Derivation("sec-4.1.3-polygon-irradiance", "§4.1.3", "Irradiance from a polygonal Lambertian emitter (area form)",
+               "implemented", reference=radiometry.polygon_irradiance, cases=_polygon_cases,
+               tolerance=Tolerance(1e-13, "a few arctangents"),
+               oracles=(Oracle("scipy-quadrature", sr.polygon_irradiance_quadrature,
+                               Tolerance(1e-8, "dblquad of cos θ_i cos θ_s / r² dA at 1e-11"), ("scipy",)),)),
+    Derivation("def-4.1.5", "Definition 4.1.5", "Surface radiance: the radiosity of a Lambertian emitter E = π L",
+               "implemented", reference=radiometry.lambertian_radiosity, cases=_radiosity_cases,
+               tolerance=Tolerance(1e-15, "one product"),
+               oracles=(Oracle("scipy-quadrature", sr.radiosity_quadrature, Tolerance(1e-12, "dblquad at 1e-13"),
+                               ("scipy",), domain=lambda c: not c.undefined),)),
     Derivation("def-4.1.6", "Definition 4.1.6", "BRDF: diffuse ρ/π, the notes' lobe, the perfect mirror",
                "implemented", reference=brdf.diffuse,
                functions=("fgraphics.rendering.brdf.diffuse", "fgraphics.rendering.brdf.lobe",
@@ -197,7 +339,9 @@ DERIVATIONS = (
     Derivation("sec-4.2.1-importance-estimator", "§4.2.1", "Importance-sampled estimators (cosine, BRDF lobe)",
                "implemented", reference=_cosine,
                functions=("fgraphics.rendering.estimators.estimate_cosine",
-                          "fgraphics.rendering.estimators.estimate_lobe"),
+                          "fgraphics.rendering.estimators.estimate_lobe",
+                          "fgraphics.rendering.estimators.estimate_emitter",
+                          "fgraphics.rendering.estimators.estimate_mis"),
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(_closed_form)),
     planned("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing", _R2),

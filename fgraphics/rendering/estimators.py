@@ -16,8 +16,8 @@ import numpy as np
 from .. import _validate as v
 from . import sampling
 
-__all__ = ["Estimate", "estimate_uniform", "estimate_cosine", "estimate_stratified", "estimate_lobe",
-           "ambient_occlusion"]
+__all__ = ["Estimate", "AreaLight", "estimate_uniform", "estimate_cosine", "estimate_stratified", "estimate_lobe",
+           "estimate_emitter", "estimate_mis", "ambient_occlusion"]
 
 
 class Estimate(NamedTuple):
@@ -112,3 +112,90 @@ def ambient_occlusion(visible: Callable, n: int, rng: np.random.Generator, *,
         return _mean(np.asarray(visible(wi), dtype=np.float64))
     wi = sampling.sample_uniform_hemisphere(u)
     return _mean(2 * np.asarray(visible(wi), dtype=np.float64) * wi[..., 2])
+
+
+class AreaLight(NamedTuple):
+    """A one-sided Lambertian parallelogram emitter {corner + a e1 + b e2 : a, b ∈ [0, 1]} of radiance L_e, emitting
+    on the side of e1 × e2 (local frame of the shading point, which sits at the origin with n̂ = +z)."""
+
+    corner: np.ndarray
+    e1: np.ndarray
+    e2: np.ndarray
+    radiance: float
+
+
+def _light(light: AreaLight):
+    c, a, b = (v.vectors(x, name, 3) for x, name in ((light.corner, "corner"), (light.e1, "e1"), (light.e2, "e2")))
+    L = v.finite_scalar(light.radiance, "radiance")
+    normal = np.cross(a, b)
+    v.nonzero_where(np.linalg.norm(normal) > 0, "light: a degenerate parallelogram")
+    return c, a, b, L, normal / np.linalg.norm(normal)
+
+
+def _light_pdf_and_radiance(light: AreaLight, wi):
+    """For directions ω_i from the origin: the solid-angle pdf of emitter sampling and L_e where the ray hits the
+    light's emitting side (0 elsewhere), by solving t ω = c + a e1 + b e2."""
+    c, a, b, L, normal = _light(light)
+    M = np.stack([np.broadcast_to(a, wi.shape), np.broadcast_to(b, wi.shape), -wi], -1)  # (N, 3, 3)
+    det = np.linalg.det(M)
+    ok = np.abs(det) > 1e-14
+    solution = np.zeros(wi.shape)
+    solution[ok] = np.linalg.solve(M[ok], np.broadcast_to(-c, wi.shape)[ok][..., None])[..., 0]
+    alpha, beta, t = solution[:, 0], solution[:, 1], solution[:, 2]
+    facing = wi @ normal < 0  # the light's emitting side faces the point
+    hit = ok & (t > 0) & (alpha >= 0) & (alpha <= 1) & (beta >= 0) & (beta <= 1) & facing
+    area = np.linalg.norm(np.cross(a, b))
+    cos_s = np.abs(wi @ normal)
+    pdf = np.where(hit, t**2 / (area * np.maximum(cos_s, 1e-300)), 0.0)
+    return pdf, np.where(hit, L, 0.0)
+
+
+def _sample_light(light: AreaLight, n: int, rng):
+    c, a, b, L, normal = _light(light)
+    y = sampling.sample_parallelogram(rng.uniform(size=(n, 2)), c, a, b)
+    r = np.linalg.norm(y, axis=1)
+    v.nonzero_where(r > 0, "light: a sampled point coincides with the shading point")
+    wi = y / r[:, None]
+    facing = wi @ normal < 0
+    pdf = np.where(facing, sampling.solid_angle_pdf(sampling.parallelogram_pdf(a, b), np.zeros(3), y, normal), 0.0)
+    return wi, pdf, np.where(facing, L, 0.0)
+
+
+def estimate_emitter(brdf: Callable, light: AreaLight, n: int, rng: np.random.Generator) -> Estimate:
+    """Emitter sampling of the direct light from an area light: y uniform on the light, p_ω = p_A ‖y‖²/|cos θ_s|,
+    L̂ = (1/N) Σ f_r L_e cos θ_i / p_ω (unoccluded).
+
+    Notes: §4.2.1 (importance sampling ∝ the emissive surfaces) with §4.1.3's area form.
+    """
+    wi, pdf, Le = _sample_light(light, _count(n), rng)
+    f = np.broadcast_to(v.finite_array(brdf(wi), "brdf(wi)"), wi.shape[:-1])
+    values = np.where(pdf > 0, f * Le * np.maximum(wi[:, 2], 0.0) / np.maximum(pdf, 1e-300), 0.0)
+    return _mean(values)
+
+
+def estimate_mis(brdf: Callable, light: AreaLight, n: int, rng: np.random.Generator, *,
+                 heuristic: str = "balance") -> Estimate:
+    """Multiple importance sampling of the direct light: n cosine-hemisphere samples and n emitter samples,
+    weighted by the balance heuristic wₜ = pₜ / Σ p or the power heuristic wₜ = pₜ² / Σ p² (Veach 1997).
+
+    Notes: §4.2.1 (importance sampling), combined beyond the notes as renderers do (Mitsuba's direct integrator).
+    The variance is the sum of the two techniques' variances of their weighted means.
+    """
+    if heuristic not in ("balance", "power"):
+        raise ValueError(f"heuristic: expected 'balance' or 'power', got {heuristic!r}")
+    beta = 1 if heuristic == "balance" else 2
+    n = _count(n)
+    total, variance = 0.0, 0.0
+    w_b = sampling.sample_cosine_hemisphere(rng.uniform(size=(n, 2)))
+    p_b = sampling.cosine_hemisphere_pdf(w_b)
+    p_l, Le = _light_pdf_and_radiance(light, w_b)
+    w_l, q_l, Le_l = _sample_light(light, n, rng)
+    q_b = sampling.cosine_hemisphere_pdf(w_l)
+    for wi, p_own, p_other, radiance in ((w_b, p_b, p_l, Le), (w_l, q_l, q_b, Le_l)):
+        f = np.broadcast_to(v.finite_array(brdf(wi), "brdf(wi)"), wi.shape[:-1])
+        weight = np.where(p_own > 0, p_own**beta / np.maximum(p_own**beta + p_other**beta, 1e-300), 0.0)
+        g = np.where(p_own > 0, weight * f * radiance * np.maximum(wi[:, 2], 0.0) / np.maximum(p_own, 1e-300), 0.0)
+        part = _mean(g)
+        total += part.value
+        variance += part.variance
+    return Estimate(total, variance, 2 * n)
