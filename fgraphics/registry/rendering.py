@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..fast import sampling as fast_sampling
 from ..oracles import mitsuba_rendering as mr
 from ..oracles import scipy_radiometry as sr
 from ..rendering import brdf, estimators, radiometry, sampling
@@ -11,6 +12,7 @@ from .core import Case, Derivation, Oracle, Tolerance, planned
 
 _R1 = "planned: the rendering I issue (fgraphics/rendering/)"
 _R2 = "planned: the rendering II issue (fgraphics/rendering/integrators.py)"
+_FAST = Tolerance(1e-12, "drjit float64: √(1 − ‖p‖²) near the horizon amplifies the rounding of ‖p‖²")
 _FLOAT32 = Tolerance(1e-5, "Mitsuba's warps run in float32 (scalar_rgb): ~1e-7 relative, amplified near the "
                            "horizon by the square root")
 
@@ -284,8 +286,10 @@ DERIVATIONS = (
                cases=_diffuse_cases, tolerance=Tolerance(1e-15, "ρ/π: one division"),
                oracles=(Oracle("mitsuba", mr.diffuse_bsdf, _FLOAT32, ("mitsuba",), domain=lambda c: not c.undefined),)),
     Derivation("sec-4.2.1-hemisphere-sampling", "§4.2.1", "Uniform and cosine-weighted hemisphere warps and pdfs",
-               "implemented", reference=sampling.sample_cosine_hemisphere,
+               "implemented", reference=sampling.sample_cosine_hemisphere, fast=fast_sampling.sample_cosine_hemisphere,
+               fast_tolerance=_FAST,
                functions=("fgraphics.rendering.sampling.sample_cosine_hemisphere",
+                          "fgraphics.fast.sampling.sample_cosine_hemisphere",
                           "fgraphics.rendering.sampling.cosine_hemisphere_pdf",
                           "fgraphics.rendering.sampling.invert_cosine_hemisphere",
                           "fgraphics.rendering.sampling.square_to_disk_concentric",
@@ -297,16 +301,20 @@ DERIVATIONS = (
                oracles=(Oracle("mitsuba", mr.cosine_hemisphere, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.2.1-uniform-hemisphere-sampling", "§4.2.1", "Uniform hemisphere warp and pdf 1/2π",
-               "implemented", reference=sampling.sample_uniform_hemisphere,
+               "implemented", reference=sampling.sample_uniform_hemisphere, fast=fast_sampling.sample_uniform_hemisphere,
+               fast_tolerance=_FAST,
                functions=("fgraphics.rendering.sampling.sample_uniform_hemisphere",
+                          "fgraphics.fast.sampling.sample_uniform_hemisphere",
                           "fgraphics.rendering.sampling.uniform_hemisphere_pdf",
                           "fgraphics.rendering.sampling.invert_uniform_hemisphere"),
                cases=_square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
                oracles=(Oracle("mitsuba", mr.uniform_hemisphere, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.2.1-sphere-sampling", "§4.2.1", "Uniform sphere warp and pdf 1/4π", "implemented",
-               reference=sampling.sample_uniform_sphere,
+               reference=sampling.sample_uniform_sphere, fast=fast_sampling.sample_uniform_sphere,
+               fast_tolerance=_FAST,
                functions=("fgraphics.rendering.sampling.sample_uniform_sphere",
+                          "fgraphics.fast.sampling.sample_uniform_sphere",
                           "fgraphics.rendering.sampling.uniform_sphere_pdf",
                           "fgraphics.rendering.sampling.invert_uniform_sphere"),
                cases=_square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),

@@ -138,3 +138,18 @@ def test_bad_input():
         S.solid_angle_pdf(1.0, np.zeros(3), [1.0, 0, 0], [0, 0, 1.0])
     with pytest.raises(ValueError, match="positive"):
         S.stratified_samples(0, 3, np.random.default_rng(0))
+
+
+@pytest.mark.notes("sec-4.2.1-hemisphere-sampling", "sec-4.2.1-sphere-sampling")
+def test_fast_warps_agree():
+    from fgraphics.fast import sampling as F
+
+    if not fast.available()[0]:
+        pytest.skip(fast.available()[1])
+    u = np.random.default_rng(3).uniform(size=(10_000, 2))
+    for name in ("sample_uniform_hemisphere", "sample_cosine_hemisphere", "sample_uniform_sphere"):
+        assert_allclose(getattr(F, name)(u), getattr(S, name)(u), atol=1e-12, err_msg=name)
+        # float32: √(1 − z²) near the poles and the horizon keeps only half the digits: ≈ √(6e-8) = 2.4e-4
+        assert_allclose(getattr(F, name)(u, precision="float32"), getattr(S, name)(u), atol=5e-4, err_msg=name)
+    with pytest.raises(ValueError, match=r"\[0, 1\]"):
+        F.sample_uniform_sphere([2.0, 0.5])
