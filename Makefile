@@ -43,6 +43,7 @@ bench: setup
 docs: setup
 	$(BIN)/fgraphics catalogue --markdown docs/catalogue.md --json build/catalogue.json
 	$(BIN)/python -m pytest -q fgraphics
+	$(BIN)/python docs/plots/estimators.py
 
 clean:
 	rm -rf build .pytest_cache .hypothesis
