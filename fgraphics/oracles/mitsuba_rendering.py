@@ -58,3 +58,22 @@ def diffuse_bsdf(case):
         value = bsdf.eval(mi.BSDFContext(), si, mi.Vector3f(*(float(x) for x in a)))
         out.append(float(value[0]) / a[2] if a[2] > 0 else 0.0)
     return np.array(out).reshape(np.shape(case.inputs["wi"])[:-1])
+
+
+def mirror_conductor(case):
+    """Mitsuba's ``conductor`` with ``material="none"`` and specular reflectance ρ: a perfect mirror sampled with
+    ``bsdf.sample`` (pdf 1, weight ρ): (direction, weight)."""
+    mi = _mi()
+    rho = float(case.inputs["rho"])
+    bsdf = mi.load_dict({"type": "conductor", "material": "none",
+                         "specular_reflectance": {"type": "rgb", "value": [rho, rho, rho]}})
+    wr = np.atleast_2d(case.inputs["wr"])
+    directions, weights = [], []
+    for w in wr:
+        si = mi.SurfaceInteraction3f()
+        si.wi = mi.Vector3f(*(float(x) for x in w))
+        sample, weight = bsdf.sample(mi.BSDFContext(), si, 0.5, mi.Point2f(0.5, 0.5))
+        directions.append(list(sample.wo))
+        weights.append(float(weight[0]))
+    shape = np.shape(case.inputs["wr"])[:-1]
+    return np.array(directions).reshape(shape + (3,)), np.array(weights).reshape(shape)

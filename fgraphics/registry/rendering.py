@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..fast import estimators as fast_estimators
 from ..fast import sampling as fast_sampling
 from ..oracles import mitsuba_rendering as mr
 from ..oracles import scipy_radiometry as sr
@@ -34,6 +35,19 @@ def _triangle_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out.append(Case("a degenerate triangle", {"u": rng.uniform(size=2), "p0": np.zeros(3), "p1": np.ones(3),
                                               "p2": 2 * np.ones(3)}, undefined=True))
     return out
+
+
+def _mirror_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = [Case("normal viewing, ρ = 1", {"rho": 1.0, "wr": np.array([0, 0, 1.0])})]
+    out.append(Case(f"{max(n, 2)} random viewing directions, ρ = 0.6",
+                    {"rho": 0.6, "wr": sampling.sample_cosine_hemisphere(rng.uniform(size=(max(n, 2), 2)))}))
+    out.append(Case("viewing from below the mirror", {"rho": 0.5, "wr": np.array([0, 0, -1.0])}, undefined=True))
+    return out
+
+
+def _mirror(rho, wr):
+    return tuple(brdf.sample_mirror(rho, wr))
 
 
 def _diffuse_cases(n: int = 20, seed: int = 0) -> list[Case]:
@@ -79,6 +93,16 @@ _SCENES = {"furnace": _white_furnace, "sky": _sky}
 def _uniform(scene, seed, n=1_000_000):
     f, L, _ = _SCENES[scene](seed)
     return estimators.estimate_uniform(f, L, n, np.random.default_rng(seed)).value
+
+
+def _fast_uniform(scene, seed, n=1_000_000):
+    f, L, _ = _SCENES[scene](seed)
+    return fast_estimators.estimate_uniform(f, L, n, np.random.default_rng(seed)).value
+
+
+def _fast_cosine(scene, seed, n=1_000_000):
+    f, L, _ = _SCENES[scene](seed)
+    return fast_estimators.estimate_cosine(f, L, n, np.random.default_rng(seed)).value
 
 
 def _cosine(scene, seed, n=1_000_000):
@@ -281,10 +305,16 @@ DERIVATIONS = (
     Derivation("def-4.1.6", "Definition 4.1.6", "BRDF: diffuse ρ/π, the notes' lobe, the perfect mirror",
                "implemented", reference=brdf.diffuse,
                functions=("fgraphics.rendering.brdf.diffuse", "fgraphics.rendering.brdf.lobe",
-                          "fgraphics.rendering.brdf.lobe_albedo_bound", "fgraphics.rendering.brdf.reflect",
-                          "fgraphics.rendering.brdf.sample_mirror"),
+                          "fgraphics.rendering.brdf.lobe_albedo_bound", "fgraphics.rendering.brdf.reflect"),
                cases=_diffuse_cases, tolerance=Tolerance(1e-15, "ρ/π: one division"),
                oracles=(Oracle("mitsuba", mr.diffuse_bsdf, _FLOAT32, ("mitsuba",), domain=lambda c: not c.undefined),)),
+    Derivation("sec-4.1.2-mirror-brdf", "§4.1.2", "Perfect mirror ρ δ(ω_r − R(ω_i))/cos θ_i as a sampled event",
+               "implemented", reference=_mirror, functions=("fgraphics.rendering.brdf.sample_mirror",),
+               cases=_mirror_cases, tolerance=Tolerance(1e-15, "a sign flip"),
+               oracles=(Oracle("mitsuba", mr.mirror_conductor,
+                               Tolerance(1e-6, "Mitsuba's conductor in float32: rounding of the reflected direction"),
+                               ("mitsuba",),
+                               domain=lambda c: not c.undefined),)),
     Derivation("sec-4.2.1-hemisphere-sampling", "§4.2.1", "Uniform and cosine-weighted hemisphere warps and pdfs",
                "implemented", reference=sampling.sample_cosine_hemisphere, fast=fast_sampling.sample_cosine_hemisphere,
                fast_tolerance=_FAST,
@@ -337,7 +367,10 @@ DERIVATIONS = (
                reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",), cases=_ao_cases,
                tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(_ao_closed_form)),
     Derivation("sec-4.2.1-uniform-estimator", "§4.2.1", "Uniform hemisphere estimator (2π/N) Σ f L cos θ",
-               "implemented", reference=_uniform, functions=("fgraphics.rendering.estimators.estimate_uniform",),
+               "implemented", reference=_uniform,
+               functions=("fgraphics.rendering.estimators.estimate_uniform",
+                          "fgraphics.fast.estimators.estimate_uniform"),
+               fast=_fast_uniform, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(_closed_form)),
     Derivation("sec-4.2.1-stratified-estimator", "§4.2.1", "Stratified (jittered) estimator", "implemented",
@@ -346,7 +379,9 @@ DERIVATIONS = (
                oracles=_closed(_closed_form)),
     Derivation("sec-4.2.1-importance-estimator", "§4.2.1", "Importance-sampled estimators (cosine, BRDF lobe)",
                "implemented", reference=_cosine,
+               fast=_fast_cosine, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
                functions=("fgraphics.rendering.estimators.estimate_cosine",
+                          "fgraphics.fast.estimators.estimate_cosine",
                           "fgraphics.rendering.estimators.estimate_lobe",
                           "fgraphics.rendering.estimators.estimate_emitter",
                           "fgraphics.rendering.estimators.estimate_mis"),

@@ -51,7 +51,15 @@ def estimate_uniform(brdf: Callable, radiance: Callable, n: int, rng: np.random.
 
     Notes: §4.2.1 (the uniform estimator; the notes' 1/(2πN) should be 2π/N: docs/errata.md, E4.2-2).
     """
-    wi = sampling.sample_uniform_hemisphere(rng.uniform(size=(_count(n), 2)))
+    return uniform_with(sampling.sample_uniform_hemisphere, brdf, radiance, n, rng)
+
+
+def uniform_with(warp, brdf, radiance, n, rng) -> Estimate:
+    """:func:`estimate_uniform` with the hemisphere warp as a parameter (the fast path passes drjit's).
+
+    Notes: §4.2.1.
+    """
+    wi = warp(rng.uniform(size=(_count(n), 2)))
     return _mean(2 * np.pi * _integrand(brdf, radiance, wi))
 
 
@@ -60,7 +68,15 @@ def estimate_cosine(brdf: Callable, radiance: Callable, n: int, rng: np.random.G
 
     Notes: §4.2.1 (importance sampling); zero variance for a diffuse BRDF under constant radiance.
     """
-    wi = sampling.sample_cosine_hemisphere(rng.uniform(size=(_count(n), 2)))
+    return cosine_with(sampling.sample_cosine_hemisphere, brdf, radiance, n, rng)
+
+
+def cosine_with(warp, brdf, radiance, n, rng) -> Estimate:
+    """:func:`estimate_cosine` with the cosine warp as a parameter (the fast path passes drjit's).
+
+    Notes: §4.2.1.
+    """
+    wi = warp(rng.uniform(size=(_count(n), 2)))
     values = _integrand(brdf, radiance, wi) / np.maximum(sampling.cosine_hemisphere_pdf(wi), 1e-300)
     return _mean(values)
 
