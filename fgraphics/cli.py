@@ -27,6 +27,10 @@ examples:
   fgraphics surface "(u, v, u*v)" --at 0,0                   N, E F G, e f g, K, H, κ1, κ2 at (0, 0)
   fgraphics quat rotate "cos(pi/4) + sin(pi/4) k" --vector 1,0,0
   fgraphics quat mul "1 + 2i - 3j + k" --with "i"
+  fgraphics screw --axis 0,0,1 --angle 90deg --translation 1,0,2
+  fgraphics slerp "1" "cos(pi/4) + sin(pi/4) k" --tau 0.5
+  fgraphics mesh torus:2,1,32,16 --expect euler_characteristic=0
+  fgraphics icp scan.ply model.obj --method point-to-plane
 formulas: numbers, the parameter (t; u and v), pi, e, + - * / **, sin cos tan exp log sqrt sinh cosh tanh asin acos
 atan atan2 abs; quaternions as q0 + q1 i + q2 j + q3 k. --expect NAME=VALUE checks an answer: PASS or FAIL.
 exit status: 0 (all checks pass), 1 (a check failed), 2 (bad input)."""
@@ -80,6 +84,26 @@ def _parser() -> argparse.ArgumentParser:
     qu.add_argument("--vector", metavar="X,Y,Z", help="the vector that rotate turns")
     qu.add_argument("--rho", metavar="R", help="the exponent of pow")
     _homework_options(qu, at=None)
+    sc = sub.add_parser("screw", help="a rotation + translation as a unit dual quaternion and a screw", **h)
+    sc.add_argument("--axis", required=True, metavar="X,Y,Z", help="rotation axis through the origin")
+    sc.add_argument("--angle", required=True, help="rotation angle: 90deg, pi/2, 1.2")
+    sc.add_argument("--translation", default="0,0,0", metavar="X,Y,Z", help="then translate by this")
+    _homework_options(sc, at=None)
+    sl = sub.add_parser("slerp", help="spherical linear interpolation of two unit quaternions", **h)
+    sl.add_argument("q1")
+    sl.add_argument("q2")
+    sl.add_argument("--tau", required=True, help="the interpolation parameter (0 → q1, 1 → q2)")
+    _homework_options(sl, at=None)
+    me = sub.add_parser("mesh", help="topology, manifoldness and discrete curvature of a mesh", **h)
+    me.add_argument("source", help="a mesh file (OBJ, PLY, OFF, STL) or sphere:RINGS,SEGMENTS or torus:R,r,NU,NV")
+    _homework_options(me, at=None)
+    ic = sub.add_parser("icp", help="register one mesh onto another (Horn's ICP)", **h)
+    ic.add_argument("source")
+    ic.add_argument("target")
+    ic.add_argument("--weights", choices=("notes", "uniform"), default="notes")
+    ic.add_argument("--method", choices=("point-to-point", "point-to-plane"), default="point-to-point")
+    ic.add_argument("--max-iterations", type=int, default=100)
+    _homework_options(ic, at=None)
 
     k = sub.add_parser("catalogue", help="every item of the notes with its functions, tests, oracles and status")
     k.add_argument("--json", nargs="?", const="-", metavar="FILE", help="write the JSON catalogue (stdout with no FILE)")
@@ -174,8 +198,17 @@ def _homework(args) -> int:
         answers = homework.curve_answer(args.formula, args.at, args.parameter)
     elif args.command == "surface":
         answers = homework.surface_answer(args.formula, args.at)
-    else:
+    elif args.command == "quat":
         answers = homework.quaternion_answer(args.operation, args.q, args.other, args.vector, args.rho)
+    elif args.command == "screw":
+        answers = homework.screw_answer(args.axis, args.angle, args.translation)
+    elif args.command == "slerp":
+        answers = homework.slerp_answer(args.q1, args.q2, args.tau)
+    elif args.command == "mesh":
+        answers = homework.mesh_answer(args.source)
+    else:
+        answers = homework.icp_answer(args.source, args.target, weights=args.weights, method=args.method,
+                                      max_iterations=args.max_iterations)
     checks = homework.check(answers, args.expect, args.tolerance)
     if args.json:
         json.dump({"command": args.command, "results": answers, "checks": checks}, sys.stdout, indent=2,
@@ -201,8 +234,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     args = _parser().parse_args(argv)
     try:
-        commands = {"conformance": _conformance, "catalogue": _catalogue, "curve": _homework, "surface": _homework,
-                    "quat": _homework}
+        commands = {"conformance": _conformance, "catalogue": _catalogue}
+        commands.update({name: _homework for name in ("curve", "surface", "quat", "screw", "slerp", "mesh", "icp")})
         return commands[args.command](args)
     except ValueError as exc:
         print(f"fgraphics {args.command}: {exc}", file=sys.stderr)

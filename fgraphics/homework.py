@@ -13,7 +13,8 @@ import numpy as np
 
 from . import expressions
 
-__all__ = ["curve_answer", "surface_answer", "quaternion_answer", "check", "QUATERNION_OPERATIONS"]
+__all__ = ["curve_answer", "surface_answer", "quaternion_answer", "screw_answer", "slerp_answer", "mesh_answer",
+           "icp_answer", "check", "QUATERNION_OPERATIONS"]
 
 QUATERNION_OPERATIONS = ("mul", "conj", "inv", "norm", "rotate", "exp", "log", "pow")
 
@@ -129,6 +130,106 @@ def quaternion_answer(operation: str, q: str, other: str | None = None, vector: 
     if not np.allclose(exact_values, np.atleast_1d(value), rtol=1e-12, atol=1e-12):
         raise ValueError(f"internal disagreement between sympy ({exact_values}) and fgraphics ({value})")
     return {"result": result}
+
+
+def _numeric(value) -> dict[str, Any]:
+    """A float answer (no exact form): ``value`` a float or a flat list of floats."""
+    a = np.asarray(value, dtype=np.float64)
+    return {"exact": "—", "value": float(a) if a.ndim == 0 else a.reshape(-1).tolist()}
+
+
+def _floats(text: str, n: int) -> np.ndarray:
+    return np.array([float(x) for x in _point(text, n)], dtype=np.float64)
+
+
+def screw_answer(axis: str, angle: str, translation: str) -> dict[str, dict]:
+    """The rigid motion "rotate by θ about the unit axis through 0, then translate by t": its unit dual quaternion
+    σ = r + (ε/2) t r and its screw (l̂, m, θ, d) — axis direction, moment, angle, slide.
+
+    Notes: Theorems 3.4.1–3.4.2 (with the statement's sign of m, E3.4-2).
+    """
+    from . import dualquat, quaternion
+
+    u = _floats(axis, 3)
+    theta = float(expressions.parse_angle(angle))
+    t = _floats(translation, 3)
+    if not np.linalg.norm(u) > 0:
+        raise ValueError("--axis: the zero vector has no direction")
+    r = quaternion.quaternion_from_axis_angle(u, theta)
+    sigma = dualquat.dualquat_from_rotation_translation(r, t)
+    l_hat, m, th, d = dualquat.screw_from_dualquat(sigma)
+    return {"sigma": _numeric(sigma), "l_hat": _numeric(l_hat), "m": _numeric(m), "theta": _numeric(th),
+            "d": _numeric(d), "matrix": _numeric(dualquat.matrix_from_dualquat(sigma))}
+
+
+def slerp_answer(q1: str, q2: str, tau: str) -> dict[str, dict]:
+    """Slerp(τ; r₁, r₂) on the shorter arc (unit quaternions).
+
+    Notes: §3.5.2.
+    """
+    from . import blending
+
+    a = np.array([float(x) for x in expressions.parse_quaternion(q1)])
+    b = np.array([float(x) for x in expressions.parse_quaternion(q2)])
+    return {"result": _numeric(blending.slerp(a, b, float(expressions.parse(tau))))}
+
+
+def _mesh(source: str):
+    """A mesh file, or a generated one: ``sphere:RINGS,SEGMENTS``, ``torus:R,r,NU,NV``."""
+    from .mesh import generate, io
+
+    if source.startswith("sphere:"):
+        n, m = (int(x) for x in source.split(":", 1)[1].split(","))
+        return generate.uv_sphere(1.0, n, m)
+    if source.startswith("torus:"):
+        R, r, nu, nv = source.split(":", 1)[1].split(",")
+        return generate.torus(float(R), float(r), int(nu), int(nv))
+    return io.load_mesh(source)
+
+
+def mesh_answer(source: str) -> dict[str, dict]:
+    """Counts, χ, genus, manifoldness, the Gauss–Bonnet total Σ Θ, and the range of the discrete H and K.
+
+    Notes: Definition 2.1.3 and §1.6.1.
+    """
+    from .mesh import curvature, topology
+
+    V, F = _mesh(source)
+    report = topology.is_manifold(V, F)
+    out = {"vertices": _numeric(len(V)), "faces": _numeric(len(F)), "edges": _numeric(len(topology.edges(F))),
+           "euler_characteristic": _numeric(topology.euler_characteristic(F)),
+           "boundary_loops": _numeric(len(topology.boundary_loops(F))),
+           "manifold": {"exact": "yes" if report.is_manifold else "no: " + "; ".join(report.reasons),
+                        "value": float(report.is_manifold)}}
+    if report.is_manifold:
+        out["genus"] = _numeric(topology.genus(F))
+        defect = curvature.angle_defect(V, F)
+        out["total_gaussian_curvature"] = _numeric(np.sum(defect))
+        H = curvature.mean_curvature(V, F)
+        K = curvature.gaussian_curvature(V, F)
+        out["H_min_max"] = _numeric([H.min(), H.max()])
+        out["K_min_max"] = _numeric([K.min(), K.max()])
+    return out
+
+
+def icp_answer(source: str, target: str, *, weights: str = "notes", method: str = "point-to-point",
+               max_iterations: int = 100) -> dict[str, dict]:
+    """ICP of two mesh files (or generated meshes): the motion source → target, the last error, iterations.
+
+    Notes: §2.2.1 and Theorem 2.2.1.
+    """
+    from . import icp
+    from .mesh import normals
+
+    VS, _ = _mesh(source)
+    VT, FT = _mesh(target)
+    options = {"weights": weights, "method": method, "max_iterations": max_iterations}
+    if method == "point-to-plane":
+        options["target_normals"] = normals.vertex_normals(VT, FT)
+    result = icp.icp(VS, VT, **options)
+    return {"R": _numeric(result.transform.R), "t": _numeric(result.transform.t),
+            "error": _numeric(result.errors[-1]), "iterations": _numeric(result.iterations),
+            "stopped": {"exact": result.reason, "value": float(result.converged)}}
 
 
 def check(answers: dict[str, dict], expectations: list[str], tolerance: float) -> list[dict]:

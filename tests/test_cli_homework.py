@@ -4,6 +4,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 pytest.importorskip("sympy")
@@ -48,3 +49,32 @@ def test_hostile_input_is_a_usage_error():
         r = run(*args)
         assert r.returncode == 2 and "hacked" not in r.stdout
         assert r.stderr.startswith("fgraphics ")
+
+
+@pytest.mark.notes("thm-3.4.2")
+def test_screw_and_slerp():
+    # 90° about z, then (1, 0, 2): screw axis z, slide d = t·l̂ = 2, moment m = ½(t × l̂ − l̂ × (l̂ × t) cot 45°)
+    data = json.loads(run("screw", "--axis", "0,0,1", "--angle", "90deg", "--translation", "1,0,2", "--json").stdout)
+    r = data["results"]
+    assert r["d"]["value"] == pytest.approx(2) and r["theta"]["value"] == pytest.approx(1.5707963267948966)
+    assert r["m"]["value"] == pytest.approx([0.5, -0.5, 0], abs=1e-12)
+    data = json.loads(run("slerp", "1", "cos(pi/4) + sin(pi/4) k", "--tau", "0.5", "--json").stdout)
+    assert data["results"]["result"]["value"] == pytest.approx([np.cos(np.pi / 8), 0, 0, np.sin(np.pi / 8)])
+
+
+@pytest.mark.notes("def-2.1.3", "sec-2.2.1-icp")
+def test_mesh_and_icp_on_files(tmp_path):
+    pytest.importorskip("trimesh")
+    from fgraphics.mesh import generate, io
+    from fgraphics.registry.registration import random_motion
+
+    r = run("mesh", "torus:2,1,24,12", "--expect", "euler_characteristic=0", "--expect", "genus=1")
+    assert r.returncode == 0 and "PASS genus = 1" in r.stdout
+    V, F = generate.bumpy_torus()
+    T = random_motion(np.random.default_rng(0), np.radians(3), 0.1)
+    io.save_mesh(tmp_path / "source.ply", V, F)
+    io.save_mesh(tmp_path / "target.ply", T(V), F)
+    data = json.loads(run("icp", str(tmp_path / "source.ply"), str(tmp_path / "target.ply"), "--weights", "uniform",
+                          "--json").stdout)
+    assert np.allclose(np.reshape(data["results"]["R"]["value"], (3, 3)), T.R, atol=1e-9)
+    assert run("mesh", str(tmp_path / "missing.obj")).returncode == 2
