@@ -53,7 +53,8 @@ def test_implemented_items_cite_the_notes(d):
 @pytest.mark.parametrize("module_name", ["curves", "quaternion", "dual", "dualquat", "interop", "blending", "splines",
                                          "rigid", "icp", "mesh.normals", "surfaces", "implicit", "mesh.topology",
                                          "mesh.laplacian", "mesh.curvature", "pointset", "rendering.sampling",
-                                         "rendering.brdf", "rendering.estimators", "rendering.radiometry"])
+                                         "rendering.brdf", "rendering.estimators", "rendering.radiometry",
+                                         "kinematics"])
 def test_every_public_function_is_registered(module_name):
     module = importlib.import_module(f"fgraphics.{module_name}")
     registered = {n for d in ITEMS for n in d.function_names}

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import splines
+from .. import kinematics, splines
+from ..oracles import kinematics_oracles as ko
 from ..oracles import scipy_splines
 from .core import Case, Derivation, Oracle, Tolerance, planned
 from .rotations import random_quaternions
@@ -42,6 +43,26 @@ def _rotation_key_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
+def _skeleton_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Chains, trees and forests with random joint rotations and offsets; a cycle and a reflection (undefined)."""
+    rng = np.random.default_rng(seed)
+    shapes = {"a chain of 4": [-1, 0, 1, 2], "a tree (spine and two arms)": [-1, 0, 1, 1, 2, 3],
+              "joints listed children first": [2, 2, -1, 0], "a forest of two roots": [-1, 0, -1, 2, 3]}
+    out = []
+    for i in range(max(1, n // 4)):
+        for name, parents in shapes.items():
+            k = len(parents)
+            local = kinematics.local_transforms(rng.normal(size=(k, 3)), random_quaternions(rng, k, True))
+            out.append(Case(f"{name} #{i}", {"parents": np.array(parents), "local": local}))
+    eye = np.stack([np.eye(4)] * 3)
+    out.append(Case("a cycle 0 → 1 → 2 → 0", {"parents": np.array([2, 0, 1]), "local": eye}, undefined=True))
+    mirror = eye.copy()
+    mirror[1, 2, 2] = -1.0
+    out.append(Case("a reflection as a joint transform", {"parents": np.array([-1, 0, 1]), "local": mirror},
+                    undefined=True))
+    return out
+
+
 def _scipy(function, value=1e-12, reason="float64 rounding; scipy's own construction"):
     return Oracle("scipy", function, Tolerance(value, reason), requires=("scipy.interpolate",))
 
@@ -69,5 +90,16 @@ DERIVATIONS = (
                         Tolerance(1e-12, "scipy's Slerp through rotation vectors: rounding"),
                         requires=("scipy.spatial.transform",)),),
     ),
-    planned("def-3.2.2", "Definition 3.2.2", "Rigging", "planned: the deformation issue (forward kinematics)"),
+    Derivation("def-3.2.2", "Definition 3.2.2", "Rigging: the joint hierarchy's world and skinning transforms",
+               "implemented", reference=kinematics.world_transforms,
+               functions=("fgraphics.kinematics.world_transforms", "fgraphics.kinematics.joint_order",
+                          "fgraphics.kinematics.skinning_transforms", "fgraphics.kinematics.local_transforms",
+                          "fgraphics.kinematics.joint_positions"),
+               cases=_skeleton_cases, tolerance=Tolerance(1e-12, "products of a few 4 × 4 matrices: rounding"),
+               oracles=(Oracle("pytransform3d", ko.world_pytransform3d,
+                               Tolerance(1e-12, "TransformManager's graph composition: rounding"),
+                               ("pytransform3d",), domain=lambda c: not c.undefined),
+                        Oracle("dual-quaternions", ko.world_dualquats,
+                               Tolerance(1e-12, "unit dual quaternions composed along each path: rounding"),
+                               domain=lambda c: not c.undefined))),
 )
