@@ -54,7 +54,7 @@ def test_implemented_items_cite_the_notes(d):
                                          "rigid", "icp", "mesh.normals", "surfaces", "implicit", "mesh.topology",
                                          "mesh.laplacian", "mesh.curvature", "pointset", "rendering.sampling",
                                          "rendering.brdf", "rendering.estimators", "rendering.radiometry",
-                                         "kinematics"])
+                                         "kinematics", "deformation"])
 def test_every_public_function_is_registered(module_name):
     module = importlib.import_module(f"fgraphics.{module_name}")
     registered = {n for d in ITEMS for n in d.function_names}

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import kinematics, splines
-from ..oracles import kinematics_oracles as ko
+from .. import deformation, kinematics, splines
+from ..oracles import deformation_oracles as ko
 from ..oracles import scipy_splines
 from .core import Case, Derivation, Oracle, Tolerance, planned
 from .rotations import random_quaternions
@@ -63,6 +63,26 @@ def _skeleton_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
+def _ffd_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """A sheared box, random moved lattices of several degrees, points inside; a point outside (undefined)."""
+    rng = np.random.default_rng(seed)
+    box = {"origin": np.array([-1.0, 0.5, 0.0]), "S": np.array([2.0, 0.0, 0.3]), "T": np.array([0.2, 1.5, 0.0]),
+           "U": np.array([0.0, 0.1, 1.0])}
+    M = np.stack([box["S"], box["T"], box["U"]], -1)
+    out = []
+    for i in range(max(3, n // 4)):
+        degrees = (1 + i % 3, 2, 3 - i % 2)
+        lattice = deformation.ffd_lattice(**box, degrees=degrees)
+        moved = lattice + rng.normal(scale=0.2, size=lattice.shape) * (i > 0)
+        points = box["origin"] + rng.uniform(0, 1, (7, 3)) @ M.T
+        label = "the rest lattice (identity)" if i == 0 else f"a moved lattice of degrees {degrees} #{i}"
+        out.append(Case(label, {"points": points, "lattice": moved, **box}))
+    lattice = deformation.ffd_lattice(**box)
+    out.append(Case("a point outside the box", {"points": box["origin"] - 1.0, "lattice": lattice, **box},
+                    undefined=True))
+    return out
+
+
 def _scipy(function, value=1e-12, reason="float64 rounding; scipy's own construction"):
     return Oracle("scipy", function, Tolerance(value, reason), requires=("scipy.interpolate",))
 
@@ -90,6 +110,14 @@ DERIVATIONS = (
                         Tolerance(1e-12, "scipy's Slerp through rotation vectors: rounding"),
                         requires=("scipy.spatial.transform",)),),
     ),
+    Derivation("sec-3.1-free-form-deformation", "§3.1", "Free-form deformation by a trivariate Bernstein lattice",
+               "implemented", reference=deformation.ffd_deform,
+               functions=("fgraphics.deformation.ffd_deform", "fgraphics.deformation.ffd_coordinates",
+                          "fgraphics.deformation.ffd_lattice"),
+               cases=_ffd_cases, tolerance=Tolerance(1e-12, "a tensor-product Bernstein sum: rounding"),
+               oracles=(Oracle("de-casteljau", ko.ffd_de_casteljau,
+                               Tolerance(1e-12, "repeated linear interpolation of the same lattice: rounding"),
+                               domain=lambda c: not c.undefined),)),
     Derivation("def-3.2.2", "Definition 3.2.2", "Rigging: the joint hierarchy's world and skinning transforms",
                "implemented", reference=kinematics.world_transforms,
                functions=("fgraphics.kinematics.world_transforms", "fgraphics.kinematics.joint_order",
