@@ -52,3 +52,66 @@ def test_bad_input():
         D.ffd_deform([[1.0, 0.5, 0.5]], lattice[0], **BOX)
     with pytest.raises(ValueError, match="degrees"):
         D.ffd_lattice(**BOX, degrees=(0, 1, 1))
+
+
+TWO = {"masses": np.ones(2), "springs": np.array([[0, 1]]), "stiffness": 1.0, "rest": 1.0}
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+def test_a_single_spring_is_a_harmonic_oscillator():
+    # two unit masses, k = 1, rest length 1, stretched to 1.2: the separation oscillates with ω = √(2k/m) = √2,
+    # amplitude 0.2, and the centre of mass stays put
+    x, vel = np.array([[0.0, 0, 0], [1.2, 0, 0]]), np.zeros((2, 3))
+    h, steps = 1e-3, 4443  # a little more than one period 2π/√2 = 4.4429
+    separation = []
+    for _ in range(steps):
+        x, vel = D.mass_spring_step(x, vel, dt=h, **TWO)
+        separation.append(x[1, 0] - x[0, 0])
+    separation = np.array(separation)
+    assert_allclose(separation.max(), 1.2, atol=1e-3)
+    assert_allclose(separation.min(), 0.8, atol=1e-3)
+    minimum_at = (np.argmin(separation) + 1) * h
+    assert_allclose(minimum_at, np.pi / np.sqrt(2), atol=2e-3)  # half a period
+    assert_allclose(x.mean(0), [0.6, 0, 0], atol=1e-12)
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+def test_symplectic_energy_stays_bounded_and_explicit_drifts():
+    x0, v0 = np.array([[0.0, 0, 0], [1.2, 0, 0]]), np.zeros((2, 3))
+    E0 = D.spring_energy(x0, v0, **TWO)
+    drift = {}
+    for method in ("symplectic", "explicit"):
+        x, vel, worst = x0, v0, 0.0
+        for _ in range(10_000):
+            x, vel = D.mass_spring_step(x, vel, dt=1e-2, method=method, **TWO)
+            worst = max(worst, abs(D.spring_energy(x, vel, **TWO) - E0))
+        drift[method] = worst / E0
+    # measured: symplectic 0.7% (bounded, oscillating), explicit a sevenfold growth
+    assert drift["symplectic"] < 0.01 and drift["explicit"] > 1.0
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+@given(st.integers(0, 1000))
+def test_momentum_is_conserved_without_external_forces(seed):
+    rng = np.random.default_rng(seed)
+    x, vel, m = rng.normal(size=(5, 3)), rng.normal(size=(5, 3)), rng.uniform(0.5, 2, 5)
+    springs = np.array([[0, 1], [1, 2], [2, 3], [3, 4], [4, 0], [0, 2]])
+    p0 = m @ vel
+    for _ in range(50):
+        x, vel = D.mass_spring_step(x, vel, m, springs, 2.0, 1.0, 1e-3, damping=0.3)
+    assert_allclose(m @ vel, p0, atol=1e-10)
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+def test_bad_springs():
+    x, vel = np.array([[0.0, 0, 0], [1.0, 0, 0]]), np.zeros((2, 3))
+    with pytest.raises(ValueError, match="positive masses"):
+        D.mass_spring_step(x, vel, np.array([1.0, 0.0]), TWO["springs"], 1.0, 1.0, 1e-3)
+    with pytest.raises(ValueError, match="stability"):
+        D.mass_spring_step(x, vel, dt=10.0, **TWO)
+    with pytest.raises(ValueError, match="positive spring"):
+        D.spring_forces(x, vel, TWO["springs"], -1.0, 1.0)
+    with pytest.raises(ValueError, match="coincide"):
+        D.spring_forces(np.zeros((2, 3)), vel, TWO["springs"], 1.0, 1.0)
+    with pytest.raises(ValueError, match="distinct"):
+        D.spring_forces(x, vel, np.array([[0, 0]]), 1.0, 1.0)

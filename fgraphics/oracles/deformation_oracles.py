@@ -1,6 +1,6 @@
 """Oracles for §3.0–§3.2: pytransform3d's ``TransformManager`` (the world transform of joint i is
 ``get_transform(i, "world")``) and unit dual quaternions composed along each path, for forward kinematics;
-de Casteljau's algorithm for free-form deformation."""
+de Casteljau's algorithm for free-form deformation; scipy's ``solve_ivp`` (DOP853) for the mass–spring ODE."""
 
 from __future__ import annotations
 
@@ -55,3 +55,23 @@ def ffd_de_casteljau(case):
         b = casteljau(a, t)  # (n+1, 3)
         out.append(casteljau(b, u))
     return np.array(out).reshape(np.shape(i["points"]))
+
+
+def mass_spring_ivp(case):
+    """The positions at T = steps · dt of m ẍ = F(x, ẋ), integrated by scipy's DOP853 at rtol 1e-11."""
+    from scipy.integrate import solve_ivp
+
+    from fgraphics.deformation import spring_forces
+
+    i = case.inputs
+    x0, v0, m = (np.asarray(i[k], dtype=np.float64) for k in ("x", "velocity", "masses"))
+    n = len(x0)
+
+    def rhs(_, y):
+        x, vel = y[: 3 * n].reshape(n, 3), y[3 * n:].reshape(n, 3)
+        a = spring_forces(x, vel, i["springs"], i["stiffness"], i["rest"], i.get("damping", 0.0)) / m[:, None]
+        return np.r_[vel.reshape(-1), a.reshape(-1)]
+
+    T = i["dt"] * i["steps"]
+    y = solve_ivp(rhs, (0, T), np.r_[x0.reshape(-1), v0.reshape(-1)], method="DOP853", rtol=1e-11, atol=1e-12).y
+    return y[: 3 * n, -1].reshape(n, 3)

@@ -83,6 +83,29 @@ def _ffd_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
+def _spring_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """A stretched triangle of springs and a damped chain, 1000 steps of h = 1e-4; a zero mass (undefined)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(2, n // 5)):
+        x = np.array([[0.0, 0, 0], [1.0, 0, 0], [0.5, 0.8, 0]]) + rng.normal(scale=0.1, size=(3, 3))
+        out.append(Case(f"a stretched triangle #{i}", {
+            "x": x, "velocity": rng.normal(scale=0.2, size=(3, 3)), "masses": rng.uniform(0.5, 2, 3),
+            "springs": np.array([[0, 1], [1, 2], [2, 0]]), "stiffness": rng.uniform(1, 5, 3), "rest": np.ones(3),
+            "dt": 1e-4, "steps": 1000, "damping": 0.1 * (i % 2)}))
+    massless = {"x": np.eye(3), "velocity": np.zeros((3, 3)), "masses": np.array([1.0, 0, 1]),
+                "springs": np.array([[0, 1]]), "stiffness": 1.0, "rest": 1.0, "dt": 1e-3, "steps": 2}
+    out.append(Case("a massless particle", massless, undefined=True))
+    return out
+
+
+def _simulate(x, velocity, masses, springs, stiffness, rest, dt, steps, damping=0.0):
+    for _ in range(steps):
+        x, velocity = deformation.mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt,
+                                                   damping=damping)
+    return x
+
+
 def _scipy(function, value=1e-12, reason="float64 rounding; scipy's own construction"):
     return Oracle("scipy", function, Tolerance(value, reason), requires=("scipy.interpolate",))
 
@@ -117,6 +140,15 @@ DERIVATIONS = (
                cases=_ffd_cases, tolerance=Tolerance(1e-12, "a tensor-product Bernstein sum: rounding"),
                oracles=(Oracle("de-casteljau", ko.ffd_de_casteljau,
                                Tolerance(1e-12, "repeated linear interpolation of the same lattice: rounding"),
+                               domain=lambda c: not c.undefined),)),
+    Derivation("sec-3.1-mass-spring", "§3.1", "Elastic deformation: a mass–spring system (Hooke's law, damping)",
+               "implemented", reference=_simulate,
+               functions=("fgraphics.deformation.mass_spring_step", "fgraphics.deformation.spring_forces",
+                          "fgraphics.deformation.spring_energy"),
+               cases=_spring_cases, tolerance=Tolerance(1e-12, "the same steps: rounding"),
+               oracles=(Oracle("scipy", ko.mass_spring_ivp,
+                               Tolerance(1e-4, "symplectic Euler is first order: h = 1e-4 over T = 0.1 leaves a "
+                                               "global error O(hT) ≈ 1e-5 (measured 8e-6)"), ("scipy",),
                                domain=lambda c: not c.undefined),)),
     Derivation("def-3.2.2", "Definition 3.2.2", "Rigging: the joint hierarchy's world and skinning transforms",
                "implemented", reference=kinematics.world_transforms,
