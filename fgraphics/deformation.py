@@ -1,5 +1,6 @@
-"""Deformations (§3.1): free-form deformation by a trivariate Bernstein lattice (Sederberg and Parry 1986), and
-elastic deformation by a mass–spring system with Hooke's law.
+"""Deformations (§3.1): free-form deformation by a trivariate Bernstein lattice (Sederberg and Parry 1986),
+cage-based deformation with 2-D mean value coordinates (Floater 2003), and elastic deformation by a mass–spring
+system with Hooke's law.
 
 Conventions: the lattice box is origin + s S + t T + u U with (s, t, u) ∈ [0, 1]³ for three independent edge
 vectors S, T, U; a lattice of degrees (l, m, n) has (l+1)(m+1)(n+1) control points P_ijk, ``(l+1, m+1, n+1, 3)``;
@@ -14,7 +15,8 @@ from scipy.special import comb
 
 from . import _validate as v
 
-__all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "spring_forces", "spring_energy", "mass_spring_step"]
+__all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinates", "cage_deform",
+           "spring_forces", "spring_energy", "mass_spring_step"]
 
 
 def _box(origin, S, T, U):
@@ -148,3 +150,61 @@ def mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt, *, dampi
         return x + h * vel, vel + h * a
     vel = vel + h * a
     return x + h * vel, vel
+
+
+def mean_value_coordinates(cage, points, *, atol: float = 1e-12) -> np.ndarray:
+    """Floater's mean value coordinates of 2-D points with respect to a closed polygon cage (counter-clockwise or
+    not): wᵢ ∝ (tan(αᵢ₋₁/2) + tan(αᵢ/2)) / ‖vᵢ − x‖, αᵢ the signed angle at x between vᵢ and vᵢ₊₁, normalised to
+    Σ wᵢ = 1. ``(m, n)`` for m points and n cage vertices.
+
+    Notes: §3.1 (cage-based deformation, x = Σ wᵢ(x) pᵢ). On the cage the limits are used: at a vertex its own
+    coordinate is 1; on an edge the two end coordinates interpolate linearly. Linear precision Σ wᵢ vᵢ = x holds
+    everywhere; wᵢ > 0 inside a convex cage.
+
+    References: Floater 2003; Hormann & Floater 2006 (the tan(α/2) = (rᵢ rᵢ₊₁ − dᵢ·dᵢ₊₁)/Aᵢ form used here).
+    """
+    V = v.vectors(cage, "cage", 2)
+    if V.ndim != 2 or len(V) < 3:
+        raise ValueError(f"cage: expected a polygon of shape (n, 2), n ≥ 3, got shape {V.shape}")
+    X = v.vectors(points, "points", 2)
+    flat = X.reshape(-1, 2)
+    d = V[None, :, :] - flat[:, None, :]  # dᵢ = vᵢ − x, (m, n, 2)
+    r = np.linalg.norm(d, axis=-1)
+    d_next = np.roll(d, -1, axis=1)
+    r_next = np.roll(r, -1, axis=1)
+    A = 0.5 * (d[..., 0] * d_next[..., 1] - d[..., 1] * d_next[..., 0])  # signed area of (x, vᵢ, vᵢ₊₁)
+    D = np.sum(d * d_next, axis=-1)
+    scale = np.max(np.ptp(V, axis=0))
+    W = np.zeros(r.shape)
+    at_vertex = r <= atol * scale
+    on_edge = (np.abs(A) <= atol * scale * scale) & (D < 0)  # x between vᵢ and vᵢ₊₁
+    special = at_vertex.any(axis=1) | on_edge.any(axis=1)
+    regular = ~special
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tan_half = (r * r_next - D) / (2 * A)  # tan(αᵢ/2)
+    t = np.where(regular[:, None], tan_half, 0.0)
+    W[regular] = ((np.roll(t, 1, axis=1) + t) / np.where(r > 0, r, 1.0))[regular]
+    for k in np.flatnonzero(special):
+        vertex = np.flatnonzero(at_vertex[k])
+        if len(vertex):
+            W[k, vertex[0]] = 1.0
+            continue
+        i = np.flatnonzero(on_edge[k])[0]
+        j = (i + 1) % len(V)
+        s = r[k, i] / (r[k, i] + r[k, j])
+        W[k, i], W[k, j] = 1 - s, s
+    total = W.sum(axis=1, keepdims=True)
+    v.nonzero_where(np.abs(total[:, 0]) > 0, "points: mean value coordinates are undefined here (Σ w = 0)")
+    return (W / total).reshape(X.shape[:-1] + (len(V),))
+
+
+def cage_deform(weights, cage_points) -> np.ndarray:
+    """x = Σᵢ wᵢ(x) pᵢ: the points carried by the moved cage vertices pᵢ.
+
+    Notes: §3.1 (cage-based deformation, "modifying the positions pᵢ deforms S").
+    """
+    W = v.finite_array(weights, "weights")
+    P = v.vectors(cage_points, "cage_points", None)
+    if W.shape[-1] != len(P):
+        raise ValueError(f"weights: expected one weight per cage vertex ({len(P)}), got shape {W.shape}")
+    return W @ P

@@ -115,3 +115,37 @@ def test_bad_springs():
         D.spring_forces(np.zeros((2, 3)), vel, TWO["springs"], 1.0, 1.0)
     with pytest.raises(ValueError, match="distinct"):
         D.spring_forces(x, vel, np.array([[0, 0]]), 1.0, 1.0)
+
+
+def _convex(rng, k=7):
+    angles = np.sort(rng.uniform(0, 2 * np.pi, k))
+    return np.stack([np.cos(angles), np.sin(angles)], -1) * rng.uniform(1, 2)
+
+
+@pytest.mark.notes("sec-3.1-cage-deformation")
+@given(st.integers(0, 10_000))
+def test_mean_value_coordinates_properties(seed):
+    rng = np.random.default_rng(seed)
+    cage = _convex(rng)
+    x = rng.dirichlet(np.ones(len(cage)), 10) @ cage  # convex combinations of the vertices: inside
+    W = D.mean_value_coordinates(cage, x)
+    assert_allclose(W.sum(axis=1), 1, atol=1e-12)  # partition of unity
+    assert_allclose(W @ cage, x, atol=1e-12)  # linear precision
+    assert np.all(W > 0)  # positive inside a convex cage
+    assert_allclose(D.mean_value_coordinates(cage, cage), np.eye(len(cage)), atol=1e-12)  # interpolates vertices
+    # an affine motion of the cage moves the points by the same affine map
+    A, b = rng.normal(size=(2, 2)), rng.normal(size=2)
+    assert_allclose(D.cage_deform(W, cage @ A.T + b), x @ A.T + b, atol=1e-10)
+
+
+@pytest.mark.notes("sec-3.1-cage-deformation")
+def test_mean_value_coordinates_are_continuous_onto_the_cage():
+    cage = np.array([[0.0, 0], [2, 0], [2, 1], [1, 2], [0, 1]])
+    on_edge = D.mean_value_coordinates(cage, [1.5, 0.0])
+    assert_allclose(on_edge, [0.25, 0.75, 0, 0, 0], atol=1e-15)  # linear along the edge
+    near = D.mean_value_coordinates(cage, [1.5, 1e-7])
+    assert_allclose(near, on_edge, atol=1e-5)
+    with pytest.raises(ValueError, match="polygon"):
+        D.mean_value_coordinates(cage[:2], [0.5, 0.5])
+    with pytest.raises(ValueError, match="one weight per cage vertex"):
+        D.cage_deform(on_edge, cage[:3])

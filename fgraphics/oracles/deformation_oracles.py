@@ -75,3 +75,30 @@ def mass_spring_ivp(case):
     T = i["dt"] * i["steps"]
     y = solve_ivp(rhs, (0, T), np.r_[x0.reshape(-1), v0.reshape(-1)], method="DOP853", rtol=1e-11, atol=1e-12).y
     return y[: 3 * n, -1].reshape(n, 3)
+
+
+def mvc_quadrature(case, samples: int = 200_000):
+    """Mean value coordinates from their defining integral (convex cages): wᵢ ∝ ∫ φᵢ(θ) / r(θ) dθ over the circle
+    of directions, r(θ) the distance to the cage along θ and φᵢ the hat function of vertex i at the hit point;
+    midpoint rule in θ (error O(1/samples²) away from the cage)."""
+    V = np.asarray(case.inputs["cage"], dtype=np.float64)
+    X = np.atleast_2d(np.asarray(case.inputs["points"], dtype=np.float64))
+    theta = (np.arange(samples) + 0.5) * 2 * np.pi / samples
+    u = np.stack([np.cos(theta), np.sin(theta)], -1)
+    n = len(V)
+    out = []
+    for x in X:
+        W = np.zeros(n)
+        a, b = V - x, np.roll(V, -1, axis=0) - x  # edge i from a_i to b_i
+        for i in range(n):
+            e = b[i] - a[i]
+            # x + r u = a + s e  →  r u − s e = a
+            det = u[:, 0] * (-e[1]) - u[:, 1] * (-e[0])
+            with np.errstate(divide="ignore", invalid="ignore"):
+                r = (a[i, 0] * (-e[1]) - a[i, 1] * (-e[0])) / det
+                s = (u[:, 0] * a[i, 1] - u[:, 1] * a[i, 0]) / det
+            hit = (np.abs(det) > 1e-15) & (r > 0) & (s >= 0) & (s < 1)
+            W[i] += np.sum((1 - s[hit]) / r[hit])
+            W[(i + 1) % n] += np.sum(s[hit] / r[hit])
+        out.append(W / W.sum())
+    return np.array(out).reshape(np.shape(case.inputs["points"])[:-1] + (n,))

@@ -106,6 +106,24 @@ def _simulate(x, velocity, masses, springs, stiffness, rest, dt, steps, damping=
     return x
 
 
+def _mvc_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Convex cages (a pentagon, a random convex polygon) with points inside; a point on an edge and at a vertex;
+    a degenerate cage (undefined)."""
+    rng = np.random.default_rng(seed)
+    pentagon = np.array([[0.0, 0], [2, 0], [2, 1], [1, 2], [0, 1]])
+    out = [Case("pentagon, points inside", {"cage": pentagon, "points": rng.uniform([0.2, 0.2], [1.8, 0.9], (6, 2))}),
+           Case("pentagon, a point on an edge and one at a vertex",
+                {"cage": pentagon, "points": np.array([[1.0, 0.0], [2.0, 1.0]])})]
+    for i in range(max(1, n // 5)):
+        angles = np.sort(rng.uniform(0, 2 * np.pi, 7))
+        cage = np.stack([np.cos(angles), np.sin(angles)], -1) * rng.uniform(1, 2)
+        inside = rng.dirichlet(np.ones(7), 5) @ cage  # convex combinations of the vertices: inside
+        out.append(Case(f"random convex heptagon #{i}", {"cage": cage, "points": inside}))
+    out.append(Case("a cage of two points", {"cage": np.array([[0.0, 0], [1, 0]]), "points": np.array([0.5, 0.5])},
+                    undefined=True))
+    return out
+
+
 def _scipy(function, value=1e-12, reason="float64 rounding; scipy's own construction"):
     return Oracle("scipy", function, Tolerance(value, reason), requires=("scipy.interpolate",))
 
@@ -141,6 +159,14 @@ DERIVATIONS = (
                oracles=(Oracle("de-casteljau", ko.ffd_de_casteljau,
                                Tolerance(1e-12, "repeated linear interpolation of the same lattice: rounding"),
                                domain=lambda c: not c.undefined),)),
+    Derivation("sec-3.1-cage-deformation", "§3.1", "Cage-based deformation with 2-D mean value coordinates",
+               "implemented", reference=deformation.mean_value_coordinates,
+               functions=("fgraphics.deformation.mean_value_coordinates", "fgraphics.deformation.cage_deform"),
+               cases=_mvc_cases, tolerance=Tolerance(1e-12, "tangents of half angles: rounding"),
+               oracles=(Oracle("quadrature", ko.mvc_quadrature,
+                               Tolerance(1e-6, "the defining integral over 2·10⁵ directions by the midpoint rule: "
+                                               "O(N⁻²) away from the cage, measured 4e-10"),
+                               domain=lambda c: not c.undefined and "edge" not in c.name),)),
     Derivation("sec-3.1-mass-spring", "§3.1", "Elastic deformation: a mass–spring system (Hooke's law, damping)",
                "implemented", reference=_simulate,
                functions=("fgraphics.deformation.mass_spring_step", "fgraphics.deformation.spring_forces",
