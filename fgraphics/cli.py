@@ -25,6 +25,7 @@ examples:
   fgraphics curve "(cos(t), sin(t), t)" --at 0.5             T, N, B, κ, τ of a helix at t = 1/2, exactly
   fgraphics curve "(2*cos(t), 2*sin(t), t)" --at pi/3 --expect kappa=2/5 --expect tau=1/5
   fgraphics surface "(u, v, u*v)" --at 0,0                   N, E F G, e f g, K, H, κ1, κ2 at (0, 0)
+  fgraphics implicit "x**2 + y**2 + z**2 - 4" --at 0,0,2     f, ∇f, N, inside/on/outside, K = 1/4, H = -1/2
   fgraphics quat rotate "cos(pi/4) + sin(pi/4) k" --vector 1,0,0
   fgraphics quat mul "1 + 2i - 3j + k" --with "i"
   fgraphics screw --axis 0,0,1 --angle 90deg --translation 1,0,2
@@ -39,7 +40,8 @@ exit status: 0 (all checks pass), 1 (a check failed), 2 (bad input)."""
 def _homework_options(parser, *, at: str | None):
     if at:
         parser.add_argument("--at", required=True, metavar=at,
-                            help=f"where to evaluate ({at}, exact formulas allowed)")
+                            help=f"where to evaluate ({at}, exact formulas allowed; write --at=-1,2 when the first "
+                                 "value is negative)")
     parser.add_argument("--expect", action="append", default=[], metavar="NAME=VALUE",
                         help="check a quantity (repeatable): PASS/FAIL, exit status 1 on a failure")
     parser.add_argument("--tolerance", type=float, default=1e-9,
@@ -75,6 +77,9 @@ def _parser() -> argparse.ArgumentParser:
     su = sub.add_parser("surface", help="§1.2–§1.4 quantities of a surface at a point, exactly", **h)
     su.add_argument("formula", help='the surface ψ(u, v), e.g. "(u, v, u*v)"')
     _homework_options(su, at="U,V")
+    im = sub.add_parser("implicit", help="an implicit curve or surface f = 0 at a point, exactly", **h)
+    im.add_argument("formula", help='f(x, y) or f(x, y, z), e.g. "x**2 + y**2 + z**2 - 4"')
+    _homework_options(im, at="X,Y[,Z]")
     qu = sub.add_parser("quat", help="quaternion arithmetic, exactly (scalar first, Hamilton product)", **h)
     from .homework import QUATERNION_OPERATIONS
 
@@ -198,6 +203,8 @@ def _homework(args) -> int:
         answers = homework.curve_answer(args.formula, args.at, args.parameter)
     elif args.command == "surface":
         answers = homework.surface_answer(args.formula, args.at)
+    elif args.command == "implicit":
+        answers = homework.implicit_answer(args.formula, args.at)
     elif args.command == "quat":
         answers = homework.quaternion_answer(args.operation, args.q, args.other, args.vector, args.rho)
     elif args.command == "screw":
@@ -235,7 +242,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         commands = {"conformance": _conformance, "catalogue": _catalogue}
-        commands.update({name: _homework for name in ("curve", "surface", "quat", "screw", "slerp", "mesh", "icp")})
+        commands.update({name: _homework for name in ("curve", "surface", "implicit", "quat", "screw", "slerp", "mesh",
+                                                           "icp")})
         return commands[args.command](args)
     except ValueError as exc:
         print(f"fgraphics {args.command}: {exc}", file=sys.stderr)

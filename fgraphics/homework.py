@@ -13,7 +13,7 @@ import numpy as np
 
 from . import expressions
 
-__all__ = ["curve_answer", "surface_answer", "quaternion_answer", "screw_answer", "slerp_answer", "mesh_answer",
+__all__ = ["curve_answer", "surface_answer", "implicit_answer", "quaternion_answer", "screw_answer", "slerp_answer", "mesh_answer",
            "icp_answer", "check", "QUATERNION_OPERATIONS"]
 
 QUATERNION_OPERATIONS = ("mul", "conj", "inv", "norm", "rotate", "exp", "log", "pow")
@@ -29,9 +29,8 @@ def _entry(value) -> dict[str, Any]:
     return {"exact": str(sp.simplify(value)), "value": float(sp.N(value, 20))}
 
 
-def _point(text: str, n: int) -> list:
-    values = expressions.parse_numbers(text, length=n)
-    return values
+def _point(text: str, n: int | None) -> list:
+    return expressions.parse_numbers(text, length=n)
 
 
 def curve_answer(formula: str, at: str, parameter: str = "t") -> dict[str, dict]:
@@ -67,6 +66,43 @@ def surface_answer(formula: str, at: str, parameters: tuple[str, str] = ("u", "v
     answer = SymbolicSurface(components, u, v).at(u0, v0)
     out = {name: _entry(value) for name, value in answer.exact.items()}
     out.update({name: {"exact": "undefined", "value": None, "why": why} for name, why in answer.undefined.items()})
+    return out
+
+
+def implicit_answer(formula: str, at: str) -> dict[str, dict]:
+    """An implicit curve f(x, y) = 0 or surface f(x, y, z) = 0 at a point: f, ∇f, the unit normal, the sign test,
+    and the curvature (κ of a curve; Goldman's K and H of a surface), exactly.
+
+    Notes: Definition 2.1.1 and §2.1.1 (with the signs of :mod:`fgraphics.implicit`: f < 0 inside, N̂ = ∇f/‖∇f‖).
+    """
+    import sympy as sp
+
+    point = _point(at, None)
+    if len(point) not in (2, 3):
+        raise ValueError(f"--at: expected 2 or 3 coordinates, got {len(point)}")
+    names = ["x", "y", "z"][: len(point)]
+    f = expressions.parse(formula, names)
+    X = [sp.Symbol(c, real=True) for c in names]
+    at_point = dict(zip(X, point))
+    grad = sp.Matrix([f.diff(c) for c in X])
+    H = sp.hessian(f, X)
+    g0, H0, f0 = grad.subs(at_point), H.subs(at_point), f.subs(at_point)
+    norm = sp.sqrt(sp.simplify(g0.dot(g0)))
+    out = {"f": _entry(f0), "gradient": _entry(g0)}
+    side = sp.sign(sp.simplify(f0))
+    out["side"] = {"exact": {-1: "inside", 0: "on", 1: "outside"}[int(side)], "value": float(side)}
+    if norm == 0:
+        out["normal"] = {"exact": "undefined", "value": None, "why": "∇f = 0: a singular point"}
+        return out
+    out["normal"] = _entry(g0 / norm)
+    if len(X) == 2:
+        fx, fy = g0
+        kappa = (fy**2 * H0[0, 0] - 2 * fx * fy * H0[0, 1] + fx**2 * H0[1, 1]) / norm**3
+        out["kappa"] = _entry(kappa)
+    else:
+        bordered = H0.row_join(g0).col_join(g0.T.row_join(sp.Matrix([[0]])))
+        out["K"] = _entry(-bordered.det() / norm**4)
+        out["H"] = _entry((g0.dot(H0 * g0) - norm**2 * H0.trace()) / (2 * norm**3))
     return out
 
 

@@ -78,3 +78,14 @@ def test_mesh_and_icp_on_files(tmp_path):
                           "--json").stdout)
     assert np.allclose(np.reshape(data["results"]["R"]["value"], (3, 3)), T.R, atol=1e-9)
     assert run("mesh", str(tmp_path / "missing.obj")).returncode == 2
+
+
+@pytest.mark.notes("def-2.1.1")
+def test_implicit_surface_and_curve():
+    data = json.loads(run("implicit", "x**2 + y**2 + z**2 - 4", "--at", "0,0,2", "--json").stdout)["results"]
+    assert (data["K"]["exact"], data["H"]["exact"], data["side"]["exact"]) == ("1/4", "-1/2", "on")
+    # the ellipse x²/4 + y² = 1 at the end of its major axis: κ = a/b² = 2
+    r = run("implicit", "x**2/4 + y**2 - 1", "--at", "2,0", "--expect", "kappa=2")
+    assert r.returncode == 0 and "PASS kappa = 2" in r.stdout
+    assert "singular" in run("implicit", "x**2 + y**2", "--at", "0,0").stdout
+    assert json.loads(run("implicit", "x + y", "--at=-1,-1", "--json").stdout)["results"]["side"]["exact"] == "inside"
