@@ -403,3 +403,18 @@ def test_erratum_double_sum_distance_ignores_rotation():
     assert_allclose(double(truth.R), double(other), rtol=1e-12)
     paired = lambda R: icp.registration_error(R, np.zeros(3), pc, qc)  # noqa: E731
     assert paired(other) > 10 * paired(truth.R)
+
+
+@pytest.mark.notes("thm-2.2.1")
+def test_fast_jacobi_eigen_solve_matches_lapack():
+    from fgraphics import fast
+
+    if not fast.available()[0]:
+        pytest.skip(fast.available()[1])
+    rng = np.random.default_rng(8)
+    M = rng.normal(size=(500, 4, 4))
+    M = M + np.swapaxes(M, -1, -2)
+    lam, V = fast_icp._symmetric_eigen4(M, "float64")
+    assert_allclose(np.sort(lam, axis=-1), np.linalg.eigvalsh(M), atol=1e-12)
+    assert_allclose(np.einsum("nij,njk->nik", M, V), V * lam[:, None, :], atol=1e-12)  # M V = V Λ
+    assert_allclose(np.swapaxes(V, -1, -2) @ V, np.broadcast_to(np.eye(4), M.shape), atol=1e-12)  # orthonormal
