@@ -256,11 +256,7 @@ def test_icp_bad_input():
 
 
 @pytest.mark.notes("thm-2.2.1")
-def test_fast_batch_equals_the_reference_problem_by_problem():
-    from fgraphics import fast
-
-    if not fast.available()[0]:
-        pytest.skip(fast.available()[1])
+def test_fast_batch_equals_the_reference_problem_by_problem(fast_backend):
     rng = np.random.default_rng(7)
     p = rng.normal(size=(5, 30, 3))
     q = np.stack([random_motion(rng, np.pi, 2.0)(x) for x in p]) + rng.normal(scale=0.1, size=p.shape)
@@ -406,11 +402,7 @@ def test_erratum_double_sum_distance_ignores_rotation():
 
 
 @pytest.mark.notes("thm-2.2.1")
-def test_fast_jacobi_eigen_solve_matches_lapack():
-    from fgraphics import fast
-
-    if not fast.available()[0]:
-        pytest.skip(fast.available()[1])
+def test_fast_jacobi_eigen_solve_matches_lapack(fast_backend):
     rng = np.random.default_rng(8)
     M = rng.normal(size=(500, 4, 4))
     M = M + np.swapaxes(M, -1, -2)

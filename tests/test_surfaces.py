@@ -430,12 +430,9 @@ def test_erratum_differential_map_diagram():
 
 
 @pytest.mark.notes("def-1.4.2")
-def test_fast_principal_curvatures_agree_and_keep_the_checks():
-    from fgraphics import fast
+def test_fast_principal_curvatures_agree_and_keep_the_checks(fast_backend):
     from fgraphics.fast import surfaces as fast_surfaces
 
-    if not fast.available()[0]:
-        pytest.skip(fast.available()[1])
     rng = np.random.default_rng(1)
     j = jet("torus R = 2, r = 1", rng.uniform(0, 6, 500), rng.uniform(0, 6, 500))
     ref, got = surfaces.principal_curvatures(*j), fast_surfaces.principal_curvatures(*j)

@@ -16,7 +16,6 @@ import numpy as np
 from .. import _validate as v
 from ..mesh import curvature as reference_curvature
 from ..mesh import laplacian as reference
-from ..mesh.topology import boundary_loops
 from . import backend, falls_back_to
 
 __all__ = ["cotangent_laplacian", "mass_matrix", "angle_defect", "mean_curvature_normal", "mean_curvature"]
@@ -99,19 +98,11 @@ def angle_defect(V, F, *, boundary: str = "gauss-bonnet"):
     """Fast :func:`fgraphics.mesh.curvature.angle_defect` (Notes: §1.6.1)."""
     import drjit as dr
 
-    if boundary not in ("gauss-bonnet", "interior"):
-        raise ValueError(f"boundary: expected 'gauss-bonnet' or 'interior', got {boundary!r}")
+    reference_curvature.check_boundary_rule(boundary)
     m, V, F, index, x, d, doubled, cot = _faces_kernel(V, F)
     angles = [dr.atan2(doubled, -dr.dot(d[(k + 1) % 3], d[(k + 2) % 3])) for k in range(3)]
     total = np.asarray(_scatter(m, len(V), angles, index), dtype=np.float64)
-    full = np.full(len(V), 2 * np.pi)
-    if boundary == "gauss-bonnet":
-        loops = boundary_loops(F)
-        if loops:
-            full[np.concatenate(loops)] = np.pi
-    referenced = np.zeros(len(V), dtype=bool)
-    referenced[F.reshape(-1)] = True
-    return np.where(referenced, full - total, 0.0)
+    return reference_curvature.defect_from_angle_sums(F, total, boundary)
 
 
 @falls_back_to(reference_curvature.mean_curvature_normal)
@@ -137,9 +128,4 @@ def mean_curvature_normal(V, F):
 @falls_back_to(reference_curvature.mean_curvature)
 def mean_curvature(V, F, *, signed: bool = True):
     """Fast :func:`fgraphics.mesh.curvature.mean_curvature` (Notes: §1.6.1)."""
-    delta = mean_curvature_normal(V, F)
-    if not signed:
-        return 0.5 * np.linalg.norm(delta, axis=1)
-    from ..mesh.normals import vertex_normals
-
-    return 0.5 * np.sum(delta * vertex_normals(V, F, "angle"), axis=1)
+    return reference_curvature.mean_curvature_from_normal(V, F, mean_curvature_normal(V, F), signed)

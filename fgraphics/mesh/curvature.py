@@ -41,7 +41,11 @@ def mean_curvature(V, F, *, signed: bool = True) -> np.ndarray:
     Notes: §1.6.1 (‖H‖ = ‖Δ_M x‖/2). The uniform Laplacian does not give |H| (E1.6-2): only the area-normalised
     cotangent operator does.
     """
-    delta = mean_curvature_normal(V, F)
+    return mean_curvature_from_normal(V, F, mean_curvature_normal(V, F), signed)
+
+
+def mean_curvature_from_normal(V, F, delta: np.ndarray, signed: bool) -> np.ndarray:
+    """½ Δx · n_v (angle-weighted normals) or ½‖Δx‖, from the mean-curvature normal Δx."""
     if not signed:
         return 0.5 * np.linalg.norm(delta, axis=1)
     return 0.5 * np.sum(delta * vertex_normals(V, F, "angle"), axis=1)
@@ -59,15 +63,24 @@ def angle_defect(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     Notes: §1.6.1 (K(v) A(v) = 2π − Σθᵢ). ``ValueError`` for an unknown rule, degenerate faces.
     """
     V, F = _mesh(V, F)
+    check_boundary_rule(boundary)
+    total = np.bincount(F.reshape(-1), weights=_angles(V, F).reshape(-1), minlength=len(V))
+    return defect_from_angle_sums(F, total, boundary)
+
+
+def check_boundary_rule(boundary: str) -> None:
     if boundary not in ("gauss-bonnet", "interior"):
         raise ValueError(f"boundary: expected 'gauss-bonnet' or 'interior', got {boundary!r}")
-    total = np.bincount(F.reshape(-1), weights=_angles(V, F).reshape(-1), minlength=len(V))
-    full = np.full(len(V), 2 * np.pi)
+
+
+def defect_from_angle_sums(F, total: np.ndarray, boundary: str) -> np.ndarray:
+    """Θ(v) = (2π or π at boundary vertices, by the rule) − Σθ; 0 at vertices in no face."""
+    full = np.full(len(total), 2 * np.pi)
     if boundary == "gauss-bonnet":
         loops = boundary_loops(F)
         if loops:
             full[np.concatenate(loops)] = np.pi
-    referenced = np.zeros(len(V), dtype=bool)
+    referenced = np.zeros(len(total), dtype=bool)
     referenced[F.reshape(-1)] = True
     return np.where(referenced, full - total, 0.0)
 

@@ -90,31 +90,26 @@ def _estimator_cases(n: int = 20, seed: int = 0) -> list[Case]:
 _SCENES = {"furnace": _white_furnace, "sky": _sky}
 
 
-def _uniform(scene, seed, n=1_000_000):
-    f, L, _ = _SCENES[scene](seed)
-    return estimators.estimate_uniform(f, L, n, np.random.default_rng(seed)).value
+def _estimator(function):
+    """The estimate of ``function(brdf, radiance, n, rng)`` on a named scene, from the case's seed."""
+
+    def estimate(scene, seed, n=1_000_000):
+        f, L, _ = _SCENES[scene](seed)
+        return function(f, L, n, np.random.default_rng(seed)).value
+
+    return estimate
 
 
-def _fast_uniform(scene, seed, n=1_000_000):
-    f, L, _ = _SCENES[scene](seed)
-    return fast_estimators.estimate_uniform(f, L, n, np.random.default_rng(seed)).value
-
-
-def _fast_cosine(scene, seed, n=1_000_000):
-    f, L, _ = _SCENES[scene](seed)
-    return fast_estimators.estimate_cosine(f, L, n, np.random.default_rng(seed)).value
-
-
-def _cosine(scene, seed, n=1_000_000):
-    f, L, _ = _SCENES[scene](seed)
-    return estimators.estimate_cosine(f, L, n, np.random.default_rng(seed)).value
-
-
-def _stratified(scene, seed, n=1_000_000):
-    f, L, _ = _SCENES[scene](seed)
+def _stratified_square(f, L, n, rng):
     side = int(np.sqrt(n))
-    return estimators.estimate_stratified(f, L, side, side, np.random.default_rng(seed)).value if n > 1 else \
-        estimators.estimate_stratified(f, L, 1, 1, np.random.default_rng(seed)).value
+    return estimators.estimate_stratified(f, L, side, side, rng)
+
+
+_uniform = _estimator(estimators.estimate_uniform)
+_fast_uniform = _estimator(fast_estimators.estimate_uniform)
+_cosine = _estimator(estimators.estimate_cosine)
+_fast_cosine = _estimator(fast_estimators.estimate_cosine)
+_stratified = _estimator(_stratified_square)
 
 
 def _closed_form(case):

@@ -147,12 +147,9 @@ def test_degenerate_and_unreferenced_input():
 
 
 @pytest.mark.notes("sec-1.6.1-cotangent-laplacian", "sec-1.6.1-discrete-curvature", "sec-1.6.1-mean-curvature-normal")
-def test_fast_paths_agree_and_keep_the_checks():
-    from fgraphics import fast
+def test_fast_paths_agree_and_keep_the_checks(fast_backend):
     from fgraphics.fast import mesh as fast_mesh
 
-    if not fast.available()[0]:
-        pytest.skip(fast.available()[1])
     V, F = generate.grid_mesh(lambda u, v: np.stack([u, v, np.sin(u) * v], -1), (0, 2), (0, 1), 9, 7)  # open
     assert abs(fast_mesh.cotangent_laplacian(V, F) - laplacian.cotangent_laplacian(V, F)).max() < 1e-12
     for kind in ("voronoi", "barycentric"):

@@ -141,11 +141,9 @@ def test_bad_input():
 
 
 @pytest.mark.notes("sec-4.2.1-hemisphere-sampling", "sec-4.2.1-sphere-sampling")
-def test_fast_warps_agree():
+def test_fast_warps_agree(fast_backend):
     from fgraphics.fast import sampling as F
 
-    if not fast.available()[0]:
-        pytest.skip(fast.available()[1])
     u = np.random.default_rng(3).uniform(size=(10_000, 2))
     for name in ("sample_uniform_hemisphere", "sample_cosine_hemisphere", "sample_uniform_sphere"):
         assert_allclose(getattr(F, name)(u), getattr(S, name)(u), atol=1e-12, err_msg=name)
