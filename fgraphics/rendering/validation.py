@@ -1,0 +1,77 @@
+"""Statistical comparison of two renders: a per-pixel Welch z-test on their means, using both sides' variance
+images, with a Šidák-corrected significance level (§4.2.1: the estimators are unbiased, so two renders of the
+same scene differ only by noise).
+
+Mitsuba's own render tests compare against a reference with the reference's variance alone, which is valid only
+when both sides run the same estimator; here the two sides may use different estimators (MIS against emitter
+sampling, the notes' recursive tracer against Mitsuba's ``path``), so each side contributes its own variance:
+z = (μ_a − μ_b) / √(σ²_a + σ²_b).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from scipy import special
+
+from .. import _validate as v
+
+__all__ = ["Comparison", "welch_test", "SRGB_TO_XYZ", "xyz_from_rgb"]
+
+#: Linear sRGB (Rec. 709, D65) → CIE XYZ, the matrix Mitsuba's ``srgb_to_xyz`` uses (its ``moment`` integrator
+#: reports first and second moments in XYZ).
+SRGB_TO_XYZ = np.array([[0.412453, 0.357580, 0.180423],
+                        [0.212671, 0.715160, 0.072169],
+                        [0.019334, 0.119193, 0.950227]])
+
+
+def xyz_from_rgb(rgb) -> np.ndarray:
+    """(..., 3) linear sRGB → CIE XYZ (a linear map, so it commutes with averaging)."""
+    return v.vectors(rgb, "rgb", 3) @ SRGB_TO_XYZ.T
+
+
+class Comparison(NamedTuple):
+    """z-scores (H, W, C), the per-pixel p-values (two-sided, the smallest over channels), the Šidák-corrected
+    level α_px, the fraction of pixels whose every channel passes, and whether that fraction reaches the bar."""
+
+    z: np.ndarray
+    p: np.ndarray
+    alpha_pixel: float
+    pass_fraction: float
+    passed: bool
+
+    def summary(self) -> str:
+        return (f"{'PASS' if self.passed else 'FAIL'}: {100 * self.pass_fraction:.2f}% of pixels pass "
+                f"(per-pixel α = {self.alpha_pixel:.2e}; max |z| = {np.max(np.abs(self.z)):.2f})")
+
+
+def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
+               min_pass_fraction: float = 0.9975) -> Comparison:
+    """Per-pixel Welch z-test of H₀: E[a] = E[b], z = (a − b)/√(σ²_a + σ²_b), two-sided; the level is Šidák-
+    corrected over the pixels, α_px = 1 − (1 − α)^(1/P), and the render passes when at least ``min_pass_fraction``
+    of the pixels pass in every channel (Mitsuba's render-test criterion).
+
+    Notes: §4.2.1 (Monte Carlo estimates are approximately normal with the sample variance: the z-test on means).
+    Pixels where both variances are 0 pass iff the means agree to 1e-6 relative (constant pixels, e.g. the sky).
+    """
+    a, b = v.finite_array(mean_a, "mean_a"), v.finite_array(mean_b, "mean_b")
+    va, vb = v.as_array(variance_a, "variance_a"), v.as_array(variance_b, "variance_b")
+    if not (a.shape == b.shape == va.shape == vb.shape) or a.ndim != 3:
+        raise ValueError(f"means and variances: expected four (H, W, C) arrays of one shape, got {a.shape}, "
+                         f"{va.shape}, {b.shape}, {vb.shape}")
+    if np.any(np.isnan(va)) or np.any(np.isnan(vb)) or np.any(va < 0) or np.any(vb < 0):
+        raise ValueError("variances: expected values ≥ 0 (inf allowed: that pixel cannot fail)")
+    if not (0 < alpha < 1) or not (0 < min_pass_fraction <= 1):
+        raise ValueError(f"alpha, min_pass_fraction: expected values in (0, 1), got {alpha}, {min_pass_fraction}")
+    sigma = np.sqrt(va + vb)
+    diff = a - b
+    constant = sigma == 0
+    agree = np.abs(diff) <= 1e-6 * np.maximum(np.abs(a), np.abs(b)) + 1e-12
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = np.where(constant, np.where(agree, 0.0, np.inf * np.sign(diff)), diff / np.where(constant, 1, sigma))
+    p = special.erfc(np.abs(z) / np.sqrt(2)).min(axis=-1)
+    pixels = p.size
+    alpha_pixel = float(-np.expm1(np.log1p(-alpha) / pixels))
+    fraction = float(np.mean(p >= alpha_pixel))
+    return Comparison(z, p, alpha_pixel, fraction, fraction >= min_pass_fraction)

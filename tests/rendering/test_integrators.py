@@ -1,0 +1,184 @@
+"""The numpy reference renderer: closed forms (the glowing box, the furnace), the geometry term, and Mitsuba 3
+side by side under the per-pixel Welch test (docs/errata.md E4.2-1, E4.2-5..7 for the notes' slips)."""
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+
+from fgraphics.rendering import integrators as ig
+from fgraphics.rendering import scene as sc
+from fgraphics.rendering import validation as V
+
+from .mitsuba_setup import mitsuba
+
+RHO, LE = 0.6, 0.5
+
+
+def _scenes():
+    mitsuba()
+    from fgraphics.oracles import mitsuba_scenes as ms
+
+    return ms
+
+
+@pytest.mark.notes("sec-4.1.3-rendering-equation")
+def test_geometry_term_closed_form():
+    # two patches facing each other at distance 2: cos θ_i = cos θ_s = 1, G = 1/4; tilted by 60°: G = ½ · ¼
+    x, n = np.zeros(3), np.array([0, 0, 1.0])
+    y, m = np.array([0, 0, 2.0]), np.array([0, 0, -1.0])
+    assert_allclose(ig.geometry_term(x, n, y, m), 0.25)
+    tilted = np.array([np.sin(np.pi / 3), 0, -np.cos(np.pi / 3)])
+    assert_allclose(ig.geometry_term(x, n, y, tilted), 0.125)
+    assert ig.geometry_term(x, n, y, -m) == 0.0  # the far patch faces away
+    assert ig.geometry_term(x, n, y, m, visible=0.0) == 0.0
+    with pytest.raises(ValueError, match="coincide"):
+        ig.geometry_term(x, n, x, m)
+
+
+unit = st.tuples(*[st.floats(-1, 1)] * 3).filter(lambda t: 0.1 < np.linalg.norm(t))
+
+
+@given(unit, unit, unit, unit)
+def test_geometry_term_is_symmetric(a, b, na, nb):
+    # G(x, x') = G(x', x): the area form is reciprocal (§4.1.3)
+    x, y = np.array(a) * 2, np.array(b) * 2 + np.array([5.0, 0, 0])
+    na, nb = np.array(na) / np.linalg.norm(na), np.array(nb) / np.linalg.norm(nb)
+    assert_allclose(ig.geometry_term(x, na, y, nb), ig.geometry_term(y, nb, x, na), rtol=1e-14)
+
+
+@pytest.mark.notes("def-4.2.1", "def-4.2.2", "sec-4.2.2-path-tracing", "sec-4.2.2-recursive-ray-tracing")
+@pytest.mark.parametrize("max_depth", [1, 2, 4])
+def test_glowing_box_is_exact_with_cosine_sampling(max_depth):
+    # every wall emits L_e and reflects ρ: each vertex adds β L_e with β = ρ^k exactly (cosine sampling's weight
+    # is ρ), so every sample of every pixel is L_e Σ ρ^k: zero variance, for path tracing and the recursive tracer
+    ms = _scenes()
+    s = sc.scene_from_mitsuba(ms.glowing_box(4, RHO, LE))
+    rho = float(s.reflectance[0, 0])  # Mitsuba stores ρ in float32
+    exact = ms.glowing_box_radiance(rho, LE, max_depth)
+    for image in (ig.render(s, "path", 4, max_depth=max_depth, strategy="bsdf"),
+                  ig.render(s, "recursive", 2, max_depth=max_depth, N=3, strategy="bsdf")):
+        assert_allclose(image.mean, exact, rtol=1e-12)
+        assert np.all(image.variance < 1e-24)
+
+
+@pytest.mark.parametrize("strategy", ["emitter", "mis"])
+def test_glowing_box_with_shadow_rays_is_unbiased(strategy):
+    ms = _scenes()
+    s = sc.scene_from_mitsuba(ms.glowing_box(4, RHO, LE))
+    exact = ms.glowing_box_radiance(float(s.reflectance[0, 0]), LE, 3)
+    image = ig.render(s, "path", 512, max_depth=3, strategy=strategy, seed=3)
+    mean, se = image.mean.mean(), np.sqrt(image.variance.sum() / 3) / 16
+    assert abs(mean - exact) < 4 * se, (mean, se, exact)  # a 4σ z-test on the image mean
+
+
+def test_furnace_shows_the_albedo():
+    # a convex diffuse sphere in a unit environment: every scattered ray escapes, L = ρ at every depth
+    ms = _scenes()
+    albedo = (0.3, 0.5, 0.7)
+    s = sc.scene_from_mitsuba(ms.furnace(16, albedo))
+    image = ig.render(s, "path", 8, max_depth=6, strategy="bsdf")
+    centre = image.mean[6:10, 6:10]  # fully covered by the sphere
+    assert_allclose(centre, np.broadcast_to(np.array(albedo, dtype=np.float32), centre.shape), rtol=1e-6)
+    assert_allclose(image.mean[0, 0], 1.0)  # the corner sees the environment
+
+
+def test_seeded_and_tiled_render_is_reproducible():
+    ms = _scenes()
+    s = sc.scene_from_mitsuba(ms.cornell_box(8))
+    a = ig.render(s, "path", 4, seed=5, max_depth=3)
+    b = ig.render(s, "path", 4, seed=5, max_depth=3)
+    assert np.array_equal(a.mean, b.mean) and np.array_equal(a.variance, b.variance)
+    assert np.all(np.isfinite(a.mean)) and np.all(a.variance >= 0)
+    assert np.isinf(ig.render(s, "direct", 1).variance).all()  # one sample: no variance estimate
+
+
+def test_bad_arguments_raise():
+    ms = _scenes()
+    s = sc.scene_from_mitsuba(ms.cornell_box(4))
+    for kwargs, match in ((dict(spp=0), "spp"), (dict(integrator="photon"), "integrator"),
+                          (dict(strategy="nee"), "strategy"), (dict(N=2), "recursive"),
+                          (dict(integrator="recursive", N=8, max_depth=8), "max_rays"),
+                          (dict(color="hsv"), "color"), (dict(ao_distance=0.0), "ao_distance")):
+        with pytest.raises(ValueError, match=match):
+            ig.render(s, **kwargs)
+    with pytest.raises(ValueError, match="Scene"):
+        ig.render(ms.cornell_box(4))
+
+
+# ------------------------------------------------------------------------------------- against Mitsuba 3
+
+
+def _against_mitsuba(scene_dict, ours: dict, theirs: dict, spp=256, mitsuba_spp=2048, seed=0):
+    from fgraphics.oracles import mitsuba_render as mr
+
+    image = ig.render(sc.scene_from_mitsuba(scene_dict), spp=spp, color="xyz", seed=seed, **ours)
+    reference = mr.render_moments(scene_dict, theirs, mitsuba_spp, seed=seed + 1)
+    return V.welch_test(image.mean, image.variance, reference.mean, reference.variance)
+
+
+@pytest.mark.notes("def-4.2.1")
+def test_direct_illumination_matches_mitsuba_direct():
+    ms = _scenes()
+    result = _against_mitsuba(ms.cornell_box(16), dict(integrator="direct"), {"type": "direct"})
+    assert result.passed, result.summary()
+
+
+@pytest.mark.notes("def-4.2.2", "sec-4.2.2-path-tracing")
+def test_path_tracing_matches_mitsuba_path():
+    ms = _scenes()
+    # Mitsuba's path: NEE + MIS, Russian roulette from depth 5; max_depth 4 = three bounces on both sides
+    result = _against_mitsuba(ms.cornell_box(12), dict(integrator="path", max_depth=4, strategy="mis"),
+                              {"type": "path", "max_depth": 4}, spp=128)
+    assert result.passed, result.summary()
+
+
+@pytest.mark.notes("def-4.2.3")
+def test_ambient_occlusion_matches_mitsuba_direct_in_a_white_world():
+    # all surfaces two-sided white diffuse, a unit constant environment: Mitsuba's direct renders A(x) exactly
+    ms = _scenes()
+    result = _against_mitsuba(ms.ao_box(16), dict(integrator="ao"), {"type": "direct"})
+    assert result.passed, result.summary()
+
+
+def test_the_comparison_has_power():
+    # a 5% brighter red wall must be detected: Mitsuba against itself at high spp (JIT: fast), then ours
+    mi = mitsuba(jit_only=True)
+    del mi
+    from fgraphics.oracles import mitsuba_render as mr
+    from fgraphics.oracles import mitsuba_scenes as ms
+
+    base = mr.render_moments(ms.cornell_box(8), {"type": "direct"}, 16384, seed=1)
+    same = mr.render_moments(ms.cornell_box(8), {"type": "direct"}, 16384, seed=2)
+    brighter = mr.render_moments(ms.cornell_box(8, red_wall_scale=1.05), {"type": "direct"}, 16384, seed=2)
+    assert V.welch_test(same.mean, same.variance, base.mean, base.variance).passed
+    assert not V.welch_test(brighter.mean, brighter.variance, base.mean, base.variance).passed
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name,ours,theirs", [
+    ("cornell", dict(integrator="path", max_depth=6, strategy="emitter", rr_depth=5),
+     {"type": "path", "max_depth": 6}),
+    ("cornell", dict(integrator="recursive", max_depth=3, N=3, strategy="emitter"), {"type": "path", "max_depth": 3}),
+    ("mirror", dict(integrator="path", max_depth=5, strategy="mis"), {"type": "path", "max_depth": 5}),
+    ("lobe", dict(integrator="path", max_depth=5, strategy="mis"), {"type": "path", "max_depth": 5}),
+    ("furnace", dict(integrator="path", max_depth=5, strategy="mis"), {"type": "path", "max_depth": 5}),
+])
+def test_more_scenes_match_mitsuba(name, ours, theirs):
+    mitsuba(jit_only=name == "lobe")
+    from fgraphics.oracles import mitsuba_scenes as ms
+
+    result = _against_mitsuba(ms.SCENES[name](16), ours, theirs, spp=512, mitsuba_spp=4096)
+    assert result.passed, result.summary()
+
+
+@pytest.mark.slow
+def test_ours_detects_a_brighter_wall():
+    mitsuba(jit_only=True)
+    from fgraphics.oracles import mitsuba_render as mr
+    from fgraphics.oracles import mitsuba_scenes as ms
+
+    image = ig.render(sc.scene_from_mitsuba(ms.cornell_box(8, red_wall_scale=1.05)), "direct", 8192, color="xyz")
+    reference = mr.render_moments(ms.cornell_box(8), {"type": "direct"}, 16384)
+    assert not V.welch_test(image.mean, image.variance, reference.mean, reference.variance).passed
