@@ -54,13 +54,16 @@ def test_implemented_items_cite_the_notes(d):
                                          "rigid", "icp", "mesh.normals", "surfaces", "implicit", "mesh.topology",
                                          "mesh.laplacian", "mesh.curvature", "pointset", "rendering.sampling",
                                          "rendering.brdf", "rendering.estimators", "rendering.radiometry",
-                                         "kinematics", "deformation"])
+                                         "kinematics", "deformation", "rendering.scene", "rendering.raycast",
+                                         "rendering.integrators", "rendering.validation"])
 def test_every_public_function_is_registered(module_name):
     module = importlib.import_module(f"fgraphics.{module_name}")
     registered = {n for d in ITEMS for n in d.function_names}
     helpers = {"FrenetFrame", "OsculatingCircle", "RigidTransform", "ICPResult", "ParametricSurface", "SurfaceJet",
                "PrincipalCurvatures", "DarbouxFrame", "SurfaceCurveJet", "Geodesic", "ManifoldReport", "Estimate",
-               "MirrorSample", "AreaLight"}  # result types, documented
+               "MirrorSample", "AreaLight", "Camera", "Scene", "MATERIALS", "UnsupportedScene", "BVH", "Hit",
+               "EPSILON", "Image", "INTEGRATORS", "STRATEGIES", "Renderer", "Comparison", "SRGB_TO_XYZ",
+               "RESOLUTION"}  # result types and constants, documented
     # with their functions
     for name in module.__all__:
         if name not in helpers:

@@ -24,7 +24,10 @@ _REGISTERED: set[str] = set()
 
 
 def variant() -> str | None:
-    """The Mitsuba variant the fast integrators run on here, or None (no usable drjit backend)."""
+    """The Mitsuba variant the fast integrators run on here, or None (no usable drjit backend).
+
+    Notes: §4.2.2.
+    """
     from . import backend
 
     b = backend()
@@ -32,7 +35,10 @@ def variant() -> str | None:
 
 
 def register() -> None:
-    """Register ``fg_path``, ``fg_direct``, ``fg_ao`` (and ``fg_lobe``) for the current Mitsuba variant."""
+    """Register ``fg_path``, ``fg_direct``, ``fg_ao`` (and ``fg_lobe``) for the current Mitsuba variant.
+
+    Notes: §4.2.2 (path tracing), Defs 4.2.1 and 4.2.3.
+    """
     import mitsuba as mi
 
     current = mi.variant()

@@ -95,7 +95,10 @@ def _plugin_class():
 
 
 def register() -> None:
-    """Register ``fg_lobe`` with Mitsuba for the current variant (idempotent)."""
+    """Register ``fg_lobe`` with Mitsuba for the current variant (idempotent).
+
+    Notes: Definition 4.1.6 (the lobe), for the §4.2.2 renderers.
+    """
     import mitsuba as mi
 
     variant = mi.variant()

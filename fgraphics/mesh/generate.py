@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import _validate as v
 
-__all__ = ["grid_mesh", "uv_sphere", "torus", "bumpy_torus"]
+__all__ = ["grid_mesh", "uv_sphere", "cube", "torus", "bumpy_torus"]
 
 
 def _count(n, name: str, least: int) -> int:
@@ -66,6 +66,22 @@ def uv_sphere(radius: float = 1.0, n_latitude: int = 16, n_longitude: int = 32) 
             np.stack([np.full(nphi, south), (nt - 2) * nphi + (j + 1) % nphi, (nt - 2) * nphi + j], -1)]
     # ring i at colatitude θ_i: (θ, φ) → (i, j) has ψ_θ × ψ_φ outward, so the grid's (a, b, c) order is outward
     F = np.concatenate([_grid_faces(nt - 1, nphi, False, True), *caps]) if nt > 2 else np.concatenate(caps)
+    return V, F
+
+
+def cube(half: float = 1.0, *, inward: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """The cube [−h, h]³ as 8 vertices and 12 triangles, faces outward (or ``inward``: a closed room seen from
+    inside).
+
+    Notes: §2.1.3 (a closed triangle mesh, V − E + F = 2).
+    """
+    h = v.positive_scalar(half, "half")
+    V = h * np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0) for z in (-1.0, 1.0)])
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    F = np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))])
+    normal = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    outward = np.sum(normal * V[F].mean(axis=1), axis=1) > 0
+    F = np.where((outward != inward)[:, None], F, F[:, ::-1])
     return V, F
 
 

@@ -30,5 +30,7 @@ def render_moments(scene_dict: dict, integrator: dict, spp: int, seed: int = 0) 
     layers = dict(scene.sensors()[0].film().bitmap().split())
     m1 = np.asarray(layers["nested"], dtype=np.float64)
     m2 = np.asarray(layers["m2_nested"], dtype=np.float64)
-    variance = np.maximum(m2 - m1 * m1, 0.0) / (spp - 1)
+    # m₂ − m₁² cancels in float32: it is known only to a few ulps of m₂, so that is the variance's floor (without
+    # it a pixel the sphere's silhouette barely touches reports variance 0 and a 1e-5 difference fails the z-test)
+    variance = np.maximum(m2 - m1 * m1, 4 * np.finfo(np.float32).eps * m2) / (spp - 1)
     return Image(m1, variance, int(spp))

@@ -104,13 +104,9 @@ def glowing_box(resolution: int = 8, albedo: float = 0.6, radiance: float = 0.5)
     its centre: every ray hits a wall, so a path of k + 1 vertices gathers exactly L_e Σ_{j ≤ k} ρʲ
     (:func:`glowing_box_radiance`) — a closed form for every estimator and depth."""
     mi = _mi()
-    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=np.float64)
-    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
-    F = np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))])
-    centre = corners[F].mean(axis=1)
-    normal = np.cross(corners[F[:, 1]] - corners[F[:, 0]], corners[F[:, 2]] - corners[F[:, 0]])
-    inward = np.sum(normal * centre, axis=1) < 0
-    F = np.where(inward[:, None], F, F[:, ::-1])
+    from ..mesh import generate
+
+    corners, F = generate.cube(1.0, inward=True)
     box = _mesh(mi, "box", corners, F,
                 {"type": "diffuse", "reflectance": {"type": "rgb", "value": [albedo] * 3}},
                 {"type": "area", "radiance": {"type": "rgb", "value": [radiance] * 3}})

@@ -8,11 +8,12 @@ from ..fast import estimators as fast_estimators
 from ..fast import sampling as fast_sampling
 from ..oracles import mitsuba_rendering as mr
 from ..oracles import scipy_radiometry as sr
-from ..rendering import brdf, estimators, radiometry, sampling
+from ..fast import falls_back_to
+from ..mesh import generate
+from ..rendering import brdf, estimators, integrators, radiometry, sampling, scene
 from .core import Case, Derivation, Oracle, Tolerance, planned
 
 _R1 = "planned: the rendering I issue (fgraphics/rendering/)"
-_R2 = "planned: the rendering II issue (fgraphics/rendering/integrators.py)"
 _FAST = Tolerance(1e-12, "drjit float64: √(1 − ‖p‖²) near the horizon amplifies the rounding of ‖p‖²")
 _FLOAT32 = Tolerance(1e-5, "Mitsuba's warps run in float32 (scalar_rgb): ~1e-7 relative, amplified near the "
                            "horizon by the square root")
@@ -249,6 +250,127 @@ def _closed(function, name="closed-form"):
     return (Oracle(name, function, _MC, (), domain=lambda c: not c.undefined),)
 
 
+# ------------------------------------------------------------------------------ the area form (§4.1.3)
+
+
+def _area_form_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    light = {"radiance": 2.0, "corner": np.array([-0.5, -0.5, 2.0]), "e1": np.array([0.0, 1.0, 0.0]),
+             "e2": np.array([1.0, 0.0, 0.0])}  # e1 × e2 = −z: it faces down onto x
+    out = [Case("unit square 2 above x, facing it", {**light, "x": np.zeros(3), "n": np.array([0, 0, 1.0])}),
+           Case("tilted receiver", {**light, "x": np.array([0.3, -0.2, 0.0]),
+                                    "n": np.array([np.sin(0.5), 0.0, np.cos(0.5)])})]
+    for k in range(max(1, n // 10)):
+        x = np.concatenate([rng.uniform(-0.4, 0.4, 2), [rng.uniform(0.2, 1.5)]])
+        tilt = rng.uniform(0, 0.6)
+        out.append(Case(f"random receiver #{k}", {**light, "x": x, "n": np.array([np.sin(tilt), 0, np.cos(tilt)])}))
+    out.append(Case("a degenerate emitter", {**light, "e2": np.array([0.0, 2.0, 0.0]), "x": np.zeros(3),
+                                             "n": np.array([0, 0, 1.0])}, undefined=True))
+    return out
+
+
+def _lambert(case):
+    c, a, b = case.inputs["corner"], case.inputs["e1"], case.inputs["e2"]
+    polygon = np.array([c, c + b, c + a + b, c + a])  # counter-clockwise seen from below
+    return radiometry.polygon_irradiance(case.inputs["radiance"], polygon, case.inputs["x"], case.inputs["n"])
+
+
+# ----------------------------------------------------- images: the glowing box (a closed form at every depth)
+
+_GLOW_RHO, _GLOW_LE = 0.6, 0.5
+_RENDER_MC = Tolerance(1e-2, "Monte Carlo: 1024 (MIS) or 4096 spp on 4 × 4 pixels, image-mean σ ≤ 1.2e-3 measured (8σ: "
+                             "shadow rays near the box's edges have a 1/r² tail)")
+
+
+def _glowing_box() -> scene.Scene:
+    """The inside of a closed cube whose walls emit L_e and reflect ρ, seen from its centre (numpy only)."""
+    V, F = generate.cube(1.0, inward=True)
+    camera = scene.Camera(np.diag([-1.0, 1.0, -1.0, 1.0]), 60.0, 4, 4)  # at the origin, looking along −z
+    return scene.Scene(V[F], np.zeros(len(F), dtype=int), ("box",), [0], [[_GLOW_RHO] * 3], [0.0], [False],
+                       [[_GLOW_LE] * 3], [0.0] * 3, camera)
+
+
+def _render_mean(integrator, max_depth, strategy, spp, seed, N=1):
+    """The mean over the image of ``integrators.render`` on the glowing box."""
+    image = integrators.render(_glowing_box(), integrator, spp, seed=seed, max_depth=max_depth, strategy=strategy,
+                               N=N)
+    return float(image.mean.mean())
+
+
+def _mitsuba_integrator(inputs, ours: bool):
+    if inputs["integrator"] == "direct":
+        return {"type": "fg_direct" if ours else "direct"}
+    if ours:
+        strategy = inputs["strategy"] if inputs["integrator"] == "path" else inputs["strategy"].replace("mis", "bsdf")
+        return {"type": "fg_path", "max_depth": inputs["max_depth"], "strategy": strategy}
+    return {"type": "path", "max_depth": inputs["max_depth"]}
+
+
+def _mitsuba_mean(inputs, ours: bool, spp: int = 1024) -> float:
+    from ..oracles import mitsuba_render, mitsuba_scenes
+
+    d = mitsuba_scenes.glowing_box(4, _GLOW_RHO, _GLOW_LE)
+    image = mitsuba_render.render_moments(d, _mitsuba_integrator(inputs, ours), spp, inputs["seed"] + 1)
+    return float(image.mean[..., 1].mean())  # Y: a grey scene's value
+
+
+def _mitsuba_oracle(case):
+    import mitsuba as mi
+
+    mi.set_variant("scalar_rgb")
+    return _mitsuba_mean(case.inputs, ours=False)
+
+
+@falls_back_to(_render_mean)
+def _fast_render_mean(integrator, max_depth, strategy, spp, seed, N=1):
+    """The same estimator as a Mitsuba integrator (fg_path / fg_direct) on the Mitsuba glowing box."""
+    import mitsuba as mi
+
+    from ..fast import integrators as fast_integrators
+
+    mi.set_variant(fast_integrators.variant())
+    fast_integrators.register()
+    inputs = dict(integrator=integrator, max_depth=max_depth, strategy=strategy, seed=seed)
+    return _mitsuba_mean(inputs, ours=True, spp=spp)
+
+
+def _glow_closed_form(case):
+    return _GLOW_LE * sum(_GLOW_RHO**j for j in range(case.inputs["max_depth"] if
+                                                      case.inputs["integrator"] != "direct" else 2))
+
+
+def _render_cases(integrator: str, runs, N: int = 1):
+    """Cases for (strategy, max_depth) pairs. The notes' accurate direct lighting (``emitter``) appears only at
+    max_depth 2: deeper, its shadow rays from points near the box's edges to the adjacent wall (G ∝ 1/r²) give an
+    estimator of unbounded variance — MIS bounds it."""
+
+    def cases(n: int = 20, seed: int = 0) -> list[Case]:
+        out = []
+        for k, (strategy, depth) in enumerate(runs):
+            spp = {"bsdf": 16, "mis": 1024}.get(strategy, 4096)  # cosine sampling is exact here: 16 suffice
+            out.append(Case(f"{integrator}, {strategy}, max_depth {depth}, {spp} spp, seed {seed + k}",
+                            {"integrator": integrator, "max_depth": depth, "strategy": strategy, "spp": spp,
+                             "seed": seed + k, "N": N}))
+        out.append(Case("spp = 0", {"integrator": integrator, "max_depth": 2, "strategy": "bsdf", "spp": 0,
+                                    "seed": 0, "N": N}, undefined=True))
+        return out
+
+    return cases
+
+
+def _render_oracles():
+    return (Oracle("closed-form", _glow_closed_form, _RENDER_MC, (), domain=lambda c: not c.undefined),
+            Oracle("mitsuba", _mitsuba_oracle, _RENDER_MC, ("mitsuba",), domain=lambda c: not c.undefined))
+
+
+_RENDER_FUNCTIONS = ("fgraphics.rendering.integrators.render", "fgraphics.rendering.scene.scene_from_mitsuba",
+                     "fgraphics.rendering.scene.camera_rays", "fgraphics.rendering.raycast.build_bvh",
+                     "fgraphics.rendering.raycast.intersect", "fgraphics.rendering.raycast.occluded",
+                     "fgraphics.rendering.validation.welch_test", "fgraphics.rendering.validation.xyz_from_rgb",
+                     "fgraphics.fast.integrators.register", "fgraphics.fast.integrators.variant",
+                     "fgraphics.fast.lobe_bsdf.register")
+
+
 DERIVATIONS = (
     Derivation("sec-4.1.1-photon-energy", "§4.1.1", "Photon energy q = hf = hc/λ", "implemented",
                reference=radiometry.photon_energy, cases=_photon_cases,
@@ -355,9 +477,23 @@ DERIVATIONS = (
                cases=_triangle_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
                oracles=(Oracle("mitsuba", mr.uniform_triangle, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
-    planned("sec-4.1.3-rendering-equation", "§4.1.3", "Reflection and rendering equations (area form)", _R2),
-    planned("def-4.2.1", "Definition 4.2.1", "Direct illumination", _R2),
-    planned("def-4.2.2", "Definition 4.2.2", "Global illumination", _R2),
+    Derivation("sec-4.1.3-rendering-equation", "§4.1.3", "Reflection equation in area form: dω = cos θ_s dA/r², G",
+               "implemented", reference=integrators.irradiance_area_form,
+               functions=("fgraphics.rendering.integrators.irradiance_area_form",
+                          "fgraphics.rendering.integrators.geometry_term"),
+               cases=_area_form_cases, tolerance=Tolerance(1e-9, "adaptive quadrature, epsrel 1e-11"),
+               oracles=(Oracle("closed-form", _lambert, Tolerance(1e-9, "dblquad of the area form, epsrel 1e-11"), (),
+                               domain=lambda c: not c.undefined),)),
+    Derivation("def-4.2.1", "Definition 4.2.1", "Direct illumination: emitter, BSDF and MIS sampling", "implemented",
+               reference=_render_mean, functions=("fgraphics.rendering.integrators.render",),
+               cases=_render_cases("direct", (("bsdf", 2), ("emitter", 2), ("mis", 2))),
+               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
+               fast=_fast_render_mean, fast_tolerance=_RENDER_MC),
+    Derivation("def-4.2.2", "Definition 4.2.2", "Global illumination: paths to depth M, next-event estimation",
+               "implemented", reference=_render_mean, functions=("fgraphics.rendering.integrators.render",),
+               cases=_render_cases("path", (("mis", 3), ("mis", 5))),
+               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
+               fast=_fast_render_mean, fast_tolerance=_RENDER_MC),
     Derivation("def-4.2.3", "Definition 4.2.3", "Ambient occlusion A = (1/π) ∫ V cos θ dω", "implemented",
                reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",), cases=_ao_cases,
                tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(_ao_closed_form)),
@@ -382,6 +518,14 @@ DERIVATIONS = (
                           "fgraphics.rendering.estimators.estimate_mis"),
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(_closed_form)),
-    planned("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing", _R2),
-    planned("sec-4.2.2-path-tracing", "§4.2.2", "Path tracing", _R2),
+    Derivation("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing: N scatter rays, depth M",
+               "implemented", reference=_render_mean, functions=("fgraphics.rendering.integrators.render",),
+               cases=_render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2)), N=3),
+               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
+               fast=_fast_render_mean, fast_tolerance=_RENDER_MC),
+    Derivation("sec-4.2.2-path-tracing", "§4.2.2", "Path tracing (N = 1), with and without accurate direct lighting",
+               "implemented", reference=_render_mean, functions=_RENDER_FUNCTIONS,
+               cases=_render_cases("path", (("bsdf", 1), ("bsdf", 2), ("bsdf", 4), ("emitter", 2))),
+               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
+               fast=_fast_render_mean, fast_tolerance=_RENDER_MC),
 )

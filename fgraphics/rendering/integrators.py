@@ -19,9 +19,9 @@ All are one loop over path vertices (a wavefront: every live path advances one b
   surface are 1 (the open sky), as Mitsuba's ``direct`` renders them under a unit environment.
 
 Each sample's contribution is L_e + f_r L cos θ_i / p at every vertex, with the cosine taken at the vertex that
-scatters (the notes' pseudocode takes it at the next hit, E4.2-5), and emitters reflect as well as emit (the
-notes stop at an emissive object, E4.2-6). Shadow rays weigh the emitter's radiance by f_r G / p_A (the notes'
-direct-lighting loop adds L_e alone, E4.2-7).
+scatters (the notes' pseudocode takes it at the next hit, E4.2-4), and emitters reflect as well as emit (the
+notes stop at an emissive object, E4.2-5). Shadow rays weigh the emitter's radiance by f_r G / p_A (the notes'
+direct-lighting loop adds L_e alone, E4.2-6).
 
 Conventions: RGB radiance, float64; film sampling with a box filter (one pixel per sample, as Mitsuba with
 ``rfilter: box``); emitter sampling picks an emissive triangle in proportion to its area (and the environment, if
@@ -40,7 +40,7 @@ from . import raycast, sampling
 from .scene import MATERIALS, Scene, camera_rays
 from .validation import SRGB_TO_XYZ
 
-__all__ = ["Image", "INTEGRATORS", "STRATEGIES", "render", "geometry_term", "Renderer"]
+__all__ = ["Image", "INTEGRATORS", "STRATEGIES", "render", "geometry_term", "irradiance_area_form", "Renderer"]
 
 INTEGRATORS = ("ao", "direct", "path", "recursive")
 STRATEGIES = ("bsdf", "emitter", "mis")
@@ -73,6 +73,33 @@ def geometry_term(x, n_x, y, n_y, visible=1.0) -> np.ndarray:
     cos_i = np.maximum(np.sum(n_x * w, -1), 0.0)
     cos_s = np.maximum(-np.sum(n_y * w, -1), 0.0)
     return V * cos_i * cos_s / r2
+
+
+def irradiance_area_form(radiance, corner, e1, e2, x, n) -> float:
+    """H(x) = ∫_A L_e G(x, x') dA' over the parallelogram {corner + a e1 + b e2}, a one-sided Lambertian emitter
+    of radiance L_e facing along e1 × e2, unoccluded: adaptive quadrature (scipy ``dblquad``) of the area form.
+
+    Notes: §4.1.3 (dω_i = cos θ_s dA / ‖x − x'‖²: L_r = ∫ f_r L_f G dA; with f_r = ρ/π, L_r = ρ H/π). Equal to
+    the solid-angle form's closed form (Lambert's polygon formula, :func:`.radiometry.polygon_irradiance`).
+    """
+    from scipy import integrate
+
+    L = v.finite_scalar(radiance, "radiance")
+    c, a, b = (v.vectors(p, name, 3) for p, name in ((corner, "corner"), (e1, "e1"), (e2, "e2")))
+    x = v.vectors(x, "x", 3)
+    n = v.unit_vectors(n, "n", 3, atol=1e-9)
+    normal = np.cross(a, b)
+    area = float(np.linalg.norm(normal))
+    v.nonzero_where(np.asarray(area > 0), "e1, e2: a degenerate parallelogram")
+    normal = normal / area
+    v.nonzero_where(np.asarray(abs(float((x - c) @ normal)) > 0), "x: the point lies in the emitter's plane")
+
+    def integrand(beta, alpha):
+        y = c + alpha * a + beta * b
+        return float(geometry_term(x, n, y, normal))
+
+    value, _ = integrate.dblquad(integrand, 0.0, 1.0, 0.0, 1.0, epsabs=1e-13, epsrel=1e-11)
+    return L * area * value
 
 
 def _power(a, b):

@@ -181,7 +181,7 @@ def intersect(bvh: BVH, origins, directions, t_max=np.inf, ignore=None) -> Hit:
 def occluded(bvh: BVH, origins, directions, t_max=np.inf, ignore=None) -> np.ndarray:
     """Whether anything lies along each ray before ``t_max`` (shadow rays: V(x, x') = 1 − occluded).
 
-    Notes: §4.1.3 (the visibility term V of the geometry term G). For a shadow ray to a point x' on an emitter,
+    Notes: §4.1.3 (the visibility term V of the geometry term G), §4.2.2 (shadow rays). For a shadow ray to a point x' on an emitter,
     pass t_max = (1 − 1e-7)‖x' − x‖ so the emitter itself does not occlude.
     """
     o, d, t_max, ignore = _rays(origins, directions, t_max, ignore)

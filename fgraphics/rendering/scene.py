@@ -219,7 +219,7 @@ def _emission(mi, emitter, owner: str) -> np.ndarray:
 def scene_from_mitsuba(source) -> Scene:
     """The numpy :class:`Scene` of a Mitsuba scene (a ``mi.Scene``, a scene dict, or an XML file's path).
 
-    Notes: §4.2 (the scene S of the rendering equation). Dicts and files are loaded with ``optimize=False`` (the
+    Notes: §4.2, §4.2.2 (the scene S of the rendering equation and of scene.intersect). Dicts and files are loaded with ``optimize=False`` (the
     default merges shapes that share a BSDF and loses their ids). Meshes (``rectangle``, ``cube``, ``obj``,
     ``ply``, ``mi.Mesh``) are supported; analytic shapes (``sphere``, ``disk``, ...), textures, other BSDFs and
     emitters raise :class:`UnsupportedScene` naming the plugin. Degenerate triangles are dropped and counted in

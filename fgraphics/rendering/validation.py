@@ -17,7 +17,10 @@ from scipy import special
 
 from .. import _validate as v
 
-__all__ = ["Comparison", "welch_test", "SRGB_TO_XYZ", "xyz_from_rgb"]
+__all__ = ["Comparison", "welch_test", "SRGB_TO_XYZ", "xyz_from_rgb", "RESOLUTION"]
+
+#: Relative resolution of a pixel value (float32 films round to ~6e-8; Mitsuba's moments to a little more).
+RESOLUTION = 1e-6
 
 #: Linear sRGB (Rec. 709, D65) → CIE XYZ, the matrix Mitsuba's ``srgb_to_xyz`` uses (its ``moment`` integrator
 #: reports first and second moments in XYZ).
@@ -27,7 +30,10 @@ SRGB_TO_XYZ = np.array([[0.412453, 0.357580, 0.180423],
 
 
 def xyz_from_rgb(rgb) -> np.ndarray:
-    """(..., 3) linear sRGB → CIE XYZ (a linear map, so it commutes with averaging)."""
+    """(..., 3) linear sRGB → CIE XYZ (a linear map, so it commutes with averaging).
+
+    Notes: §4.2.2 (comparing renders in the colour space of Mitsuba's moments).
+    """
     return v.vectors(rgb, "rgb", 3) @ SRGB_TO_XYZ.T
 
 
@@ -52,8 +58,9 @@ def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
     corrected over the pixels, α_px = 1 − (1 − α)^(1/P), and the render passes when at least ``min_pass_fraction``
     of the pixels pass in every channel (Mitsuba's render-test criterion).
 
-    Notes: §4.2.1 (Monte Carlo estimates are approximately normal with the sample variance: the z-test on means).
-    Pixels where both variances are 0 pass iff the means agree to 1e-6 relative (constant pixels, e.g. the sky).
+    Notes: §4.2.1 (Monte Carlo estimates are approximately normal with the sample variance: the z-test on means),
+    §4.2.2 (validating the renderers).
+    σ has a floor of ``RESOLUTION`` · |μ| (float32 films), so noiseless pixels pass iff they agree to 1e-6 relative.
     """
     a, b = v.finite_array(mean_a, "mean_a"), v.finite_array(mean_b, "mean_b")
     va, vb = v.as_array(variance_a, "variance_a"), v.as_array(variance_b, "variance_b")
@@ -64,12 +71,10 @@ def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
         raise ValueError("variances: expected values ≥ 0 (inf allowed: that pixel cannot fail)")
     if not (0 < alpha < 1) or not (0 < min_pass_fraction <= 1):
         raise ValueError(f"alpha, min_pass_fraction: expected values in (0, 1), got {alpha}, {min_pass_fraction}")
-    sigma = np.sqrt(va + vb)
-    diff = a - b
-    constant = sigma == 0
-    agree = np.abs(diff) <= 1e-6 * np.maximum(np.abs(a), np.abs(b)) + 1e-12
-    with np.errstate(divide="ignore", invalid="ignore"):
-        z = np.where(constant, np.where(agree, 0.0, np.inf * np.sign(diff)), diff / np.where(constant, 1, sigma))
+    # float32 films (Mitsuba's) resolve a pixel to ~1e-7 relative: σ gets a floor of 1e-6 |μ|, so noiseless pixels
+    # (the sky, a zero-variance estimator) pass when they agree to that resolution and fail otherwise
+    sigma = np.maximum(np.sqrt(va + vb), RESOLUTION * np.maximum(np.abs(a), np.abs(b)) + 1e-12)
+    z = (a - b) / sigma
     p = special.erfc(np.abs(z) / np.sqrt(2)).min(axis=-1)
     pixels = p.size
     alpha_pixel = float(-np.expm1(np.log1p(-alpha) / pixels))

@@ -31,6 +31,17 @@ def test_sphere_and_torus_are_closed_and_outward():
 
 
 @pytest.mark.notes("def-2.1.3")
+def test_cube_is_closed_either_way_round():
+    V, F = generate.cube(0.5)
+    assert _euler_characteristic(V, F) == 2 and len(F) == 12
+    assert_allclose(_volume(V, F), 1.0, rtol=1e-15)  # outward: the signed volume is +1
+    V, F = generate.cube(0.5, inward=True)
+    assert_allclose(_volume(V, F), -1.0, rtol=1e-15)
+    with pytest.raises(ValueError, match="half"):
+        generate.cube(0.0)
+
+
+@pytest.mark.notes("def-2.1.3")
 def test_open_grid_patch():
     V, F = generate.grid_mesh(lambda u, v: np.stack([u, v, u * v], -1), (0, 1), (0, 2), 4, 5)
     assert V.shape == (20, 3) and F.shape == (2 * 3 * 4, 3)
