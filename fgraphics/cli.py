@@ -110,6 +110,20 @@ def _parser() -> argparse.ArgumentParser:
     ic.add_argument("--max-iterations", type=int, default=100)
     _homework_options(ic, at=None)
 
+    r = sub.add_parser("render", help="render a Mitsuba scene with the numpy reference (and compare with Mitsuba)")
+    r.add_argument("scene", help="a test scene (cornell, mirror, lobe, ao, furnace, glowing-box) or a Mitsuba XML file")
+    r.add_argument("--integrator", choices=("ao", "direct", "path", "recursive"), default="path")
+    r.add_argument("--spp", type=int, default=16)
+    r.add_argument("--resolution", type=int, default=64, help="film size of a named test scene (default 64)")
+    r.add_argument("--max-depth", type=int, default=5, help="path vertices, Mitsuba's count (k bounces: k + 1)")
+    r.add_argument("--strategy", choices=("bsdf", "emitter", "mis"), default="mis")
+    r.add_argument("--N", type=int, default=1, help="scatter rays per vertex (recursive)")
+    r.add_argument("--seed", type=int, default=0)
+    r.add_argument("--out", metavar="F.png", help="write the image (and F.npz with mean and variance)")
+    r.add_argument("--compare", action="store_true", help="also render with Mitsuba and run the Welch z-test")
+    r.add_argument("--mitsuba-spp", type=int, help="Mitsuba's samples per pixel (default 4 × spp)")
+    r.add_argument("--json", action="store_true", help="print the summary as JSON")
+
     k = sub.add_parser("catalogue", help="every item of the notes with its functions, tests, oracles and status")
     k.add_argument("--json", nargs="?", const="-", metavar="FILE", help="write the JSON catalogue (stdout with no FILE)")
     k.add_argument("--markdown", metavar="FILE", help="write the markdown catalogue (docs/catalogue.md)")
@@ -236,12 +250,30 @@ def _homework(args) -> int:
     return 0 if all(c["ok"] for c in checks) else 1
 
 
+def _render(args) -> int:
+    from .render_command import render_command
+
+    summary = render_command(args.scene, args.integrator, args.spp, args.out, resolution=args.resolution,
+                             max_depth=args.max_depth, strategy=args.strategy, N=args.N, seed=args.seed,
+                             compare=args.compare, mitsuba_spp=args.mitsuba_spp)
+    if args.json:
+        json.dump(summary, sys.stdout, indent=2, ensure_ascii=False)
+        print()
+    else:
+        print(f"{summary['scene']}: {summary['integrator']}, {summary['pixels'][0]}×{summary['pixels'][1]} px, "
+              f"{summary['spp']} spp in {summary['seconds']:.2f} s ({summary['samples_per_second'] / 1e6:.3f} "
+              "Msamples/s)" + (f" → {summary['out']}" if summary.get("out") else ""))
+        if "verdict" in summary:
+            print(f"against Mitsuba {summary['mitsuba']['type']}: {summary['verdict']}")
+    return 0 if summary.get("passed", True) else 1
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     if hasattr(signal, "SIGPIPE"):  # `fgraphics catalogue | head`: stop quietly when the reader goes away
         signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     args = _parser().parse_args(argv)
     try:
-        commands = {"conformance": _conformance, "catalogue": _catalogue}
+        commands = {"conformance": _conformance, "catalogue": _catalogue, "render": _render}
         commands.update({name: _homework for name in ("curve", "surface", "implicit", "quat", "screw", "slerp", "mesh",
                                                            "icp")})
         return commands[args.command](args)

@@ -1,0 +1,68 @@
+"""render_cornell: the Cornell box at 256², 64 spp, depth 5 and depth 2 (Notes §4.2.2) — our estimators as Mitsuba
+integrators (``fg_path``, MIS) against Mitsuba's own ``path`` at the same depth (the anchor), both on
+``llvm_ad_rgb``; and the numpy reference on a 64², 16 spp version (the work per sample is the same, so its
+samples per second compare across sizes)."""
+
+import numpy as np
+
+from fgraphics import fast
+
+from . import Benchmark, Implementation, requires
+
+SIZE, SPP = 256, 64
+
+
+def _available():
+    ok, why = requires("mitsuba")()
+    return (ok, why) if not ok else fast.available()
+
+
+def setup():
+    return ()
+
+
+def _mitsuba(integrator: dict, size=SIZE, spp=SPP):
+    def run():
+        import mitsuba as mi
+
+        mi.set_variant("llvm_ad_rgb")
+        from fgraphics.fast import integrators
+        from fgraphics.oracles import mitsuba_scenes
+
+        integrators.register()
+        scene = mi.load_dict({**mitsuba_scenes.cornell_box(size), "integrator": integrator}, optimize=False)
+        return np.asarray(mi.render(scene, spp=spp, seed=0))
+
+    return run
+
+
+def _numpy(max_depth: int):
+    def run():
+        import mitsuba as mi
+
+        mi.set_variant("scalar_rgb")
+        from fgraphics.oracles import mitsuba_scenes
+        from fgraphics.rendering import integrators, scene
+
+        s = scene.scene_from_mitsuba(mitsuba_scenes.cornell_box(64))
+        return integrators.render(s, "path", 16, max_depth=max_depth, strategy="mis", rr_depth=5).mean
+
+    return run
+
+
+def _bench(depth):
+    samples = SIZE * SIZE * SPP
+    return Benchmark(f"render_cornell_depth{depth}", samples, setup, (
+        Implementation("mitsuba", "anchor", _mitsuba({"type": "path", "max_depth": depth}), _available),
+        Implementation("fgraphics.fast", "ours", _mitsuba({"type": "fg_path", "max_depth": depth, "strategy": "mis"}),
+                       _available)), f"Cornell box {SIZE}², {SPP} spp, max_depth {depth}")
+
+
+def _bench_numpy(depth):
+    return Benchmark(f"render_cornell_numpy_depth{depth}", 64 * 64 * 16, setup, (
+        Implementation("mitsuba", "anchor", _mitsuba({"type": "path", "max_depth": depth}, 64, 16), _available),
+        Implementation("fgraphics", "ours", _numpy(depth), requires("mitsuba"))),
+        f"Cornell box 64², 16 spp, max_depth {depth}: the numpy reference's samples per second")
+
+
+BENCHMARKS = (_bench(5), _bench(2), _bench_numpy(5))

@@ -1,0 +1,89 @@
+"""``fgraphics render``: render a Mitsuba scene (a test scene's name or an XML file) with the numpy reference and,
+with ``--compare``, Mitsuba's own integrator under the per-pixel Welch test; PNG images and an NPZ of the numbers.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["render_command", "MITSUBA_INTEGRATORS"]
+
+#: The Mitsuba integrator each reference integrator is compared with (AO: ``direct`` in a white world).
+MITSUBA_INTEGRATORS = {"ao": "direct", "direct": "direct", "path": "path", "recursive": "path"}
+
+
+def _srgb(linear: np.ndarray) -> np.ndarray:
+    """Linear RGB → 8-bit-ready sRGB in [0, 1] (the sRGB transfer curve, values clipped)."""
+    c = np.clip(linear, 0.0, 1.0)
+    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
+
+
+def _scene_dict(source: str, resolution: int):
+    from .oracles import mitsuba_scenes
+
+    if source in mitsuba_scenes.SCENES:
+        return mitsuba_scenes.SCENES[source](resolution)
+    path = Path(source)
+    if not path.exists():
+        raise ValueError(f"scene: expected one of {sorted(mitsuba_scenes.SCENES)} or an XML file, got {source!r}")
+    return str(path)
+
+
+def render_command(source: str, integrator: str, spp: int, out: str | None, *, resolution: int = 64,
+                   max_depth: int = 5, strategy: str = "mis", N: int = 1, seed: int = 0,
+                   compare: bool = False, mitsuba_spp: int | None = None) -> dict:
+    """Render, write ``out`` (PNG; with ``compare``: ours | Mitsuba | z-score side by side) and ``out``.npz, and
+    return a summary dict (timings, the comparison's verdict)."""
+    import time
+
+    import mitsuba as mi
+
+    from . import fast
+    from .rendering import integrators, scene, validation
+
+    ok, _ = fast.available()
+    mi.set_variant("llvm_ad_rgb" if ok else "scalar_rgb")
+    if ok:
+        from .fast import integrators as fast_integrators
+
+        fast_integrators.register()
+    d = _scene_dict(source, resolution)
+    s = scene.scene_from_mitsuba(d)
+    start = time.perf_counter()
+    image = integrators.render(s, integrator, spp, seed=seed, max_depth=max_depth, strategy=strategy, N=N,
+                               color="xyz" if compare else "rgb")
+    seconds = time.perf_counter() - start
+    H, W = image.mean.shape[:2]
+    summary = {"scene": source, "integrator": integrator, "spp": spp, "pixels": [W, H], "seconds": seconds,
+               "samples_per_second": W * H * spp / seconds, "skipped_triangles": s.skipped}
+    panels = [image.mean if not compare else image.mean @ np.linalg.inv(validation.SRGB_TO_XYZ).T]
+    arrays = {"mean": image.mean, "variance": image.variance}
+    if compare:
+        from .oracles import mitsuba_render
+
+        if isinstance(d, str):
+            raise ValueError("--compare needs a named test scene (an XML file is rendered as given)")
+        nested = {"type": MITSUBA_INTEGRATORS[integrator]}
+        if nested["type"] == "path":
+            nested["max_depth"] = max_depth
+        reference = mitsuba_render.render_moments(d, nested, mitsuba_spp or 4 * spp, seed + 1)
+        result = validation.welch_test(image.mean, image.variance, reference.mean, reference.variance)
+        summary.update({"mitsuba": nested, "passed": result.passed, "pass_fraction": result.pass_fraction,
+                        "max_abs_z": float(np.max(np.abs(result.z))), "verdict": result.summary()})
+        panels.append(reference.mean @ np.linalg.inv(validation.SRGB_TO_XYZ).T)
+        arrays.update({"mitsuba_mean": reference.mean, "mitsuba_variance": reference.variance, "z": result.z})
+        z = np.max(np.abs(result.z), axis=-1) / 5.0  # |z| = 5 is white
+        panels.append(np.repeat(np.clip(z, 0, 1)[..., None], 3, axis=-1) ** 2.2)
+    if out:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        strip = np.concatenate([_srgb(p) for p in panels], axis=1)
+        plt.imsave(out, strip)
+        np.savez_compressed(Path(out).with_suffix(".npz"), **arrays)
+        summary["out"] = out
+    return summary
