@@ -47,9 +47,9 @@ def register() -> None:
     lobe_bsdf.register()
     if current in _REGISTERED:
         return
-    from ._integrator_plugins import NotesAO, NotesPath
+    from ._integrator_plugins import plugin_classes
 
-    path, ao = NotesPath, NotesAO
+    path, ao = plugin_classes()
     mi.register_integrator("fg_path", lambda props: path(props))
     mi.register_integrator("fg_direct", lambda props: path(props, max_depth=2))
     mi.register_integrator("fg_ao", lambda props: ao(props))
