@@ -82,7 +82,8 @@ def test_random_formula_like_text(text):
 
 
 def test_nothing_in_the_package_evaluates_user_text():
-    pattern = re.compile(r"(?<![\w.])(eval|exec|parse_expr)\s*\(|sympify\s*\(")  # drjit's dr.eval is not eval
+    # drjit's dr.eval is not eval, nor is a Mitsuba BSDF's ``def eval(...)`` method
+    pattern = re.compile(r"(?<![\w.])(?<!def )(eval|exec|parse_expr)\s*\(|sympify\s*\(")
     package = Path(__file__).resolve().parents[1] / "fgraphics"
     offenders = [f"{path}:{n}" for path in package.rglob("*.py")
                  for n, line in enumerate(path.read_text().splitlines(), 1)
