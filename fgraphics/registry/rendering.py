@@ -11,9 +11,8 @@ from ..oracles import scipy_radiometry as sr
 from ..fast import falls_back_to
 from ..mesh import generate
 from ..rendering import brdf, estimators, integrators, radiometry, sampling, scene
-from .core import Case, Derivation, Oracle, Tolerance, planned
+from .core import Case, Derivation, Oracle, Tolerance
 
-_R1 = "planned: the rendering I issue (fgraphics/rendering/)"
 _FAST = Tolerance(1e-12, "drjit float64: √(1 − ‖p‖²) near the horizon amplifies the rounding of ‖p‖²")
 _FLOAT32 = Tolerance(1e-5, "Mitsuba's warps run in float32 (scalar_rgb): ~1e-7 relative, amplified near the "
                            "horizon by the square root")
@@ -371,6 +370,13 @@ _RENDER_FUNCTIONS = ("fgraphics.rendering.integrators.render", "fgraphics.render
                      "fgraphics.fast.lobe_bsdf.register")
 
 
+def _render_item(id, notes, title, cases, functions=("fgraphics.rendering.integrators.render",)) -> Derivation:
+    """A rendering item: the glowing box's image mean, against its closed form, Mitsuba and the fg_* fast path."""
+    return Derivation(id, notes, title, "implemented", reference=_render_mean, functions=functions, cases=cases,
+                      tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
+                      fast=_fast_render_mean, fast_tolerance=_RENDER_MC)
+
+
 DERIVATIONS = (
     Derivation("sec-4.1.1-photon-energy", "§4.1.1", "Photon energy q = hf = hc/λ", "implemented",
                reference=radiometry.photon_energy, cases=_photon_cases,
@@ -484,16 +490,10 @@ DERIVATIONS = (
                cases=_area_form_cases, tolerance=Tolerance(1e-9, "adaptive quadrature, epsrel 1e-11"),
                oracles=(Oracle("closed-form", _lambert, Tolerance(1e-9, "dblquad of the area form, epsrel 1e-11"), (),
                                domain=lambda c: not c.undefined),)),
-    Derivation("def-4.2.1", "Definition 4.2.1", "Direct illumination: emitter, BSDF and MIS sampling", "implemented",
-               reference=_render_mean, functions=("fgraphics.rendering.integrators.render",),
-               cases=_render_cases("direct", (("bsdf", 2), ("emitter", 2), ("mis", 2))),
-               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
-               fast=_fast_render_mean, fast_tolerance=_RENDER_MC),
-    Derivation("def-4.2.2", "Definition 4.2.2", "Global illumination: paths to depth M, next-event estimation",
-               "implemented", reference=_render_mean, functions=("fgraphics.rendering.integrators.render",),
-               cases=_render_cases("path", (("mis", 3), ("mis", 5))),
-               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
-               fast=_fast_render_mean, fast_tolerance=_RENDER_MC),
+    _render_item("def-4.2.1", "Definition 4.2.1", "Direct illumination: emitter, BSDF and MIS sampling",
+                 _render_cases("direct", (("bsdf", 2), ("emitter", 2), ("mis", 2)))),
+    _render_item("def-4.2.2", "Definition 4.2.2", "Global illumination: paths to depth M, next-event estimation",
+                 _render_cases("path", (("mis", 3), ("mis", 5)))),
     Derivation("def-4.2.3", "Definition 4.2.3", "Ambient occlusion A = (1/π) ∫ V cos θ dω", "implemented",
                reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",), cases=_ao_cases,
                tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(_ao_closed_form)),
@@ -518,14 +518,8 @@ DERIVATIONS = (
                           "fgraphics.rendering.estimators.estimate_mis"),
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(_closed_form)),
-    Derivation("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing: N scatter rays, depth M",
-               "implemented", reference=_render_mean, functions=("fgraphics.rendering.integrators.render",),
-               cases=_render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2)), N=3),
-               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
-               fast=_fast_render_mean, fast_tolerance=_RENDER_MC),
-    Derivation("sec-4.2.2-path-tracing", "§4.2.2", "Path tracing (N = 1), with and without accurate direct lighting",
-               "implemented", reference=_render_mean, functions=_RENDER_FUNCTIONS,
-               cases=_render_cases("path", (("bsdf", 1), ("bsdf", 2), ("bsdf", 4), ("emitter", 2))),
-               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
-               fast=_fast_render_mean, fast_tolerance=_RENDER_MC),
+    _render_item("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing: N scatter rays, depth M",
+                 _render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2)), N=3)),
+    _render_item("sec-4.2.2-path-tracing", "§4.2.2", "Path tracing (N = 1), with and without accurate direct lighting",
+                 _render_cases("path", (("bsdf", 1), ("bsdf", 2), ("bsdf", 4), ("emitter", 2))), _RENDER_FUNCTIONS),
 )
