@@ -28,12 +28,22 @@ examples:
   fgraphics implicit "x**2 + y**2 + z**2 - 4" --at 0,0,2     f, ∇f, N, inside/on/outside, K = 1/4, H = -1/2
   fgraphics quat rotate "cos(pi/4) + sin(pi/4) k" --vector 1,0,0
   fgraphics quat mul "1 + 2i - 3j + k" --with "i"
+  fgraphics dualquat mul "1 + eps (0.5 i)" --with "cos(pi/4) + sin(pi/4) k"
+  fgraphics dualquat apply "cos(pi/4) + sin(pi/4) k + eps (0.5 i)" --point 1,0,0
+  fgraphics dualquat from-matrix --matrix "0,-1,0,1; 1,0,0,0; 0,0,1,2"
   fgraphics screw --axis 0,0,1 --angle 90deg --translation 1,0,2
   fgraphics slerp "1" "cos(pi/4) + sin(pi/4) k" --tau 0.5
+  fgraphics sclerp "1" "cos(pi/4) + sin(pi/4) k + eps (0.5 i)" --tau 0.5
+  fgraphics qlb "1" "i" "j" --weights 0.5,0.25,0.25
+  fgraphics dlb "1" "k + eps (0.5 i)" --tau 0.25
   fgraphics mesh torus:2,1,32,16 --expect euler_characteristic=0
   fgraphics icp scan.ply model.obj --method point-to-plane
+  fgraphics mls sphere:32,64 --point 0.1,0.2,1.3 --h 0.2
+  fgraphics estimate cosine --brdf diffuse:0.5 --radiance "z" --n 1024
+  fgraphics estimate emitter --brdf diffuse:1 --light "-0.5,-0.5,1; 0,1,0; 1,0,0" --n 4096
 formulas: numbers, the parameter (t; u and v), pi, e, + - * / **, sin cos tan exp log sqrt sinh cosh tanh asin acos
-atan atan2 abs; quaternions as q0 + q1 i + q2 j + q3 k. --expect NAME=VALUE checks an answer: PASS or FAIL.
+atan atan2 abs; quaternions as q0 + q1 i + q2 j + q3 k; dual quaternions as p + eps q (or ε); matrices row by row,
+rows separated by ';'. --expect NAME=VALUE checks an answer: PASS or FAIL; --latex prints the exact forms as LaTeX.
 exit status: 0 (all checks pass), 1 (a check failed), 2 (bad input)."""
 
 
@@ -47,12 +57,21 @@ def _homework_options(parser, *, at: str | None):
     parser.add_argument("--tolerance", type=float, default=1e-9,
                         help="|got − expected| ≤ tolerance · max(1, |expected|) (default 1e-9)")
     parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    parser.add_argument("--latex", action="store_true", help="show the exact forms as LaTeX")
+
+
+def _blend_options(parser):
+    parser.add_argument("--tau", help="two keys: the interpolation parameter (0 → first key, 1 → second)")
+    parser.add_argument("--weights", metavar="W1,W2,...", help="n keys: one weight per key, summing to 1")
+    parser.add_argument("--pivot", default="heaviest",
+                        help="with --weights: align every key to this key's hemisphere (heaviest, or 1, 2, ...)")
 
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="fgraphics", description="Reference implementation of the Further Graphics "
-                                "notes: answers for curves, surfaces and quaternions, conformance runs and the "
-                                "catalogue of the notes.")
+                                "notes: exact answers for curves, surfaces, quaternions, dual quaternions, screws, "
+                                "blends, meshes, point sets and Monte Carlo estimators; conformance runs against "
+                                "oracles; the catalogue of the notes.")
     p.add_argument("--version", action="version", version=f"fgraphics {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
@@ -89,16 +108,50 @@ def _parser() -> argparse.ArgumentParser:
     qu.add_argument("--vector", metavar="X,Y,Z", help="the vector that rotate turns")
     qu.add_argument("--rho", metavar="R", help="the exponent of pow")
     _homework_options(qu, at=None)
-    sc = sub.add_parser("screw", help="a rotation + translation as a unit dual quaternion and a screw", **h)
-    sc.add_argument("--axis", required=True, metavar="X,Y,Z", help="rotation axis through the origin")
-    sc.add_argument("--angle", required=True, help="rotation angle: 90deg, pi/2, 1.2")
+    from .homework_motion import DUALQUAT_OPERATIONS
+
+    dq = sub.add_parser("dualquat", help="dual quaternion algebra, exactly: mul, conj, norm, inv, matrix, apply, "
+                        "screw, from-rt, from-matrix", **h)
+    dq.add_argument("operation", choices=DUALQUAT_OPERATIONS)
+    dq.add_argument("sigma", nargs="?", help='a dual quaternion p + eps q, e.g. "1 + eps (0.5 i)" (not for from-rt, '
+                    "from-matrix)")
+    dq.add_argument("--with", dest="other", metavar="SIGMA", help="the second factor of mul")
+    dq.add_argument("--point", metavar="X,Y,Z", help="the point that apply moves")
+    dq.add_argument("--rotation", metavar="Q", help="from-rt: the unit quaternion of the rotation")
+    dq.add_argument("--translation", metavar="X,Y,Z", help="from-rt: the translation (after the rotation)")
+    dq.add_argument("--matrix", metavar="ROWS", help='from-matrix: a rigid 4×4 (or 3×4) matrix, "r11,r12,r13,t1; ..."')
+    _homework_options(dq, at=None)
+    sc = sub.add_parser("screw", help="a rigid motion as a unit dual quaternion, a matrix and a screw", **h)
+    sc.add_argument("--axis", metavar="X,Y,Z", help="rotation axis through the origin")
+    sc.add_argument("--angle", help="rotation angle: 90deg, pi/2, 1.2")
     sc.add_argument("--translation", default="0,0,0", metavar="X,Y,Z", help="then translate by this")
+    sc.add_argument("--matrix", metavar="ROWS", help="or: the motion as a rigid 4×4 (or 3×4) matrix, rows by ';'")
+    sc.add_argument("--dualquat", metavar="SIGMA", help="or: the motion as a unit dual quaternion p + eps q")
+    sc.add_argument("--point", metavar="X,Y,Z", help="also move this point")
     _homework_options(sc, at=None)
     sl = sub.add_parser("slerp", help="spherical linear interpolation of two unit quaternions", **h)
     sl.add_argument("q1")
     sl.add_argument("q2")
     sl.add_argument("--tau", required=True, help="the interpolation parameter (0 → q1, 1 → q2)")
+    sl.add_argument("--shortest", action=argparse.BooleanOptionalAction, default=True,
+                    help="take the shorter arc (flip q2 when q1·q2 < 0; default) or interpolate the keys as given")
     _homework_options(sl, at=None)
+    scl = sub.add_parser("sclerp", help="screw linear interpolation of two unit dual quaternions", **h)
+    scl.add_argument("sigma1")
+    scl.add_argument("sigma2")
+    scl.add_argument("--tau", required=True, help="the interpolation parameter (0 → σ1, 1 → σ2)")
+    scl.add_argument("--shortest", action=argparse.BooleanOptionalAction, default=True,
+                     help="flip σ2 when the real parts point apart (default)")
+    _homework_options(scl, at=None)
+    ql = sub.add_parser("qlb", help="quaternion linear blending of unit quaternions (two with --tau, n with --weights)",
+                        **h)
+    ql.add_argument("rotations", nargs="+", metavar="Q")
+    _blend_options(ql)
+    _homework_options(ql, at=None)
+    dl = sub.add_parser("dlb", help="dual quaternion linear blending (two with --tau, n with --weights)", **h)
+    dl.add_argument("sigmas", nargs="+", metavar="SIGMA")
+    _blend_options(dl)
+    _homework_options(dl, at=None)
     me = sub.add_parser("mesh", help="topology, manifoldness and discrete curvature of a mesh", **h)
     me.add_argument("source", help="a mesh file (OBJ, PLY, OFF, STL) or sphere:RINGS,SEGMENTS or torus:R,r,NU,NV")
     _homework_options(me, at=None)
@@ -109,6 +162,28 @@ def _parser() -> argparse.ArgumentParser:
     ic.add_argument("--method", choices=("point-to-point", "point-to-plane"), default="point-to-point")
     ic.add_argument("--max-iterations", type=int, default=100)
     _homework_options(ic, at=None)
+    ml = sub.add_parser("mls", help="project a point onto the MLS surface of a point set (a file's vertices)", **h)
+    ml.add_argument("source", help="a mesh or point-cloud file, or sphere:RINGS,SEGMENTS or torus:R,r,NU,NV")
+    ml.add_argument("--point", required=True, metavar="X,Y,Z", help="the point r to project")
+    ml.add_argument("--h", required=True, help="the Gaussian weight's width h (θ(d) = exp(−d²/h²))")
+    ml.add_argument("--degree", type=int, default=2, help="degree of the local polynomial (default 2)")
+    _homework_options(ml, at=None)
+    from .homework_sampling import ESTIMATORS
+
+    es = sub.add_parser("estimate", help="a Monte Carlo estimator of the reflection integral, against quadrature",
+                        **h)
+    es.add_argument("estimator", choices=ESTIMATORS)
+    es.add_argument("--n", type=int, required=True, help="samples (stratified: a square; mis: per technique)")
+    es.add_argument("--brdf", default="diffuse:1", help="diffuse:RHO or lobe:RHO,N (default diffuse:1)")
+    es.add_argument("--wr", default="0,0,1", metavar="X,Y,Z", help="the outgoing direction ω_r (n̂ = +z; default n̂)")
+    es.add_argument("--radiance", default="1", help="the incident radiance L(ω_i): a formula in x, y, z, theta, phi "
+                    "(default 1, a uniform sky)")
+    es.add_argument("--light", metavar="C; E1; E2",
+                    help="emitter, mis: a one-sided parallelogram light C + a E1 + b E2")
+    es.add_argument("--light-radiance", default="1", help="the light's radiance L_e (default 1)")
+    es.add_argument("--heuristic", choices=("balance", "power"), default="balance", help="mis weights")
+    es.add_argument("--seed", type=int, default=0)
+    _homework_options(es, at=None)
 
     r = sub.add_parser("render", help="render a Mitsuba scene with the numpy reference (and compare with Mitsuba)")
     r.add_argument("scene", help="a test scene (cornell, mirror, lobe, ao, furnace, glowing-box) or a Mitsuba XML file")
@@ -210,8 +285,12 @@ def _catalogue(args) -> int:
     return 0
 
 
+HOMEWORK_COMMANDS = ("curve", "surface", "implicit", "quat", "dualquat", "screw", "slerp", "sclerp", "qlb", "dlb",
+                     "mesh", "icp", "mls", "estimate")
+
+
 def _homework(args) -> int:
-    from . import homework
+    from . import homework, homework_motion, homework_sampling
 
     if args.command == "curve":
         answers = homework.curve_answer(args.formula, args.at, args.parameter)
@@ -221,12 +300,30 @@ def _homework(args) -> int:
         answers = homework.implicit_answer(args.formula, args.at)
     elif args.command == "quat":
         answers = homework.quaternion_answer(args.operation, args.q, args.other, args.vector, args.rho)
+    elif args.command == "dualquat":
+        answers = homework_motion.dualquat_answer(args.operation, args.sigma, other=args.other, point=args.point,
+                                                  rotation=args.rotation, translation=args.translation,
+                                                  matrix=args.matrix)
     elif args.command == "screw":
-        answers = homework.screw_answer(args.axis, args.angle, args.translation)
+        answers = homework_motion.screw_answer(args.axis, args.angle, args.translation, matrix=args.matrix,
+                                               dualquat=args.dualquat, point=args.point)
     elif args.command == "slerp":
-        answers = homework.slerp_answer(args.q1, args.q2, args.tau)
+        answers = homework_motion.slerp_answer(args.q1, args.q2, args.tau, shortest=args.shortest)
+    elif args.command == "sclerp":
+        answers = homework_motion.sclerp_answer(args.sigma1, args.sigma2, args.tau, shortest=args.shortest)
+    elif args.command == "qlb":
+        answers = homework_motion.qlb_answer(args.rotations, tau=args.tau, weights=args.weights, pivot=args.pivot)
+    elif args.command == "dlb":
+        answers = homework_motion.dlb_answer(args.sigmas, tau=args.tau, weights=args.weights, pivot=args.pivot)
     elif args.command == "mesh":
         answers = homework.mesh_answer(args.source)
+    elif args.command == "mls":
+        answers = homework.mls_answer(args.source, args.point, args.h, degree=args.degree)
+    elif args.command == "estimate":
+        answers = homework_sampling.estimate_answer(args.estimator, args.n, brdf=args.brdf, wr=args.wr,
+                                                    radiance=args.radiance, light=args.light,
+                                                    light_radiance=args.light_radiance, seed=args.seed,
+                                                    heuristic=args.heuristic)
     else:
         answers = homework.icp_answer(args.source, args.target, weights=args.weights, method=args.method,
                                       max_iterations=args.max_iterations)
@@ -237,11 +334,13 @@ def _homework(args) -> int:
         print()
     else:
         width = max(len(name) for name in answers)
+        exact_width = 40 if any(a["exact"] != "—" for a in answers.values()) else 1
         for name, a in answers.items():
             value = a["value"]
             shown = "—" if value is None else (f"{value:.17g}" if not isinstance(value, list)
                                                else "(" + ", ".join(f"{x:.17g}" for x in value) + ")")
-            print(f"{name:{width}}  {a['exact']:40}  {shown}" + (f"  ({a['why']})" if a.get("why") else ""))
+            exact = a.get("latex", a["exact"]) if args.latex else a["exact"]
+            print(f"{name:{width}}  {exact:{exact_width}}  {shown}" + (f"  ({a['why']})" if a.get("why") else ""))
         for c in checks:
             verdict = "PASS" if c["ok"] else "FAIL"
             detail = (f"difference {c['difference']:.3g} (tolerance {c['tolerance']:g})" if c.get("difference")
@@ -274,8 +373,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         commands = {"conformance": _conformance, "catalogue": _catalogue, "render": _render}
-        commands.update({name: _homework for name in ("curve", "surface", "implicit", "quat", "screw", "slerp", "mesh",
-                                                           "icp")})
+        commands.update({name: _homework for name in HOMEWORK_COMMANDS})
         return commands[args.command](args)
     except ValueError as exc:
         print(f"fgraphics {args.command}: {exc}", file=sys.stderr)

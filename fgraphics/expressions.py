@@ -6,10 +6,11 @@ float literals), the declared parameter names, ``pi`` and ``e``, ``+ − * / **`
 of the functions in :data:`FUNCTIONS`; a top-level tuple for vectors. Refused, each with a ``ValueError`` saying
 why: anything else (attributes, subscripts, lambdas, comprehensions, keywords, strings, names not declared),
 text over :data:`MAX_LENGTH` characters, nesting deeper than :data:`MAX_DEPTH`, exponents that are not small
-constants (|p| ≤ :data:`MAX_EXPONENT`) and non-ASCII characters other than π, ·, −, ×.
+constants (|p| ≤ :data:`MAX_EXPONENT`) and non-ASCII characters other than π, ·, −, × and ε.
 
 Examples: ``parse_vector("(cos(t), sin(t), t)", ["t"])``, ``parse_quaternion("cos(pi/4) + sin(pi/4) k")``,
-``parse_angle("90deg")``, ``parse_numbers("1, 0, 0")``.
+``parse_dual_quaternion("1 + eps (0.5 i)")``, ``parse_angle("90deg")``, ``parse_numbers("1, 0, 0")``,
+``parse_matrix("0,-1,0,1; 1,0,0,0; 0,0,1,2")``.
 """
 
 from __future__ import annotations
@@ -18,7 +19,8 @@ import ast
 import re
 from typing import Sequence
 
-__all__ = ["parse", "parse_vector", "parse_quaternion", "parse_angle", "parse_numbers", "FUNCTIONS"]
+__all__ = ["parse", "parse_vector", "parse_quaternion", "parse_dual_quaternion", "parse_angle", "parse_numbers",
+           "parse_matrix", "FUNCTIONS"]
 
 MAX_LENGTH = 400
 MAX_DEPTH = 24
@@ -29,7 +31,7 @@ FUNCTIONS = {name: name for name in ("sin", "cos", "tan", "exp", "log", "sqrt", 
                                      "acos", "atan", "atan2", "Abs")}
 FUNCTIONS["abs"] = "Abs"
 _CONSTANTS = {"pi": "pi", "e": "E"}
-_REPLACE = {"π": "pi", "·": "*", "−": "-", "×": "*"}
+_REPLACE = {"π": "pi", "·": "*", "−": "-", "×": "*", "ε": "eps"}
 
 
 def _sympy():
@@ -170,22 +172,44 @@ def parse_vector(text: str, variables: Sequence[str] = (), *, length: int | Sequ
     return [builder.build(element, 1) for element in node.elts]
 
 
-def parse_quaternion(text: str) -> list:
-    """A quaternion written q0 + q1 i + q2 j + q3 k (``2i``, ``sin(pi/4) k`` and ``k`` allowed), as four exact
-    coefficients [q0, q1, q2, q3] (scalar first). Products of the units (``i*j``) are refused."""
+_UNIT_PRODUCT = re.compile(r"(\d|\))\s*(eps|[ijk])\b")  # 2i → 2*i, (…) k → (…)*k, 0.5 eps → 0.5*eps
+
+
+def _coefficients(q, names: dict, what: str) -> list:
+    """[q0, q1, q2, q3] of an expanded expression q0 + q1 i + q2 j + q3 k (no products of the units)."""
     sp = _sympy()
-    text = _clean(text)
-    text = re.sub(r"(\d|\))\s*([ijk])\b", r"\1*\2", text)  # 2i → 2*i, (…) k → (…)*k
-    node = _tree(text)
-    names = _symbols(["i", "j", "k"])
-    q = sp.expand(_Builder(names).build(node))
     i, j, k = (names[c] for c in "ijk")
     coefficients = [q.coeff(i), q.coeff(j), q.coeff(k)]
     scalar = q.subs({i: 0, j: 0, k: 0})
     if sp.simplify(q - scalar - coefficients[0] * i - coefficients[1] * j - coefficients[2] * k) != 0 or any(
-            c.has(i, j, k) for c in coefficients):
-        raise ValueError("write the quaternion as q0 + q1 i + q2 j + q3 k (products of i, j, k are not allowed)")
+            c.has(*names.values()) for c in coefficients + [scalar]):
+        raise ValueError(f"write the {what} (products of i, j, k are not allowed)")
     return [scalar] + coefficients
+
+
+def parse_quaternion(text: str) -> list:
+    """A quaternion written q0 + q1 i + q2 j + q3 k (``2i``, ``sin(pi/4) k`` and ``k`` allowed), as four exact
+    coefficients [q0, q1, q2, q3] (scalar first). Products of the units (``i*j``) are refused."""
+    sp = _sympy()
+    node = _tree(_UNIT_PRODUCT.sub(r"\1*\2", _clean(text)))
+    names = _symbols(["i", "j", "k"])
+    return _coefficients(sp.expand(_Builder(names).build(node)), names, "quaternion as q0 + q1 i + q2 j + q3 k")
+
+
+def parse_dual_quaternion(text: str) -> list:
+    """A dual quaternion σ = p + εq written with ``eps`` (or ε) for the dual unit, e.g. ``1 + eps (0.5 i)`` or
+    ``cos(pi/4) + sin(pi/4) k + eps*(0.5 i - j)``, as eight exact coefficients [p0..p3, q0..q3]. ε² = 0, so a
+    term in ε² is refused, as are products of i, j, k."""
+    sp = _sympy()
+    text = re.sub(r"\beps\s*\(", "eps*(", _UNIT_PRODUCT.sub(r"\1*\2", _clean(text)))
+    names = _symbols(["i", "j", "k", "eps"])
+    sigma = sp.expand(_Builder(names).build(_tree(text)))
+    eps = names.pop("eps")
+    p, q = sigma.subs(eps, 0), sigma.coeff(eps, 1)
+    if sp.simplify(sigma - p - eps * q) != 0:
+        raise ValueError("write the dual quaternion as p + eps q, linear in eps (ε² = 0)")
+    what = "dual quaternion as p + eps q with p, q = q0 + q1 i + q2 j + q3 k"
+    return _coefficients(p, names, what) + _coefficients(q, names, what)
 
 
 def parse_angle(text: str):
@@ -208,3 +232,16 @@ def parse_numbers(text: str, *, length: int | None = None) -> list:
         if x.free_symbols:
             raise ValueError("expected numbers, got a formula with a variable")
     return values
+
+
+def parse_matrix(text: str, *, shape: tuple[int, int] = (4, 4)) -> list:
+    """A matrix written row by row, rows separated by ``;`` and entries by ``,``: ``"0,-1,0,1; 1,0,0,0; 0,0,1,2"``.
+    For a 4×4 homogeneous matrix the last row (0, 0, 0, 1) may be left out. Returns a list of rows of exact
+    numbers."""
+    rows = [r for r in _clean(text).split(";")]
+    n, m = shape
+    if shape == (4, 4) and len(rows) == 3:
+        rows.append("0, 0, 0, 1")
+    if len(rows) != n:
+        raise ValueError(f"expected {n} rows separated by ';', got {len(rows)}")
+    return [parse_numbers(row, length=m) for row in rows]

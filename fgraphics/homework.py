@@ -1,5 +1,5 @@
-"""Answers for the ``fgraphics curve | surface | quat`` commands: exact (sympy) where the input is exact, with
-float values beside, and ``--expect`` checks.
+"""Answers for the ``fgraphics curve | surface | implicit | quat | mesh | icp | mls`` commands: exact (sympy)
+where the input is exact, with float values beside, and ``--expect`` checks.
 
 Every answer is a dict ``name → {"exact": text, "value": float or list of floats}``. Formulas are read by
 :mod:`fgraphics.expressions` (never evaluated as code).
@@ -13,20 +13,23 @@ import numpy as np
 
 from . import expressions
 
-__all__ = ["curve_answer", "surface_answer", "implicit_answer", "quaternion_answer", "screw_answer", "slerp_answer", "mesh_answer",
-           "icp_answer", "check", "QUATERNION_OPERATIONS"]
+__all__ = ["curve_answer", "surface_answer", "implicit_answer", "quaternion_answer", "mesh_answer", "icp_answer",
+           "mls_answer", "check", "QUATERNION_OPERATIONS"]
 
 QUATERNION_OPERATIONS = ("mul", "conj", "inv", "norm", "rotate", "exp", "log", "pow")
 
 
 def _entry(value) -> dict[str, Any]:
+    """An exact answer: its text, its LaTeX and its float value(s)."""
     import sympy as sp
 
     if isinstance(value, sp.MatrixBase) or isinstance(value, (list, tuple)):
-        items = list(value)
-        return {"exact": "(" + ", ".join(str(sp.simplify(x)) for x in items) + ")",
+        items = [sp.simplify(x) for x in value]
+        return {"exact": "(" + ", ".join(str(x) for x in items) + ")",
+                "latex": r"\left(" + ", ".join(sp.latex(x) for x in items) + r"\right)",
                 "value": [float(sp.N(x, 20)) for x in items]}
-    return {"exact": str(sp.simplify(value)), "value": float(sp.N(value, 20))}
+    value = sp.simplify(value)
+    return {"exact": str(value), "latex": sp.latex(value), "value": float(sp.N(value, 20))}
 
 
 def _point(text: str, n: int | None) -> list:
@@ -178,38 +181,6 @@ def _floats(text: str, n: int) -> np.ndarray:
     return np.array([float(x) for x in _point(text, n)], dtype=np.float64)
 
 
-def screw_answer(axis: str, angle: str, translation: str) -> dict[str, dict]:
-    """The rigid motion "rotate by θ about the unit axis through 0, then translate by t": its unit dual quaternion
-    σ = r + (ε/2) t r and its screw (l̂, m, θ, d) — axis direction, moment, angle, slide.
-
-    Notes: Theorems 3.4.1–3.4.2 (with the statement's sign of m, E3.4-2).
-    """
-    from . import dualquat, quaternion
-
-    u = _floats(axis, 3)
-    theta = float(expressions.parse_angle(angle))
-    t = _floats(translation, 3)
-    if not np.linalg.norm(u) > 0:
-        raise ValueError("--axis: the zero vector has no direction")
-    r = quaternion.quaternion_from_axis_angle(u, theta)
-    sigma = dualquat.dualquat_from_rotation_translation(r, t)
-    l_hat, m, th, d = dualquat.screw_from_dualquat(sigma)
-    return {"sigma": _numeric(sigma), "l_hat": _numeric(l_hat), "m": _numeric(m), "theta": _numeric(th),
-            "d": _numeric(d), "matrix": _numeric(dualquat.matrix_from_dualquat(sigma))}
-
-
-def slerp_answer(q1: str, q2: str, tau: str) -> dict[str, dict]:
-    """Slerp(τ; r₁, r₂) on the shorter arc (unit quaternions).
-
-    Notes: §3.5.2.
-    """
-    from . import blending
-
-    a = np.array([float(x) for x in expressions.parse_quaternion(q1)])
-    b = np.array([float(x) for x in expressions.parse_quaternion(q2)])
-    return {"result": _numeric(blending.slerp(a, b, float(expressions.parse(tau))))}
-
-
 def _mesh(source: str):
     """A mesh file, or a generated one: ``sphere:RINGS,SEGMENTS``, ``torus:R,r,NU,NV``."""
     from .mesh import generate, io
@@ -266,6 +237,25 @@ def icp_answer(source: str, target: str, *, weights: str = "notes", method: str 
     return {"R": _numeric(result.transform.R), "t": _numeric(result.transform.t),
             "error": _numeric(result.errors[-1]), "iterations": _numeric(result.iterations),
             "stopped": {"exact": result.reason, "value": float(result.converged)}}
+
+
+def mls_answer(source: str, point: str, h: str, *, degree: int = 2) -> dict[str, dict]:
+    """The MLS projection F(r) of a point r onto the point-set surface of a file's (or a generated mesh's)
+    vertices: the projected point, the reference plane's normal (sign arbitrary), the distance moved and the
+    residual ‖F(F(r)) − F(r)‖ of the projection property.
+
+    Notes: Definition 2.1.4 and §2.1.4 (Gaussian weights θ(d) = exp(−d²/h²), a bivariate polynomial of ``degree``).
+    """
+    from . import pointset
+
+    P, _ = _mesh(source)
+    r = _floats(point, 3)
+    width = float(expressions.parse(h))
+    projected, normal = pointset.mls_project(P, r, width, degree=degree)
+    again, _ = pointset.mls_project(P, projected, width, degree=degree)
+    return {"projected": _numeric(projected), "normal": _numeric(normal),
+            "distance": _numeric(np.linalg.norm(projected - r)),
+            "projection_residual": _numeric(np.linalg.norm(again - projected))}
 
 
 def check(answers: dict[str, dict], expectations: list[str], tolerance: float) -> list[dict]:

@@ -1,0 +1,169 @@
+"""Answers for ``fgraphics estimate``: one Monte Carlo estimator of the reflection integral
+L_r(ω_r) = ∫_Ω f_r(ω_i, ω_r) L(ω_i) cos θ_i dω_i at a point (§4.2.1), on a configuration a person writes down,
+beside the integral's value by quadrature and the z-score of the estimate.
+
+The shading point sits at the origin with n̂ = +z (the local frame of :mod:`fgraphics.rendering.estimators`).
+A configuration is
+
+* a BRDF: ``diffuse:RHO`` (f_r = ρ/π) or ``lobe:RHO,N`` (the notes' lobe ρ (R(ω_i)·ω_r)ⁿ, Definition 4.1.6) seen
+  from ω_r (``wr``, default n̂);
+* the light: either an environment L(ω_i), a formula in the components ``x, y, z`` of ω_i and its angles
+  ``theta, phi`` (default ``1``, a uniform sky), or a one-sided parallelogram emitter ``"CORNER; E1; E2"`` of
+  radiance ``light_radiance`` (the sky then black; it emits on the side of E1 × E2).
+
+The reference value is the same integral by adaptive quadrature (scipy ``dblquad``, over (θ, φ) for an
+environment and over the parallelogram's area form for an emitter), to 1e-10.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import expressions
+from .homework import _floats, _numeric
+
+__all__ = ["estimate_answer", "ESTIMATORS"]
+
+ESTIMATORS = ("uniform", "cosine", "stratified", "lobe", "emitter", "mis")
+_DIRECTION = ("x", "y", "z", "theta", "phi")
+
+
+def _brdf(text: str, wr: np.ndarray):
+    """The BRDF callable ω_i ↦ f_r(ω_i, ω_r) and its lobe exponent (None for diffuse)."""
+    from .rendering import brdf
+
+    kind, _, parameters = text.partition(":")
+    if kind == "diffuse":
+        (rho,) = _floats(parameters or "1", 1)
+        brdf.diffuse(rho, np.array([0.0, 0.0, 1.0]), wr)  # validates ρ ∈ [0, 1]
+        return (lambda wi: brdf.diffuse(rho, wi, wr)), None
+    if kind == "lobe":
+        rho, n = _floats(parameters, 2)
+        brdf.lobe(rho, n, np.array([0.0, 0.0, 1.0]), wr)  # validates ρ, n ≥ 0
+        return (lambda wi: brdf.lobe(rho, n, wi, wr)), (rho, n)
+    raise ValueError(f"--brdf: expected diffuse:RHO or lobe:RHO,N, got {text!r}")
+
+
+def _environment(formula: str):
+    """L(ω_i) from a formula in x, y, z, theta, phi, as a vectorised function of (N, 3) directions.
+
+    The formula is read by :mod:`fgraphics.expressions` (a whitelist parser); sympy's ``lambdify`` then prints that
+    checked sympy expression as numpy code — the user's text itself is never evaluated."""
+    import sympy as sp
+
+    expression = expressions.parse(formula, _DIRECTION)
+    symbols = [sp.Symbol(name, real=True) for name in _DIRECTION]
+    f = sp.lambdify(symbols, expression, modules="numpy")
+
+    def radiance(wi):
+        wi = np.asarray(wi, dtype=np.float64)
+        theta = np.arccos(np.clip(wi[..., 2], -1.0, 1.0))
+        phi = np.arctan2(wi[..., 1], wi[..., 0])
+        with np.errstate(all="ignore"):
+            L = np.broadcast_to(np.asarray(f(wi[..., 0], wi[..., 1], wi[..., 2], theta, phi), dtype=np.float64),
+                                wi.shape[:-1])
+        if not np.all(np.isfinite(L)):
+            raise ValueError(f"--radiance: {formula!r} is not finite at every sampled direction")
+        return L
+
+    return radiance
+
+
+def _light(text: str, radiance: str):
+    from .rendering.estimators import AreaLight
+
+    parts = [p for p in text.split(";")]
+    if len(parts) != 3:
+        raise ValueError("--light: expected 'CORNER; E1; E2' (three vectors separated by ';')")
+    corner, e1, e2 = (_floats(p, 3) for p in parts)
+    return AreaLight(corner, e1, e2, float(expressions.parse(radiance)))
+
+
+def _direction(theta, phi):
+    s = np.sin(theta)
+    return np.stack(np.broadcast_arrays(s * np.cos(phi), s * np.sin(phi), np.cos(theta)), -1)
+
+
+def _reference_environment(f, L) -> float:
+    """∫_0^{2π} ∫_0^{π/2} f L cos θ sin θ dθ dφ by adaptive quadrature."""
+    from scipy.integrate import dblquad
+
+    def integrand(theta, phi):
+        w = _direction(theta, phi)[None]
+        return float(f(w)[0] * L(w)[0]) * np.cos(theta) * np.sin(theta)
+
+    value, _ = dblquad(integrand, 0.0, 2 * np.pi, 0.0, np.pi / 2, epsabs=1e-12, epsrel=1e-10)
+    return value
+
+
+def _reference_emitter(f, light) -> float:
+    """The area form ∫∫ f L_e cos θ_i cos θ_s / r² dA over the parallelogram (Definition 4.1.4, §4.1.3)."""
+    from scipy.integrate import dblquad
+
+    c, a, b = (np.asarray(x, dtype=np.float64) for x in (light.corner, light.e1, light.e2))
+    normal = np.cross(a, b)
+    area = np.linalg.norm(normal)
+    normal = normal / area
+
+    def integrand(beta, alpha):
+        y = c + alpha * a + beta * b
+        r = np.linalg.norm(y)
+        w = y / r
+        cos_s = -w @ normal
+        if cos_s <= 0 or w[2] <= 0:
+            return 0.0
+        return float(f(w[None])[0]) * light.radiance * w[2] * cos_s / r**2 * area
+
+    value, _ = dblquad(integrand, 0.0, 1.0, 0.0, 1.0, epsabs=1e-12, epsrel=1e-10)
+    return value
+
+
+def estimate_answer(estimator: str, n: int, *, brdf: str = "diffuse:1", wr: str = "0,0,1", radiance: str = "1",
+                    light: str | None = None, light_radiance: str = "1", seed: int = 0,
+                    heuristic: str = "balance") -> dict[str, dict]:
+    """One run of a §4.2.1 estimator with ``n`` samples: the estimate, its standard error √(σ²/N), the quadrature
+    value and z = (estimate − value)/standard error.
+
+    Notes: §4.2.1 (uniform, cosine, stratified — n must be a square, a √n × √n grid — and BRDF importance sampling
+    of the lobe), with emitter sampling and MIS of :mod:`fgraphics.rendering.estimators`; the uniform estimator is
+    (2π/N) Σ f L cos θ_i, not the notes' 1/(2πN) (E4.2-2).
+    """
+    from .rendering import estimators
+
+    if estimator not in ESTIMATORS:
+        raise ValueError(f"estimator: expected one of {', '.join(ESTIMATORS)}, got {estimator!r}")
+    w_r = _floats(wr, 3)
+    if not np.linalg.norm(w_r) > 0:
+        raise ValueError("--wr: the zero vector is not a direction")
+    w_r = w_r / np.linalg.norm(w_r)
+    f, lobe = _brdf(brdf, w_r)
+    rng = np.random.default_rng(seed)
+    needs_light = estimator in ("emitter", "mis")
+    if needs_light != (light is not None):
+        raise ValueError("emitter and mis estimate the light of --light; the others integrate --radiance"
+                         if needs_light else f"{estimator} integrates --radiance; --light is for emitter and mis")
+    if needs_light:
+        area = _light(light, light_radiance)
+        result = (estimators.estimate_emitter(f, area, n, rng) if estimator == "emitter"
+                  else estimators.estimate_mis(f, area, n, rng, heuristic=heuristic))
+        reference = _reference_emitter(f, area)
+    else:
+        L = _environment(radiance)
+        if estimator == "uniform":
+            result = estimators.estimate_uniform(f, L, n, rng)
+        elif estimator == "cosine":
+            result = estimators.estimate_cosine(f, L, n, rng)
+        elif estimator == "stratified":
+            side = int(round(np.sqrt(n)))
+            if side * side != n:
+                raise ValueError(f"stratified: n must be a square (a √n × √n grid), got {n}")
+            result = estimators.estimate_stratified(f, L, side, side, rng)
+        else:
+            if lobe is None:
+                raise ValueError("the lobe estimator samples the lobe BRDF: give --brdf lobe:RHO,N")
+            result = estimators.estimate_lobe(f, L, w_r, lobe[1], n, rng)
+        reference = _reference_environment(f, L)
+    error = float(np.sqrt(result.variance))
+    z = (result.value - reference) / error if error > 0 else (0.0 if result.value == reference else np.inf)
+    return {"estimate": _numeric(result.value), "standard_error": _numeric(error),
+            "reference": _numeric(reference), "z": _numeric(z), "samples": _numeric(result.n)}
