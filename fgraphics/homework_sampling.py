@@ -26,6 +26,7 @@ __all__ = ["estimate_answer", "ESTIMATORS"]
 
 ESTIMATORS = ("uniform", "cosine", "stratified", "lobe", "emitter", "mis")
 _DIRECTION = ("x", "y", "z", "theta", "phi")
+QUADRATURE_RTOL = 1e-10
 
 
 def _brdf(text: str, wr: np.ndarray):
@@ -92,7 +93,7 @@ def _reference_environment(f, L) -> float:
         w = _direction(theta, phi)[None]
         return float(f(w)[0] * L(w)[0]) * np.cos(theta) * np.sin(theta)
 
-    value, _ = dblquad(integrand, 0.0, 2 * np.pi, 0.0, np.pi / 2, epsabs=1e-12, epsrel=1e-10)
+    value, _ = dblquad(integrand, 0.0, 2 * np.pi, 0.0, np.pi / 2, epsabs=1e-12, epsrel=QUADRATURE_RTOL)
     return value
 
 
@@ -114,7 +115,7 @@ def _reference_emitter(f, light) -> float:
             return 0.0
         return float(f(w[None])[0]) * light.radiance * w[2] * cos_s / r**2 * area
 
-    value, _ = dblquad(integrand, 0.0, 1.0, 0.0, 1.0, epsabs=1e-12, epsrel=1e-10)
+    value, _ = dblquad(integrand, 0.0, 1.0, 0.0, 1.0, epsabs=1e-12, epsrel=QUADRATURE_RTOL)
     return value
 
 
@@ -122,7 +123,8 @@ def estimate_answer(estimator: str, n: int, *, brdf: str = "diffuse:1", wr: str 
                     light: str | None = None, light_radiance: str = "1", seed: int = 0,
                     heuristic: str = "balance") -> dict[str, dict]:
     """One run of a §4.2.1 estimator with ``n`` samples: the estimate, its standard error √(σ²/N), the quadrature
-    value and z = (estimate − value)/standard error.
+    value and z = (estimate − value)/√(standard error² + (1e-10 · max(1, |value|))²), the second term the
+    quadrature's tolerance.
 
     Notes: §4.2.1 (uniform, cosine, stratified — n must be a square, a √n × √n grid — and BRDF importance sampling
     of the lobe), with emitter sampling and MIS of :mod:`fgraphics.rendering.estimators`; the uniform estimator is
@@ -164,6 +166,8 @@ def estimate_answer(estimator: str, n: int, *, brdf: str = "diffuse:1", wr: str 
             result = estimators.estimate_lobe(f, L, w_r, lobe[1], n, rng)
         reference = _reference_environment(f, L)
     error = float(np.sqrt(result.variance))
-    z = (result.value - reference) / error if error > 0 else (0.0 if result.value == reference else np.inf)
+    # z against both uncertainties: the estimator's and the quadrature's (relative tolerance 1e-10)
+    spread = np.hypot(error, QUADRATURE_RTOL * max(1.0, abs(reference)))
+    z = (result.value - reference) / spread
     return {"estimate": _numeric(result.value), "standard_error": _numeric(error),
             "reference": _numeric(reference), "z": _numeric(z), "samples": _numeric(result.n)}

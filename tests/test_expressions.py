@@ -62,6 +62,30 @@ def test_quaternions_refuse_products_of_units():
             E.parse_quaternion(text)
 
 
+def test_dual_quaternions_and_matrices():
+    half = sp.Rational(1, 2)
+    assert E.parse_dual_quaternion("1 + eps (0.5 i)") == [1, 0, 0, 0, 0, half, 0, 0]
+    assert E.parse_dual_quaternion("k + ε*(2 - j)") == [0, 0, 0, 1, 2, 0, -1, 0]
+    assert E.parse_dual_quaternion("(1 + eps k)/2") == [half, 0, 0, 0, 0, 0, 0, half]
+    for text in ("eps**2", "(1 + eps)*(1 + eps)", "eps*i*j", "sin(eps)", "i*eps*k", "eps.real", "t + eps"):
+        with pytest.raises(ValueError):
+            E.parse_dual_quaternion(text)
+    assert E.parse_matrix("0,-1,0,1; 1,0,0,0; 0,0,1,2")[3] == [0, 0, 0, 1]  # the homogeneous row is implied
+    assert E.parse_matrix("1,2;3,4", shape=(2, 2)) == [[1, 2], [3, 4]]
+    for text in ("1,0,0,0; 0,1,0,0", "1,0,0; 0,1,0; 0,0,1", "1,0,0,t; 0,1,0,0; 0,0,1,0"):
+        with pytest.raises(ValueError):
+            E.parse_matrix(text)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.integers(-50, 50), min_size=8, max_size=8))
+def test_dual_quaternions_read_back_what_was_written(c):
+    """Writing the eight coefficients as p + eps q in the notes' notation and parsing it gives them back."""
+    units = ["", "i", "j", "k"]
+    part = lambda xs: " + ".join(f"({x}){(' ' + u) if u else ''}" for x, u in zip(xs, units))  # noqa: E731
+    assert E.parse_dual_quaternion(f"{part(c[:4])} + eps ({part(c[4:])})") == c
+
+
 @settings(max_examples=300, deadline=2000)
 @given(st.text(alphabet=st.characters(codec="utf-8"), max_size=60))
 def test_random_text_fails_only_with_the_parsers_own_error(text):
