@@ -198,8 +198,8 @@ def parse_quaternion(text: str) -> list:
 
 def parse_dual_quaternion(text: str) -> list:
     """A dual quaternion σ = p + εq written with ``eps`` (or ε) for the dual unit, e.g. ``1 + eps (0.5 i)``,
-    ``eps k`` or ``cos(pi/4) + sin(pi/4) k + eps*(0.5 i - j)``, as eight exact coefficients [p0..p3, q0..q3]. ε² = 0, so a
-    term in ε² is refused, as are products of i, j, k."""
+    ``eps k`` or ``cos(pi/4) + sin(pi/4) k + eps*(0.5 i - j)``, as eight exact coefficients [p0..p3, q0..q3].
+    ε² = 0, so a term in ε² is refused, as are products of i, j, k."""
     sp = _sympy()
     text = re.sub(r"\beps\s*(\(|[ijk]\b)", r"eps*\1", _UNIT_PRODUCT.sub(r"\1*\2", _clean(text)))  # eps (…), eps k
     names = _symbols(["i", "j", "k", "eps"])
