@@ -40,10 +40,11 @@ conformance: setup
 bench: setup
 	$(BIN)/python -m benchmarks --json benchmarks/results/latest.json
 
+# the site (build/site), offline: the catalogue from the registry, the plots, then mkdocs; the examples run as tests
 docs: setup
 	$(BIN)/fgraphics catalogue --markdown docs/catalogue.md --json build/catalogue.json
-	$(BIN)/python -m pytest -q fgraphics
 	$(BIN)/python docs/plots/estimators.py
+	$(BIN)/mkdocs build --strict
 
 clean:
 	rm -rf build .pytest_cache .hypothesis

@@ -337,8 +337,8 @@ def _homework(args) -> int:
         exact_width = 40 if any(a["exact"] != "—" for a in answers.values()) else 1
         for name, a in answers.items():
             value = a["value"]
-            shown = "—" if value is None else (f"{value:.17g}" if not isinstance(value, list)
-                                               else "(" + ", ".join(f"{x:.17g}" for x in value) + ")")
+            shown = "—" if value is None else (f"{value + 0.0:.17g}" if not isinstance(value, list)  # no "-0"
+                                               else "(" + ", ".join(f"{x + 0.0:.17g}" for x in value) + ")")
             exact = a.get("latex", a["exact"]) if args.latex else a["exact"]
             print(f"{name:{width}}  {exact:{exact_width}}  {shown}" + (f"  ({a['why']})" if a.get("why") else ""))
         for c in checks:

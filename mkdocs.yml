@@ -1,0 +1,56 @@
+# `make docs` builds the site into build/site, offline (no CDN: Unicode formulas, no web fonts).
+site_name: fgraphics
+site_description: The reference implementation of the mathematics in the Further Graphics notes
+docs_dir: docs
+site_dir: build/site
+strict: true
+exclude_docs: |
+  hooks.py
+  plots/*.py
+theme:
+  name: material
+  font: false
+  features:
+    - navigation.sections
+    - content.code.copy
+hooks:
+  - docs/hooks.py
+markdown_extensions:
+  - admonition
+  - attr_list
+  - tables
+  - toc:
+      permalink: true
+  - pymdownx.superfences
+plugins:
+  - search
+  - autorefs
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [.]
+          options:
+            docstring_style: numpy
+            show_root_heading: true
+            show_root_full_path: true
+            show_source: false
+            heading_level: 3
+            members_order: source
+            filters: ["!^_"]
+            show_if_no_docstring: false
+            show_signature_annotations: false
+            separate_signature: true
+nav:
+  - Home: index.md
+  - "Check your homework": tutorial.md
+  - Chapters:
+      - "1 Differential geometry": chapters/differential-geometry.md
+      - "2 Geometry": chapters/geometry.md
+      - "3 Animation": chapters/animation.md
+      - "4 Ray tracing": chapters/raytracing.md
+  - "The command line": cli.md
+  - "Fast paths": fast-paths.md
+  - Catalogue: catalogue.md
+  - Errata: errata.md
+  - Conventions: conventions.md
+  - "How to cite": cite.md
