@@ -13,7 +13,7 @@ from . import __version__
 EPILOG_CONFORMANCE = """\
 examples:
   fgraphics conformance                                  every derivation, every oracle and fast path
-  fgraphics conformance --id def-1.1 --against sympy     one section, one oracle
+  fgraphics conformance --id def-3.3 --against scipy     one section, one oracle
   fgraphics conformance --id sec-1.1.3-curvature --subject mymodule:curvature
       check your own function: it is called like the reference (here curvature(gamma_prime, gamma_second))
       on the same cases; on failure the smallest failing input is printed with the expected value.

@@ -68,8 +68,10 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
         nested = {"type": MITSUBA_INTEGRATORS[integrator]}
         if nested["type"] == "path":
             nested["max_depth"] = max_depth
-        reference = mitsuba_render.render_moments(d, nested, mitsuba_spp or 4 * spp, seed + 1)
-        result = validation.welch_test(image.mean, image.variance, reference.mean, reference.variance)
+        n_mitsuba = mitsuba_spp or 4 * spp
+        reference = mitsuba_render.render_moments(d, nested, n_mitsuba, seed + 1)
+        result = validation.welch_test(image.mean, image.variance, reference.mean, reference.variance, n_a=spp,
+                                       n_b=n_mitsuba)
         summary.update({"mitsuba": nested, "passed": result.passed, "pass_fraction": result.pass_fraction,
                         "max_abs_z": float(np.max(np.abs(result.z))), "verdict": result.summary()})
         panels.append(reference.mean @ np.linalg.inv(validation.SRGB_TO_XYZ).T)

@@ -1,5 +1,5 @@
-"""The documentation runs: every ``console`` block of the docs and the README prints what it shows, every example
-in the command line's help runs, the catalogue has an anchor per notes id, and the site builds offline with
+"""The documentation runs: every ``console`` block of the docs and the README prints what it shows, every
+``fgraphics`` line of an ``sh`` block and every example in the command line's help runs, the catalogue has an anchor per notes id, and the site builds offline with
 ``mkdocs build --strict``. (The ``python`` blocks of docs/*.md run as doctests: ``testpaths`` includes docs.)"""
 
 import re
@@ -71,25 +71,67 @@ def test_the_docs_have_examples_for_every_homework_command():
 
 
 def _help_examples():
-    from fgraphics.cli import EPILOG_HOMEWORK
+    """The example lines of the help texts (``fgraphics …`` before the explanation), full conformance runs aside."""
+    from fgraphics.cli import EPILOG_CONFORMANCE, EPILOG_HOMEWORK
 
-    lines = EPILOG_HOMEWORK.split("examples:\n", 1)[1].split("\nformulas:", 1)[0].splitlines()
-    return [shlex.split(re.split(r"\s{3,}", line.strip())[0]) for line in lines if line.strip()]
+    out = []
+    for epilog in (EPILOG_CONFORMANCE, EPILOG_HOMEWORK):
+        for line in epilog.splitlines():
+            if line.strip().startswith("fgraphics "):
+                argv = shlex.split(re.split(r"\s{3,}", line.strip())[0])
+                if argv[1] != "conformance" or "--id" in argv:
+                    out.append(argv)
+    return out
 
 
-def test_every_example_in_the_help_runs(tmp_path):
+def test_every_example_in_the_help_runs(workdir):
+    examples = _help_examples()
+    assert len(examples) >= 20
+    for argv in examples:
+        r = _run(argv, cwd=workdir)
+        assert r.returncode == 0, (argv, r.stderr)
+
+
+_SH = re.compile(r"```sh\n(.*?)```", re.S)
+LONG = "a full conformance run (no --id) is `make conformance`, minutes long; it is not re-run here"
+
+
+def shell_examples():
+    """Every ``fgraphics …`` line of an ``sh`` block in the docs and the README (comments stripped)."""
+    out = []
+    for page in PAGES:
+        for block in _SH.findall(page.read_text(encoding="utf-8")):
+            for line in block.splitlines():
+                if line.startswith("fgraphics "):
+                    argv = shlex.split(line, comments=True)
+                    marks = [pytest.mark.skip(reason=LONG)] if argv[1] == "conformance" and "--id" not in argv else []
+                    out.append(pytest.param(argv, id=f"{page.relative_to(ROOT)}: {line[:60]}", marks=marks))
+    return out
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    """A folder with the files the examples name: scans, a model, and a student's ``mymodule.curvature``."""
     pytest.importorskip("trimesh")
     from fgraphics.mesh import generate, io
     from fgraphics.registry.registration import random_motion
 
+    d = tmp_path_factory.mktemp("examples")
     V, F = generate.bumpy_torus()
-    io.save_mesh(tmp_path / "model.obj", V, F)  # the files the icp example names
-    io.save_mesh(tmp_path / "scan.ply", random_motion(np.random.default_rng(0), np.radians(3), 0.05)(V), F)
-    examples = _help_examples()
-    assert len(examples) >= 15
-    for argv in examples:
-        r = _run(argv, cwd=tmp_path)
-        assert r.returncode == 0, (argv, r.stderr)
+    moved = random_motion(np.random.default_rng(0), np.radians(3), 0.05)(V)
+    for name, X in (("model.obj", V), ("target.ply", V), ("scan.ply", moved), ("source.ply", moved)):
+        io.save_mesh(d / name, X, F)
+    (d / "mymodule.py").write_text("import numpy as np\n\n\ndef curvature(gamma_prime, gamma_second):\n"
+                                   "    c = np.cross(gamma_prime, gamma_second)\n"
+                                   "    return np.linalg.norm(np.atleast_2d(c), axis=-1).reshape(np.shape(c)[:-1]) / "
+                                   "np.linalg.norm(gamma_prime, axis=-1) ** 3\n")
+    return d
+
+
+@pytest.mark.parametrize("argv", shell_examples())
+def test_shell_examples_run(argv, workdir):
+    r = _run(argv, cwd=workdir)
+    assert r.returncode == 0, (argv, r.stdout[-2000:], r.stderr[-2000:])
 
 
 def test_every_catalogue_item_has_its_anchor():

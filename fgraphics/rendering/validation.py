@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-from scipy import special
+from scipy import special, stats
 
 from .. import _validate as v
 
@@ -53,10 +53,15 @@ class Comparison(NamedTuple):
 
 
 def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
-               min_pass_fraction: float = 0.9975) -> Comparison:
-    """Per-pixel Welch z-test of H₀: E[a] = E[b], z = (a − b)/√(σ²_a + σ²_b), two-sided; the level is Šidák-
+               min_pass_fraction: float = 0.9975, n_a: int | None = None, n_b: int | None = None) -> Comparison:
+    """Per-pixel Welch test of H₀: E[a] = E[b], z = (a − b)/√(σ²_a + σ²_b), two-sided; the level is Šidák-
     corrected over the pixels, α_px = 1 − (1 − α)^(1/P), and the render passes when at least ``min_pass_fraction``
     of the pixels pass in every channel (Mitsuba's render-test criterion).
+
+    With the samples per pixel ``n_a`` and ``n_b`` the p-value is Student's t with the Welch–Satterthwaite degrees
+    of freedom ν = (σ²_a + σ²_b)² / (σ⁴_a/(n_a − 1) + σ⁴_b/(n_b − 1)) — at 16 spp the estimated variances are
+    themselves noisy and the normal tail is far too thin (|z| = 4.65 has p = 3e-6 under the normal, 3e-4 under t
+    with ν = 15); without them, the normal (ν = ∞).
 
     Notes: §4.2.1 (Monte Carlo estimates are approximately normal with the sample variance: the z-test on means),
     §4.2.2 (validating the renderers).
@@ -75,7 +80,17 @@ def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
     # (the sky, a zero-variance estimator) pass when they agree to that resolution and fail otherwise
     sigma = np.maximum(np.sqrt(va + vb), RESOLUTION * np.maximum(np.abs(a), np.abs(b)) + 1e-12)
     z = (a - b) / sigma
-    p = special.erfc(np.abs(z) / np.sqrt(2)).min(axis=-1)
+    if (n_a is None) != (n_b is None):
+        raise ValueError("n_a, n_b: give both sample counts (Student's t) or neither (the normal)")
+    if n_a is None:
+        p = special.erfc(np.abs(z) / np.sqrt(2)).min(axis=-1)
+    else:
+        if min(n_a, n_b) < 2:
+            raise ValueError(f"n_a, n_b: expected at least 2 samples per pixel, got {n_a}, {n_b}")
+        with np.errstate(divide="ignore", invalid="ignore"):
+            nu = (va + vb) ** 2 / (va**2 / (n_a - 1) + vb**2 / (n_b - 1))
+        nu = np.where(np.isfinite(nu) & (nu > 0), np.maximum(nu, min(n_a, n_b) - 1), np.inf)  # noiseless: normal
+        p = (2 * stats.t.sf(np.abs(z), nu)).min(axis=-1)
     pixels = p.size
     alpha_pixel = float(-np.expm1(np.log1p(-alpha) / pixels))
     fraction = float(np.mean(p >= alpha_pixel))

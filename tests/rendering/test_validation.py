@@ -38,6 +38,31 @@ def test_false_alarm_rate_is_alpha():
     assert 0.97 <= np.mean(any_fail) <= 1.0
 
 
+def _sampled_pair(rng, n_a, n_b, shape=(16, 16, 1), shift=0.0):
+    """Means and estimated variances of the mean from n_a and n_b normal samples of unequal spread."""
+    xa = rng.normal(1.0, 2.0, size=(n_a,) + shape)
+    xb = rng.normal(1.0 + shift, 0.5, size=(n_b,) + shape)
+    return xa.mean(0), xa.var(0, ddof=1) / n_a, xb.mean(0), xb.var(0, ddof=1) / n_b
+
+
+def test_few_samples_need_student_t():
+    # 32 and 128 samples per pixel with estimated variances (the noisy side has the fewer samples, ν ≈ 31): the
+    # normal approximation rejects 6.6% of the images at α = 1% (measured over 1000), Student's t with the
+    # Welch–Satterthwaite ν 0.9%. Of 600 images here ~40 and ~5.4 are expected to fail; the bounds sit > 3σ away.
+    # (At 8 and 32 samples the measured rate is 2.8%: Welch–Satterthwaite is an approximation, least good in the
+    # far tails that a Šidák level over 256 pixels reaches.) A shift of 4 (z ≈ 5.6) is still found.
+    rng = np.random.default_rng(3)
+    pairs = [_sampled_pair(rng, 32, 128) for _ in range(600)]
+    normal = np.mean([not V.welch_test(*p, min_pass_fraction=1.0).passed for p in pairs])
+    student = np.mean([not V.welch_test(*p, min_pass_fraction=1.0, n_a=32, n_b=128).passed for p in pairs])
+    assert normal > 21 / 600 and student < 15 / 600, (normal, student)
+    assert not V.welch_test(*_sampled_pair(rng, 8, 32, shift=4.0), n_a=8, n_b=32).passed
+    with pytest.raises(ValueError, match="both"):
+        V.welch_test(*pairs[0], n_a=8)
+    with pytest.raises(ValueError, match="at least 2"):
+        V.welch_test(*pairs[0], n_a=1, n_b=32)
+
+
 def test_constant_pixels_and_errors():
     ones = np.ones((2, 2, 3))
     zero = np.zeros((2, 2, 3))
