@@ -77,14 +77,16 @@ def _parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("conformance", help="run derivations against oracles, fast paths or your own function",
                        epilog=EPILOG_CONFORMANCE, formatter_class=argparse.RawDescriptionHelpFormatter)
-    c.add_argument("--id", action="append", metavar="ID", help="an item id or a prefix (def-1.1, sec-1.1.3); repeatable")
+    c.add_argument("--id", action="append", metavar="ID",
+                   help="an item id or a prefix (def-1.1, sec-1.1.3); repeatable")
     c.add_argument("--against", action="append", metavar="NAME",
                    help="only these oracles/fast paths (sympy, fgraphics.fast, libigl, ...); repeatable")
     c.add_argument("--cases", type=int, default=20, metavar="N", help="random cases per derivation, besides the "
                    "fixed closed-form and edge cases (default 20)")
     c.add_argument("--seed", type=int, default=0, help="seed of the case generators (default 0)")
     c.add_argument("--subject", metavar="PKG.MODULE:FUNCTION", help="check this function against the reference")
-    c.add_argument("--json", nargs="?", const="-", metavar="FILE", help="write the JSON report (to stdout with no FILE)")
+    c.add_argument("--json", nargs="?", const="-", metavar="FILE",
+                   help="write the JSON report (to stdout with no FILE)")
     c.add_argument("--markdown", metavar="FILE", help="write the markdown report")
     c.add_argument("--quiet", action="store_true", help="no progress bar and no table")
 
@@ -200,7 +202,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--json", action="store_true", help="print the summary as JSON")
 
     k = sub.add_parser("catalogue", help="every item of the notes with its functions, tests, oracles and status")
-    k.add_argument("--json", nargs="?", const="-", metavar="FILE", help="write the JSON catalogue (stdout with no FILE)")
+    k.add_argument("--json", nargs="?", const="-", metavar="FILE",
+                   help="write the JSON catalogue (stdout with no FILE)")
     k.add_argument("--markdown", metavar="FILE", help="write the markdown catalogue (docs/catalogue.md)")
     k.add_argument("--tests", default="tests", metavar="DIR", help="where to look for tests (default tests)")
     return p

@@ -1,6 +1,7 @@
 """The documentation runs: every ``console`` block of the docs and the README prints what it shows, every
-``fgraphics`` line of an ``sh`` block and every example in the command line's help runs, the catalogue has an anchor per notes id, and the site builds offline with
-``mkdocs build --strict``. (The ``python`` blocks of docs/*.md run as doctests: ``testpaths`` includes docs.)"""
+``fgraphics`` line of an ``sh`` block and every example in the command line's help runs, the catalogue has an
+anchor per notes id, and the site builds offline with ``mkdocs build --strict``. (The ``python`` blocks of the
+docs and the README run as doctests: ``testpaths`` includes them.)"""
 
 import re
 import shlex
