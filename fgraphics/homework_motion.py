@@ -14,6 +14,7 @@ import numpy as np
 
 from . import expressions
 from .homework import _entry, _floats, _numeric
+from .quaternion import quaternion_from_axis_angle
 
 __all__ = ["dualquat_answer", "screw_answer", "slerp_answer", "sclerp_answer", "qlb_answer", "dlb_answer",
            "DUALQUAT_OPERATIONS"]
@@ -39,12 +40,14 @@ def _floats_of(exact) -> np.ndarray:
 
 
 def _agree(exact, value) -> dict:
-    """The exact answer as an entry, after checking that the float64 reference gives the same numbers."""
+    """The exact answer (a scalar or a list) as an entry, after checking that the float64 reference ``value``
+    gives the same numbers; the entry's float value is the reference's."""
     out = _entry(exact)
     got = np.asarray(value, dtype=np.float64).reshape(-1)
-    if not np.allclose(_floats_of(exact), got, rtol=1e-12, atol=1e-12):
+    expected = np.asarray(out["value"], dtype=np.float64).reshape(-1)
+    if expected.shape != got.shape or not np.allclose(expected, got, rtol=1e-12, atol=1e-12):
         raise ValueError(f"internal disagreement between sympy ({out['value']}) and fgraphics ({got.tolist()})")
-    out["value"] = got.tolist()
+    out["value"] = got.tolist() if isinstance(exact, (list, tuple)) else float(got[0])
     return out
 
 
@@ -67,6 +70,32 @@ def _rotation_translation_exact(p, q):
 
     t = 2 * q * p.conjugate()
     return sp.simplify(p.to_rotation_matrix()), sp.Matrix([t.b, t.c, t.d]).applyfunc(sp.simplify)
+
+
+def _screw_exact(p, t, float_screw) -> dict:
+    """(l̂, m, θ, d) exactly from the rotation p (exact unit quaternion) and translation t (exact 3-vector), with
+    the conventions of :func:`fgraphics.dualquat.screw_from_transform`: the representative of ±p that the
+    reference takes (q0 ≥ 0), l̂ = **p**/|**p**|, θ = 2 atan2(|**p**|, p0), m = ½(t × l̂ − l̂ × (l̂ × t) cot(θ/2)),
+    d = t·l̂; θ = 0 is the pure translation l̂ = t/|t|, m = 0, d = |t|. Checked against ``float_screw``."""
+    import sympy as sp
+
+    l_float, m_float, theta_float, d_float = float_screw
+    p = [sp.nsimplify(x) if isinstance(x, sp.Float) else x for x in p]
+    w = sp.Matrix(p[1:])
+    t = sp.Matrix(t)
+    s = sp.sqrt(sp.simplify(w.dot(w)))
+    if sp.simplify(s) == 0:
+        length = sp.sqrt(sp.simplify(t.dot(t)))
+        l_hat, m, theta, d = t / length, sp.zeros(3, 1), sp.Integer(0), length
+    else:
+        if float(sp.N(w.dot(sp.Matrix(l_float)))) < 0:  # the reference's representative (q0 ≥ 0; at θ = π, its sign)
+            p, w = [-x for x in p], -w
+        l_hat = w / s
+        theta = 2 * sp.atan2(s, p[0])
+        m = (t.cross(l_hat) - l_hat.cross(l_hat.cross(t)) * p[0] / s) / 2
+        d = t.dot(l_hat)
+    return {"l_hat": _agree(list(l_hat), l_float), "m": _agree(list(m), m_float), "theta": _agree(theta, theta_float),
+            "d": _agree(d, d_float)}
 
 
 def dualquat_answer(operation: str, sigma: str | None = None, *, other: str | None = None,
@@ -140,21 +169,42 @@ def dualquat_answer(operation: str, sigma: str | None = None, *, other: str | No
             raise ValueError("apply needs a point (--point x,y,z)")
         x = sp.Matrix(expressions.parse_numbers(point, length=3))
         return {"point": _agree(list(R * x + t), dq.transform(numeric, _floats_of(list(x))))}
-    l_hat, m, theta, d = dq.screw_from_dualquat(numeric)
-    return {"l_hat": _numeric(l_hat), "m": _numeric(m), "theta": _numeric(theta), "d": _numeric(d)}
+    return _screw_exact(_coefficients(p, q)[:4], list(t), dq.screw_from_dualquat(numeric))
+
+
+def _motion_entries(p, q, sigma_value, point: str | None) -> dict:
+    """σ, its screw, its matrix (and the moved point) of an exact unit σ = p + εq, checked against the reference
+    at ``sigma_value``."""
+    import sympy as sp
+
+    from . import dualquat as dq
+
+    screw = dq.screw_from_dualquat(sigma_value)  # first: the identity has no screw (ValueError)
+    R, t = _rotation_translation_exact(p, q)
+    out = {"sigma": _agree(_coefficients(p, q), sigma_value)}
+    out.update(_screw_exact(_coefficients(p, q)[:4], list(t), screw))
+    out["matrix"] = _agree(list(R.row_join(t).col_join(sp.Matrix([[0, 0, 0, 1]]))), dq.matrix_from_dualquat(sigma_value))
+    if point is not None:
+        x = sp.Matrix(expressions.parse_numbers(point, length=3))
+        out["point"] = _agree(list(R * x + t), dq.transform(sigma_value, _floats_of(list(x))))
+    return out
 
 
 def screw_answer(axis: str | None = None, angle: str | None = None, translation: str = "0,0,0", *,
                  matrix: str | None = None, dualquat: str | None = None, point: str | None = None) -> dict[str, dict]:
     """A rigid motion — "rotate by θ about the unit axis through 0, then translate by t", a 4×4 matrix, or a unit
-    dual quaternion — as its unit dual quaternion σ = r + (ε/2) t r, its matrix and its screw (l̂, m, θ, d): axis
-    direction, moment, angle, slide; with ``point``, where the motion takes it.
+    dual quaternion — as its unit dual quaternion σ = r + (ε/2) t r, its screw (l̂, m, θ, d): axis direction,
+    moment, angle, slide, and its matrix; with ``point``, where the motion takes it. Exact for an axis and angle or
+    a dual quaternion (a matrix gives floats).
 
     Notes: Theorems 3.4.1–3.4.3 (with the statement's sign of m, E3.4-2). θ = 0 is a pure translation: l̂ = t/|t|,
-    m = 0, d = |t| (the documented limit of :func:`fgraphics.dualquat.screw_from_transform`).
+    m = 0, d = |t| (the documented limit of :func:`fgraphics.dualquat.screw_from_transform`); the identity has no
+    screw axis (``ValueError``).
     """
+    import sympy as sp
+    from sympy.algebras.quaternion import Quaternion
+
     from . import dualquat as dq
-    from . import quaternion
 
     given = [name for name, x in (("--axis/--angle", axis if angle is not None else None), ("--matrix", matrix),
                                   ("--dualquat", dualquat)) if x is not None]
@@ -163,22 +213,27 @@ def screw_answer(axis: str | None = None, angle: str | None = None, translation:
     if matrix is not None:
         rows = expressions.parse_matrix(matrix)
         sigma = dq.dualquat_from_matrix(np.array([[float(x) for x in row] for row in rows]))
-    elif dualquat is not None:
-        sigma = _floats_of(expressions.parse_dual_quaternion(dualquat))
-        if not dq.is_unit(sigma):
-            raise ValueError("--dualquat: not a unit dual quaternion (|p| = 1 and p·q = 0 are needed)")
-    else:
-        u = _floats(axis, 3)
-        if not np.linalg.norm(u) > 0:
-            raise ValueError("--axis: the zero vector has no direction")
-        r = quaternion.quaternion_from_axis_angle(u, float(expressions.parse_angle(angle)))
-        sigma = dq.dualquat_from_rotation_translation(r, _floats(translation, 3))
-    l_hat, m, th, d = dq.screw_from_dualquat(sigma)
-    out = {"sigma": _numeric(sigma), "l_hat": _numeric(l_hat), "m": _numeric(m), "theta": _numeric(th),
-           "d": _numeric(d), "matrix": _numeric(dq.matrix_from_dualquat(sigma))}
-    if point is not None:
-        out["point"] = _numeric(dq.transform(sigma, _floats(point, 3)))
-    return out
+        l_hat, m, th, d = dq.screw_from_dualquat(sigma)
+        out = {"sigma": _numeric(sigma), "l_hat": _numeric(l_hat), "m": _numeric(m), "theta": _numeric(th),
+               "d": _numeric(d), "matrix": _numeric(dq.matrix_from_dualquat(sigma))}
+        if point is not None:
+            out["point"] = _numeric(dq.transform(sigma, _floats(point, 3)))
+        return out
+    if dualquat is not None:
+        p, q = _sympy_dualquat(dualquat)
+        _unit_exact(p, q)
+        return _motion_entries(p, q, _floats_of(_coefficients(p, q)), point)
+    u = sp.Matrix(expressions.parse_numbers(axis, length=3))
+    length = sp.sqrt(sp.simplify(u.dot(u)))
+    if length == 0:
+        raise ValueError("--axis: the zero vector has no direction")
+    theta = expressions.parse_angle(angle)
+    t = expressions.parse_numbers(translation, length=3)
+    r = Quaternion(sp.cos(theta / 2), *(sp.sin(theta / 2) * u / length))
+    q = Quaternion(0, *t) * r / 2
+    sigma = dq.dualquat_from_rotation_translation(
+        quaternion_from_axis_angle(_floats_of(list(u)), float(theta)), _floats_of(t))
+    return _motion_entries(r, q, sigma, point)
 
 
 def _quaternions(texts) -> np.ndarray:

@@ -143,3 +143,18 @@ def test_apply_moves_points_like_the_matrix(angle, t, tau):
     blended = homework_motion.sclerp_answer("1", text, repr(tau))["result"]["value"]
     theta = 2 * np.arccos(min(abs(np.cos(angle)), 1.0))  # the rotation angle in [0, π] (the shorter arc)
     assert 2 * np.arccos(min(abs(blended[0]), 1.0)) == pytest.approx(tau * theta, abs=1e-6)
+
+
+@settings(max_examples=8, deadline=None)  # sympy's simplification costs ~1 s an example
+@given(st.lists(st.integers(-3, 3), min_size=3, max_size=3).filter(any), st.integers(1, 23),
+       st.lists(st.integers(-3, 3), min_size=3, max_size=3))
+def test_exact_screws_agree_with_the_reference(axis, k, t):
+    """Exact screws of "k·15° about an integer axis, then an integer t" (θ = π included): the answer is checked
+    against the float64 reference inside ``screw_answer``; θ ∈ (0, π] is the shorter way round, d = t·l̂ and the
+    screw rebuilds the matrix (Theorem 3.4.2)."""
+    r = homework_motion.screw_answer(",".join(map(str, axis)), f"{15 * k}deg", ",".join(map(str, t)))
+    theta = r["theta"]["value"]
+    assert 0 < theta <= np.pi + 1e-15 and theta == pytest.approx(np.radians(min(15 * k, 360 - 15 * k)))
+    assert r["d"]["value"] == pytest.approx(np.dot(t, r["l_hat"]["value"]), abs=1e-12)
+    sigma = dualquat.dualquat_from_screw(*(np.array(r[name]["value"]) for name in ("l_hat", "m", "theta", "d")))
+    assert np.allclose(dualquat.matrix_from_dualquat(sigma), np.reshape(r["matrix"]["value"], (4, 4)), atol=1e-12)
