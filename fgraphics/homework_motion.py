@@ -183,7 +183,8 @@ def _motion_entries(p, q, sigma_value, point: str | None) -> dict:
     R, t = _rotation_translation_exact(p, q)
     out = {"sigma": _agree(_coefficients(p, q), sigma_value)}
     out.update(_screw_exact(_coefficients(p, q)[:4], list(t), screw))
-    out["matrix"] = _agree(list(R.row_join(t).col_join(sp.Matrix([[0, 0, 0, 1]]))), dq.matrix_from_dualquat(sigma_value))
+    T = R.row_join(t).col_join(sp.Matrix([[0, 0, 0, 1]]))
+    out["matrix"] = _agree(list(T), dq.matrix_from_dualquat(sigma_value))
     if point is not None:
         x = sp.Matrix(expressions.parse_numbers(point, length=3))
         out["point"] = _agree(list(R * x + t), dq.transform(sigma_value, _floats_of(list(x))))
