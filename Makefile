@@ -44,6 +44,7 @@ bench: setup
 docs: setup
 	$(BIN)/fgraphics catalogue --markdown docs/catalogue.md --json build/catalogue.json
 	$(BIN)/python docs/plots/estimators.py
+	$(BIN)/python docs/plots/curvature.py
 	$(BIN)/mkdocs build --strict
 
 clean:

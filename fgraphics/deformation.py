@@ -1,6 +1,6 @@
 """Deformations (§3.1): free-form deformation by a trivariate Bernstein lattice (Sederberg and Parry 1986),
-cage-based deformation with 2-D mean value coordinates (Floater 2003), and elastic deformation by a mass–spring
-system with Hooke's law.
+cage-based deformation with mean value coordinates — 2-D polygons (Floater 2003) and closed 3-D triangle cages (Ju,
+Schaefer and Warren 2005) — and elastic deformation by a mass–spring system with Hooke's law.
 
 Conventions: the lattice box is origin + s S + t T + u U with (s, t, u) ∈ [0, 1]³ for three independent edge
 vectors S, T, U; a lattice of degrees (l, m, n) has (l+1)(m+1)(n+1) control points P_ijk, ``(l+1, m+1, n+1, 3)``;
@@ -15,7 +15,8 @@ from scipy.special import comb
 
 from . import _validate as v
 
-__all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinates", "cage_deform",
+__all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinates", "mean_value_coordinates_3d",
+           "check_cage", "cage_deform",
            "spring_forces", "spring_energy", "mass_spring_step"]
 
 
@@ -195,6 +196,101 @@ def mean_value_coordinates(cage, points, *, atol: float = 1e-12) -> np.ndarray:
         W[k, i], W[k, j] = 1 - s, s
     total = W.sum(axis=1, keepdims=True)
     v.nonzero_where(np.abs(total[:, 0]) > 0, "points: mean value coordinates are undefined here (Σ w = 0)")
+    return (W / total).reshape(X.shape[:-1] + (len(V),))
+
+
+def check_cage(V, F) -> tuple[np.ndarray, np.ndarray]:
+    """A closed, consistently oriented, edge-manifold triangle cage without self-intersections (``ValueError``
+    naming the defect otherwise): what 3-D mean value coordinates need.
+
+    Notes: §3.1 (cage-based deformation) with Definition 2.1.3 (manifoldness, boundary, self-intersection).
+    """
+    from .mesh import topology
+
+    V = v.vectors(V, "V", 3)
+    F = v.faces(F, "F", len(V))
+    if V.ndim != 2 or len(F) < 4:
+        raise ValueError(f"cage: expected a closed triangle mesh (at least 4 faces), got {len(F)} faces")
+    if topology.boundary_loops(F):
+        raise ValueError("cage: the mesh is open (it has boundary edges); mean value coordinates need a closed cage")
+    if len(topology.non_manifold_edges(F)):
+        raise ValueError("cage: an edge is shared by more than two faces")
+    directed = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    if len(np.unique(directed, axis=0)) != len(directed):
+        raise ValueError("cage: the faces are not consistently oriented (an edge is traversed twice the same way)")
+    if len(topology.self_intersections(V, F)):
+        raise ValueError("cage: the mesh intersects itself")
+    return V, F
+
+
+_MVC_CHUNK = 4096  # points per vectorised block: (chunk, faces, 3, 3) arrays stay near 100 MB for 1k faces
+
+
+def _mvc_3d_block(V, F, incidence, X, eps_length, eps):
+    """Ju, Schaefer and Warren's pseudocode (2005, Fig. 3), vectorised over points × faces."""
+    D = V[None, :, :] - X[:, None, :]  # p_j − x, (c, n, 3)
+    d = np.linalg.norm(D, axis=-1)
+    W = np.zeros(d.shape)
+    at_vertex = d <= eps_length
+    with np.errstate(divide="ignore", invalid="ignore"):
+        U = D / d[..., None]
+        u, dF = U[:, F], d[:, F]  # (c, f, 3, 3), (c, f, 3): corner i of every face
+        u_next, u_prev = np.roll(u, -1, axis=2), np.roll(u, 1, axis=2)
+        theta = 2 * np.arcsin(np.clip(np.linalg.norm(u_next - u_prev, axis=-1) / 2, 0.0, 1.0))  # θᵢ, opposite uᵢ
+        h = theta.sum(-1) / 2
+        on_face = np.pi - h < eps  # x lies on that face
+        sin_t = np.sin(theta)
+        sin_next, sin_prev = np.roll(sin_t, -1, axis=2), np.roll(sin_t, 1, axis=2)
+        c = 2 * np.sin(h)[..., None] * np.sin(h[..., None] - theta) / (sin_next * sin_prev) - 1
+        sign = np.sign(np.linalg.det(u))[..., None]
+        s = sign * np.sqrt(np.clip(1 - c**2, 0.0, None))
+        coplanar = np.any(np.abs(s) <= eps, axis=-1) | ~np.isfinite(c).all(axis=-1)  # x in the face's plane
+        c_next, c_prev = np.roll(c, -1, axis=2), np.roll(c, 1, axis=2)
+        t_next, t_prev = np.roll(theta, -1, axis=2), np.roll(theta, 1, axis=2)
+        w = (theta - c_next * t_prev - c_prev * t_next) / (dF * sin_next * np.roll(s, 1, axis=2))
+    w = np.where((coplanar | on_face)[..., None], 0.0, w)
+    W = (incidence @ w.reshape(len(X), -1).T).T  # Σ over the faces at each vertex
+    for k in np.flatnonzero(on_face.any(axis=1) & ~at_vertex.any(axis=1)):
+        f = np.flatnonzero(on_face[k])[0]  # on the cage: barycentric coordinates on that face
+        b = sin_t[k, f] * np.roll(dF[k, f], 1) * np.roll(dF[k, f], -1)
+        W[k] = 0.0
+        W[k, F[f]] = b / b.sum()
+    for k in np.flatnonzero(at_vertex.any(axis=1)):
+        W[k] = 0.0
+        W[k, np.flatnonzero(at_vertex[k])[0]] = 1.0
+    return W
+
+
+def mean_value_coordinates_3d(V, F, points, *, atol: float = 1e-12) -> np.ndarray:
+    """Mean value coordinates of 3-D points with respect to a closed triangle cage (V, F): wⱼ(x) ∝ ∫_{S²} φⱼ(y(ω))
+    / ‖y(ω) − x‖ dω, φⱼ the hat function of vertex j and y(ω) where the ray from x in direction ω meets the cage,
+    normalised to Σ wⱼ = 1; ``(m, n)`` for m points and n cage vertices.
+
+    Notes: §3.1 (cage-based deformation, x = Σ wᵢ(x) pᵢ), in 3-D. Per face, with uᵢ = (pᵢ − x)/dᵢ, θᵢ the angle
+    opposite uᵢ of the spherical triangle, h = Σθᵢ/2: cᵢ = 2 sin h sin(h − θᵢ)/(sin θᵢ₊₁ sin θᵢ₋₁) − 1,
+    sᵢ = sgn det(u₁, u₂, u₃) √(1 − cᵢ²), wᵢ += (θᵢ − cᵢ₊₁θᵢ₋₁ − cᵢ₋₁θᵢ₊₁)/(dᵢ sin θᵢ₊₁ sᵢ₋₁) — the robust form of
+    Ju et al.'s Fig. 3. On the cage the limits are used: a vertex's own coordinate is 1; on a face (π − h < atol)
+    the face's barycentric coordinates; a face whose plane holds x is skipped. Linear precision Σ wⱼ pⱼ = x holds
+    everywhere, inside and outside; wⱼ > 0 inside a convex cage. The cage must be closed and consistently
+    oriented (:func:`check_cage`); its orientation does not change the coordinates.
+
+    References: Ju, Schaefer & Warren 2005 (doi:10.1145/1073204.1073229); Floater, Kós & Reimers 2005.
+    """
+    V, F = check_cage(V, F)
+    X = v.vectors(points, "points", 3)
+    flat = X.reshape(-1, 3)
+    from scipy import sparse
+
+    n_faces = len(F)
+    incidence = sparse.csr_matrix((np.ones(3 * n_faces), (F.reshape(-1), np.arange(3 * n_faces))),
+                                  shape=(len(V), 3 * n_faces))  # vertex j ← corner (f, i)
+    scale = float(np.max(np.ptp(V, axis=0)))
+    chunk = max(1, _MVC_CHUNK * 1000 // max(n_faces, 1000))
+    W = np.concatenate([_mvc_3d_block(V, F, incidence, flat[i:i + chunk], atol * scale, np.sqrt(atol))
+                        for i in range(0, len(flat), chunk)]) if len(flat) else np.zeros((0, len(V)))
+    total = W.sum(axis=1, keepdims=True)
+    v.nonzero_where(np.isfinite(total[:, 0]) & (np.abs(total[:, 0]) > 0),
+                    "points: mean value coordinates are undefined here (Σ w = 0)")
     return (W / total).reshape(X.shape[:-1] + (len(V),))
 
 

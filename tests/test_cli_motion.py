@@ -145,7 +145,7 @@ def test_apply_moves_points_like_the_matrix(angle, t, tau):
     assert 2 * np.arccos(min(abs(blended[0]), 1.0)) == pytest.approx(tau * theta, abs=1e-6)
 
 
-@settings(max_examples=8, deadline=None)  # sympy's simplification costs ~1 s an example
+@settings(max_examples=5, deadline=None)  # sympy's simplification costs 1–2 s an example
 @given(st.lists(st.integers(-3, 3), min_size=3, max_size=3).filter(any), st.integers(1, 23),
        st.lists(st.integers(-3, 3), min_size=3, max_size=3))
 def test_exact_screws_agree_with_the_reference(axis, k, t):

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
@@ -149,3 +149,80 @@ def test_mean_value_coordinates_are_continuous_onto_the_cage():
         D.mean_value_coordinates(cage[:2], [0.5, 0.5])
     with pytest.raises(ValueError, match="one weight per cage vertex"):
         D.cage_deform(on_edge, cage[:3])
+
+
+def _convex_cage(rng, n=12):
+    """The convex hull of random points on an ellipsoid: a closed, consistently oriented triangle cage."""
+    from scipy.spatial import ConvexHull
+
+    P = rng.normal(size=(n, 3))
+    P = P / np.linalg.norm(P, axis=1, keepdims=True) * rng.uniform(0.5, 2.0, 3)
+    hull = ConvexHull(P)
+    F = hull.simplices.copy()
+    centre = P.mean(axis=0)
+    flip = np.einsum("ij,ij->i", np.cross(P[F[:, 1]] - P[F[:, 0]], P[F[:, 2]] - P[F[:, 0]]), P[F[:, 0]] - centre) < 0
+    F[flip] = F[flip][:, ::-1]  # outward
+    used = np.unique(F)
+    remap = np.full(n, -1)
+    remap[used] = np.arange(len(used))
+    return P[used], remap[F]
+
+
+@pytest.mark.notes("sec-3.1-cage-deformation-3d")
+def test_3d_coordinates_closed_forms():
+    from fgraphics.mesh import generate
+    from fgraphics.registry.deformation import octahedron
+
+    V, F = octahedron()
+    assert_allclose(D.mean_value_coordinates_3d(V, F, np.zeros(3)), np.full(6, 1 / 6), atol=1e-15)  # symmetry
+    V, F = generate.cube(1.0)
+    # at a vertex: its own coordinate; on a face: that face's barycentric coordinates; on an edge: linear
+    W = D.mean_value_coordinates_3d(V, F, [V[3], [0.2, 0.3, 1.0], [1.0, 1.0, 0.3]])
+    assert_allclose(W[0], np.eye(8)[3], atol=1e-15)
+    assert_allclose(W[1] @ V, [0.2, 0.3, 1.0], atol=1e-14)
+    assert np.count_nonzero(W[1]) == 3
+    assert_allclose(W[2][[6, 7]], [0.35, 0.65], atol=1e-14)
+    assert np.abs(np.delete(W[2], [6, 7])).max() < 1e-15  # sin θ at θ = π: rounding
+    # continuity onto the cage: a hair inside and outside the top face
+    for dz in (-1e-7, 1e-7):
+        assert_allclose(D.mean_value_coordinates_3d(V, F, [0.2, 0.3, 1.0 + dz]), W[1], atol=1e-5)
+    # reversing every face's orientation leaves the coordinates alone
+    x = np.array([[0.1, -0.3, 0.4], [2.0, 0.5, -1.0]])
+    assert_allclose(D.mean_value_coordinates_3d(V, F[:, ::-1], x), D.mean_value_coordinates_3d(V, F, x),
+                    atol=1e-14)
+
+
+@pytest.mark.notes("sec-3.1-cage-deformation-3d")
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 10_000))
+def test_3d_coordinates_properties(seed):
+    rng = np.random.default_rng(seed)
+    V, F = _convex_cage(rng)
+    inside = rng.dirichlet(np.ones(len(V)), 8) @ V
+    outside = V.mean(axis=0) + 3 * np.ptp(V, axis=0).max() * rng.normal(size=(4, 3))
+    X = np.concatenate([inside, outside])
+    W = D.mean_value_coordinates_3d(V, F, X)
+    assert_allclose(W.sum(axis=1), 1, atol=1e-12)  # partition of unity
+    assert_allclose(W @ V, X, atol=1e-9 * np.ptp(V))  # linear precision, inside and outside
+    assert np.all(W[:8] > 0)  # positive inside a convex cage (Floater, Kós and Reimers 2005)
+    assert_allclose(D.mean_value_coordinates_3d(V, F, V), np.eye(len(V)), atol=1e-12)  # interpolates vertices
+    A, b = rng.normal(size=(3, 3)), rng.normal(size=3)
+    assert_allclose(D.cage_deform(W, V @ A.T + b), X @ A.T + b, atol=1e-8 * (1 + np.abs(X @ A.T + b).max()))
+
+
+@pytest.mark.notes("sec-3.1-cage-deformation-3d")
+def test_3d_cages_must_be_closed_oriented_and_embedded():
+    from fgraphics.mesh import generate
+
+    V, F = generate.cube(1.0)
+    with pytest.raises(ValueError, match="open"):
+        D.mean_value_coordinates_3d(V, F[1:], np.zeros(3))
+    bad = F.copy()
+    bad[0] = bad[0, ::-1]
+    with pytest.raises(ValueError, match="consistently oriented"):
+        D.mean_value_coordinates_3d(V, bad, np.zeros(3))
+    V2 = np.concatenate([V, V * 0.5 + [0.5, 0, 0]])  # two cubes that cut through each other
+    with pytest.raises(ValueError, match="intersects itself"):
+        D.mean_value_coordinates_3d(V2, np.concatenate([F, F + 8]), np.zeros(3))
+    with pytest.raises(ValueError, match="points"):
+        D.mean_value_coordinates_3d(V, F, [[0.0, np.nan, 0.0]])

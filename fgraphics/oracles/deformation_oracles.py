@@ -77,6 +77,42 @@ def mass_spring_ivp(case):
     return y[: 3 * n, -1].reshape(n, 3)
 
 
+def _duffy_rule(order: int):
+    """Gauss–Legendre nodes on [0, 1]² mapped to the triangle by Duffy's map y = p₁ + a(p₂ − p₁) + ab(p₃ − p₂):
+    (a, b, weight with the Jacobian a, the three corners' hat functions)."""
+    g, gw = np.polynomial.legendre.leggauss(order)
+    g, gw = (g + 1) / 2, gw / 2
+    a, b = (m.reshape(-1) for m in np.meshgrid(g, g, indexing="ij"))
+    return a, b, np.outer(gw, gw).reshape(-1) * a, np.stack([1 - a, a * (1 - b), a * b], -1)
+
+
+def mvc_3d_quadrature(case, near_order: int = 160, far_order: int = 48):
+    """3-D mean value coordinates from their defining integral by an independent route: the area form
+    wⱼ ∝ Σ_T ∫_T φⱼ(y) n̂_T·(y − x) / ‖y − x‖⁴ dA (dω = n̂·(y − x) dA / ‖y − x‖³, signed, so that a non-convex
+    cage's overlapping projections cancel), each face by a Duffy map of [0, 1]² and a Gauss–Legendre rule —
+    spectral convergence away from the cage, not Ju et al.'s spherical closed form. Faces closer to x than their
+    own diameter get ``near_order``² nodes (the kernel peaks there), the others ``far_order``²."""
+    V = np.asarray(case.inputs["V"], dtype=np.float64)
+    F = np.asarray(case.inputs["F"], dtype=np.int64)
+    X = np.atleast_2d(np.asarray(case.inputs["points"], dtype=np.float64))
+    p1, p2, p3 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    normal = np.cross(p2 - p1, p3 - p1)  # 2·area · n̂
+    centroid = (p1 + p2 + p3) / 3
+    diameter = np.max(np.linalg.norm(np.stack([p2 - p1, p3 - p2, p1 - p3]), axis=-1), axis=0)
+    rules = {order: _duffy_rule(order) for order in (near_order, far_order)}
+    out = []
+    for x in X:
+        W = np.zeros(len(V))
+        near = np.linalg.norm(centroid - x, axis=-1) < 1.5 * diameter
+        for faces, (a, b, weight, phi) in ((near, rules[near_order]), (~near, rules[far_order])):
+            q1, q2, q3 = p1[faces], p2[faces], p3[faces]
+            R = q1[:, None] + a[None, :, None] * (q2 - q1)[:, None] + (a * b)[None, :, None] * (q3 - q2)[:, None] - x
+            kernel = np.einsum("fk,fqk->fq", normal[faces], R) / np.sum(R * R, -1) ** 2 * weight
+            np.add.at(W, F[faces], kernel @ phi)
+        out.append(W / W.sum())
+    return np.array(out).reshape(np.shape(case.inputs["points"])[:-1] + (len(V),))
+
+
 def mvc_quadrature(case, samples: int = 200_000):
     """Mean value coordinates from their defining integral (convex cages): wᵢ ∝ ∫ φᵢ(θ) / r(θ) dθ over the circle
     of directions, r(θ) the distance to the cage along θ and φᵢ the hat function of vertex i at the hit point;

@@ -124,6 +124,51 @@ def _mvc_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
+def octahedron() -> tuple[np.ndarray, np.ndarray]:
+    """The regular octahedron ±x̂, ±ŷ, ±ẑ with outward faces: at its centre every 3-D mean value coordinate is 1/6
+    by symmetry."""
+    V = np.array([[1.0, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]])
+    F = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]])
+    return V, F
+
+
+def _mvc_3d_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Closed cages — the octahedron (centre: 1/6 each), a cube, a coarse sphere, a torus (non-convex) — with
+    points inside and outside (0.15 or more from the cage, where the quadrature oracle converges); points at a
+    vertex, on a face and on an edge (the reference's limits; no oracle); an open cage (undefined)."""
+    from ..mesh import generate
+
+    rng = np.random.default_rng(seed)
+    octa = octahedron()
+    cube = generate.cube(1.0)
+    sphere = generate.uv_sphere(1.0, 6, 10)
+    torus = generate.torus(2.0, 0.8, 10, 6)
+    out = [Case("octahedron, its centre", {"V": octa[0], "F": octa[1], "points": np.zeros(3)}),
+           Case("cube, a vertex, a face point and an edge point",
+                {"V": cube[0], "F": cube[1], "points": np.array([cube[0][3], [0.2, 0.3, 1.0], [1.0, 1.0, 0.3]])}),
+           Case("torus: in the tube, in the hole, outside",
+                {"V": torus[0], "F": torus[1], "points": np.array([[2.0, 0, 0], [0, 2.1, 0.1], [0, 0, 0],
+                                                                   [3.5, 1, 0.5]])})]
+    for i in range(max(1, n // 5)):
+        X = rng.uniform(-1.6, 1.6, (40, 3))
+        X = X[np.abs(np.abs(X).max(axis=1) - 1) > 0.15][:6]  # at least 0.15 from the surface (the quadrature's need)
+        out.append(Case(f"cube, random points inside and outside #{i}", {"V": cube[0], "F": cube[1], "points": X}))
+        out.append(Case(f"coarse sphere, random points inside #{i}",
+                        {"V": sphere[0], "F": sphere[1], "points": rng.uniform(-0.55, 0.55, (6, 3))}))
+    out.append(Case("an open cage (one face removed)", {"V": cube[0], "F": cube[1][1:], "points": np.zeros(3)},
+                    undefined=True))
+    return out
+
+
+def _mvc_3d(V, F, points):
+    return deformation.mean_value_coordinates_3d(V, F, points)
+
+
+def _off_cage(case: Case) -> bool:
+    """The quadrature's domain: points off the cage (its kernel is singular on it)."""
+    return not case.undefined and "vertex" not in case.name
+
+
 def _scipy(function, value=1e-12, reason="float64 rounding; scipy's own construction"):
     return Oracle("scipy", function, Tolerance(value, reason), requires=("scipy.interpolate",))
 
@@ -167,6 +212,17 @@ DERIVATIONS = (
                                Tolerance(1e-6, "the defining integral over 2·10⁵ directions by the midpoint rule: "
                                                "O(N⁻²) away from the cage, measured 4e-10"),
                                domain=lambda c: not c.undefined and "edge" not in c.name),)),
+    Derivation("sec-3.1-cage-deformation-3d", "§3.1",
+               "Cage-based deformation with 3-D mean value coordinates (closed triangle cages)", "implemented",
+               reference=_mvc_3d,
+               functions=("fgraphics.deformation.mean_value_coordinates_3d", "fgraphics.deformation.check_cage",
+                          "fgraphics.deformation.cage_deform"),
+               cases=_mvc_3d_cases, tolerance=Tolerance(1e-12, "arcsines and sines of the same angles: rounding"),
+               oracles=(Oracle("quadrature", ko.mvc_3d_quadrature,
+                               Tolerance(1e-9, "the area form by 160² (faces nearer than 1.5 diameters) or 48² "
+                                               "Gauss–Legendre nodes per face: spectral away from the cage "
+                                               "(measured ≤ 1e-12; 128² leaves 1e-10 at 0.085 from a face)"),
+                               domain=_off_cage),)),
     Derivation("sec-3.1-mass-spring", "§3.1", "Elastic deformation: a mass–spring system (Hooke's law, damping)",
                "implemented", reference=_simulate,
                functions=("fgraphics.deformation.mass_spring_step", "fgraphics.deformation.spring_forces",
