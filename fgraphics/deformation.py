@@ -17,7 +17,7 @@ from . import _validate as v
 
 __all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinates", "mean_value_coordinates_3d",
            "check_cage", "cage_deform",
-           "spring_forces", "spring_energy", "mass_spring_step"]
+           "spring_forces", "spring_jacobians", "spring_energy", "mass_spring_step"]
 
 
 def _box(origin, S, T, U):
@@ -124,14 +124,62 @@ def spring_energy(x, velocity, masses, springs, stiffness, rest) -> float:
     return float(0.5 * np.sum(m * np.sum(vel * vel, axis=1)) + 0.5 * np.sum(k * stretch**2))
 
 
+def spring_jacobians(x, velocity, springs, stiffness, rest, damping=0.0):
+    """∂F/∂x and ∂F/∂v of :func:`spring_forces`, as sparse ``(3n, 3n)`` matrices (x flattened particle-major).
+
+    Notes: §3.1 (Hooke's law) — what an implicit step needs. Per spring, with d = x_i − x_j, L = ‖d‖, û = d/L,
+    P = I − ûûᵀ and Δv = v_i − v_j: ∂f_i/∂x_i = −k[ûûᵀ + (1 − L₀/L) P] − (c/L)[û Δvᵀ P + (Δv·û) P] and
+    ∂f_i/∂v_i = −c ûûᵀ; the (i, j) blocks are their negatives and f_j = −f_i (so every block column sums to 0:
+    internal forces conserve momentum).
+    """
+    from scipy import sparse
+
+    x = v.vectors(x, "x", 3)
+    vel = v.vectors(velocity, "velocity", 3)
+    S, k, L0 = _springs(x, springs, stiffness, rest)
+    c = v.finite_scalar(damping, "damping")
+    d = x[S[:, 0]] - x[S[:, 1]]
+    L = np.linalg.norm(d, axis=1)
+    v.nonzero_where(L > 0, "x: a spring's two ends coincide (no direction): spring")
+    u = d / L[:, None]
+    uu = u[:, :, None] * u[:, None, :]
+    P = np.eye(3) - uu
+    dv = vel[S[:, 0]] - vel[S[:, 1]]
+    Kx = (-k[:, None, None] * (uu + (1 - L0 / L)[:, None, None] * P)
+          - (c / L)[:, None, None] * (u[:, :, None] * np.einsum("sk,skl->sl", dv, P)[:, None, :]
+                                      + np.sum(dv * u, axis=1)[:, None, None] * P))
+    Kv = -c * uu
+
+    def assemble(block):
+        rows, cols, values = [], [], []
+        for a, b, sign in ((0, 0, 1), (1, 1, 1), (0, 1, -1), (1, 0, -1)):  # f_i = f(d), f_j = −f_i; d = x_i − x_j
+            r = 3 * S[:, a][:, None, None] + np.arange(3)[None, :, None]
+            q = 3 * S[:, b][:, None, None] + np.arange(3)[None, None, :]
+            rows.append(np.broadcast_to(r, block.shape).reshape(-1))
+            cols.append(np.broadcast_to(q, block.shape).reshape(-1))
+            values.append((sign * block).reshape(-1))
+        n = 3 * len(x)
+        return sparse.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))),
+                                 shape=(n, n))
+
+    return assemble(Kx), assemble(Kv)
+
+
 def mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt, *, damping=0.0,
-                     method: str = "symplectic") -> tuple[np.ndarray, np.ndarray]:
+                     method: str = "symplectic", tol: float = 1e-12, max_iterations: int = 50
+                     ) -> tuple[np.ndarray, np.ndarray]:
     """One time step of m ẍ = F(x, ẋ): ``"symplectic"`` Euler (v ← v + h F(x, v)/m, then x ← x + h v; bounded
-    energy error) or ``"explicit"`` Euler (x and v from the old state; energy drifts upward).
+    energy error), ``"explicit"`` Euler (x and v from the old state; energy drifts upward) or ``"implicit"``
+    (backward) Euler: v₁ = v₀ + h F(x₁, v₁)/m, x₁ = x₀ + h v₁, solved by Newton's method on v₁ with the exact
+    Jacobian M − h ∂F/∂v − h² ∂F/∂x (:func:`spring_jacobians`) until ‖M(v₁ − v₀) − h F‖ ≤ tol · (1 + ‖M v₀‖) —
+    stable at any h, dissipating energy (Baraff and Witkin 1998 take one Newton step of it).
 
     Notes: §3.0 (physics-based animation: "motion determined by mass and force") and §3.1 (Hooke's law).
-    ``ValueError`` for non-positive masses or time step, and above the stability limit h > 2/ω_max,
-    ω_max = √(max 4k/m), where both explicit steps blow up.
+    ``ValueError`` for non-positive masses or time step, and, for the two explicit methods, above the stability
+    limit h > 2/ω_max, ω_max = √(max 4k/m), where both blow up; the implicit step raises if Newton does not
+    converge within ``max_iterations``.
+
+    References: Baraff & Witkin 1998 (doi:10.1145/280814.280821).
     """
     x = v.vectors(x, "x", 3)
     vel = v.vectors(velocity, "velocity", 3)
@@ -140,9 +188,11 @@ def mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt, *, dampi
         raise ValueError(f"masses: expected shape ({len(x)},), got shape {m.shape}")
     v.nonzero_where(m > 0, "masses: expected positive masses")
     h = v.positive_scalar(dt, "dt")
-    if method not in ("symplectic", "explicit"):
-        raise ValueError(f"method: expected 'symplectic' or 'explicit', got {method!r}")
+    if method not in ("symplectic", "explicit", "implicit"):
+        raise ValueError(f"method: expected 'symplectic', 'explicit' or 'implicit', got {method!r}")
     S, k, _ = _springs(x, springs, stiffness, rest)
+    if method == "implicit":
+        return _backward_euler(x, vel, m, springs, stiffness, rest, h, damping, tol, max_iterations)
     omega = np.sqrt(np.max(4 * k / np.minimum(m[S[:, 0]], m[S[:, 1]])))
     if h > 2 / omega:
         raise ValueError(f"dt: {h} is beyond the stability limit 2/ω_max = {2 / omega:.3g} of explicit integration")
@@ -151,6 +201,24 @@ def mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt, *, dampi
         return x + h * vel, vel + h * a
     vel = vel + h * a
     return x + h * vel, vel
+
+
+def _backward_euler(x, v0, m, springs, stiffness, rest, h, damping, tol, max_iterations):
+    from scipy import sparse
+    from scipy.sparse.linalg import spsolve
+
+    M = sparse.diags(np.repeat(m, 3))
+    momentum = M @ v0.reshape(-1)
+    v1 = v0.copy()
+    for _ in range(max_iterations):
+        x1 = x + h * v1
+        residual = M @ (v1 - v0).reshape(-1) - h * spring_forces(x1, v1, springs, stiffness, rest, damping).reshape(-1)
+        if np.linalg.norm(residual) <= tol * (1 + np.linalg.norm(momentum)):
+            return x1, v1
+        Kx, Kv = spring_jacobians(x1, v1, springs, stiffness, rest, damping)
+        v1 = v1 - spsolve((M - h * Kv - h * h * Kx).tocsc(), residual).reshape(v1.shape)
+    raise ValueError(f"implicit step: Newton's method did not converge in {max_iterations} iterations "
+                     f"(residual {np.linalg.norm(residual):.3g}); take a smaller dt")
 
 
 def mean_value_coordinates(cage, points, *, atol: float = 1e-12) -> np.ndarray:
@@ -223,36 +291,35 @@ def check_cage(V, F) -> tuple[np.ndarray, np.ndarray]:
     return V, F
 
 
-_MVC_CHUNK = 4096  # points per vectorised block: (chunk, faces, 3, 3) arrays stay near 100 MB for 1k faces
+_MVC_PAIRS = 50_000  # (point, face) pairs per vectorised block: its (pairs, 3, 3) arrays stay in cache-sized blocks
 
 
 def _mvc_3d_block(V, F, incidence, X, eps_length, eps):
-    """Ju, Schaefer and Warren's pseudocode (2005, Fig. 3), vectorised over points × faces."""
+    """Ju, Schaefer and Warren's pseudocode (2005, Fig. 3), vectorised over points × faces (corner i of a face
+    on the last-but-one axis; i ± 1 by the cyclic index arrays NEXT and PREV)."""
+    nxt, prv = [1, 2, 0], [2, 0, 1]
     D = V[None, :, :] - X[:, None, :]  # p_j − x, (c, n, 3)
-    d = np.linalg.norm(D, axis=-1)
-    W = np.zeros(d.shape)
+    d = np.sqrt(np.einsum("cnk,cnk->cn", D, D))
     at_vertex = d <= eps_length
     with np.errstate(divide="ignore", invalid="ignore"):
         U = D / d[..., None]
-        u, dF = U[:, F], d[:, F]  # (c, f, 3, 3), (c, f, 3): corner i of every face
-        u_next, u_prev = np.roll(u, -1, axis=2), np.roll(u, 1, axis=2)
-        theta = 2 * np.arcsin(np.clip(np.linalg.norm(u_next - u_prev, axis=-1) / 2, 0.0, 1.0))  # θᵢ, opposite uᵢ
+        u, dF = U[:, F], d[:, F]  # (c, f, 3, 3), (c, f, 3)
+        chord = u[:, :, nxt] - u[:, :, prv]
+        theta = 2 * np.arcsin(np.minimum(np.sqrt(np.einsum("cfik,cfik->cfi", chord, chord)) / 2, 1.0))  # θᵢ
         h = theta.sum(-1) / 2
         on_face = np.pi - h < eps  # x lies on that face
         sin_t = np.sin(theta)
-        sin_next, sin_prev = np.roll(sin_t, -1, axis=2), np.roll(sin_t, 1, axis=2)
-        c = 2 * np.sin(h)[..., None] * np.sin(h[..., None] - theta) / (sin_next * sin_prev) - 1
-        sign = np.sign(np.linalg.det(u))[..., None]
-        s = sign * np.sqrt(np.clip(1 - c**2, 0.0, None))
+        c = 2 * np.sin(h)[..., None] * np.sin(h[..., None] - theta) / (sin_t[..., nxt] * sin_t[..., prv]) - 1
+        triple = np.einsum("cfk,cfk->cf", u[:, :, 0], np.cross(u[:, :, 1], u[:, :, 2]))  # det(u₁, u₂, u₃)
+        s = np.sign(triple)[..., None] * np.sqrt(np.maximum(1 - c**2, 0.0))
         coplanar = np.any(np.abs(s) <= eps, axis=-1) | ~np.isfinite(c).all(axis=-1)  # x in the face's plane
-        c_next, c_prev = np.roll(c, -1, axis=2), np.roll(c, 1, axis=2)
-        t_next, t_prev = np.roll(theta, -1, axis=2), np.roll(theta, 1, axis=2)
-        w = (theta - c_next * t_prev - c_prev * t_next) / (dF * sin_next * np.roll(s, 1, axis=2))
-    w = np.where((coplanar | on_face)[..., None], 0.0, w)
+        w = (theta - c[..., nxt] * theta[..., prv] - c[..., prv] * theta[..., nxt]) / (
+            dF * sin_t[..., nxt] * s[..., prv])
+    w[coplanar | on_face] = 0.0
     W = (incidence @ w.reshape(len(X), -1).T).T  # Σ over the faces at each vertex
     for k in np.flatnonzero(on_face.any(axis=1) & ~at_vertex.any(axis=1)):
         f = np.flatnonzero(on_face[k])[0]  # on the cage: barycentric coordinates on that face
-        b = sin_t[k, f] * np.roll(dF[k, f], 1) * np.roll(dF[k, f], -1)
+        b = sin_t[k, f] * dF[k, f][prv] * dF[k, f][nxt]
         W[k] = 0.0
         W[k, F[f]] = b / b.sum()
     for k in np.flatnonzero(at_vertex.any(axis=1)):
@@ -284,14 +351,25 @@ def mean_value_coordinates_3d(V, F, points, *, atol: float = 1e-12) -> np.ndarra
     n_faces = len(F)
     incidence = sparse.csr_matrix((np.ones(3 * n_faces), (F.reshape(-1), np.arange(3 * n_faces))),
                                   shape=(len(V), 3 * n_faces))  # vertex j ← corner (f, i)
-    scale = float(np.max(np.ptp(V, axis=0)))
-    chunk = max(1, _MVC_CHUNK * 1000 // max(n_faces, 1000))
-    W = np.concatenate([_mvc_3d_block(V, F, incidence, flat[i:i + chunk], atol * scale, np.sqrt(atol))
+    eps_length, eps = mvc_tolerances(V, atol)
+    chunk = max(1, _MVC_PAIRS // n_faces)
+    W = np.concatenate([_mvc_3d_block(V, F, incidence, flat[i:i + chunk], eps_length, eps)
                         for i in range(0, len(flat), chunk)]) if len(flat) else np.zeros((0, len(V)))
+    return normalized_coordinates(W, X.shape[:-1])
+
+
+def mvc_tolerances(V: np.ndarray, atol: float) -> tuple[float, float]:
+    """(distance below which x is at a vertex, angular ε of the on-face and in-plane tests) for a cage and
+    ``atol``: atol × the cage's size, and √atol (the tests compare 1 − c² and π − h, which lose half the digits)."""
+    return atol * float(np.max(np.ptp(V, axis=0))), float(np.sqrt(atol))
+
+
+def normalized_coordinates(W: np.ndarray, lead: tuple) -> np.ndarray:
+    """w / Σ w per point, ``lead + (n,)``; ``ValueError`` where the sum is 0 or not finite."""
     total = W.sum(axis=1, keepdims=True)
     v.nonzero_where(np.isfinite(total[:, 0]) & (np.abs(total[:, 0]) > 0),
                     "points: mean value coordinates are undefined here (Σ w = 0)")
-    return (W / total).reshape(X.shape[:-1] + (len(V),))
+    return (W / total).reshape(tuple(lead) + (W.shape[1],))
 
 
 def cage_deform(weights, cage_points) -> np.ndarray:

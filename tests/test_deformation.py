@@ -103,6 +103,68 @@ def test_momentum_is_conserved_without_external_forces(seed):
 
 
 @pytest.mark.notes("sec-3.1-mass-spring")
+@settings(max_examples=20, deadline=None)
+@given(st.integers(0, 10_000))
+def test_spring_jacobians_are_the_derivatives_of_the_forces(seed):
+    rng = np.random.default_rng(seed)
+    x, vel = rng.normal(size=(5, 3)), rng.normal(size=(5, 3))
+    springs = np.array([[0, 1], [1, 2], [2, 3], [3, 4], [4, 0], [0, 2]])
+    k, L0, c = rng.uniform(1, 3, 6), rng.uniform(0.5, 1.5, 6), rng.uniform(0, 1)
+    Kx, Kv = D.spring_jacobians(x, vel, springs, k, L0, c)
+    eps = 1e-6  # central differences: error O(eps²) ≈ 1e-12 times the third derivative, plus 1e-10 rounding
+    for K, f, y in ((Kx, lambda y: D.spring_forces(y.reshape(5, 3), vel, springs, k, L0, c), x),
+                    (Kv, lambda y: D.spring_forces(x, y.reshape(5, 3), springs, k, L0, c), vel)):
+        J = np.stack([(f(y.reshape(-1) + eps * e) - f(y.reshape(-1) - eps * e)).reshape(-1) / (2 * eps)
+                      for e in np.eye(15)], axis=1)
+        assert_allclose(K.toarray(), J, atol=1e-7)
+        assert_allclose(np.asarray(K.sum(axis=0)).reshape(5, 3).sum(axis=0), 0, atol=1e-12)  # momentum
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+def test_implicit_euler_solves_its_equations_and_is_stable():
+    from scipy.optimize import root
+
+    rng = np.random.default_rng(2)
+    x, vel, m = rng.normal(size=(4, 3)), rng.normal(size=(4, 3)), rng.uniform(0.5, 2, 4)
+    springs, k, L0, c, h = np.array([[0, 1], [1, 2], [2, 3], [3, 0], [0, 2]]), 3.0, 1.0, 0.2, 0.05
+    x1, v1 = D.mass_spring_step(x, vel, m, springs, k, L0, h, damping=c, method="implicit")
+    # the definition: M(v₁ − v₀) = h F(x₀ + h v₁, v₁), x₁ = x₀ + h v₁; and scipy's root finder agrees
+    residual = m[:, None] * (v1 - vel) - h * D.spring_forces(x1, v1, springs, k, L0, c)
+    assert np.abs(residual).max() < 1e-12 and np.allclose(x1, x + h * v1, atol=1e-15)
+    g = lambda w: (m[:, None] * (w.reshape(4, 3) - vel)  # noqa: E731
+                   - h * D.spring_forces(x + h * w.reshape(4, 3), w.reshape(4, 3), springs, k, L0, c)).reshape(-1)
+    assert_allclose(root(g, vel.reshape(-1), tol=1e-14).x.reshape(4, 3), v1, atol=1e-10)
+    # a time step 10× the explicit stability limit: symplectic Euler refuses, implicit Euler runs and (undamped)
+    # dissipates energy monotonically instead of blowing up
+    two = {"masses": np.ones(2), "springs": np.array([[0, 1]]), "stiffness": 100.0, "rest": 1.0}
+    xs, vs = np.array([[0.0, 0, 0], [1.3, 0, 0]]), np.zeros((2, 3))
+    h = 10 * 2 / np.sqrt(4 * 100.0)
+    with pytest.raises(ValueError, match="stability"):
+        D.mass_spring_step(xs, vs, dt=h, **two)
+    energies = [D.spring_energy(xs, vs, **two)]
+    for _ in range(30):
+        xs, vs = D.mass_spring_step(xs, vs, dt=h, method="implicit", **two)
+        energies.append(D.spring_energy(xs, vs, **two))
+    assert np.all(np.diff(energies) <= 1e-12) and energies[-1] < 0.1 * energies[0]
+    with pytest.raises(ValueError, match="Newton"):
+        D.mass_spring_step(xs + [[0, 0, 0], [0.5, 0, 0]], vs, dt=h, method="implicit", max_iterations=1, **two)
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+def test_implicit_euler_is_first_order():
+    # the oscillator of test_a_single_spring_is_a_harmonic_oscillator: separation 1 + 0.2 cos(√2 t); halving h
+    # halves the error at T = 1 (first order)
+    errors = []
+    for h in (1e-2, 5e-3, 2.5e-3):
+        x, vel = np.array([[0.0, 0, 0], [1.2, 0, 0]]), np.zeros((2, 3))
+        for _ in range(round(1 / h)):
+            x, vel = D.mass_spring_step(x, vel, dt=h, method="implicit", **TWO)
+        errors.append(abs(x[1, 0] - x[0, 0] - (1 + 0.2 * np.cos(np.sqrt(2)))))
+    ratios = np.array(errors[:-1]) / np.array(errors[1:])
+    assert np.all((ratios > 1.8) & (ratios < 2.2)), ratios
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
 def test_bad_springs():
     x, vel = np.array([[0.0, 0, 0], [1.0, 0, 0]]), np.zeros((2, 3))
     with pytest.raises(ValueError, match="positive masses"):
@@ -226,3 +288,19 @@ def test_3d_cages_must_be_closed_oriented_and_embedded():
         D.mean_value_coordinates_3d(V2, np.concatenate([F, F + 8]), np.zeros(3))
     with pytest.raises(ValueError, match="points"):
         D.mean_value_coordinates_3d(V, F, [[0.0, np.nan, 0.0]])
+
+
+@pytest.mark.notes("sec-3.1-cage-deformation-3d")
+def test_3d_fast_path_agrees_on_and_off_the_cage(fast_backend):
+    from fgraphics.fast import deformation as fast
+    from fgraphics.mesh import generate
+
+    V, F = generate.uv_sphere(1.0, 9, 16)
+    rng = np.random.default_rng(4)
+    X = np.concatenate([rng.uniform(-0.7, 0.7, (200, 3)),  # inside
+                        [V[5], V[F[3]].mean(axis=0), V[F[7, :2]].mean(axis=0)]])  # a vertex, a face, an edge
+    W = fast.mean_value_coordinates_3d(V, F, X)
+    assert_allclose(W, D.mean_value_coordinates_3d(V, F, X), atol=1e-12)  # float64, another summation order
+    assert_allclose(W @ V, X, atol=1e-12)
+    with pytest.raises(ValueError, match="open"):
+        fast.mean_value_coordinates_3d(V, F[1:], X)

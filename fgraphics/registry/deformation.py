@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import deformation, kinematics, splines
+from ..fast import deformation as fast_deformation
 from ..oracles import deformation_oracles as ko
 from ..oracles import scipy_splines
 from .core import Case, Derivation, Oracle, Tolerance, planned
@@ -84,7 +85,8 @@ def _ffd_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 
 def _spring_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    """A stretched triangle of springs and a damped chain, 1000 steps of h = 1e-4; a zero mass (undefined)."""
+    """A stretched triangle of springs, undamped and damped: 1000 symplectic steps of h = 1e-4, and 300 implicit
+    (backward Euler) ones; a zero mass (undefined)."""
     rng = np.random.default_rng(seed)
     out = []
     for i in range(max(2, n // 5)):
@@ -93,16 +95,22 @@ def _spring_cases(n: int = 20, seed: int = 0) -> list[Case]:
             "x": x, "velocity": rng.normal(scale=0.2, size=(3, 3)), "masses": rng.uniform(0.5, 2, 3),
             "springs": np.array([[0, 1], [1, 2], [2, 0]]), "stiffness": rng.uniform(1, 5, 3), "rest": np.ones(3),
             "dt": 1e-4, "steps": 1000, "damping": 0.1 * (i % 2)}))
+    for i in range(2):
+        x = np.array([[0.0, 0, 0], [1.0, 0, 0], [0.5, 0.8, 0]]) + rng.normal(scale=0.1, size=(3, 3))
+        out.append(Case(f"a stretched triangle, implicit Euler #{i}", {
+            "x": x, "velocity": rng.normal(scale=0.2, size=(3, 3)), "masses": rng.uniform(0.5, 2, 3),
+            "springs": np.array([[0, 1], [1, 2], [2, 0]]), "stiffness": rng.uniform(1, 5, 3), "rest": np.ones(3),
+            "dt": 1e-4, "steps": 300, "damping": 0.1 * i, "method": "implicit"}))
     massless = {"x": np.eye(3), "velocity": np.zeros((3, 3)), "masses": np.array([1.0, 0, 1]),
                 "springs": np.array([[0, 1]]), "stiffness": 1.0, "rest": 1.0, "dt": 1e-3, "steps": 2}
     out.append(Case("a massless particle", massless, undefined=True))
     return out
 
 
-def _simulate(x, velocity, masses, springs, stiffness, rest, dt, steps, damping=0.0):
+def _simulate(x, velocity, masses, springs, stiffness, rest, dt, steps, damping=0.0, method="symplectic"):
     for _ in range(steps):
         x, velocity = deformation.mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt,
-                                                   damping=damping)
+                                                   damping=damping, method=method)
     return x
 
 
@@ -218,6 +226,10 @@ DERIVATIONS = (
                functions=("fgraphics.deformation.mean_value_coordinates_3d", "fgraphics.deformation.check_cage",
                           "fgraphics.deformation.cage_deform"),
                cases=_mvc_3d_cases, tolerance=Tolerance(1e-12, "arcsines and sines of the same angles: rounding"),
+               fast=fast_deformation.mean_value_coordinates_3d,
+               fast_tolerance=Tolerance(1e-10, "the same float64 closed forms summed in another order; the form "
+                                               "divides by sᵢ, small near a face's plane (measured ≤ 2e-10 for "
+                                               "points outside a 1k-face sphere, 1e-14 inside)"),
                oracles=(Oracle("quadrature", ko.mvc_3d_quadrature,
                                Tolerance(1e-9, "the area form by 160² (faces nearer than 1.5 diameters) or 48² "
                                                "Gauss–Legendre nodes per face: spectral away from the cage "
@@ -226,11 +238,12 @@ DERIVATIONS = (
     Derivation("sec-3.1-mass-spring", "§3.1", "Elastic deformation: a mass–spring system (Hooke's law, damping)",
                "implemented", reference=_simulate,
                functions=("fgraphics.deformation.mass_spring_step", "fgraphics.deformation.spring_forces",
-                          "fgraphics.deformation.spring_energy"),
+                          "fgraphics.deformation.spring_energy", "fgraphics.deformation.spring_jacobians"),
                cases=_spring_cases, tolerance=Tolerance(1e-12, "the same steps: rounding"),
                oracles=(Oracle("scipy", ko.mass_spring_ivp,
-                               Tolerance(1e-4, "symplectic Euler is first order: h = 1e-4 over T = 0.1 leaves a "
-                                               "global error O(hT) ≈ 1e-5 (measured 8e-6)"), ("scipy",),
+                               Tolerance(1e-4, "symplectic and backward Euler are first order: h = 1e-4 over "
+                                               "T ≤ 0.1 leaves a global error O(hT) ≤ 1e-5 (measured 8e-6)"),
+                               ("scipy",),
                                domain=lambda c: not c.undefined),)),
     Derivation("def-3.2.2", "Definition 3.2.2", "Rigging: the joint hierarchy's world and skinning transforms",
                "implemented", reference=kinematics.world_transforms,
