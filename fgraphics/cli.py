@@ -201,6 +201,24 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--mitsuba-spp", type=int, help="Mitsuba's samples per pixel (default 4 × spp)")
     r.add_argument("--json", action="store_true", help="print the summary as JSON")
 
+    from .animate_command import SCENES
+
+    an = sub.add_parser("animate", help="the animation loop (Def 3.0.1): a keyframed demo rendered to a GIF",
+                        epilog="examples:\n  fgraphics animate twist --out twist.gif\n"
+                               "  fgraphics animate twist --skinning lbs --out candy-wrapper.gif   the LBS collapse\n"
+                               "  fgraphics animate cage --frames 36 --resolution 128 --frames-dir frames/",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    an.add_argument("scene", choices=SCENES, help="twist: a tube twisted 180° on two joints; bend: bent 90°; "
+                    "cage: a sphere carried by a rising, twisting cube cage (3-D mean value coordinates)")
+    an.add_argument("--out", required=True, metavar="F.gif", help="the animation (.gif, or .mp4 with imageio-ffmpeg)")
+    an.add_argument("--frames", type=int, default=24, help="frames over t ∈ [0, 1] (default 24)")
+    an.add_argument("--resolution", type=int, default=96, help="square image size in pixels (default 96)")
+    an.add_argument("--spp", type=int, default=8, help="Mitsuba samples per pixel (default 8)")
+    an.add_argument("--skinning", choices=("dqs", "lbs"), default="dqs", help="twist and bend: the blend (§3.5)")
+    an.add_argument("--frames-dir", metavar="DIR", help="also write every frame as DIR/frame_NNNN.png")
+    an.add_argument("--fps", type=float, default=12.0, help="frames per second of the animation (default 12)")
+    an.add_argument("--json", action="store_true", help="print the summary as JSON")
+
     k = sub.add_parser("catalogue", help="every item of the notes with its functions, tests, oracles and status")
     k.add_argument("--json", nargs="?", const="-", metavar="FILE",
                    help="write the JSON catalogue (stdout with no FILE)")
@@ -370,12 +388,26 @@ def _render(args) -> int:
     return 0 if summary.get("passed", True) else 1
 
 
+def _animate(args) -> int:
+    from .animate_command import animate_command
+
+    summary = animate_command(args.scene, args.out, n_frames=args.frames, resolution=args.resolution, spp=args.spp,
+                              skinning=args.skinning, frames_dir=args.frames_dir, fps=args.fps)
+    if args.json:
+        json.dump(summary, sys.stdout, indent=2, ensure_ascii=False)
+        print()
+    else:
+        print(f"{summary['scene']}: {summary['frames']} frames, {summary['resolution']}² px, {summary['spp']} spp "
+              f"({summary['variant']}) in {summary['seconds']:.2f} s → {summary['out']}")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     if hasattr(signal, "SIGPIPE"):  # `fgraphics catalogue | head`: stop quietly when the reader goes away
         signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     args = _parser().parse_args(argv)
     try:
-        commands = {"conformance": _conformance, "catalogue": _catalogue, "render": _render}
+        commands = {"conformance": _conformance, "catalogue": _catalogue, "render": _render, "animate": _animate}
         commands.update({name: _homework for name in HOMEWORK_COMMANDS})
         return commands[args.command](args)
     except ValueError as exc:

@@ -17,6 +17,35 @@ def world_pytransform3d(case):
     return np.stack([tm.get_transform(i, "world") for i in range(len(parents))])
 
 
+def animation_scipy(case):
+    """The frames of a rigidly skinned skeleton by an independent route: scipy's ``Slerp`` of each joint's key
+    rotations (shortest arc between consecutive keys), world rotations and joint positions composed along the
+    chain with ``Rotation`` objects, and each vertex moved rigidly with its one joint: x' = W_j (x − b_j) + p_j,
+    b_j the joint's rest position."""
+    from scipy.spatial.transform import Rotation, Slerp
+
+    i = case.inputs
+    parents = np.asarray(i["parents"])
+    offsets, X = (np.asarray(i[k], dtype=np.float64) for k in ("offsets", "vertices"))
+    keys = np.asarray(i["keys"], dtype=np.float64)
+    joint = np.argmax(np.asarray(i["weights"]), axis=1)  # one-hot weights: each vertex's joint
+    slerps = [Slerp(i["times"], Rotation.from_quat(keys[:, j], scalar_first=True)) for j in range(len(parents))]
+    rest = np.zeros_like(offsets)
+    for j in range(len(parents)):  # parents are listed before their children in these cases
+        rest[j] = offsets[j] + (rest[parents[j]] if parents[j] >= 0 else 0.0)
+    frames = []
+    for t in np.asarray(i["frame_times"], dtype=np.float64):
+        world, position = [None] * len(parents), np.zeros_like(offsets)
+        for j, p in enumerate(parents):
+            local = slerps[j](t)
+            if p < 0:
+                world[j], position[j] = local, offsets[j]
+            else:
+                world[j], position[j] = world[p] * local, position[p] + world[p].apply(offsets[j])
+        frames.append(np.stack([world[j].apply(x - rest[j]) + position[j] for x, j in zip(X, joint)]))
+    return np.stack(frames)
+
+
 def world_dualquats(case):
     """σ_world(i) = σ_world(parent) σ_local(i), walking up from each joint; back to matrices."""
     from fgraphics import dualquat

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import deformation, kinematics, splines
+from .. import animation, deformation, kinematics, splines
 from ..fast import deformation as fast_deformation
 from ..oracles import deformation_oracles as ko
 from ..oracles import scipy_splines
-from .core import Case, Derivation, Oracle, Tolerance, planned
+from .core import Case, Derivation, Oracle, Tolerance
 from .rotations import random_quaternions
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding; the same curve evaluated in another basis")
@@ -62,6 +62,34 @@ def _skeleton_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out.append(Case("a reflection as a joint transform", {"parents": np.array([-1, 0, 1]), "local": mirror},
                     undefined=True))
     return out
+
+
+def _animation_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Chains of 2 and 3 joints with random key rotations (both hemispheres) at 3–4 key times, every vertex rigidly
+    on one joint (one-hot weights), frames at and between the keys, DQS and LBS; a cyclic skeleton (undefined)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(2, n // 4)):
+        parents = [-1, 0] if i % 2 == 0 else [-1, 0, 1]
+        k, n_keys = len(parents), 3 + i % 2
+        times = np.sort(rng.uniform(0, 2, n_keys))
+        times[0], times[-1] = 0.0, 2.0
+        keys = random_quaternions(rng, n_keys * k, True).reshape(n_keys, k, 4)
+        X = rng.normal(size=(12, 3))
+        weights = np.eye(k)[rng.integers(0, k, len(X))]
+        out.append(Case(f"a chain of {k}, {n_keys} keys, {'dqs' if i % 4 < 2 else 'lbs'} #{i}", {
+            "times": times, "keys": keys, "vertices": X, "weights": weights, "parents": np.array(parents),
+            "offsets": rng.normal(size=(k, 3)), "frame_times": np.r_[times, rng.uniform(0, 2, 5)],
+            "method": "dqs" if i % 4 < 2 else "lbs"}))
+    bad = dict(out[0].inputs, parents=np.array([1, 0]))
+    out.append(Case("a cyclic skeleton", bad, undefined=True))
+    return out
+
+
+def _animate_skinned(times, keys, vertices, weights, parents, offsets, frame_times, method="dqs"):
+    """The loop of Def 3.0.1 on a skinned mesh: keyframed joint rotations → SkinnedMesh → frames."""
+    model = animation.SkinnedMesh(vertices, weights, parents, offsets, method=method)
+    return animation.animate(animation.keyframed_joint_rotations(times, keys), model, frame_times)
 
 
 def _ffd_cases(n: int = 20, seed: int = 0) -> list[Case]:
@@ -182,7 +210,16 @@ def _scipy(function, value=1e-12, reason="float64 rounding; scipy's own construc
 
 
 DERIVATIONS = (
-    planned("def-3.0.1", "Definition 3.0.1", "Animation", "planned: the deformation issue (animation loop)"),
+    Derivation("def-3.0.1", "Definition 3.0.1", "Animation: a keyframed state q(t) driving a model p = f(q)",
+               "implemented", reference=_animate_skinned,
+               functions=("fgraphics.animation.animate", "fgraphics.animation.keyframed_joint_rotations",
+                          "fgraphics.animation.keyframed_positions", "fgraphics.animation.SkinnedMesh",
+                          "fgraphics.animation.CageMesh"),
+               cases=_animation_cases, tolerance=Tolerance(1e-12, "slerps and products of rigid motions: rounding"),
+               oracles=(Oracle("scipy", ko.animation_scipy,
+                               Tolerance(1e-10, "scipy's Slerp (via rotation vectors) and Rotation composition: "
+                                               "rounding, measured ≤ 1e-14"), ("scipy",),
+                               domain=lambda c: not c.undefined),)),
     Derivation(
         "def-3.2.1", "Definition 3.2.1", "Keyframing: a C¹ Catmull–Rom animation curve through the keys",
         "implemented", reference=splines.catmull_rom,
