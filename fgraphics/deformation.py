@@ -17,7 +17,7 @@ from . import _validate as v
 
 __all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinates", "mean_value_coordinates_3d",
            "check_cage", "cage_deform",
-           "spring_forces", "spring_jacobians", "spring_energy", "mass_spring_step"]
+           "spring_forces", "spring_jacobians", "spring_energy", "mass_spring_step", "mass_spring_simulate"]
 
 
 def _box(origin, S, T, U):
@@ -201,6 +201,28 @@ def mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt, *, dampi
         return x + h * vel, vel + h * a
     vel = vel + h * a
     return x + h * vel, vel
+
+
+def mass_spring_simulate(x, velocity, masses, springs, stiffness, rest, dt, steps: int, *, damping=0.0,
+                         method: str = "symplectic"):
+    """``steps`` steps of :func:`mass_spring_step` from (x, v): the positions ``(steps + 1, n, 3)``, the
+    velocities ``(steps + 1, n, 3)`` and the energy of every state ``(steps + 1,)`` (:func:`spring_energy`) — the
+    energy report by which the integrators are judged (bounded for symplectic Euler, growing for explicit Euler,
+    decaying for implicit Euler).
+
+    Notes: §3.0 (physics-based animation) and §3.1 (Hooke's law springs).
+    """
+    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 0:
+        raise ValueError(f"steps: expected a non-negative integer, got {steps!r}")
+    xs, vs = [v.vectors(x, "x", 3)], [v.vectors(velocity, "velocity", 3)]
+    energies = [spring_energy(xs[0], vs[0], masses, springs, stiffness, rest)]
+    for _ in range(int(steps)):
+        xn, vn = mass_spring_step(xs[-1], vs[-1], masses, springs, stiffness, rest, dt, damping=damping,
+                                  method=method)
+        xs.append(xn)
+        vs.append(vn)
+        energies.append(spring_energy(xn, vn, masses, springs, stiffness, rest))
+    return np.stack(xs), np.stack(vs), np.array(energies)
 
 
 def _backward_euler(x, v0, m, springs, stiffness, rest, h, damping, tol, max_iterations):

@@ -81,11 +81,9 @@ def test_symplectic_energy_stays_bounded_and_explicit_drifts():
     E0 = D.spring_energy(x0, v0, **TWO)
     drift = {}
     for method in ("symplectic", "explicit"):
-        x, vel, worst = x0, v0, 0.0
-        for _ in range(10_000):
-            x, vel = D.mass_spring_step(x, vel, dt=1e-2, method=method, **TWO)
-            worst = max(worst, abs(D.spring_energy(x, vel, **TWO) - E0))
-        drift[method] = worst / E0
+        _, _, energies = D.mass_spring_simulate(x0, v0, dt=1e-2, steps=10_000, method=method, **TWO)
+        assert energies[0] == E0
+        drift[method] = np.abs(energies - E0).max() / E0
     # measured: symplectic 0.7% (bounded, oscillating), explicit a sevenfold growth
     assert drift["symplectic"] < 0.01 and drift["explicit"] > 1.0
 
@@ -141,11 +139,10 @@ def test_implicit_euler_solves_its_equations_and_is_stable():
     h = 10 * 2 / np.sqrt(4 * 100.0)
     with pytest.raises(ValueError, match="stability"):
         D.mass_spring_step(xs, vs, dt=h, **two)
-    energies = [D.spring_energy(xs, vs, **two)]
-    for _ in range(30):
-        xs, vs = D.mass_spring_step(xs, vs, dt=h, method="implicit", **two)
-        energies.append(D.spring_energy(xs, vs, **two))
+    X, Vs, energies = D.mass_spring_simulate(xs, vs, dt=h, steps=30, method="implicit", **two)
+    assert X.shape == Vs.shape == (31, 2, 3) and energies.shape == (31,)
     assert np.all(np.diff(energies) <= 1e-12) and energies[-1] < 0.1 * energies[0]
+    xs, vs = X[-1], Vs[-1]
     with pytest.raises(ValueError, match="Newton"):
         D.mass_spring_step(xs + [[0, 0, 0], [0.5, 0, 0]], vs, dt=h, method="implicit", max_iterations=1, **two)
 

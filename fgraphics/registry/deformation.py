@@ -136,10 +136,8 @@ def _spring_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 
 def _simulate(x, velocity, masses, springs, stiffness, rest, dt, steps, damping=0.0, method="symplectic"):
-    for _ in range(steps):
-        x, velocity = deformation.mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt,
-                                                   damping=damping, method=method)
-    return x
+    return deformation.mass_spring_simulate(x, velocity, masses, springs, stiffness, rest, dt, steps,
+                                            damping=damping, method=method)[0][-1]
 
 
 def _mvc_cases(n: int = 20, seed: int = 0) -> list[Case]:
@@ -275,7 +273,8 @@ DERIVATIONS = (
     Derivation("sec-3.1-mass-spring", "§3.1", "Elastic deformation: a mass–spring system (Hooke's law, damping)",
                "implemented", reference=_simulate,
                functions=("fgraphics.deformation.mass_spring_step", "fgraphics.deformation.spring_forces",
-                          "fgraphics.deformation.spring_energy", "fgraphics.deformation.spring_jacobians"),
+                          "fgraphics.deformation.spring_energy", "fgraphics.deformation.spring_jacobians",
+                          "fgraphics.deformation.mass_spring_simulate"),
                cases=_spring_cases, tolerance=Tolerance(1e-12, "the same steps: rounding"),
                oracles=(Oracle("scipy", ko.mass_spring_ivp,
                                Tolerance(1e-4, "symplectic and backward Euler are first order: h = 1e-4 over "
