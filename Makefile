@@ -5,9 +5,9 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.fgraphics-installed
 
-.PHONY: setup llvm test conformance bench docs clean
+.PHONY: setup llvm igl251 test conformance bench docs clean
 
-setup: $(STAMP) llvm
+setup: $(STAMP) llvm igl251
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -29,6 +29,14 @@ llvm:
 	 else \
 	   echo "no libLLVM >= 16 and no root apt-get: the drjit fast paths will be skipped"; \
 	 fi
+
+# libigl 2.5.1 (the last with igl.dqs, the DQS oracle) cannot live beside 2.6: its own environment, build/igl251.
+IGL251 := build/igl251/bin/python
+igl251: | $(IGL251)
+$(IGL251):
+	@($(PYTHON) -m venv build/igl251 && build/igl251/bin/python -m pip install --quiet 'libigl==2.5.1' \
+	  && echo "libigl 2.5.1 environment ready: the igl.dqs oracle runs") \
+	  || (rm -rf build/igl251; echo "could not build the libigl 2.5.1 environment: the igl.dqs oracle is skipped")
 
 test: setup
 	$(BIN)/python -m pytest

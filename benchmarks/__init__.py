@@ -18,6 +18,9 @@ class Implementation:
     role: str  # "ours" or "anchor"
     run: Callable[..., Any]
     available: Callable[[], tuple[bool, str]] = lambda: (True, "")
+    # for an implementation that runs in another process (an isolated environment): the seconds of one call,
+    # measured inside that process, so that the start of the process is not what gets timed
+    timed: Callable[..., float] | None = None
 
 
 @dataclass(frozen=True)

@@ -42,6 +42,9 @@ def measure(bench: Benchmark, runs: int) -> list[dict]:
     times = {impl.name: [] for impl in usable}
     for _ in range(runs):
         for impl in usable:  # alternate, so slow drift of the machine hits every implementation alike
+            if impl.timed is not None:
+                times[impl.name].append(impl.timed(*args))
+                continue
             start = time.perf_counter()
             impl.run(*args)
             times[impl.name].append(time.perf_counter() - start)

@@ -1,11 +1,14 @@
 """slerp: 10⁶ pairs of unit quaternions (Notes §3.5.2) — anchor numpy-quaternion, (r₂r₁⁻¹)^τ r₁ by its ufuncs.
-dqs_skinning: 10⁵ vertices with 4 (and 32) bones each (§3.5.3) — anchor linear blend skinning with libigl's
-``lbs_matrix`` (the cheaper, artefact-prone alternative; libigl 2.6 has no ``dqs`` binding)."""
+dqs_skinning: 10⁵ vertices with 4 (and 32) bones each (§3.5.3) — anchor ``igl.dqs`` of libigl 2.5.1 (libigl 2.6
+has no binding; 2.5.1 runs in its own environment, ``make igl251``, timed inside that process), beside linear
+blend skinning with libigl 2.6's ``lbs_matrix`` (the cheaper, artefact-prone alternative)."""
 
 import numpy as np
 
 from fgraphics import blending, dualquat, fast, quaternion
 from fgraphics.fast import blending as fast_blending
+
+from fgraphics.oracles import igl_dqs
 
 from . import Benchmark, Implementation, requires
 
@@ -39,6 +42,11 @@ def setup_skinning(bones: int):
     return setup
 
 
+def _igl251_available():
+    why = igl_dqs.unavailable()
+    return (why is None, why or "")
+
+
 def _lbs_libigl(vertices, weights, sigmas):
     import igl
 
@@ -55,12 +63,14 @@ def _skinning(bones: int) -> Benchmark:
     return Benchmark(
         f"dqs_skinning_{bones}_bones", VERTICES, setup_skinning(bones),
         (
-            Implementation("libigl", "anchor", _lbs_libigl, requires("igl")),
+            Implementation("libigl-2.5.1 dqs", "anchor", igl_dqs.dqs, _igl251_available,
+                           timed=lambda V, W, S: igl_dqs.dqs_seconds(V, W, S, repeats=5)),
+            Implementation("libigl lbs", "anchor", _lbs_libigl, requires("igl")),
             Implementation("fgraphics", "ours", blending.dual_quaternion_skinning),
             Implementation("fgraphics.fast", "ours", fast_blending.dual_quaternion_skinning, fast.available),
             Implementation("fgraphics[lbs]", "ours", _lbs_ours),
         ),
-        "DQS (ours) against LBS (libigl) on the same weights",
+        "DQS (ours) against igl.dqs (libigl 2.5.1) and LBS (libigl) on the same weights",
     )
 
 

@@ -252,10 +252,10 @@ def dlb_n(weights, sigmas, *, pivot="heaviest") -> np.ndarray:
     if S.ndim != 2:
         raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
     w = _weights(weights, S.shape[0])
-    ref = S[_pivot_index(w, pivot)]
-    flip = dot(S[..., :4], ref[..., None, :4]) < 0  # (..., n)
-    aligned = np.where(flip[..., None], -S, S)
-    return _normalized(np.einsum("...i,...ij->...j", w, aligned))
+    # aligning key i to the pivot p's hemisphere negates σᵢ where pᵢ·p_p < 0; Σ wᵢ(±σᵢ) = (w ∘ sign) @ S
+    gram = S[:, :4] @ S[:, :4].T  # real parts' dot products, (n, n)
+    sign = np.where(gram[_pivot_index(w, pivot)] < 0, -1.0, 1.0)  # (..., n)
+    return _normalized((w * sign) @ S)
 
 
 def linear_blend_skinning(vertices, weights, transforms) -> np.ndarray:

@@ -226,3 +226,25 @@ def test_bad_input(call, message):
 def test_extrapolation_on_request():
     r = B.slerp([1.0, 0, 0, 0], Q.quaternion_from_axis_angle([0, 0, 1.0], 0.5), 2.0, extrapolate=True)
     assert_allclose(r, Q.quaternion_from_axis_angle([0, 0, 1.0], 1.0), atol=1e-15)
+
+
+@pytest.mark.notes("sec-3.5.3-dual-quaternion-skinning")
+def test_libigl_251_dqs_blends_without_hemisphere_alignment():
+    """igl.dqs (libigl 2.5.1, its own environment) equals our DQS when the bones share a hemisphere; negating one
+    bone's σ (the same motion) leaves ours unchanged — the pivot rule — but not libigl's, which blends as given."""
+    from fgraphics.oracles import igl_dqs
+    from fgraphics.registry.core import Oracle, Tolerance
+
+    why = igl_dqs.unavailable()
+    assert Oracle("x", igl_dqs.dqs_case, Tolerance(1, "-"), needs=igl_dqs.unavailable).unavailable() == why
+    if why:
+        pytest.skip(why)
+    rng = np.random.default_rng(3)
+    r = Q.quaternion_from_axis_angle([[0.0, 0, 1], [1.0, 1, 0]], [0.3, 1.2])
+    sigmas = DQ.dualquat_from_rotation_translation(r, rng.normal(size=(2, 3)))
+    x, w = rng.normal(size=(10, 3)), rng.dirichlet([1.0, 1.0], 10)
+    ours = B.dual_quaternion_skinning(x, w, sigmas)
+    assert_allclose(igl_dqs.dqs(x, w, sigmas), ours, atol=1e-12)
+    flipped = sigmas * np.array([[1.0], [-1.0]])
+    assert_allclose(B.dual_quaternion_skinning(x, w, flipped), ours, atol=1e-12)
+    assert np.abs(igl_dqs.dqs(x, w, flipped) - ours).max() > 0.1

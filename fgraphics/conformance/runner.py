@@ -189,10 +189,9 @@ def _skipped(d: Derivation, against: str, reason: str, tolerance: Tolerance | No
 
 
 def _run_oracle(d: Derivation, oracle: Oracle, cases, expected) -> Result:
-    missing = oracle.missing()
-    if missing:
-        return _skipped(d, oracle.name, f"{missing} is not installed (pip install 'fgraphics[oracles]')",
-                        oracle.tolerance)
+    why = oracle.unavailable()
+    if why:
+        return _skipped(d, oracle.name, why, oracle.tolerance)
     if oracle.domain is not None:
         kept = [i for i, case in enumerate(cases) if oracle.domain(case)]
         cases, expected = [cases[i] for i in kept], [expected[i] for i in kept]

@@ -47,26 +47,40 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False, prec
 
 @falls_back_to(reference.dual_quaternion_skinning)
 def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", precision: str = "float64"):
-    """Fast :func:`fgraphics.blending.dual_quaternion_skinning` (Notes: §3.5.3)."""
+    """Fast :func:`fgraphics.blending.dual_quaternion_skinning` (Notes: §3.5.3): one kernel per call — the pivot
+    (heaviest bone, first on ties, as numpy's argmax), the aligned blend, the dual-number normalisation and the
+    motion of the vertex; the weights and vertices are checked in the kernel too, and any failure reruns the
+    reference, which raises its own message (or handles the vanishing blend)."""
     import drjit as dr
 
-    x = reference.v.vectors(vertices, "vertices", 3)
+    x = reference.v.vectors(vertices, "vertices", 3, finite=False)
     S = dualquat._unit(sigmas, "sigmas")
     if S.ndim != 2:
         raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
-    w = reference._weights(weights, S.shape[0])
-    if w.shape[:-1] != x.shape[:-1]:
-        raise ValueError(f"weights: expected one row per vertex ({x.shape[:-1]}), got {w.shape[:-1]}")
-    pivots = S[reference._pivot_index(w, pivot)]  # (m, 8), numpy: a gather of n ≤ a few dozen rows
-    batch = Batch(precision, x, w, pivots)
+    w = reference.v.vectors(weights, "weights", None, finite=False)
+    if w.shape[-1] != S.shape[0] or w.shape[:-1] != x.shape[:-1]:
+        return reference.dual_quaternion_skinning(x, w, S, pivot=pivot)  # the reference's shape messages
+    if pivot != "heaviest":
+        reference._pivot_index(w[..., :1, :], pivot)  # validates a fixed pivot index
+    batch = Batch(precision, x, w)
     px = batch.columns(x, "vertices", 3)
     wc = batch.columns(w, "weights", w.shape[-1])
-    pv = batch.columns(pivots, "pivots", 8)
+    if pivot == "heaviest":
+        best, pv = wc[0], [dr.full(batch.Float, float(S[0, k]), batch.n) for k in range(4)]
+        for j in range(1, len(S)):
+            better = wc[j] > best
+            best = dr.select(better, wc[j], best)
+            pv = [dr.select(better, float(S[j, k]), pv[k]) for k in range(4)]
+    else:
+        pv = [float(S[pivot, k]) for k in range(4)]
+    total, lowest, finite = dr.zeros(batch.Float, batch.n), wc[0], dr.isfinite(px[0] + px[1] + px[2])
     acc = [dr.zeros(batch.Float, batch.n) for _ in range(8)]
     for j, s in enumerate(S):
         side = sum(float(s[k]) * pv[k] for k in range(4))
         coeff = dr.select(side < 0, -wc[j], wc[j])
         acc = [acc[k] + coeff * float(s[k]) for k in range(8)]
+        total, lowest, finite = total + wc[j], dr.minimum(lowest, wc[j]), finite & dr.isfinite(wc[j])
+    valid = finite & (lowest >= 0) & (dr.abs(total - 1) <= reference.WEIGHT_ATOL)
     p, q = acc[:4], acc[4:]
     a = dr.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3])
     b = (p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]) / a
@@ -82,5 +96,5 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", pre
     vx, vy, vz = px
     ux, uy, uz = 2 * (r2 * vz - r3 * vy), 2 * (r3 * vx - r1 * vz), 2 * (r1 * vy - r2 * vx)
     out = batch.result([vx + w0 * ux + (r2 * uz - r3 * uy) + tx, vy + w0 * uy + (r3 * ux - r1 * uz) + ty,
-                        vz + w0 * uz + (r1 * uy - r2 * ux) + tz], ok)
+                        vz + w0 * uz + (r1 * uy - r2 * ux) + tz], ok & valid)
     return reference.dual_quaternion_skinning(x, w, S, pivot=pivot) if out is None else out

@@ -7,6 +7,7 @@ import numpy as np
 from .. import blending, dualquat, quaternion, rigid
 from ..fast import blending as fast_blending
 from ..oracles import blending_oracles as bo
+from ..oracles import igl_dqs
 from ..oracles import registration_oracles as ro
 from .core import Case, Derivation, Oracle, Tolerance
 from .rotations import random_quaternions, random_rigid
@@ -131,6 +132,14 @@ def _skinning_cases(dual: bool):
             inputs = {"vertices": rng.normal(size=(25, 3)), "weights": _weights(rng, (25, bones))}
             inputs["sigmas" if dual else "transforms"] = sigmas if dual else dualquat.matrix_from_dualquat(sigmas)
             out.append(Case(f"25 vertices, {bones} bones #{i}", inputs))
+        if dual:
+            for i in range(2):  # rotations of at most 80°: every pair of bones in one hemisphere (libigl's domain)
+                axes = rng.normal(size=(3 + i, 3))
+                r = quaternion.quaternion_from_axis_angle(axes, rng.uniform(0, np.radians(80), 3 + i))
+                sigmas = dualquat.dualquat_from_rotation_translation(r, rng.normal(size=(3 + i, 3)))
+                out.append(Case(f"25 vertices, {3 + i} bones within 80° of the rest pose #{i}",
+                                {"vertices": rng.normal(size=(25, 3)), "weights": _weights(rng, (25, 3 + i)),
+                                 "sigmas": sigmas}))
         return out
 
     return cases
@@ -198,6 +207,9 @@ DERIVATIONS = (
         "sec-3.5.3-dual-quaternion-skinning", "§3.5.3", "Dual quaternion skinning", "implemented",
         reference=blending.dual_quaternion_skinning, cases=_skinning_cases(True), tolerance=_ROUNDING,
         fast=fast_blending.dual_quaternion_skinning, fast_tolerance=_FAST,
-        oracles=(_oracle("pytransform3d", bo.dqs_pytransform3d, _PT3D),),
+        oracles=(_oracle("pytransform3d", bo.dqs_pytransform3d, _PT3D),
+                 Oracle("libigl-2.5.1", igl_dqs.dqs_case,
+                        Tolerance(1e-12, "igl.dqs in its own environment (float64, no hemisphere flips): rounding"),
+                        domain=igl_dqs.one_hemisphere, needs=igl_dqs.unavailable)),
     ),
 )

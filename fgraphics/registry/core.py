@@ -51,7 +51,8 @@ class Case:
 class Oracle:
     """An independent implementation: ``function(case)`` returns the reference's output shape and conventions.
 
-    ``requires`` are the importable modules it needs (missing → the run is *skipped*, never passed). ``isolate``
+    ``requires`` are the importable modules it needs (missing → the run is *skipped*, never passed); ``needs``,
+    when given, reports anything else it needs that is absent (an isolated environment). ``isolate``
     runs it in a child process, for native libraries known to abort or segfault the interpreter. ``domain``, when
     given, says which cases the oracle can answer (a library's documented limits); the others are not run for it.
     """
@@ -62,6 +63,7 @@ class Oracle:
     requires: tuple[str, ...] = ()
     isolate: bool = False
     domain: Callable[[Case], bool] | None = None
+    needs: Callable[[], str | None] | None = None
 
     def missing(self) -> str | None:
         """The first required module that cannot be imported, or None."""
@@ -71,6 +73,13 @@ class Oracle:
             except ImportError:
                 return module
         return None
+
+    def unavailable(self) -> str | None:
+        """Why the oracle cannot run here (a module not installed, or what ``needs`` reports), or None."""
+        module = self.missing()
+        if module:
+            return f"{module} is not installed (pip install 'fgraphics[oracles]')"
+        return self.needs() if self.needs is not None else None
 
 
 @dataclass(frozen=True)
