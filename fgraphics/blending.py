@@ -98,7 +98,7 @@ def rigidity_defect(T) -> tuple[np.ndarray, np.ndarray]:
 
 def _align(q: np.ndarray, reference: np.ndarray) -> np.ndarray:
     """±q, whichever has a non-negative 4-D dot product with ``reference`` (the shortest-path sign)."""
-    return np.where((dot(q, reference) < 0)[..., None], -q, q)
+    return q * np.where(dot(q, reference) < 0, -1.0, 1.0)[..., None]
 
 
 def naive_interpolation(r1, r2, tau, *, extrapolate: bool = False) -> np.ndarray:
@@ -122,21 +122,32 @@ def naive_interpolation(r1, r2, tau, *, extrapolate: bool = False) -> np.ndarray
     return quat._join(np.cos(0.5 * theta)[..., None], np.sin(0.5 * theta)[..., None] * u)
 
 
-def _slerp_unit(a: np.ndarray, b: np.ndarray, tau: np.ndarray) -> np.ndarray:
+def _slerp_unit(a: np.ndarray, b: np.ndarray, tau: np.ndarray, c: np.ndarray | None = None) -> np.ndarray:
     """sin((1 − τ)φ)/sin φ a + sin(τφ)/sin φ b for unit vectors of any length, φ = angle(a, b) by atan2; the
-    limit φ → 0 (weights 1 − τ, τ) by the series of sin(xφ)/sin φ; antipodal a = −b is refused by the callers."""
-    c = np.clip(dot(a, b), -1.0, 1.0)[..., None]
-    perp = a - c * b
-    sin_phi = np.sqrt(dot(perp, perp))[..., None]  # ‖a − (a·b)b‖ = sin φ, accurate for small φ
+    limit φ → 0 (weights 1 − τ, τ) by the series of sin(xφ)/sin φ; antipodal a = −b is refused by the callers.
+    ``tau`` is ``(..., 1)``; ``c`` = a·b when the caller has it."""
+    shape = np.broadcast_shapes(a.shape, b.shape, tau.shape[:-1] + (1,))
+    flat = (-1, shape[-1])  # one row per interpolation, so that rows can be corrected in place
+    a, b = np.broadcast_to(a, shape).reshape(flat), np.broadcast_to(b, shape).reshape(flat)
+    t = np.broadcast_to(tau[..., 0], shape[:-1]).reshape(-1)
+    c = np.clip(dot(a, b) if c is None else np.broadcast_to(c, shape[:-1]).reshape(-1), -1.0, 1.0)
+    sin_phi = np.sqrt(np.maximum(1 - c * c, 0.0))
+    near = c > 0.99  # φ < 8°: √(1 − c²) loses digits there; ‖a − (a·b)b‖ = sin φ keeps them
+    if np.any(near):
+        perp = a[near] - c[near][:, None] * b[near]
+        sin_phi[near] = np.sqrt(dot(perp, perp))
     phi = np.arctan2(sin_phi, c)
-    small = phi < 1e-6
-    # sin(xφ)/sin φ = x(1 + (1 − x²)φ²/6 + O(φ⁴)) below φ = 1e-6, where φ⁴ < 1e-24
     with np.errstate(divide="ignore", invalid="ignore"):
-        wa = np.where(small, (1 - tau) * (1 + (1 - (1 - tau) ** 2) * phi**2 / 6), np.sin((1 - tau) * phi) / sin_phi)
-        wb = np.where(small, tau * (1 + (1 - tau**2) * phi**2 / 6), np.sin(tau * phi) / sin_phi)
-    out = wa * a + wb * b
-    out /= np.sqrt(dot(out, out))[..., None]  # unit up to rounding; renormalised against drift
-    return out
+        wa = np.sin((1 - t) * phi) / sin_phi
+        wb = np.sin(t * phi) / sin_phi
+    small = phi < 1e-6
+    if np.any(small):  # sin(xφ)/sin φ = x(1 + (1 − x²)φ²/6 + O(φ⁴)) below φ = 1e-6, where φ⁴ < 1e-24
+        ts, ps = t[small], phi[small]
+        wa[small] = (1 - ts) * (1 + (1 - (1 - ts) ** 2) * ps**2 / 6)
+        wb[small] = ts * (1 + (1 - ts**2) * ps**2 / 6)
+    out = wa[:, None] * a + wb[:, None] * b
+    out /= np.sqrt(dot(out, out))[:, None]  # unit up to rounding; renormalised against drift
+    return out.reshape(shape)
 
 
 def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
@@ -160,11 +171,13 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> n
     r1 = quat._unit(r1, "r1")
     r2 = quat._unit(r2, "r2")
     tau = _tau(tau, extrapolate)[..., None]
+    c = dot(r1, r2)
     if shortest:
-        r2 = _align(r2, r1)
+        r2 = r2 * np.where(c < 0, -1.0, 1.0)[..., None]  # the shortest-path sign (_align, with c at hand)
+        c = np.abs(c)
     else:
-        v.nonzero_where(dot(r1, r2) > -1 + 1e-15, "r2: antipodal to r1: the slerp path is not unique")
-    return _slerp_unit(r1, r2, tau)
+        v.nonzero_where(c > -1 + 1e-15, "r2: antipodal to r1: the slerp path is not unique")
+    return _slerp_unit(r1, r2, tau, c)
 
 
 def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:

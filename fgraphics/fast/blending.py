@@ -7,6 +7,8 @@ weighted sum, the dual-number normalisation and L_σ(v) = L_r(v) + t.
 
 from __future__ import annotations
 
+import numpy as np
+
 
 from .. import blending as reference
 from .. import dualquat
@@ -21,15 +23,22 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False, prec
     """Fast :func:`fgraphics.blending.slerp` (Notes: §3.5.2)."""
     import drjit as dr
 
-    r1 = quat._unit(r1, "r1")
-    r2 = quat._unit(r2, "r2")
-    tau = reference._tau(tau, extrapolate)
+    r1 = reference.v.vectors(r1, "r1", 4, finite=False)
+    r2 = reference.v.vectors(r2, "r2", 4, finite=False)
+    tau = np.asarray(tau, dtype=np.float64)
     if not shortest:  # the antipodal refusal is the reference's
         return reference.slerp(r1, r2, tau, shortest=False, extrapolate=extrapolate)
     batch = Batch(precision, r1, r2, tau[..., None])
     a = batch.columns(r1, "r1", 4)
     b = batch.columns(r2, "r2", 4)
     (t,) = batch.columns(tau[..., None], "tau", 1)
+    # the reference's input checks, in the kernel: unit keys (|r|² within 2·UNIT_ATOL of 1), finite τ in [0, 1];
+    # a failure reruns the reference, which raises its message
+    norm_a = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]
+    norm_b = b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3]
+    valid = (dr.abs(norm_a - 1) <= 2 * quat.UNIT_ATOL) & (dr.abs(norm_b - 1) <= 2 * quat.UNIT_ATOL) & dr.isfinite(t)
+    if not extrapolate:
+        valid &= (t >= 0) & (t <= 1)
     c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
     sign = dr.select(c < 0, -1.0, 1.0)
     b = [sign * x for x in b]
@@ -38,11 +47,14 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False, prec
     s = dr.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + d[3] * d[3])
     phi = dr.atan2(s, c)
     small = phi < 1e-6
-    wa = dr.select(small, (1 - t) * (1 + (1 - (1 - t) * (1 - t)) * phi * phi / 6), dr.sin((1 - t) * phi) / dr.sin(phi))
-    wb = dr.select(small, t * (1 + (1 - t * t) * phi * phi / 6), dr.sin(t * phi) / dr.sin(phi))
+    # s = sin φ; sin((1 − τ)φ) = sin φ cos τφ − cos φ sin τφ: one sincos instead of three sines
+    sin_t, cos_t = dr.sincos(t * phi)
+    wa = dr.select(small, (1 - t) * (1 + (1 - (1 - t) * (1 - t)) * phi * phi / 6), cos_t - c * sin_t / s)
+    wb = dr.select(small, t * (1 + (1 - t * t) * phi * phi / 6), sin_t / s)
     out = [wa * x + wb * y for x, y in zip(a, b)]
     n = dr.sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3])
-    return batch.result([x / n for x in out])
+    result = batch.result([x / n for x in out], valid)
+    return reference.slerp(r1, r2, tau, extrapolate=extrapolate) if result is None else result
 
 
 @falls_back_to(reference.dual_quaternion_skinning)
