@@ -1,4 +1,5 @@
-"""Regenerate every golden data file under reference/ and its manifest entry: ``python reference/regenerate.py``.
+"""Regenerate every golden data file under reference/ and its manifest entry: ``python reference/regenerate.py``
+(or name the files to regenerate: ``python reference/regenerate.py mitsuba-renders.npz``).
 
 Golden data are the oracles' answers on the registry's fixed cases (no random cases), so the tests can compare
 the reference with them when an oracle is not installed, and notice when an oracle's answer changes.
@@ -52,21 +53,87 @@ def curves_sympy() -> dict:
             "items": items}
 
 
-GENERATORS = {"curves-sympy.json": curves_sympy}
+#: The golden renders: (scene, resolution, our integrator's arguments, Mitsuba's integrator). Mitsuba's path is
+#: NEE + MIS like ours with strategy "mis"; AO is Mitsuba's direct in the AO box's white world; the mirror box only
+#: with direct light (its caustics are heavy-tailed); the lobe box needs the fg_lobe plugin (a JIT variant).
+RENDERS = {
+    "cornell-direct": ("cornell", 16, {"integrator": "direct"}, {"type": "direct"}),
+    "cornell-path4": ("cornell", 12, {"integrator": "path", "max_depth": 4, "strategy": "mis"},
+                      {"type": "path", "max_depth": 4}),
+    "ao-box": ("ao", 16, {"integrator": "ao"}, {"type": "direct"}),
+    "mirror-direct": ("mirror", 16, {"integrator": "direct"}, {"type": "direct"}),
+    "lobe-path3": ("lobe", 16, {"integrator": "path", "max_depth": 3, "strategy": "mis"},
+                   {"type": "path", "max_depth": 3}),
+    "furnace-path5": ("furnace", 16, {"integrator": "path", "max_depth": 5, "strategy": "mis"},
+                      {"type": "path", "max_depth": 5}),
+}
+RENDER_SPP = 8192
 
 
-def main() -> None:
-    manifest = {"python": platform.python_version(), "files": {}}
+def _scene_arrays(prefix: str, scene) -> dict:
+    """A numpy Scene as flat arrays (tests rebuild it without Mitsuba: tests/rendering/golden.py)."""
+    out = {f"{prefix}/{field}": np.asarray(getattr(scene, field)) for field in
+           ("triangles", "shape", "kind", "reflectance", "exponent", "two_sided", "emission", "environment")}
+    out[f"{prefix}/shape_ids"] = np.asarray(scene.shape_ids, dtype=str)
+    c = scene.camera
+    out[f"{prefix}/camera"] = np.r_[np.asarray(c.to_world).reshape(-1), c.x_fov, c.width, c.height, c.near_clip,
+                                    c.far_clip]
+    return out
+
+
+def mitsuba_renders() -> dict:
+    """High-spp Mitsuba renders (XYZ mean and variance of the mean per pixel, ``moment`` integrator) of the test
+    scenes, with each scene in fgraphics' numpy form, so that the numpy renderer can be checked without Mitsuba."""
+    import io
+
+    import mitsuba as mi
+
+    from fgraphics import fast
+    from fgraphics.fast import integrators as fast_integrators
+    from fgraphics.fast import lobe_bsdf
+    from fgraphics.oracles import mitsuba_render, mitsuba_scenes
+    from fgraphics.rendering import scene
+
+    if not fast.available()[0]:
+        raise RuntimeError("the golden renders need a JIT variant (the lobe box's fg_lobe plugin): no drjit LLVM")
+    mi.set_variant("llvm_ad_rgb")
+    fast_integrators.register()
+    lobe_bsdf.register()
+    arrays = {}
+    for key, (name, resolution, ours, theirs) in RENDERS.items():
+        d = mitsuba_scenes.SCENES[name](resolution)
+        arrays.update(_scene_arrays(key, scene.scene_from_mitsuba(d)))
+        image = mitsuba_render.render_moments(d, theirs, RENDER_SPP, seed=7)
+        arrays[f"{key}/mean"], arrays[f"{key}/variance"] = image.mean, image.variance
+        print(f"  rendered {key}")
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, **arrays)
+    return {"tool": "mitsuba", "version": mi.__version__, "bytes": buffer.getvalue(),
+            "parameters": {"variant": "llvm_ad_rgb", "spp": RENDER_SPP, "seed": 7,
+                           "renders": {k: {"scene": n, "resolution": r, "ours": o, "mitsuba": t}
+                                       for k, (n, r, o, t) in RENDERS.items()}}}
+
+
+GENERATORS = {"curves-sympy.json": curves_sympy, "mitsuba-renders.npz": mitsuba_renders}
+
+
+def main(only: list[str] | None = None) -> None:
+    manifest = json.loads(MANIFEST.read_text()) if MANIFEST.exists() else {"files": {}}
+    manifest["python"] = platform.python_version()
     for name, generate in GENERATORS.items():
+        if only and name not in only:
+            continue
         data = generate()
-        text = json.dumps(data, indent=1, ensure_ascii=False) + "\n"
-        (HERE / name).write_text(text)
+        payload = data.pop("bytes") if "bytes" in data else (json.dumps(data, indent=1, ensure_ascii=False)
+                                                              + "\n").encode()
+        (HERE / name).write_bytes(payload)
         manifest["files"][name] = {"tool": data["tool"], "version": data["version"],
-                                   "parameters": data["parameters"],
-                                   "sha256": hashlib.sha256(text.encode()).hexdigest()}
+                                   "parameters": data["parameters"], "sha256": hashlib.sha256(payload).hexdigest()}
         print(f"wrote reference/{name}")
     MANIFEST.write_text(json.dumps(manifest, indent=2) + "\n")
 
 
 if __name__ == "__main__":
-    main()
+    import sys
+
+    main(sys.argv[1:] or None)

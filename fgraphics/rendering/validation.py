@@ -53,7 +53,8 @@ class Comparison(NamedTuple):
 
 
 def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
-               min_pass_fraction: float = 0.9975, n_a: int | None = None, n_b: int | None = None) -> Comparison:
+               min_pass_fraction: float = 0.9975, n_a: int | None = None, n_b: int | None = None,
+               same_estimator: bool = False) -> Comparison:
     """Per-pixel Welch test of H₀: E[a] = E[b], z = (a − b)/√(σ²_a + σ²_b), two-sided; the level is Šidák-
     corrected over the pixels, α_px = 1 − (1 − α)^(1/P), and the render passes when at least ``min_pass_fraction``
     of the pixels pass in every channel (Mitsuba's render-test criterion).
@@ -62,6 +63,11 @@ def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
     of freedom ν = (σ²_a + σ²_b)² / (σ⁴_a/(n_a − 1) + σ⁴_b/(n_b − 1)) — at 16 spp the estimated variances are
     themselves noisy and the normal tail is far too thin (|z| = 4.65 has p = 3e-6 under the normal, 3e-4 under t
     with ν = 15); without them, the normal (ν = ∞).
+
+    ``same_estimator=True`` (with the sample counts) says both sides run the same estimator, so b's per-sample
+    variance n_b σ²_b also estimates a's: σ²_a is taken as max(σ²_a, n_b σ²_b / n_a). A path tracer's pixel values
+    are skewed — rare bright paths — and a's few samples often underestimate their variance, which a
+    high-spp b (a golden render) does not; this is how Mitsuba's own render tests judge against a reference.
 
     Notes: §4.2.1 (Monte Carlo estimates are approximately normal with the sample variance: the z-test on means),
     §4.2.2 (validating the renderers).
@@ -76,6 +82,10 @@ def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
         raise ValueError("variances: expected values ≥ 0 (inf allowed: that pixel cannot fail)")
     if not (0 < alpha < 1) or not (0 < min_pass_fraction <= 1):
         raise ValueError(f"alpha, min_pass_fraction: expected values in (0, 1), got {alpha}, {min_pass_fraction}")
+    if same_estimator:
+        if n_a is None or n_b is None:
+            raise ValueError("same_estimator: needs the sample counts n_a and n_b")
+        va = np.maximum(va, vb * n_b / n_a)
     # float32 films (Mitsuba's) resolve a pixel to ~1e-7 relative: σ gets a floor of 1e-6 |μ|, so noiseless pixels
     # (the sky, a zero-variance estimator) pass when they agree to that resolution and fail otherwise
     sigma = np.maximum(np.sqrt(va + vb), RESOLUTION * np.maximum(np.abs(a), np.abs(b)) + 1e-12)

@@ -63,6 +63,27 @@ def test_few_samples_need_student_t():
         V.welch_test(*pairs[0], n_a=1, n_b=32)
 
 
+def test_same_estimator_borrows_the_reference_variance():
+    # skewed (exponential) pixels, 32 samples against 4096 of the same estimator: a's own variance estimate is
+    # often too small, and the test false-alarms; with b's per-sample variance as a floor it holds its level, and
+    # a's mean shifted by 1.5 (z ≈ 1.5 √32 = 8.5, past the Šidák bound 4.1) is still found
+    rng = np.random.default_rng(5)
+
+    def pair(shift=0.0):
+        xa = rng.exponential(size=(32, 16, 16, 1)) + shift
+        xb = rng.exponential(size=(4096, 16, 16, 1))
+        return xa.mean(0), xa.var(0, ddof=1) / 32, xb.mean(0), xb.var(0, ddof=1) / 4096
+
+    pairs = [pair() for _ in range(100)]
+    own = np.mean([not V.welch_test(*p, min_pass_fraction=1.0, n_a=32, n_b=4096).passed for p in pairs])
+    floored = np.mean([not V.welch_test(*p, min_pass_fraction=1.0, n_a=32, n_b=4096, same_estimator=True).passed
+                       for p in pairs])
+    assert own > 0.1 and floored < 0.05, (own, floored)
+    assert not V.welch_test(*pair(1.5), n_a=32, n_b=4096, same_estimator=True).passed
+    with pytest.raises(ValueError, match="same_estimator"):
+        V.welch_test(*pairs[0], same_estimator=True)
+
+
 def test_constant_pixels_and_errors():
     ones = np.ones((2, 2, 3))
     zero = np.zeros((2, 2, 3))
