@@ -100,7 +100,7 @@ def mitsuba_renders() -> dict:
     fast_integrators.register()
     lobe_bsdf.register()
     arrays = {}
-    for key, (name, resolution, ours, theirs) in RENDERS.items():
+    for key, (name, resolution, _ours, theirs) in RENDERS.items():
         d = mitsuba_scenes.SCENES[name](resolution)
         arrays.update(_scene_arrays(key, scene.scene_from_mitsuba(d)))
         image = mitsuba_render.render_moments(d, theirs, RENDER_SPP, seed=7)
