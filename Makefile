@@ -53,6 +53,9 @@ docs: setup
 	$(BIN)/fgraphics catalogue --markdown docs/catalogue.md --json build/catalogue.json
 	$(BIN)/python docs/plots/estimators.py
 	$(BIN)/python docs/plots/curvature.py
+	$(BIN)/fgraphics render cornell --integrator path --spp 64 --resolution 64 --compare --mitsuba-spp 1024 \
+	  --out docs/images/cornell-path.png
+	$(BIN)/fgraphics render ao --integrator ao --spp 64 --resolution 64 --compare --out docs/images/ao.png
 	$(BIN)/mkdocs build --strict
 
 clean:

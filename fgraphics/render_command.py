@@ -70,8 +70,11 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
             nested["max_depth"] = max_depth
         n_mitsuba = mitsuba_spp or 4 * spp
         reference = mitsuba_render.render_moments(d, nested, n_mitsuba, seed + 1)
+        # Mitsuba's direct and path (NEE + MIS) are our direct and our path with strategy "mis": the same
+        # estimators, so Mitsuba's per-sample variance is a floor of ours (skewed pixels at low spp)
+        same = integrator == "direct" or (integrator == "path" and strategy == "mis")
         result = validation.welch_test(image.mean, image.variance, reference.mean, reference.variance, n_a=spp,
-                                       n_b=n_mitsuba)
+                                       n_b=n_mitsuba, same_estimator=same)
         summary.update({"mitsuba": nested, "passed": result.passed, "pass_fraction": result.pass_fraction,
                         "max_abs_z": float(np.max(np.abs(result.z))), "verdict": result.summary()})
         panels.append(reference.mean @ np.linalg.inv(validation.SRGB_TO_XYZ).T)

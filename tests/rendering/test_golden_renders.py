@@ -1,6 +1,7 @@
 """The numpy renderer against the golden high-spp Mitsuba renders in reference/mitsuba-renders.npz — without
 Mitsuba: the scenes are stored in fgraphics' numpy form beside the images (``reference/regenerate.py``)."""
 
+import hashlib
 import json
 from pathlib import Path
 
@@ -21,7 +22,9 @@ SPP = 256
 
 @pytest.fixture(scope="module")
 def golden():
-    with np.load(REFERENCE / "mitsuba-renders.npz") as data:
+    path = REFERENCE / "mitsuba-renders.npz"
+    assert hashlib.sha256(path.read_bytes()).hexdigest() == ENTRY["sha256"], "run reference/regenerate.py"
+    with np.load(path) as data:
         return {k: data[k] for k in data.files}
 
 
