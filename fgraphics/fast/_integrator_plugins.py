@@ -108,4 +108,73 @@ def plugin_classes():
         def to_string(self):
             return f"NotesAO[distance={self.distance}]"
 
-    return NotesPath, NotesAO
+    class NotesRecursive(mi.SamplingIntegrator):
+        """The notes' recursive ray tracer: N scatter rays at every vertex up to ``max_depth`` vertices, as the
+        average of the tree's N^(M−1) root-to-leaf paths; leaves that share a prefix share its random numbers (a
+        PCG32 stream per (vertex, prefix)), so the tree's correlations are the recursion's, not independent paths'.
+        ``strategy`` ``bsdf`` (emission wherever a ray lands) or ``emitter`` (the accurate direct lighting: a
+        shadow ray per vertex, scatter rays count emission only after a delta bounce)."""
+
+        MAX_LEAVES = 256
+
+        def __init__(self, props):
+            mi.SamplingIntegrator.__init__(self, props)
+            self.max_depth = int(props.get("max_depth", 3))
+            self.N = int(props.get("N", 2))
+            self.strategy = str(props.get("strategy", "bsdf"))
+            if self.strategy not in ("bsdf", "emitter"):
+                raise ValueError(f"fg_recursive: strategy must be 'bsdf' or 'emitter', got {self.strategy!r}")
+            if self.max_depth < 1 or self.N < 1:
+                raise ValueError(f"fg_recursive: max_depth and N must be ≥ 1, got {self.max_depth}, {self.N}")
+            if self.N ** (self.max_depth - 1) > self.MAX_LEAVES:
+                raise ValueError(f"fg_recursive: N^(max_depth − 1) = {self.N ** (self.max_depth - 1)} paths per "
+                                 f"sample; at most {self.MAX_LEAVES}")
+
+        def _stream(self, base, vertex: int, prefix: int, purpose: int):
+            key = ((vertex * 1_000_003 + prefix) * 4 + purpose) % 2**63
+            return mi.PCG32(size=dr.width(base), initstate=base, initseq=mi.UInt64(key))
+
+        def sample(self, scene, sampler, ray, medium=None, active=True):
+            ctx = mi.BSDFContext()
+            M, N, nee = self.max_depth, self.N, self.strategy == "emitter"
+            base = mi.UInt64(mi.UInt32(sampler.next_1d() * 4294967040.0)) * 4294967296 + mi.UInt64(
+                mi.UInt32(sampler.next_1d() * 4294967040.0))
+            leaves = N ** (M - 1)
+            L = mi.Spectrum(0.0)
+            seen = mi.Bool(False)
+            for leaf in range(leaves):
+                r, beta, alive, prev_delta = mi.Ray3f(ray), mi.Spectrum(1.0), mi.Bool(active), mi.Bool(True)
+                for vertex in range(1, M + 1):  # Mitsuba's depth count: the camera's first hit is vertex 1
+                    si = scene.ray_intersect(r, ray_flags=mi.RayFlags.All, coherent=vertex == 1, active=alive)
+                    if vertex == 1:
+                        seen = si.is_valid()
+                    w = dr.select(prev_delta, 1.0, 0.0) if nee else mi.Float(1.0)
+                    L += beta * w * si.emitter(scene).eval(si, alive)
+                    alive &= si.is_valid()
+                    if vertex == M:
+                        break
+                    bsdf = si.bsdf(r)
+                    if nee:  # one shadow ray per vertex: shared by every leaf through it
+                        g = self._stream(base, vertex, leaf // N ** (M - vertex), 0)
+                        active_em = alive & mi.has_flag(bsdf.flags(), mi.BSDFFlags.Smooth)
+                        ds, em_weight = scene.sample_emitter_direction(
+                            si, mi.Point2f(g.next_float32(), g.next_float32()), True, active_em)
+                        active_em &= ds.pdf != 0.0
+                        value = bsdf.eval(ctx, si, si.to_local(ds.d), active_em)
+                        L[active_em] += beta * value * em_weight
+                    g = self._stream(base, vertex, leaf // N ** (M - 1 - vertex), 1)  # the leaf's branch here
+                    bs, weight = bsdf.sample(ctx, si, g.next_float32(), mi.Point2f(g.next_float32(),
+                                                                                   g.next_float32()), alive)
+                    beta *= weight
+                    prev_delta = mi.has_flag(bs.sampled_type, mi.BSDFFlags.Delta)
+                    r = si.spawn_ray(si.to_world(bs.wo))
+                    alive &= dr.max(beta) > 0.0
+            return L / leaves, seen, []
+
+        def aov_names(self):
+            return []
+
+        def to_string(self):
+            return f"NotesRecursive[max_depth={self.max_depth}, N={self.N}, strategy={self.strategy}]"
+
+    return NotesPath, NotesAO, NotesRecursive

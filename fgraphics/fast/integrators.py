@@ -7,6 +7,9 @@ into one kernel per render on ``llvm_ad_rgb`` (``cuda_ad_rgb`` when a GPU is pre
 * ``fg_direct`` — direct illumination (Def 4.2.1): ``fg_path`` with ``max_depth = 2``.
 * ``fg_ao`` — ambient occlusion (Def 4.2.3), cosine-sampled, ray length ``distance`` (unbounded by default); 1
   where the camera sees no surface.
+* ``fg_recursive`` — the notes' recursive ray tracing (§4.2.2): ``N`` scatter rays at each of ``max_depth``
+  vertices, the tree's N^(M−1) paths with shared random numbers along shared prefixes; ``strategy`` ``bsdf`` or
+  ``emitter`` (accurate direct lighting). No Russian roulette (the notes' tracer stops at depth M).
 
 The same estimators as :mod:`fgraphics.rendering.integrators` (which documents them and the notes' slips),
 except for the emitter sampling, which is Mitsuba's (``scene.sample_emitter_direction``): unbiased either way.
@@ -35,7 +38,8 @@ def variant() -> str | None:
 
 
 def register() -> None:
-    """Register ``fg_path``, ``fg_direct``, ``fg_ao`` (and ``fg_lobe``) for the current Mitsuba variant.
+    """Register ``fg_path``, ``fg_direct``, ``fg_ao``, ``fg_recursive`` (and ``fg_lobe``) for the current Mitsuba
+    variant.
 
     Notes: §4.2.2 (path tracing), Defs 4.2.1 and 4.2.3.
     """
@@ -49,8 +53,9 @@ def register() -> None:
         return
     from ._integrator_plugins import plugin_classes
 
-    path, ao = plugin_classes()
+    path, ao, recursive = plugin_classes()
     mi.register_integrator("fg_path", lambda props: path(props))
+    mi.register_integrator("fg_recursive", lambda props: recursive(props))
     mi.register_integrator("fg_direct", lambda props: path(props, max_depth=2))
     mi.register_integrator("fg_ao", lambda props: ao(props))
     _REGISTERED.add(current)

@@ -299,9 +299,11 @@ def _render_mean(integrator, max_depth, strategy, spp, seed, N=1):
 def _mitsuba_integrator(inputs, ours: bool):
     if inputs["integrator"] == "direct":
         return {"type": "fg_direct" if ours else "direct"}
+    if ours and inputs["integrator"] == "recursive":
+        return {"type": "fg_recursive", "max_depth": inputs["max_depth"], "N": inputs.get("N", 1),
+                "strategy": inputs["strategy"]}
     if ours:
-        strategy = inputs["strategy"] if inputs["integrator"] == "path" else inputs["strategy"].replace("mis", "bsdf")
-        return {"type": "fg_path", "max_depth": inputs["max_depth"], "strategy": strategy}
+        return {"type": "fg_path", "max_depth": inputs["max_depth"], "strategy": inputs["strategy"]}
     return {"type": "path", "max_depth": inputs["max_depth"]}
 
 
@@ -322,7 +324,8 @@ def _mitsuba_oracle(case):
 
 @falls_back_to(_render_mean)
 def _fast_render_mean(integrator, max_depth, strategy, spp, seed, N=1):
-    """The same estimator as a Mitsuba integrator (fg_path / fg_direct) on the Mitsuba glowing box."""
+    """The same estimator as a Mitsuba integrator (fg_path / fg_direct / fg_recursive) on the Mitsuba glowing
+    box."""
     import mitsuba as mi
 
     from ..fast import integrators as fast_integrators

@@ -1,5 +1,5 @@
-"""The rendering fast path: our estimators as Mitsuba integrators (fg_path, fg_direct, fg_ao) and the notes' lobe
-as a Mitsuba BSDF (fg_lobe), against the numpy reference."""
+"""The rendering fast path: our estimators as Mitsuba integrators (fg_path, fg_direct, fg_ao, fg_recursive) and
+the notes' lobe as a Mitsuba BSDF (fg_lobe), against the numpy reference."""
 
 import numpy as np
 import pytest
@@ -39,12 +39,13 @@ def test_fg_lobe_evaluates_the_notes_lobe(mi):
     assert np.all(np.abs(np.linalg.norm(wo, axis=1) - 1) < 1e-5)
 
 
-def _compare(mi, scene_dict, ours: dict, theirs: dict, spp=128, mitsuba_spp=2048):
+def _compare(mi, scene_dict, ours: dict, theirs: dict, spp=128, mitsuba_spp=2048, same_estimator=False):
     from fgraphics.oracles import mitsuba_render as mr
 
     image = ig.render(sc.scene_from_mitsuba(scene_dict), spp=spp, color="xyz", **ours)
     fast = mr.render_moments(scene_dict, theirs, mitsuba_spp, seed=3)
-    return V.welch_test(image.mean, image.variance, fast.mean, fast.variance)
+    return V.welch_test(image.mean, image.variance, fast.mean, fast.variance, n_a=spp, n_b=mitsuba_spp,
+                        same_estimator=same_estimator)
 
 
 @pytest.mark.notes("sec-4.2.2-path-tracing")
@@ -83,8 +84,38 @@ def test_fg_path_in_the_glowing_box_is_exact(mi):
     assert_allclose(image.mean, V.xyz_from_rgb(np.full(3, exact)) * np.ones((4, 4, 1)), rtol=2e-5)  # float32
 
 
+@pytest.mark.notes("sec-4.2.2-recursive-ray-tracing")
+@pytest.mark.parametrize("N,max_depth", [(3, 3), (2, 4)])
+def test_fg_recursive_in_the_glowing_box_is_exact(mi, N, max_depth):
+    # every branch of the tree gathers L_e ρ^k at depth k: the average of the N^(M−1) leaves is the closed form
+    from fgraphics.oracles import mitsuba_render as mr
+    from fgraphics.oracles import mitsuba_scenes as ms
+
+    image = mr.render_moments(ms.glowing_box(4, 0.6, 0.5), {"type": "fg_recursive", "max_depth": max_depth, "N": N,
+                                                            "strategy": "bsdf"}, 16)
+    exact = ms.glowing_box_radiance(0.6, 0.5, max_depth)
+    assert_allclose(image.mean, V.xyz_from_rgb(np.full(3, exact)) * np.ones((4, 4, 1)), rtol=2e-5)  # float32
+
+
+@pytest.mark.notes("sec-4.2.2-recursive-ray-tracing")
+@pytest.mark.parametrize("strategy", ["bsdf", "emitter"])
+def test_fg_recursive_matches_the_reference(mi, strategy):
+    from fgraphics.oracles import mitsuba_scenes as ms
+
+    # the same estimator on both sides: without a light-sampling strategy most samples of a dim pixel miss the
+    # light, and 64 samples estimate its variance far too low; fg_recursive's 1024 samples give the floor
+    result = _compare(mi, ms.cornell_box(10), dict(integrator="recursive", max_depth=3, N=2, strategy=strategy),
+                      {"type": "fg_recursive", "max_depth": 3, "N": 2, "strategy": strategy}, spp=64,
+                      mitsuba_spp=1024, same_estimator=True)
+    assert result.passed, result.summary()
+
+
 def test_bad_plugin_parameters_raise(mi):
     with pytest.raises(Exception, match="strategy"):
         mi.load_dict({"type": "fg_path", "strategy": "nee"})
+    with pytest.raises(Exception, match="strategy"):
+        mi.load_dict({"type": "fg_recursive", "strategy": "mis"})
+    with pytest.raises(Exception, match="at most"):
+        mi.load_dict({"type": "fg_recursive", "N": 4, "max_depth": 6})
     with pytest.raises(Exception, match="ρ ≥ 0"):
         mi.load_dict({"type": "fg_lobe", "rho": -1.0})
