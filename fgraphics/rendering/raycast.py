@@ -19,6 +19,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .. import _validate as v
+from .._linalg import cross
 
 __all__ = ["BVH", "Hit", "build_bvh", "intersect", "occluded", "EPSILON"]
 
@@ -110,13 +111,13 @@ def _rays(origins, directions, t_max, ignore):
 def _triangle_distance(bvh: BVH, o, d, tri, t_min):
     """Möller–Trumbore: the λ of each (ray, triangle) pair's hit, inf where it misses or lies outside λ > t_min."""
     e1, e2 = bvh.e1[tri], bvh.e2[tri]
-    p = np.cross(d, e2)
+    p = cross(d, e2)
     det = np.einsum("ij,ij->i", e1, p)
     ok = np.abs(det) > 1e-300
     inv = np.where(ok, 1 / np.where(ok, det, 1.0), 0.0)
     s = o - bvh.p0[tri]
     b1 = np.einsum("ij,ij->i", s, p) * inv
-    q = np.cross(s, e1)
+    q = cross(s, e1)
     b2 = np.einsum("ij,ij->i", d, q) * inv
     t = np.einsum("ij,ij->i", e2, q) * inv
     hit = ok & (b1 >= 0) & (b2 >= 0) & (b1 + b2 <= 1) & (t > t_min)
@@ -124,10 +125,13 @@ def _triangle_distance(bvh: BVH, o, d, tri, t_min):
 
 
 def _slabs(bvh: BVH, o, inv_d, node):
+    """Entry and exit distances of each ray's box: the slab test, NaN-safe (0 · ∞ where a ray lies in a slab's
+    plane is ignored, as fmin/fmax ignore NaN)."""
     a = (bvh.lo[node] - o) * inv_d
     b = (bvh.hi[node] - o) * inv_d
-    near = np.nanmax(np.minimum(a, b), axis=1)
-    far = np.nanmin(np.maximum(a, b), axis=1)
+    lo, hi = np.fmin(a, b), np.fmax(a, b)
+    near = np.fmax(np.fmax(lo[:, 0], lo[:, 1]), lo[:, 2])
+    far = np.fmin(np.fmin(hi[:, 0], hi[:, 1]), hi[:, 2])
     return near, far
 
 
