@@ -337,7 +337,7 @@ def _positive_int(x, name, low=1):
 
 def render(scene: Scene, integrator: str = "path", spp: int = 16, *, seed: int = 0, max_depth: int = 5,
            strategy: str = "mis", N: int = 1, rr_depth: int | None = None, ao_distance: float = np.inf,
-           max_rays: int = 2**17, color: str = "rgb", renderer: Renderer | None = None) -> Image:
+           max_rays: int = 2**14, color: str = "rgb", renderer: Renderer | None = None) -> Image:
     """Render ``scene`` with one of :data:`INTEGRATORS`; the mean image and its per-pixel variance.
 
     Notes: §4.2 (Defs 4.2.1–4.2.3), §4.2.1 (L̂ = L_e + (1/N) Σ f_r L cos θ_i / f_Ω), §4.2.2 (recursive ray tracing,
@@ -345,8 +345,9 @@ def render(scene: Scene, integrator: str = "path", spp: int = 16, *, seed: int =
     vertices, Mitsuba's convention; the notes' M is ``max_depth − 1``), ``strategy`` (``bsdf``, ``emitter``,
     ``mis``), ``N`` (scatter rays per vertex, ``recursive`` only), ``rr_depth`` (Russian roulette from that depth;
     None: off), ``ao_distance`` (the ray length of ambient occlusion). Pixels are rendered in tiles of at most
-    ``max_rays`` rays (times N^M for ``recursive``), which bounds the memory. Seeded: the same arguments give the
-    same image. ``color="xyz"`` reports CIE XYZ (each sample mapped before the statistics, as Mitsuba's ``moment``
+    ``max_rays`` rays (times N^M for ``recursive``), which bounds the memory: the peak is about 4 KB per ray of a
+    tile (measured with tracemalloc: 17 MiB at 2¹², 60 MiB at 2¹⁴, 210 MiB at 2¹⁶ on the Cornell box; smaller
+    tiles are also faster, so the default is 2¹⁴). Seeded: the same arguments give the same image. ``color="xyz"`` reports CIE XYZ (each sample mapped before the statistics, as Mitsuba's ``moment``
     integrator does).
     """
     if not isinstance(scene, Scene):

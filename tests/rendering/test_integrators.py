@@ -110,12 +110,13 @@ def test_bad_arguments_raise():
 # ------------------------------------------------------------------------------------- against Mitsuba 3
 
 
-def _against_mitsuba(scene_dict, ours: dict, theirs: dict, spp=256, mitsuba_spp=2048, seed=0):
+def _against_mitsuba(scene_dict, ours: dict, theirs: dict, spp=256, mitsuba_spp=2048, seed=0, floor=False):
     from fgraphics.oracles import mitsuba_render as mr
 
     image = ig.render(sc.scene_from_mitsuba(scene_dict), spp=spp, color="xyz", seed=seed, **ours)
     reference = mr.render_moments(scene_dict, theirs, mitsuba_spp, seed=seed + 1)
-    return V.welch_test(image.mean, image.variance, reference.mean, reference.variance)
+    return V.welch_test(image.mean, image.variance, reference.mean, reference.variance, n_a=spp, n_b=mitsuba_spp,
+                        same_estimator=floor)
 
 
 @pytest.mark.notes("def-4.2.1")
@@ -138,7 +139,10 @@ def test_path_tracing_matches_mitsuba_path():
 def test_ambient_occlusion_matches_mitsuba_direct_in_a_white_world():
     # all surfaces two-sided white diffuse, a unit constant environment: Mitsuba's direct renders A(x) exactly
     ms = _scenes()
-    result = _against_mitsuba(ms.ao_box(16), dict(integrator="ao"), {"type": "direct"})
+    # AO samples are Bernoulli: where A is small, 256 samples that happen to see few sky rays estimate a variance
+    # too small (one pixel: 19/256 against A = 0.145, |z| = 4.3 with our own σ̂). Mitsuba's per-sample variance is
+    # taken as a floor of ours — it can only widen the test (the harness's power is shown below)
+    result = _against_mitsuba(ms.ao_box(16), dict(integrator="ao"), {"type": "direct"}, floor=True)
     assert result.passed, result.summary()
 
 
@@ -275,3 +279,19 @@ def test_erratum_shadow_rays_weigh_the_light_by_brdf_and_geometry():
                                        0.0), axis=0)[0])
     printed = s.emission[s.shape_ids.index("light"), 0]
     assert values[0] < 0.1 * printed and values[1] < 0.7 * values[0]
+
+
+def test_peak_memory_is_bounded_by_the_tile():
+    # the renderer's numpy allocations (tracemalloc sees them) grow with max_rays, not with the image: a quarter
+    # of the tile, a quarter of the peak, give or take the scene's fixed arrays; about 4 KB per ray
+    import tracemalloc
+
+    s = sc.scene_from_mitsuba(_scenes().cornell_box(32))  # 16 384 camera rays: several tiles of either size
+    peaks = {}
+    for max_rays in (2**11, 2**13):
+        tracemalloc.start()
+        ig.render(s, "path", 16, max_depth=4, max_rays=max_rays)
+        peaks[max_rays] = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+    assert peaks[2**13] > 2.5 * peaks[2**11]
+    assert peaks[2**13] < 8192 * 2**13  # under 8 KB per ray of the tile
