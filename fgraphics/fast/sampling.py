@@ -1,6 +1,7 @@
 """drjit fast paths of the §4.2.1 warps (:mod:`fgraphics.rendering.sampling`): the same mappings as the reference
-(Shirley–Chiu concentric disk; z = 1 − 2u_y on the sphere), float64 or float32 kernels. The range check on u
-runs in numpy, as in the reference."""
+(Shirley–Chiu concentric disk; z = 1 − 2u_y on the sphere; the lobe's cos α = u_x^(1/(n+1)) in Duff et al.'s
+frame; the parallelogram's affine map), float64 or float32 kernels. The range check on u runs in numpy, as in the
+reference."""
 
 from __future__ import annotations
 
@@ -9,7 +10,8 @@ import numpy as np
 from ..rendering import sampling as reference
 from . import Batch, falls_back_to
 
-__all__ = ["sample_uniform_hemisphere", "sample_cosine_hemisphere", "sample_uniform_sphere"]
+__all__ = ["sample_uniform_hemisphere", "sample_cosine_hemisphere", "sample_uniform_sphere", "sample_lobe",
+           "sample_parallelogram"]
 
 
 def _disk(batch, u):
@@ -63,3 +65,39 @@ def sample_uniform_sphere(u, *, precision: str = "float64") -> np.ndarray:
     r = dr.sqrt(dr.maximum(0, 1 - z * z))
     s, c = dr.sincos(2 * dr.pi * ux)
     return batch.result([r * c, r * s, z])
+
+
+@falls_back_to(reference.sample_lobe)
+def sample_lobe(u, axis, n, *, precision: str = "float64") -> np.ndarray:
+    """Fast :func:`fgraphics.rendering.sampling.sample_lobe` (Notes: Definition 4.1.6): the warp and the axis'
+    frame (Duff et al. 2017, as :func:`fgraphics.rendering.sampling.frame`) in one kernel."""
+    import drjit as dr
+
+    reference._unit_square(u)
+    n = reference._lobe_exponent(n)
+    axis = reference._directions(axis)
+    batch = Batch(precision, np.asarray(u), axis)
+    ux, uy = batch.columns(u, "u", 2)
+    ax, ay, az = batch.columns(axis, "axis", 3)
+    cos_a = dr.power(ux, 1 / (n + 1))
+    sin_a = dr.sqrt(dr.maximum(0, 1 - cos_a * cos_a))
+    s, c = dr.sincos(2 * dr.pi * uy)
+    lx, ly = sin_a * c, sin_a * s
+    sign = dr.select(az >= 0, 1.0, -1.0)
+    a = -1 / (sign + az)
+    b = ax * ay * a
+    frame_s = (1 + sign * ax * ax * a, sign * b, -sign * ax)
+    frame_t = (b, sign + ay * ay * a, -ay)
+    axis_n = (ax, ay, az)
+    return batch.result([lx * frame_s[k] + ly * frame_t[k] + cos_a * axis_n[k] for k in range(3)])
+
+
+@falls_back_to(reference.sample_parallelogram)
+def sample_parallelogram(u, corner, e1, e2, *, precision: str = "float64") -> np.ndarray:
+    """Fast :func:`fgraphics.rendering.sampling.sample_parallelogram` (Notes: §4.1.3)."""
+    reference._unit_square(u)
+    c, a, b = (reference.v.vectors(x, name, 3) for x, name in ((corner, "corner"), (e1, "e1"), (e2, "e2")))
+    batch = Batch(precision, np.asarray(u), c, a, b)
+    ux, uy = batch.columns(u, "u", 2)
+    C, A, B = (batch.columns(x, name, 3) for x, name in ((c, "corner"), (a, "e1"), (b, "e2")))
+    return batch.result([C[k] + ux * A[k] + uy * B[k] for k in range(3)])

@@ -110,6 +110,9 @@ _fast_uniform = _estimator(fast_estimators.estimate_uniform)
 _cosine = _estimator(estimators.estimate_cosine)
 _fast_cosine = _estimator(fast_estimators.estimate_cosine)
 _stratified = _estimator(_stratified_square)
+_fast_stratified = _estimator(lambda f, L, n, rng: fast_estimators.estimate_stratified(f, L, int(np.sqrt(n)),
+                                                                                       int(np.sqrt(n)), rng))
+_SAME_SAMPLES = Tolerance(1e-12, "the same samples, drjit warps: rounding")
 
 
 def _closed_form(case):
@@ -128,13 +131,76 @@ def _ao_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
-def _ao(alpha, seed, sampling_kind, n=1_000_000):
-    def visible(wi):
-        if alpha < 0:
-            return wi[..., 0] >= 0
-        return np.arccos(np.clip(wi[..., 2], -1, 1)) > alpha
+def _ao_with(function):
+    def ao(alpha, seed, sampling_kind, n=1_000_000):
+        def visible(wi):
+            if alpha < 0:
+                return wi[..., 0] >= 0
+            return np.arccos(np.clip(wi[..., 2], -1, 1)) > alpha
 
-    return estimators.ambient_occlusion(visible, n, np.random.default_rng(seed), sampling_kind=sampling_kind).value
+        return function(visible, n, np.random.default_rng(seed), sampling_kind=sampling_kind).value
+
+    return ao
+
+
+_ao = _ao_with(estimators.ambient_occlusion)
+_fast_ao = _ao_with(fast_estimators.ambient_occlusion)
+
+
+def _lobe_sky(seed, rho=0.4, exponent=10.0):
+    """The notes' lobe seen from the normal (ω_r = n̂, so R(ω_i)·ω_r = cos θ_i) under a unit sky:
+    L_r = ρ ∫ cos^(n+1) θ dω = 2πρ/(n + 2)."""
+    return (lambda wi: brdf.lobe(rho, exponent, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            lambda wi: np.ones(wi.shape[:-1]), 2 * np.pi * rho / (exponent + 2))
+
+
+def _lobe_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = [Case(f"lobe ρ = 0.4, n = {e}, seen from n̂, unit sky (L_r = 2πρ/(n + 2)), seed {seed + k}",
+                {"exponent": e, "seed": seed + k}) for k in range(max(1, n // 10)) for e in (0.0, 10.0, 60.0)]
+    out.append(Case("N = 1 sample (no variance)", {"exponent": 10.0, "seed": 0, "n": 1}, undefined=True))
+    return out
+
+
+def _lobe_estimate(function):
+    def estimate(exponent, seed, n=1_000_000):
+        f, L, _ = _lobe_sky(seed, exponent=exponent)
+        return function(f, L, np.array([0.0, 0, 1]), exponent, n, np.random.default_rng(seed)).value
+
+    return estimate
+
+
+def _lobe_closed_form(case):
+    return _lobe_sky(case.inputs["seed"], exponent=case.inputs["exponent"])[2]
+
+
+_LIGHTS = {"square overhead": (np.array([-0.5, -0.5, 1.0]), np.array([0.0, 1, 0]), np.array([1.0, 0, 0])),
+           "tilted, off to one side": (np.array([0.5, -0.3, 0.4]), np.array([0.6, 0, 0.5]), np.array([0.0, 0.7, 0]))}
+
+
+def _light_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = [Case(f"diffuse ρ = 0.6 under a {name} light, L_e = 2, seed {seed + k}", {"light": name, "seed": seed + k})
+           for k in range(max(1, n // 10)) for name in _LIGHTS]
+    out.append(Case("N = 1 sample (no variance)", {"light": "square overhead", "seed": 0, "n": 1}, undefined=True))
+    return out
+
+
+def _light_estimate(function):
+    def estimate(light, seed, n=1_000_000):
+        c, a, b = _LIGHTS[light]
+        f = lambda wi: brdf.diffuse(0.6, wi, np.broadcast_to([0.0, 0, 1], wi.shape))  # noqa: E731
+        return function(f, estimators.AreaLight(c, a, b, 2.0), n, np.random.default_rng(seed)).value
+
+    return estimate
+
+
+def _light_closed_form(case):
+    """(ρ/π) × Lambert's polygon irradiance of the parallelogram (its vertices counter-clockwise from the point)."""
+    c, a, b = _LIGHTS[case.inputs["light"]]
+    corners = np.array([c, c + b, c + a + b, c + a])
+    normal = np.cross(a, b)
+    if normal @ (c - 0.0) < 0:  # seen from the origin, order the corners counter-clockwise
+        corners = corners[::-1]
+    return 0.6 / np.pi * radiometry.polygon_irradiance(2.0, corners, np.zeros(3), np.array([0.0, 0, 1]))
 
 
 def _ao_closed_form(case):
@@ -241,8 +307,8 @@ def _small_patch(case):
     return float(i["intensity"]) * omega / s**2
 
 
-_MC = Tolerance(3e-3, "N = 10⁶ samples: standard errors ≤ 5e-4 here (AO: √(p(1 − p)/N); furnace: 2ρ√(1/12N)); "
-                      "3e-3 is 6 of them")
+_MC = Tolerance(3e-3, "N = 10⁶ samples: standard errors ≤ 7.3e-4 here (AO: √(p(1 − p)/N); furnace: 2ρ√(1/12N); "
+                      "the lobe with n = 0: 2πρ√(1/12N)); 3e-3 is at least 4 of them")
 
 
 def _closed(function, name="closed-form"):
@@ -498,7 +564,9 @@ DERIVATIONS = (
     _render_item("def-4.2.2", "Definition 4.2.2", "Global illumination: paths to depth M, next-event estimation",
                  _render_cases("path", (("mis", 3), ("mis", 5)))),
     Derivation("def-4.2.3", "Definition 4.2.3", "Ambient occlusion A = (1/π) ∫ V cos θ dω", "implemented",
-               reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",), cases=_ao_cases,
+               reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",
+                                         "fgraphics.fast.estimators.ambient_occlusion"), cases=_ao_cases,
+               fast=_fast_ao, fast_tolerance=_SAME_SAMPLES,
                tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(_ao_closed_form)),
     Derivation("sec-4.2.1-uniform-estimator", "§4.2.1", "Uniform hemisphere estimator (2π/N) Σ f L cos θ",
                "implemented", reference=_uniform,
@@ -508,19 +576,38 @@ DERIVATIONS = (
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(_closed_form)),
     Derivation("sec-4.2.1-stratified-estimator", "§4.2.1", "Stratified (jittered) estimator", "implemented",
-               reference=_stratified, functions=("fgraphics.rendering.estimators.estimate_stratified",),
+               reference=_stratified, functions=("fgraphics.rendering.estimators.estimate_stratified",
+                                                 "fgraphics.fast.estimators.estimate_stratified"),
+               fast=_fast_stratified, fast_tolerance=_SAME_SAMPLES,
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(_closed_form)),
     Derivation("sec-4.2.1-importance-estimator", "§4.2.1", "Importance-sampled estimators (cosine, BRDF lobe)",
                "implemented", reference=_cosine,
                fast=_fast_cosine, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
                functions=("fgraphics.rendering.estimators.estimate_cosine",
-                          "fgraphics.fast.estimators.estimate_cosine",
-                          "fgraphics.rendering.estimators.estimate_lobe",
-                          "fgraphics.rendering.estimators.estimate_emitter",
-                          "fgraphics.rendering.estimators.estimate_mis"),
+                          "fgraphics.fast.estimators.estimate_cosine"),
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(_closed_form)),
+    Derivation("sec-4.2.1-lobe-estimator", "§4.2.1", "BRDF importance sampling of the notes' lobe",
+               "implemented", reference=_lobe_estimate(estimators.estimate_lobe),
+               functions=("fgraphics.rendering.estimators.estimate_lobe", "fgraphics.fast.estimators.estimate_lobe",
+                          "fgraphics.fast.sampling.sample_lobe"),
+               fast=_lobe_estimate(fast_estimators.estimate_lobe), fast_tolerance=_SAME_SAMPLES,
+               cases=_lobe_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
+               oracles=_closed(_lobe_closed_form)),
+    Derivation("sec-4.2.1-emitter-estimator", "§4.2.1", "Emitter sampling of an area light (p_ω = p_A r²/|cos θ_s|)",
+               "implemented", reference=_light_estimate(estimators.estimate_emitter),
+               functions=("fgraphics.rendering.estimators.estimate_emitter",
+                          "fgraphics.fast.estimators.estimate_emitter", "fgraphics.fast.sampling.sample_parallelogram"),
+               fast=_light_estimate(fast_estimators.estimate_emitter), fast_tolerance=_SAME_SAMPLES,
+               cases=_light_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
+               oracles=_closed(_light_closed_form)),
+    Derivation("sec-4.2.1-mis-estimator", "§4.2.1", "Multiple importance sampling of direct light (balance heuristic)",
+               "implemented", reference=_light_estimate(estimators.estimate_mis),
+               functions=("fgraphics.rendering.estimators.estimate_mis", "fgraphics.fast.estimators.estimate_mis"),
+               fast=_light_estimate(fast_estimators.estimate_mis), fast_tolerance=_SAME_SAMPLES,
+               cases=_light_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
+               oracles=_closed(_light_closed_form)),
     _render_item("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing: N scatter rays, depth M",
                  _render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2)), N=3)),
     _render_item("sec-4.2.2-path-tracing", "§4.2.2", "Path tracing (N = 1), with and without accurate direct lighting",

@@ -89,9 +89,17 @@ def estimate_stratified(brdf: Callable, radiance: Callable, n_u: int, n_v: int,
     differences of neighbouring cells (paired along u): Σ (g_2k − g_2k+1)² / (2 N²) — conservative.
     Var ∝ N⁻² for smooth integrands in 2-D (the notes say O(N): E4.2-3).
     """
+    return stratified_with(sampling.sample_uniform_hemisphere, brdf, radiance, n_u, n_v, rng)
+
+
+def stratified_with(warp, brdf, radiance, n_u, n_v, rng) -> Estimate:
+    """:func:`estimate_stratified` with the hemisphere warp as a parameter (the fast path passes drjit's).
+
+    Notes: §4.2.1.
+    """
     _count(n_u * n_v, "n_u · n_v")
     u = sampling.stratified_samples(n_u, n_v, rng)
-    g = 2 * np.pi * _integrand(brdf, radiance, sampling.sample_uniform_hemisphere(u))
+    g = 2 * np.pi * _integrand(brdf, radiance, warp(u))
     N = len(g)
     pairs = g[: N - N % 2].reshape(-1, 2)
     variance = float(np.sum((pairs[:, 0] - pairs[:, 1]) ** 2) / (2 * N * N) * (N / (2 * len(pairs))))
@@ -104,10 +112,18 @@ def estimate_lobe(brdf: Callable, radiance: Callable, wr, n_lobe: float, n: int,
 
     Notes: §4.2.1 (importance sampling) with Definition 4.1.6. Samples below the horizon contribute 0.
     """
+    return lobe_with(sampling.sample_lobe, brdf, radiance, wr, n_lobe, n, rng)
+
+
+def lobe_with(warp, brdf, radiance, wr, n_lobe, n, rng) -> Estimate:
+    """:func:`estimate_lobe` with the lobe warp as a parameter (the fast path passes drjit's).
+
+    Notes: §4.2.1 with Definition 4.1.6.
+    """
     from .brdf import reflect
 
     axis = reflect(v.unit_vectors(wr, "wr", 3, atol=1e-6))
-    wi = sampling.sample_lobe(rng.uniform(size=(_count(n), 2)), axis, n_lobe)
+    wi = warp(rng.uniform(size=(_count(n), 2)), axis, n_lobe)
     pdf = sampling.lobe_pdf(wi, axis, n_lobe)
     values = np.where(pdf > 0, _integrand(brdf, radiance, wi) / np.maximum(pdf, 1e-300), 0.0)
     return _mean(values)
@@ -120,13 +136,23 @@ def ambient_occlusion(visible: Callable, n: int, rng: np.random.Generator, *,
     Notes: Definition 4.2.3. ``visible(wi)`` returns 1 (or True) for unoccluded directions. Cosine sampling
     averages V; uniform sampling averages 2 V cos θ.
     """
+    warps = {"cosine": sampling.sample_cosine_hemisphere, "uniform": sampling.sample_uniform_hemisphere}
+    return ambient_occlusion_with(warps, visible, n, rng, sampling_kind=sampling_kind)
+
+
+def ambient_occlusion_with(warps: dict, visible: Callable, n: int, rng: np.random.Generator, *,
+                           sampling_kind: str = "cosine") -> Estimate:
+    """:func:`ambient_occlusion` with the ``{"cosine": warp, "uniform": warp}`` hemisphere warps as a parameter
+    (the fast path passes drjit's).
+
+    Notes: Definition 4.2.3.
+    """
     if sampling_kind not in ("cosine", "uniform"):
         raise ValueError(f"sampling_kind: expected 'cosine' or 'uniform', got {sampling_kind!r}")
     u = rng.uniform(size=(_count(n), 2))
+    wi = warps[sampling_kind](u)
     if sampling_kind == "cosine":
-        wi = sampling.sample_cosine_hemisphere(u)
         return _mean(np.asarray(visible(wi), dtype=np.float64))
-    wi = sampling.sample_uniform_hemisphere(u)
     return _mean(2 * np.asarray(visible(wi), dtype=np.float64) * wi[..., 2])
 
 
@@ -166,9 +192,9 @@ def _light_pdf_and_radiance(light: AreaLight, wi):
     return pdf, np.where(hit, L, 0.0)
 
 
-def _sample_light(light: AreaLight, n: int, rng):
+def _sample_light(light: AreaLight, n: int, rng, warp=sampling.sample_parallelogram):
     c, a, b, L, normal = _light(light)
-    y = sampling.sample_parallelogram(rng.uniform(size=(n, 2)), c, a, b)
+    y = warp(rng.uniform(size=(n, 2)), c, a, b)
     r = np.linalg.norm(y, axis=1)
     v.nonzero_where(r > 0, "light: a sampled point coincides with the shading point")
     wi = y / r[:, None]
@@ -183,7 +209,15 @@ def estimate_emitter(brdf: Callable, light: AreaLight, n: int, rng: np.random.Ge
 
     Notes: §4.2.1 (importance sampling ∝ the emissive surfaces) with §4.1.3's area form.
     """
-    wi, pdf, Le = _sample_light(light, _count(n), rng)
+    return emitter_with(sampling.sample_parallelogram, brdf, light, n, rng)
+
+
+def emitter_with(warp, brdf, light, n, rng) -> Estimate:
+    """:func:`estimate_emitter` with the parallelogram warp as a parameter (the fast path passes drjit's).
+
+    Notes: §4.2.1 with §4.1.3's area form.
+    """
+    wi, pdf, Le = _sample_light(light, _count(n), rng, warp)
     f = np.broadcast_to(v.finite_array(brdf(wi), "brdf(wi)"), wi.shape[:-1])
     values = np.where(pdf > 0, f * Le * np.maximum(wi[:, 2], 0.0) / np.maximum(pdf, 1e-300), 0.0)
     return _mean(values)
@@ -197,15 +231,24 @@ def estimate_mis(brdf: Callable, light: AreaLight, n: int, rng: np.random.Genera
     Notes: §4.2.1 (importance sampling), combined beyond the notes as renderers do (Mitsuba's direct integrator).
     The variance is the sum of the two techniques' variances of their weighted means.
     """
+    return mis_with(sampling.sample_cosine_hemisphere, sampling.sample_parallelogram, brdf, light, n, rng,
+                    heuristic=heuristic)
+
+
+def mis_with(cosine_warp, parallelogram_warp, brdf, light, n, rng, *, heuristic: str = "balance") -> Estimate:
+    """:func:`estimate_mis` with the cosine and parallelogram warps as parameters (the fast path passes drjit's).
+
+    Notes: §4.2.1 (importance sampling, combined).
+    """
     if heuristic not in ("balance", "power"):
         raise ValueError(f"heuristic: expected 'balance' or 'power', got {heuristic!r}")
     beta = 1 if heuristic == "balance" else 2
     n = _count(n)
     total, variance = 0.0, 0.0
-    w_b = sampling.sample_cosine_hemisphere(rng.uniform(size=(n, 2)))
+    w_b = cosine_warp(rng.uniform(size=(n, 2)))
     p_b = sampling.cosine_hemisphere_pdf(w_b)
     p_l, Le = _light_pdf_and_radiance(light, w_b)
-    w_l, q_l, Le_l = _sample_light(light, n, rng)
+    w_l, q_l, Le_l = _sample_light(light, n, rng, parallelogram_warp)
     q_b = sampling.cosine_hemisphere_pdf(w_l)
     for wi, p_own, p_other, radiance in ((w_b, p_b, p_l, Le), (w_l, q_l, q_b, Le_l)):
         f = np.broadcast_to(v.finite_array(brdf(wi), "brdf(wi)"), wi.shape[:-1])

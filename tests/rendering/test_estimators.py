@@ -40,7 +40,7 @@ def test_unbiased_against_closed_forms(seed):
     assert_allclose(E.estimate_cosine(f, L, 100, rng).value, 0.7, rtol=1e-14)  # zero variance: the white furnace
 
 
-@pytest.mark.notes("sec-4.2.1-importance-estimator")
+@pytest.mark.notes("sec-4.2.1-importance-estimator", "sec-4.2.1-lobe-estimator")
 def test_lobe_importance_sampling_beats_uniform():
     rng = np.random.default_rng(3)
     wr = np.array([0.4, 0.0, np.sqrt(1 - 0.16)])

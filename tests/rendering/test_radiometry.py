@@ -51,7 +51,7 @@ def test_lambertian_radiosity():
     assert R.lambertian_radiosity(1.0) == np.pi
 
 
-@pytest.mark.notes("sec-4.2.1-importance-estimator", "sec-4.1.3-polygon-irradiance")
+@pytest.mark.notes("sec-4.2.1-emitter-estimator", "sec-4.2.1-mis-estimator", "sec-4.1.3-polygon-irradiance")
 @pytest.mark.parametrize("seed", [0, 1])
 def test_emitter_sampling_and_mis_against_lamberts_formula(seed):
     rng = np.random.default_rng(seed)

@@ -151,3 +151,20 @@ def test_fast_warps_agree(fast_backend):
         assert_allclose(getattr(F, name)(u, precision="float32"), getattr(S, name)(u), atol=5e-4, err_msg=name)
     with pytest.raises(ValueError, match=r"\[0, 1\]"):
         F.sample_uniform_sphere([2.0, 0.5])
+
+
+@pytest.mark.notes("sec-4.2.1-lobe-estimator", "sec-4.2.1-emitter-estimator")
+def test_fast_lobe_and_parallelogram_warps_agree(fast_backend):
+    from fgraphics.fast import sampling as F
+
+    rng = np.random.default_rng(4)
+    u = rng.uniform(size=(10_000, 2))
+    axes = rng.normal(size=(10_000, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)  # per-sample axes, both hemispheres (the frame's branch)
+    for axis in (AXIS, np.array([0.0, 0, -1]), axes):
+        for n in (0.0, 7.0, 200.0):
+            assert_allclose(F.sample_lobe(u, axis, n), S.sample_lobe(u, axis, n), atol=1e-12)
+    corner, e1, e2 = np.array([0.0, 0, 1]), np.array([2.0, 0, 0]), np.array([0.5, 1.0, 0])
+    assert_allclose(F.sample_parallelogram(u, corner, e1, e2), S.sample_parallelogram(u, corner, e1, e2), atol=1e-14)
+    with pytest.raises(ValueError, match="exponent"):
+        F.sample_lobe(u, AXIS, -1.0)
