@@ -21,6 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
+from .._linalg import cross, dot
 from .topology import edges
 
 __all__ = ["uniform_laplacian", "cotangent_weights", "cotangent_laplacian", "mass_matrix",
@@ -44,18 +45,21 @@ def check_faces(V, doubled_area) -> None:
                                                            " face")
 
 
-def _corner_cotangents(V, F) -> np.ndarray:
-    """cot of the angle at corner k of each face, ``(n_faces, 3)``; ``ValueError`` at a zero-area face.
-
-    With dₖ the edge opposite corner k (d₀ = x₂ − x₁, d₁ = x₀ − x₂, d₂ = x₁ − x₀): cot θₖ = −dₖ₊₁·dₖ₊₂ / 2A and
-    2A = ‖d₁ × d₂‖.
-    """
+def _face_geometry(V, F):
+    """The edges dₖ opposite corner k (d₀ = x₂ − x₁, d₁ = x₀ − x₂, d₂ = x₁ − x₀), twice the area 2A = ‖d₁ × d₂‖
+    and the corner cotangents cot θₖ = −dₖ₊₁·dₖ₊₂ / 2A, ``(n_faces, 3)``; ``ValueError`` at a zero-area face."""
     x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
     d = (x2 - x1, x0 - x2, x1 - x0)
-    doubled_area = np.linalg.norm(np.cross(d[1], d[2]), axis=1)
+    normal = cross(d[1], d[2])
+    doubled_area = np.sqrt(dot(normal, normal))
     check_faces(V, doubled_area)
-    dots = [np.einsum("ij,ij->i", d[(k + 1) % 3], d[(k + 2) % 3]) for k in range(3)]
-    return -np.stack(dots, -1) / doubled_area[:, None]
+    cot = -np.stack([dot(d[(k + 1) % 3], d[(k + 2) % 3]) for k in range(3)], -1) / doubled_area[:, None]
+    return d, doubled_area, cot
+
+
+def _corner_cotangents(V, F) -> np.ndarray:
+    """cot of the angle at corner k of each face, ``(n_faces, 3)`` (see :func:`_face_geometry`)."""
+    return _face_geometry(V, F)[2]
 
 
 def uniform_laplacian(V, F):
@@ -92,7 +96,7 @@ def cotangent_laplacian(V, F):
 
     Notes: §1.6.1 (the cotangent discrete Laplacian, weak form: L_cot = M⁻¹ C). Equal to libigl's ``cotmatrix``.
     """
-    from scipy.sparse import coo_matrix, diags
+    from scipy.sparse import coo_matrix
 
     V, F = _mesh(V, F)
     half_cot = 0.5 * _corner_cotangents(V, F)
@@ -101,8 +105,10 @@ def cotangent_laplacian(V, F):
     i = F[:, [1, 2, 0]].T.reshape(-1)
     j = F[:, [2, 0, 1]].T.reshape(-1)
     w = half_cot.T.reshape(-1)
-    off = coo_matrix((np.r_[w, w], (np.r_[i, j], np.r_[j, i])), shape=(n, n)).tocsr()
-    return (off - diags(np.asarray(off.sum(axis=1)).ravel())).tocsr()
+    rows, cols, values = np.r_[i, j], np.r_[j, i], np.r_[w, w]
+    diagonal = -np.bincount(rows, weights=values, minlength=n)  # C_ii = −Σⱼ C_ij, in the same assembly
+    return coo_matrix((np.r_[values, diagonal], (np.r_[rows, np.arange(n)], np.r_[cols, np.arange(n)])),
+                      shape=(n, n)).tocsr()
 
 
 def mass_matrix(V, F, kind: str = "voronoi"):
@@ -113,28 +119,28 @@ def mass_matrix(V, F, kind: str = "voronoi"):
     the vertex gets its Voronoi part ⅛(|PR|² cot Q + |PQ|² cot R); in an obtuse one, half the area if its own
     angle is obtuse, a quarter otherwise. Same as libigl's ``MASSMATRIX_TYPE_VORONOI``.
     """
-    from scipy.sparse import coo_matrix
+    from scipy.sparse import diags
 
     V, F = _mesh(V, F)
     if kind not in ("voronoi", "barycentric"):
         raise ValueError(f"kind: expected 'voronoi' or 'barycentric', got {kind!r}")
-    x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
-    d = (x2 - x1, x0 - x2, x1 - x0)  # dₖ: the edge opposite corner k
-    area = 0.5 * np.linalg.norm(np.cross(d[1], d[2]), axis=1)
     if kind == "barycentric":
+        x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+        normal = cross(x2 - x0, x1 - x0)
+        area = 0.5 * np.sqrt(dot(normal, normal))
         corner = np.repeat(area[:, None] / 3, 3, axis=1)
     else:
-        cot = _corner_cotangents(V, F)
-        squared = np.stack([np.einsum("ij,ij->i", x, x) for x in d], -1)
+        d, doubled_area, cot = _face_geometry(V, F)  # dₖ: the edge opposite corner k
+        area = 0.5 * doubled_area
+        squared = np.stack([dot(x, x) for x in d], -1)
         # Voronoi part of corner k: ⅛ Σ over its two edges |e|² cot(the angle opposite e)
         voronoi = np.stack([(squared[:, (k + 1) % 3] * cot[:, (k + 1) % 3]
                              + squared[:, (k + 2) % 3] * cot[:, (k + 2) % 3]) / 8 for k in range(3)], -1)
         obtuse = cot < 0
         any_obtuse = obtuse.any(axis=1, keepdims=True)
         corner = np.where(any_obtuse, np.where(obtuse, area[:, None] / 2, area[:, None] / 4), voronoi)
-    n = len(V)
-    values = np.bincount(F.reshape(-1), weights=corner.reshape(-1), minlength=n)
-    return coo_matrix((values, (np.arange(n), np.arange(n))), shape=(n, n)).tocsr()
+    values = np.bincount(F.reshape(-1), weights=corner.reshape(-1), minlength=len(V))
+    return diags(values, format="csr")
 
 
 def cotangent_laplace_beltrami(V, F, f=None) -> np.ndarray:
