@@ -11,7 +11,7 @@ from ..rendering import sampling as reference
 from . import Batch, falls_back_to
 
 __all__ = ["sample_uniform_hemisphere", "sample_cosine_hemisphere", "sample_uniform_sphere", "sample_lobe",
-           "sample_parallelogram"]
+           "sample_parallelogram", "sample_uniform_triangle"]
 
 
 def _disk(batch, u):
@@ -101,3 +101,19 @@ def sample_parallelogram(u, corner, e1, e2, *, precision: str = "float64") -> np
     ux, uy = batch.columns(u, "u", 2)
     C, A, B = (batch.columns(x, name, 3) for x, name in ((c, "corner"), (a, "e1"), (b, "e2")))
     return batch.result([C[k] + ux * A[k] + uy * B[k] for k in range(3)])
+
+
+@falls_back_to(reference.sample_uniform_triangle)
+def sample_uniform_triangle(u, p0, p1, p2, *, precision: str = "float64") -> np.ndarray:
+    """Fast :func:`fgraphics.rendering.sampling.sample_uniform_triangle` (Notes: §4.1.3): t = √(1 − u_x),
+    barycentrics (1 − t, t u_y) on (p1, p2)."""
+    import drjit as dr
+
+    reference._unit_square(u)
+    (a, b, c), _ = reference._triangle(p0, p1, p2)  # the reference's degenerate-triangle check
+    batch = Batch(precision, np.asarray(u), a, b, c)
+    ux, uy = batch.columns(u, "u", 2)
+    A, B, C = (batch.columns(x, name, 3) for x, name in ((a, "p0"), (b, "p1"), (c, "p2")))
+    t = dr.sqrt(1 - ux)
+    b1, b2 = 1 - t, t * uy
+    return batch.result([A[k] * (1 - b1 - b2) + B[k] * b1 + C[k] * b2 for k in range(3)])

@@ -153,8 +153,8 @@ def test_fast_warps_agree(fast_backend):
         F.sample_uniform_sphere([2.0, 0.5])
 
 
-@pytest.mark.notes("sec-4.2.1-lobe-estimator", "sec-4.2.1-emitter-estimator")
-def test_fast_lobe_and_parallelogram_warps_agree(fast_backend):
+@pytest.mark.notes("sec-4.2.1-lobe-estimator", "sec-4.2.1-emitter-estimator", "sec-4.1.3-area-sampling")
+def test_fast_lobe_parallelogram_and_triangle_warps_agree(fast_backend):
     from fgraphics.fast import sampling as F
 
     rng = np.random.default_rng(4)
@@ -166,5 +166,9 @@ def test_fast_lobe_and_parallelogram_warps_agree(fast_backend):
             assert_allclose(F.sample_lobe(u, axis, n), S.sample_lobe(u, axis, n), atol=1e-12)
     corner, e1, e2 = np.array([0.0, 0, 1]), np.array([2.0, 0, 0]), np.array([0.5, 1.0, 0])
     assert_allclose(F.sample_parallelogram(u, corner, e1, e2), S.sample_parallelogram(u, corner, e1, e2), atol=1e-14)
+    p = (np.zeros(3), np.array([1.0, 0, 0]), np.array([0.2, 1.5, 0.3]))
+    assert_allclose(F.sample_uniform_triangle(u, *p), S.sample_uniform_triangle(u, *p), atol=1e-14)
+    with pytest.raises(ValueError, match="degenerate"):
+        F.sample_uniform_triangle(u, p[0], p[1], 2 * p[1])
     with pytest.raises(ValueError, match="exponent"):
         F.sample_lobe(u, AXIS, -1.0)
