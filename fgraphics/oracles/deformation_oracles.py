@@ -86,6 +86,24 @@ def ffd_de_casteljau(case):
     return np.array(out).reshape(np.shape(i["points"]))
 
 
+def ffd_scipy(case):
+    """The trivariate Bézier volume with scipy's Bernstein polynomials: ``BPoly`` with identity coefficients
+    evaluates the degree-d Bernstein basis B_i^d on [0, 1] along each lattice axis, and the tensor product is
+    contracted with the lattice; lattice coordinates by least squares in numpy."""
+    from scipy.interpolate import BPoly
+
+    i = case.inputs
+    o = np.asarray(i["origin"], dtype=np.float64)
+    M = np.stack([np.asarray(i[k], dtype=np.float64) for k in ("S", "T", "U")], -1)
+    X = np.atleast_2d(np.asarray(i["points"], dtype=np.float64))
+    stu = np.linalg.lstsq(M, (X - o).T, rcond=None)[0].T
+    P = np.asarray(i["lattice"], dtype=np.float64)
+    basis = [BPoly(np.eye(d + 1)[:, None, :], [0.0, 1.0])(np.clip(stu[:, k], 0.0, 1.0))
+             for k, d in enumerate(np.array(P.shape[:3]) - 1)]  # (points, d + 1) each
+    out = np.einsum("pi,pj,pk,ijkc->pc", *basis, P)
+    return out.reshape(np.shape(i["points"]))
+
+
 def mass_spring_ivp(case):
     """The positions at T = steps · dt of m ẍ = F(x, ẋ), integrated by scipy's DOP853 at rtol 1e-11."""
     from scipy.integrate import solve_ivp
