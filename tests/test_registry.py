@@ -55,7 +55,8 @@ def test_implemented_items_cite_the_notes(d):
                                          "mesh.laplacian", "mesh.curvature", "pointset", "rendering.sampling",
                                          "rendering.brdf", "rendering.estimators", "rendering.radiometry",
                                          "kinematics", "deformation", "rendering.scene", "rendering.raycast",
-                                         "rendering.integrators", "rendering.validation", "animation"])
+                                         "rendering.integrators", "rendering.validation", "animation",
+                                         "parametric"])
 def test_every_public_function_is_registered(module_name):
     module = importlib.import_module(f"fgraphics.{module_name}")
     registered = {n for d in ITEMS for n in d.function_names}

@@ -6,11 +6,12 @@ import functools
 
 import numpy as np
 
-from .. import implicit, surfaces
+from .. import implicit, parametric, surfaces
 from ..fast import surfaces as fast_surfaces
+from ..oracles import parametric_oracles as po
 from ..oracles import sympy_surfaces as so
 from ..oracles.sympy_surfaces import SurfaceData
-from .core import Case, Derivation, Oracle, Tolerance, not_computational, planned
+from .core import Case, Derivation, Oracle, Tolerance, not_computational
 
 
 # ------------------------------------------------------------------------------------------ the surface family
@@ -399,6 +400,39 @@ def _defined_scalar_points(case):
     return not case.undefined and np.ndim(case.data.u) == 0
 
 
+_CURVES = {
+    "circle": (lambda t: 2.0 * np.stack([np.cos(t), np.sin(t)], -1),
+               lambda t: 2.0 * np.stack([-np.sin(t), np.cos(t)], -1),
+               lambda t: -2.0 * np.stack([np.cos(t), np.sin(t)], -1)),
+    "parabola": (lambda t: np.stack([t, t * t], -1), lambda t: np.stack([np.ones_like(t), 2 * t], -1),
+                 lambda t: np.stack([np.zeros_like(t), np.full_like(t, 2.0)], -1)),
+}
+
+
+def _closest_adapter(curve, points, domain):
+    """:func:`fgraphics.parametric.closest_parameter` on a named curve of the cases."""
+    return parametric.closest_parameter(*_CURVES[curve], points, domain)
+
+
+def _parametric_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """The circle of radius 2 on [0, 2π) and on a quarter arc (end points closest for most points), the parabola
+    (t, t²) on [−1.5, 1.5]: random points, points on the curve; an empty domain (undefined)."""
+    rng = np.random.default_rng(seed)
+    out = [Case("circle R = 2, [0, 6], points on it", {"curve": "circle", "domain": (0.0, 6.0),
+                                                       "points": 2.0 * np.stack([np.cos([0.5, 3.0]),
+                                                                                 np.sin([0.5, 3.0])], -1)})]
+    for k in range(max(1, n // 5)):
+        out.append(Case(f"circle R = 2, [0, 6], random points #{k}",
+                        {"curve": "circle", "domain": (0.0, 6.0), "points": rng.normal(size=(8, 2)) * 3}))
+        out.append(Case(f"circle R = 2, a quarter arc [0, π/2], random points #{k}",
+                        {"curve": "circle", "domain": (0.0, np.pi / 2), "points": rng.normal(size=(8, 2)) * 3}))
+        out.append(Case(f"parabola (t, t²), [−1.5, 1.5], random points #{k}",
+                        {"curve": "parabola", "domain": (-1.5, 1.5), "points": rng.uniform(-2, 2, size=(8, 2))}))
+    out.append(Case("an empty domain [1, 1]", {"curve": "parabola", "domain": (1.0, 1.0),
+                                               "points": np.zeros((1, 2))}, undefined=True))
+    return out
+
+
 DERIVATIONS = (
     not_computational(
         "def-1.2.1", "Definition 1.2.1", "Topology",
@@ -534,7 +568,14 @@ DERIVATIONS = (
                oracles=(Oracle("sympy-parametric-chart", so.implicit_curvatures_parametric,
                                Tolerance(1e-9, "the chart's K, H at 30 digits vs Goldman's formulas in float64"),
                                ("sympy", "mpmath"), domain=lambda c: not c.undefined),)),
-    planned("def-2.1.2", "Definition 2.1.2", "Parameterised curve and surface (representation)",
-            "the representation itself; sampling it on a grid is fgraphics.mesh.generate.grid_mesh (tested in "
-            "tests/mesh/test_generate.py), not registered yet: no independent sampler chosen as its oracle"),
+    Derivation("def-2.1.2", "Definition 2.1.2", "Parameterised curve: sampling, and the closest parameter t*",
+               "implemented", reference=_closest_adapter,
+               functions=("fgraphics.parametric.closest_parameter", "fgraphics.parametric.on_curve",
+                          "fgraphics.parametric.sample_curve"),
+               cases=_parametric_cases,
+               tolerance=Tolerance(1e-12, "Newton to rounding on the same curve"),
+               oracles=(Oracle("closed-form", po.closest,
+                               Tolerance(1e-9, "the circle's polar angle; the parabola's cubic by numpy's "
+                                               "companion-matrix roots (≈ 1e-12 relative)"),
+                               domain=lambda c: not c.undefined),)),
 )
