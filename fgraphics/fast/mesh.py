@@ -70,15 +70,9 @@ def _mixed_areas(m, d, doubled, cot):
 def cotangent_laplacian(V, F):
     """Fast :func:`fgraphics.mesh.laplacian.cotangent_laplacian` (Notes: §1.6.1): drjit cotangents, scipy
     assembly."""
-    from scipy.sparse import coo_matrix, diags
-
     m, V, F, index, x, d, doubled, cot = _faces_kernel(V, F)
-    w = 0.5 * np.stack([np.asarray(c, dtype=np.float64) for c in cot])  # (3, n_faces)
-    n = len(V)
-    i = F[:, [1, 2, 0]].T.reshape(-1)
-    j = F[:, [2, 0, 1]].T.reshape(-1)
-    off = coo_matrix((np.r_[w.reshape(-1), w.reshape(-1)], (np.r_[i, j], np.r_[j, i])), shape=(n, n)).tocsr()
-    return (off - diags(np.asarray(off.sum(axis=1)).ravel())).tocsr()
+    half_cot = 0.5 * np.stack([np.asarray(c, dtype=np.float64) for c in cot], -1)  # (n_faces, 3)
+    return reference.assemble_stiffness(F, len(V), half_cot)
 
 
 @falls_back_to(reference.mass_matrix)
