@@ -4,8 +4,9 @@ built from a Mitsuba 3 scene so the reference and Mitsuba render the same thing.
 Conventions
 -----------
 * World space, right-handed, column vectors. A triangle (p0, p1, p2) has the geometric normal
-  n̂ = (p1 − p0) × (p2 − p0) / ‖·‖ — Mitsuba's face normal; shading uses it (smooth vertex normals are not
-  interpolated, so compare against Mitsuba on flat meshes).
+  n̂ = (p1 − p0) × (p2 − p0) / ‖·‖ — Mitsuba's face normal; shading uses it. Smooth vertex normals are not
+  interpolated, so :func:`scene_from_mitsuba` refuses a mesh whose vertex normals leave its faces' by more than
+  :data:`FLAT_NORMALS_ATOL` (load it with ``face_normals=true``); flat ones (rectangles, cubes) pass.
 * Materials (per shape): ``diffuse`` (f_r = ρ/π), ``mirror`` (ρ δ(ω_r − R(ω_i)) / cos θ_i, E4.1-1) and ``lobe``
   (the notes' ρ (R(ω_i)·ω_r)ⁿ, Def 4.1.6). A surface reflects only on its front side (n̂·ω_r > 0, as Mitsuba's
   one-sided BSDFs) unless ``two_sided``; area emitters emit only on their front side.
@@ -216,6 +217,22 @@ def _emission(mi, emitter, owner: str) -> np.ndarray:
     return L
 
 
+#: The largest angle (radians) between a vertex normal and its face's normal that still counts as flat shading.
+FLAT_NORMALS_ATOL = 1e-4
+
+
+def _check_flat(owner: str, corner_normals: np.ndarray, face_normals: np.ndarray) -> None:
+    """Refuse smooth shading: Mitsuba interpolates vertex normals, the reference shades with face normals, so the
+    two would render different images (rectangles and cubes carry flat vertex normals, which pass)."""
+    n = corner_normals / np.maximum(np.linalg.norm(corner_normals, axis=-1, keepdims=True), 1e-300)
+    cos = np.clip(np.einsum("fkc,fc->fk", n, face_normals), -1.0, 1.0)  # a flipped normal is not flat shading
+    worst = float(np.degrees(np.arccos(cos.min())))
+    if worst > np.degrees(FLAT_NORMALS_ATOL):
+        raise UnsupportedScene(f"{owner}: smooth vertex normals (up to {worst:.3g}° from the faces'), which Mitsuba "
+                               "interpolates; the numpy reference shades with face normals — load the mesh with "
+                               "face_normals=true")
+
+
 def scene_from_mitsuba(source) -> Scene:
     """The numpy :class:`Scene` of a Mitsuba scene (a ``mi.Scene``, a scene dict, or an XML file's path).
 
@@ -244,8 +261,12 @@ def scene_from_mitsuba(source) -> Scene:
         p = np.asarray(shape.vertex_positions_buffer(), dtype=np.float64).reshape(-1, 3)
         f = np.asarray(shape.faces_buffer(), dtype=np.int64).reshape(-1, 3)
         tri = p[f]
-        area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1) / 2
+        cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        area = np.linalg.norm(cross, axis=1) / 2
         keep = area > 1e-12 * max(1.0, float(np.max(np.abs(p)))) ** 2
+        if shape.has_vertex_normals() and np.any(keep):
+            _check_flat(owner, np.asarray(shape.vertex_normals_buffer(), dtype=np.float64).reshape(-1, 3)[f[keep]],
+                        cross[keep] / (2 * area[keep, None]))
         skipped += int(np.count_nonzero(~keep))
         L = _emission(mi, shape.emitter(), owner) if shape.is_emitter() else np.zeros(3)
         if np.any(L > 0) and not np.any(keep):

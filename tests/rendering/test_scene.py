@@ -101,6 +101,38 @@ def test_unsupported_plugins_are_named():
         sc.scene_from_mitsuba(42)
 
 
+def test_smooth_vertex_normals_are_refused_and_flat_ones_pass():
+    # Mitsuba shades with interpolated vertex normals; the reference with face normals: a smooth sphere would
+    # render differently, so it is refused by name; rectangles and cubes carry flat vertex normals and pass, and
+    # the same sphere loaded with face normals (no vertex normals) passes
+    mi = mitsuba()
+    from fgraphics.mesh import generate
+    from fgraphics.oracles import mitsuba_scenes as ms
+
+    V, F = generate.uv_sphere(0.3, 8, 16)
+
+    def ball(normals):
+        props = mi.Properties()
+        props["bsdf"] = mi.load_dict({"type": "diffuse"})
+        mesh = mi.Mesh("ball", len(V), len(F), props, has_vertex_normals=normals is not None)
+        params = mi.traverse(mesh)
+        params["vertex_positions"] = V.astype(np.float32).ravel()
+        params["faces"] = F.astype(np.uint32).ravel()
+        if normals is not None:
+            params["vertex_normals"] = normals.astype(np.float32).ravel()
+        params.update()
+        return mesh
+
+    d = ms.cornell_box(8)
+    d["ball"] = ball(V / 0.3)  # the sphere's true normals: up to 15.7° from its facets
+    with pytest.raises(sc.UnsupportedScene, match="ball.*smooth vertex normals"):
+        sc.scene_from_mitsuba(d)
+    d = ms.cornell_box(8)
+    d["ball"] = ball(None)
+    assert "ball" in sc.scene_from_mitsuba(d).shape_ids
+    assert len(sc.scene_from_mitsuba(ms.cornell_box(8)).triangles) == 36  # rectangles and cubes: flat normals
+
+
 def test_bad_scenes_raise():
     mi = mitsuba()
     from fgraphics.oracles import mitsuba_scenes as ms
