@@ -120,8 +120,7 @@ class CageMesh:
 
     def __init__(self, vertices, cage_vertices, cage_faces, *, coordinates=deformation.mean_value_coordinates_3d):
         self.vertices = v.vectors(vertices, "vertices", 3)
-        self.cage_vertices, self.cage_faces = deformation.check_cage(cage_vertices, cage_faces)
-        self.weights = coordinates(self.cage_vertices, self.cage_faces, self.vertices)
+        self.weights = coordinates(cage_vertices, cage_faces, self.vertices)  # it checks the cage
 
     def __call__(self, cage_points) -> np.ndarray:
         return deformation.cage_deform(self.weights, cage_points)

@@ -88,13 +88,8 @@ def _springs(x, springs, stiffness, rest):
     return S, k, L0
 
 
-def spring_forces(x, velocity, springs, stiffness, rest, damping=0.0) -> np.ndarray:
-    """Hooke's law with damping on every spring (i, j): F_i = −[k (‖d‖ − L₀) + c (v_i − v_j)·d̂] d̂, d = x_i − x_j,
-    and F_j = −F_i, summed per particle, ``(n, 3)``.
-
-    Notes: §3.1 (elastic deformations: "the surface is given elastic properties … simulated physically (using
-    Hooke's law)"). ``ValueError`` for coincident spring ends (no direction).
-    """
+def _spring_geometry(x, velocity, springs, stiffness, rest, damping):
+    """Checked inputs and each spring's length L = ‖x_i − x_j‖ and direction û (``ValueError`` where L = 0)."""
     x = v.vectors(x, "x", 3)
     vel = v.vectors(velocity, "velocity", 3)
     S, k, L0 = _springs(x, springs, stiffness, rest)
@@ -102,7 +97,17 @@ def spring_forces(x, velocity, springs, stiffness, rest, damping=0.0) -> np.ndar
     d = x[S[:, 0]] - x[S[:, 1]]
     length = np.linalg.norm(d, axis=1)
     v.nonzero_where(length > 0, "x: a spring's two ends coincide (no direction): spring")
-    u = d / length[:, None]
+    return x, vel, S, k, L0, c, length, d / length[:, None]
+
+
+def spring_forces(x, velocity, springs, stiffness, rest, damping=0.0) -> np.ndarray:
+    """Hooke's law with damping on every spring (i, j): F_i = −[k (‖d‖ − L₀) + c (v_i − v_j)·d̂] d̂, d = x_i − x_j,
+    and F_j = −F_i, summed per particle, ``(n, 3)``.
+
+    Notes: §3.1 (elastic deformations: "the surface is given elastic properties … simulated physically (using
+    Hooke's law)"). ``ValueError`` for coincident spring ends (no direction).
+    """
+    x, vel, S, k, L0, c, length, u = _spring_geometry(x, velocity, springs, stiffness, rest, damping)
     magnitude = k * (length - L0) + c * np.sum((vel[S[:, 0]] - vel[S[:, 1]]) * u, axis=1)
     f = -magnitude[:, None] * u
     F = np.zeros_like(x)
@@ -134,14 +139,7 @@ def spring_jacobians(x, velocity, springs, stiffness, rest, damping=0.0):
     """
     from scipy import sparse
 
-    x = v.vectors(x, "x", 3)
-    vel = v.vectors(velocity, "velocity", 3)
-    S, k, L0 = _springs(x, springs, stiffness, rest)
-    c = v.finite_scalar(damping, "damping")
-    d = x[S[:, 0]] - x[S[:, 1]]
-    L = np.linalg.norm(d, axis=1)
-    v.nonzero_where(L > 0, "x: a spring's two ends coincide (no direction): spring")
-    u = d / L[:, None]
+    x, vel, S, k, L0, c, L, u = _spring_geometry(x, velocity, springs, stiffness, rest, damping)
     uu = u[:, :, None] * u[:, None, :]
     P = np.eye(3) - uu
     dv = vel[S[:, 0]] - vel[S[:, 1]]

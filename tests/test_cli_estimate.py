@@ -1,11 +1,9 @@
 """``fgraphics mls`` and ``fgraphics estimate``, run as a user runs them, and their answers' properties."""
 
-import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_run import results, run
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -18,14 +16,6 @@ LIGHT = "-0.5,-0.5,1; 0,1,0; 1,0,0"  # the unit square at height 1 above the poi
 Z_BOUND = 5.0  # |z| of a correct unbiased estimator exceeds 5 with probability 6e-7 (fixed seeds besides)
 
 
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "fgraphics", *args], capture_output=True, text=True, timeout=120)
-
-
-def results(*args):
-    r = run(*args, "--json")
-    assert r.returncode == 0, r.stderr
-    return json.loads(r.stdout)["results"]
 
 
 @pytest.mark.notes("def-2.1.4")

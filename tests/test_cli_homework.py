@@ -1,17 +1,13 @@
 """The homework commands, run as a user runs them (a subprocess), with their table, JSON and exit status."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_run import run
 
 pytest.importorskip("sympy")
 
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "fgraphics", *args], capture_output=True, text=True, timeout=120)
 
 
 @pytest.mark.notes("def-1.1.6", "def-1.1.8")

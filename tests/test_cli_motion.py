@@ -1,12 +1,10 @@
 """The rigid-motion commands (dualquat, screw, sclerp, qlb, dlb), run as a user runs them, and their answers'
 algebra checked in-process by hypothesis."""
 
-import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_run import results, run
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -18,14 +16,6 @@ ROTATE_Z_90 = "cos(pi/4) + sin(pi/4) k"
 MOTION = "cos(pi/4) + sin(pi/4) k + eps (0.5 i)"  # 90° about z, then t = 2 q p* = (√2/2, √2/2, 0)
 
 
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "fgraphics", *args], capture_output=True, text=True, timeout=120)
-
-
-def results(*args):
-    r = run(*args, "--json")
-    assert r.returncode == 0, r.stderr
-    return json.loads(r.stdout)["results"]
 
 
 @pytest.mark.notes("def-3.4.2", "thm-3.4.1")

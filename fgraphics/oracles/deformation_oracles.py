@@ -63,15 +63,19 @@ def world_dualquats(case):
     return np.stack(out)
 
 
+def _lattice_coordinates(i):
+    """(s, t, u) of the case's points in its lattice box, by least squares in numpy, and the lattice."""
+    o = np.asarray(i["origin"], dtype=np.float64)
+    M = np.stack([np.asarray(i[k], dtype=np.float64) for k in ("S", "T", "U")], -1)
+    X = np.atleast_2d(np.asarray(i["points"], dtype=np.float64))
+    return np.linalg.lstsq(M, (X - o).T, rcond=None)[0].T, np.asarray(i["lattice"], dtype=np.float64)
+
+
 def ffd_de_casteljau(case):
     """The trivariate Bézier volume by de Casteljau's algorithm (repeated linear interpolation), an independent
     evaluation of Σ B B B P; lattice coordinates by least squares in numpy."""
     i = case.inputs
-    o = np.asarray(i["origin"], dtype=np.float64)
-    M = np.stack([np.asarray(i[k], dtype=np.float64) for k in ("S", "T", "U")], -1)
-    X = np.atleast_2d(np.asarray(i["points"], dtype=np.float64))
-    stu = np.linalg.lstsq(M, (X - o).T, rcond=None)[0].T
-    P = np.asarray(i["lattice"], dtype=np.float64)
+    stu, P = _lattice_coordinates(i)
 
     def casteljau(ctrl, x):  # ctrl (d+1, ...) → value at x along axis 0
         while len(ctrl) > 1:
@@ -93,11 +97,7 @@ def ffd_scipy(case):
     from scipy.interpolate import BPoly
 
     i = case.inputs
-    o = np.asarray(i["origin"], dtype=np.float64)
-    M = np.stack([np.asarray(i[k], dtype=np.float64) for k in ("S", "T", "U")], -1)
-    X = np.atleast_2d(np.asarray(i["points"], dtype=np.float64))
-    stu = np.linalg.lstsq(M, (X - o).T, rcond=None)[0].T
-    P = np.asarray(i["lattice"], dtype=np.float64)
+    stu, P = _lattice_coordinates(i)
     basis = [BPoly(np.eye(d + 1)[:, None, :], [0.0, 1.0])(np.clip(stu[:, k], 0.0, 1.0))
              for k, d in enumerate(np.array(P.shape[:3]) - 1)]  # (points, d + 1) each
     out = np.einsum("pi,pj,pk,ijkc->pc", *basis, P)
