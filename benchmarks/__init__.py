@@ -1,9 +1,10 @@
 """fgraphics benchmarks: ``python -m benchmarks [--only NAME ...] [--json F] [--runs N]``.
 
 Each benchmark times our implementations and its anchor in one process: one warm-up call each, then ``runs``
-rounds in which the implementations alternate, so drift of the machine affects all alike; the median is quoted
-and ratios are taken against the anchor measured in the same run. Performance is shown here, never asserted in
-tests.
+rounds in which the implementations alternate (each round starting with the next one), so drift of the machine
+affects all alike; the median is quoted and ratios are taken against the anchor measured in the same run.
+Performance is shown here, never asserted in tests. A benchmark with ``memory=True`` also records, per implementation, the peak resident memory one call adds
+(``peak_memory_bytes``; see :func:`benchmarks._memory.peak_bytes`).
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ class Benchmark:
     implementations: tuple[Implementation, ...] = field(default_factory=tuple)
     description: str = ""
     available: Callable[[], tuple[bool, str]] = lambda: (True, "")  # the data its setup needs
+    memory: bool = False  # also record each implementation's peak memory (``peak_memory_bytes``)
 
 
 def requires(module: str) -> Callable[[], tuple[bool, str]]:

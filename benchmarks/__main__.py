@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 from . import Benchmark
+from ._memory import peak_bytes
 
 RESULTS = Path(__file__).parent / "results" / "latest.json"
 
@@ -40,19 +41,28 @@ def measure(bench: Benchmark, runs: int) -> list[dict]:
     for impl in usable:  # warm-up: imports, JIT compilation, caches
         impl.run(*args)
     times = {impl.name: [] for impl in usable}
-    for _ in range(runs):
-        for impl in usable:  # alternate, so slow drift of the machine hits every implementation alike
+    for round_ in range(runs):
+        # alternate, so slow drift of the machine hits every implementation alike, and rotate who goes first:
+        # a call runs slower right after one that handed much memory back to the system (measured: our mean
+        # curvature 550 ms straight after libigl's, 310 ms after our fast path's)
+        for impl in usable[round_ % len(usable):] + usable[:round_ % len(usable)]:
             if impl.timed is not None:
                 times[impl.name].append(impl.timed(*args))
                 continue
             start = time.perf_counter()
             impl.run(*args)
             times[impl.name].append(time.perf_counter() - start)
-    return [
+    rows = [
         {"benchmark": bench.name, "size": bench.size, "implementation": impl.name, "role": impl.role,
          "median_s": statistics.median(times[impl.name]), "runs": runs}
         for impl in usable
     ]
+    if bench.memory:
+        for row, impl in zip(rows, usable):
+            peak = None if impl.timed is not None else peak_bytes(impl.run, *args)  # not another process's
+            if peak is not None:
+                row["peak_memory_bytes"] = peak
+    return rows
 
 
 def main(argv=None) -> int:
@@ -77,8 +87,13 @@ def main(argv=None) -> int:
         for r in rows:
             ratio = (f"  {r['median_s'] / anchor['median_s']:.2f}x the time of {anchor['implementation']}"
                      if anchor and r is not anchor else "")
+            memory = ""
+            if "peak_memory_bytes" in r:
+                memory = f"  peak {r['peak_memory_bytes'] / 2**20:7.1f} MiB"
+                if anchor and r is not anchor and anchor.get("peak_memory_bytes"):
+                    memory += f" ({r['peak_memory_bytes'] / anchor['peak_memory_bytes']:.2f}x)"
             print(f"{r['benchmark']:16} n={r['size']:<9} {r['implementation']:16} {r['role']:6} "
-                  f"median {r['median_s'] * 1e3:9.2f} ms over {r['runs']} runs{ratio}")
+                  f"median {r['median_s'] * 1e3:9.2f} ms over {r['runs']} runs{ratio}{memory}")
     out = Path(args.json)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"results": results}, indent=2) + "\n")

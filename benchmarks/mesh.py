@@ -62,7 +62,7 @@ def _bench(name, ours, fast_ours, anchor, extra=()):
     return Benchmark(name, SIZE, setup, (Implementation("libigl", "anchor", anchor, requires("igl")),
                                          Implementation("fgraphics", "ours", ours),
                                          Implementation("fgraphics.fast", "ours", fast_ours, fast.available), *extra),
-                     f"{name} on the twice-upsampled bunny", _available)
+                     f"{name} on the twice-upsampled bunny", _available, memory=True)
 
 
 def _interior(module):

@@ -36,3 +36,18 @@ def test_setup_is_the_registry_helix():
 def test_a_benchmark_without_its_data_is_skipped():
     missing = Benchmark("needs_data", 1, lambda: 1 / 0, (), "", lambda: (False, "no sample meshes"))
     assert harness.measure(missing, runs=5) == []
+
+
+def test_peak_memory_is_measured_where_asked():
+    from benchmarks import Implementation
+    from benchmarks._memory import peak_bytes
+
+    peak = peak_bytes(lambda n: np.ones(n), 10**7)  # 80 MB, resident once written
+    if peak is None:
+        pytest.skip("no /proc/self/clear_refs here")
+    assert 75e6 < peak < 120e6
+    assert peak_bytes(lambda: None) < 20e6
+    bench = Benchmark("memory", 10**6, lambda: (10**6,), (Implementation("numpy", "anchor", np.ones),
+                                                          Implementation("fgraphics", "ours", np.arange)), memory=True)
+    rows = harness.measure(bench, runs=5)
+    assert all(list(r) == [*KEYS, "peak_memory_bytes"] and r["peak_memory_bytes"] > 4e6 for r in rows)
