@@ -83,7 +83,7 @@ def faces(f, name: str, n_vertices: int | None = None) -> np.ndarray:
     if a.size and not np.issubdtype(a.dtype, np.integer):
         if not np.all(np.isfinite(a)) or not np.all(a == np.round(a)):
             raise ValueError(f"{name}: expected integer vertex indices, got dtype {a.dtype}")
-    a = a.astype(np.int64)
+    a = a.astype(np.int64, copy=False)  # no copy of int64 input (nothing here writes into F)
     if n_vertices is not None and a.size and (a.min() < 0 or a.max() >= n_vertices):
         raise ValueError(f"{name}: vertex indices must lie in [0, {n_vertices}), got [{a.min()}, {a.max()}]")
     return a

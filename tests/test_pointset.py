@@ -58,3 +58,23 @@ def test_bad_input():
         pointset.mls_project(S, [1.0, 0, 0], -1.0)
     with pytest.raises(ValueError, match="degree"):
         pointset.mls_project(S, [1.0, 0, 0], 0.3, degree=7)
+
+
+@pytest.mark.notes("def-2.1.4")
+def test_pymeshlab_apss_runs_only_in_isolation():
+    # pymeshlab's MLS filters segfault (2025.7): the probe reports it instead of crashing us, and the isolated
+    # oracle either dies in its child (reported as text) or, once fixed upstream, agrees on the sphere cases
+    pytest.importorskip("pymeshlab")
+    from fgraphics.conformance.runner import _run_isolated
+    from fgraphics.oracles import pymeshlab_mls
+    from fgraphics.registry.mesh import _mls_cases
+
+    reason = pymeshlab_mls.unavailable()
+    cases = [c for c in _mls_cases(2) if not c.undefined][:1]
+    got = _run_isolated(pymeshlab_mls.mls_apss, cases)
+    if reason is not None:
+        assert "SIG" in reason or "probe" in reason
+        assert isinstance(got, str) and "isolated process" in got
+    else:
+        (outcome,) = got
+        assert_allclose(outcome.value, pointset.mls_project(**cases[0].inputs)[0], atol=1e-4)

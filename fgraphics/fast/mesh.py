@@ -71,7 +71,7 @@ def cotangent_laplacian(V, F):
     """Fast :func:`fgraphics.mesh.laplacian.cotangent_laplacian` (Notes: §1.6.1): drjit cotangents, scipy
     assembly."""
     m, V, F, index, x, d, doubled, cot = _faces_kernel(V, F)
-    half_cot = 0.5 * np.stack([np.asarray(c, dtype=np.float64) for c in cot], -1)  # (n_faces, 3)
+    half_cot = 0.5 * np.stack([np.asarray(c, dtype=np.float64) for c in cot])  # (3, n_faces)
     return reference.assemble_stiffness(F, len(V), half_cot)
 
 
@@ -96,7 +96,7 @@ def angle_defect(V, F, *, boundary: str = "gauss-bonnet"):
     m, V, F, index, x, d, doubled, cot = _faces_kernel(V, F)
     angles = [dr.atan2(doubled, -dr.dot(d[(k + 1) % 3], d[(k + 2) % 3])) for k in range(3)]
     total = np.asarray(_scatter(m, len(V), angles, index), dtype=np.float64)
-    return reference_curvature.defect_from_angle_sums(F, total, boundary)
+    return reference_curvature.defect_from_angle_sums(V, F, total, boundary)
 
 
 @falls_back_to(reference_curvature.mean_curvature_normal)

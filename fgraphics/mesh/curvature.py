@@ -10,8 +10,9 @@ Conventions
   A the mixed Voronoi area (the notes' formula). Boundary rules (``boundary=``): ``"gauss-bonnet"`` (default)
   Θ = π − Σθ at boundary vertices, so that Σ_v Θ(v) = 2πχ on any mesh, open or closed (a flat patch has Θ = 0 at a
   straight boundary); ``"interior"`` (libigl's ``gaussian_curvature``) Θ = 2π − Σθ everywhere, the notes' formula
-  read literally. pymeshlab's discrete Gaussian curvature uses a third rule (it also corrects the boundary
-  vertices' areas); it is compared on closed meshes only.
+  read literally; ``"pymeshlab"`` (VCG's ``MeanAndGaussian``, behind pymeshlab's discrete curvature filter)
+  Θ = 2π − Σθ − φ at boundary vertices, φ the angle between the vertex's two boundary edges — on a flat patch
+  2(π − φ), twice the boundary's turning angle, so Σ_v Θ = 2πχ + Σ_b (π − φ) and Gauss–Bonnet fails.
 """
 
 from __future__ import annotations
@@ -19,9 +20,9 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
-from .laplacian import _corner_cotangents, _mesh, cotangent_laplace_beltrami, mass_matrix
+from .laplacian import _face_geometry, _mesh, _mixed_corner_areas, cotangent_laplace_beltrami
 from .normals import vertex_normals
-from .topology import boundary_loops, euler_characteristic
+from .topology import boundary_turns, boundary_vertices, euler_characteristic
 
 __all__ = ["mean_curvature_normal", "mean_curvature", "angle_defect", "gaussian_curvature",
            "principal_curvatures", "gauss_bonnet_defect"]
@@ -51,35 +52,50 @@ def mean_curvature_from_normal(V, F, delta: np.ndarray, signed: bool) -> np.ndar
     return 0.5 * np.sum(delta * vertex_normals(V, F, "angle"), axis=1)
 
 
-def _angles(V, F) -> np.ndarray:
-    cot = _corner_cotangents(V, F)
-    return np.arctan2(1.0, cot)  # θ ∈ (0, π) from cot θ
+def _angle_sums(F, n: int, cot) -> np.ndarray:
+    """Σθ at each vertex from the corner cotangents ``(3, n_faces)``: θ = atan2(1, cot θ) ∈ (0, π).
+    Overwrites ``cot`` with the angles (one array of corner values fewer at the peak)."""
+    return np.bincount(F.T.reshape(-1), weights=np.arctan2(1.0, cot, out=cot).reshape(-1), minlength=n)
 
 
 def angle_defect(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     """The integrated Gaussian curvature Θ(v) = 2π − Σθ (interior) and π − Σθ at boundary vertices
-    (``"gauss-bonnet"``), or 2π − Σθ everywhere (``"interior"``, libigl's rule).
+    (``"gauss-bonnet"``), or 2π − Σθ everywhere (``"interior"``, libigl's rule), or 2π − Σθ − φ at boundary
+    vertices (``"pymeshlab"``, φ the angle between the two boundary edges there).
 
-    Notes: §1.6.1 (K(v) A(v) = 2π − Σθᵢ). ``ValueError`` for an unknown rule, degenerate faces.
+    Notes: §1.6.1 (K(v) A(v) = 2π − Σθᵢ). ``ValueError`` for an unknown rule, degenerate faces, and (rule
+    ``"pymeshlab"``) faces that disagree in orientation around a boundary vertex. Where several boundary fans meet
+    at a vertex, the ``"pymeshlab"`` rule subtracts each fan's φ, as VCG does.
     """
     V, F = _mesh(V, F)
     check_boundary_rule(boundary)
-    total = np.bincount(F.reshape(-1), weights=_angles(V, F).reshape(-1), minlength=len(V))
-    return defect_from_angle_sums(F, total, boundary)
+    return defect_from_angle_sums(V, F, _angle_sums(F, len(V), _face_geometry(V, F, lengths=False)[2]), boundary)
+
+
+BOUNDARY_RULES = ("gauss-bonnet", "interior", "pymeshlab")
 
 
 def check_boundary_rule(boundary: str) -> None:
-    if boundary not in ("gauss-bonnet", "interior"):
-        raise ValueError(f"boundary: expected 'gauss-bonnet' or 'interior', got {boundary!r}")
+    if boundary not in BOUNDARY_RULES:
+        raise ValueError(f"boundary: expected one of {', '.join(map(repr, BOUNDARY_RULES))}, got {boundary!r}")
 
 
-def defect_from_angle_sums(F, total: np.ndarray, boundary: str) -> np.ndarray:
-    """Θ(v) = (2π or π at boundary vertices, by the rule) − Σθ; 0 at vertices in no face."""
+def _boundary_edge_angles(V, F) -> tuple[np.ndarray, np.ndarray]:
+    """The boundary vertices v, one entry per boundary fan, and the angle φ ∈ [0, π] between the fan's two boundary
+    edges, toward the next (w) and the previous (u) boundary vertex: φ = atan2(‖a × b‖, a · b)."""
+    v_, w, u = boundary_turns(F)
+    a, b = V[w] - V[v_], V[u] - V[v_]
+    return v_, np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.sum(a * b, axis=1))
+
+
+def defect_from_angle_sums(V, F, total: np.ndarray, boundary: str) -> np.ndarray:
+    """Θ(v) = (2π, or at boundary vertices π or 2π − φ by the rule) − Σθ; 0 at vertices in no face."""
     full = np.full(len(total), 2 * np.pi)
     if boundary == "gauss-bonnet":
-        loops = boundary_loops(F)
-        if loops:
-            full[np.concatenate(loops)] = np.pi
+        full[boundary_vertices(F)] = np.pi
+    elif boundary == "pymeshlab":
+        vertices, phi = _boundary_edge_angles(V, F)
+        np.subtract.at(full, vertices, phi)
     referenced = np.zeros(len(total), dtype=bool)
     referenced[F.reshape(-1)] = True
     return np.where(referenced, full - total, 0.0)
@@ -90,9 +106,12 @@ def gaussian_curvature(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
 
     Notes: §1.6.1 (K(v) = (2π − Σθᵢ)/A(v)). ``ValueError`` for a vertex with zero area.
     """
-    A = mass_matrix(V, F).diagonal()
+    V, F = _mesh(V, F)
+    check_boundary_rule(boundary)
+    geometry = _face_geometry(V, F)  # once, for the angles and the areas
+    A = np.bincount(F.T.reshape(-1), weights=_mixed_corner_areas(*geometry).reshape(-1), minlength=len(V))
     v.nonzero_where(A > 0, "V: a vertex with zero area (in no face) has no pointwise curvature: vertex")
-    return angle_defect(V, F, boundary=boundary) / A
+    return defect_from_angle_sums(V, F, _angle_sums(F, len(V), geometry[2]), boundary) / A
 
 
 def principal_curvatures(V, F) -> tuple[np.ndarray, np.ndarray]:

@@ -40,26 +40,42 @@ def _mesh(V, F):
 
 def check_faces(V, doubled_area) -> None:
     """``ValueError`` at the first face whose area is zero to rounding (2A ≤ 1e-14 · size²): no cotangents."""
-    scale = np.max(np.ptp(V, axis=0)) if len(V) > 1 else 1.0
+    scale = np.max(np.ptp(np.ascontiguousarray(V.T), axis=1)) if len(V) > 1 else 1.0  # rows: 5× np.ptp(V, 0)
     v.nonzero_where(doubled_area > 1e-14 * scale * scale, "F: a degenerate (zero-area) face has no cotangent weights:"
                                                            " face")
 
 
-def _face_geometry(V, F):
-    """The edges dₖ opposite corner k (d₀ = x₂ − x₁, d₁ = x₀ − x₂, d₂ = x₁ − x₀), twice the area 2A = ‖d₁ × d₂‖
-    and the corner cotangents cot θₖ = −dₖ₊₁·dₖ₊₂ / 2A, ``(n_faces, 3)``; ``ValueError`` at a zero-area face."""
-    x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
-    d = (x2 - x1, x0 - x2, x1 - x0)
-    normal = cross(d[1], d[2])
-    doubled_area = np.sqrt(dot(normal, normal))
-    check_faces(V, doubled_area)
-    cot = -np.stack([dot(d[(k + 1) % 3], d[(k + 2) % 3]) for k in range(3)], -1) / doubled_area[:, None]
-    return d, doubled_area, cot
+FACE_BLOCK = 16384
+"""Faces per block in :func:`_face_geometry`: the block's temporaries stay in the CPU cache (measured at 898k
+faces: 62 ms in blocks of 4k–32k faces, 138 ms in one pass)."""
 
 
-def _corner_cotangents(V, F) -> np.ndarray:
-    """cot of the angle at corner k of each face, ``(n_faces, 3)`` (see :func:`_face_geometry`)."""
-    return _face_geometry(V, F)[2]
+def _face_geometry(V, F, *, lengths: bool = True):
+    """Per face, coordinates-first ("planar") so that every operation runs on contiguous rows: the squared
+    lengths sₖ = ‖dₖ‖² of the edges opposite corner k (d₀ = x₂ − x₁, d₁ = x₀ − x₂, d₂ = x₁ − x₀), ``(3, n_faces)``
+    (``None`` unless ``lengths``); twice the area 2A = ‖d₁ × d₂‖, ``(n_faces,)``; the corner cotangents,
+    ``(3, n_faces)``: cot θₖ = −dₖ₊₁·dₖ₊₂ / 2A = (sₖ₊₁ + sₖ₊₂ − sₖ) / (2 · 2A), since d₀ + d₁ + d₂ = 0 gives
+    2 dₖ₊₁·dₖ₊₂ = sₖ − sₖ₊₁ − sₖ₊₂ (three dot products instead of six). ``ValueError`` at a zero-area face.
+    """
+    Vt = np.ascontiguousarray(V.T)
+    Ft = np.ascontiguousarray(F.T, dtype=np.int32 if len(V) < 2**31 else np.int64)
+    squared = np.empty(Ft.shape) if lengths else None
+    doubled_area, cot = np.empty(len(F)), np.empty(Ft.shape)
+    for start in range(0, len(F), FACE_BLOCK):
+        block = slice(start, start + FACE_BLOCK)
+        # one coordinate row at a time: Vt[c][Ft[k]] gathers three times faster than V[F[:, k]]
+        x = [[Vt[c][Ft[k, block]] for c in range(3)] for k in range(3)]  # x[k][c]: coordinate c of corner k
+        d = [[x[(k + 2) % 3][c] - x[(k + 1) % 3][c] for c in range(3)] for k in range(3)]
+        s = np.stack([e[0] * e[0] + e[1] * e[1] + e[2] * e[2] for e in d])
+        a, b = d[1], d[2]
+        normal = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+        doubled_area[block] = np.sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2])
+        with np.errstate(divide="ignore", invalid="ignore"):  # a zero-area face is refused below
+            cot[:, block] = (s.sum(0) - 2 * s) * (0.5 / doubled_area[block])
+        if lengths:
+            squared[:, block] = s
+    check_faces(Vt.T, doubled_area)
+    return squared, doubled_area, cot
 
 
 def uniform_laplacian(V, F):
@@ -97,23 +113,23 @@ def cotangent_laplacian(V, F):
     Notes: §1.6.1 (the cotangent discrete Laplacian, weak form: L_cot = M⁻¹ C). Equal to libigl's ``cotmatrix``.
     """
     V, F = _mesh(V, F)
-    return assemble_stiffness(F, len(V), 0.5 * _corner_cotangents(V, F))
+    return assemble_stiffness(F, len(V), 0.5 * _face_geometry(V, F, lengths=False)[2])
 
 
 def assemble_stiffness(F, n: int, half_cot) -> "scipy.sparse.csr_matrix":  # noqa: F821
-    """C from the half cotangents ``(n_faces, 3)`` of the corners: the angle at corner k is opposite the edge
+    """C from the half cotangents ``(3, n_faces)`` of the corners: the angle at corner k is opposite the edge
     (k+1, k+2), so its ½ cot goes to (i, j) and (j, i); then C_ii = −Σⱼ C_ij. (Off-diagonal CSR first, the
     diagonal subtracted after: measured 150 ms against 230–260 ms for one COO holding the diagonal too, at 449k
     vertices.)
 
     Notes: §1.6.1 (shared by the reference and the fast path, which computes the cotangents in drjit).
     """
-    from scipy.sparse import coo_matrix, diags
+    from scipy.sparse import csr_matrix, diags
 
-    i = F[:, [1, 2, 0]].T.reshape(-1)
-    j = F[:, [2, 0, 1]].T.reshape(-1)
-    w = np.asarray(half_cot).T.reshape(-1)
-    off = coo_matrix((np.r_[w, w], (np.r_[i, j], np.r_[j, i])), shape=(n, n)).tocsr()
+    Ft = np.ascontiguousarray(F.T, dtype=np.int32 if n < 2**31 else np.int64)  # int32 sorts faster
+    rows, cols = Ft[[1, 2, 0, 2, 0, 1]].reshape(-1), Ft[[2, 0, 1, 1, 2, 0]].reshape(-1)  # (i, j), then (j, i)
+    w = np.asarray(half_cot).reshape(-1)
+    off = csr_matrix((np.concatenate([w, w]), (rows, cols)), shape=(n, n))  # duplicates summed
     return (off - diags(np.asarray(off.sum(axis=1)).ravel())).tocsr()
 
 
@@ -128,25 +144,31 @@ def mass_matrix(V, F, kind: str = "voronoi"):
     from scipy.sparse import diags
 
     V, F = _mesh(V, F)
+    return diags(vertex_areas(V, F, kind), format="csr")
+
+
+def vertex_areas(V, F, kind: str = "voronoi") -> np.ndarray:
+    """The diagonal of :func:`mass_matrix`, ``(n,)``, for a checked mesh (V, F)."""
     if kind not in ("voronoi", "barycentric"):
         raise ValueError(f"kind: expected 'voronoi' or 'barycentric', got {kind!r}")
     if kind == "barycentric":
         x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
         normal = cross(x2 - x0, x1 - x0)
-        area = 0.5 * np.sqrt(dot(normal, normal))
-        corner = np.repeat(area[:, None] / 3, 3, axis=1)
+        corner = np.repeat(np.sqrt(dot(normal, normal))[None] / 6, 3, axis=0)
     else:
-        d, doubled_area, cot = _face_geometry(V, F)  # dₖ: the edge opposite corner k
-        area = 0.5 * doubled_area
-        squared = np.stack([dot(x, x) for x in d], -1)
-        # Voronoi part of corner k: ⅛ Σ over its two edges |e|² cot(the angle opposite e)
-        voronoi = np.stack([(squared[:, (k + 1) % 3] * cot[:, (k + 1) % 3]
-                             + squared[:, (k + 2) % 3] * cot[:, (k + 2) % 3]) / 8 for k in range(3)], -1)
-        obtuse = cot < 0
-        any_obtuse = obtuse.any(axis=1, keepdims=True)
-        corner = np.where(any_obtuse, np.where(obtuse, area[:, None] / 2, area[:, None] / 4), voronoi)
-    values = np.bincount(F.reshape(-1), weights=corner.reshape(-1), minlength=len(V))
-    return diags(values, format="csr")
+        corner = _mixed_corner_areas(*_face_geometry(V, F))
+    return np.bincount(F.T.reshape(-1), weights=corner.reshape(-1), minlength=len(V))
+
+
+def _mixed_corner_areas(squared, doubled_area, cot) -> np.ndarray:
+    """Meyer's mixed area of each corner, ``(3, n_faces)``: the Voronoi part ⅛(sₖ₊₁ cot θₖ₊₁ + sₖ₊₂ cot θₖ₊₂)
+    (each of the corner's two edges, times the cotangent of the angle opposite it) in a non-obtuse face; A/2 at an
+    obtuse corner and A/4 at the others of an obtuse face."""
+    weighted = squared * cot
+    voronoi = (weighted.sum(0) - weighted) / 8
+    obtuse = cot < 0
+    area = 0.5 * doubled_area
+    return np.where(obtuse.any(axis=0), np.where(obtuse, area / 2, area / 4), voronoi)
 
 
 def cotangent_laplace_beltrami(V, F, f=None) -> np.ndarray:
@@ -154,12 +176,28 @@ def cotangent_laplace_beltrami(V, F, f=None) -> np.ndarray:
 
     Notes: §1.6.1. ``f`` is ``(n,)`` or ``(n, d)`` vertex values; the positions V when omitted (then the result is
     the mean-curvature normal 2H N̂ of Thm 1.6.1). ``ValueError`` for a vertex with zero area.
+
+    Summed face by face, C never assembled: corner k's ½ cot θₖ weighs its opposite edge (i, j) = corners
+    (k+1, k+2), adding ½ cot θₖ (f(j) − f(i)) at i and the negative at j — each edge collects ½(cot α + cot β)
+    from its two faces. (At 449k vertices: 310 ms against 600–800 ms for assembling C and multiplying, in a process
+    that also runs libigl and pymeshlab; the assembly's fresh memory is what costs.)
     """
     V, F = _mesh(V, F)
     f = V if f is None else v.finite_array(f, "f")
     if f.shape[0] != len(V):
         raise ValueError(f"f: expected one value per vertex ({len(V)}), got shape {f.shape}")
-    A = mass_matrix(V, F).diagonal()
+    n = len(V)
+    squared, doubled_area, cot = _face_geometry(V, F)
+    A = np.bincount(F.T.reshape(-1), weights=_mixed_corner_areas(squared, doubled_area, cot).reshape(-1), minlength=n)
     v.nonzero_where(A > 0, "V: a vertex with zero area (in no face) has no Laplacian: vertex")
-    Cf = cotangent_laplacian(V, F) @ f
-    return Cf / (A[:, None] if Cf.ndim == 2 else A)
+    del squared, doubled_area
+    Ft = np.ascontiguousarray(F.T)
+    i, j = Ft[[1, 2, 0]].reshape(-1), Ft[[2, 0, 1]].reshape(-1)
+    half_cot = 0.5 * cot.reshape(-1)
+    columns = f.reshape(n, -1).T
+    out = np.empty((n, len(columns)))
+    for c, values in enumerate(columns):
+        values = np.ascontiguousarray(values)
+        weighted = half_cot * (values[j] - values[i])
+        out[:, c] = (np.bincount(i, weighted, n) - np.bincount(j, weighted, n)) / A
+    return out.reshape(f.shape)

@@ -19,6 +19,7 @@ from .. import _validate as v
 __all__ = [
     "edges",
     "edge_faces",
+    "boundary_vertices",
     "boundary_loops",
     "non_manifold_edges",
     "non_manifold_vertices",
@@ -66,19 +67,51 @@ def edge_faces(F) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return _decode(codes, F), counts, inverse.reshape(-1, 3)
 
 
+def _single(k: np.ndarray) -> np.ndarray:
+    """Whether each entry of the sorted ``k`` occurs once: it differs from both neighbours."""
+    single = np.ones(len(k), dtype=bool)
+    single[1:] &= k[1:] != k[:-1]
+    single[:-1] &= k[:-1] != k[1:]
+    return single
+
+
+def _occurs_once(key: np.ndarray) -> np.ndarray:
+    """Whether each entry of ``key`` occurs exactly once in it: an argsort and :func:`_single` (``np.unique``'s
+    inverse costs several times as much)."""
+    order = np.argsort(key)
+    out = np.empty(len(key), dtype=bool)
+    out[order] = _single(key[order])
+    return out
+
+
+def boundary_vertices(F) -> np.ndarray:
+    """The sorted vertices on a boundary edge (an edge with one incident face).
+
+    Notes: Definition 2.1.3 (boundary edges); the vertices where §1.6.1's angle deficit takes π − Σθ.
+    """
+    F = v.faces(F, "F")
+    k = np.sort(_half_edges(F)[3])
+    return np.unique(_decode(k[_single(k)], F))
+
+
+def boundary_half_edges(F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(start, end) of the boundary edges, each directed as its one face runs; ``ValueError`` when a vertex starts
+    two of them (the boundary is then not a set of simple loops). ``F`` already checked."""
+    _, a, b, key = _half_edges(F)
+    boundary = _occurs_once(key)
+    start, end = a[boundary], b[boundary]
+    if len(np.unique(start)) != len(start):
+        raise ValueError("F: a vertex has two outgoing boundary edges (the boundary is not a set of simple loops)")
+    return start, end
+
+
 def boundary_loops(F) -> list[np.ndarray]:
     """The boundary as closed vertex loops, each in the direction of its faces' orientation.
 
     Notes: Definition 2.1.3; an edge with one incident face is a boundary edge. ``ValueError`` when the boundary
     is not a set of simple loops (a vertex with more than one outgoing boundary edge: non-manifold boundary).
     """
-    F = v.faces(F, "F")
-    face, a, b, key = _half_edges(F)
-    _, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
-    boundary = counts[inverse.reshape(-1)] == 1
-    start, end = a[boundary], b[boundary]
-    if len(np.unique(start)) != len(start):
-        raise ValueError("F: a vertex has two outgoing boundary edges (the boundary is not a set of simple loops)")
+    start, end = boundary_half_edges(v.faces(F, "F"))
     following = dict(zip(start.tolist(), end.tolist()))
     loops, seen = [], set()
     for s in start.tolist():
@@ -108,13 +141,27 @@ def non_manifold_vertices(F, n_vertices: int | None = None) -> np.ndarray:
     Notes: Definition 2.1.3 ("a non-manifold vertex is incident to two fans of triangles"). Corners (f, v) of one
     vertex are joined when their faces share an edge through v; a vertex with several components is non-manifold.
     """
+    F = v.faces(F, "F", n_vertices)
+    label = _corner_fans(F)
+    pairs = np.unique(np.stack([F.reshape(-1), label], -1), axis=0)
+    fans = np.bincount(pairs[:, 0], minlength=int(F.max()) + 1 if F.size else 0)
+    return np.flatnonzero(fans > 1)
+
+
+def _corners(F: np.ndarray, a: np.ndarray):
+    """The corners (3f + k) of the start and the end vertex of each half-edge of :func:`_half_edges`."""
+    face = np.repeat(np.arange(len(F)), 3)
+    return face * 3 + np.tile(np.arange(3), len(F)), face * 3 + np.tile([1, 2, 0], len(F))
+
+
+def _corner_fans(F: np.ndarray) -> np.ndarray:
+    """A fan label for each corner (3f + k): corners of one vertex are in one fan when their faces are joined,
+    around the vertex, by edges through it."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
-    F = v.faces(F, "F", n_vertices)
     face, a, b, key = _half_edges(F)
-    corner_a = face * 3 + np.tile(np.arange(3), len(F))
-    corner_b = face * 3 + np.tile([1, 2, 0], len(F))
+    corner_a, corner_b = _corners(F, a)
     order = np.argsort(key, kind="stable")
     k_sorted = key[order]
     same = k_sorted[1:] == k_sorted[:-1]
@@ -129,12 +176,24 @@ def non_manifold_vertices(F, n_vertices: int | None = None) -> np.ndarray:
     rows = np.concatenate([corner_at(first, x), corner_at(first, y)])
     cols = np.concatenate([corner_at(second, x), corner_at(second, y)])
     n = 3 * len(F)
-    graph = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
-    _, label = connected_components(graph, directed=False)
-    vertex = F.reshape(-1)
-    pairs = np.unique(np.stack([vertex, label], -1), axis=0)
-    fans = np.bincount(pairs[:, 0], minlength=int(F.max()) + 1 if F.size else 0)
-    return np.flatnonzero(fans > 1)
+    return connected_components(coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n)), directed=False)[1]
+
+
+def boundary_turns(F: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(v, w, u) for each boundary edge v → w (directed as its face runs): u → v is the boundary edge that enters
+    v in the same fan — so a vertex where several boundary fans meet has one turn per fan. ``F`` already checked;
+    ``ValueError`` where a fan's faces disagree in orientation (two boundary edges leave v in it)."""
+    _, a, b, key = _half_edges(F)
+    h = np.flatnonzero(_occurs_once(key))
+    corner_a, corner_b = _corners(F, a)
+    label = _corner_fans(F)
+    leaving, entering = label[corner_a[h]], label[corner_b[h]]  # the fan of v on v → w, and on u → v
+    if len(np.unique(leaving)) != len(leaving) or len(np.unique(entering)) != len(entering):
+        raise ValueError("F: faces around a boundary vertex disagree in orientation (two boundary edges leave it "
+                         "in one fan)")
+    start_of_entering = np.full(len(label), -1)
+    start_of_entering[entering] = a[h]
+    return a[h], b[h], start_of_entering[leaving]
 
 
 def _segments_cross_triangles(p, q, A, B, C, eps=1e-12):

@@ -1,6 +1,6 @@
 """Oracles for §1.6.1, Def 2.1.3 and §2.1.4: libigl (cotmatrix, massmatrix, gaussian_curvature, adjacency,
-is_edge_manifold, is_vertex_manifold, euler_characteristic), pymeshlab (topological measures) and the analytic
-sphere for MLS.
+is_edge_manifold, is_vertex_manifold, euler_characteristic), pymeshlab (topological measures, discrete
+curvature) and the analytic sphere for MLS.
 
 Conventions at the boundary: libigl's ``cotmatrix`` is our stiffness C (negative semi-definite, ½ cot); its
 ``gaussian_curvature`` is the angle deficit 2π − Σθ at every vertex (our ``boundary="interior"``);
@@ -45,6 +45,31 @@ def angle_defect_libigl(case):
     import igl
 
     return igl.gaussian_curvature(*_VF(case))
+
+
+def _pymeshlab_curvature(V, F, kind: str) -> np.ndarray:
+    import pymeshlab
+
+    ms = pymeshlab.MeshSet()
+    ms.add_mesh(pymeshlab.Mesh(V, F.astype(np.int32)))
+    ms.compute_scalar_by_discrete_curvature_per_vertex(curvaturetype=kind)
+    return np.asarray(ms.current_mesh().vertex_scalar_array(), dtype=np.float64)
+
+
+def angle_defect_pymeshlab(case):
+    """pymeshlab's pointwise discrete Gaussian curvature (VCG's ``MeanAndGaussian``: float32, our rule
+    ``"pymeshlab"`` at the boundary, over Meyer's mixed area) times the mixed area: the integrated Θ(v)."""
+    from ..mesh.laplacian import mass_matrix
+
+    V, F = _VF(case)
+    return _pymeshlab_curvature(V, F, "Gaussian Curvature") * mass_matrix(V, F).diagonal()
+
+
+def mean_curvature_pymeshlab(V, F):
+    """pymeshlab's discrete mean curvature, negated: VCG takes ‖Δx‖/2 with the sign + where Δx points along its
+    vertex normal, the opposite of our H = ½ Δx · n̂; float32 inside. (Not a registry oracle: the registry
+    item is the vector Δx; tests compare the magnitudes.)"""
+    return -_pymeshlab_curvature(np.asarray(V, dtype=np.float64), np.asarray(F), "Mean Curvature")
 
 
 def mean_curvature_normal_libigl(case):

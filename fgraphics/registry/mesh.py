@@ -7,6 +7,7 @@ from ..fast import mesh as fast_mesh
 from ..mesh import curvature, generate, laplacian, normals, topology
 from ..oracles import mesh_normals
 from ..oracles import mesh_oracles as mo
+from ..oracles import pymeshlab_mls
 from .core import Case, Derivation, Oracle, Tolerance
 
 
@@ -89,11 +90,17 @@ def _mass_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 def _defect_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return [Case(f"{c.name}, boundary rule {rule}", {**c.inputs, "boundary": rule}, undefined=c.undefined)
-            for c in _mesh_cases(n, seed) for rule in ("gauss-bonnet", "interior")]
+            for c in _mesh_cases(n, seed) for rule in curvature.BOUNDARY_RULES]
 
 
 def _interior_rule(case: Case) -> bool:
     return not case.undefined and case.inputs["boundary"] == "interior"
+
+
+def _pymeshlab_rule(case: Case) -> bool:
+    """pymeshlab's rule, and on closed meshes the other two (all three agree without a boundary)."""
+    closed = not len(topology.boundary_vertices(case.inputs["F"]))
+    return not case.undefined and (case.inputs["boundary"] == "pymeshlab" or closed)
 
 
 def _mls_cases(n: int = 20, seed: int = 0) -> list[Case]:
@@ -110,6 +117,12 @@ def _mls_cases(n: int = 20, seed: int = 0) -> list[Case]:
         out.append(Case(f"unit sphere, 4 points off it #{i}", {"points": S, "r": q, "h": 0.12}))
     out.append(Case("bandwidth far too small", {"points": S, "r": np.array([1.0, 0, 0]), "h": 1e-4}, undefined=True))
     return out
+
+
+_APSS = Oracle("pymeshlab-apss", pymeshlab_mls.mls_apss,
+               Tolerance(1e-4, "APSS is exact on a sphere; ours carries the MLS bias of h = 0.12: measured 5e-5 "
+                               "against the analytic sphere"),
+               ("pymeshlab",), isolate=True, domain=_defined, needs=pymeshlab_mls.unavailable)
 
 
 def _mls_points(points, r, h):
@@ -148,7 +161,10 @@ DERIVATIONS = (
                fast=fast_mesh.angle_defect, fast_tolerance=_FAST,
                oracles=(Oracle("libigl", mo.angle_defect_libigl, Tolerance(1e-12, "gaussian_curvature (2π − Σθ "
                                                                                  "everywhere): rounding"),
-                               ("igl",), domain=_interior_rule),)),
+                               ("igl",), domain=_interior_rule),
+                        Oracle("pymeshlab", mo.angle_defect_pymeshlab,
+                               Tolerance(2e-6, "VCG's MeanAndGaussian runs in float32 (measured 3.4e-7)"),
+                               ("pymeshlab",), domain=_pymeshlab_rule))),
     Derivation("sec-1.6.1-mean-curvature-normal", "§1.6.1", "Mean-curvature normal Δx = M⁻¹Cx = 2H N̂ and H",
                "implemented", reference=curvature.mean_curvature_normal,
                functions=("fgraphics.mesh.curvature.mean_curvature_normal", "fgraphics.mesh.curvature.mean_curvature",
@@ -160,7 +176,8 @@ DERIVATIONS = (
     Derivation("def-2.1.3", "Definition 2.1.3", "Triangle mesh: edges, boundary, manifoldness, χ, genus",
                "implemented", reference=_topology,
                functions=("fgraphics.mesh.topology.edges", "fgraphics.mesh.topology.edge_faces",
-                          "fgraphics.mesh.topology.boundary_loops", "fgraphics.mesh.topology.non_manifold_edges",
+                          "fgraphics.mesh.topology.boundary_vertices", "fgraphics.mesh.topology.boundary_loops",
+                          "fgraphics.mesh.topology.non_manifold_edges",
                           "fgraphics.mesh.topology.non_manifold_vertices", "fgraphics.mesh.topology.self_intersections",
                           "fgraphics.mesh.topology.euler_characteristic", "fgraphics.mesh.topology.genus",
                           "fgraphics.mesh.topology.is_manifold"),
@@ -175,7 +192,8 @@ DERIVATIONS = (
                                Tolerance(1e-4, "MLS bias on 6000 lattice samples with h = 0.12 (the lattice's "
                                                "irregularity tilts the fit): measured 5e-5"),
                                (),
-                               domain=_defined),)),
+                               domain=_defined),
+                        _APSS)),
     Derivation("sec-2.1.4-mls-projection", "§2.1.4", "Moving least squares projection step", "implemented",
                reference=pointset.mls_step, cases=_mls_cases, tolerance=Tolerance(1e-12, "one weighted fit: rounding"),
                oracles=(Oracle("analytic-sphere", mo.mls_sphere,

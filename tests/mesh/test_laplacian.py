@@ -131,6 +131,48 @@ def test_pymeshlab_converges_to_the_same_curvatures():
     assert gaps[-1][0] < 1e-3 and gaps[-1][1] < 1e-3, gaps
 
 
+@pytest.mark.notes("sec-1.6.1-discrete-curvature")
+def test_boundary_rules_on_a_square():
+    # a unit square in two triangles: every corner has Σθ = φ = π/2 (its angle between the two boundary edges)
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2], [0, 2, 3]])
+    assert_allclose(curvature.angle_defect(V, F), np.full(4, np.pi / 2), atol=1e-15)  # π − Σθ: sums to 2πχ = 2π
+    assert_allclose(curvature.angle_defect(V, F, boundary="interior"), np.full(4, 3 * np.pi / 2), atol=1e-15)
+    assert_allclose(curvature.angle_defect(V, F, boundary="pymeshlab"), np.full(4, np.pi), atol=1e-15)
+
+
+@pytest.mark.notes("sec-1.6.1-discrete-curvature")
+@given(st.integers(3, 9), st.integers(3, 9), rotations(), st.floats(-0.8, 0.8), st.floats(0.3, 3))
+def test_pymeshlab_rule_doubles_the_turning_angle_of_flat_patches(nu, nv, R, shear, stretch):
+    # On a planar mesh Σθ = φ at a boundary vertex, so the pymeshlab rule 2π − Σθ − φ is twice the Gauss–Bonnet
+    # rule's π − Σθ there (both 0 inside), and its sum is 2πχ + 2π instead of 2πχ.
+    V, F = generate.grid_mesh(lambda u, v: np.stack([u + shear * v, stretch * v, 0 * u], -1), (0, 1), (0, 1), nu, nv)
+    V = V @ R.T
+    gb, pml = curvature.angle_defect(V, F), curvature.angle_defect(V, F, boundary="pymeshlab")
+    assert_allclose(pml, 2 * gb, atol=1e-12)
+    assert np.isclose(pml.sum(), 4 * np.pi)
+
+
+@pytest.mark.notes("sec-1.6.1-discrete-curvature", "sec-1.6.1-mean-curvature-normal")
+def test_pymeshlab_on_an_open_range_scan():
+    # pymeshlab's discrete curvature on a real open range scan (4117 boundary edges; 6 vertices where two boundary
+    # fans meet): K with our rule "pymeshlab", |H| with ours, each to float32 rounding (VCG computes in float32)
+    pytest.importorskip("pymeshlab")
+    from fgraphics.mesh import io
+    from fgraphics.oracles import mesh_oracles
+
+    V, F = io.load_mesh(io.sample_mesh_path("rangemaps/face000.ply"))
+    used, F = np.unique(F, return_inverse=True)  # the scan has vertices in no face: drop them
+    V, F = V[used], F.reshape(-1, 3)
+    K = curvature.gaussian_curvature(V, F, boundary="pymeshlab")
+    theirs = mesh_oracles._pymeshlab_curvature(V, F, "Gaussian Curvature")
+    # float32 angles summed to 2π − Σθ − φ, over areas down to 1e-2 of the mean: measured 2.4e-6 (K), 2.8e-6 (|H|)
+    assert np.max(np.abs(theirs - K) / np.maximum(1, np.abs(K))) < 2e-5
+    assert np.max(np.abs(theirs - curvature.gaussian_curvature(V, F, boundary="interior"))) > 1  # the rule matters
+    H = curvature.mean_curvature(V, F, signed=False)
+    assert np.max(np.abs(np.abs(mesh_oracles.mean_curvature_pymeshlab(V, F)) - H) / np.maximum(1, H)) < 2e-5
+
+
 @pytest.mark.notes("sec-1.6.1-cotangent-laplacian")
 def test_degenerate_and_unreferenced_input():
     V = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0]])
@@ -143,7 +185,7 @@ def test_degenerate_and_unreferenced_input():
     with pytest.raises(ValueError, match="kind"):
         laplacian.mass_matrix(*EQUILATERAL, kind="hybrid")
     with pytest.raises(ValueError, match="boundary"):
-        curvature.angle_defect(*EQUILATERAL, boundary="pymeshlab")
+        curvature.angle_defect(*EQUILATERAL, boundary="vcg")
 
 
 @pytest.mark.notes("sec-1.6.1-cotangent-laplacian", "sec-1.6.1-discrete-curvature", "sec-1.6.1-mean-curvature-normal")

@@ -14,6 +14,10 @@ TETRA_F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
 def test_tetrahedron_and_torus():
     assert len(topology.edges(TETRA_F)) == 6 and topology.euler_characteristic(TETRA_F) == 2
     assert topology.genus(TETRA_F) == 0 and topology.boundary_loops(TETRA_F) == []
+    assert len(topology.boundary_vertices(TETRA_F)) == 0
+    # one triangle: all three vertices; two triangles sharing edge {1, 2}: still all four
+    assert topology.boundary_vertices([[0, 1, 2]]).tolist() == [0, 1, 2]
+    assert topology.boundary_vertices([[0, 1, 2], [2, 1, 3]]).tolist() == [0, 1, 2, 3]
     V, F = generate.torus(2.0, 0.5, 10, 6)
     assert topology.euler_characteristic(F) == 0 and topology.genus(F) == 1
     assert topology.is_manifold(V, F).is_manifold
@@ -27,6 +31,7 @@ def test_generated_grids(nu, nv):
     V, F = generate.grid_mesh(lambda u, v: np.stack([u, v, u * v], -1), (0, 1), (0, 1), nu, nv)
     (loop,) = topology.boundary_loops(F)
     assert len(loop) == 2 * (nu - 1) + 2 * (nv - 1)  # the rim of the patch, once around
+    assert topology.boundary_vertices(F).tolist() == sorted(loop.tolist())
     assert topology.euler_characteristic(F) == 1 and topology.genus(F) == 0
     E, counts, incidence = topology.edge_faces(F)
     assert np.sum(counts == 1) == len(loop) and incidence.shape == F.shape and np.all(counts <= 2)
