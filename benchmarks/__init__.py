@@ -2,7 +2,9 @@
 
 Each benchmark times our implementations and its anchor in one process: one warm-up call each, then ``runs``
 rounds in which the implementations alternate (each round starting with the next one), so drift of the machine
-affects all alike; the median is quoted and ratios are taken against the anchor measured in the same run.
+affects all alike — in each round an implementation first runs once untimed, so that none is timed in what its
+predecessor left behind, then ``repeats`` times back to back (default 1; the round's time is their median); the
+median over the rounds is quoted and ratios are taken against the anchor measured in the same run.
 Performance is shown here, never asserted in tests. A benchmark with ``memory=True`` also records, per implementation, the peak resident memory one call adds
 (``peak_memory_bytes``; see :func:`benchmarks._memory.peak_bytes`).
 """
@@ -33,6 +35,8 @@ class Benchmark:
     description: str = ""
     available: Callable[[], tuple[bool, str]] = lambda: (True, "")  # the data its setup needs
     memory: bool = False  # also record each implementation's peak memory (``peak_memory_bytes``)
+    # back-to-back calls per round; more than 1 where the anchor is timed that way inside its own process
+    repeats: int = 1
 
 
 def requires(module: str) -> Callable[[], tuple[bool, str]]:

@@ -2,7 +2,14 @@
 
 from __future__ import annotations
 
-import argparse
+import os
+
+# OpenBLAS's worker threads spin for ~2²⁸ cycles after each BLAS call, taking both cores from drjit's thread pool
+# when a fast path runs next (measured: the fast DQS 2.4 ms alone, 6 ms after the reference's matmuls); spinning
+# 2⁴ cycles keeps BLAS multithreaded without that. Read when OpenBLAS loads, so before numpy is imported.
+os.environ.setdefault("OPENBLAS_THREAD_TIMEOUT", "4")
+
+import argparse  # noqa: E402
 import importlib
 import json
 import pkgutil
@@ -42,16 +49,23 @@ def measure(bench: Benchmark, runs: int) -> list[dict]:
         impl.run(*args)
     times = {impl.name: [] for impl in usable}
     for round_ in range(runs):
-        # alternate, so slow drift of the machine hits every implementation alike, and rotate who goes first:
-        # a call runs slower right after one that handed much memory back to the system (measured: our mean
-        # curvature 550 ms straight after libigl's, 310 ms after our fast path's)
+        # alternate, so slow drift of the machine hits every implementation alike, and rotate who goes first.
+        # A call runs slower right after another implementation's (measured on this 2-core VM: our mean curvature
+        # 550 ms straight after libigl's, 310 ms after our fast path's; the fast DQS 4.1 ms after the reference,
+        # 2.4 ms after itself) — so each implementation is called once untimed to settle, and then the median
+        # of ``bench.repeats`` back-to-back calls is its time in this round (as an anchor timed inside its own
+        # process is measured)
         for impl in usable[round_ % len(usable):] + usable[:round_ % len(usable)]:
             if impl.timed is not None:
                 times[impl.name].append(impl.timed(*args))
                 continue
-            start = time.perf_counter()
             impl.run(*args)
-            times[impl.name].append(time.perf_counter() - start)
+            calls = []
+            for _ in range(bench.repeats):
+                start = time.perf_counter()
+                impl.run(*args)
+                calls.append(time.perf_counter() - start)
+            times[impl.name].append(statistics.median(calls))
     rows = [
         {"benchmark": bench.name, "size": bench.size, "implementation": impl.name, "role": impl.role,
          "median_s": statistics.median(times[impl.name]), "runs": runs}

@@ -71,6 +71,7 @@ def _skinning(bones: int) -> Benchmark:
             Implementation("fgraphics[lbs]", "ours", _lbs_ours),
         ),
         "DQS (ours) against igl.dqs (libigl 2.5.1) and LBS (libigl) on the same weights",
+        repeats=5,  # igl.dqs is the median of 5 back-to-back calls in its process: ours are timed alike
     )
 
 

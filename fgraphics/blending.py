@@ -57,8 +57,9 @@ def _weights(w, n_keys: int | None = None) -> np.ndarray:
     w = v.vectors(w, "weights", None)
     if n_keys is not None and w.shape[-1] != n_keys:
         raise ValueError(f"weights: expected {n_keys} weights per row (one per key), got {w.shape[-1]}")
-    v.nonzero_where(np.all(w >= 0, axis=-1), "weights: expected non-negative weights")
-    v.nonzero_where(np.abs(w.sum(axis=-1) - 1) <= WEIGHT_ATOL, "weights: expected weights summing to 1")
+    if w.size and w.min() < 0:  # one pass over all the weights; the row-wise test only to name the row
+        v.nonzero_where(np.all(w >= 0, axis=-1), "weights: expected non-negative weights")
+    v.nonzero_where(np.abs(w @ np.ones(w.shape[-1]) - 1) <= WEIGHT_ATOL, "weights: expected weights summing to 1")
     return w
 
 
@@ -261,14 +262,23 @@ def dlb_n(weights, sigmas, *, pivot="heaviest") -> np.ndarray:
 
     Notes: §3.5.3 (DLB for n transformations, as in dual quaternion skinning).
     """
+    w, S = _dlb_inputs(weights, sigmas)
+    return _normalized(_aligned_weights(w, S, pivot) @ S)
+
+
+def _dlb_inputs(weights, sigmas) -> tuple[np.ndarray, np.ndarray]:
     S = dq._unit(sigmas, "sigmas")
     if S.ndim != 2:
         raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
-    w = _weights(weights, S.shape[0])
-    # aligning key i to the pivot p's hemisphere negates σᵢ where pᵢ·p_p < 0; Σ wᵢ(±σᵢ) = (w ∘ sign) @ S
-    gram = S[:, :4] @ S[:, :4].T  # real parts' dot products, (n, n)
-    sign = np.where(gram[_pivot_index(w, pivot)] < 0, -1.0, 1.0)  # (..., n)
-    return _normalized((w * sign) @ S)
+    return _weights(weights, S.shape[0]), S
+
+
+def _aligned_weights(w: np.ndarray, S: np.ndarray, pivot) -> np.ndarray:
+    """wᵢ · sgn(pᵢ·p_pivot): aligning key i to the pivot's hemisphere negates σᵢ where the real parts' 4-D dot
+    product is negative, so Σ wᵢ(±σᵢ) = (w ∘ sign) @ S."""
+    real = S[:, :4]
+    side = real[_pivot_index(w, pivot)] @ real.T  # pᵢ·p_pivot per row: (..., n), a matmul, not an (n, n) gather
+    return np.where(side < 0, -w, w)
 
 
 def linear_blend_skinning(vertices, weights, transforms) -> np.ndarray:
@@ -288,12 +298,33 @@ def linear_blend_skinning(vertices, weights, transforms) -> np.ndarray:
 
 
 def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest") -> np.ndarray:
-    """DQS: x' = L_σᵢ(xᵢ) with σᵢ = DLB(wᵢ; σ₁, …, σₙ) per vertex.
+    """DQS: x' = L_σ(x) with σ = DLB(w; σ₁, …, σₙ) per vertex.
 
-    Notes: §3.5.3 (DLB used for skinning). One bone with weight 1 equals LBS with that bone.
+    Notes: §3.5.3 (DLB used for skinning) with Def 3.4.7 (the dual-number norm) and Thm 3.4.1. One bone with
+    weight 1 equals LBS with that bone.
+
+    With σ̂ = p + εq = Σ wᵢ(±σᵢ) and a = ‖p‖, the normalised σ = p/a + ε(q/a − (p·q) p/a³) moves x by
+    L_σ(x) = L_{p/a}(x) + 2((q/a − (p·q)p/a³)(p/a)*)_vec = L_{p/a}(x) + 2(q p*)_vec / a², since (p p*)_vec = 0; with
+    the rotation expanded (Def 3.3.5) this is Kavan et al.'s closed form
+    x' = x + (2/a²) [ **p** × (p₀x + **p** × x + **q**) + p₀**q** − q₀**p** ],
+    evaluated here coordinates-first (rows of all vertices), which is what makes the reference fast.
+    ``ValueError`` where the blended real part vanishes.
     """
     x = v.vectors(vertices, "vertices", 3)
-    s = dlb_n(weights, sigmas, pivot=pivot)
-    if s.shape[:-1] != x.shape[:-1]:
-        raise ValueError(f"weights: expected one row per vertex ({x.shape[:-1]}), got {s.shape[:-1]}")
-    return dq.transform(s, x)
+    w, S = _dlb_inputs(weights, sigmas)
+    if w.shape[:-1] != x.shape[:-1]:
+        raise ValueError(f"weights: expected one row per vertex ({x.shape[:-1]}), got {w.shape[:-1]}")
+    lead = x.shape[:-1]
+    blend = S.T @ _aligned_weights(w, S, pivot).reshape(-1, len(S)).T  # σ̂ coordinates-first: (8, m)
+    p0, p, q0, q = blend[0], blend[1:4], blend[4], blend[5:]
+    a2 = p0 * p0 + np.einsum("im,im->m", p, p)
+    v.nonzero_where(a2 > 1e-24, "the blended dual quaternion has a vanishing real part: DLB is undefined")
+    X = x.reshape(-1, 3).T  # (3, m)
+    inner = p0 * X + _cross_rows(p, X) + q
+    moved = X + (2.0 / a2) * (_cross_rows(p, inner) + p0 * q - q0 * p)
+    return moved.T.reshape(lead + (3,))
+
+
+def _cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a × b for coordinates-first ``(3, m)`` rows."""
+    return np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])

@@ -203,6 +203,29 @@ def test_fast_blending_agrees_with_the_reference(m, bones, seed):
 
 
 @needs_backend
+def test_fast_skinning_reuses_its_kernel_for_a_new_pose():
+    # the bones are kernel parameters, not constants baked into the program: a new pose is a cache hit
+    import drjit as dr
+
+    rng = np.random.default_rng(7)
+    V, W = rng.normal(size=(50, 3)), rng.dirichlet(np.ones(3), 50)
+
+    def pose():
+        return DQ.dualquat_from_rotation_translation(Q.normalize(rng.normal(size=(3, 4))), rng.normal(size=(3, 3)))
+
+    fast_bl.dual_quaternion_skinning(V, W, pose())
+    dr.set_flag(dr.JitFlag.KernelHistory, True)
+    try:
+        dr.kernel_history()  # clears it
+        S = pose()
+        assert_allclose(fast_bl.dual_quaternion_skinning(V, W, S), BL.dual_quaternion_skinning(V, W, S), atol=1e-12)
+        compiled = [k for k in dr.kernel_history() if k["type"] == dr.KernelType.JIT]
+    finally:
+        dr.set_flag(dr.JitFlag.KernelHistory, False)
+    assert compiled and all(k["cache_hit"] for k in compiled)
+
+
+@needs_backend
 def test_fast_blending_raises_the_reference_errors():
     with pytest.raises(ValueError, match="summing to 1"):
         fast_bl.dual_quaternion_skinning(np.zeros((2, 3)), np.ones((2, 2)), np.tile(np.eye(8)[0], (2, 1)))
