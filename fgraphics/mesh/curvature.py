@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
-from .laplacian import _face_geometry, _mesh, _mixed_corner_areas, cotangent_laplace_beltrami
+from .laplacian import _face_geometry, _mesh, _mixed_corner_areas, corner_sum, cotangent_laplace_beltrami
 from .normals import vertex_normals
 from .topology import boundary_turns, boundary_vertices, euler_characteristic
 
@@ -55,7 +55,7 @@ def mean_curvature_from_normal(V, F, delta: np.ndarray, signed: bool) -> np.ndar
 def _angle_sums(F, n: int, cot) -> np.ndarray:
     """Σθ at each vertex from the corner cotangents ``(3, n_faces)``: θ = atan2(1, cot θ) ∈ (0, π).
     Overwrites ``cot`` with the angles (one array of corner values fewer at the peak)."""
-    return np.bincount(F.T.reshape(-1), weights=np.arctan2(1.0, cot, out=cot).reshape(-1), minlength=n)
+    return corner_sum(F, np.arctan2(1.0, cot, out=cot), n)
 
 
 def angle_defect(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
@@ -109,7 +109,7 @@ def gaussian_curvature(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     V, F = _mesh(V, F)
     check_boundary_rule(boundary)
     geometry = _face_geometry(V, F)  # once, for the angles and the areas
-    A = np.bincount(F.T.reshape(-1), weights=_mixed_corner_areas(*geometry).reshape(-1), minlength=len(V))
+    A = corner_sum(F, _mixed_corner_areas(*geometry), len(V))
     v.nonzero_where(A > 0, "V: a vertex with zero area (in no face) has no pointwise curvature: vertex")
     return defect_from_angle_sums(V, F, _angle_sums(F, len(V), geometry[2]), boundary) / A
 

@@ -58,13 +58,13 @@ def _face_geometry(V, F, *, lengths: bool = True):
     2 dₖ₊₁·dₖ₊₂ = sₖ − sₖ₊₁ − sₖ₊₂ (three dot products instead of six). ``ValueError`` at a zero-area face.
     """
     Vt = np.ascontiguousarray(V.T)
-    Ft = np.ascontiguousarray(F.T, dtype=np.int32 if len(V) < 2**31 else np.int64)
-    squared = np.empty(Ft.shape) if lengths else None
-    doubled_area, cot = np.empty(len(F)), np.empty(Ft.shape)
+    squared = np.empty((3, len(F))) if lengths else None
+    doubled_area, cot = np.empty(len(F)), np.empty((3, len(F)))
     for start in range(0, len(F), FACE_BLOCK):
         block = slice(start, start + FACE_BLOCK)
-        # one coordinate row at a time: Vt[c][Ft[k]] gathers three times faster than V[F[:, k]]
-        x = [[Vt[c][Ft[k, block]] for c in range(3)] for k in range(3)]  # x[k][c]: coordinate c of corner k
+        corners = F[block].T
+        # one coordinate row at a time: Vt[c][F[:, k]] gathers three times faster than V[F[:, k]]
+        x = [[Vt[c][corners[k]] for c in range(3)] for k in range(3)]  # x[k][c]: coordinate c of corner k
         d = [[x[(k + 2) % 3][c] - x[(k + 1) % 3][c] for c in range(3)] for k in range(3)]
         s = np.stack([e[0] * e[0] + e[1] * e[1] + e[2] * e[2] for e in d])
         a, b = d[1], d[2]
@@ -157,7 +157,13 @@ def vertex_areas(V, F, kind: str = "voronoi") -> np.ndarray:
         corner = np.repeat(np.sqrt(dot(normal, normal))[None] / 6, 3, axis=0)
     else:
         corner = _mixed_corner_areas(*_face_geometry(V, F))
-    return np.bincount(F.T.reshape(-1), weights=corner.reshape(-1), minlength=len(V))
+    return corner_sum(F, corner, len(V))
+
+
+def corner_sum(F, values, n: int) -> np.ndarray:
+    """Σ over the corners of each vertex: out[v] = Σ_{(f, k): F[f, k] = v} values[k, f], for ``(3, n_faces)``
+    corner values — one corner column at a time (no index array as large as all the corners)."""
+    return sum(np.bincount(F[:, k], weights=values[k], minlength=n) for k in range(3))
 
 
 def _mixed_corner_areas(squared, doubled_area, cot) -> np.ndarray:
@@ -188,7 +194,7 @@ def cotangent_laplace_beltrami(V, F, f=None) -> np.ndarray:
         raise ValueError(f"f: expected one value per vertex ({len(V)}), got shape {f.shape}")
     n = len(V)
     squared, doubled_area, cot = _face_geometry(V, F)
-    A = np.bincount(F.T.reshape(-1), weights=_mixed_corner_areas(squared, doubled_area, cot).reshape(-1), minlength=n)
+    A = corner_sum(F, _mixed_corner_areas(squared, doubled_area, cot), n)
     v.nonzero_where(A > 0, "V: a vertex with zero area (in no face) has no Laplacian: vertex")
     del squared, doubled_area
     Ft = np.ascontiguousarray(F.T)
