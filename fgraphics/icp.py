@@ -103,10 +103,23 @@ def horn_matrix(p, q, w=None) -> np.ndarray:
     qᵀ Λ q = Σ wᵢ L_q(p'ᵢ) · q'ᵢ for a unit q.
     """
     p, q, w = _pairs(p, q, w)
-    P, Q = correspondence_matrices(p - centroid(p, w), q - centroid(q, w))
-    # Σᵢ wᵢ Pᵢᵀ Qᵢ as one matrix product: stack the rows of every Pᵢ (4n × 4) against those of wᵢ Qᵢ
-    Lam = P.reshape(-1, 4).T @ (w[:, None, None] * Q).reshape(-1, 4)
-    return 0.5 * (Lam + Lam.T)  # exactly symmetric (it is, up to the rounding of the sum)
+    p_c, q_c = p - centroid(p, w), q - centroid(q, w)
+    return lambda_from_cross_covariance((w[:, None] * p_c).T @ q_c)
+
+
+def lambda_from_cross_covariance(S) -> np.ndarray:
+    """Σᵢ wᵢ Pᵢᵀ Qᵢ written entry by entry with the nine sums S_ab = Σᵢ wᵢ p'ᵢ_a q'ᵢ_b (Horn 1987, eq. 40): each
+    entry of Pᵢᵀ Qᵢ is a ± sum of products p'_a q'_b, so the sum over i needs only S — ``(..., 3, 3)`` →
+    ``(..., 4, 4)``, symmetric by construction (tests check it against the literal sum of the notes' matrices).
+
+    Notes: Theorem 2.2.1 (proof: the matrices Pᵢ, Qᵢ of :func:`correspondence_matrices`).
+    """
+    (xx, xy, xz), (yx, yy, yz), (zx, zy, zz) = np.moveaxis(np.asarray(S), (-2, -1), (0, 1))
+    rows = ((xx + yy + zz, yz - zy, zx - xz, xy - yx),
+            (yz - zy, xx - yy - zz, xy + yx, zx + xz),
+            (zx - xz, xy + yx, -xx + yy - zz, yz + zy),
+            (xy - yx, zx + xz, yz + zy, -xx - yy + zz))
+    return np.stack([np.stack(row, -1) for row in rows], -2)
 
 
 def optimal_quaternion(Lam, *, scale: float | None = None) -> tuple[np.ndarray, np.ndarray]:

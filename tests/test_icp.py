@@ -410,3 +410,14 @@ def test_fast_jacobi_eigen_solve_matches_lapack(fast_backend):
     assert_allclose(np.sort(lam, axis=-1), np.linalg.eigvalsh(M), atol=1e-12)
     assert_allclose(np.einsum("nij,njk->nik", M, V), V * lam[:, None, :], atol=1e-12)  # M V = V Λ
     assert_allclose(np.swapaxes(V, -1, -2) @ V, np.broadcast_to(np.eye(4), M.shape), atol=1e-12)  # orthonormal
+
+
+@pytest.mark.notes("thm-2.2.1")
+@given(clouds, st.integers(0, 2**32 - 1))
+def test_horn_matrix_is_the_notes_sum_of_matrix_products(p, seed):
+    # Λ computed from the 3 × 3 cross-covariance equals the literal Σᵢ wᵢ Pᵢᵀ Qᵢ of the proof's 4 × 4 matrices
+    rng = np.random.default_rng(seed)
+    q, w = rng.normal(size=p.shape), rng.random(len(p)) + 0.1
+    P, Q = icp.correspondence_matrices(p - icp.centroid(p, w), q - icp.centroid(q, w))
+    literal = np.einsum("n,nji,njk->ik", w, P, Q)
+    assert_allclose(icp.horn_matrix(p, q, w), literal, atol=1e-11 * max(1.0, np.abs(literal).max()))

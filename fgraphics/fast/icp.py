@@ -63,21 +63,11 @@ def _cross_covariance(p, q, w, precision):
     return W, centroids[..., :3], centroids[..., 3:], S.reshape(lead + (3, 3))
 
 
-def _lambda_from_cross_covariance(S) -> np.ndarray:
-    """Λ from S (Horn 1987, eq. 40): the notes' Σ wᵢ Pᵢᵀ Qᵢ written with the nine sums S_ab = Σ wᵢ p'_a q'_b."""
-    (xx, xy, xz), (yx, yy, yz), (zx, zy, zz) = np.moveaxis(S, (-2, -1), (0, 1))
-    rows = ((xx + yy + zz, yz - zy, zx - xz, xy - yx),
-            (yz - zy, xx - yy - zz, xy + yx, zx + xz),
-            (zx - xz, xy + yx, -xx + yy - zz, yz + zy),
-            (xy - yx, zx + xz, yz + zy, -xx - yy + zz))
-    return np.stack([np.stack(row, -1) for row in rows], -2)
-
-
 @falls_back_to(reference.horn_matrix)
 def horn_matrix(p, q, w=None, *, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.icp.horn_matrix` (Notes: Theorem 2.2.1), batched: ``(..., n, 3)`` → ``(..., 4, 4)``."""
     p, q, w = _problems(p, q, w)
-    return _lambda_from_cross_covariance(_cross_covariance(p, q, w, precision)[3])
+    return reference.lambda_from_cross_covariance(_cross_covariance(p, q, w, precision)[3])
 
 
 JACOBI_SWEEPS = 8
@@ -116,7 +106,7 @@ def _batched_horn(p, q, w, precision):
     """(R, t) of every problem of the batch, with the reference's eigen-gap check per problem."""
     p, q, w = _problems(p, q, w)
     W, p_bar, q_bar, S = _cross_covariance(p, q, w, precision)
-    Lam = _lambda_from_cross_covariance(S)
+    Lam = reference.lambda_from_cross_covariance(S)
     lam, V = _symmetric_eigen4(Lam, precision)
     order = np.argsort(lam, axis=-1)
     lam = np.take_along_axis(lam, order, -1)
