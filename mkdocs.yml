@@ -50,6 +50,7 @@ nav:
       - "4 Ray tracing": chapters/raytracing.md
   - "The command line": cli.md
   - "Fast paths": fast-paths.md
+  - Benchmarks: benchmarks.md
   - Catalogue: catalogue.md
   - Errata: errata.md
   - Conventions: conventions.md
