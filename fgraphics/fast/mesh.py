@@ -70,9 +70,14 @@ def _mixed_areas(m, d, doubled, cot):
 def cotangent_laplacian(V, F):
     """Fast :func:`fgraphics.mesh.laplacian.cotangent_laplacian` (Notes: §1.6.1): drjit cotangents, scipy
     assembly."""
+    import drjit as dr
+
     m, V, F, index, x, d, doubled, cot = _faces_kernel(V, F)
-    half_cot = 0.5 * np.stack([np.asarray(c, dtype=np.float64) for c in cot])  # (3, n_faces)
-    return reference.assemble_stiffness(F, len(V), half_cot)
+    half_cot = dr.zeros(m.Float64, 3 * len(F))  # (3, n_faces), written by one kernel
+    face = dr.arange(m.UInt32, len(F))
+    for k in range(3):
+        dr.scatter(half_cot, 0.5 * cot[k], k * len(F) + face)
+    return reference.assemble_stiffness(F, len(V), np.asarray(half_cot).reshape(3, -1))
 
 
 @falls_back_to(reference.mass_matrix)
