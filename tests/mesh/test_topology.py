@@ -74,3 +74,18 @@ def test_bad_faces():
         topology.edges([[0, 1]])
     with pytest.raises(ValueError, match="integer"):
         topology.edges([[0, 1, 2.5]])
+
+
+@pytest.mark.notes("def-2.1.3")
+def test_self_intersections_match_pymeshlab_in_general_position():
+    # pymeshlab's self-intersecting face selection flags the faces of our crossing pairs exactly, for two spheres and
+    # two tori overlapping in general position (no coincident vertices)
+    pymeshlab = pytest.importorskip("pymeshlab")
+    for V, F, shift in ((*generate.uv_sphere(1.0, 8, 12), [0.7, 0.2, 0.1]),
+                        (*generate.torus(2.0, 0.6, 16, 8), [0.3, 0.5, 0.2])):
+        W, G = np.r_[V, V + shift], np.r_[F, F + len(V)]
+        ms = pymeshlab.MeshSet()
+        ms.add_mesh(pymeshlab.Mesh(W, G.astype(np.int32)))
+        ms.compute_selection_by_self_intersections_per_face()
+        theirs = np.flatnonzero(ms.current_mesh().face_selection_array())
+        assert len(theirs) > 50 and np.array_equal(np.unique(topology.self_intersections(W, G)), theirs)
