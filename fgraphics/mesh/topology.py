@@ -148,7 +148,7 @@ def non_manifold_vertices(F, n_vertices: int | None = None) -> np.ndarray:
     return np.flatnonzero(fans > 1)
 
 
-def _corners(F: np.ndarray, a: np.ndarray):
+def _corners(F: np.ndarray):
     """The corners (3f + k) of the start and the end vertex of each half-edge of :func:`_half_edges`."""
     face = np.repeat(np.arange(len(F)), 3)
     return face * 3 + np.tile(np.arange(3), len(F)), face * 3 + np.tile([1, 2, 0], len(F))
@@ -161,7 +161,7 @@ def _corner_fans(F: np.ndarray) -> np.ndarray:
     from scipy.sparse.csgraph import connected_components
 
     face, a, b, key = _half_edges(F)
-    corner_a, corner_b = _corners(F, a)
+    corner_a, corner_b = _corners(F)
     order = np.argsort(key, kind="stable")
     k_sorted = key[order]
     same = k_sorted[1:] == k_sorted[:-1]
@@ -185,7 +185,7 @@ def boundary_turns(F: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     ``ValueError`` where a fan's faces disagree in orientation (two boundary edges leave v in it)."""
     _, a, b, key = _half_edges(F)
     h = np.flatnonzero(_occurs_once(key))
-    corner_a, corner_b = _corners(F, a)
+    corner_a, corner_b = _corners(F)
     label = _corner_fans(F)
     leaving, entering = label[corner_a[h]], label[corner_b[h]]  # the fan of v on v → w, and on u → v
     if len(np.unique(leaving)) != len(leaving) or len(np.unique(entering)) != len(entering):
