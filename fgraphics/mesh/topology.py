@@ -4,8 +4,8 @@ vertices, self-intersections, the Euler characteristic and the genus.
 Conventions: faces are int index triples into V (:func:`fgraphics._validate.faces` checks the range); an edge is
 an unordered pair (i < j); a boundary edge has one face, a manifold interior edge two, a non-manifold edge more.
 A vertex is non-manifold when its faces form more than one fan (edge-connected around it) — the notes' "incident
-to two fans". Self-intersections are reported for pairs of faces that share no vertex and cross transversally
-(an edge of one passes through the other); coplanar overlaps are not detected.
+to two fans". Two faces intersect when they have a point in common that is not on a vertex or edge they share
+(touching counts); see :func:`self_intersections` for the four cases.
 """
 
 from __future__ import annotations
@@ -196,13 +196,17 @@ def boundary_turns(F: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return a[h], b[h], start_of_entering[leaving]
 
 
-def _segments_cross_triangles(p, q, A, B, C, eps=1e-12):
-    """Whether the segment p → q meets the triangle ABC in its interior (Möller–Trumbore), vectorised."""
+_EPS = 1e-12  # relative: |det| below this × the product of the lengths is "parallel" / "coplanar" (rounding ~1e-16)
+
+
+def _segments_cross_triangles(p, q, A, B, C):
+    """Whether the segment p → q meets the closed triangle ABC at a single point (Möller–Trumbore), vectorised;
+    a segment parallel to the plane is never a hit (coplanar contact is :func:`_coplanar_overlap`'s)."""
     d = q - p
     e1, e2 = B - A, C - A
     h = np.cross(d, e2)
     det = np.sum(e1 * h, -1)
-    ok = np.abs(det) > eps * np.linalg.norm(e1, axis=-1) * np.linalg.norm(e2, axis=-1) * np.linalg.norm(d, axis=-1)
+    ok = np.abs(det) > _EPS * np.linalg.norm(e1, axis=-1) * np.linalg.norm(e2, axis=-1) * np.linalg.norm(d, axis=-1)
     inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
     s = p - A
     u = np.sum(s * h, -1) * inv
@@ -212,12 +216,103 @@ def _segments_cross_triangles(p, q, A, B, C, eps=1e-12):
     return ok & (u >= 0) & (w >= 0) & (u + w <= 1) & (t >= 0) & (t <= 1)
 
 
-def self_intersections(V, F) -> np.ndarray:
-    """Pairs of faces (i < j) that share no vertex and intersect transversally, ``(k, 2)``.
+def _coplanar(P, Q):
+    """Whether the corners of the triangles P (n, 3, 3) all lie in the plane of Q (within _EPS × Q's size)."""
+    n = np.cross(Q[:, 1] - Q[:, 0], Q[:, 2] - Q[:, 0])
+    size = np.max(np.linalg.norm(Q - Q[:, [1, 2, 0]], axis=-1), axis=1)
+    height = np.abs(np.einsum("nkc,nc->nk", P - Q[:, :1], n)) / np.maximum(np.linalg.norm(n, axis=-1), 1e-300)[:, None]
+    return np.all(height <= _EPS * size[:, None], axis=1)
 
-    Notes: Definition 2.1.3 (a 2-manifold mesh has no self-intersections). Candidate pairs come from a KD-tree on
-    the face centroids (radius: twice the largest centroid-to-corner distance), then an AABB overlap test, then
-    segment–triangle tests of each face's three edges against the other face: O(F log F), not O(F²).
+
+def _in_plane(P, Q):
+    """P and Q (n, 3, 3) projected on the coordinate plane closest to Q's plane: (n, 3, 2) each."""
+    n = np.cross(Q[:, 1] - Q[:, 0], Q[:, 2] - Q[:, 0])
+    drop = np.argmax(np.abs(n), axis=1)
+    keep = np.stack([(drop + 1) % 3, (drop + 2) % 3], -1)[:, None, :]
+    return np.take_along_axis(P, keep, 2), np.take_along_axis(Q, keep, 2)
+
+
+def _orient(a, b, c):
+    """Twice the signed area of the 2-D triangle abc (last axis: x, y)."""
+    return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])
+
+
+def _coplanar_overlap(P, Q):
+    """Whether coplanar closed triangles P and Q (n, 3, 3) overlap: a corner of one lies in the other, or two edges
+    cross."""
+    p, q = _in_plane(P, Q)
+
+    def inside(x, tri):  # corners x (n, 3, 2) in the closed triangle tri (n, 3, 2), either orientation
+        o = np.stack([_orient(tri[:, k, None], tri[:, (k + 1) % 3, None], x) for k in range(3)], -1)
+        return (np.all(o >= 0, -1) | np.all(o <= 0, -1)).any(1)
+
+    hit = inside(p, q) | inside(q, p)
+    for k in range(3):
+        a, b = p[:, k, None], p[:, (k + 1) % 3, None]
+        c, d = q, q[:, [1, 2, 0]]  # Q's three edges at once
+        s1, s2 = _orient(a, b, c) * _orient(a, b, d), _orient(c, d, a) * _orient(c, d, b)
+        hit |= ((s1 < 0) & (s2 < 0)).any(1)  # proper crossings; touching ones put a corner of one in the other
+    return hit
+
+
+def _coplanar_wedges_overlap(P, Q, a, b):
+    """Whether coplanar triangles P and Q (n, 3, 3) sharing only the corner P[a] = Q[b] overlap beyond it: their
+    (closed, convex) angles at that corner overlap, i.e. one's side direction lies in the other's angle."""
+    p, q = _in_plane(P, Q)
+    rows = np.arange(len(P))
+    hit = np.zeros(len(P), dtype=bool)
+    for x, i, y, j in ((p, a, q, b), (q, b, p, a)):
+        o, g1, g2 = y[rows, j], y[rows, (j + 1) % 3], y[rows, (j + 2) % 3]
+        sign = np.sign(_orient(o, g1, g2))
+        for side in (x[rows, (i + 1) % 3], x[rows, (i + 2) % 3]):
+            hit |= (sign * _orient(o, g1, side) >= 0) & (sign * _orient(o, side, g2) >= 0)
+    return hit
+
+
+def _triangles_meet(P, Q):
+    """Whether closed triangles P and Q (n, 3, 3) with no shared vertex have a common point."""
+    hit = _coplanar(P, Q) & _coplanar_overlap(P, Q)
+    for first, other in ((P, Q), (Q, P)):
+        for k in range(3):
+            hit |= _segments_cross_triangles(first[:, k], first[:, (k + 1) % 3], other[:, 0], other[:, 1], other[:, 2])
+    return hit
+
+
+def _fans_meet(P, Q, a, b):
+    """Whether triangles P and Q (n, 3, 3) sharing only the corner P[a] = Q[b] meet anywhere else.
+
+    The planes meet in a line through the shared corner; each triangle cuts from it a segment that starts there and
+    ends on the triangle's opposite edge, so they overlap iff one opposite edge meets the other triangle. Coplanar
+    triangles have no such line: they overlap iff their angles at the shared corner do.
+    """
+    rows = np.arange(len(P))
+    hit = _coplanar(P, Q) & _coplanar_wedges_overlap(P, Q, a, b)
+    for T, k, other in ((P, a, Q), (Q, b, P)):
+        hit |= _segments_cross_triangles(T[rows, (k + 1) % 3], T[rows, (k + 2) % 3], other[:, 0], other[:, 1], other[:, 2])
+    return hit
+
+
+def _folded(P, Q, shared):
+    """Whether triangles P and Q (n, 3, 3) sharing an edge lie folded onto each other (dihedral angle 0): Q's third
+    corner lies in P's plane (within _EPS × P's size) on the same side of the edge as P's."""
+    rows = np.arange(len(P))
+    on_edge = shared.any(2)  # P's two shared corners
+    a, b = P[rows, np.argmax(on_edge, 1)], P[rows, 2 - np.argmax(on_edge[:, ::-1], 1)]
+    c, d = P[rows, np.argmin(on_edge, 1)], Q[rows, np.argmin(shared.any(1), 1)]
+    nc, nd = np.cross(b - a, c - a), np.cross(b - a, d - a)
+    return _coplanar(Q, P) & (np.sum(nc * nd, -1) > 0)
+
+
+def self_intersections(V, F) -> np.ndarray:
+    """Pairs of faces (i < j) that meet at a point that is not on a vertex or edge they share, ``(k, 2)``.
+
+    Notes: Definition 2.1.3 (a 2-manifold mesh has no self-intersections). Closed triangles, so touching counts.
+    By the number of shared vertex indices: none — any common point (an edge of one meets the other, or they are
+    coplanar and overlap); one — the triangles meet beyond the shared corner (an opposite edge meets the other
+    face); two — folded onto each other across the shared edge (dihedral angle 0); three — duplicate faces.
+    Shared *indices* only: coincident vertices with different indices are separate points that touch.
+    Candidate pairs come from a KD-tree on the face centroids (radius: twice the largest centroid-to-corner
+    distance), then an AABB overlap test: O(F log F), not O(F²).
     """
     from scipy.spatial import cKDTree
 
@@ -231,16 +326,16 @@ def self_intersections(V, F) -> np.ndarray:
     pairs = cKDTree(centroid).query_pairs(2 * reach, output_type="ndarray")
     if len(pairs) == 0:
         return np.zeros((0, 2), dtype=np.int64)
-    i, j = pairs[:, 0], pairs[:, 1]
     lo, hi = T.min(1), T.max(1)
-    overlap = np.all((lo[i] <= hi[j]) & (lo[j] <= hi[i]), axis=1)
-    shared = (F[i][:, :, None] == F[j][:, None, :]).any(axis=(1, 2))
-    i, j = i[overlap & ~shared], j[overlap & ~shared]
-    hit = np.zeros(len(i), dtype=bool)
-    for first, other in ((i, j), (j, i)):
-        for k in range(3):
-            p, q = T[first, k], T[first, (k + 1) % 3]
-            hit |= _segments_cross_triangles(p, q, T[other, 0], T[other, 1], T[other, 2])
+    i, j = pairs[np.all((lo[pairs[:, 0]] <= hi[pairs[:, 1]]) & (lo[pairs[:, 1]] <= hi[pairs[:, 0]]), axis=1)].T
+    shared = F[i][:, :, None] == F[j][:, None, :]  # shared[n, a, b]: corner a of face i is corner b of face j
+    count = shared.any(2).sum(1)
+    hit = count == 3
+    for c, meet in ((0, lambda P, Q, s: _triangles_meet(P, Q)),
+                    (1, lambda P, Q, s: _fans_meet(P, Q, np.argmax(s.any(2), 1), np.argmax(s.any(1), 1))),
+                    (2, _folded)):
+        m = count == c
+        hit[m] = meet(T[i[m]], T[j[m]], shared[m])
     out = np.stack([i[hit], j[hit]], -1)
     return out[np.lexsort((out[:, 1], out[:, 0]))] if len(out) else np.zeros((0, 2), dtype=np.int64)
 

@@ -1,6 +1,6 @@
 """Oracles for §1.6.1, Def 2.1.3 and §2.1.4: libigl (cotmatrix, massmatrix, gaussian_curvature, adjacency,
 is_edge_manifold, is_vertex_manifold, euler_characteristic), pymeshlab (topological measures, discrete
-curvature) and the analytic sphere for MLS.
+curvature, self-intersecting faces) and the analytic sphere for MLS.
 
 Conventions at the boundary: libigl's ``cotmatrix`` is our stiffness C (negative semi-definite, ½ cot); its
 ``gaussian_curvature`` is the angle deficit 2π − Σθ at every vertex (our ``boundary="interior"``);
@@ -103,6 +103,18 @@ def topology_pymeshlab(case):
     m = ms.get_topological_measures()
     chi = m["vertices_number"] - m["unreferenced_vertices"] - m["edges_number"] + m["faces_number"]
     return np.array([m["non_two_manifold_edges"], m["non_two_manifold_vertices"], chi])
+
+
+def self_intersecting_faces_pymeshlab(case):
+    """pymeshlab's ``compute_selection_by_self_intersections_per_face`` (vcglib's ``Clean::SelfIntersections``):
+    a 0/1 flag per face."""
+    import pymeshlab
+
+    V, F = _VF(case)
+    ms = pymeshlab.MeshSet()
+    ms.add_mesh(pymeshlab.Mesh(V, F.astype(np.int32)))
+    ms.compute_selection_by_self_intersections_per_face()
+    return ms.current_mesh().face_selection_array().astype(np.float64)
 
 
 def mls_sphere(case):

@@ -68,6 +68,30 @@ def _topology_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
+def _self_intersection_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Pairs of interpenetrating copies (general position), a bumpy torus that pierces itself at shared corners,
+    and two spheres touching at coincident vertices (pymeshlab ignores vertex–vertex contact: not its domain)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for name, (V, F), shift in (("UV spheres", generate.uv_sphere(1.0, 8, 12), [0.7, 0.2, 0.1]),
+                                ("tori", generate.torus(2.0, 0.6, 16, 8), [0.3, 0.5, 0.2]),
+                                ("bumpy tori", generate.bumpy_torus(14, 8), [0.5, 0.1, 0.05])):
+        R = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+        out.append(Case(f"two {name}, one moved", {"V": np.r_[V, V @ R.T + shift], "F": np.r_[F, F + len(V)]}))
+    out.append(Case("bumpy torus (faces sharing a corner cross)", dict(zip("VF", generate.bumpy_torus(14, 8)))))
+    V, F = generate.uv_sphere(1.0, 8, 12)
+    out.append(Case("two UV spheres touching at coincident vertices",
+                    {"V": np.r_[V, V + [1.0, 0, 0]], "F": np.r_[F, F + len(V)], "point_contact": True}))
+    return out
+
+
+def _self_intersecting_faces(V, F, point_contact=False):
+    """A 0/1 flag per face: in some pair of :func:`topology.self_intersections`."""
+    flag = np.zeros(len(F))
+    flag[topology.self_intersections(V, F).ravel()] = 1.0
+    return flag
+
+
 def _topology(V, F):
     """(non-manifold edges, non-manifold vertices, χ) as counts."""
     return np.array([len(topology.non_manifold_edges(F)), len(topology.non_manifold_vertices(F, len(V))),
@@ -185,6 +209,12 @@ DERIVATIONS = (
                oracles=(Oracle("libigl", mo.topology_libigl, Tolerance(0.5, "integer counts"), ("igl",)),
                         Oracle("pymeshlab", mo.topology_pymeshlab, Tolerance(0.5, "integer counts"), ("pymeshlab",),
                                domain=lambda c: "fin" not in c.name))),
+    Derivation("sec-2.1.3-self-intersections", "§2.1.3 (Definition 2.1.3)", "Self-intersecting faces of a mesh",
+               "implemented", reference=_self_intersecting_faces,
+               functions=("fgraphics.mesh.topology.self_intersections",), cases=_self_intersection_cases,
+               tolerance=Tolerance(0.5, "0/1 flags: any difference is 1"),
+               oracles=(Oracle("pymeshlab", mo.self_intersecting_faces_pymeshlab, Tolerance(0.5, "0/1 flags"),
+                               ("pymeshlab",), domain=lambda c: not c.inputs.get("point_contact")),)),
     Derivation("def-2.1.4", "Definition 2.1.4", "Point set surface S_P (the MLS surface of samples)", "implemented",
                reference=_mls_points, functions=("fgraphics.pointset.mls_project",), cases=_mls_cases,
                tolerance=Tolerance(1e-9, "fixed point to 1e-10 h"),

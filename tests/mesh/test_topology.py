@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, event, given
 from hypothesis import strategies as st
 
 from fgraphics.mesh import generate, topology
@@ -67,6 +67,69 @@ def test_self_intersections():
 
 
 @pytest.mark.notes("def-2.1.3")
+def test_self_intersections_by_shared_corners():
+    # no shared corner, coplanar: overlapping triangles meet, disjoint ones do not
+    V = np.array([[0, 0, 0], [2, 0, 0], [0, 2, 0], [0.5, 0.5, 0], [3, 0.5, 0], [0.5, 3, 0], [5, 5, 0], [6, 5, 0],
+                  [5, 6, 0.0]])
+    assert topology.self_intersections(V, [[0, 1, 2], [3, 4, 5]]).tolist() == [[0, 1]]
+    assert len(topology.self_intersections(V, [[0, 1, 2], [6, 7, 8]])) == 0
+    # one shared corner: a face of the fan at the origin pierces another, and a flat fan does not
+    V = np.array([[0, 0, 0], [2, 0, 0], [0, 2, 0], [1, 0.5, -1], [1, 0.5, 1], [-2, 0, 0], [0, -2, 0.0]])
+    assert topology.self_intersections(V, [[0, 1, 2], [0, 3, 4]]).tolist() == [[0, 1]]
+    assert len(topology.self_intersections(V, [[0, 1, 2], [0, 5, 6]])) == 0
+    # two shared corners: folded onto each other (dihedral angle 0) meets, a flat hinge does not
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0.2, 0.3, 0], [0.2, -0.3, 0.0]])
+    assert topology.self_intersections(V, [[0, 1, 2], [1, 0, 3]]).tolist() == [[0, 1]]
+    assert len(topology.self_intersections(V, [[0, 1, 2], [1, 0, 4]])) == 0
+    # three: a duplicated face
+    assert topology.self_intersections(V, [[0, 1, 2], [2, 0, 1]]).tolist() == [[0, 1]]
+    V, F = generate.grid_mesh(lambda u, v: np.stack([u, v, 0 * u], -1), (0, 1), (0, 1), 5, 4)
+    assert len(topology.self_intersections(V, F)) == 0
+
+
+def _meet_margin(P, Q, shared=0):
+    """Independent oracle (a linear programme): the largest s with a common point Σλ_a P_a = Σμ_b Q_b, Σλ = Σμ = 1,
+    and every barycentric ≥ s, except those of the shared corner P[0] = Q[0] (≥ 0) when shared = 1. s > 0: they
+    meet (beyond the shared corner); s < 0: they do not; s ≈ 0: touching, ill-conditioned."""
+    from scipy.optimize import linprog
+
+    A_eq = np.zeros((5, 7))
+    A_eq[:3, :3], A_eq[:3, 3:6] = P.T, -Q.T
+    A_eq[3, :3] = A_eq[4, 3:6] = 1
+    A_ub = np.zeros((6, 7))
+    A_ub[:, :6] = -np.eye(6)
+    A_ub[:, 6] = 1
+    if shared:
+        A_ub[[0, 3], 6] = 0  # the shared corner's barycentrics only ≥ 0
+    res = linprog(np.r_[np.zeros(6), -1.0], A_ub=A_ub, b_ub=np.zeros(6), A_eq=A_eq, b_eq=[0, 0, 0, 1, 1],
+                  bounds=[(None, None)] * 6 + [(-1, 1)], method="highs")
+    return -res.fun if res.status == 0 else -1.0
+
+
+_corner = st.tuples(*[st.floats(-1, 1, allow_subnormal=False)] * 3)
+
+
+@given(st.lists(_corner, min_size=6, max_size=6), st.integers(0, 1), st.booleans())
+def test_self_intersections_agree_with_a_linear_programme(corners, shared, flat):
+    # two random triangles, disjoint or sharing corner 0, in general position or in one plane (z = 0):
+    # self_intersections says they meet iff the LP's common point exists with margin; touching configurations
+    # (|margin| ≤ 1e-7) are ill-posed for both and skipped
+    P, Q = np.array(corners[:3]), np.array(corners[3:])
+    if flat:
+        P[:, 2] = Q[:, 2] = 0.0
+    if shared:
+        Q[0] = P[0]
+    for T in (P, Q):
+        assume(np.linalg.norm(np.cross(T[1] - T[0], T[2] - T[0])) > 1e-3)
+    margin = _meet_margin(P, Q, shared)
+    assume(abs(margin) > 1e-7)
+    V = np.r_[P, Q[shared:]]
+    F = np.array([[0, 1, 2], [0, 3, 4] if shared else [3, 4, 5]])
+    event(f"meet={margin > 0}, coplanar={np.linalg.svd(np.r_[P, Q] - P[0], compute_uv=False)[-1] < 1e-12}")
+    assert (len(topology.self_intersections(V, F)) == 1) == (margin > 0)
+
+
+@pytest.mark.notes("def-2.1.3")
 def test_bad_faces():
     with pytest.raises(ValueError, match=r"\[0, 3\)"):
         topology.is_manifold(np.eye(3), [[0, 1, 3]])
@@ -81,11 +144,30 @@ def test_self_intersections_match_pymeshlab_in_general_position():
     # pymeshlab's self-intersecting face selection flags the faces of our crossing pairs exactly, for two spheres and
     # two tori overlapping in general position (no coincident vertices)
     pymeshlab = pytest.importorskip("pymeshlab")
-    for V, F, shift in ((*generate.uv_sphere(1.0, 8, 12), [0.7, 0.2, 0.1]),
-                        (*generate.torus(2.0, 0.6, 16, 8), [0.3, 0.5, 0.2])):
-        W, G = np.r_[V, V + shift], np.r_[F, F + len(V)]
+    # two spheres and two tori overlapping in general position (no coincident vertices), and a bumpy torus whose
+    # faces pierce faces they share a corner with, alone and overlapping a rotated copy
+    def selected(W, G):
         ms = pymeshlab.MeshSet()
         ms.add_mesh(pymeshlab.Mesh(W, G.astype(np.int32)))
         ms.compute_selection_by_self_intersections_per_face()
-        theirs = np.flatnonzero(ms.current_mesh().face_selection_array())
+        return np.flatnonzero(ms.current_mesh().face_selection_array())
+
+    R = np.array([[1.0, 0, 0], [0, 0, -1], [0, 1, 0]])
+    bumpy = generate.bumpy_torus(14, 8)
+    for V, F, R, shift in ((*generate.uv_sphere(1.0, 8, 12), np.eye(3), [0.7, 0.2, 0.1]),
+                           (*generate.torus(2.0, 0.6, 16, 8), np.eye(3), [0.3, 0.5, 0.2]),
+                           (*bumpy, R, [0.5, 0.1, 0.05])):
+        W, G = np.r_[V, V @ R.T + shift], np.r_[F, F + len(V)]
+        theirs = selected(W, G)
         assert len(theirs) > 50 and np.array_equal(np.unique(topology.self_intersections(W, G)), theirs)
+    pairs = topology.self_intersections(*bumpy)
+    assert len(pairs) == 6 and np.array_equal(np.unique(pairs), selected(*bumpy))
+    # touching at coincident vertices (different indices): we count the contact; pymeshlab counts some of it (a face
+    # touching others at one corner only is flagged in some processes and not in others: 64 or 65 faces)
+    V, F = generate.uv_sphere(1.0, 8, 12)
+    W, G = np.r_[V, V + [1.0, 0, 0]], np.r_[F, F + len(V)]
+    pairs, theirs = topology.self_intersections(W, G), selected(W, G)
+    extra = np.setdiff1d(np.unique(pairs), theirs)
+    assert len(theirs) >= 64 and np.all(np.isin(theirs, pairs)) and len(extra) <= 1
+    for a, b in pairs[np.isin(pairs, extra).any(1)]:
+        assert len(np.unique(np.r_[W[G[a]], W[G[b]]].round(12), axis=0)) == 5  # they touch at one common corner
