@@ -288,7 +288,7 @@ def _fans_meet(P, Q, a, b):
     rows = np.arange(len(P))
     hit = _coplanar(P, Q) & _coplanar_wedges_overlap(P, Q, a, b)
     for T, k, other in ((P, a, Q), (Q, b, P)):
-        hit |= _segments_cross_triangles(T[rows, (k + 1) % 3], T[rows, (k + 2) % 3], other[:, 0], other[:, 1], other[:, 2])
+        hit |= _segments_cross_triangles(T[rows, (k + 1) % 3], T[rows, (k + 2) % 3], *other.transpose(1, 0, 2))
     return hit
 
 

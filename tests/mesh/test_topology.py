@@ -152,11 +152,11 @@ def test_self_intersections_match_pymeshlab_in_general_position():
         ms.compute_selection_by_self_intersections_per_face()
         return np.flatnonzero(ms.current_mesh().face_selection_array())
 
-    R = np.array([[1.0, 0, 0], [0, 0, -1], [0, 1, 0]])
+    quarter_turn = np.array([[1.0, 0, 0], [0, 0, -1], [0, 1, 0]])
     bumpy = generate.bumpy_torus(14, 8)
     for V, F, R, shift in ((*generate.uv_sphere(1.0, 8, 12), np.eye(3), [0.7, 0.2, 0.1]),
                            (*generate.torus(2.0, 0.6, 16, 8), np.eye(3), [0.3, 0.5, 0.2]),
-                           (*bumpy, R, [0.5, 0.1, 0.05])):
+                           (*bumpy, quarter_turn, [0.5, 0.1, 0.05])):
         W, G = np.r_[V, V @ R.T + shift], np.r_[F, F + len(V)]
         theirs = selected(W, G)
         assert len(theirs) > 50 and np.array_equal(np.unique(topology.self_intersections(W, G)), theirs)
