@@ -62,7 +62,7 @@ def _bench_numpy(depth):
     return Benchmark(f"render_cornell_numpy_depth{depth}", 64 * 64 * 16, setup, (
         Implementation("mitsuba", "anchor", _mitsuba({"type": "path", "max_depth": depth}, 64, 16), _available),
         Implementation("fgraphics", "ours", _numpy(depth), requires("mitsuba"))),
-        f"Cornell box 64², 16 spp, max_depth {depth}: the numpy reference's samples per second")
+        f"Cornell box 64², 16 spp, max_depth {depth}: the numpy reference's samples per second", memory=True)
 
 
 BENCHMARKS = (_bench(5), _bench(2), _bench_numpy(5))

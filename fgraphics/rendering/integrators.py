@@ -121,7 +121,7 @@ class Renderer:
     """A scene with its BVH and its emitter distribution; :meth:`radiance` estimates L along camera rays."""
 
     scene: Scene
-    leaf_size: int = 4
+    leaf_size: int | None = None  # raycast.build_bvh's default: one leaf for small scenes, else 4
 
     def __post_init__(self):
         s = self.scene

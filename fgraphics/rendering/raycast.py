@@ -7,8 +7,11 @@ Conventions
   hitting it again (together with ``ignore``, the index of the triangle the ray leaves, which is never hit).
 * Triangles are two-sided for visibility: a hit is a hit whichever way the triangle faces.
 * The BVH splits at the median centroid along the widest axis, down to ``leaf_size`` triangles per leaf. Its
-  traversal is a wavefront over (ray, node) pairs: every level tests all live pairs' slabs at once, leaves expand
-  into (ray, triangle) pairs, and a pair is dropped when its box starts beyond the ray's nearest hit so far.
+  traversal is a wavefront over (ray, node) pairs: every level tests all live pairs' slabs at once, a pair is
+  dropped when its box starts beyond the ray's nearest hit so far, and the (ray, leaf) pairs test their leaf's
+  triangles slot by slot. A scene no larger than one leaf is tested triangle by triangle against every ray.
+* Arrays are coordinates-first inside (x, y and z rows of length R): one gather per coordinate, and the arithmetic
+  on whole rows.
 """
 
 from __future__ import annotations
@@ -19,9 +22,14 @@ from typing import NamedTuple
 import numpy as np
 
 from .. import _validate as v
-from .._linalg import cross
 
-__all__ = ["BVH", "Hit", "build_bvh", "intersect", "occluded", "EPSILON"]
+__all__ = ["BVH", "Hit", "build_bvh", "intersect", "occluded", "EPSILON", "ONE_LEAF"]
+
+#: Scenes with at most this many triangles get a one-leaf BVH by default: testing every triangle against every
+#: ray (the triangle's data shared by the whole wavefront) beats descending boxes that nearly every ray of an
+#: enclosed scene enters — the Cornell box (36 triangles) path-traces at 0.081 Msamples/s with one leaf, 0.020 with
+#: leaves of 4; a 2208-triangle sphere at 0.096 with leaves of 4, 0.062 with leaves of 64.
+ONE_LEAF = 64
 
 #: Relative ray offset: λ_min = EPSILON (1 + ‖x‖) (float64 rounding of the hit point is ~1e-16 ‖x‖).
 EPSILON = 1e-9
@@ -29,8 +37,8 @@ EPSILON = 1e-9
 
 @dataclass(frozen=True)
 class BVH:
-    """Flat BVH: node boxes ``lo``/``hi`` (K, 3); inner nodes have ``left``/``right`` children and ``count`` 0;
-    leaves hold ``count`` triangles ``order[start:start + count]``. Triangles as p0 and edges e1, e2 (T, 3)."""
+    """Flat BVH: node boxes ``lo``/``hi`` (3, K); inner nodes have ``left``/``right`` children and ``count`` 0;
+    leaves hold ``count`` triangles ``order[start:start + count]``. Triangles as p0 and edges e1, e2 (3, T)."""
 
     lo: np.ndarray
     hi: np.ndarray
@@ -55,14 +63,17 @@ class Hit(NamedTuple):
         return self.triangle >= 0
 
 
-def build_bvh(triangles, leaf_size: int = 4) -> BVH:
-    """The BVH of triangles (T, 3, 3): median splits along the widest centroid axis.
+def build_bvh(triangles, leaf_size: int | None = None) -> BVH:
+    """The BVH of triangles (T, 3, 3): median splits along the widest centroid axis, down to ``leaf_size``
+    triangles per leaf (default: one leaf for T ≤ :data:`ONE_LEAF`, else 4).
 
     Notes: §4.2.2 (scene.intersect needs the nearest surface along a ray; a hierarchy makes it O(log T)).
     """
     tri = v.finite_array(triangles, "triangles")
     if tri.ndim != 3 or tri.shape[1:] != (3, 3) or len(tri) == 0:
         raise ValueError(f"triangles: expected a (T, 3, 3) array with T ≥ 1, got shape {tri.shape}")
+    if leaf_size is None:
+        leaf_size = len(tri) if len(tri) <= ONE_LEAF else 4
     if isinstance(leaf_size, bool) or not isinstance(leaf_size, (int, np.integer)) or leaf_size < 1:
         raise ValueError(f"leaf_size: expected a positive integer, got {leaf_size!r}")
     t_lo, t_hi, centroid = tri.min(axis=1), tri.max(axis=1), tri.mean(axis=1)
@@ -92,8 +103,9 @@ def build_bvh(triangles, leaf_size: int = 4) -> BVH:
         node(0, len(tri))
     finally:
         sys.setrecursionlimit(depth)
-    return BVH(np.array(lo), np.array(hi), np.array(left), np.array(right), np.array(start), np.array(count),
-               order, tri[:, 0].copy(), tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    rows = np.ascontiguousarray
+    return BVH(rows(np.array(lo).T), rows(np.array(hi).T), np.array(left), np.array(right), np.array(start),
+               np.array(count), order, rows(tri[:, 0].T), rows((tri[:, 1] - tri[:, 0]).T), rows((tri[:, 2] - tri[:, 0]).T))
 
 
 def _rays(origins, directions, t_max, ignore):
@@ -108,60 +120,75 @@ def _rays(origins, directions, t_max, ignore):
     return o, d, t_max, ignore
 
 
+def _cross(a, b):
+    """a × b for vectors given as (x, y, z) rows."""
+    return a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]
+
+
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
 def _triangle_distance(bvh: BVH, o, d, tri, t_min):
-    """Möller–Trumbore: the λ of each (ray, triangle) pair's hit, inf where it misses or lies outside λ > t_min."""
-    e1, e2 = bvh.e1[tri], bvh.e2[tri]
-    p = cross(d, e2)
-    det = np.einsum("ij,ij->i", e1, p)
+    """Möller–Trumbore: P = ω × e₂, det = e₁·P, s = x − p₀, Q = s × e₁, b₁ = s·P/det, b₂ = ω·Q/det, λ = e₂·Q/det —
+    the λ of each (ray, triangle) pair's hit, inf where it misses (b₁, b₂ ≥ 0, b₁ + b₂ ≤ 1) or λ ≤ t_min.
+    ``o``, ``d``: (3, P); ``tri``: (P,) indices, or one index that every pair shares."""
+    e1, e2, p0 = bvh.e1[:, tri], bvh.e2[:, tri], bvh.p0[:, tri]
+    P = _cross(d, e2)
+    det = _dot(e1, P)
     ok = np.abs(det) > 1e-300
     inv = np.where(ok, 1 / np.where(ok, det, 1.0), 0.0)
-    s = o - bvh.p0[tri]
-    b1 = np.einsum("ij,ij->i", s, p) * inv
-    q = cross(s, e1)
-    b2 = np.einsum("ij,ij->i", d, q) * inv
-    t = np.einsum("ij,ij->i", e2, q) * inv
+    s = (o[0] - p0[0], o[1] - p0[1], o[2] - p0[2])
+    b1 = _dot(s, P) * inv
+    Q = _cross(s, e1)
+    b2 = _dot(d, Q) * inv
+    t = _dot(e2, Q) * inv
     hit = ok & (b1 >= 0) & (b2 >= 0) & (b1 + b2 <= 1) & (t > t_min)
     return np.where(hit, t, np.inf)
 
 
 def _slabs(bvh: BVH, o, inv_d, node):
     """Entry and exit distances of each ray's box: the slab test, NaN-safe (0 · ∞ where a ray lies in a slab's
-    plane is ignored, as fmin/fmax ignore NaN)."""
-    a = (bvh.lo[node] - o) * inv_d
-    b = (bvh.hi[node] - o) * inv_d
-    lo, hi = np.fmin(a, b), np.fmax(a, b)
-    near = np.fmax(np.fmax(lo[:, 0], lo[:, 1]), lo[:, 2])
-    far = np.fmin(np.fmin(hi[:, 0], hi[:, 1]), hi[:, 2])
-    return near, far
+    plane is ignored, as fmin/fmax ignore NaN). ``o``, ``inv_d``: (3, P)."""
+    a = (bvh.lo[:, node] - o) * inv_d
+    b = (bvh.hi[:, node] - o) * inv_d
+    return np.fmax.reduce(np.fmin(a, b), axis=0), np.fmin.reduce(np.fmax(a, b), axis=0)
+
+
+def _leaf_hits(bvh: BVH, o, d, ray, leaf, t_min, ignore, best, tri_best):
+    """Test each (ray, leaf) pair's triangles, slot k of every leaf at once (a leaf with fewer triangles repeats
+    its last), and lower ``best``/``tri_best`` in place where a hit is nearer."""
+    O, D, near = o[:, ray], d[:, ray], t_min[ray]
+    first, last = bvh.start[leaf], bvh.start[leaf] + bvh.count[leaf] - 1
+    shared = leaf.min() == leaf.max()  # every pair in one leaf: its triangles are shared by all pairs
+    for k in range(bvh.count[leaf].max()):
+        tri = bvh.order[first[0] + k] if shared else bvh.order[np.minimum(first + k, last)]
+        t = _triangle_distance(bvh, O, D, tri, near)
+        t[tri == ignore[ray]] = np.inf
+        closer = t < best[ray]
+        r, t = ray[closer], t[closer]
+        np.minimum.at(best, r, t)  # a ray may sit in several leaves of one level
+        winner = t == best[r]
+        tri_best[r[winner]] = tri if shared else tri[closer][winner]
 
 
 def _traverse(bvh: BVH, o, d, t_max, ignore, any_hit: bool):
-    R = len(o)
+    o, d = np.ascontiguousarray(o.T), np.ascontiguousarray(d.T)
+    R = o.shape[1]
     best = t_max.copy()
     tri_best = np.full(R, -1, dtype=np.int64)
-    t_min = EPSILON * (1 + np.linalg.norm(o, axis=1))
+    t_min = EPSILON * (1 + np.sqrt(_dot(o, o)))
     with np.errstate(divide="ignore", invalid="ignore"):
         inv_d = 1 / d
     ray, node = np.arange(R), np.zeros(R, dtype=np.int64)
     while ray.size:
         with np.errstate(invalid="ignore"):
-            near, far = _slabs(bvh, o[ray], inv_d[ray], node)
+            near, far = _slabs(bvh, o[:, ray], inv_d[:, ray], node)
         live = (near <= far) & (far > t_min[ray]) & (near < best[ray])
         ray, node = ray[live], node[live]
         leaf = bvh.count[node] > 0
         if np.any(leaf):
-            lr, ln = ray[leaf], node[leaf]
-            n = bvh.count[ln]
-            pair_ray = np.repeat(lr, n)
-            offset = np.arange(len(pair_ray)) - np.repeat(np.cumsum(n) - n, n)
-            tri = bvh.order[np.repeat(bvh.start[ln], n) + offset]
-            t = _triangle_distance(bvh, o[pair_ray], d[pair_ray], tri, t_min[pair_ray])
-            t[tri == ignore[pair_ray]] = np.inf
-            closer = t < best[pair_ray]
-            pair_ray, tri, t = pair_ray[closer], tri[closer], t[closer]
-            np.minimum.at(best, pair_ray, t)
-            winner = t == best[pair_ray]
-            tri_best[pair_ray[winner]] = tri[winner]
+            _leaf_hits(bvh, o, d, ray[leaf], node[leaf], t_min, ignore, best, tri_best)
         inner = ~leaf
         ray, node = ray[inner], node[inner]
         if any_hit:

@@ -14,7 +14,7 @@ TRIANGLE = np.array([[[0, 0, 0], [1, 0, 0], [0, 1, 0.0]]])
 def _brute(triangles):
     """One leaf holding every triangle: the traversal reduces to testing them all."""
     b = rc.build_bvh(triangles, leaf_size=len(triangles))
-    assert len(b.lo) == 1
+    assert b.lo.shape == (3, 1)
     return b
 
 
@@ -74,3 +74,10 @@ def test_bad_rays_raise():
         rc.intersect(b, np.zeros((1, 3)), np.array([[0, 0, 1.0]]), t_max=0.0)
     with pytest.raises(ValueError, match="leaf_size"):
         rc.build_bvh(TRIANGLE, leaf_size=0)
+
+
+def test_default_leaf_size():
+    # one leaf (every triangle tested against every ray) up to ONE_LEAF triangles, leaves of 4 above
+    small, large = _soup(0, rc.ONE_LEAF), _soup(0, rc.ONE_LEAF + 1)
+    assert rc.build_bvh(small).lo.shape == (3, 1) and rc.build_bvh(small).count[0] == rc.ONE_LEAF
+    assert rc.build_bvh(large).count.max() <= 4
