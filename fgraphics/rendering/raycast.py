@@ -103,9 +103,11 @@ def build_bvh(triangles, leaf_size: int | None = None) -> BVH:
         node(0, len(tri))
     finally:
         sys.setrecursionlimit(depth)
-    rows = np.ascontiguousarray
-    return BVH(rows(np.array(lo).T), rows(np.array(hi).T), np.array(left), np.array(right), np.array(start),
-               np.array(count), order, rows(tri[:, 0].T), rows((tri[:, 1] - tri[:, 0]).T), rows((tri[:, 2] - tri[:, 0]).T))
+    def rows(a):  # coordinates-first
+        return np.ascontiguousarray(np.asarray(a).T)
+
+    return BVH(rows(lo), rows(hi), np.array(left), np.array(right), np.array(start), np.array(count), order,
+               rows(tri[:, 0]), rows(tri[:, 1] - tri[:, 0]), rows(tri[:, 2] - tri[:, 0]))
 
 
 def _rays(origins, directions, t_max, ignore):
