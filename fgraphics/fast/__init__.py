@@ -101,8 +101,9 @@ def falls_back_to(reference_function):
 
 
 class Batch:
-    """Moves (lead..., k) numpy arrays in and out of drjit without transposing: the kernel gathers each component
-    from the flat array-of-structures buffer and scatters its results into one, so numpy sees its own layout."""
+    """Moves (lead..., k) numpy arrays in and out of drjit: the kernel gathers each component from the flat
+    array-of-structures buffer (no transposed copy on the way in); its output columns come back as numpy's
+    (lead..., k) layout."""
 
     def __init__(self, precision: str, *arrays):
         module = importlib.import_module(f"drjit.{backend().name}")
@@ -131,20 +132,20 @@ class Batch:
 
     def results(self, groups, ok=True) -> list[np.ndarray] | None:
         """Several outputs in one kernel: each group of k columns becomes a (lead..., k) array; a group given as a
-        single drjit array (not a list) becomes a (lead...) array."""
+        single drjit array (not a list) becomes a (lead...) array.
+
+        Every column and ``ok`` are evaluated together — one kernel — and the columns interleaved afterwards in
+        numpy: scattering them into one buffer inside the kernel made drjit run the whole kernel once per scatter
+        (each scatter into the buffer a pending scatter had dirtied evaluated it first)."""
         import drjit as dr
 
-        buffers = []
-        for group in groups:
-            columns = group if isinstance(group, (list, tuple)) else [group]
-            k = len(columns)
-            out = dr.zeros(self.Float, self.n * k)
-            for j, c in enumerate(columns):
-                dr.scatter(out, c, self.i * k + j)
-            buffers.append((out, k, isinstance(group, (list, tuple))))
         ok = ok if not isinstance(ok, bool) else dr.full(dr.mask_t(self.Float), ok, self.n)
-        dr.eval(ok, *(b for b, _, _ in buffers))
+        groups = [(list(g), True) if isinstance(g, (list, tuple)) else ([g], False) for g in groups]
+        dr.eval(ok, *(c for columns, _ in groups for c in columns))
         if not bool(dr.all(ok)):
             return None
-        return [np.asarray(b).reshape(self.lead + ((k,) if vector else ())).astype(np.float64, copy=False)
-                for b, k, vector in buffers]
+        out = []
+        for columns, vector in groups:
+            stacked = np.stack([np.asarray(c, dtype=np.float64) for c in columns], -1)
+            out.append(stacked.reshape(self.lead + ((len(columns),) if vector else ())))
+        return out

@@ -80,22 +80,26 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", pre
     # the bones as opaque scalars: kernel parameters, not constants baked into the program — so a new pose reuses
     # the compiled kernel (as literals every new pose cost a compilation: measured 48 ms a call against 2.4 ms)
     bones = [[dr.opaque(batch.Float, float(value)) for value in s] for s in S]
+    m = len(S)
+    # sgn(p_j·p_pivot) depends on the pair of bones only: an m × m table (row: the pivot) of the reference's signs,
+    # gathered by each vertex's pivot index — instead of a 4-D dot and four selects per bone and vertex
+    real = S[:, :4]
+    signs = batch.Float(np.where(real @ real.T < 0, -1.0, 1.0).ravel())
     if pivot == "heaviest":
-        best, pv = wc[0], list(bones[0][:4])
-        for j in range(1, len(S)):
+        best, pv = wc[0], dr.zeros(batch.index, batch.n)
+        for j in range(1, m):
             better = wc[j] > best
-            best = dr.select(better, wc[j], best)
-            pv = [dr.select(better, bones[j][k], pv[k]) for k in range(4)]
+            best, pv = dr.select(better, wc[j], best), dr.select(better, j, pv)
     else:
-        pv = bones[pivot][:4]
-    total, lowest, finite = dr.zeros(batch.Float, batch.n), wc[0], dr.isfinite(px[0] + px[1] + px[2])
+        pv = dr.full(batch.index, pivot, batch.n)
+    total, lowest = dr.zeros(batch.Float, batch.n), wc[0]
     acc = [dr.zeros(batch.Float, batch.n) for _ in range(8)]
     for j, s in enumerate(bones):
-        side = sum(s[k] * pv[k] for k in range(4))
-        coeff = dr.select(side < 0, -wc[j], wc[j])
-        acc = [acc[k] + coeff * s[k] for k in range(8)]
-        total, lowest, finite = total + wc[j], dr.minimum(lowest, wc[j]), finite & dr.isfinite(wc[j])
-    valid = finite & (lowest >= 0) & (dr.abs(total - 1) <= reference.WEIGHT_ATOL)
+        coeff = dr.gather(batch.Float, signs, pv * m + j) * wc[j]
+        acc = [dr.fma(coeff, s[k], acc[k]) for k in range(8)]
+        total, lowest = total + wc[j], dr.minimum(lowest, wc[j])
+    # a NaN or infinite weight makes the total NaN or infinite, so |total − 1| ≤ atol also checks finiteness
+    valid = dr.isfinite(px[0] + px[1] + px[2]) & (lowest >= 0) & (dr.abs(total - 1) <= reference.WEIGHT_ATOL)
     p, q = acc[:4], acc[4:]
     a = dr.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3])
     b = (p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]) / a

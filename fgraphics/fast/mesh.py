@@ -73,11 +73,9 @@ def cotangent_laplacian(V, F):
     import drjit as dr
 
     m, V, F, index, x, d, doubled, cot = _faces_kernel(V, F)
-    half_cot = dr.zeros(m.Float64, 3 * len(F))  # (3, n_faces), written by one kernel
-    face = dr.arange(m.UInt32, len(F))
-    for k in range(3):
-        dr.scatter(half_cot, 0.5 * cot[k], k * len(F) + face)
-    return reference.assemble_stiffness(F, len(V), np.asarray(half_cot).reshape(3, -1))
+    half_cot = [0.5 * c for c in cot]
+    dr.eval(*half_cot)  # the three rows by one kernel (scattering them into one buffer took a kernel each)
+    return reference.assemble_stiffness(F, len(V), np.stack([np.asarray(c) for c in half_cot]))
 
 
 @falls_back_to(reference.mass_matrix)
