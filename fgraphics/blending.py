@@ -123,19 +123,27 @@ def naive_interpolation(r1, r2, tau, *, extrapolate: bool = False) -> np.ndarray
     return quat._join(np.cos(0.5 * theta)[..., None], np.sin(0.5 * theta)[..., None] * u)
 
 
-def _slerp_unit(a: np.ndarray, b: np.ndarray, tau: np.ndarray, c: np.ndarray | None = None) -> np.ndarray:
+def _slerp_unit(a: np.ndarray, b: np.ndarray, tau: np.ndarray, c: np.ndarray | None = None,
+                sign: np.ndarray | None = None, norms: tuple | None = None) -> np.ndarray:
     """sin((1 − τ)φ)/sin φ a + sin(τφ)/sin φ b for unit vectors of any length, φ = angle(a, b) by atan2; the
     limit φ → 0 (weights 1 − τ, τ) by the series of sin(xφ)/sin φ; antipodal a = −b is refused by the callers.
-    ``tau`` is ``(..., 1)``; ``c`` = a·b when the caller has it."""
+    ``tau`` is ``(..., 1)``; ``c`` = a·b when the caller has it; ``sign`` (±1 per row), when given, stands for
+    b → sign·b (with ``c`` already the aligned a·(sign·b)) without copying b; ``norms`` = (|a|, |b|) when the
+    caller has them. The result is renormalised against rounding drift through the weights:
+    |wₐa + w_b b|² = wₐ²|a|² + w_b²|b|² + 2wₐw_b a·b, so no pass over the rows is spent on it."""
     shape = np.broadcast_shapes(a.shape, b.shape, tau.shape[:-1] + (1,))
     flat = (-1, shape[-1])  # one row per interpolation, so that rows can be corrected in place
     a, b = np.broadcast_to(a, shape).reshape(flat), np.broadcast_to(b, shape).reshape(flat)
     t = np.broadcast_to(tau[..., 0], shape[:-1]).reshape(-1)
-    c = np.clip(dot(a, b) if c is None else np.broadcast_to(c, shape[:-1]).reshape(-1), -1.0, 1.0)
+    exact_c = dot(a, b) if c is None else np.broadcast_to(c, shape[:-1]).reshape(-1)
+    c = np.clip(exact_c, -1.0, 1.0)
+    sign = np.ones_like(c) if sign is None else np.broadcast_to(sign, shape[:-1]).reshape(-1)
+    na, nb = ((np.sqrt(dot(a, a)), np.sqrt(dot(b, b))) if norms is None else
+              (np.broadcast_to(n, shape[:-1]).reshape(-1) for n in norms))
     sin_phi = np.sqrt(np.maximum(1 - c * c, 0.0))
     near = c > 0.99  # φ < 8°: √(1 − c²) loses digits there; ‖a − (a·b)b‖ = sin φ keeps them
     if np.any(near):
-        perp = a[near] - c[near][:, None] * b[near]
+        perp = a[near] - (c[near] * sign[near])[:, None] * b[near]
         sin_phi[near] = np.sqrt(dot(perp, perp))
     phi = np.arctan2(sin_phi, c)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -146,9 +154,9 @@ def _slerp_unit(a: np.ndarray, b: np.ndarray, tau: np.ndarray, c: np.ndarray | N
         ts, ps = t[small], phi[small]
         wa[small] = (1 - ts) * (1 + (1 - (1 - ts) ** 2) * ps**2 / 6)
         wb[small] = ts * (1 + (1 - ts**2) * ps**2 / 6)
-    out = wa[:, None] * a + wb[:, None] * b
-    out /= np.sqrt(dot(out, out))[:, None]  # unit up to rounding; renormalised against drift
-    return out.reshape(shape)
+    length = np.sqrt((wa * na) ** 2 + (wb * nb) ** 2 + 2 * wa * wb * exact_c)
+    out = a.T * (wa / length) + b.T * (wb * sign / length)  # coordinates-first rows: no (n, 1) broadcasting
+    return out.T.reshape(shape)
 
 
 def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
@@ -169,16 +177,14 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> n
     >>> np.round(r, 12).tolist()
     [0.923879532511, 0.0, 0.0, 0.382683432365]
     """
-    r1 = quat._unit(r1, "r1")
-    r2 = quat._unit(r2, "r2")
+    r1, n1 = quat._unit_and_norm(r1, "r1")
+    r2, n2 = quat._unit_and_norm(r2, "r2")
     tau = _tau(tau, extrapolate)[..., None]
     c = dot(r1, r2)
-    if shortest:
-        r2 = r2 * np.where(c < 0, -1.0, 1.0)[..., None]  # the shortest-path sign (_align, with c at hand)
-        c = np.abs(c)
-    else:
-        v.nonzero_where(c > -1 + 1e-15, "r2: antipodal to r1: the slerp path is not unique")
-    return _slerp_unit(r1, r2, tau, c)
+    if shortest:  # the shortest-path sign (_align, with c at hand), applied to r2's weight
+        return _slerp_unit(r1, r2, tau, np.abs(c), np.where(c < 0, -1.0, 1.0), norms=(n1, n2))
+    v.nonzero_where(c > -1 + 1e-15, "r2: antipodal to r1: the slerp path is not unique")
+    return _slerp_unit(r1, r2, tau, c, norms=(n1, n2))
 
 
 def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:

@@ -63,15 +63,20 @@ def _nonzero(q: np.ndarray, name: str) -> np.ndarray:
 
 def _unit(q, name="q", normalize=False) -> np.ndarray:
     """q checked to be a unit quaternion (or divided by |q| when ``normalize``)."""
+    q, n = _unit_and_norm(q, name, check=not normalize)
+    return q / n[..., None] if normalize else q
+
+
+def _unit_and_norm(q, name="q", check=True) -> tuple[np.ndarray, np.ndarray]:
+    """q checked to be finite and non-zero (and a unit quaternion, when ``check``), with its norm |q|."""
     q = v.vectors(q, name, 4, finite=False)
     n = np.sqrt(dot(q, q))
     if not np.all(np.isfinite(n)):  # |q| is finite exactly when q is (short of overflow): one check, not four
         v.finite_array(q, name)
     v.nonzero_where(n > 0, f"{name}: the zero quaternion has no inverse, direction or rotation")
-    if normalize:
-        return q / n[..., None]
-    v.unit_norms(n, name, atol=UNIT_ATOL)
-    return q
+    if check:
+        v.unit_norms(n, name, atol=UNIT_ATOL)
+    return q, n
 
 
 def _join(scalar: np.ndarray, vector: np.ndarray) -> np.ndarray:
