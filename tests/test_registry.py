@@ -63,7 +63,7 @@ def test_every_public_function_is_registered(module_name):
     helpers = {"FrenetFrame", "OsculatingCircle", "RigidTransform", "ICPResult", "ParametricSurface", "SurfaceJet",
                "PrincipalCurvatures", "DarbouxFrame", "SurfaceCurveJet", "Geodesic", "ManifoldReport", "Estimate",
                "MirrorSample", "AreaLight", "Camera", "Scene", "MATERIALS", "UnsupportedScene", "BVH", "Hit",
-               "EPSILON", "Image", "INTEGRATORS", "STRATEGIES", "Renderer", "Comparison", "SRGB_TO_XYZ",
+               "EPSILON", "ONE_LEAF", "Image", "INTEGRATORS", "STRATEGIES", "Renderer", "Comparison", "SRGB_TO_XYZ",
                "RESOLUTION"}  # result types and constants, documented
     # with their functions
     for name in module.__all__:
