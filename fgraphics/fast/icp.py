@@ -1,5 +1,5 @@
 """drjit fast path of Horn's registration (:mod:`fgraphics.icp`): Λ accumulated in drjit, for one problem or a
-batch of equal-size problems, then the symmetric eigen-solve.
+batch of equal-size problems, then the symmetric eigen-solve (in drjit for a batch; LAPACK's for one problem).
 
 Λ is accumulated from the 3 × 3 weighted cross-covariance S = Σ wᵢ p'ᵢ q'ᵢᵀ (two block sums: the centroids,
 then S about them, so no large-offset cancellation) and assembled in closed form (Horn 1987's N matrix,
@@ -107,12 +107,16 @@ def _batched_horn(p, q, w, precision):
     p, q, w = _problems(p, q, w)
     W, p_bar, q_bar, S = _cross_covariance(p, q, w, precision)
     Lam = reference.lambda_from_cross_covariance(S)
+    scale = 0.5 * np.einsum("...n,...n->...", w, np.sum((p - p_bar[..., None, :]) ** 2, -1)
+                            + np.sum((q - q_bar[..., None, :]) ** 2, -1))
+    if Lam.ndim == 2:  # one problem: LAPACK's eigh (the reference's solve); tracing the Jacobi sweeps costs more
+        r, _ = reference.optimal_quaternion(Lam, scale=float(scale))
+        R = quaternion.matrix_from_quaternion(r, normalize=True)
+        return R, q_bar - R @ p_bar
     lam, V = _symmetric_eigen4(Lam, precision)
     order = np.argsort(lam, axis=-1)
     lam = np.take_along_axis(lam, order, -1)
     V = np.take_along_axis(V, order[..., None, :], -1)
-    scale = 0.5 * np.einsum("...n,...n->...", w, np.sum((p - p_bar[..., None, :]) ** 2, -1)
-                            + np.sum((q - q_bar[..., None, :]) ** 2, -1))
     v.nonzero_where(lam[..., 3] - lam[..., 2] > reference.GAP_RTOL * scale,
                     "Lambda: the two largest eigenvalues coincide: the optimal rotation is not unique — the points "
                     "are collinear, coincident or too few, problem")
