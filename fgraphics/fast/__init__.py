@@ -121,6 +121,8 @@ class Batch:
         import drjit as dr
 
         a = v.vectors(a, name, width, finite=False)
+        if a.ndim == 1 and self.lead:  # one vector for every row: its components broadcast in the kernel
+            return [dr.opaque(self.Float, float(x)) for x in a]  # (opaque: a kernel input, so kernels are reused)
         flat = np.ascontiguousarray(np.broadcast_to(a, self.lead + (width,)), dtype=self.dtype).reshape(-1)
         buffer = self.Float(flat)
         return [dr.gather(self.Float, buffer, self.i * width + k) for k in range(width)]
