@@ -271,10 +271,12 @@ def _coplanar_wedges_overlap(P, Q, a, b):
 
 def _triangles_meet(P, Q):
     """Whether closed triangles P and Q (n, 3, 3) with no shared vertex have a common point."""
-    hit = _coplanar(P, Q) & _coplanar_overlap(P, Q)
+    hit = np.zeros(len(P), dtype=bool)
+    flat = _coplanar(P, Q)
+    hit[flat] = _coplanar_overlap(P[flat], Q[flat])
     for first, other in ((P, Q), (Q, P)):
         for k in range(3):
-            hit |= _segments_cross_triangles(first[:, k], first[:, (k + 1) % 3], other[:, 0], other[:, 1], other[:, 2])
+            hit |= _segments_cross_triangles(first[:, k], first[:, (k + 1) % 3], *other.transpose(1, 0, 2))
     return hit
 
 
@@ -286,7 +288,9 @@ def _fans_meet(P, Q, a, b):
     triangles have no such line: they overlap iff their angles at the shared corner do.
     """
     rows = np.arange(len(P))
-    hit = _coplanar(P, Q) & _coplanar_wedges_overlap(P, Q, a, b)
+    hit = np.zeros(len(P), dtype=bool)
+    flat = _coplanar(P, Q)
+    hit[flat] = _coplanar_wedges_overlap(P[flat], Q[flat], a[flat], b[flat])
     for T, k, other in ((P, a, Q), (Q, b, P)):
         hit |= _segments_cross_triangles(T[rows, (k + 1) % 3], T[rows, (k + 2) % 3], *other.transpose(1, 0, 2))
     return hit
@@ -331,11 +335,10 @@ def self_intersections(V, F) -> np.ndarray:
     shared = F[i][:, :, None] == F[j][:, None, :]  # shared[n, a, b]: corner a of face i is corner b of face j
     count = shared.any(2).sum(1)
     hit = count == 3
-    for c, meet in ((0, lambda P, Q, s: _triangles_meet(P, Q)),
-                    (1, lambda P, Q, s: _fans_meet(P, Q, np.argmax(s.any(2), 1), np.argmax(s.any(1), 1))),
-                    (2, _folded)):
-        m = count == c
-        hit[m] = meet(T[i[m]], T[j[m]], shared[m])
+    none, one, two = count == 0, count == 1, count == 2
+    hit[none] = _triangles_meet(T[i[none]], T[j[none]])
+    hit[one] = _fans_meet(T[i[one]], T[j[one]], np.argmax(shared[one].any(2), 1), np.argmax(shared[one].any(1), 1))
+    hit[two] = _folded(T[i[two]], T[j[two]], shared[two])
     out = np.stack([i[hit], j[hit]], -1)
     return out[np.lexsort((out[:, 1], out[:, 0]))] if len(out) else np.zeros((0, 2), dtype=np.int64)
 
