@@ -102,9 +102,15 @@ def horn_matrix(p, q, w=None) -> np.ndarray:
     Notes: Theorem 2.2.1 and §2.2.1 step 3. Λ is symmetric with trace 0 and in general indefinite;
     qᵀ Λ q = Σ wᵢ L_q(p'ᵢ) · q'ᵢ for a unit q.
     """
-    p, q, w = _pairs(p, q, w)
-    p_c, q_c = p - centroid(p, w), q - centroid(q, w)
+    _, _, p_c, q_c, w = _centred(p, q, w)
     return lambda_from_cross_covariance((w[:, None] * p_c).T @ q_c)
+
+
+def _centred(p, q, w):
+    """Validated pairs and weights about their weighted centroids: (p̄, q̄, p − p̄, q − q̄, w)."""
+    p, q, w = _pairs(p, q, w)
+    p_bar, q_bar = centroid(p, w), centroid(q, w)
+    return p_bar, q_bar, p - p_bar, q - q_bar, w
 
 
 def lambda_from_cross_covariance(S) -> np.ndarray:
@@ -156,10 +162,9 @@ def horn(p, q, w=None) -> RigidTransform:
 
     ``p``, ``q``: ``(n, 3)`` corresponding points, n ≥ 3, not collinear; ``w``: optional ``(n,)`` weights ≥ 0.
     """
-    p, q, w = _pairs(p, q, w)
-    p_bar, q_bar = centroid(p, w), centroid(q, w)
-    scale = 0.5 * float(w @ (np.sum((p - p_bar) ** 2, -1) + np.sum((q - q_bar) ** 2, -1)))
-    r, _ = optimal_quaternion(horn_matrix(p, q, w), scale=scale)
+    p_bar, q_bar, p_c, q_c, w = _centred(p, q, w)
+    scale = 0.5 * float(w @ (np.einsum("ij,ij->i", p_c, p_c) + np.einsum("ij,ij->i", q_c, q_c)))
+    r, _ = optimal_quaternion(lambda_from_cross_covariance((w[:, None] * p_c).T @ q_c), scale=scale)
     R = quaternion.matrix_from_quaternion(r, normalize=True)
     return RigidTransform(R, q_bar - R @ p_bar)
 
