@@ -24,22 +24,58 @@ def tests_by_id(tests_dir: str | Path = "tests") -> dict[str, list[str]]:
     return {k: [f"{f} ({n})" for f, n in sorted(v.items())] for k, v in found.items()}
 
 
+def _compared(d: Derivation) -> list[str]:
+    """The public functions a conformance run compares: the reference's own name when it is public, else (a
+    registry adapter) the listed functions it calls — the first listed, which the adapter wraps."""
+    if d.reference is None:
+        return []
+    name = f"{d.reference.__module__}.{d.reference.__qualname__}"
+    if ".registry." in name or "<" in name:
+        return list(d.function_names[:1])
+    return [name]
+
+
 def as_json(items: Sequence[Derivation] | None = None) -> dict:
-    """``{"items": [{"id", "notes", "title", "status", "functions", "oracles"}]}``."""
+    """``{"items": [{"id", "notes", "title", "status", "functions", "oracles", "independent_oracles",
+    "in_house_checks", "fast_path", "functions_compared", "functions_unit_tested_only", "no_oracle_reason"}]}``.
+
+    ``oracles`` (kept for the contract) lists every check's name, fast path included; the fields after it tell
+    them apart: independent oracles, in-house checks (a second route through fgraphics code), the drjit fast
+    path; the functions a conformance run compares, and those covered by unit tests only."""
     items = derivations() if items is None else items
-    return {
-        "items": [
-            {
-                "id": d.id,
-                "notes": d.notes,
-                "title": d.title,
-                "status": d.status,
-                "functions": list(d.function_names),
-                "oracles": [o.name for o in d.oracles] + (["fgraphics.fast"] if d.fast else []),
-            }
-            for d in items
-        ]
-    }
+    rows = []
+    for d in items:
+        compared = _compared(d)
+        rows.append({
+            "id": d.id,
+            "notes": d.notes,
+            "title": d.title,
+            "status": d.status,
+            "functions": list(d.function_names),
+            "oracles": [o.name for o in d.oracles] + (["fgraphics.fast"] if d.fast else []),
+            "independent_oracles": [o.name for o in d.independent_oracles],
+            "in_house_checks": [o.name for o in d.in_house_checks],
+            "fast_path": (f"{d.fast.__module__}.{d.fast.__qualname__}" if d.fast else None),
+            "functions_compared": compared,
+            "functions_unit_tested_only": [f for f in d.function_names if f not in compared],
+            "no_oracle_reason": d.no_oracle_reason or None,
+        })
+    return {"items": rows}
+
+
+def select(items: Sequence[Derivation], chapter: str | None = None, search: str | None = None) -> list[Derivation]:
+    """Items of one chapter or section (``"1"``, ``"3.4"``: the notes' numbering) whose id, title, notes
+    reference or function names contain ``search`` (case-insensitive)."""
+    out = []
+    for d in items:
+        number = re.findall(r"\d+(?:\.\d+)*", d.id)[0]
+        if chapter and not (number == chapter or number.startswith(chapter + ".")):
+            continue
+        text = " ".join((d.id, d.title, d.notes, *d.function_names)).lower()
+        if search and search.lower() not in text:
+            continue
+        out.append(d)
+    return out
 
 
 def anchor(item_id: str) -> str:
@@ -71,18 +107,25 @@ def markdown(items: Sequence[Derivation] | None = None, tests_dir: str | Path = 
         "",
         f"**Coverage:** {coverage(items)}",
         "",
-        "| id | notes | title | status | functions | tests | oracles |",
-        "| --- | --- | --- | --- | --- | --- | --- |",
+        "Oracles are independent implementations (another library, or a closed form written without fgraphics code);",
+        "in-house checks are second routes through fgraphics code; the fast path is our drjit implementation.",
+        "",
+        "| id | notes | title | status | compared | unit-tested only | tests | independent oracles | in-house | fast |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for d in items:
         entry = as_json([d])["items"][0]
-        functions = "<br>".join(f"`{f}`" for f in entry["functions"]) or "–"
+        compared = "<br>".join(f"`{f}`" for f in entry["functions_compared"]) or "–"
+        unit_only = "<br>".join(f"`{f}`" for f in entry["functions_unit_tested_only"]) or "–"
+        independent = ", ".join(entry["independent_oracles"]) or (f"none: {d.no_oracle_reason}" if
+                                                                   d.no_oracle_reason else "–")
         item_tests = list(tests.get(d.id, []))
         if d.status == "implemented":
             item_tests.append("tests/test_registry.py (cross-check)")
         status = d.status if d.status == "implemented" else f"{d.status}: {d.reason}"
-        lines.append(f"| <a id=\"{anchor(d.id)}\"></a>`{d.id}` | {d.notes} | {d.title} | {status} | {functions} | "
-                     f"{'<br>'.join(item_tests) or '–'} | {', '.join(entry['oracles']) or '–'} |")
+        lines.append(f"| <a id=\"{anchor(d.id)}\"></a>`{d.id}` | {d.notes} | {d.title} | {status} | {compared} | "
+                     f"{unit_only} | {'<br>'.join(item_tests) or '–'} | {independent} | "
+                     f"{', '.join(entry['in_house_checks']) or '–'} | {'yes' if d.fast else '–'} |")
     return "\n".join(lines) + "\n"
 
 

@@ -84,7 +84,14 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--cases", type=int, default=20, metavar="N", help="random cases per derivation, besides the "
                    "fixed closed-form and edge cases (default 20)")
     c.add_argument("--seed", type=int, default=0, help="seed of the case generators (default 0)")
-    c.add_argument("--subject", metavar="PKG.MODULE:FUNCTION", help="check this function against the reference")
+    c.add_argument("--subject", metavar="PKG.MODULE:FUNCTION", help="check this function against the reference "
+                   "(called like the item's reference function: see --signature; the current folder is importable)")
+    c.add_argument("--strict", action="store_true", help="with --subject: also fail answers on cases where the "
+                   "quantity is undefined (the reference raises ValueError); without it they are only counted")
+    c.add_argument("--mutants", action="store_true", help="also run the standard wrong versions of the reference "
+                   "(scaled, sign, zeros, constant, component, permuted, neighbour): each must fail; a survivor "
+                   "fails the run")
+    c.add_argument("--signature", metavar="ID", help="print how a --subject for this item is called, and exit")
     c.add_argument("--json", nargs="?", const="-", metavar="FILE",
                    help="write the JSON report (to stdout with no FILE)")
     c.add_argument("--markdown", metavar="FILE", help="write the markdown report")
@@ -224,6 +231,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="write the JSON catalogue (stdout with no FILE)")
     k.add_argument("--markdown", metavar="FILE", help="write the markdown catalogue (docs/catalogue.md)")
     k.add_argument("--tests", default="tests", metavar="DIR", help="where to look for tests (default tests)")
+    k.add_argument("--chapter", metavar="N", help="only this chapter or section of the notes (1, 3.4, 4.2.1)")
+    k.add_argument("--search", metavar="TEXT", help="only items whose id, title or functions contain TEXT")
     return p
 
 
@@ -251,6 +260,9 @@ def _conformance(args) -> int:
 
     if args.cases < 0:
         raise ValueError(f"--cases: expected a non-negative integer, got {args.cases}")
+    if args.signature:
+        print(conformance.signature(registry.get(args.signature)))
+        return 0
     items = conformance.select(registry.derivations(), args.id)
     subject = None
     if args.subject:
@@ -261,7 +273,7 @@ def _conformance(args) -> int:
     try:
         results = conformance.run(items, against=args.against, n_cases=args.cases, seed=args.seed,
                                   subject=subject, subject_name=args.subject or conformance.SUBJECT,
-                                  progress=advance)
+                                  mutants=args.mutants, strict=args.strict, progress=advance)
     finally:
         close()
     if args.json == "-":
@@ -283,7 +295,8 @@ def _conformance(args) -> int:
                 out = sys.stderr if args.json == "-" else sys.stdout
                 ce = r.counterexample
                 print(f"\n{r.against} fails {r.id} ({r.notes}): {ce['why']}\n  smallest failing case: {ce['case']}\n"
-                      f"  input:    {ce['input']}\n  expected: {ce['expected']}\n  got:      {ce['got']}", file=out)
+                      f"  input:     {ce['input']}\n  expected:  {ce['expected']}\n  got:       {ce['got']}\n"
+                      f"  error:     {ce['error']}\n  tolerance: {ce['tolerance']}", file=out)
     if not results:
         print("nothing to run: no implemented item matches", file=sys.stderr)
     return 1 if any(r.status in ("fail", "error") for r in results) else 0
@@ -291,18 +304,30 @@ def _conformance(args) -> int:
 
 def _catalogue(args) -> int:
     from . import catalogue
+    from .registry import derivations
 
-    data = catalogue.write(json_path=None if args.json in (None, "-") else args.json,
-                           markdown_path=args.markdown, tests_dir=args.tests)
-    if args.json == "-":
+    if args.chapter or args.search:  # a filtered view: printed (or as JSON), the files are always the whole
+        items = catalogue.select(derivations(), args.chapter, args.search)
+        if not items:
+            raise ValueError("no item matches" + (f" --chapter {args.chapter}" if args.chapter else "")
+                             + (f" --search {args.search!r}" if args.search else ""))
+        data = catalogue.as_json(items)
+    else:
+        items = derivations()
+        data = catalogue.write(json_path=None if args.json in (None, "-") else args.json,
+                               markdown_path=args.markdown, tests_dir=args.tests)
+    if args.json == "-" or (args.json and (args.chapter or args.search)):
         json.dump(data, sys.stdout, indent=2, ensure_ascii=False)
         print()
     elif not args.json and not args.markdown:
-        from .registry import derivations
-
-        print(catalogue.coverage(derivations()))
+        print(catalogue.coverage(items))
         for item in data["items"]:
-            print(f"{item['id']:36} {item['status']:18} {item['title']}")
+            checks = ", ".join(item["independent_oracles"]) or "no independent oracle"
+            extra = (f"; in-house: {', '.join(item['in_house_checks'])}" if item["in_house_checks"] else "") + (
+                "; fast path" if item["fast_path"] else "")
+            compared = ", ".join(item["functions_compared"])
+            print(f"{item['id']:36} {item['status']:18} {item['title']}"
+                  + (f"\n{'':36} {compared} — {checks}{extra}" if item["status"] == "implemented" else ""))
     return 0
 
 

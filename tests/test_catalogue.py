@@ -18,10 +18,31 @@ def test_json_lists_every_numbered_item_with_the_contract_fields():
     numbered = [i for i in items if not i["id"].startswith("sec-")]
     assert len(numbered) == 74
     for i in items:
-        assert list(i) == ["id", "notes", "title", "status", "functions", "oracles"]
+        assert list(i)[:6] == ["id", "notes", "title", "status", "functions", "oracles"]  # the contract, then more
         assert i["status"] in ("implemented", "planned", "not computational")
         if i["status"] == "implemented":
-            assert i["functions"] and i["oracles"]
+            assert i["functions"] and i["oracles"] and i["functions_compared"]
+            assert i["independent_oracles"] or i["no_oracle_reason"]
+            assert set(i["independent_oracles"] + i["in_house_checks"]) <= set(i["oracles"])
+            assert "fgraphics.fast" not in i["independent_oracles"]
+
+
+def test_fast_paths_and_in_house_checks_are_not_counted_as_oracles():
+    items = {i["id"]: i for i in catalogue.as_json()["items"]}
+    assert items["sec-1.4.3-mean-curvature"]["in_house_checks"] == ["mean-over-directions"]
+    assert items["sec-1.1.3-curvature"]["fast_path"] and items["sec-1.1.3-curvature"]["independent_oracles"] == [
+        "sympy"]
+
+
+def test_filters_by_chapter_and_search():
+    p = subprocess.run([sys.executable, "-m", "fgraphics", "catalogue", "--chapter", "3.4", "--search", "screw",
+                        "--json"], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert p.returncode == 0, p.stderr
+    ids = [i["id"] for i in json.loads(p.stdout)["items"]]
+    assert ids and all(i.split("-")[1].startswith("3.4") for i in ids) and "thm-3.4.2" in ids
+    bad = subprocess.run([sys.executable, "-m", "fgraphics", "catalogue", "--chapter", "9"], capture_output=True,
+                         text=True, cwd=ROOT, timeout=120)
+    assert bad.returncode == 2 and "no item matches" in bad.stderr and "Traceback" not in bad.stderr
 
 
 def test_tests_are_found_by_their_notes_marker():

@@ -84,12 +84,14 @@ def test_cli_json_contract(tmp_path):
     p = _cli("conformance", "--id", "def-1.1.3", "--cases", "2", "--json", str(out), "--markdown", str(md))
     assert p.returncode == 0, p.stdout + p.stderr
     data = json.loads(out.read_text())
-    assert set(data) == {"version", "results"}
+    assert {"version", "results"} <= set(data)  # the contract's keys; new keys may follow
     rows = data["results"]
     assert {r["against"] for r in rows} >= {"sympy"}
     for r in rows:
-        assert list(r) == JSON_KEYS
+        assert list(r)[: len(JSON_KEYS)] == JSON_KEYS
         assert r["status"] in ("pass", "fail", "skipped", "error")
+        assert r["kind"] in ("oracle", "in-house", "fast", "subject", "mutant")
+    assert data["summary"]["oracle"]["pass"] >= 1
     assert "| `def-1.1.3` |" in md.read_text()
 
 

@@ -53,6 +53,7 @@ def test_llvm_15_is_refused_before_any_kernel(monkeypatch, fresh_backend):
 LLVM15 = Path("/usr/lib/x86_64-linux-gnu/libLLVM-15.so.1")
 
 
+@pytest.mark.may_skip("exercises the guard against Debian's libLLVM 15 where that library is installed")
 @pytest.mark.skipif(not LLVM15.exists(), reason="no libLLVM 15 on this machine")
 def test_a_real_llvm_15_does_not_kill_the_process():
     # the process must survive and answer from the reference (drjit with LLVM 15 aborts on fminimum kernels)

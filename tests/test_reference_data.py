@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from fgraphics import registry
-from fgraphics.conformance.compare import mixed_error
+from fgraphics.conformance.compare import scaled_error
 
 REFERENCE = Path(__file__).parent.parent / "reference"
 MANIFEST = json.loads((REFERENCE / "manifest.json").read_text())
@@ -31,7 +31,7 @@ def test_manifest_matches_the_files():
 def test_reference_matches_the_golden_sympy_values(item):
     d = registry.get(item)
     cases = {c.name: c for c in d.cases(0, 0)}
-    tolerance = next(o.tolerance.value for o in d.oracles if o.name == "sympy")
+    tolerance = next(o.tolerance for o in d.oracles if o.name == "sympy")
     assert {row["case"] for row in GOLDEN["items"][item]} == set(cases), "the fixed cases changed: regenerate"
     for row in GOLDEN["items"][item]:
         case = cases[row["case"]]
@@ -40,4 +40,6 @@ def test_reference_matches_the_golden_sympy_values(item):
             with pytest.raises(ValueError):
                 d.reference(**case.inputs)
         else:
-            assert mixed_error(d.reference(**case.inputs), _decode(row["value"])) <= tolerance, row["case"]
+            error = scaled_error(d.reference(**case.inputs), _decode(row["value"]), tolerance.measure,
+                                 tolerance.floor, tolerance.scale)
+            assert error <= tolerance.value, row["case"]

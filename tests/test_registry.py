@@ -7,6 +7,10 @@ import pytest
 
 from fgraphics import conformance, fast, registry
 
+#: cases per item in the default suite (random ones besides each family's closed forms and edge cases); a
+#: skipped oracle or fast path fails in CI (FGRAPHICS_STRICT=1, tests/conftest.py)
+DEFAULT_CASES = 5
+
 ITEMS = registry.derivations()
 IMPLEMENTED = [d for d in ITEMS if d.status == "implemented"]
 
@@ -42,7 +46,7 @@ def _resolve(dotted: str):
 
 @pytest.mark.parametrize("d", IMPLEMENTED, ids=lambda d: d.id)
 def test_implemented_items_cite_the_notes(d):
-    assert d.oracles, f"{d.id} has no oracle"
+    assert d.independent_oracles or d.no_oracle_reason, f"{d.id} has no independent oracle and says not why"
     for name in d.function_names:
         obj = _resolve(name)
         doc = inspect.getdoc(obj) or ""
@@ -85,10 +89,21 @@ TARGETS = [(d, name) for d in IMPLEMENTED for name in conformance.runner.targets
 def test_implemented_item_agrees_with_oracle_and_fast_path(d, against):
     if against == conformance.FAST and not fast.available()[0]:
         pytest.skip(f"no drjit backend: {fast.available()[1]}")
-    (r,) = conformance.run_derivation(d, against=[against], n_cases=2, seed=1)
+    (r,) = conformance.run_derivation(d, against=[against], n_cases=DEFAULT_CASES, seed=1)
     if r.status == "skipped":
         pytest.skip(r.detail)
     assert r.status == "pass", r.detail
+
+
+@pytest.mark.parametrize("d", IMPLEMENTED, ids=lambda d: d.id)
+def test_every_standard_mutant_fails_or_is_declared_equivalent(d):
+    # the check of the checker: each wrong version of the reference (scaled, sign, zeros, constant, one
+    # component, permuted, a neighbouring case's answer) must fail this item's cases at its tolerance
+    rows = conformance.run_derivation(d, against=[conformance.MUTANT], mutants=True, n_cases=DEFAULT_CASES,
+                                      seed=1)
+    assert rows, f"{d.id}: no standard mutant applies"
+    bad = [f"{r.against}: {r.detail}" for r in rows if r.status != "pass"]
+    assert not bad, "\n".join(bad)
 
 
 @pytest.mark.slow

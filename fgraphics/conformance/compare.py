@@ -12,7 +12,10 @@ UNDEFINED_EXCEPTIONS = (ValueError, ArithmeticError)
 
 
 def leaves(value: Any) -> list:
-    """Flatten tuples, lists, NamedTuples and dataclasses (e.g. a dual number) into array/scalar/None leaves."""
+    """Flatten tuples, lists, NamedTuples and dataclasses (e.g. a dual number) into array/scalar/None leaves; a
+    scipy.sparse matrix is one dense leaf."""
+    if hasattr(value, "toarray") and hasattr(value, "nnz"):
+        return [value.toarray()]
     if isinstance(value, (tuple, list)):
         return [leaf for item in value for leaf in leaves(item)]
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
@@ -20,33 +23,49 @@ def leaves(value: Any) -> list:
     return [value]
 
 
-def mixed_error(got: Any, expected: Any) -> float:
-    """max |got − expected| / max(1, |expected|) over every leaf; ``inf`` when the shapes or None-ness differ."""
+def _finite_pairs(got: Any, expected: Any) -> list[tuple[np.ndarray, np.ndarray]] | None:
+    """The leaves as float64 (got, expected) pairs restricted to their finite entries; None when the structures,
+    shapes or None-ness differ, or a non-finite value of one side is not matched by the same value on the other."""
     g, e = leaves(got), leaves(expected)
     if len(g) != len(e):
-        return np.inf
-    worst = 0.0
+        return None
+    pairs = []
     for a, b in zip(g, e):
         if a is None or b is None:
             if a is not b:
-                return np.inf
+                return None
             continue
         a = np.asarray(a, dtype=np.float64)
         b = np.asarray(b, dtype=np.float64)
         if a.shape != b.shape:
-            return np.inf
-        if a.size == 0:
-            continue
-        if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
-            same = (np.isnan(a) & np.isnan(b)) | (a == b)
-            if not np.all(same | (np.isfinite(a) & np.isfinite(b))):
-                return np.inf
-            keep = np.isfinite(a) & np.isfinite(b)
-            a, b = a[keep], b[keep]
-            if a.size == 0:
-                continue
-        worst = max(worst, float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b)))))
-    return worst
+            return None
+        finite = np.isfinite(a) & np.isfinite(b)
+        if not np.all(finite | (np.isnan(a) & np.isnan(b)) | (a == b)):
+            return None
+        pairs.append((a[finite], b[finite]))
+    return pairs
+
+
+def scaled_error(got: Any, expected: Any, measure: str = "relative", floor: float = 1e-3,
+                 scale: float | None = None) -> float:
+    """The error of ``got`` as the tolerance measures it (see :class:`fgraphics.registry.Tolerance`).
+
+    ``relative``: max over leaves of max |got − expected| / max(‖expected‖∞ of the leaf, ``floor`` · S, ``scale``),
+    S the largest |expected| of the whole case (absolute where S = 0 and no scale). ``absolute``:
+    max |got − expected|. ``inf`` when the structures, shapes or None-ness differ or a non-finite value is not
+    matched."""
+    pairs = _finite_pairs(got, expected)
+    if pairs is None:
+        return np.inf
+    pairs = [(a, b) for a, b in pairs if a.size]
+    if not pairs:
+        return 0.0
+    if measure == "absolute":
+        return max(float(np.max(np.abs(a - b))) for a, b in pairs)
+    magnitudes = [float(np.max(np.abs(b))) for _, b in pairs]
+    case_scale = max(magnitudes)
+    least = max(floor * case_scale, scale or 0.0) if case_scale > 0 or scale else 1.0
+    return max(float(np.max(np.abs(a - b))) / max(m, least) for (a, b), m in zip(pairs, magnitudes))
 
 
 def reports_undefined(value: Any) -> bool:

@@ -22,14 +22,55 @@ def _fmt(x) -> str:
 
 
 def summary(results: Sequence[Result]) -> str:
+    """``"N pass, N fail, N error, N skipped"``, then the passes by kind: independent oracles counted apart from
+    in-house checks and fast paths, and the mutants killed."""
     counts = Counter(r.status for r in results)
-    return ", ".join(f"{counts.get(s, 0)} {s}" for s in ("pass", "fail", "error", "skipped"))
+    text = ", ".join(f"{counts.get(s, 0)} {s}" for s in ("pass", "fail", "error", "skipped"))
+    by_kind = Counter(r.kind for r in results)
+    passed = Counter(r.kind for r in results if r.status == "pass")
+    parts = [f"{passed[k]}/{by_kind[k]} {label}" for k, label in
+             (("oracle", "independent oracle"), ("in-house", "in-house"), ("fast", "fast path"),
+              ("subject", "subject")) if by_kind[k]]
+    if by_kind["mutant"]:
+        scores = mutation_scores(results)
+        parts.append(f"mutants killed {scores['killed']}/{scores['applicable'] - scores['equivalent']}"
+                     f" (+{scores['equivalent']} equivalent)")
+    return text + (" — passing: " + ", ".join(parts) if parts else "")
+
+
+def mutation_scores(results: Sequence[Result]) -> dict:
+    """``{"score", "killed", "survived", "equivalent", "applicable", "per_item": {id: {...}}}`` over the mutant
+    rows: score = killed / (applicable − equivalent), 1.0 when nothing is left to kill."""
+    per_item: dict[str, dict] = {}
+    for r in results:
+        if r.kind != "mutant":
+            continue
+        item = per_item.setdefault(r.id, {"killed": 0, "survived": [], "equivalent": 0, "applicable": 0})
+        item["applicable"] += 1
+        if r.status == "pass" and r.detail.startswith("survives, equivalent"):
+            item["equivalent"] += 1
+        elif r.status == "pass":
+            item["killed"] += 1
+        else:
+            item["survived"].append(r.against.split(":", 1)[1])
+    for item in per_item.values():
+        judged = item["applicable"] - item["equivalent"]
+        item["score"] = item["killed"] / judged if judged else 1.0
+    total = {k: sum(v[k] for v in per_item.values()) for k in ("killed", "equivalent", "applicable")}
+    judged = total["applicable"] - total["equivalent"]
+    return {"score": total["killed"] / judged if judged else 1.0, **total,
+            "survived": sum(len(v["survived"]) for v in per_item.values()), "per_item": per_item}
 
 
 def as_json(results: Sequence[Result]) -> dict:
     """``{"version", "results": [{"id", "notes", "title", "against", "status", "cases", "max_error",
-    "tolerance", "seconds", "detail"}]}``."""
-    return {"version": __version__, "results": [r.as_json() for r in results]}
+    "tolerance", "seconds", "detail", "kind"}], "summary"}``, and ``"mutation"`` when mutants ran."""
+    data = {"version": __version__, "results": [r.as_json() for r in results]}
+    kinds = sorted({r.kind for r in results})
+    data["summary"] = {k: dict(Counter(r.status for r in results if r.kind == k)) for k in kinds}
+    if any(r.kind == "mutant" for r in results):
+        data["mutation"] = mutation_scores(results)
+    return data
 
 
 def write_json(results: Sequence[Result], path: str | Path) -> None:
@@ -44,13 +85,13 @@ def markdown(results: Sequence[Result]) -> str:
         "",
         f"fgraphics {__version__}: {summary(results)}.",
         "",
-        "| id | notes | title | against | status | cases | max error | tolerance | seconds | detail |",
-        "| --- | --- | --- | --- | --- | ---: | ---: | ---: | ---: | --- |",
+        "| id | notes | title | against | kind | status | cases | max error | tolerance | seconds | detail |",
+        "| --- | --- | --- | --- | --- | --- | ---: | ---: | ---: | ---: | --- |",
     ]
     for r in results:
         detail = r.detail.replace("|", "\\|").replace("\n", " ")
         lines.append(
-            f"| `{r.id}` | {r.notes} | {r.title} | {r.against} | **{r.status}** | {r.cases} | {_fmt(r.max_error)} "
+            f"| `{r.id}` | {r.notes} | {r.title} | {r.against} | {r.kind} | **{r.status}** | {r.cases} | {_fmt(r.max_error)} "
             f"| {_fmt(r.tolerance)} | {r.seconds:.3f} | {detail} |"
         )
     return "\n".join(lines) + "\n"
@@ -69,23 +110,25 @@ def print_table(results: Sequence[Result], console=None) -> None:
         from rich.table import Table
     except ImportError:
         for r in results:
-            print(f"{r.id:34} {r.against:16} {r.status:8} {r.cases:4} {_fmt(r.max_error):>9} {_fmt(r.tolerance):>9}")
+            print(f"{r.id:34} {r.against:16} {r.kind:8} {r.status:8} {r.cases:4} {_fmt(r.max_error):>9} {_fmt(r.tolerance):>9}")
         print(summary(results))
         return
     console = console or Console()
     if not console.is_terminal:
         console.width = max(console.width, 132)  # logs and CI: do not truncate ids
     table = Table(title="fgraphics conformance", show_lines=False)
-    for column, justify in (("id", "left"), ("against", "left"), ("status", "left"), ("cases", "right"),
+    for column, justify in (("id", "left"), ("against", "left"), ("kind", "left"), ("status", "left"), ("cases", "right"),
                             ("max error", "right"), ("tolerance", "right"), ("s", "right")):
         table.add_column(column, justify=justify, no_wrap=column in ("id", "against"))
     for r in results:
         style = STATUS_STYLE[r.status]
-        table.add_row(r.id, r.against, f"[{style}]{r.status}[/]", str(r.cases), _fmt(r.max_error),
+        table.add_row(r.id, r.against, r.kind, f"[{style}]{r.status}[/]", str(r.cases), _fmt(r.max_error),
                       _fmt(r.tolerance), f"{r.seconds:.2f}")
     console.print(table)
     for r in results:
         if r.status in ("fail", "error", "skipped"):
-            console.print(f"[{STATUS_STYLE[r.status]}]{r.status}[/] {r.id} against {r.against}: {r.detail}",
+            # a failure with a counterexample is shown once, in full, by the caller (fgraphics conformance)
+            detail = r.detail.split("; input:")[0] if r.counterexample else r.detail
+            console.print(f"[{STATUS_STYLE[r.status]}]{r.status}[/] {r.id} against {r.against}: {detail}",
                           highlight=False, soft_wrap=True)
     console.print(summary(results))

@@ -1,8 +1,8 @@
-"""Run derivations × cases × (oracles, the fast path, or a user's subject) against the reference."""
+"""Run derivations × cases × (oracles, in-house checks, the fast path, a user's subject, or the standard mutants)
+against the reference."""
 
 from __future__ import annotations
 
-import importlib
 import multiprocessing
 import signal
 import time
@@ -13,10 +13,14 @@ from typing import Any, Callable, Iterable, Sequence
 import numpy as np
 
 from ..registry import Case, Derivation, Oracle, Tolerance
-from .compare import UNDEFINED_EXCEPTIONS, describe, mixed_error, reports_undefined, shape_mismatch
+from . import mutants as mutants_module
+from .compare import UNDEFINED_EXCEPTIONS, describe, reports_undefined, scaled_error, shape_mismatch
+from .subject import Outcome, call, call_subject, load_subject
 
 FAST = "fgraphics.fast"
 SUBJECT = "subject"
+MUTANT = "mutant"
+__all__ = ["FAST", "MUTANT", "SUBJECT", "Result", "load_subject", "run", "run_derivation", "select", "targets"]
 ISOLATED_TIMEOUT_S = 600
 
 
@@ -35,51 +39,22 @@ class Result:
     seconds: float
     detail: str = ""
     counterexample: dict[str, str] | None = field(default=None, repr=False)
+    kind: str = "oracle"  # oracle | in-house | fast | subject | mutant (registry.core.KINDS)
+    undefined_answered: int = 0  # a subject's answers on cases where the quantity is undefined
 
     def as_json(self) -> dict[str, Any]:
-        keys = ("id", "notes", "title", "against", "status", "cases", "max_error", "tolerance", "seconds", "detail")
+        keys = ("id", "notes", "title", "against", "status", "cases", "max_error", "tolerance", "seconds", "detail",
+                "kind")
         row = {k: getattr(self, k) for k in keys}
+        if self.kind == SUBJECT:
+            row["undefined_answered"] = self.undefined_answered
         if row["max_error"] is not None and not np.isfinite(row["max_error"]):
             row["max_error"] = None  # JSON has no infinity: a shape mismatch; the detail says which
         return row
 
 
-@dataclass(frozen=True)
-class Outcome:
-    """What an implementation did on one case: returned ``value``, or raised ``error`` (its text)."""
-
-    value: Any = None
-    error: BaseException | None = None
-
-
-def _call(function: Callable, *args, **kwargs) -> Outcome:
-    try:
-        return Outcome(value=function(*args, **kwargs))
-    except Exception as exc:  # noqa: BLE001 - the runner reports what the implementation raised
-        return Outcome(error=exc)
-
-
-def load_subject(spec: str) -> Callable:
-    """``package.module:function`` → the function (``ValueError`` if it cannot be found)."""
-    module_name, sep, attr = spec.partition(":")
-    if not sep or not module_name or not attr:
-        raise ValueError(f"--subject: expected package.module:function, got {spec!r}")
-    try:
-        module = importlib.import_module(module_name)
-    except ImportError as exc:
-        raise ValueError(f"--subject: cannot import {module_name!r} ({exc})") from None
-    function = module
-    for part in attr.split("."):
-        function = getattr(function, part, None)
-        if function is None:
-            raise ValueError(f"--subject: {module_name!r} has no attribute {attr!r}")
-    if not callable(function):
-        raise ValueError(f"--subject: {spec!r} is not callable")
-    return function
-
-
 def _isolated_child(function: Callable, cases: Sequence[Case], conn) -> None:
-    conn.send([_call(function, case) for case in cases])
+    conn.send([call(function, case) for case in cases])
     conn.close()
 
 
@@ -110,7 +85,7 @@ def _run_isolated(function: Callable, cases: Sequence[Case]) -> list[Outcome] | 
 
 
 def _expected(d: Derivation, cases: Sequence[Case]) -> list[Outcome]:
-    return [_call(d.reference, **case.inputs) for case in cases]
+    return [call(d.reference, **case.inputs) for case in cases]
 
 
 def _case_size(case: Case) -> tuple[int, float]:
@@ -128,6 +103,17 @@ def _case_size(case: Case) -> tuple[int, float]:
     return count, magnitude
 
 
+def _error(got: Any, expected: Any, tolerance: Tolerance) -> tuple[float, str | None]:
+    """(error, why it is infinite) — an output that cannot be read as numbers is a failing case, never a crash."""
+    try:
+        mismatch = shape_mismatch(got, expected)
+        if mismatch:
+            return np.inf, mismatch
+        return scaled_error(got, expected, tolerance.measure, tolerance.floor, tolerance.scale), None
+    except (TypeError, ValueError) as exc:
+        return np.inf, f"the answer is not numbers of the reference's shape ({type(got).__name__}: {exc})"
+
+
 def _judge(
     d: Derivation,
     against: str,
@@ -137,61 +123,93 @@ def _judge(
     tolerance: Tolerance,
     seconds: float,
     *,
-    blame_errors_on_target: bool,
+    kind: str,
+    strict: bool = True,
+    note: str = "",
 ) -> Result:
-    """Compare outcomes case by case and build the result row."""
+    """Compare outcomes case by case and build the result row.
+
+    A subject or mutant (``kind`` ``subject``/``mutant``) is blamed for what it raises; an oracle's or fast
+    path's exception is an *error* of the check. On a case where the quantity is undefined, an oracle or fast path
+    must refuse as the reference does; a subject that answers there is counted apart (``undefined_answered``) and
+    fails only when ``strict``."""
+    blame = kind in (SUBJECT, MUTANT)
     worst = 0.0
-    failures: list[tuple[Case, str, str, str]] = []  # case, why, expected text, got text
+    failures: list[tuple[Case, str, str, str, float]] = []  # case, why, expected text, got text, error
     errors: list[str] = []
+    answered_undefined: list[str] = []
     for case, exp, out in zip(cases, expected, got):
         if case.undefined:
             if not isinstance(exp.error, ValueError):
                 errors.append(f"{case.name}: the reference should raise ValueError here, returned {describe(exp.value)}")
                 continue
-            if out.error is None and not reports_undefined(out.value):
+            if out.error is None and not _reports_undefined(out.value):
+                if kind == SUBJECT and not strict:
+                    answered_undefined.append(case.name)
+                    continue
                 failures.append((case, "undefined here, but a finite value was returned", "ValueError (undefined)",
-                                 describe(out.value)))
+                                 describe(out.value), np.inf))
             elif out.error is not None and not isinstance(out.error, UNDEFINED_EXCEPTIONS):
-                failures.append((case, f"raised {type(out.error).__name__}", "ValueError", repr(out.error)))
+                failures.append((case, f"raised {type(out.error).__name__}", "ValueError", _one_line(out.error),
+                                 np.inf))
             continue
         if exp.error is not None:
             errors.append(f"{case.name}: the reference raised {exp.error!r}")
             continue
         if out.error is not None:
-            text = f"{case.name}: raised {type(out.error).__name__}: {out.error}"
-            if blame_errors_on_target:
-                failures.append((case, f"raised {type(out.error).__name__}", describe(exp.value), repr(out.error)))
+            if blame:
+                failures.append((case, f"raised {type(out.error).__name__}: {_one_line(out.error)}",
+                                 describe(exp.value), _one_line(out.error), np.inf))
             else:
-                errors.append(text)
+                errors.append(f"{case.name}: raised {type(out.error).__name__}: {out.error}")
             continue
-        mismatch = shape_mismatch(out.value, exp.value)
-        err = np.inf if mismatch else mixed_error(out.value, exp.value)
+        err, why = _error(out.value, exp.value, tolerance)
         worst = max(worst, err)
         if not err <= tolerance.value:
-            why = mismatch or f"error {err:.3g} > tolerance {tolerance.value:g}"
-            failures.append((case, why, describe(exp.value), describe(out.value)))
+            failures.append((case, why or f"error {err:.3g} > tolerance {tolerance.value:g}", describe(exp.value),
+                             describe(out.value), err))
     base = dict(id=d.id, notes=d.notes, title=d.title, against=against, cases=len(cases), max_error=worst,
-                tolerance=tolerance.value, seconds=round(seconds, 6))
+                tolerance=tolerance.value, seconds=round(seconds, 6), kind=kind,
+                undefined_answered=len(answered_undefined))
+    extra = (f"; answers where the reference refuses: {len(answered_undefined)} case(s) "
+             f"({', '.join(answered_undefined[:3])}) — not judged without --strict" if answered_undefined else "")
+    note = f"; {note}" if note else ""
     if errors:
-        return Result(status="error", detail=f"{len(errors)} case(s) errored; first: {errors[0]}", **base)
+        return Result(status="error", detail=f"{len(errors)} case(s) errored; first: {errors[0]}{note}", **base)
     if failures:
-        case, why, exp_text, got_text = min(failures, key=lambda f: _case_size(f[0]))
-        counter = {"case": case.name, "input": describe(case.inputs), "expected": exp_text, "got": got_text, "why": why}
+        # the smallest failing case, preferring a regular case (finite error on defined input) over an edge case
+        case, why, exp_text, got_text, err = min(
+            failures, key=lambda f: (f[0].undefined, not np.isfinite(f[4]), _case_size(f[0])))
+        counter = {"case": case.name, "input": describe(case.inputs), "expected": exp_text, "got": got_text,
+                   "why": why, "error": f"{err:.3g}" if np.isfinite(err) else "–",
+                   "tolerance": f"{tolerance.value:g} ({tolerance.measure})"}
         detail = (f"{len(failures)} of {len(cases)} case(s) failed; smallest failing case: {case.name} — {why}; "
-                  f"input: {counter['input']}; expected: {exp_text}; got: {got_text}")
+                  f"input: {counter['input']}; expected: {exp_text}; got: {got_text}{extra}{note}")
         return Result(status="fail", detail=detail, counterexample=counter, **base)
-    return Result(status="pass", detail=tolerance.reason, **base)
+    return Result(status="pass", detail=tolerance.reason + extra + note, **base)
 
 
-def _skipped(d: Derivation, against: str, reason: str, tolerance: Tolerance | None) -> Result:
+def _reports_undefined(value: Any) -> bool:
+    try:
+        return reports_undefined(value)
+    except (TypeError, ValueError):
+        return False
+
+
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    return text[0][:300] if text else type(exc).__name__
+
+
+def _skipped(d: Derivation, against: str, reason: str, tolerance: Tolerance | None, kind: str) -> Result:
     return Result(d.id, d.notes, d.title, against, "skipped", 0, None,
-                  tolerance.value if tolerance else None, 0.0, reason)
+                  tolerance.value if tolerance else None, 0.0, reason, kind=kind)
 
 
 def _run_oracle(d: Derivation, oracle: Oracle, cases, expected) -> Result:
     why = oracle.unavailable()
     if why:
-        return _skipped(d, oracle.name, why, oracle.tolerance)
+        return _skipped(d, oracle.name, why, oracle.tolerance, oracle.kind)
     if oracle.domain is not None:
         kept = [i for i, case in enumerate(cases) if oracle.domain(case)]
         cases, expected = [cases[i] for i in kept], [expected[i] for i in kept]
@@ -200,25 +218,104 @@ def _run_oracle(d: Derivation, oracle: Oracle, cases, expected) -> Result:
         got = _run_isolated(oracle.function, cases)
         if isinstance(got, str):
             return Result(d.id, d.notes, d.title, oracle.name, "error", len(cases), None, oracle.tolerance.value,
-                          round(time.perf_counter() - start, 6), got)
+                          round(time.perf_counter() - start, 6), got, kind=oracle.kind)
     else:
-        got = [_call(oracle.function, case) for case in cases]
+        got = [call(oracle.function, case) for case in cases]
+    note = f"in-house: uses {oracle.uses}" if oracle.kind == "in-house" else ""
     return _judge(d, oracle.name, cases, expected, got, oracle.tolerance, time.perf_counter() - start,
-                  blame_errors_on_target=False)
+                  kind=oracle.kind, note=note)
 
 
-def _run_callable(d, name, function, tolerance, cases, expected, *, blame) -> Result:
+def _run_fast(d: Derivation, cases, expected) -> Result:
+    from .. import fast
+
+    ok, why = fast.available()
+    if not ok:
+        return _skipped(d, FAST, f"no usable drjit backend: {why}", d.fast_tolerance, "fast")
     start = time.perf_counter()
-    got = [_call(function, **case.inputs) for case in cases]
-    return _judge(d, name, cases, expected, got, tolerance, time.perf_counter() - start,
-                  blame_errors_on_target=blame)
+    got = [call(d.fast, **case.inputs) for case in cases]
+    return _judge(d, FAST, cases, expected, got, d.fast_tolerance, time.perf_counter() - start, kind="fast")
 
 
-def targets(d: Derivation, subject: Callable | None) -> list[str]:
-    """The names a derivation is checked against: its oracles and fast path, or only the subject."""
+def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, strict: bool, seed: int) -> Result:
+    if d.monte_carlo is not None:  # an estimator: judged by its statistics, called like the public estimator
+        from . import statistics
+
+        return statistics.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
+    start = time.perf_counter()
+    got, elementwise = [], 0
+    for case, exp in zip(cases, expected):
+        outcome, split = call_subject(subject, d.reference, case.inputs, exp,
+                                      lambda g, e: _error(g, e, d.tolerance)[1] is None)
+        got.append(outcome)
+        elementwise += split
+    note = (f"called element by element on {elementwise} batched case(s): the function does not take a batch"
+            if elementwise else "")
+    return _judge(d, name, cases, expected, got, d.tolerance, time.perf_counter() - start, kind=SUBJECT,
+                  strict=strict, note=note)
+
+
+def _run_mutants(d: Derivation, cases, expected, seed: int) -> list[Result]:
+    """One row per applicable standard mutant: *pass* when the checker kills it (or the registry says why it is
+    equivalent here), *fail* when it survives — or when a mutant declared equivalent is in fact killed."""
+    rows = []
+    for mutant in mutants_module.MUTANTS:
+        start = time.perf_counter()
+        got = mutant.outcomes(cases, expected, d.tolerance)
+        if not mutants_module.changes_anything(got, expected):
+            continue
+        judged = _judge(d, f"{MUTANT}:{mutant.name}", cases, expected, got, d.tolerance,
+                        time.perf_counter() - start, kind=MUTANT)
+        if judged.status == "error":
+            rows.append(judged)
+            continue
+        killed = judged.status == "fail"
+        equivalent = d.equivalent_mutants.get(mutant.name)
+        if killed and not equivalent:
+            status, detail = "pass", f"killed ({mutant.description}): {judged.counterexample['why']}"
+        elif not killed and equivalent:
+            status, detail = "pass", f"survives, equivalent here: {equivalent}"
+        elif killed:
+            status, detail = "fail", f"declared equivalent ({equivalent}) but killed: remove the declaration"
+        else:
+            status, detail = "fail", (f"SURVIVED ({mutant.description}): the cases and tolerance cannot tell this "
+                                      f"wrong answer from the reference (max error {judged.max_error:.3g} ≤ "
+                                      f"{d.tolerance.value:g})")
+        rows.append(Result(d.id, d.notes, d.title, judged.against, status, len(cases), judged.max_error,
+                           d.tolerance.value, judged.seconds, detail, kind=MUTANT))
+    if d.monte_carlo is not None:
+        rows += _run_statistical_mutants(d, cases, seed)
+    return rows
+
+
+def _run_statistical_mutants(d: Derivation, cases, seed: int) -> list[Result]:
+    """An estimator's own wrong versions, judged as a subject is: its estimate moved by 6 of its standard errors
+    over the runs (a bias a t-test must see), and its variance reported 4× too small."""
+    from . import statistics
+
+    mc = d.monte_carlo
+    wrong = {
+        "biased": (statistics.biased(mc.public, lambda e: 6.0 * (e.variance / mc.runs) ** 0.5),
+                   "the estimate + 6 standard errors of the runs' mean"),
+        "understated-variance": (statistics.understated(mc.public, 0.25), "the variance reported 4× too small"),
+    }
+    rows = []
+    for name, (function, description) in wrong.items():
+        judged = statistics.judge(d, f"{MUTANT}:{name}", function, cases, kind=MUTANT, strict=True, seed=seed)
+        killed = judged.status == "fail"
+        detail = (f"killed ({description}): {judged.counterexample['why']}" if killed
+                  else f"SURVIVED ({description}): {judged.detail}")
+        rows.append(Result(d.id, d.notes, d.title, judged.against, "pass" if killed else "fail", len(cases),
+                           judged.max_error, judged.tolerance, judged.seconds, detail, kind=MUTANT))
+    return rows
+
+
+def targets(d: Derivation, subject: Callable | None, mutants: bool = False) -> list[str]:
+    """The names a derivation is checked against: its oracles and fast path, or only the subject; with
+    ``mutants``, the standard mutants too."""
     if subject is not None:
         return [SUBJECT]
-    return [o.name for o in d.oracles] + ([FAST] if d.fast is not None else [])
+    return [o.name for o in d.oracles] + ([FAST] if d.fast is not None else []) + ([MUTANT] if mutants else [])
 
 
 def run_derivation(
@@ -229,10 +326,13 @@ def run_derivation(
     seed: int = 0,
     subject: Callable | None = None,
     subject_name: str = SUBJECT,
+    mutants: bool = False,
+    strict: bool = False,
 ) -> list[Result]:
-    """All result rows of one implemented derivation."""
+    """All result rows of one implemented derivation. ``against`` keeps only the named oracles (``mutant``
+    names the mutants); ``strict`` fails a subject that answers where the quantity is undefined."""
     wanted = set(against) if against else None
-    names = [n for n in targets(d, subject) if wanted is None or n in wanted or n == SUBJECT]
+    names = [n for n in targets(d, subject, mutants) if wanted is None or n in wanted or n in (SUBJECT, MUTANT)]
     if not names:
         return []
     try:
@@ -244,15 +344,11 @@ def run_derivation(
     results = []
     for name in names:
         if name == SUBJECT:
-            results.append(_run_callable(d, subject_name, subject, d.tolerance, cases, expected, blame=True))
+            results.append(_run_subject(d, subject_name, subject, cases, expected, strict, seed))
         elif name == FAST:
-            from .. import fast
-
-            ok, why = fast.available()
-            results.append(
-                _run_callable(d, FAST, d.fast, d.fast_tolerance, cases, expected, blame=False)
-                if ok else _skipped(d, FAST, f"no usable drjit backend: {why}", d.fast_tolerance)
-            )
+            results.append(_run_fast(d, cases, expected))
+        elif name == MUTANT:
+            results += _run_mutants(d, cases, expected, seed)
         else:
             oracle = next(o for o in d.oracles if o.name == name)
             results.append(_run_oracle(d, oracle, cases, expected))
@@ -279,6 +375,8 @@ def run(
     seed: int = 0,
     subject: Callable | None = None,
     subject_name: str = SUBJECT,
+    mutants: bool = False,
+    strict: bool = False,
     progress: Callable[[Derivation], None] | None = None,
 ) -> list[Result]:
     """Run every implemented derivation in ``items``; ``progress(d)`` is called after each one."""
@@ -287,7 +385,7 @@ def run(
     for d in items:
         if d.status == "implemented":
             results += run_derivation(d, against=against, n_cases=n_cases, seed=seed, subject=subject,
-                                      subject_name=subject_name)
+                                      subject_name=subject_name, mutants=mutants, strict=strict)
         if progress:
             progress(d)
     return results

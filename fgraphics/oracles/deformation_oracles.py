@@ -104,11 +104,26 @@ def ffd_scipy(case):
     return out.reshape(np.shape(i["points"]))
 
 
-def mass_spring_ivp(case):
-    """The positions at T = steps · dt of m ẍ = F(x, ẋ), integrated by scipy's DOP853 at rtol 1e-11."""
-    from scipy.integrate import solve_ivp
+def _hooke_forces(x, vel, springs, stiffness, rest, damping):
+    """The notes' Hooke's law with dashpot damping, written here spring by spring: for a spring (i, j) with
+    d = xᵢ − xⱼ, L = ‖d‖, û = d/L, the force on i is −[k(L − L₀) + c (vᵢ − vⱼ)·û] û and on j its opposite."""
+    F = np.zeros_like(x)
+    k = np.broadcast_to(np.asarray(stiffness, dtype=np.float64), (len(springs),))
+    L0 = np.broadcast_to(np.asarray(rest, dtype=np.float64), (len(springs),))
+    for s, (i, j) in enumerate(np.asarray(springs)):
+        d = x[i] - x[j]
+        L = np.sqrt(d @ d)
+        u = d / L
+        pull = k[s] * (L - L0[s]) + damping * ((vel[i] - vel[j]) @ u)
+        F[i] -= pull * u
+        F[j] += pull * u
+    return F
 
-    from fgraphics.deformation import spring_forces
+
+def mass_spring_ivp(case):
+    """The positions at T = steps · dt of m ẍ = F(x, ẋ) with F from :func:`_hooke_forces` (not fgraphics's force
+    law), integrated by scipy's DOP853 at rtol 1e-11."""
+    from scipy.integrate import solve_ivp
 
     i = case.inputs
     x0, v0, m = (np.asarray(i[k], dtype=np.float64) for k in ("x", "velocity", "masses"))
@@ -116,7 +131,7 @@ def mass_spring_ivp(case):
 
     def rhs(_, y):
         x, vel = y[: 3 * n].reshape(n, 3), y[3 * n:].reshape(n, 3)
-        a = spring_forces(x, vel, i["springs"], i["stiffness"], i["rest"], i.get("damping", 0.0)) / m[:, None]
+        a = _hooke_forces(x, vel, i["springs"], i["stiffness"], i["rest"], i.get("damping", 0.0)) / m[:, None]
         return np.r_[vel.reshape(-1), a.reshape(-1)]
 
     T = i["dt"] * i["steps"]

@@ -33,10 +33,18 @@ def unavailable() -> str | None:
     return None
 
 
-def _run(vertices, weights, sigmas, repeats: int = 0):
-    from ..dualquat import rotation_translation_from_dualquat
+def _rotation_translation(sigmas: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """σ = p + εq with q = ½ t p (the notes' Theorem 3.4.1) → (p, t), t = 2 q p* as the vector part: written
+    here, so the oracle's input is not converted by the code it checks."""
+    p, q = sigmas[:, :4], sigmas[:, 4:]
+    p0, pv = p[:, :1], -p[:, 1:]  # p* = (p0, −p⃗)
+    q0, qv = q[:, :1], q[:, 1:]
+    t = 2 * (q0 * pv + p0 * qv + np.cross(qv, pv))  # vector part of the Hamilton product q p*
+    return p, t
 
-    r, t = rotation_translation_from_dualquat(np.asarray(sigmas, dtype=np.float64))
+
+def _run(vertices, weights, sigmas, repeats: int = 0):
+    r, t = _rotation_translation(np.asarray(sigmas, dtype=np.float64))
     with tempfile.TemporaryDirectory() as folder:
         source, target = Path(folder) / "in.npz", Path(folder) / "out.npy"
         np.savez(source, V=vertices, W=weights, Q=np.asarray(r)[:, [1, 2, 3, 0]], T=t)

@@ -58,11 +58,13 @@ def _pymeshlab_curvature(V, F, kind: str) -> np.ndarray:
 
 def angle_defect_pymeshlab(case):
     """pymeshlab's pointwise discrete Gaussian curvature (VCG's ``MeanAndGaussian``: float32, our rule
-    ``"pymeshlab"`` at the boundary, over Meyer's mixed area) times the mixed area: the integrated Θ(v)."""
-    from ..mesh.laplacian import mass_matrix
+    ``"pymeshlab"`` at the boundary, over Meyer's mixed area) times the mixed area — libigl's Voronoi
+    ``massmatrix`` (Meyer et al.'s mixed area), not ours: the integrated Θ(v)."""
+    import igl
 
     V, F = _VF(case)
-    return _pymeshlab_curvature(V, F, "Gaussian Curvature") * mass_matrix(V, F).diagonal()
+    area = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal()
+    return _pymeshlab_curvature(V, F, "Gaussian Curvature") * area
 
 
 def mean_curvature_pymeshlab(V, F):

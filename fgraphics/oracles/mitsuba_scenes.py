@@ -99,15 +99,25 @@ def _mesh(mi, name, V, F, bsdf: dict, emitter: dict | None = None):
     return mesh
 
 
+#: The cube [−1, 1]³ as 12 triangles whose normals (counter-clockwise corners) face inward, written here so the
+#: oracle's scene does not come from fgraphics's mesh generator.
+_CUBE_CORNERS = np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0) for z in (-1.0, 1.0)])
+_CUBE_INWARD_FACES = np.array([
+    [0, 2, 3], [0, 3, 1],  # x = −1, normal +x
+    [4, 5, 7], [4, 7, 6],  # x = +1, normal −x
+    [0, 1, 5], [0, 5, 4],  # y = −1, normal +y
+    [2, 6, 7], [2, 7, 3],  # y = +1, normal −y
+    [0, 4, 6], [0, 6, 2],  # z = −1, normal +z
+    [1, 3, 7], [1, 7, 5],  # z = +1, normal −z
+])
+
+
 def glowing_box(resolution: int = 8, albedo: float = 0.6, radiance: float = 0.5) -> dict:
     """The inside of a closed cube [−1, 1]³ whose walls all emit L_e and reflect diffusely with albedo ρ, seen from
     its centre: every ray hits a wall, so a path of k + 1 vertices gathers exactly L_e Σ_{j ≤ k} ρʲ
     (:func:`glowing_box_radiance`) — a closed form for every estimator and depth."""
     mi = _mi()
-    from ..mesh import generate
-
-    corners, F = generate.cube(1.0, inward=True)
-    box = _mesh(mi, "box", corners, F,
+    box = _mesh(mi, "box", _CUBE_CORNERS, _CUBE_INWARD_FACES,
                 {"type": "diffuse", "reflectance": {"type": "rgb", "value": [albedo] * 3}},
                 {"type": "area", "radiance": {"type": "rgb", "value": [radiance] * 3}})
     return {

@@ -1,4 +1,5 @@
-"""scipy oracles for §3.4: the series of Def 3.4.10 as a matrix exponential, and the principal logarithm.
+"""§3.4 through the 8 × 8 matrix of left multiplication: the series of Def 3.4.10 as scipy's matrix exponential,
+the principal logarithm (scipy), and the conjugate, norm and inverse in numpy ("matrix-form" oracles).
 
 Left multiplication by σ = p + εq is the 8 × 8 block matrix Λ(σ) = [[Λ(p), 0], [Λ(q), Λ(p)]] on (real, dual)
 coordinates, so e^σ = expm(Λ(σ)) e₀ and ln σ = logm(Λ(σ)) e₀.

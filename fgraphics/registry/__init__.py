@@ -8,9 +8,9 @@ from __future__ import annotations
 import functools
 import re
 
-from .core import Case, Derivation, Oracle, Tolerance, not_computational, planned
+from .core import Case, Derivation, MonteCarlo, Oracle, Tolerance, not_computational, planned
 
-__all__ = ["Case", "Derivation", "Oracle", "Tolerance", "derivations", "get", "not_computational", "planned"]
+__all__ = ["Case", "Derivation", "MonteCarlo", "Oracle", "Tolerance", "derivations", "get", "not_computational", "planned"]
 
 _CHAPTERS = ("curves", "surfaces", "mesh", "registration", "deformation", "rotations", "blending", "rendering")
 

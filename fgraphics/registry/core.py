@@ -10,12 +10,28 @@ from typing import Any, Callable, Literal, Sequence
 Status = Literal["implemented", "planned", "not computational"]
 STATUSES: tuple[str, ...] = ("implemented", "planned", "not computational")
 
+#: What a conformance row compares the reference with: ``oracle`` (an independent implementation — another
+#: library, or a closed form or quadrature written without fgraphics code), ``in-house`` (a second route that
+#: runs some fgraphics code), ``fast`` (our drjit path), ``subject`` (a user's function), ``mutant`` (a wrong
+#: version of the reference, which must fail).
+KINDS: tuple[str, ...] = ("oracle", "in-house", "fast", "subject", "mutant")
+
 _ID = re.compile(r"^(def|thm)-\d+\.\d+\.\d+$|^sec-\d+(\.\d+)+(-[a-z0-9]+)+$")
 
 
 @dataclass(frozen=True)
 class Tolerance:
-    """Pass when every |got − expected| ≤ ``value`` · max(1, |expected|) (mixed absolute/relative error).
+    """How far an implementation may be from the reference, and why.
+
+    ``measure="relative"`` (the default): pass when, for every output (leaf of the returned structure),
+    max |got − expected| ≤ ``value`` · max(‖expected‖∞, ``floor`` · S), with S the largest |expected| over the whole
+    case. So a quantity is compared relative to its own magnitude — a 1e-19 J photon energy to 1e-19 — and an
+    output far smaller than the rest of its case (a rounding-level torsion beside unit vectors) relative to
+    ``floor`` · S. ``scale``, when given, is the item's typical magnitude in the output's units (stated in the
+    reason): outputs smaller than it are compared absolutely, to ``value`` · ``scale`` — for a quantity that is 0
+    at some cases (K on a cone, H on a minimal surface) and only rounding-level there. When every expected value
+    of a case is 0 and no ``scale`` is given, the comparison is absolute. ``measure="absolute"``:
+    max |got − expected| ≤ ``value`` (integer counts, 0/1 flags).
 
     ``reason`` says in one line why this much error is expected (float64 rounding, float32 fast path, quadrature
     accuracy, Monte Carlo standard error, ...).
@@ -23,12 +39,21 @@ class Tolerance:
 
     value: float
     reason: str
+    measure: Literal["relative", "absolute"] = "relative"
+    floor: float = 1e-3
+    scale: float | None = None
 
     def __post_init__(self):
         if not self.value > 0:
             raise ValueError(f"Tolerance.value: expected a positive number, got {self.value}")
         if not self.reason.strip():
             raise ValueError("Tolerance.reason: a tolerance needs a one-line justification")
+        if self.measure not in ("relative", "absolute"):
+            raise ValueError(f"Tolerance.measure: expected 'relative' or 'absolute', got {self.measure!r}")
+        if not 0 < self.floor <= 1:
+            raise ValueError(f"Tolerance.floor: expected a number in (0, 1], got {self.floor}")
+        if self.scale is not None and not self.scale > 0:
+            raise ValueError(f"Tolerance.scale: expected a positive magnitude, got {self.scale}")
 
 
 @dataclass(frozen=True)
@@ -55,6 +80,10 @@ class Oracle:
     when given, reports anything else it needs that is absent (an isolated environment). ``isolate``
     runs it in a child process, for native libraries known to abort or segfault the interpreter. ``domain``, when
     given, says which cases the oracle can answer (a library's documented limits); the others are not run for it.
+
+    ``kind`` is ``"oracle"`` for an independent implementation, which never runs fgraphics code outside
+    ``fgraphics.oracles`` and the registry's case data (``tests/test_oracle_independence.py`` traces every call to
+    prove it), or ``"in-house"`` for a second route that does; ``uses`` then names the fgraphics code it runs.
     """
 
     name: str
@@ -64,6 +93,14 @@ class Oracle:
     isolate: bool = False
     domain: Callable[[Case], bool] | None = None
     needs: Callable[[], str | None] | None = None
+    kind: Literal["oracle", "in-house"] = "oracle"
+    uses: str = ""
+
+    def __post_init__(self):
+        if self.kind not in ("oracle", "in-house"):
+            raise ValueError(f"Oracle.kind: expected 'oracle' or 'in-house', got {self.kind!r}")
+        if self.kind == "in-house" and not self.uses.strip():
+            raise ValueError(f"Oracle {self.name!r}: an in-house check names the fgraphics code it uses (uses=...)")
 
     def missing(self) -> str | None:
         """The first required module that cannot be imported, or None."""
@@ -80,6 +117,25 @@ class Oracle:
         if module:
             return f"{module} is not installed (pip install 'fgraphics[oracles]')"
         return self.needs() if self.needs is not None else None
+
+
+@dataclass(frozen=True)
+class MonteCarlo:
+    """How a Monte Carlo item judges an estimator written by someone else (``fgraphics.conformance.statistics``).
+
+    ``public`` is the public estimator whose signature a subject shares (it is called with ``rng=`` a fresh
+    ``numpy.random.Generator``); ``arguments(case)`` gives the other keyword arguments (the integrand, the sample
+    count); ``exact(case)`` the exact value (a closed form written without fgraphics code). ``runs`` independent
+    runs per case; ``alpha`` the false-failure rate per item; ``exact_tolerance`` the relative error allowed when
+    every run returns the same number (a zero-variance importance sampler).
+    """
+
+    public: Callable
+    arguments: Callable[[Case], dict]
+    exact: Callable[[Case], float]
+    runs: int = 32
+    alpha: float = 1e-3
+    exact_tolerance: float = 1e-12
 
 
 @dataclass(frozen=True)
@@ -100,6 +156,10 @@ class Derivation:
     fast_tolerance : comparison of the fast path (its own reason: float32, different operation order...).
     oracles : independent implementations.
     reason : for ``not computational`` (and ``planned``): why, or which issue builds it.
+    no_oracle_reason : for an implemented item without an independent oracle: why none exists.
+    equivalent_mutants : mutant name → why that wrong version of the reference cannot be told apart from it on
+        this item (a sign flip of a quantity defined up to sign, say); every other standard mutant must fail.
+    monte_carlo : for an estimator: how a subject with the public estimator's signature is judged statistically.
     """
 
     id: str
@@ -114,6 +174,9 @@ class Derivation:
     fast_tolerance: Tolerance | None = None
     oracles: tuple[Oracle, ...] = field(default_factory=tuple)
     reason: str = ""
+    no_oracle_reason: str = ""
+    equivalent_mutants: dict[str, str] = field(default_factory=dict)
+    monte_carlo: MonteCarlo | None = None
 
     def __post_init__(self):
         if not _ID.match(self.id):
@@ -126,8 +189,18 @@ class Derivation:
                 raise ValueError(f"{self.id}: an implemented derivation needs {', '.join(missing)}")
             if self.fast is not None and self.fast_tolerance is None:
                 raise ValueError(f"{self.id}: a fast path needs its own fast_tolerance")
+            if not any(o.kind == "oracle" for o in self.oracles) and not self.no_oracle_reason:
+                raise ValueError(f"{self.id}: no independent oracle; say why in no_oracle_reason")
         elif not self.reason:
             raise ValueError(f"{self.id}: a {self.status} item needs a reason")
+
+    @property
+    def independent_oracles(self) -> tuple[Oracle, ...]:
+        return tuple(o for o in self.oracles if o.kind == "oracle")
+
+    @property
+    def in_house_checks(self) -> tuple[Oracle, ...]:
+        return tuple(o for o in self.oracles if o.kind == "in-house")
 
     @property
     def function_names(self) -> tuple[str, ...]:

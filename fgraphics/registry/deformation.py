@@ -295,5 +295,6 @@ DERIVATIONS = (
                                ("pytransform3d",), domain=lambda c: not c.undefined),
                         Oracle("dual-quaternions", ko.world_dualquats,
                                Tolerance(1e-12, "unit dual quaternions composed along each path: rounding"),
-                               domain=lambda c: not c.undefined))),
+                               domain=lambda c: not c.undefined, kind="in-house",
+                               uses="fgraphics.dualquat (matrix ↔ dual quaternion, the product)"))),
 )

@@ -7,7 +7,6 @@ from ..fast import mesh as fast_mesh
 from ..mesh import curvature, generate, laplacian, normals, topology
 from ..oracles import mesh_normals
 from ..oracles import mesh_oracles as mo
-from ..oracles import pymeshlab_mls
 from .core import Case, Derivation, Oracle, Tolerance
 
 
@@ -37,6 +36,8 @@ def _defined(case: Case) -> bool:
     return not case.undefined
 
 
+_COUNTS = Tolerance(0.5, "integer counts: any difference is at least 1", measure="absolute")
+_FLAGS = Tolerance(0.5, "0/1 flags: any difference is 1", measure="absolute")
 _FAST = Tolerance(1e-10, "drjit float64 per-face kernels and scatter-adds: the same sums in another order")
 
 
@@ -56,6 +57,13 @@ def _mesh_cases(n: int = 20, seed: int = 0, *, closed_only: bool = False) -> lis
     out.append(Case("a degenerate (collinear) face", {"V": flat, "F": np.array([[0, 1, 2], [0, 1, 3]])},
                     undefined=True))
     return out
+
+
+def _combinatorial_mesh_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """:func:`_mesh_cases` for a quantity of the connectivity alone (the uniform Laplacian): a degenerate face is
+    an ordinary input there."""
+    return [Case(c.name + " (connectivity only: defined)", c.inputs, c.data) if c.undefined else c
+            for c in _mesh_cases(n, seed)]
 
 
 def _topology_cases(n: int = 20, seed: int = 0) -> list[Case]:
@@ -143,10 +151,9 @@ def _mls_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
-_APSS = Oracle("pymeshlab-apss", pymeshlab_mls.mls_apss,
-               Tolerance(1e-4, "APSS is exact on a sphere; ours carries the MLS bias of h = 0.12: measured 5e-5 "
-                               "against the analytic sphere"),
-               ("pymeshlab",), isolate=True, domain=_defined, needs=pymeshlab_mls.unavailable)
+# pymeshlab's APSS projection (fgraphics.oracles.pymeshlab_mls) is not an oracle here: its filter kills the
+# interpreter (SIGSEGV) in pymeshlab 2025.7 on every input, so it could only ever be skipped;
+# tests/test_pointset.py keeps probing it in isolation.
 
 
 def _mls_points(points, r, h):
@@ -156,7 +163,7 @@ def _mls_points(points, r, h):
 DERIVATIONS = (
     Derivation("sec-1.6.1-uniform-laplacian", "§1.6.1", "Uniform discrete Laplacian L_u = D⁻¹A − I", "implemented",
                reference=_dense(laplacian.uniform_laplacian), functions=("fgraphics.mesh.laplacian.uniform_laplacian",),
-               cases=_mesh_cases, tolerance=Tolerance(1e-14, "1/degree: exact up to one rounding"),
+               cases=_combinatorial_mesh_cases, tolerance=Tolerance(1e-14, "1/degree: exact up to one rounding"),
                oracles=(Oracle("libigl", mo.uniform_laplacian_libigl, Tolerance(1e-14, "adjacency_matrix: rounding"),
                                ("igl",), domain=_defined),)),
     Derivation("sec-1.6.1-cotangent-laplacian", "§1.6.1", "Cotangent Laplacian (stiffness C, the notes' M⁻¹C)",
@@ -188,7 +195,7 @@ DERIVATIONS = (
                                ("igl",), domain=_interior_rule),
                         Oracle("pymeshlab", mo.angle_defect_pymeshlab,
                                Tolerance(2e-6, "VCG's MeanAndGaussian runs in float32 (measured 3.4e-7)"),
-                               ("pymeshlab",), domain=_pymeshlab_rule))),
+                               ("pymeshlab", "igl"), domain=_pymeshlab_rule))),
     Derivation("sec-1.6.1-mean-curvature-normal", "§1.6.1", "Mean-curvature normal Δx = M⁻¹Cx = 2H N̂ and H",
                "implemented", reference=curvature.mean_curvature_normal,
                functions=("fgraphics.mesh.curvature.mean_curvature_normal", "fgraphics.mesh.curvature.mean_curvature",
@@ -205,15 +212,15 @@ DERIVATIONS = (
                           "fgraphics.mesh.topology.non_manifold_vertices", "fgraphics.mesh.topology.self_intersections",
                           "fgraphics.mesh.topology.euler_characteristic", "fgraphics.mesh.topology.genus",
                           "fgraphics.mesh.topology.is_manifold"),
-               cases=_topology_cases, tolerance=Tolerance(0.5, "integer counts: any difference is at least 1"),
-               oracles=(Oracle("libigl", mo.topology_libigl, Tolerance(0.5, "integer counts"), ("igl",)),
-                        Oracle("pymeshlab", mo.topology_pymeshlab, Tolerance(0.5, "integer counts"), ("pymeshlab",),
+               cases=_topology_cases, tolerance=_COUNTS,
+               oracles=(Oracle("libigl", mo.topology_libigl, _COUNTS, ("igl",)),
+                        Oracle("pymeshlab", mo.topology_pymeshlab, _COUNTS, ("pymeshlab",),
                                domain=lambda c: "fin" not in c.name))),
     Derivation("sec-2.1.3-self-intersections", "§2.1.3 (Definition 2.1.3)", "Self-intersecting faces of a mesh",
                "implemented", reference=_self_intersecting_faces,
                functions=("fgraphics.mesh.topology.self_intersections",), cases=_self_intersection_cases,
-               tolerance=Tolerance(0.5, "0/1 flags: any difference is 1"),
-               oracles=(Oracle("pymeshlab", mo.self_intersecting_faces_pymeshlab, Tolerance(0.5, "0/1 flags"),
+               tolerance=_FLAGS,
+               oracles=(Oracle("pymeshlab", mo.self_intersecting_faces_pymeshlab, _FLAGS,
                                ("pymeshlab",), domain=lambda c: not c.inputs.get("point_contact")),)),
     Derivation("def-2.1.4", "Definition 2.1.4", "Point set surface S_P (the MLS surface of samples)", "implemented",
                reference=_mls_points, functions=("fgraphics.pointset.mls_project",), cases=_mls_cases,
@@ -222,8 +229,7 @@ DERIVATIONS = (
                                Tolerance(1e-4, "MLS bias on 6000 lattice samples with h = 0.12 (the lattice's "
                                                "irregularity tilts the fit): measured 5e-5"),
                                (),
-                               domain=_defined),
-                        _APSS)),
+                               domain=_defined),)),
     Derivation("sec-2.1.4-mls-projection", "§2.1.4", "Moving least squares projection step", "implemented",
                reference=pointset.mls_step, cases=_mls_cases, tolerance=Tolerance(1e-12, "one weighted fit: rounding"),
                oracles=(Oracle("analytic-sphere", mo.mls_sphere,

@@ -8,10 +8,11 @@ from ..fast import estimators as fast_estimators
 from ..fast import sampling as fast_sampling
 from ..oracles import mitsuba_rendering as mr
 from ..oracles import scipy_radiometry as sr
+from ..oracles.closed_form.radiometry import lambert_polygon_irradiance
 from ..fast import falls_back_to
 from ..mesh import generate
 from ..rendering import brdf, estimators, integrators, radiometry, sampling, scene
-from .core import Case, Derivation, Oracle, Tolerance
+from .core import Case, Derivation, MonteCarlo, Oracle, Tolerance
 
 _FAST = Tolerance(1e-12, "drjit float64: √(1 − ‖p‖²) near the horizon amplifies the rounding of ‖p‖²")
 _FLOAT32 = Tolerance(1e-5, "Mitsuba's warps run in float32 (scalar_rgb): ~1e-7 relative, amplified near the "
@@ -200,7 +201,7 @@ def _light_closed_form(case):
     normal = np.cross(a, b)
     if normal @ (c - 0.0) < 0:  # seen from the origin, order the corners counter-clockwise
         corners = corners[::-1]
-    return 0.6 / np.pi * radiometry.polygon_irradiance(2.0, corners, np.zeros(3), np.array([0.0, 0, 1]))
+    return 0.6 / np.pi * lambert_polygon_irradiance(2.0, corners, np.zeros(3), np.array([0.0, 0, 1]))
 
 
 def _ao_closed_form(case):
@@ -337,7 +338,7 @@ def _area_form_cases(n: int = 20, seed: int = 0) -> list[Case]:
 def _lambert(case):
     c, a, b = case.inputs["corner"], case.inputs["e1"], case.inputs["e2"]
     polygon = np.array([c, c + b, c + a + b, c + a])  # counter-clockwise seen from below
-    return radiometry.polygon_irradiance(case.inputs["radiance"], polygon, case.inputs["x"], case.inputs["n"])
+    return lambert_polygon_irradiance(case.inputs["radiance"], polygon, case.inputs["x"], case.inputs["n"])
 
 
 # ----------------------------------------------------- images: the glowing box (a closed form at every depth)
@@ -444,6 +445,45 @@ def _render_item(id, notes, title, cases, functions=("fgraphics.rendering.integr
     return Derivation(id, notes, title, "implemented", reference=_render_mean, functions=functions, cases=cases,
                       tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
                       fast=_fast_render_mean, fast_tolerance=_RENDER_MC)
+
+
+# ------------------------------------------------ Monte Carlo items: how an estimator written by someone else is judged
+
+#: samples per run when a subject's estimator is judged (32 runs per case: 6.4·10⁵ samples, standard errors ~5e-4)
+_SUBJECT_N = 20_000
+
+
+def _scene_arguments(case: Case) -> dict:
+    """brdf(ωᵢ), radiance(ωᵢ) and n of the case's named scene (n = 1 on the case that must be refused)."""
+    f, L, _ = _SCENES[case.inputs["scene"]](case.inputs["seed"])
+    return {"brdf": f, "radiance": L, "n": case.inputs.get("n", _SUBJECT_N)}
+
+
+def _grid_arguments(case: Case) -> dict:
+    args = _scene_arguments(case)
+    side = int(np.sqrt(args.pop("n")))
+    return {**args, "n_u": side, "n_v": side}
+
+
+def _lobe_arguments(case: Case) -> dict:
+    f, L, _ = _lobe_sky(case.inputs["seed"], exponent=case.inputs["exponent"])
+    return {"brdf": f, "radiance": L, "wr": np.array([0.0, 0, 1]), "n_lobe": case.inputs["exponent"],
+            "n": case.inputs.get("n", _SUBJECT_N)}
+
+
+def _light_arguments(case: Case) -> dict:
+    c, a, b = _LIGHTS[case.inputs["light"]]
+    return {"brdf": lambda wi: brdf.diffuse(0.6, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            "light": estimators.AreaLight(c, a, b, 2.0), "n": case.inputs.get("n", _SUBJECT_N)}
+
+
+def _ao_arguments(case: Case) -> dict:
+    alpha = case.inputs["alpha"]
+
+    def visible(wi):
+        return wi[..., 0] >= 0 if alpha < 0 else np.arccos(np.clip(wi[..., 2], -1, 1)) > alpha
+
+    return {"visible": visible, "n": case.inputs.get("n", _SUBJECT_N), "sampling_kind": case.inputs["sampling_kind"]}
 
 
 DERIVATIONS = (
@@ -569,47 +609,54 @@ DERIVATIONS = (
                reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",
                                          "fgraphics.fast.estimators.ambient_occlusion"), cases=_ao_cases,
                fast=_fast_ao, fast_tolerance=_SAME_SAMPLES,
-               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(_ao_closed_form)),
+               tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(_ao_closed_form),
+               monte_carlo=MonteCarlo(estimators.ambient_occlusion, _ao_arguments, _ao_closed_form)),
     Derivation("sec-4.2.1-uniform-estimator", "§4.2.1", "Uniform hemisphere estimator (2π/N) Σ f L cos θ",
                "implemented", reference=_uniform,
                functions=("fgraphics.rendering.estimators.estimate_uniform",
                           "fgraphics.fast.estimators.estimate_uniform"),
                fast=_fast_uniform, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_closed_form)),
+               oracles=_closed(_closed_form),
+               monte_carlo=MonteCarlo(estimators.estimate_uniform, _scene_arguments, _closed_form)),
     Derivation("sec-4.2.1-stratified-estimator", "§4.2.1", "Stratified (jittered) estimator", "implemented",
                reference=_stratified, functions=("fgraphics.rendering.estimators.estimate_stratified",
                                                  "fgraphics.fast.estimators.estimate_stratified"),
                fast=_fast_stratified, fast_tolerance=_SAME_SAMPLES,
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_closed_form)),
+               oracles=_closed(_closed_form),
+               monte_carlo=MonteCarlo(estimators.estimate_stratified, _grid_arguments, _closed_form)),
     Derivation("sec-4.2.1-importance-estimator", "§4.2.1", "Importance-sampled estimators (cosine, BRDF lobe)",
                "implemented", reference=_cosine,
                fast=_fast_cosine, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
                functions=("fgraphics.rendering.estimators.estimate_cosine",
                           "fgraphics.fast.estimators.estimate_cosine"),
                cases=_estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_closed_form)),
+               oracles=_closed(_closed_form),
+               monte_carlo=MonteCarlo(estimators.estimate_cosine, _scene_arguments, _closed_form)),
     Derivation("sec-4.2.1-lobe-estimator", "§4.2.1", "BRDF importance sampling of the notes' lobe",
                "implemented", reference=_lobe_estimate(estimators.estimate_lobe),
                functions=("fgraphics.rendering.estimators.estimate_lobe", "fgraphics.fast.estimators.estimate_lobe",
                           "fgraphics.fast.sampling.sample_lobe"),
                fast=_lobe_estimate(fast_estimators.estimate_lobe), fast_tolerance=_SAME_SAMPLES,
                cases=_lobe_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_lobe_closed_form)),
+               oracles=_closed(_lobe_closed_form),
+               monte_carlo=MonteCarlo(estimators.estimate_lobe, _lobe_arguments, _lobe_closed_form)),
     Derivation("sec-4.2.1-emitter-estimator", "§4.2.1", "Emitter sampling of an area light (p_ω = p_A r²/|cos θ_s|)",
                "implemented", reference=_light_estimate(estimators.estimate_emitter),
                functions=("fgraphics.rendering.estimators.estimate_emitter",
                           "fgraphics.fast.estimators.estimate_emitter", "fgraphics.fast.sampling.sample_parallelogram"),
                fast=_light_estimate(fast_estimators.estimate_emitter), fast_tolerance=_SAME_SAMPLES,
                cases=_light_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_light_closed_form)),
+               oracles=_closed(_light_closed_form),
+               monte_carlo=MonteCarlo(estimators.estimate_emitter, _light_arguments, _light_closed_form)),
     Derivation("sec-4.2.1-mis-estimator", "§4.2.1", "Multiple importance sampling of direct light (balance heuristic)",
                "implemented", reference=_light_estimate(estimators.estimate_mis),
                functions=("fgraphics.rendering.estimators.estimate_mis", "fgraphics.fast.estimators.estimate_mis"),
                fast=_light_estimate(fast_estimators.estimate_mis), fast_tolerance=_SAME_SAMPLES,
                cases=_light_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_light_closed_form)),
+               oracles=_closed(_light_closed_form),
+               monte_carlo=MonteCarlo(estimators.estimate_mis, _light_arguments, _light_closed_form)),
     _render_item("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing: N scatter rays, depth M",
                  _render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2)), N=3)),
     _render_item("sec-4.2.2-path-tracing", "§4.2.2", "Path tracing (N = 1), with and without accurate direct lighting",

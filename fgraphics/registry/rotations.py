@@ -338,8 +338,8 @@ DUAL_DERIVATIONS = (
     Derivation(
         "def-3.4.4", "Definition 3.4.4", "Dual conjugate σ• = p − εq", "implemented",
         reference=dualquat.dual_conjugate, cases=_general_dq_cases(("sigma",)), tolerance=_ROUNDING,
-        oracles=(Oracle("scipy", scipy_dualquat.dual_conjugate, Tolerance(1e-12, "an 8 × 8 diagonal sign matrix"),
-                        requires=("scipy",)),),
+        oracles=(Oracle("matrix-form", scipy_dualquat.dual_conjugate,
+                        Tolerance(1e-12, "an 8 × 8 diagonal sign matrix (numpy)")),),
     ),
     Derivation(
         "def-3.4.5", "Definition 3.4.5", "Quaternion conjugate σ* = p* + εq*", "implemented",
@@ -356,16 +356,14 @@ DUAL_DERIVATIONS = (
         reference=dualquat.norm,
         functions=("fgraphics.dualquat.norm", "fgraphics.dualquat.is_unit", "fgraphics.dualquat.normalize"),
         cases=_general_dq_cases(("sigma",)), tolerance=_ROUNDING,
-        oracles=(Oracle("scipy", scipy_dualquat.norm,
-                        Tolerance(1e-12, "√ of the dual number σσ* from the 8 × 8 product matrix"),
-                        requires=("scipy",)),),
+        oracles=(Oracle("matrix-form", scipy_dualquat.norm,
+                        Tolerance(1e-12, "√ of the dual number σσ* from the 8 × 8 product matrix (numpy)")),),
     ),
     Derivation(
         "sec-3.4.2-inverse", "§3.4.2", "Dual quaternion inverse σ⁻¹ = p⁻¹(1 − ε q p⁻¹)", "implemented",
         reference=dualquat.inverse, cases=_general_dq_cases(("sigma",)), tolerance=_ROUNDING,
-        oracles=(Oracle("scipy", scipy_dualquat.inverse, Tolerance(1e-10, "inverse of the 8 × 8 product matrix "
-                                                                         "(LU): conditioning of |p|"),
-                        requires=("scipy",)),),
+        oracles=(Oracle("matrix-form", scipy_dualquat.inverse,
+                        Tolerance(1e-10, "inverse of the 8 × 8 product matrix (numpy LU): conditioning of |p|")),),
     ),
     Derivation(
         "def-3.4.8", "Definition 3.4.8", "Dual quaternion operator L_σ(v) = 𝔇⁻¹(σ 𝔇(v) σ°)", "implemented",
@@ -420,7 +418,7 @@ DUAL_DERIVATIONS = (
     Derivation(
         "thm-3.4.4", "Theorem 3.4.4", "Closed form e^{(θ̄/2) l} = cos(θ̄/2) + sin(θ̄/2) l", "implemented",
         reference=dualquat.exp, cases=_dq_exp_cases, tolerance=_ROUNDING,
-        oracles=(Oracle("numpy", scipy_dualquat.exp_by_series,
+        oracles=(Oracle("power-series", scipy_dualquat.exp_by_series,
                         Tolerance(1e-12, "Σ σᵏ/k! summed with dual quaternion products to 60 terms"),
                         requires=("scipy",)),),
     ),
@@ -527,9 +525,15 @@ DERIVATIONS = (
         "sec-3.3.3-logarithm", "§3.3.3", "Quaternion logarithm ln q = ln|q| + ûθ", "implemented",
         reference=quaternion.log, cases=_log_cases, tolerance=_ROUNDING,
         fast=fast_quaternion.log, fast_tolerance=_FAST,
-        oracles=(_oracle(_SCIPY, scipy_rotations.log, 1e-9,
-                         "scipy.linalg.logm (inverse scaling and squaring) is accurate to ~1e-12 relative"),
-                 _oracle(_NPQ, npquaternion.log), _oracle(_DRJIT, drjit_rotations.log, domain=_has_vector_part)),
+        oracles=(Oracle(_SCIPY, scipy_rotations.log,
+                        Tolerance(1e-9, "scipy.linalg.logm (inverse scaling and squaring): ~1e-12 relative, but "
+                                        "absolute at θ → 0 (7.5e-4 relative at θ = 1e-12): compared absolutely below "
+                                        "|ln q| = 1", scale=1.0), requires=("scipy.spatial.transform",)),
+                 _oracle(_NPQ, npquaternion.log),
+                 Oracle(_DRJIT, drjit_rotations.log,
+                        Tolerance(1e-12, "drjit's log: float64 rounding, but its vector part is absolute near θ = 0 "
+                                         "(θ = 1e-12 comes back as 0): compared absolutely below |ln q| = 1",
+                                  scale=1.0), requires=("drjit.scalar",), domain=_has_vector_part)),
     ),
     Derivation(
         "def-3.3.7", "Definition 3.3.7", "Quaternion power q^ρ = |q|^ρ(cos ρθ + û sin ρθ)", "implemented",

@@ -257,16 +257,23 @@ def _geodesic_points(surface, u0, v0, du0, dv0, t_end, n=101):
 
 
 def _geodesic_closed_form(case):
-    """Great circles x(t) = p cos(ωt) + (w/ω) sin(ωt), ω = ‖w‖/r; helices on the cylinder (straight in (u, v))."""
+    """Great circles x(t) = p cos(ωt) + (w/ω) sin(ωt), ω = ‖w‖/r; helices on the cylinder (straight in (u, v)).
+    ψ and its tangents are evaluated from the case's sympy chart (``case.data.psi``), not from fgraphics code."""
+    import sympy as sp
+
     i = case.inputs
     t = np.linspace(0.0, i["t_end"], i["n"])
-    jet = i["surface"].jet(i["u0"], i["v0"])
-    w = i["du0"] * jet.psi_u + i["dv0"] * jet.psi_v
+    u, v = sp.symbols("u v", real=True)
+    psi = sp.Matrix(case.data.psi(sp, u, v))
+    at = sp.lambdify((u, v), [psi, psi.diff(u), psi.diff(v)], "numpy")
+    p, psi_u, psi_v = (np.asarray(m, dtype=np.float64).reshape(3) for m in at(i["u0"], i["v0"]))
+    w = i["du0"] * psi_u + i["dv0"] * psi_v
     if case.data.name.startswith("sphere"):
-        p = jet.psi
         omega = np.linalg.norm(w) / np.linalg.norm(p)
         return np.cos(omega * t)[:, None] * p + (np.sin(omega * t) / omega)[:, None] * w
-    return i["surface"].jet(i["u0"] + i["du0"] * t, i["v0"] + i["dv0"] * t).psi
+    curve = sp.lambdify((u, v), psi, "numpy")
+    return np.array([np.asarray(curve(i["u0"] + i["du0"] * s, i["v0"] + i["dv0"] * s), dtype=np.float64).reshape(3)
+                     for s in t])
 
 
 # --------------------------------------------------------------------------------------------- implicit (§2.1.1)
@@ -388,7 +395,9 @@ def _restricted_rotation(case):
 
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of a few products of the derivatives")
-_CURVATURE = Tolerance(1e-10, "float64 rounding amplified by 1/(EG − F²) and a 2 × 2 eigen-solve")
+_CURVATURE = Tolerance(1e-10, "float64 rounding amplified by 1/(EG − F²) and a 2 × 2 eigen-solve; curvatures of the "
+                              "family are O(0.1–10) where nonzero, so below 1e-3 (K on the cone, H on the "
+                              "catenoid, κ_g on a great circle: rounding-level zeros) absolute", scale=1e-3)
 
 
 def _sympy(function, tolerance=_ROUNDING, domain=None):
@@ -516,7 +525,8 @@ DERIVATIONS = (
                "implemented", reference=surfaces.mean_curvature, cases=_surface_cases(), tolerance=_CURVATURE,
                oracles=_sympy(so.mean_curvature, _CURVATURE)
                + (Oracle("mean-over-directions", lambda c: surfaces.mean_of_normal_curvatures(**c.inputs),
-                         _CURVATURE, (), domain=lambda c: not c.undefined),)),
+                         _CURVATURE, (), domain=lambda c: not c.undefined, kind="in-house",
+                         uses="surfaces.mean_of_normal_curvatures (the reference's second fundamental form)"),)),
     Derivation("sec-1.4.3-brioschi", "§1.4.3", "K from the first fundamental form alone (Brioschi)", "implemented",
                reference=_brioschi_adapter, functions=("fgraphics.surfaces.brioschi_gaussian_curvature",),
                cases=_brioschi_cases, tolerance=_CURVATURE, oracles=_sympy(so.brioschi, _CURVATURE)),
@@ -534,7 +544,7 @@ DERIVATIONS = (
                tolerance=_CURVATURE, oracles=_sympy(so.geodesic_torsion, _CURVATURE)),
     Derivation("def-1.5.4", "Definition 1.5.4", "Geodesic test κ_g = 0", "implemented",
                reference=surfaces.is_geodesic, cases=_curve_cases(("gamma_1", "gamma_2", "normal")),
-               tolerance=Tolerance(0.5, "booleans: any disagreement is an error of 1"),
+               tolerance=Tolerance(0.5, "booleans: any disagreement is an error of 1", measure="absolute"),
                oracles=_sympy(so.is_geodesic)),
     Derivation("sec-1.5.2-christoffel-symbols", "§1.5.2", "Christoffel symbols Γᵏᵢⱼ (extrinsic and intrinsic)",
                "implemented", reference=surfaces.christoffel_symbols,
@@ -543,12 +553,14 @@ DERIVATIONS = (
                cases=_surface_cases(), tolerance=_CURVATURE,
                oracles=_sympy(so.christoffel_from_metric, _CURVATURE)
                + (Oracle("intrinsic-formula", lambda c: _christoffel_metric_adapter(**c.inputs), _CURVATURE, (),
-                         domain=lambda c: not c.undefined),)),
+                         domain=lambda c: not c.undefined, kind="in-house",
+                         uses="surfaces.christoffel_symbols_from_metric (Γ from E, F, G and their derivatives)"),)),
     Derivation("thm-1.5.1", "Theorem 1.5.1", "Geodesics by the geodesic equation (locally shortest)", "implemented",
                reference=_geodesic_points, functions=("fgraphics.surfaces.geodesic",), cases=_geodesic_cases,
                tolerance=Tolerance(1e-9, "DOP853 at rtol = atol = 1e-12 over t ≤ 3"),
                oracles=(Oracle("closed-form", _geodesic_closed_form,
-                               Tolerance(1e-9, "great circles and helices vs the ODE solution at rtol 1e-12"), (),
+                               Tolerance(1e-9, "great circles and helices vs the ODE solution at rtol 1e-12"),
+                               ("sympy",),
                                domain=lambda c: not c.undefined),)),
     Derivation("def-1.6.1", "Definition 1.6.1", "Laplace–Beltrami operator in coordinates", "implemented",
                reference=surfaces.laplace_beltrami, cases=_surface_cases(_scalar_field, exclude=("sphere r = 2",)),

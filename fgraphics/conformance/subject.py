@@ -1,0 +1,157 @@
+"""A user's function under test (``--subject``): loading it, and calling it as the item's public function.
+
+A subject is called like the item's reference function: with the case's inputs as keyword arguments, or — when
+its own signature does not take those names — positionally in the reference's parameter order. A subject that
+cannot take a batch (a scalar function written for one point) is called once per element of the batch and the
+answers stacked; the report says so.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import os
+import sys
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
+
+from .compare import leaves
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What an implementation did on one case: returned ``value``, or raised ``error``."""
+
+    value: Any = None
+    error: BaseException | None = None
+
+
+def call(function: Callable, *args, **kwargs) -> Outcome:
+    """``function(*args, **kwargs)`` as an :class:`Outcome`; whatever it raises is the outcome, never propagated."""
+    try:
+        return Outcome(value=function(*args, **kwargs))
+    except Exception as exc:  # noqa: BLE001 - the runner reports what the implementation raised
+        return Outcome(error=exc)
+
+
+def load_subject(spec: str) -> Callable:
+    """``package.module:function`` → the function (``ValueError`` if it cannot be found).
+
+    The current directory is importable, as it is for ``python -m``: ``mymodule.py`` beside you is found."""
+    module_name, sep, attr = spec.partition(":")
+    if not sep or not module_name or not attr:
+        raise ValueError(f"--subject: expected package.module:function, got {spec!r}")
+    if os.getcwd() not in sys.path and "" not in sys.path:
+        sys.path.insert(0, os.getcwd())
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as exc:
+        raise ValueError(f"--subject: cannot import {module_name!r} ({exc})") from None
+    except Exception as exc:  # noqa: BLE001 - the user's module failed while importing: say so in one line
+        raise ValueError(f"--subject: importing {module_name!r} raised {type(exc).__name__}: {exc}") from None
+    function = module
+    for part in attr.split("."):
+        function = getattr(function, part, None)
+        if function is None:
+            raise ValueError(f"--subject: {module_name!r} has no attribute {attr!r}")
+    if not callable(function):
+        raise ValueError(f"--subject: {spec!r} is not callable")
+    return function
+
+
+def _arguments(function: Callable, reference: Callable, inputs: dict) -> tuple[tuple, dict]:
+    """Keyword arguments when ``function`` takes the reference's names, else positional in the reference's order."""
+    try:
+        signature = inspect.signature(function)
+    except (TypeError, ValueError):
+        return (), dict(inputs)
+    try:
+        signature.bind(**inputs)
+        return (), dict(inputs)
+    except TypeError:
+        pass
+    order = [name for name in inspect.signature(reference).parameters if name in inputs]
+    order += [name for name in inputs if name not in order]
+    return tuple(inputs[name] for name in order), {}
+
+
+def _batch_size(expected: Any) -> int | None:
+    """The leading dimension shared by every array output of the reference, or None."""
+    sizes = {np.shape(leaf)[0] for leaf in leaves(expected) if leaf is not None and np.ndim(leaf) >= 1}
+    return sizes.pop() if len(sizes) == 1 else None
+
+
+def _elementwise(function, reference, inputs: dict, n: int) -> Any:
+    """Call once per batch element (inputs whose leading dimension is ``n`` are split) and stack the answers;
+    raises when that is not possible."""
+    batched = {k for k, v in inputs.items() if not callable(v) and np.ndim(v) >= 1 and np.shape(v)[0] == n}
+    if not batched:
+        raise TypeError("no batched input")
+    answers = []
+    for i in range(n):
+        args, kwargs = _arguments(function, reference, {k: (v[i] if k in batched else v) for k, v in inputs.items()})
+        answers.append(function(*args, **kwargs))
+    first = answers[0]
+    if isinstance(first, tuple):
+        return type(first)(*(np.stack([a[j] for a in answers]) for j in range(len(first)))) \
+            if hasattr(first, "_fields") else tuple(np.stack([a[j] for a in answers]) for j in range(len(first)))
+    return np.stack([np.asarray(a, dtype=np.float64) for a in answers])
+
+
+def call_subject(function: Callable, reference: Callable, inputs: dict, expected: Outcome,
+                 same_shape: Callable[[Any, Any], bool]) -> tuple[Outcome, bool]:
+    """Call a subject on one case: (outcome, whether it was called element by element).
+
+    The batch call is tried first; when it raises or its answer has the wrong shape while the reference's answer
+    is a batch, the subject is called once per element, and that answer is kept if every call succeeds."""
+    args, kwargs = _arguments(function, reference, inputs)
+    outcome = call(function, *args, **kwargs)
+    if expected.error is not None or (outcome.error is None and same_shape(outcome.value, expected.value)):
+        return outcome, False
+    n = _batch_size(expected.value)
+    if n is None:
+        return outcome, False
+    stacked = call(_elementwise, function, reference, inputs, n)
+    if stacked.error is None and same_shape(stacked.value, expected.value):
+        return stacked, True
+    return outcome, False
+
+
+def signature(d) -> str:
+    """What a ``--subject`` for derivation ``d`` must look like: the reference's signature and summary, the
+    tolerance, and the first regular case's inputs and answer (shapes), as text."""
+    from .compare import describe
+
+    mc = d.monte_carlo
+    ref = mc.public if mc is not None else d.reference
+    doc = (inspect.getdoc(ref) or "").strip().splitlines()
+    lines = [f"{d.id} ({d.notes}): {d.title}",
+             f"  def {ref.__name__}{inspect.signature(ref)}",
+             f"  {doc[0] if doc else ''}"]
+    if mc is not None:
+        lines += [f"  an estimator: called with keyword arguments and rng= a fresh numpy Generator, {mc.runs} runs per "
+                  "case; return the estimate,",
+                  "  or (estimate, variance of the estimate) / an object with .value and .variance; judged by a t-test "
+                  f"of the runs' mean against the exact value and a one-sided χ² of the reported variance (α = "
+                  f"{mc.alpha:g} per item); raise ValueError for fewer than 2 samples."]
+        case = next(c for c in d.cases(1, 0) if not c.undefined)
+        lines += [f"  example ({case.name}): arguments {describe(mc.arguments(case), 300)}, exact {mc.exact(case):.10g}",
+                  f"  fgraphics conformance --id {d.id} --subject mymodule:{ref.__name__}"]
+        return "\n".join(lines)
+    lines += [f"  tolerance: {d.tolerance.value:g} ({d.tolerance.measure}) — {d.tolerance.reason}",
+              "  called with keyword arguments, or positionally in this order; a function of one point is called",
+              "  element by element on a batch; raise ValueError (or return NaN) where the quantity is undefined."]
+    for case in d.cases(1, 0):
+        if case.undefined:
+            continue
+        answer = call(ref, **case.inputs)
+        if answer.error is None:
+            shapes = [np.shape(leaf) for leaf in leaves(answer.value)]
+            lines += [f"  example ({case.name}):",
+                      f"    input:  {describe(case.inputs, 300)}",
+                      f"    answer: {describe(answer.value, 300)}  (shapes {shapes})"]
+            break
+    lines.append(f"  fgraphics conformance --id {d.id} --subject mymodule:{ref.__name__}")
+    return "\n".join(lines)

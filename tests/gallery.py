@@ -1,0 +1,331 @@
+"""A gallery of student implementations, written from the notes without fgraphics code: for each chapter, right
+ones and wrong ones of the kinds students (and the notes' own misprints) produce. ``tests/test_gallery.py``
+checks each through the conformance runner exactly as ``fgraphics conformance --subject`` calls it.
+
+Each entry: ``(item id, function, right?)``. Scalar (one-point) functions are allowed: the runner calls them
+element by element on a batch.
+"""
+
+import math
+
+import numpy as np
+
+# ------------------------------------------------------------------------------------ chapter 1: curves, surfaces
+
+
+def curvature_right(gamma_prime, gamma_second):
+    """κ = ‖γ′ × γ″‖ / ‖γ′‖³, one point at a time (γ′, γ″ of 2 or 3 components); undefined at zero speed."""
+    d1 = np.append(np.asarray(gamma_prime, float), [0.0] * (3 - len(gamma_prime)))
+    d2 = np.append(np.asarray(gamma_second, float), [0.0] * (3 - len(gamma_second)))
+    speed = math.sqrt(d1 @ d1)
+    if speed == 0:
+        raise ValueError("zero speed")
+    return math.sqrt(np.sum(np.cross(d1, d2) ** 2)) / speed**3
+
+
+def curvature_no_cross_product(gamma_prime, gamma_second):
+    """‖γ″‖ / ‖γ′‖²: right only where γ″ ⊥ γ′ (constant speed)."""
+    d1, d2 = np.asarray(gamma_prime, float), np.asarray(gamma_second, float)
+    return np.linalg.norm(d2, axis=-1) / np.linalg.norm(d1, axis=-1) ** 2
+
+
+def curvature_speed_squared(gamma_prime, gamma_second):
+    """‖γ′ × γ″‖ / ‖γ′‖²: one power of the speed short (3-D only)."""
+    d1, d2 = np.asarray(gamma_prime, float), np.asarray(gamma_second, float)
+    return np.linalg.norm(np.cross(d1, d2), axis=-1) / np.linalg.norm(d1, axis=-1) ** 2
+
+
+def torsion_right(gamma_prime, gamma_second, gamma_third):
+    """τ = (γ′ × γ″) · γ‴ / ‖γ′ × γ″‖²; NaN where the curvature vanishes."""
+    c = np.cross(gamma_prime, gamma_second)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.sum(c * np.asarray(gamma_third), axis=-1) / np.sum(c * c, axis=-1)
+
+
+def torsion_wrong_order(gamma_prime, gamma_second, gamma_third):
+    """(γ″ × γ′) · γ‴ / ‖γ′ × γ″‖²: the cross product taken the other way round (the sign of τ flips)."""
+    c = np.cross(gamma_second, gamma_prime)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.sum(c * np.asarray(gamma_third), axis=-1) / np.sum(c * c, axis=-1)
+
+
+def torsion_norm_not_squared(gamma_prime, gamma_second, gamma_third):
+    """(γ′ × γ″) · γ‴ / ‖γ′ × γ″‖: the denominator not squared."""
+    c = np.cross(gamma_prime, gamma_second)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.sum(c * np.asarray(gamma_third), axis=-1) / np.linalg.norm(c, axis=-1)
+
+
+def gaussian_curvature_right(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
+    """K = (eg − f²) / (EG − F²) with e, f, g along N̂ = ψ_u × ψ_v / ‖ψ_u × ψ_v‖."""
+    n = np.cross(psi_u, psi_v)
+    n = n / np.linalg.norm(n, axis=-1, keepdims=True)
+    E, F, G = (np.sum(a * b, axis=-1) for a, b in ((psi_u, psi_u), (psi_u, psi_v), (psi_v, psi_v)))
+    e, f, g = (np.sum(np.asarray(a) * n, axis=-1) for a in (psi_uu, psi_uv, psi_vv))
+    return (e * g - f * f) / (E * G - F * F)
+
+
+def gaussian_curvature_no_metric(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
+    """eg − f²: the division by det I forgotten (right only for an orthonormal chart)."""
+    n = np.cross(psi_u, psi_v)
+    n = n / np.linalg.norm(n, axis=-1, keepdims=True)
+    e, f, g = (np.sum(np.asarray(a) * n, axis=-1) for a in (psi_uu, psi_uv, psi_vv))
+    return e * g - f * f
+
+
+def gaussian_curvature_plus_f(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
+    """(eg + f²) / (EG − F²): the sign inside det II slipped."""
+    n = np.cross(psi_u, psi_v)
+    n = n / np.linalg.norm(n, axis=-1, keepdims=True)
+    E, F, G = (np.sum(a * b, axis=-1) for a, b in ((psi_u, psi_u), (psi_u, psi_v), (psi_v, psi_v)))
+    e, f, g = (np.sum(np.asarray(a) * n, axis=-1) for a in (psi_uu, psi_uv, psi_vv))
+    return (e * g + f * f) / (E * G - F * F)
+
+
+# ------------------------------------------------------------------------- chapter 2: registration (Def 2.2.1)
+
+
+def registration_error_right(R, t, p, q, w=None):
+    """E = Σ wᵢ ‖R pᵢ + t − qᵢ‖² (wᵢ = 1 when not given), summed point by point."""
+    w = np.ones(len(p)) if w is None else np.asarray(w, float)
+    return float(sum(wi * np.sum((np.asarray(R) @ pi + t - qi) ** 2) for wi, pi, qi in zip(w, p, q)))
+
+
+def registration_error_mean(R, t, p, q, w=None):
+    """The mean instead of the sum: 1/n Σ wᵢ ‖T pᵢ − qᵢ‖²."""
+    return registration_error_right(R, t, p, q, w) / len(p)
+
+
+def registration_error_not_squared(R, t, p, q, w=None):
+    """Σ wᵢ ‖T pᵢ − qᵢ‖: distances, not squared distances."""
+    w = np.ones(len(p)) if w is None else np.asarray(w, float)
+    r = np.asarray(p) @ np.asarray(R).T + t - q
+    return float(np.sum(w * np.linalg.norm(r, axis=1)))
+
+
+def registration_error_transposed(R, t, p, q, w=None):
+    """Rᵀ pᵢ + t: the rotation applied the wrong way (row vectors times R)."""
+    return registration_error_right(np.asarray(R).T, t, p, q, w)
+
+
+# ----------------------------------------------------------------------------- chapter 3: quaternions (§3.3)
+
+
+def multiply_right(p, q):
+    """(p₀q₀ − p⃗·q⃗, p₀q⃗ + q₀p⃗ + p⃗ × q⃗) for one pair of scalar-first quaternions."""
+    p, q = np.asarray(p, float), np.asarray(q, float)
+    return np.r_[p[0] * q[0] - p[1:] @ q[1:], p[0] * q[1:] + q[0] * p[1:] + np.cross(p[1:], q[1:])]
+
+
+def multiply_cross_reversed(p, q):
+    """q⃗ × p⃗ in the vector part: the product qp, not pq."""
+    p, q = np.asarray(p, float), np.asarray(q, float)
+    return np.r_[p[0] * q[0] - p[1:] @ q[1:], p[0] * q[1:] + q[0] * p[1:] + np.cross(q[1:], p[1:])]
+
+
+def multiply_plus_dot(p, q):
+    """p₀q₀ + p⃗·q⃗ in the scalar part (i² = +1)."""
+    p, q = np.asarray(p, float), np.asarray(q, float)
+    return np.r_[p[0] * q[0] + p[1:] @ q[1:], p[0] * q[1:] + q[0] * p[1:] + np.cross(p[1:], q[1:])]
+
+
+def multiply_scalar_last(p, q):
+    """The right product on quaternions read scalar-last (x, y, z, w) — another library's convention."""
+    p, q = np.roll(np.asarray(p, float), -1), np.roll(np.asarray(q, float), -1)
+    out = np.r_[p[3] * q[:3] + q[3] * p[:3] + np.cross(p[:3], q[:3]), p[3] * q[3] - p[:3] @ q[:3]]
+    return out
+
+
+def rotate_right(q, vector):
+    """L_q(v) = q v q* for a unit q, by quaternion products."""
+    v = np.r_[0.0, np.asarray(vector, float)]
+    q = np.asarray(q, float)
+    return multiply_right(multiply_right(q, v), q * [1, -1, -1, -1])[1:]
+
+
+def rotate_inverse(q, vector):
+    """q* v q: the inverse rotation."""
+    v = np.r_[0.0, np.asarray(vector, float)]
+    q = np.asarray(q, float)
+    return multiply_right(multiply_right(q * [1, -1, -1, -1], v), q)[1:]
+
+
+def rotate_half_angle_twice(q, vector):
+    """Rodrigues' formula with the quaternion's half angle taken as the rotation angle."""
+    q = np.asarray(q, float)
+    half = 2 * math.atan2(np.linalg.norm(q[1:]), q[0]) / 2
+    axis = q[1:] / np.linalg.norm(q[1:]) if np.linalg.norm(q[1:]) > 0 else np.array([1.0, 0, 0])
+    v = np.asarray(vector, float)
+    return v * math.cos(half) + np.cross(axis, v) * math.sin(half) + axis * (axis @ v) * (1 - math.cos(half))
+
+
+# ------------------------------------------------------------------------------ chapter 4: radiometry (§4.1)
+
+PLANCK, LIGHT = 6.62607015e-34, 299_792_458.0  # exact SI values (2019)
+
+
+def photon_energy_right(wavelength):
+    """q = h c / λ."""
+    lam = np.asarray(wavelength, float)
+    if np.any(lam <= 0):
+        raise ValueError("wavelength must be positive")
+    return PLANCK * LIGHT / lam
+
+
+def photon_energy_times_lambda(wavelength):
+    """h c λ: the wavelength in the numerator."""
+    return PLANCK * LIGHT * np.asarray(wavelength, float)
+
+
+def photon_energy_rounded_h(wavelength):
+    """h rounded to 6.6e-34 J s: 0.4% off — invisible to an absolute 1e-15 check of a 1e-19 quantity."""
+    return 6.6e-34 * LIGHT / np.asarray(wavelength, float)
+
+
+def photon_energy_frequency(wavelength):
+    """h / λ: the speed of light forgotten (f taken as 1/λ)."""
+    return PLANCK / np.asarray(wavelength, float)
+
+
+def diffuse_right(rho, wi, wr):
+    """f_r = ρ/π for every pair of directions above the surface (both z > 0), 0 otherwise."""
+    wi, wr = np.asarray(wi, float), np.asarray(wr, float)
+    above = (wi[..., 2] > 0) & (wr[..., 2] > 0)
+    return np.where(above, np.asarray(rho, float) / math.pi, 0.0)
+
+
+def diffuse_no_pi(rho, wi, wr):
+    """f_r = ρ: the 1/π normalisation forgotten."""
+    wi, wr = np.asarray(wi, float), np.asarray(wr, float)
+    return np.where((wi[..., 2] > 0) & (wr[..., 2] > 0), np.asarray(rho, float), 0.0)
+
+
+def diffuse_two_pi(rho, wi, wr):
+    """f_r = ρ/(2π): normalised over the hemisphere's solid angle instead of its projected solid angle."""
+    wi, wr = np.asarray(wi, float), np.asarray(wr, float)
+    return np.where((wi[..., 2] > 0) & (wr[..., 2] > 0), np.asarray(rho, float) / (2 * math.pi), 0.0)
+
+
+def diffuse_cosine_weighted(rho, wi, wr):
+    """f_r = ρ cos θᵢ / π: the cosine of the reflection integral folded into the BRDF."""
+    wi, wr = np.asarray(wi, float), np.asarray(wr, float)
+    return np.where((wi[..., 2] > 0) & (wr[..., 2] > 0), np.asarray(rho, float) * wi[..., 2] / math.pi, 0.0)
+
+
+# ------------------------------------------------------------------ chapter 4: Monte Carlo estimators (§4.2.1)
+
+
+def _hemisphere_uniform(rng, n):
+    """Directions uniform on the upper hemisphere: z = u₁, φ = 2π u₂ (pdf 1/2π)."""
+    u = rng.random((n, 2))
+    z, phi = u[:, 0], 2 * np.pi * u[:, 1]
+    r = np.sqrt(np.maximum(0.0, 1 - z * z))
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], -1)
+
+
+def uniform_estimator_right(brdf, radiance, n, rng):
+    """L̂ = (2π/N) Σ f L cos θ over uniform hemisphere directions; (value, variance of the mean)."""
+    if n < 2:
+        raise ValueError("need at least 2 samples")
+    wi = _hemisphere_uniform(rng, n)
+    g = 2 * np.pi * brdf(wi) * radiance(wi) * wi[:, 2]
+    return float(g.mean()), float(g.var(ddof=1) / n)
+
+
+def uniform_estimator_notes_normalisation(brdf, radiance, n, rng):
+    """The notes' printed 1/(2πN) instead of 2π/N (erratum E4.2-2)."""
+    value, variance = uniform_estimator_right(brdf, radiance, n, rng)
+    return value / (4 * np.pi**2), variance / (16 * np.pi**4)
+
+
+def uniform_estimator_no_cosine(brdf, radiance, n, rng):
+    """The cos θ of the reflection integral dropped."""
+    wi = _hemisphere_uniform(rng, n)
+    g = 2 * np.pi * brdf(wi) * radiance(wi)
+    return float(g.mean()), float(g.var(ddof=1) / n)
+
+
+def uniform_estimator_overconfident(brdf, radiance, n, rng):
+    """Right mean, but the variance of one sample reported as the variance of the mean ÷ N again."""
+    value, variance = uniform_estimator_right(brdf, radiance, n, rng)
+    return value, variance / n
+
+
+def uniform_estimator_slightly_biased(brdf, radiance, n, rng):
+    """Directions from z = u₁² (denser near the horizon) weighted as if uniform: a bias of a few per cent."""
+    u = rng.random((n, 2))
+    z, phi = u[:, 0] ** 1.05, 2 * np.pi * u[:, 1]
+    r = np.sqrt(np.maximum(0.0, 1 - z * z))
+    wi = np.stack([r * np.cos(phi), r * np.sin(phi), z], -1)
+    g = 2 * np.pi * brdf(wi) * radiance(wi) * wi[:, 2]
+    return float(g.mean()), float(g.var(ddof=1) / n)
+
+
+def cosine_estimator_right(brdf, radiance, n, rng):
+    """Malley's method: a uniform point on the disk lifted to the hemisphere (pdf cos θ/π); L̂ = (π/N) Σ f L."""
+    if n < 2:
+        raise ValueError("need at least 2 samples")
+    u = rng.random((n, 2))
+    r, phi = np.sqrt(u[:, 0]), 2 * np.pi * u[:, 1]
+    wi = np.stack([r * np.cos(phi), r * np.sin(phi), np.sqrt(np.maximum(0.0, 1 - r * r))], -1)
+    g = np.pi * brdf(wi) * radiance(wi)
+    return float(g.mean()), float(g.var(ddof=1) / n)
+
+
+def cosine_estimator_pdf_forgotten(brdf, radiance, n, rng):
+    """Cosine-distributed directions averaged as if uniform: (1/N) Σ f L cos θ, the pdf never divided out."""
+    u = rng.random((n, 2))
+    r, phi = np.sqrt(u[:, 0]), 2 * np.pi * u[:, 1]
+    wi = np.stack([r * np.cos(phi), r * np.sin(phi), np.sqrt(np.maximum(0.0, 1 - r * r))], -1)
+    g = brdf(wi) * radiance(wi) * wi[:, 2]
+    return float(g.mean()), float(g.var(ddof=1) / n)
+
+
+def cosine_estimator_radius_not_square_rooted(brdf, radiance, n, rng):
+    """r = u₁ instead of √u₁ on the disk: the directions are not cosine-distributed, the weights still π f L."""
+    u = rng.random((n, 2))
+    r, phi = u[:, 0], 2 * np.pi * u[:, 1]
+    wi = np.stack([r * np.cos(phi), r * np.sin(phi), np.sqrt(np.maximum(0.0, 1 - r * r))], -1)
+    g = np.pi * brdf(wi) * radiance(wi)
+    return float(g.mean()), float(g.var(ddof=1) / n)
+
+
+GALLERY = (
+    ("sec-1.1.3-curvature", curvature_right, True),
+    ("sec-1.1.3-curvature", curvature_no_cross_product, False),
+    ("sec-1.1.3-curvature", curvature_speed_squared, False),
+    ("def-1.1.8", torsion_right, True),
+    ("def-1.1.8", torsion_wrong_order, False),
+    ("def-1.1.8", torsion_norm_not_squared, False),
+    ("def-1.4.3", gaussian_curvature_right, True),
+    ("def-1.4.3", gaussian_curvature_no_metric, False),
+    ("def-1.4.3", gaussian_curvature_plus_f, False),
+    ("def-2.2.1", registration_error_right, True),
+    ("def-2.2.1", registration_error_mean, False),
+    ("def-2.2.1", registration_error_not_squared, False),
+    ("def-2.2.1", registration_error_transposed, False),
+    ("def-3.3.1", multiply_right, True),
+    ("def-3.3.1", multiply_cross_reversed, False),
+    ("def-3.3.1", multiply_plus_dot, False),
+    ("def-3.3.1", multiply_scalar_last, False),
+    ("def-3.3.5", rotate_right, True),
+    ("def-3.3.5", rotate_inverse, False),
+    ("def-3.3.5", rotate_half_angle_twice, False),
+    ("sec-4.1.1-photon-energy", photon_energy_right, True),
+    ("sec-4.1.1-photon-energy", photon_energy_times_lambda, False),
+    ("sec-4.1.1-photon-energy", photon_energy_rounded_h, False),
+    ("sec-4.1.1-photon-energy", photon_energy_frequency, False),
+    ("def-4.1.6", diffuse_right, True),
+    ("def-4.1.6", diffuse_no_pi, False),
+    ("def-4.1.6", diffuse_two_pi, False),
+    ("def-4.1.6", diffuse_cosine_weighted, False),
+    ("sec-4.2.1-uniform-estimator", uniform_estimator_right, True),
+    ("sec-4.2.1-uniform-estimator", cosine_estimator_right, True),  # another right estimator of the same integral
+    ("sec-4.2.1-uniform-estimator", uniform_estimator_notes_normalisation, False),
+    ("sec-4.2.1-uniform-estimator", uniform_estimator_no_cosine, False),
+    ("sec-4.2.1-uniform-estimator", uniform_estimator_overconfident, False),
+    ("sec-4.2.1-uniform-estimator", uniform_estimator_slightly_biased, False),
+    ("sec-4.2.1-importance-estimator", cosine_estimator_right, True),
+    ("sec-4.2.1-importance-estimator", cosine_estimator_pdf_forgotten, False),
+    ("sec-4.2.1-importance-estimator", cosine_estimator_radius_not_square_rooted, False),
+)
