@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.fgraphics-installed
 
-.PHONY: setup llvm igl251 test conformance bench docs clean
+.PHONY: setup llvm igl251 test conformance conformance-record bench docs clean
 
 setup: $(STAMP) llvm igl251
 
@@ -43,7 +43,11 @@ test: setup
 
 conformance: setup
 	@mkdir -p build
-	$(BIN)/fgraphics conformance --json build/conformance.json --markdown build/conformance.md
+	$(BIN)/fgraphics conformance --mutants --json build/conformance.json --markdown build/conformance.md
+
+# the committed result that docs/libraries.md is generated from: run it, review, commit docs/conformance.json
+conformance-record: setup
+	$(BIN)/fgraphics conformance --mutants --quiet --json docs/conformance.json --libraries docs/libraries.md
 
 bench: setup
 	$(BIN)/python -m benchmarks --json benchmarks/results/latest.json
@@ -51,6 +55,7 @@ bench: setup
 # the site (build/site), offline: the catalogue from the registry, the plots, then mkdocs; the examples run as tests
 docs: setup
 	$(BIN)/fgraphics catalogue --markdown docs/catalogue.md --json build/catalogue.json
+	$(BIN)/fgraphics conformance --from docs/conformance.json --libraries docs/libraries.md
 	$(BIN)/python docs/plots/estimators.py
 	$(BIN)/python docs/plots/curvature.py
 	$(BIN)/fgraphics render cornell --integrator path --spp 64 --resolution 64 --compare --mitsuba-spp 1024 \

@@ -52,6 +52,7 @@ nav:
   - "Fast paths": fast-paths.md
   - Benchmarks: benchmarks.md
   - Catalogue: catalogue.md
+  - Libraries: libraries.md
   - Errata: errata.md
   - Conventions: conventions.md
   - "How to cite": cite.md

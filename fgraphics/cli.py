@@ -6,6 +6,7 @@ import argparse
 import json
 import signal
 import sys
+from pathlib import Path
 from typing import Sequence
 
 from . import __version__
@@ -95,6 +96,10 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--json", nargs="?", const="-", metavar="FILE",
                    help="write the JSON report (to stdout with no FILE)")
     c.add_argument("--markdown", metavar="FILE", help="write the markdown report")
+    c.add_argument("--libraries", metavar="FILE", help="write the library conformance page (markdown): per library, "
+                   "the items it implements, the adapter, the max error, the deviations we document")
+    c.add_argument("--from", dest="from_json", metavar="FILE", help="use this saved --json report instead of running "
+                   "(with --libraries: docs/libraries.md from docs/conformance.json)")
     c.add_argument("--quiet", action="store_true", help="no progress bar and no table")
 
     h = dict(epilog=EPILOG_HOMEWORK, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -263,6 +268,17 @@ def _conformance(args) -> int:
     if args.signature:
         print(conformance.signature(registry.get(args.signature)))
         return 0
+    if args.from_json:
+        if not args.libraries:
+            raise ValueError("--from needs --libraries: the page to write from the saved report")
+        from .conformance import libraries
+
+        try:
+            saved = json.loads(Path(args.from_json).read_text(encoding="utf-8"))
+        except (OSError, ValueError) as exc:
+            raise ValueError(f"--from: cannot read {args.from_json!r} as a conformance report ({exc})") from None
+        Path(args.libraries).write_text(libraries.markdown(registry.derivations(), saved), encoding="utf-8")
+        return 0
     items = conformance.select(registry.derivations(), args.id)
     subject = None
     if args.subject:
@@ -283,6 +299,10 @@ def _conformance(args) -> int:
         conformance.write_json(results, args.json)
     if args.markdown:
         conformance.write_markdown(results, args.markdown)
+    if args.libraries:
+        from .conformance import libraries
+
+        Path(args.libraries).write_text(libraries.markdown(items, conformance.as_json(results)), encoding="utf-8")
     if not args.quiet:
         console = None
         if args.json == "-":

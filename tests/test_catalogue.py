@@ -54,3 +54,22 @@ def test_docs_catalogue_is_generated_and_current():
     committed = (ROOT / "docs" / "catalogue.md").read_text()
     assert committed == catalogue.markdown(tests_dir=ROOT / "tests"), (
         "docs/catalogue.md is stale: run `make docs` (fgraphics catalogue --markdown docs/catalogue.md)")
+
+
+def test_docs_libraries_page_is_generated_from_the_committed_conformance_result():
+    from fgraphics.conformance import libraries
+    from fgraphics.registry import derivations
+
+    saved = json.loads((ROOT / "docs" / "conformance.json").read_text())
+    assert {"version", "results", "date", "machine", "commit"} <= set(saved)
+    page = (ROOT / "docs" / "libraries.md").read_text()
+    assert page == libraries.markdown(derivations(), saved), (
+        "docs/libraries.md is stale: run `make docs` (or `make conformance-record` after changing oracles)")
+    for library in ("libigl", "pymeshlab", "Mitsuba 3", "scipy", "pytransform3d", "numpy-quaternion", "drjit",
+                    "trimesh", "sympy", "Open3D"):
+        assert f"## {library}" in page, library
+    # every independent oracle of the registry was measured in the committed run
+    measured = {(r["id"], r["against"]) for r in saved["results"]}
+    for d in derivations():
+        for o in d.independent_oracles:
+            assert (d.id, o.name) in measured, f"{d.id} {o.name}: not in docs/conformance.json — re-record it"

@@ -105,7 +105,7 @@ def shell_examples():
             for line in block.splitlines():
                 if line.startswith("fgraphics "):
                     argv = shlex.split(line, comments=True)
-                    marks = [pytest.mark.skip(reason=LONG), pytest.mark.may_skip(LONG)] if argv[1] == "conformance" and "--id" not in argv else []
+                    marks = [pytest.mark.skip(reason=LONG), pytest.mark.may_skip(LONG)] if argv[1] == "conformance" and not {"--id", "--signature"} & set(argv) else []
                     out.append(pytest.param(argv, id=f"{page.relative_to(ROOT)}: {line[:60]}", marks=marks))
     return out
 

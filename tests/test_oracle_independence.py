@@ -10,7 +10,9 @@ CHECKS = [(d, o) for d in registry.derivations() if d.status == "implemented" fo
 
 
 def _cases(d, oracle):
-    return [c for c in d.cases(2, 1) if oracle.domain is None or oracle.domain(c)][:3]
+    """The family's first two fixed cases the oracle answers (no random ones: which code runs does not depend on
+    the numbers)."""
+    return [c for c in d.cases(0, 1) if oracle.domain is None or oracle.domain(c)][:2]
 
 
 @pytest.mark.parametrize("d, oracle", CHECKS, ids=[f"{d.id}-{o.name}" for d, o in CHECKS])

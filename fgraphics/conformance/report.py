@@ -62,14 +62,39 @@ def mutation_scores(results: Sequence[Result]) -> dict:
             "survived": sum(len(v["survived"]) for v in per_item.values()), "per_item": per_item}
 
 
+def provenance() -> dict:
+    """When, where and from which commit a run was made (for result files that pages are generated from)."""
+    import datetime
+    import os
+    import platform
+    import subprocess
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    try:
+        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, timeout=10,
+                                cwd=here).stdout.strip() or None
+        changed = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
+                                 text=True, timeout=10, cwd=here).stdout.strip()
+        if commit and changed:
+            commit += " with uncommitted changes"
+    except (OSError, subprocess.TimeoutExpired):
+        commit = None
+    return {"date": datetime.date.today().isoformat(),
+            "machine": f"{platform.system()} {platform.machine()}, {os.cpu_count()} cores, "
+                       f"Python {platform.python_version()}",
+            "commit": commit}
+
+
 def as_json(results: Sequence[Result]) -> dict:
     """``{"version", "results": [{"id", "notes", "title", "against", "status", "cases", "max_error",
-    "tolerance", "seconds", "detail", "kind"}], "summary"}``, and ``"mutation"`` when mutants ran."""
+    "tolerance", "seconds", "detail", "kind"}], "summary", "date", "machine", "commit"}``, and ``"mutation"`` when
+    mutants ran."""
     data = {"version": __version__, "results": [r.as_json() for r in results]}
     kinds = sorted({r.kind for r in results})
     data["summary"] = {k: dict(Counter(r.status for r in results if r.kind == k)) for k in kinds}
     if any(r.kind == "mutant" for r in results):
         data["mutation"] = mutation_scores(results)
+    data.update(provenance())
     return data
 
 

@@ -1,25 +1,47 @@
-"""sympy oracle for §1.1: every quantity recomputed from its *definition* by exact differentiation.
+"""sympy oracle for §1.1: every quantity recomputed from its *definition*, by exact differentiation.
 
 Nothing here uses the reference's closed forms: T̂ = γ'/‖γ'‖ (Def 1.1.3), N̂ = T̂'/‖T̂'‖ (Def 1.1.4),
 B̂ = T̂ × N̂ (Def 1.1.7), κ = ‖T̂'‖/s' (Def 1.1.6), τ = −B̂'·N̂/s' (Def 1.1.8), κₛ = φ'/s' with the tangential
 angle φ = atan2(y', x'), the Frenet–Serret matrix as [F_i'·F_j], arc length by 30-digit quadrature. Values are
-evaluated with mpmath at 30 significant digits and returned as float64.
+evaluated with mpmath at 30 significant digits and returned as float64; the frame's own derivatives B̂' and F_i'
+are taken by mpmath's numerical differentiation of the exact expressions at 30 digits (symbolic B̂' and N̂' were
+90% of the time), and the symbolic frames are kept per curve, which the items share.
 
 A case's ``data`` has ``curve`` (with ``.sympy(t) -> sympy.Matrix``) and ``t`` (a float or an array of floats).
 """
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 DIGITS = 30
+#: symbolic frames and compiled expressions kept per curve: the registry's items share their random curves, so
+#: T̂′ and B̂′ of a curve are derived once per process, not once per item (def-1.1.8 took 37 s of sympy)
+_CACHE = 512
 
 
 def _setup(case):
     import sympy as sp
 
     t = sp.Symbol("t", real=True)
-    return sp, t, case.data.curve.sympy(t)
+    return sp, t, _curve(case.data.curve)
+
+
+@functools.lru_cache(maxsize=_CACHE)
+def _curve(curve):
+    import sympy as sp
+
+    return sp.ImmutableMatrix(curve.sympy(sp.Symbol("t", real=True)))
+
+
+@functools.lru_cache(maxsize=4 * _CACHE)
+def _compiled(t, expr):
+    import sympy as sp
+
+    items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
+    return sp.lambdify(t, items, modules="mpmath", cse=True)
 
 
 def _evaluate(t, expr, t_values) -> np.ndarray:
@@ -27,8 +49,7 @@ def _evaluate(t, expr, t_values) -> np.ndarray:
     import mpmath
     import sympy as sp
 
-    items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
-    f = sp.lambdify(t, items, modules="mpmath", cse=True)
+    f = _compiled(t, sp.ImmutableMatrix(expr) if isinstance(expr, sp.MatrixBase) else expr)
     t_arr = np.asarray(t_values, dtype=np.float64)
     with mpmath.workdps(DIGITS):
         rows = [[float(mpmath.re(x)) for x in f(mpmath.mpf(float(tv)))] for tv in t_arr.reshape(-1)]
@@ -43,14 +64,37 @@ def _require_nonzero(t, expr, t_values, what: str) -> None:
         raise ZeroDivisionError(f"{what} = 0: undefined here")
 
 
-def _frame(sp, t, g, t_values, *, normal: bool):
-    """γ', s', T̂, T̂', ‖T̂'‖; checks s' ≠ 0, and ‖T̂'‖ ≠ 0 when the normal is needed."""
+def _evaluate_derivative(t, expr, t_values) -> np.ndarray:
+    """d expr/dt at each t, by mpmath's numerical differentiation of the exact expression at ``DIGITS`` digits
+    (it raises the working precision itself): B̂′ and N̂′ symbolically were 90% of §1.1's sympy time."""
+    import mpmath
+    import sympy as sp
+
+    items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
+    f = _compiled(t, sp.ImmutableMatrix(items))
+    t_arr = np.asarray(t_values, dtype=np.float64)
+    with mpmath.workdps(DIGITS):
+        rows = [[float(mpmath.re(mpmath.diff(lambda x, k=k: f(x)[k], mpmath.mpf(float(tv)))))
+                 for k in range(len(items))] for tv in t_arr.reshape(-1)]
+    out = np.array(rows, dtype=np.float64)
+    return out.reshape(t_arr.shape + out.shape[1:])
+
+
+@functools.lru_cache(maxsize=_CACHE)
+def _frame_expressions(g, t):
+    import sympy as sp
+
     d1 = g.diff(t)
     s_prime = sp.sqrt(d1.dot(d1))
-    _require_nonzero(t, s_prime, t_values, "the speed ‖γ'‖")
     T = d1 / s_prime
     dT = T.diff(t)
-    dT_norm = sp.sqrt(dT.dot(dT))
+    return d1, s_prime, T, dT, sp.sqrt(dT.dot(dT))
+
+
+def _frame(sp, t, g, t_values, *, normal: bool):
+    """γ', s', T̂, T̂', ‖T̂'‖; checks s' ≠ 0, and ‖T̂'‖ ≠ 0 when the normal is needed."""
+    d1, s_prime, T, dT, dT_norm = _frame_expressions(g, t)
+    _require_nonzero(t, s_prime, t_values, "the speed ‖γ'‖")
     if normal:
         _require_nonzero(t, dT_norm, t_values, "‖T̂'‖")
     return d1, s_prime, T, dT, dT_norm
@@ -94,33 +138,43 @@ def signed_curvature(case):
     return _evaluate(t, phi.diff(t) / sp.sqrt(d1.dot(d1)), case.data.t)
 
 
-def _frenet(sp, t, g, t_values):
-    _d1, s_prime, T, dT, dT_norm = _frame(sp, t, g, t_values, normal=True)
+@functools.lru_cache(maxsize=_CACHE)
+def _frenet_expressions(g, t):
+    _d1, s_prime, T, dT, dT_norm = _frame_expressions(g, t)
     N = dT / dT_norm
-    B = T.cross(N)
-    return s_prime, T, N, B, dT_norm / s_prime, -B.diff(t).dot(N) / s_prime
+    return s_prime, T, N, T.cross(N), dT_norm / s_prime
+
+
+def _frenet(sp, t, g, t_values):
+    """(s', T̂, N̂, B̂, κ, τ) with τ = −B̂′·N̂/s' (B̂′ by :func:`_evaluate_derivative`); s'… κ stay symbolic."""
+    _frame(sp, t, g, t_values, normal=True)
+    s_prime, T, N, B, kappa = _frenet_expressions(g, t)
+    dB = _evaluate_derivative(t, B, t_values)
+    tau = -np.sum(dB * _evaluate(t, N, t_values), axis=-1) / _evaluate(t, s_prime, t_values)
+    return s_prime, T, N, B, kappa, tau
 
 
 def torsion(case):
     sp, t, g = _setup(case)
-    *_rest, tau = _frenet(sp, t, g, case.data.t)
-    return _evaluate(t, tau, case.data.t)
+    return _frenet(sp, t, g, case.data.t)[5]
 
 
 def frenet_frame(case):
     """(T̂, N̂, B̂, κ, τ, s') in the order of :class:`fgraphics.curves.FrenetFrame`."""
     sp, t, g = _setup(case)
     s_prime, T, N, B, kappa, tau = _frenet(sp, t, g, case.data.t)
-    return tuple(_evaluate(t, x, case.data.t) for x in (T, N, B, kappa, tau, s_prime))
+    return tuple(_evaluate(t, x, case.data.t) for x in (T, N, B, kappa)) + (tau, _evaluate(t, s_prime, case.data.t))
 
 
 def frenet_serret_matrix(case):
     """A with A_ij = F_i'·F_j for F = (T̂, N̂, B̂): d/dt F = A F holds for any orthonormal moving frame."""
     sp, t, g = _setup(case)
-    _s, T, N, B, _k, _tau = _frenet(sp, t, g, case.data.t)
-    F = [T, N, B]
-    A = sp.Matrix(3, 3, lambda i, j: F[i].diff(t).dot(F[j]))
-    return _evaluate(t, A, case.data.t).reshape(np.shape(case.data.t) + (3, 3))
+    _frame(sp, t, g, case.data.t, normal=True)
+    F = _frenet_expressions(g, t)[1:4]
+    values = [_evaluate(t, f, case.data.t) for f in F]
+    derivatives = [_evaluate_derivative(t, f, case.data.t) for f in F]
+    A = np.stack([np.stack([np.sum(dFi * Fj, axis=-1) for Fj in values], -1) for dFi in derivatives], -2)
+    return A
 
 
 def osculating_circle(case):
