@@ -108,6 +108,83 @@ def registration_error_transposed(R, t, p, q, w=None):
     return registration_error_right(np.asarray(R).T, t, p, q, w)
 
 
+def horn_by_svd_right(p, q, w=None):
+    """Kabsch: centre both sets (weighted), SVD of the cross-covariance, the determinant fixed; returns (R, t)
+    with q ≈ R p + t. It answers on 2 points too (the reference refuses there): counted apart."""
+    p, q = np.asarray(p, float), np.asarray(q, float)
+    w = np.ones(len(p)) if w is None else np.asarray(w, float)
+    pc, qc = (w @ p) / w.sum(), (w @ q) / w.sum()
+    H = ((p - pc) * w[:, None]).T @ (q - qc)
+    U, _, Vt = np.linalg.svd(H)
+    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(Vt.T @ U.T))])
+    R = Vt.T @ D @ U.T
+    return R, qc - R @ pc
+
+
+def horn_without_centring(p, q, w=None):
+    """The SVD of Σ pᵢ qᵢᵀ without subtracting the centroids: right only when both sets are centred already."""
+    p, q = np.asarray(p, float), np.asarray(q, float)
+    U, _, Vt = np.linalg.svd(p.T @ q)
+    R = Vt.T @ np.diag([1.0, 1.0, np.sign(np.linalg.det(Vt.T @ U.T))]) @ U.T
+    return R, q.mean(0) - R @ p.mean(0)
+
+
+def horn_no_reflection_fix(p, q, w=None):
+    """Kabsch without the determinant fix: a reflection where the best orthogonal map is improper, and R
+    transposed (the SVD factors swapped)."""
+    p, q = np.asarray(p, float), np.asarray(q, float)
+    pc, qc = p.mean(0), q.mean(0)
+    U, _, Vt = np.linalg.svd((p - pc).T @ (q - qc))
+    R = U @ Vt
+    return R, qc - R @ pc
+
+
+def cotangent_laplacian_right(V, F):
+    """The stiffness matrix C: C_ij = ½(cot αᵢⱼ + cot βᵢⱼ) for each edge, C_ii = −Σⱼ C_ij, as scipy.sparse."""
+    import scipy.sparse
+
+    V, F = np.asarray(V, float), np.asarray(F)
+    rows, cols, vals = [], [], []
+    for k in range(3):
+        i, j, o = F[:, (k + 1) % 3], F[:, (k + 2) % 3], F[:, k]  # the edge (i, j) opposite corner o
+        a, b = V[i] - V[o], V[j] - V[o]
+        cot = np.sum(a * b, 1) / np.linalg.norm(np.cross(a, b), axis=1)
+        rows += [i, j, i, j]
+        cols += [j, i, i, j]
+        vals += [cot / 2, cot / 2, -cot / 2, -cot / 2]
+    n = len(V)
+    return scipy.sparse.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                                   shape=(n, n)).tocsr()
+
+
+def cotangent_laplacian_without_half(V, F):
+    """cot α + cot β without the ½."""
+    return 2 * cotangent_laplacian_right(V, F)
+
+
+def cotangent_laplacian_no_diagonal(V, F):
+    """The off-diagonal weights only (rows do not sum to 0)."""
+    C = cotangent_laplacian_right(V, F).tolil()
+    C.setdiag(0)
+    return C.tocsr()
+
+
+def cotangent_laplacian_tangent(V, F):
+    """tan instead of cot of the opposite angles."""
+    import scipy.sparse
+
+    V, F = np.asarray(V, float), np.asarray(F)
+    n = len(V)
+    C = scipy.sparse.csr_matrix((n, n))
+    for k in range(3):
+        i, j, o = F[:, (k + 1) % 3], F[:, (k + 2) % 3], F[:, k]
+        a, b = V[i] - V[o], V[j] - V[o]
+        tan = np.linalg.norm(np.cross(a, b), axis=1) / np.sum(a * b, 1)
+        C = C + scipy.sparse.coo_matrix((np.r_[tan, tan, -tan, -tan] / 2, (np.r_[i, j, i, j], np.r_[j, i, i, j])),
+                                        shape=(n, n))
+    return C.tocsr()
+
+
 # ----------------------------------------------------------------------------- chapter 3: quaternions (§3.3)
 
 
@@ -304,6 +381,13 @@ GALLERY = (
     ("def-2.2.1", registration_error_mean, False),
     ("def-2.2.1", registration_error_not_squared, False),
     ("def-2.2.1", registration_error_transposed, False),
+    ("thm-2.2.1", horn_by_svd_right, True),
+    ("thm-2.2.1", horn_without_centring, False),
+    ("thm-2.2.1", horn_no_reflection_fix, False),
+    ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_right, True),
+    ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_without_half, False),
+    ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_no_diagonal, False),
+    ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_tangent, False),
     ("def-3.3.1", multiply_right, True),
     ("def-3.3.1", multiply_cross_reversed, False),
     ("def-3.3.1", multiply_plus_dot, False),

@@ -117,3 +117,22 @@ def test_implemented_item_agrees_on_many_random_cases(d, against):
         if r.status == "skipped":
             pytest.skip(r.detail)
         assert r.status == "pass", r.detail
+
+
+PUBLIC = [d for d in IMPLEMENTED if d.public is not None]
+
+
+@pytest.mark.parametrize("d", PUBLIC, ids=lambda d: d.id)
+def test_a_subject_called_like_the_public_function_reads_as_the_reference(d):
+    # where the reference is a registry adapter, a --subject imitates the public function: its answer, read by
+    # d.answer, must be exactly the reference's (else a right student function would be judged against another
+    # quantity)
+    from fgraphics.conformance.compare import scaled_error
+
+    read = d.answer or (lambda value, inputs: value)
+    for case in d.cases(1, 0):
+        if case.undefined:
+            continue
+        assert scaled_error(read(d.public(**case.inputs), case.inputs), d.reference(**case.inputs)) == 0, case.name
+    (r,) = conformance.run_derivation(d, n_cases=1, seed=0, subject=d.public)
+    assert r.status == "pass", r.detail

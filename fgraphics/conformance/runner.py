@@ -3,6 +3,7 @@ against the reference."""
 
 from __future__ import annotations
 
+import inspect
 import multiprocessing
 import signal
 import time
@@ -245,7 +246,8 @@ def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, s
     start = time.perf_counter()
     got, elementwise = [], 0
     for case, exp in zip(cases, expected):
-        outcome, split = call_subject(subject, d.reference, case.inputs, exp,
+        function = subject if d.answer is None else _reading(subject, d.answer, case.inputs)
+        outcome, split = call_subject(function, d.subject_signature, case.inputs, exp,
                                       lambda g, e: _error(g, e, d.tolerance)[1] is None)
         got.append(outcome)
         elementwise += split
@@ -253,6 +255,16 @@ def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, s
             if elementwise else "")
     return _judge(d, name, cases, expected, got, d.tolerance, time.perf_counter() - start, kind=SUBJECT,
                   strict=strict, note=note)
+
+
+def _reading(subject: Callable, answer: Callable, inputs: dict) -> Callable:
+    """``subject`` whose answer is read by the registry's ``answer`` (a rigid motion into (R, t), ...)."""
+
+    def read(*args, **kwargs):
+        return answer(subject(*args, **kwargs), inputs)
+
+    read.__signature__ = inspect.signature(subject)
+    return read
 
 
 def _run_mutants(d: Derivation, cases, expected, seed: int) -> list[Result]:

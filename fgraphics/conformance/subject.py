@@ -125,7 +125,7 @@ def signature(d) -> str:
     from .compare import describe
 
     mc = d.monte_carlo
-    ref = mc.public if mc is not None else d.reference
+    ref = d.subject_signature
     doc = (inspect.getdoc(ref) or "").strip().splitlines()
     lines = [f"{d.id} ({d.notes}): {d.title}",
              f"  def {ref.__name__}{inspect.signature(ref)}",

@@ -160,6 +160,9 @@ class Derivation:
     equivalent_mutants : mutant name → why that wrong version of the reference cannot be told apart from it on
         this item (a sign flip of a quantity defined up to sign, say); every other standard mutant must fail.
     monte_carlo : for an estimator: how a subject with the public estimator's signature is judged statistically.
+    public : where ``reference`` is a registry adapter, the public function a ``--subject`` imitates (called with
+        the same inputs); its answer is read by ``answer(value, inputs)`` into the compared quantity, so that
+        ``answer(public(**inputs), inputs)`` is ``reference(**inputs)`` (tests/test_registry.py checks it).
     """
 
     id: str
@@ -177,6 +180,8 @@ class Derivation:
     no_oracle_reason: str = ""
     equivalent_mutants: dict[str, str] = field(default_factory=dict)
     monte_carlo: MonteCarlo | None = None
+    public: Callable | None = None
+    answer: Callable[[Any, dict], Any] | None = None
 
     def __post_init__(self):
         if not _ID.match(self.id):
@@ -189,10 +194,20 @@ class Derivation:
                 raise ValueError(f"{self.id}: an implemented derivation needs {', '.join(missing)}")
             if self.fast is not None and self.fast_tolerance is None:
                 raise ValueError(f"{self.id}: a fast path needs its own fast_tolerance")
+            if self.answer is not None and self.public is None:
+                raise ValueError(f"{self.id}: answer= reads the answer of a public function: give public=")
             if not any(o.kind == "oracle" for o in self.oracles) and not self.no_oracle_reason:
                 raise ValueError(f"{self.id}: no independent oracle; say why in no_oracle_reason")
         elif not self.reason:
             raise ValueError(f"{self.id}: a {self.status} item needs a reason")
+
+    @property
+    def subject_signature(self) -> Callable | None:
+        """The function whose signature a --subject shares: the public estimator, the public function, or the
+        reference itself."""
+        if self.monte_carlo is not None:
+            return self.monte_carlo.public
+        return self.public or self.reference
 
     @property
     def independent_oracles(self) -> tuple[Oracle, ...]:

@@ -8,6 +8,7 @@ from .. import animation, deformation, kinematics, splines
 from ..fast import deformation as fast_deformation
 from ..oracles import deformation_oracles as ko
 from ..oracles import scipy_splines
+from . import answers
 from .core import Case, Derivation, Oracle, Tolerance
 from .rotations import random_quaternions
 
@@ -260,7 +261,7 @@ DERIVATIONS = (
                                domain=lambda c: not c.undefined and "edge" not in c.name),)),
     Derivation("sec-3.1-cage-deformation-3d", "§3.1",
                "Cage-based deformation with 3-D mean value coordinates (closed triangle cages)", "implemented",
-               reference=_mvc_3d,
+               reference=_mvc_3d, public=deformation.mean_value_coordinates_3d,
                functions=("fgraphics.deformation.mean_value_coordinates_3d", "fgraphics.deformation.check_cage",
                           "fgraphics.deformation.cage_deform"),
                cases=_mvc_3d_cases, tolerance=Tolerance(1e-12, "arcsines and sines of the same angles: rounding"),
@@ -274,7 +275,8 @@ DERIVATIONS = (
                                                "(measured ≤ 1e-12; 128² leaves 1e-10 at 0.085 from a face)"),
                                domain=_off_cage),)),
     Derivation("sec-3.1-mass-spring", "§3.1", "Elastic deformation: a mass–spring system (Hooke's law, damping)",
-               "implemented", reference=_simulate,
+               "implemented", reference=_simulate, public=deformation.mass_spring_simulate,
+               answer=answers.last_positions,
                functions=("fgraphics.deformation.mass_spring_step", "fgraphics.deformation.spring_forces",
                           "fgraphics.deformation.spring_energy", "fgraphics.deformation.spring_jacobians",
                           "fgraphics.deformation.mass_spring_simulate"),

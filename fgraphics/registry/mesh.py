@@ -7,6 +7,7 @@ from ..fast import mesh as fast_mesh
 from ..mesh import curvature, generate, laplacian, normals, topology
 from ..oracles import mesh_normals
 from ..oracles import mesh_oracles as mo
+from . import answers
 from .core import Case, Derivation, Oracle, Tolerance
 
 
@@ -162,12 +163,12 @@ def _mls_points(points, r, h):
 
 DERIVATIONS = (
     Derivation("sec-1.6.1-uniform-laplacian", "§1.6.1", "Uniform discrete Laplacian L_u = D⁻¹A − I", "implemented",
-               reference=_dense(laplacian.uniform_laplacian), functions=("fgraphics.mesh.laplacian.uniform_laplacian",),
+               reference=_dense(laplacian.uniform_laplacian), public=laplacian.uniform_laplacian, functions=("fgraphics.mesh.laplacian.uniform_laplacian",),
                cases=_combinatorial_mesh_cases, tolerance=Tolerance(1e-14, "1/degree: exact up to one rounding"),
                oracles=(Oracle("libigl", mo.uniform_laplacian_libigl, Tolerance(1e-14, "adjacency_matrix: rounding"),
                                ("igl",), domain=_defined),)),
     Derivation("sec-1.6.1-cotangent-laplacian", "§1.6.1", "Cotangent Laplacian (stiffness C, the notes' M⁻¹C)",
-               "implemented", reference=_dense(laplacian.cotangent_laplacian),
+               "implemented", reference=_dense(laplacian.cotangent_laplacian), public=laplacian.cotangent_laplacian,
                functions=("fgraphics.mesh.laplacian.cotangent_laplacian", "fgraphics.mesh.laplacian.cotangent_weights",
                           "fgraphics.mesh.laplacian.cotangent_laplace_beltrami",
                           "fgraphics.fast.mesh.cotangent_laplacian"),
@@ -177,7 +178,7 @@ DERIVATIONS = (
                                                                               "rounding"), ("igl",),
                                domain=_defined),)),
     Derivation("sec-1.6.1-mass-matrix", "§1.6.1", "Mass matrices: mixed Voronoi A(v) and barycentric", "implemented",
-               reference=_dense(laplacian.mass_matrix),
+               reference=_dense(laplacian.mass_matrix), public=laplacian.mass_matrix,
                functions=("fgraphics.mesh.laplacian.mass_matrix", "fgraphics.fast.mesh.mass_matrix"),
                cases=_mass_cases, tolerance=Tolerance(1e-13, "sums of a few areas: rounding"),
                fast=_dense(fast_mesh.mass_matrix), fast_tolerance=_FAST,
@@ -223,7 +224,8 @@ DERIVATIONS = (
                oracles=(Oracle("pymeshlab", mo.self_intersecting_faces_pymeshlab, _FLAGS,
                                ("pymeshlab",), domain=lambda c: not c.inputs.get("point_contact")),)),
     Derivation("def-2.1.4", "Definition 2.1.4", "Point set surface S_P (the MLS surface of samples)", "implemented",
-               reference=_mls_points, functions=("fgraphics.pointset.mls_project",), cases=_mls_cases,
+               reference=_mls_points, public=pointset.mls_project, answer=answers.first,
+               functions=("fgraphics.pointset.mls_project",), cases=_mls_cases,
                tolerance=Tolerance(1e-9, "fixed point to 1e-10 h"),
                oracles=(Oracle("analytic-sphere", mo.mls_sphere,
                                Tolerance(1e-4, "MLS bias on 6000 lattice samples with h = 0.12 (the lattice's "

@@ -9,6 +9,7 @@ from ..fast import icp as fast_icp
 from ..mesh import generate, normals
 from ..oracles import registration_oracles as ro
 from ..rigid import RigidTransform
+from . import answers
 from .core import Case, Derivation, Oracle, Tolerance
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of sums over the points and of a 4 × 4 eigen-solve")
@@ -131,7 +132,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "thm-2.2.1", "Theorem 2.2.1", "Horn's closed-form absolute orientation", "implemented",
-        reference=_horn_motion,
+        reference=_horn_motion, public=icp.horn, answer=answers.rigid_parts,
         functions=("fgraphics.icp.horn", "fgraphics.icp.horn_matrix", "fgraphics.icp.correspondence_matrices",
                    "fgraphics.icp.optimal_quaternion", "fgraphics.fast.icp.horn", "fgraphics.fast.icp.horn_matrix"),
         cases=_horn_cases, tolerance=Tolerance(1e-10, "rounding of Λ and of its top eigenvector, amplified by "
@@ -145,7 +146,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-2.2.1-icp", "§2.2.1", "Iterative closest point loop", "implemented",
-        reference=_icp_motion,
+        reference=_icp_motion, public=icp.icp, answer=answers.rigid_parts,
         functions=("fgraphics.icp.icp", "fgraphics.icp.correspondence_weights", "fgraphics.fast.icp.icp"),
         cases=_icp_cases, tolerance=Tolerance(1e-9, "the same iterations from the same start: rounding, amplified "
                                                     "over up to 500 iterations"),

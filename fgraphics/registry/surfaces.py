@@ -11,6 +11,7 @@ from ..fast import surfaces as fast_surfaces
 from ..oracles import parametric_oracles as po
 from ..oracles import sympy_surfaces as so
 from ..oracles.sympy_surfaces import SurfaceData
+from . import answers
 from .core import Case, Derivation, Oracle, Tolerance, not_computational
 
 
@@ -506,7 +507,7 @@ DERIVATIONS = (
                reference=surfaces.normal_curvature, cases=_surface_cases(_direction), tolerance=_CURVATURE,
                oracles=_sympy(so.normal_curvature_along_curve, _CURVATURE, _defined_scalar_points)),
     Derivation("def-1.4.2", "Definition 1.4.2", "Principal curvatures and directions (eigen-pairs of g⁻¹L)",
-               "implemented", reference=_principal_adapter,
+               "implemented", reference=_principal_adapter, public=surfaces.principal_curvatures,
                functions=("fgraphics.surfaces.principal_curvatures", "fgraphics.fast.surfaces.principal_curvatures"),
                cases=_surface_cases(umbilic_undefined=True), tolerance=_CURVATURE, fast=_fast_principal_adapter,
                fast_tolerance=Tolerance(1e-9, "closed-form 2 × 2 eigen-pairs vs LAPACK: rounding, amplified by "
@@ -531,7 +532,8 @@ DERIVATIONS = (
                reference=_brioschi_adapter, functions=("fgraphics.surfaces.brioschi_gaussian_curvature",),
                cases=_brioschi_cases, tolerance=_CURVATURE, oracles=_sympy(so.brioschi, _CURVATURE)),
     Derivation("def-1.5.1", "Definition 1.5.1", "Darboux frame {T̂, Û = N̂ × T̂, N̂}", "implemented",
-               reference=_darboux_adapter, functions=("fgraphics.surfaces.darboux_frame",
+               reference=_darboux_adapter, public=surfaces.darboux_frame,
+               functions=("fgraphics.surfaces.darboux_frame",
                                                      "fgraphics.surfaces.curve_on_surface",
                                                      "fgraphics.surfaces.darboux_matrix"),
                cases=_curve_cases(("gamma_1", "normal")), tolerance=_ROUNDING,
@@ -556,7 +558,8 @@ DERIVATIONS = (
                          domain=lambda c: not c.undefined, kind="in-house",
                          uses="surfaces.christoffel_symbols_from_metric (Γ from E, F, G and their derivatives)"),)),
     Derivation("thm-1.5.1", "Theorem 1.5.1", "Geodesics by the geodesic equation (locally shortest)", "implemented",
-               reference=_geodesic_points, functions=("fgraphics.surfaces.geodesic",), cases=_geodesic_cases,
+               reference=_geodesic_points, public=surfaces.geodesic, answer=answers.path_points,
+               functions=("fgraphics.surfaces.geodesic",), cases=_geodesic_cases,
                tolerance=Tolerance(1e-9, "DOP853 at rtol = atol = 1e-12 over t ≤ 3"),
                oracles=(Oracle("closed-form", _geodesic_closed_form,
                                Tolerance(1e-9, "great circles and helices vs the ODE solution at rtol 1e-12"),

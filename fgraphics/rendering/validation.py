@@ -69,6 +69,12 @@ def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
     are skewed — rare bright paths — and a's few samples often underestimate their variance, which a
     high-spp b (a golden render) does not; this is how Mitsuba's own render tests judge against a reference.
 
+    A side whose pixel has *zero* sample variance while the other's has some (with the sample counts given) has
+    not shown that its variance is 0 — 16 ambient-occlusion samples that all see the sky, a recursive tracer's
+    pixel whose few rays all hit the same wall — so that side's variance is taken from the other side's per-sample
+    variance, σ²_a = n_b σ²_b / n_a (the render passed to ``fgraphics render --compare`` false-failed 16 of 20
+    seeds for ``ao`` at 16², 20 of 20 for ``recursive`` without this).
+
     Notes: §4.2.1 (Monte Carlo estimates are approximately normal with the sample variance: the z-test on means),
     §4.2.2 (validating the renderers).
     σ has a floor of ``RESOLUTION`` · |μ| (float32 films), so noiseless pixels pass iff they agree to 1e-6 relative.
@@ -86,6 +92,8 @@ def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
         if n_a is None or n_b is None:
             raise ValueError("same_estimator: needs the sample counts n_a and n_b")
         va = np.maximum(va, vb * n_b / n_a)
+    if n_a is not None and n_b is not None:  # a zero sample variance is not a zero variance: borrow the other's
+        va, vb = np.where((va == 0) & (vb > 0), vb * n_b / n_a, va), np.where((vb == 0) & (va > 0), va * n_a / n_b, vb)
     # float32 films (Mitsuba's) resolve a pixel to ~1e-7 relative: σ gets a floor of 1e-6 |μ|, so noiseless pixels
     # (the sky, a zero-variance estimator) pass when they agree to that resolution and fail otherwise
     sigma = np.maximum(np.sqrt(va + vb), RESOLUTION * np.maximum(np.abs(a), np.abs(b)) + 1e-12)

@@ -94,3 +94,16 @@ def test_constant_pixels_and_errors():
     with pytest.raises(ValueError, match="variances"):
         V.welch_test(ones, -ones, ones, zero)
     assert np.allclose(V.xyz_from_rgb([1.0, 1.0, 1.0]), [0.950456, 1.0, 1.088754], atol=1e-6)  # D65 white
+
+
+def test_a_pixel_with_zero_sample_variance_borrows_the_other_sides():
+    # 16 AO samples that all saw the sky (σ̂² = 0) against Mitsuba's 64 that saw a little occlusion: the same
+    # estimator, so the zero is no evidence of certainty; before, |z| = 0.05/√(σ²_b) counted as a rejection
+    a = np.full((1, 1, 3), 1.0)
+    b = np.full((1, 1, 3), 0.95)
+    vb = np.full((1, 1, 3), 0.95 * 0.05 / 64)
+    borrowed = V.welch_test(a, np.zeros_like(a), b, vb, n_a=16, n_b=64, alpha=0.2)
+    assert borrowed.passed
+    # without sample counts nothing is borrowed (and a real difference still fails with the borrowed variance)
+    assert not V.welch_test(a, np.zeros_like(a), b, vb, alpha=0.2).passed
+    assert not V.welch_test(a, np.zeros_like(a), np.full((1, 1, 3), 0.5), vb, n_a=16, n_b=64).passed
