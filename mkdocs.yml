@@ -53,6 +53,7 @@ nav:
   - Benchmarks: benchmarks.md
   - Catalogue: catalogue.md
   - Libraries: libraries.md
+  - "Adding a notes item": adding-an-item.md
   - Errata: errata.md
   - Conventions: conventions.md
   - "How to cite": cite.md

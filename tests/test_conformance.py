@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from fgraphics import conformance, registry
@@ -98,3 +99,37 @@ def test_cli_json_contract(tmp_path):
 def test_cli_bad_usage_exits_two():
     assert _cli("conformance", "--id", "def-9.9.9").returncode == 2
     assert _cli("conformance", "--subject", "subjects:right_curvature").returncode == 2
+
+
+def _one_answer_item(equivalent=None):
+    """An item whose cases' answers differ by less than the tolerance: the neighbour mutant survives."""
+    from fgraphics.registry import Case
+
+    return Derivation("sec-9.9-test-item", "§9.9", "test", "implemented",
+                      reference=lambda x: np.float64(1.0 + 1e-13 * x),
+                      cases=lambda n=0, seed=0: [Case(f"x = {x}", {"x": x}) for x in (1.0, 2.0, 3.0)],
+                      tolerance=Tolerance(1e-12, "test"),
+                      oracles=(Oracle("one", lambda c: 1.0, Tolerance(1e-12, "t")),),
+                      equivalent_mutants=equivalent or {})
+
+
+def test_a_surviving_mutant_fails_the_run_unless_declared_equivalent():
+    rows = {r.against: r for r in conformance.run_derivation(_one_answer_item(), against=["mutant"], mutants=True)}
+    assert rows["mutant:neighbour"].status == "fail" and "SURVIVED" in rows["mutant:neighbour"].detail
+    assert rows["mutant:sign"].status == "pass" and rows["mutant:scaled"].status == "pass"
+    declared = {r.against: r for r in conformance.run_derivation(
+        _one_answer_item({"neighbour": "the answers differ by 1e-13"}), against=["mutant"], mutants=True)}
+    assert declared["mutant:neighbour"].status == "pass" and "equivalent" in declared["mutant:neighbour"].detail
+    stale = {r.against: r for r in conformance.run_derivation(
+        _one_answer_item({"sign": "wrongly declared"}), against=["mutant"], mutants=True)}
+    assert stale["mutant:sign"].status == "fail" and "remove the declaration" in stale["mutant:sign"].detail
+
+
+def test_the_error_measure_scales_with_the_quantity():
+    from fgraphics.conformance.compare import scaled_error
+
+    assert scaled_error(np.array(1e-16), np.array(1e-19)) > 100  # 1000× a photon energy is not close
+    assert scaled_error(np.array([1.0, 1e-17]), np.array([1.0, 0.0])) < 1e-13  # rounding beside a unit output
+    assert scaled_error(np.array(3.0), np.array(2.0), "absolute") == 1.0
+    assert scaled_error(np.array(1e-13), np.array(0.0), scale=1e-3) == 1e-10
+    assert scaled_error(np.ones(2), np.ones(3)) == np.inf

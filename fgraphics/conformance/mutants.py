@@ -15,7 +15,9 @@ reference's own answers on a derivation's cases into a wrong answer of a kind st
 =============== ===========================================================================================
 
 A mutant that changes no answer on any case beyond rounding (``zeros`` where every answer is 0) is *not
-applicable* and is not counted. A mutant that survives (passes) means the item's cases or tolerance cannot tell that wrong answer from
+applicable* and is not counted — except ``neighbour`` when the cases have answers of one shape that are all the
+same: then the cases themselves cannot tell a right formula on the wrong input, and that counts as a survivor
+(``neighbour`` is not applicable only where no two cases' answers have one shape). A mutant that survives (passes) means the item's cases or tolerance cannot tell that wrong answer from
 the right one: the registry must then say, in ``Derivation.equivalent_mutants``, why the two are equivalent for
 this item (a sign flip of a quantity defined only up to sign), or the cases must change.
 """

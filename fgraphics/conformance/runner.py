@@ -275,6 +275,14 @@ def _run_mutants(d: Derivation, cases, expected, seed: int) -> list[Result]:
         start = time.perf_counter()
         got = mutant.outcomes(cases, expected, d.tolerance)
         if not mutants_module.changes_anything(got, expected):
+            swapped = any(g is not e for g, e in zip(got, expected))
+            if mutant.name == "neighbour" and swapped:  # cases of one shape, all with the same answer: too alike
+                equivalent = d.equivalent_mutants.get(mutant.name)
+                rows.append(Result(d.id, d.notes, d.title, f"{MUTANT}:{mutant.name}", "pass" if equivalent else "fail",
+                                   len(cases), 0.0, d.tolerance.value, 0.0,
+                                   f"survives, equivalent here: {equivalent}" if equivalent else
+                                   "SURVIVED: the defined cases of one shape all have the same answer, so the cases "
+                                   "cannot tell the right formula applied to the wrong input", kind=MUTANT))
             continue
         judged = _judge(d, f"{MUTANT}:{mutant.name}", cases, expected, got, d.tolerance,
                         time.perf_counter() - start, kind=MUTANT)
