@@ -18,17 +18,19 @@ def world_pytransform3d(case):
 
 
 def animation_scipy(case):
-    """The frames of a rigidly skinned skeleton by an independent route: scipy's ``Slerp`` of each joint's key
-    rotations (shortest arc between consecutive keys), world rotations and joint positions composed along the
-    chain with ``Rotation`` objects, and each vertex moved rigidly with its one joint: x' = W_j (x − b_j) + p_j,
-    b_j the joint's rest position."""
+    """The frames of a skinned skeleton by an independent route: scipy's ``Slerp`` of each joint's key rotations
+    (shortest arc between consecutive keys), world rotations and joint positions composed along the chain with
+    ``Rotation`` objects — joint j moves x to R_j (x − b_j) + p_j, b_j its rest position — then the vertices
+    blended by their weights: LBS as Σ wⱼ (R_j (x − b_j) + p_j); DQS with pytransform3d's dual quaternions of
+    the joints' motions, aligned to the heaviest joint's hemisphere, summed, normalised and applied."""
+    from pytransform3d.transformations import dq_prod_vector, dual_quaternion_from_transform, norm_dual_quaternion
     from scipy.spatial.transform import Rotation, Slerp
 
     i = case.inputs
     parents = np.asarray(i["parents"])
     offsets, X = (np.asarray(i[k], dtype=np.float64) for k in ("offsets", "vertices"))
+    W = np.asarray(i["weights"], dtype=np.float64)
     keys = np.asarray(i["keys"], dtype=np.float64)
-    joint = np.argmax(np.asarray(i["weights"]), axis=1)  # one-hot weights: each vertex's joint
     slerps = [Slerp(i["times"], Rotation.from_quat(keys[:, j], scalar_first=True)) for j in range(len(parents))]
     rest = np.zeros_like(offsets)
     for j in range(len(parents)):  # parents are listed before their children in these cases
@@ -42,7 +44,23 @@ def animation_scipy(case):
                 world[j], position[j] = local, offsets[j]
             else:
                 world[j], position[j] = world[p] * local, position[p] + world[p].apply(offsets[j])
-        frames.append(np.stack([world[j].apply(x - rest[j]) + position[j] for x, j in zip(X, joint)]))
+        motions = []
+        for j in range(len(parents)):
+            A = np.eye(4)
+            A[:3, :3] = world[j].as_matrix()
+            A[:3, 3] = position[j] - world[j].apply(rest[j])
+            motions.append(A)
+        if i.get("method", "dqs") == "lbs":
+            frames.append(np.stack([sum(w[j] * (motions[j][:3, :3] @ x + motions[j][:3, 3]) for j in range(len(w)))
+                                    for x, w in zip(X, W)]))
+            continue
+        S = np.stack([dual_quaternion_from_transform(A) for A in motions])
+        out = []
+        for x, w in zip(X, W):
+            pivot = S[np.argmax(w)]
+            aligned = np.where((S[:, :4] @ pivot[:4] < 0)[:, None], -S, S)
+            out.append(dq_prod_vector(norm_dual_quaternion(w @ aligned), x))
+        frames.append(np.stack(out))
     return np.stack(frames)
 
 

@@ -66,8 +66,9 @@ def _skeleton_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 
 def _animation_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    """Chains of 2 and 3 joints with random key rotations (both hemispheres) at 3–4 key times, every vertex rigidly
-    on one joint (one-hot weights), frames at and between the keys, DQS and LBS; a cyclic skeleton (undefined)."""
+    """Chains of 2 and 3 joints with random key rotations (both hemispheres) at 3–4 key times, vertices blended over
+    the joints with random convex weights (a few rigidly on one joint), frames at and between the keys, DQS and
+    LBS — which differ wherever a vertex has several joints; a cyclic skeleton (undefined)."""
     rng = np.random.default_rng(seed)
     out = []
     for i in range(max(2, n // 4)):
@@ -77,7 +78,8 @@ def _animation_cases(n: int = 20, seed: int = 0) -> list[Case]:
         times[0], times[-1] = 0.0, 2.0
         keys = random_quaternions(rng, n_keys * k, True).reshape(n_keys, k, 4)
         X = rng.normal(size=(12, 3))
-        weights = np.eye(k)[rng.integers(0, k, len(X))]
+        weights = rng.dirichlet(np.ones(k), len(X))
+        weights[:3] = np.eye(k)[rng.integers(0, k, 3)]  # some vertices on one joint only
         out.append(Case(f"a chain of {k}, {n_keys} keys, {'dqs' if i % 4 < 2 else 'lbs'} #{i}", {
             "times": times, "keys": keys, "vertices": X, "weights": weights, "parents": np.array(parents),
             "offsets": rng.normal(size=(k, 3)), "frame_times": np.r_[times, rng.uniform(0, 2, 5)],
@@ -217,7 +219,7 @@ DERIVATIONS = (
                cases=_animation_cases, tolerance=Tolerance(1e-12, "slerps and products of rigid motions: rounding"),
                oracles=(Oracle("scipy", ko.animation_scipy,
                                Tolerance(1e-10, "scipy's Slerp (via rotation vectors) and Rotation composition: "
-                                               "rounding, measured ≤ 1e-14"), ("scipy",),
+                                               "rounding, measured ≤ 1e-14"), ("scipy", "pytransform3d"),
                                domain=lambda c: not c.undefined),)),
     Derivation(
         "def-3.2.1", "Definition 3.2.1", "Keyframing: a C¹ Catmull–Rom animation curve through the keys",
