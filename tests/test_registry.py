@@ -75,6 +75,11 @@ def test_every_public_function_is_registered(module_name):
             assert f"fgraphics.{module_name}.{name}" in registered, f"fgraphics.{module_name}.{name} is in no entry"
 
 
+def test_every_item_is_checked_on_at_least_five_cases_in_the_default_suite():
+    thin = [(d.id, len(d.cases(DEFAULT_CASES, 1))) for d in IMPLEMENTED if len(d.cases(DEFAULT_CASES, 1)) < 5]
+    assert not thin, thin
+
+
 def test_cases_are_deterministic_and_include_edge_cases():
     for d in IMPLEMENTED:
         a, b = d.cases(2, 7), d.cases(2, 7)

@@ -126,7 +126,7 @@ def _skinning_cases(dual: bool):
     def cases(n: int = 20, seed: int = 0) -> list[Case]:
         rng = np.random.default_rng(seed)
         out = []
-        for i in range(max(1, n // 4)):
+        for i in range(max(5, n // 4)):
             bones = 2 + i % 3
             sigmas = random_rigid(rng, bones)
             inputs = {"vertices": rng.normal(size=(25, 3)), "weights": _weights(rng, (25, bones))}

@@ -71,7 +71,7 @@ def _animation_cases(n: int = 20, seed: int = 0) -> list[Case]:
     LBS — which differ wherever a vertex has several joints; a cyclic skeleton (undefined)."""
     rng = np.random.default_rng(seed)
     out = []
-    for i in range(max(2, n // 4)):
+    for i in range(max(4, n // 4)):
         parents = [-1, 0] if i % 2 == 0 else [-1, 0, 1]
         k, n_keys = len(parents), 3 + i % 2
         times = np.sort(rng.uniform(0, 2, n_keys))
@@ -102,7 +102,7 @@ def _ffd_cases(n: int = 20, seed: int = 0) -> list[Case]:
            "U": np.array([0.0, 0.1, 1.0])}
     M = np.stack([box["S"], box["T"], box["U"]], -1)
     out = []
-    for i in range(max(3, n // 4)):
+    for i in range(max(4, n // 4)):
         degrees = (1 + i % 3, 2, 3 - i % 2)
         lattice = deformation.ffd_lattice(**box, degrees=degrees)
         moved = lattice + rng.normal(scale=0.2, size=lattice.shape) * (i > 0)
@@ -151,7 +151,7 @@ def _mvc_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out = [Case("pentagon, points inside", {"cage": pentagon, "points": rng.uniform([0.2, 0.2], [1.8, 0.9], (6, 2))}),
            Case("pentagon, a point on an edge and one at a vertex",
                 {"cage": pentagon, "points": np.array([[1.0, 0.0], [2.0, 1.0]])})]
-    for i in range(max(1, n // 5)):
+    for i in range(max(3, n // 5)):
         angles = np.sort(rng.uniform(0, 2 * np.pi, 7))
         cage = np.stack([np.cos(angles), np.sin(angles)], -1) * rng.uniform(1, 2)
         inside = rng.dirichlet(np.ones(7), 5) @ cage  # convex combinations of the vertices: inside

@@ -144,7 +144,7 @@ def _mls_cases(n: int = 20, seed: int = 0) -> list[Case]:
     z, phi = 1 - 2 * k / 6000, np.pi * (1 + 5**0.5) * k
     S = np.stack([np.sqrt(1 - z * z) * np.cos(phi), np.sqrt(1 - z * z) * np.sin(phi), z], -1)
     out = []
-    for i in range(max(2, n // 5)):
+    for i in range(max(4, n // 5)):
         q = rng.normal(size=(4, 3))
         q *= rng.uniform(0.9, 1.1, (4, 1)) / np.linalg.norm(q, axis=1, keepdims=True)
         out.append(Case(f"unit sphere, 4 points off it #{i}", {"points": S, "r": q, "h": 0.12}))

@@ -43,6 +43,8 @@ def _mirror_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out = [Case("normal viewing, ρ = 1", {"rho": 1.0, "wr": np.array([0, 0, 1.0])})]
     out.append(Case(f"{max(n, 2)} random viewing directions, ρ = 0.6",
                     {"rho": 0.6, "wr": sampling.sample_cosine_hemisphere(rng.uniform(size=(max(n, 2), 2)))}))
+    out.append(Case("grazing view, ρ = 0.9", {"rho": 0.9, "wr": np.array([np.sqrt(1 - 1e-4), 0.0, 1e-2])}))
+    out.append(Case("a black mirror, ρ = 0", {"rho": 0.0, "wr": np.array([0.6, 0.0, 0.8])}))
     out.append(Case("viewing from below the mirror", {"rho": 0.5, "wr": np.array([0, 0, -1.0])}, undefined=True))
     return out
 
@@ -54,7 +56,7 @@ def _mirror(rho, wr):
 def _diffuse_cases(n: int = 20, seed: int = 0) -> list[Case]:
     rng = np.random.default_rng(seed)
     out = []
-    for i in range(max(3, n // 4)):
+    for i in range(max(4, n // 4)):
         wi = sampling.sample_uniform_sphere(rng.uniform(size=(6, 2)))  # half below the horizon: f_r = 0 there
         wr = sampling.sample_cosine_hemisphere(rng.uniform(size=(6, 2)))
         out.append(Case(f"ρ random, 6 direction pairs #{i}", {"rho": float(rng.uniform()), "wi": wi, "wr": wr}))
@@ -157,7 +159,7 @@ def _lobe_sky(seed, rho=0.4, exponent=10.0):
 
 def _lobe_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out = [Case(f"lobe ρ = 0.4, n = {e}, seen from n̂, unit sky (L_r = 2πρ/(n + 2)), seed {seed + k}",
-                {"exponent": e, "seed": seed + k}) for k in range(max(1, n // 10)) for e in (0.0, 10.0, 60.0)]
+                {"exponent": e, "seed": seed + k}) for k in range(max(2, n // 10)) for e in (0.0, 10.0, 60.0)]
     out.append(Case("N = 1 sample (no variance)", {"exponent": 10.0, "seed": 0, "n": 1}, undefined=True))
     return out
 
@@ -180,7 +182,7 @@ _LIGHTS = {"square overhead": (np.array([-0.5, -0.5, 1.0]), np.array([0.0, 1, 0]
 
 def _light_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out = [Case(f"diffuse ρ = 0.6 under a {name} light, L_e = 2, seed {seed + k}", {"light": name, "seed": seed + k})
-           for k in range(max(1, n // 10)) for name in _LIGHTS]
+           for k in range(max(2, n // 10)) for name in _LIGHTS]
     out.append(Case("N = 1 sample (no variance)", {"light": "square overhead", "seed": 0, "n": 1}, undefined=True))
     return out
 
@@ -219,7 +221,7 @@ def _planck(lam, T):
 def _spectrum_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """Planck spectra of a few temperatures on a fine log-spaced grid (10 nm – 1 m), and bad grids."""
     out = []
-    for T in (300.0, 1000.0, 5778.0)[: max(1, min(3, n))]:
+    for T in (300.0, 1000.0, 5778.0, 10_000.0)[: max(1, min(4, n))]:
         lam = np.geomspace(1e-8, 1.0, 40_000)
         out.append(Case(f"blackbody T = {T} K", {"wavelengths": lam, "values": _planck(lam, T)}, {"T": T}))
     out.append(Case("decreasing wavelengths", {"wavelengths": np.array([2.0, 1.0]), "values": np.ones(2)},
@@ -232,6 +234,8 @@ def _photon_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out = [Case("green, 550 nm", {"wavelength": 550e-9}), Case("visible band", {"wavelength": np.linspace(380e-9,
                                                                                                         780e-9, 9)})]
     out.append(Case(f"{n} random wavelengths", {"wavelength": rng.uniform(1e-9, 1e-3, max(n, 1))}))
+    out.append(Case("an X-ray photon, 0.1 nm", {"wavelength": 1e-10}))
+    out.append(Case("a radio photon, 1 km", {"wavelength": 1e3}))
     out.append(Case("zero wavelength", {"wavelength": 0.0}, undefined=True))
     return out
 
@@ -239,13 +243,14 @@ def _photon_cases(n: int = 20, seed: int = 0) -> list[Case]:
 def _radiosity_cases(n: int = 20, seed: int = 0) -> list[Case]:
     rng = np.random.default_rng(seed)
     return [Case("L = 1", {"radiance": 1.0}), Case("random radiances", {"radiance": rng.uniform(0, 100, 5)}),
+            Case("L = 0 (black)", {"radiance": 0.0}), Case("L = 1e6 (a lamp filament)", {"radiance": 1e6}),
             Case("NaN radiance", {"radiance": np.nan}, undefined=True)]
 
 
 def _cone_cases(n: int = 20, seed: int = 0) -> list[Case]:
     rng = np.random.default_rng(seed)
     out = []
-    for i in range(max(2, n // 5)):
+    for i in range(max(4, n // 5)):
         L, R, d = rng.uniform(0.5, 5), rng.uniform(0.1, 2), rng.uniform(0.2, 3)
         out.append(Case(f"disk #{i}", {"radiance": L, "radius": R, "distance": d}, "disk"))
     out.append(Case("disk at distance 0", {"radiance": 1.0, "radius": 1.0, "distance": 0.0}, "disk", undefined=True))
@@ -255,7 +260,7 @@ def _cone_cases(n: int = 20, seed: int = 0) -> list[Case]:
 def _sphere_cases(n: int = 20, seed: int = 0) -> list[Case]:
     rng = np.random.default_rng(seed)
     out = []
-    for i in range(max(2, n // 5)):
+    for i in range(max(4, n // 5)):
         r = rng.uniform(0.1, 1)
         out.append(Case(f"sphere #{i}", {"radiance": rng.uniform(0.5, 5), "radius": r,
                                          "distance": r + rng.uniform(0.05, 3)}, "sphere"))
@@ -267,7 +272,7 @@ def _polygon_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """Convex quads and triangles above the point (all vertices at z > 0), seen counter-clockwise."""
     rng = np.random.default_rng(seed)
     out = []
-    for i in range(max(2, n // 5)):
+    for i in range(max(4, n // 5)):
         k = 3 + i % 2
         angles = np.sort(rng.uniform(0, 2 * np.pi, k))
         a, b = rng.uniform(0.3, 1.5, 2)  # vertices on an ellipse: a convex polygon
@@ -277,13 +282,15 @@ def _polygon_cases(n: int = 20, seed: int = 0) -> list[Case]:
         P[:, 2] += tilt * P[:, 0]
         out.append(Case(f"{'triangle' if k == 3 else 'quad'} #{i}", {"radiance": rng.uniform(0.5, 3), "vertices": P,
                                                                    "x": np.zeros(3), "n": np.array([0, 0, 1.0])}))
+    out.append(Case("a vertex at the receiving point", {"radiance": 1.0, "vertices": np.array(
+        [[0.0, 0, 0], [1, 0, 1], [0, 1, 1]]), "x": np.zeros(3), "n": np.array([0, 0, 1.0])}, undefined=True))
     return out
 
 
 def _point_cases(n: int = 20, seed: int = 0) -> list[Case]:
     rng = np.random.default_rng(seed)
     out = [Case(f"I, d, θ random #{i}", {"intensity": rng.uniform(0.1, 10), "distance": rng.uniform(0.1, 5),
-                                         "cos_theta": rng.uniform(0, 1)}) for i in range(max(2, n // 4))]
+                                         "cos_theta": rng.uniform(0, 1)}) for i in range(max(4, n // 4))]
     out.append(Case("distance 0", {"intensity": 1.0, "distance": 0.0, "cos_theta": 1.0}, undefined=True))
     return out
 
@@ -326,7 +333,7 @@ def _area_form_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out = [Case("unit square 2 above x, facing it", {**light, "x": np.zeros(3), "n": np.array([0, 0, 1.0])}),
            Case("tilted receiver", {**light, "x": np.array([0.3, -0.2, 0.0]),
                                     "n": np.array([np.sin(0.5), 0.0, np.cos(0.5)])})]
-    for k in range(max(1, n // 10)):
+    for k in range(max(3, n // 10)):
         x = np.concatenate([rng.uniform(-0.4, 0.4, 2), [rng.uniform(0.2, 1.5)]])
         tilt = rng.uniform(0, 0.6)
         out.append(Case(f"random receiver #{k}", {**light, "x": x, "n": np.array([np.sin(tilt), 0, np.cos(tilt)])}))
@@ -528,7 +535,8 @@ DERIVATIONS = (
                "implemented", reference=radiometry.polygon_irradiance, cases=_polygon_cases,
                tolerance=Tolerance(1e-13, "a few arctangents"),
                oracles=(Oracle("scipy-quadrature", sr.polygon_irradiance_quadrature,
-                               Tolerance(1e-8, "dblquad of cos θ_i cos θ_s / r² dA at 1e-11"), ("scipy",)),)),
+                               Tolerance(1e-8, "dblquad of cos θ_i cos θ_s / r² dA at 1e-11"), ("scipy",),
+                               domain=lambda c: not c.undefined),)),
     Derivation("def-4.1.5", "Definition 4.1.5", "Surface radiance: the radiosity of a Lambertian emitter E = π L",
                "implemented", reference=radiometry.lambertian_radiosity, cases=_radiosity_cases,
                tolerance=Tolerance(1e-15, "one product"),
@@ -603,9 +611,9 @@ DERIVATIONS = (
                oracles=(Oracle("closed-form", _lambert, Tolerance(1e-9, "dblquad of the area form, epsrel 1e-11"), (),
                                domain=lambda c: not c.undefined),)),
     _render_item("def-4.2.1", "Definition 4.2.1", "Direct illumination: emitter, BSDF and MIS sampling",
-                 _render_cases("direct", (("bsdf", 2), ("emitter", 2), ("mis", 2)))),
+                 _render_cases("direct", (("bsdf", 2), ("emitter", 2), ("mis", 2), ("bsdf", 2)))),
     _render_item("def-4.2.2", "Definition 4.2.2", "Global illumination: paths to depth M, next-event estimation",
-                 _render_cases("path", (("mis", 3), ("mis", 5)))),
+                 _render_cases("path", (("mis", 3), ("mis", 5), ("mis", 2), ("bsdf", 3)))),
     Derivation("def-4.2.3", "Definition 4.2.3", "Ambient occlusion A = (1/π) ∫ V cos θ dω", "implemented",
                reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",
                                          "fgraphics.fast.estimators.ambient_occlusion"), cases=_ao_cases,
@@ -659,7 +667,7 @@ DERIVATIONS = (
                oracles=_closed(_light_closed_form),
                monte_carlo=MonteCarlo(estimators.estimate_mis, _light_arguments, _light_closed_form)),
     _render_item("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing: N scatter rays, depth M",
-                 _render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2)), N=3)),
+                 _render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2), ("bsdf", 1)), N=3)),
     _render_item("sec-4.2.2-path-tracing", "§4.2.2", "Path tracing (N = 1), with and without accurate direct lighting",
                  _render_cases("path", (("bsdf", 1), ("bsdf", 2), ("bsdf", 4), ("emitter", 2))), _RENDER_FUNCTIONS),
 )

@@ -238,7 +238,7 @@ def _darboux_adapter(gamma_1, normal):
 def _geodesic_cases(n: int = 20, seed: int = 0) -> list[Case]:
     rng = np.random.default_rng(seed)
     out = []
-    for i in range(max(2, n // 5)):
+    for i in range(max(4, n // 5)):
         u0, v0 = rng.uniform(0.8, 2.3), rng.uniform(-np.pi, np.pi)
         du, dv = rng.normal(size=2) * 0.5
         out.append(Case(f"sphere r = 2, geodesic #{i}",
@@ -320,7 +320,7 @@ def _chart_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """One point of the sphere seen by two charts: spherical angles and the inverse stereographic projection."""
     rng = np.random.default_rng(seed)
     out = []
-    for _ in range(max(3, n // 4)):
+    for _ in range(max(5, n // 4)):
         th, ph = rng.uniform(0.3, 2.8), rng.uniform(-3, 3)
         k = np.tan(th / 2)  # the stereographic coordinates of (θ, φ): (a, b) = cot(θ/2)... from the north pole
         a, b = np.cos(ph) / k, np.sin(ph) / k
@@ -347,7 +347,7 @@ def _differential_cases(n: int = 20, seed: int = 0) -> list[Case]:
     }
     out = []
     for name, (f, f_sympy, dim) in maps.items():
-        for x in [rng.uniform(0.2, 2.0, dim) for _ in range(1 + n // 6)]:
+        for x in [rng.uniform(0.2, 2.0, dim) for _ in range(2 + n // 6)]:
             out.append(Case(f"{name} at {np.round(x, 3).tolist()}", {"f": f, "x": x}, (f_sympy, x)))
     out.append(Case("a map returning NaN", {"f": lambda x: np.full(2, np.nan), "x": np.ones(2)},
                     (None, None), undefined=True))
@@ -367,7 +367,7 @@ def _differential_map_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """f : S² → S², a rotation R, in spherical charts on both sides; d_p f must be R on T_pS²."""
     rng = np.random.default_rng(seed)
     out = []
-    for i in range(max(3, n // 4)):
+    for i in range(max(5, n // 4)):
         Qm, Rm = np.linalg.qr(rng.normal(size=(3, 3)))
         R = Qm * np.sign(np.diag(Rm))
         R = R if np.linalg.det(R) > 0 else -R
