@@ -165,6 +165,9 @@ DERIVATIONS = (
     Derivation("sec-1.6.1-uniform-laplacian", "§1.6.1", "Uniform discrete Laplacian L_u = D⁻¹A − I", "implemented",
                reference=_dense(laplacian.uniform_laplacian), public=laplacian.uniform_laplacian, functions=("fgraphics.mesh.laplacian.uniform_laplacian",),
                cases=_combinatorial_mesh_cases, tolerance=Tolerance(1e-14, "1/degree: exact up to one rounding"),
+               equivalent_mutants={"neighbour": "L_u depends on the connectivity alone: the cases whose answers share "
+                                                "a shape are noisy copies of one sphere (one connectivity), so "
+                                                "the next case's answer is the right one"},
                oracles=(Oracle("libigl", mo.uniform_laplacian_libigl, Tolerance(1e-14, "adjacency_matrix: rounding"),
                                ("igl",), domain=_defined),)),
     Derivation("sec-1.6.1-cotangent-laplacian", "§1.6.1", "Cotangent Laplacian (stiffness C, the notes' M⁻¹C)",
