@@ -292,17 +292,19 @@ def _conformance(args) -> int:
                                   mutants=args.mutants, strict=args.strict, progress=advance)
     finally:
         close()
+    data = conformance.as_json(results)  # once: the provenance of the JSON and of the pages made from it agree
     if args.json == "-":
-        json.dump(conformance.as_json(results), sys.stdout, indent=2, ensure_ascii=False)
+        json.dump(data, sys.stdout, indent=2, ensure_ascii=False)
         print()
     elif args.json:
-        conformance.write_json(results, args.json)
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
     if args.markdown:
         conformance.write_markdown(results, args.markdown)
     if args.libraries:
         from .conformance import libraries
 
-        Path(args.libraries).write_text(libraries.markdown(items, conformance.as_json(results)), encoding="utf-8")
+        Path(args.libraries).write_text(libraries.markdown(items, data), encoding="utf-8")
     if not args.quiet:
         console = None
         if args.json == "-":
