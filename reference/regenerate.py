@@ -68,6 +68,8 @@ RENDERS = {
                       {"type": "path", "max_depth": 5}),
 }
 RENDER_SPP = 8192
+#: golden renders that are not independent of fgraphics: what of ours they run (the others are Mitsuba alone)
+IN_HOUSE = {"lobe-path3": "Mitsuba renders the notes' lobe through fgraphics' fg_lobe BSDF plugin"}
 
 
 def _scene_arrays(prefix: str, scene) -> dict:
@@ -110,7 +112,9 @@ def mitsuba_renders() -> dict:
     np.savez_compressed(buffer, **arrays)
     return {"tool": "mitsuba", "version": mi.__version__, "bytes": buffer.getvalue(),
             "parameters": {"variant": "llvm_ad_rgb", "spp": RENDER_SPP, "seed": 7,
-                           "renders": {k: {"scene": n, "resolution": r, "ours": o, "mitsuba": t}
+                           "renders": {k: {"scene": n, "resolution": r, "ours": o, "mitsuba": t,
+                                           "kind": "in-house" if k in IN_HOUSE else "oracle",
+                                           **({"uses": IN_HOUSE[k]} if k in IN_HOUSE else {})}
                                        for k, (n, r, o, t) in RENDERS.items()}}}
 
 

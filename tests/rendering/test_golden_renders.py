@@ -46,6 +46,14 @@ def test_numpy_renderer_matches_the_golden_mitsuba_render(golden, key):
     assert result.passed, f"{key}: {result.summary()}"
 
 
+def test_each_golden_render_says_whether_it_is_independent():
+    # the lobe box's golden render runs our fg_lobe BSDF inside Mitsuba: evidence of agreement with Mitsuba's
+    # integrator, not of the lobe itself — labelled in-house; the others are Mitsuba alone
+    kinds = {key: entry["kind"] for key, entry in RENDERS.items()}
+    assert kinds.pop("lobe-path3") == "in-house" and "fg_lobe" in RENDERS["lobe-path3"]["uses"]
+    assert set(kinds.values()) == {"oracle"}
+
+
 def test_the_golden_comparison_has_power(golden):
     # the red wall 10% brighter (its reflectance scaled) must fail against the golden direct-lighting render
     s = _scene(golden, "cornell-direct")
