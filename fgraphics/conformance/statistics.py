@@ -27,6 +27,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from ..registry import Case, Derivation, MonteCarlo
+from .compare import describe
 from .subject import Outcome, call
 
 
@@ -133,7 +134,7 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
               f"{len(defined)} cases); max_error is the largest |t|")
     if failures:
         case, why = failures[0]
-        counter = {"case": case.name, "input": str(mc.arguments(case))[:300], "expected": f"{mc.exact(case):.10g}"
+        counter = {"case": case.name, "input": describe(mc.arguments(case)), "expected": f"{mc.exact(case):.10g}"
                    if not case.undefined else "ValueError (undefined)", "got": why, "why": why, "error": "–",
                    "tolerance": f"p ≥ {alpha:.2g}"}
         return Result(status="fail", detail=f"{len(failures)} of {len(cases)} case(s) failed; first: {case.name} — "
