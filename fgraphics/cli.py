@@ -15,9 +15,13 @@ EPILOG_CONFORMANCE = """\
 examples:
   fgraphics conformance                                  every derivation, every oracle and fast path
   fgraphics conformance --id def-3.3 --against scipy     one section, one oracle
+  fgraphics conformance --signature sec-1.1.3-curvature   how your function is called, with an example
   fgraphics conformance --id sec-1.1.3-curvature --subject mymodule:curvature
-      check your own function: it is called like the reference (here curvature(gamma_prime, gamma_second))
-      on the same cases; on failure the smallest failing input is printed with the expected value.
+      check your own function: it is called like the reference (here curvature(gamma_prime, gamma_second)),
+      by keyword or position, point by point if it takes no batch, on the same cases; estimators are judged by
+      a t-test of 32 runs against the exact value; on failure the smallest failing input is printed once.
+  fgraphics conformance --id def-3.3.1 --mutants         wrong versions of the reference: each must fail
+every row has a kind: oracle (independent), in-house, fast, subject or mutant.
 exit status: 0 when nothing failed or errored, 1 otherwise, 2 on bad usage."""
 
 

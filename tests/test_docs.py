@@ -80,7 +80,7 @@ def _help_examples():
         for line in epilog.splitlines():
             if line.strip().startswith("fgraphics "):
                 argv = shlex.split(re.split(r"\s{3,}", line.strip())[0])
-                if argv[1] != "conformance" or "--id" in argv:
+                if argv[1] != "conformance" or {"--id", "--signature"} & set(argv):
                     out.append(argv)
     return out
 
@@ -105,7 +105,8 @@ def shell_examples():
             for line in block.splitlines():
                 if line.startswith("fgraphics "):
                     argv = shlex.split(line, comments=True)
-                    marks = [pytest.mark.skip(reason=LONG), pytest.mark.may_skip(LONG)] if argv[1] == "conformance" and not {"--id", "--signature"} & set(argv) else []
+                    full_run = argv[1] == "conformance" and not {"--id", "--signature"} & set(argv)
+                    marks = [pytest.mark.skip(reason=LONG), pytest.mark.may_skip(LONG)] if full_run else []
                     out.append(pytest.param(argv, id=f"{page.relative_to(ROOT)}: {line[:60]}", marks=marks))
     return out
 
