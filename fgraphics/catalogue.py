@@ -25,11 +25,12 @@ def tests_by_id(tests_dir: str | Path = "tests") -> dict[str, list[str]]:
 
 
 def _compared(d: Derivation) -> list[str]:
-    """The public functions a conformance run compares: the reference's own name when it is public, else (a
-    registry adapter) the listed functions it calls — the first listed, which the adapter wraps."""
-    if d.reference is None:
+    """The public function a conformance run compares: the one a subject imitates (``Derivation.public`` or the
+    public estimator), else the reference when it is public, else the first listed function the adapter wraps."""
+    function = d.subject_signature
+    if function is None:
         return []
-    name = f"{d.reference.__module__}.{d.reference.__qualname__}"
+    name = f"{function.__module__}.{function.__qualname__}"
     if ".registry." in name or "<" in name:
         return list(d.function_names[:1])
     return [name]

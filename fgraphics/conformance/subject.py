@@ -93,10 +93,8 @@ def _elementwise(function, reference, inputs: dict, n: int) -> Any:
     for i in range(n):
         args, kwargs = _arguments(function, reference, {k: (v[i] if k in batched else v) for k, v in inputs.items()})
         answers.append(function(*args, **kwargs))
-    first = answers[0]
-    if isinstance(first, tuple):
-        return type(first)(*(np.stack([a[j] for a in answers]) for j in range(len(first)))) \
-            if hasattr(first, "_fields") else tuple(np.stack([a[j] for a in answers]) for j in range(len(first)))
+    if isinstance(answers[0], tuple):  # the comparison flattens tuples and NamedTuples alike
+        return tuple(np.stack(parts) for parts in zip(*answers))
     return np.stack([np.asarray(a, dtype=np.float64) for a in answers])
 
 
