@@ -13,14 +13,14 @@ from numpy.testing import assert_allclose
 
 from fgraphics import animation as A
 from fgraphics import quaternion as Q
-from fgraphics.animate_command import _tube
+from fgraphics.cli.animate import tube
 from fgraphics.mesh import generate
 
 TWO_JOINTS = {"parents": [-1, 0], "offsets": [[0.0, 0, 0], [1.0, 0, 0]]}
 
 
 def _twist(method):
-    V, _ = _tube(nu=41)  # a ring of vertices at x = 1, where the two joints' weights are ½
+    V, _ = tube(nu=41)  # a ring of vertices at x = 1, where the two joints' weights are ½
     share = 1 / (1 + np.exp(-(V[:, 0] - 1.0) / 0.12))
     model = A.SkinnedMesh(V, np.stack([1 - share, share], -1), method=method, **TWO_JOINTS)
     keys = np.stack([[[1.0, 0, 0, 0], Q.quaternion_from_axis_angle([1.0, 0, 0], a)] for a in (0, np.pi / 2, np.pi)])
@@ -63,7 +63,7 @@ def test_keys_are_reproduced_and_the_loop_is_the_model_of_the_state():
 @given(st.integers(0, 10_000))
 def test_models_reproduce_rest_poses_and_rigid_motions(seed):
     rng = np.random.default_rng(seed)
-    V, _ = _tube(nu=8, nv=6)
+    V, _ = tube(nu=8, nv=6)
     W = rng.dirichlet(np.ones(2), len(V))
     r = Q.normalize(rng.normal(size=4))
     for method in ("dqs", "lbs"):
@@ -81,7 +81,7 @@ def test_models_reproduce_rest_poses_and_rigid_motions(seed):
 
 @pytest.mark.notes("def-3.0.1")
 def test_bad_animations():
-    V, _ = _tube(nu=4, nv=4)
+    V, _ = tube(nu=4, nv=4)
     with pytest.raises(ValueError, match="cycle"):
         A.SkinnedMesh(V, np.tile([0.5, 0.5], (len(V), 1)), [1, 0], TWO_JOINTS["offsets"])
     with pytest.raises(ValueError, match="weights"):

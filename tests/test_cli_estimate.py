@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 pytest.importorskip("sympy")
 
-from fgraphics import homework_sampling  # noqa: E402
+from fgraphics.cli import sampling as homework_sampling  # noqa: E402
 from fgraphics.rendering import radiometry  # noqa: E402
 
 LIGHT = "-0.5,-0.5,1; 0,1,0; 1,0,0"  # the unit square at height 1 above the point, emitting downwards

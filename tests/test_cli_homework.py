@@ -14,11 +14,11 @@ pytest.importorskip("sympy")
 def test_curve_exact_answers_and_checks():
     r = run("curve", "(2*cos(t), 2*sin(t), t)", "--at", "pi/3", "--expect", "kappa=2/5", "--expect", "tau=0.2")
     assert r.returncode == 0, r.stderr
-    assert "PASS kappa = 2/5" in r.stdout and "PASS tau = 0.2" in r.stdout
+    assert "PASS kappa: expected 2/5, got 0.4" in r.stdout and "PASS tau: expected 0.2, got 0.2" in r.stdout
     data = json.loads(run("curve", "(cos(t), sin(t), t)", "--at", "0.5", "--json").stdout)
     assert data["results"]["kappa"]["exact"] == "1/2" and data["results"]["tau"]["value"] == 0.5
     r = run("curve", "(t, t**2)", "--at", "0", "--expect", "kappa_s=3")  # κ_s = 2 at the vertex of y = x²
-    assert r.returncode == 1 and "FAIL kappa_s = 3" in r.stdout
+    assert r.returncode == 1 and "FAIL kappa_s: expected 3, got 2, difference 1" in r.stdout
 
 
 @pytest.mark.notes("def-1.4.3")
@@ -65,7 +65,7 @@ def test_mesh_and_icp_on_files(tmp_path):
     from fgraphics.registry.registration import random_motion
 
     r = run("mesh", "torus:2,1,24,12", "--expect", "euler_characteristic=0", "--expect", "genus=1")
-    assert r.returncode == 0 and "PASS genus = 1" in r.stdout
+    assert r.returncode == 0 and "PASS genus: expected 1, got 1" in r.stdout
     V, F = generate.bumpy_torus()
     T = random_motion(np.random.default_rng(0), np.radians(3), 0.1)
     io.save_mesh(tmp_path / "source.ply", V, F)
@@ -82,6 +82,6 @@ def test_implicit_surface_and_curve():
     assert (data["K"]["exact"], data["H"]["exact"], data["side"]["exact"]) == ("1/4", "-1/2", "on")
     # the ellipse x²/4 + y² = 1 at the end of its major axis: κ = a/b² = 2
     r = run("implicit", "x**2/4 + y**2 - 1", "--at", "2,0", "--expect", "kappa=2")
-    assert r.returncode == 0 and "PASS kappa = 2" in r.stdout
+    assert r.returncode == 0 and "PASS kappa: expected 2, got 2" in r.stdout
     assert "singular" in run("implicit", "x**2 + y**2", "--at", "0,0").stdout
     assert json.loads(run("implicit", "x + y", "--at=-1,-1", "--json").stdout)["results"]["side"]["exact"] == "inside"

@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 
 pytest.importorskip("sympy")
 
-from fgraphics import dualquat, homework_motion  # noqa: E402
+from fgraphics import dualquat  # noqa: E402
+from fgraphics.cli import motion as homework_motion  # noqa: E402
 
 ROTATE_Z_90 = "cos(pi/4) + sin(pi/4) k"
 MOTION = "cos(pi/4) + sin(pi/4) k + eps (0.5 i)"  # 90° about z, then t = 2 q p* = (√2/2, √2/2, 0)
@@ -32,7 +33,8 @@ def test_dualquat_algebra_exactly():
     assert results("dualquat", "norm", "2 + eps")["result"]["exact"] == "(2, 1)"  # |p| + ε p·q/|p|
     # q = ½ t p with t = (0, 0, 1): a quarter turn about z and a slide of 1 along it
     r = run("dualquat", "matrix", "cos(pi/4) + sin(pi/4) k + eps (cos(pi/4) k - sin(pi/4))/2", "--latex")
-    assert r.returncode == 0 and r"\left(0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 1\right)" in r.stdout
+    assert r.returncode == 0 and r"\left[\begin{matrix}0 & -1 & 0 & 0\\1 & 0 & 0 & 0\\0 & 0 & 1 & 1\\0 & 0 & 0 & 1" \
+        r"\end{matrix}\right]" in r.stdout
 
 
 @pytest.mark.notes("thm-3.4.1", "thm-3.4.2")
@@ -81,10 +83,9 @@ def test_qlb_and_slerp():
     assert r == pytest.approx(np.r_[2, 1, 1, 0] / np.sqrt(6), abs=1e-15)
     two = results("qlb", "1", "k", "--tau", "0.5")["result"]["value"]
     assert two == pytest.approx(results("slerp", "1", "k", "--tau", "0.5")["result"]["value"], abs=1e-15)
-    # slerp from 1 to −(cos 60° + sin 60° k) (written "0 - ...": argparse reads a leading "-" as an option): the
-    # shorter arc flips the key and stops at cos 30° + sin 30° k; --no-shortest goes the long way, to
-    # cos 60° − sin 60° k
-    key = "0 - cos(pi/3) - sin(pi/3) k"
+    # slerp from 1 to −(cos 60° + sin 60° k) (a key that starts with "-" is a value, not an option): the shorter
+    # arc flips the key and stops at cos 30° + sin 30° k; --no-shortest goes the long way, to cos 60° − sin 60° k
+    key = "-cos(pi/3) - sin(pi/3) k"
     short = results("slerp", "1", key, "--tau", "0.5")["result"]["value"]
     long = results("slerp", "1", key, "--tau", "0.5", "--no-shortest")["result"]["value"]
     assert short == pytest.approx([np.cos(np.pi / 6), 0, 0, 0.5], abs=1e-15)
@@ -106,11 +107,11 @@ def test_the_exact_inverse_is_the_inverse(c):
     units = ["1", "i", "j", "k"]
     text = " + ".join(f"({x})*{u}" for x, u in zip(c[:4], units)) + " + eps*(" + " + ".join(
         f"({x})*{u}" for x, u in zip(c[4:], units)) + ")"
-    inverse = homework_motion.dualquat_answer("inv", text)["result"]["exact"]
+    inverse = homework_motion.dualquat_answer("inv", text)[0]["result"]["exact"]
     coefficients = [x.strip() for x in inverse.strip("()").split(",")]
     text_inverse = " + ".join(f"({x})*{u}" for x, u in zip(coefficients[:4], units)) + " + eps*(" + " + ".join(
         f"({x})*{u}" for x, u in zip(coefficients[4:], units)) + ")"
-    product = homework_motion.dualquat_answer("mul", text, other=text_inverse)["result"]
+    product = homework_motion.dualquat_answer("mul", text, other=text_inverse)[0]["result"]
     assert product["exact"] == "(1, 0, 0, 0, 0, 0, 0, 0)"
 
 
@@ -124,13 +125,13 @@ def test_apply_moves_points_like_the_matrix(angle, t, tau):
     """The exact ``apply`` of a unit σ from ``from-rt`` equals R x + t of the reference matrix, and the sclerp of
     the motion at τ has the angle τθ."""
     sigma = homework_motion.dualquat_answer("from-rt", rotation=f"cos({angle!r}) + sin({angle!r}) j",
-                                            translation=",".join(map(repr, t)))["sigma"]["value"]
+                                            translation=",".join(map(repr, t)))[0]["sigma"]["value"]
     T = dualquat.matrix_from_dualquat(np.array(sigma))
     units = ["1", "i", "j", "k", "eps", "eps*i", "eps*j", "eps*k"]
     text = " + ".join(f"({x!r})*{u}" for x, u in zip(sigma, units))
-    moved = homework_motion.dualquat_answer("apply", text, point="1,2,3")["point"]["value"]
+    moved = homework_motion.dualquat_answer("apply", text, point="1,2,3")[0]["point"]["value"]
     assert np.allclose(moved, T[:3, :3] @ [1, 2, 3] + T[:3, 3], atol=1e-12)
-    blended = homework_motion.sclerp_answer("1", text, repr(tau))["result"]["value"]
+    blended = homework_motion.sclerp_answer("1", text, repr(tau))[0]["result"]["value"]
     theta = 2 * np.arccos(min(abs(np.cos(angle)), 1.0))  # the rotation angle in [0, π] (the shorter arc)
     assert 2 * np.arccos(min(abs(blended[0]), 1.0)) == pytest.approx(tau * theta, abs=1e-6)
 
@@ -142,7 +143,7 @@ def test_exact_screws_agree_with_the_reference(axis, k, t):
     """Exact screws of "k·15° about an integer axis, then an integer t" (θ = π included): the answer is checked
     against the float64 reference inside ``screw_answer``; θ ∈ (0, π] is the shorter way round, d = t·l̂ and the
     screw rebuilds the matrix (Theorem 3.4.2)."""
-    r = homework_motion.screw_answer(",".join(map(str, axis)), f"{15 * k}deg", ",".join(map(str, t)))
+    r, _ = homework_motion.screw_answer(",".join(map(str, axis)), f"{15 * k}deg", ",".join(map(str, t)))
     theta = r["theta"]["value"]
     assert 0 < theta <= np.pi + 1e-15 and theta == pytest.approx(np.radians(min(15 * k, 360 - 15 * k)))
     assert r["d"]["value"] == pytest.approx(np.dot(t, r["l_hat"]["value"]), abs=1e-12)

@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 sp = pytest.importorskip("sympy")
-from fgraphics import expressions as E  # noqa: E402
+from fgraphics.cli import expressions as E  # noqa: E402
 
 t, u, v = sp.symbols("t u v", real=True)
 

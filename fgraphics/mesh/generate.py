@@ -1,5 +1,5 @@
-"""Generated triangle meshes with known geometry: a parametric surface sampled on a (u, v) grid, the UV sphere
-and the torus.
+"""Generated triangle meshes with known geometry: a parametric surface sampled on a (u, v) grid, the UV sphere,
+the torus and the five Platonic solids.
 
 Conventions: faces are counter-clockwise seen from the side ψ_u × ψ_v points to (outward for the sphere and the
 torus below); periodic directions are stitched, so a torus grid is closed; sphere poles are single vertices.
@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import _validate as v
 
-__all__ = ["grid_mesh", "uv_sphere", "cube", "torus", "bumpy_torus"]
+__all__ = ["grid_mesh", "uv_sphere", "cube", "torus", "bumpy_torus", "platonic", "PLATONIC"]
 
 
 def _count(n, name: str, least: int) -> int:
@@ -83,6 +83,38 @@ def cube(half: float = 1.0, *, inward: bool = False) -> tuple[np.ndarray, np.nda
     outward = np.sum(normal * V[F].mean(axis=1), axis=1) > 0
     F = np.where((outward != inward)[:, None], F, F[:, ::-1])
     return V, F
+
+
+_GOLDEN = (1 + 5**0.5) / 2
+#: the vertices of each Platonic solid, before scaling to the circumradius
+PLATONIC = {
+    "tetrahedron": [[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]],
+    "cube": [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)],
+    "octahedron": [[s * (i == k) for k in range(3)] for i in range(3) for s in (-1, 1)],
+    "icosahedron": [list(np.roll([0, a, b * _GOLDEN], k)) for k in range(3) for a in (-1, 1) for b in (-1, 1)],
+    "dodecahedron": [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+    + [list(np.roll([0, a / _GOLDEN, b * _GOLDEN], k)) for k in range(3) for a in (-1, 1) for b in (-1, 1)],
+}
+
+
+def platonic(name: str, radius: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """A Platonic solid inscribed in the sphere of the given radius, as a closed triangle mesh with outward faces:
+    the triangles of the convex hull of its vertices (the cube's squares and the dodecahedron's pentagons split
+    into triangles: 12 and 36 faces). χ = V − E + F = 2.
+
+    Notes: Definition 2.1.3 (closed triangle meshes of genus 0; the total angle defect is 4π, §1.6.1).
+    """
+    from scipy.spatial import ConvexHull
+
+    if name not in PLATONIC:
+        raise ValueError(f"name: expected one of {', '.join(PLATONIC)}, got {name!r}")
+    r = v.positive_scalar(radius, "radius")
+    V = np.asarray(PLATONIC[name], dtype=np.float64)
+    V = r * V / np.linalg.norm(V, axis=1, keepdims=True)
+    F = ConvexHull(V).simplices.astype(np.int64)
+    normal = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    outward = np.sum(normal * V[F].mean(axis=1), axis=1) > 0
+    return V, np.where(outward[:, None], F, F[:, ::-1])
 
 
 def torus(R: float = 2.0, r: float = 1.0, nu: int = 32, nv: int = 16) -> tuple[np.ndarray, np.ndarray]:

@@ -14,7 +14,7 @@ import numpy as np
 
 from .. import _validate as v
 
-__all__ = ["load_mesh", "save_mesh", "sample_mesh_path"]
+__all__ = ["load_mesh", "load_points", "save_mesh", "sample_mesh_path"]
 
 
 def _trimesh():
@@ -38,6 +38,36 @@ def load_mesh(path) -> tuple[np.ndarray, np.ndarray]:
     V = v.finite_array(np.asarray(geometry.vertices, dtype=np.float64).reshape(-1, 3), "vertices")
     F = np.asarray(getattr(geometry, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
     return V, v.faces(F, "faces", len(V))
+
+
+POINT_SUFFIXES = (".txt", ".xyz", ".csv", ".pts", ".asc")
+
+
+def load_points(path) -> np.ndarray:
+    """The ``(n, 3)`` points of a file: a text file of three numbers per line (``.txt .xyz .csv .pts .asc``,
+    separated by spaces or commas, ``#`` comments) or the vertices of any file trimesh reads, faces or not (a
+    vertex-only OBJ or PLY is a point cloud).
+
+    Notes: Definition 2.1.4 (a point set).
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"path: no such file {str(path)!r}")
+    if path.suffix.lower() in POINT_SUFFIXES:
+        text = path.read_text(encoding="utf-8", errors="replace").replace(",", " ")
+        try:
+            X = np.loadtxt(text.splitlines(), comments="#", ndmin=2)
+        except ValueError as exc:
+            raise ValueError(f"{path.name}: expected three numbers per line ({exc})") from None
+        if X.shape[1] != 3:
+            raise ValueError(f"{path.name}: expected three numbers per line, got {X.shape[1]}")
+        return v.finite_array(X, path.name)
+    geometry = _trimesh().load(path, process=False)
+    vertices = getattr(geometry, "vertices", None)
+    if vertices is None:  # a scene: every geometry's vertices
+        vertices = np.concatenate([np.asarray(g.vertices) for g in geometry.geometry.values()]) if getattr(
+            geometry, "geometry", None) else np.zeros((0, 3))
+    return v.finite_array(np.asarray(vertices, dtype=np.float64).reshape(-1, 3), path.name)
 
 
 def save_mesh(path, V, F) -> None:

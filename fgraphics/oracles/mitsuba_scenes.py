@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["cornell_box", "furnace", "ao_box", "mirror_box", "lobe_box", "glowing_box", "glowing_box_radiance",
+__all__ = ["mitsuba_mesh", "cornell_box", "furnace", "ao_box", "mirror_box", "lobe_box", "glowing_box", "glowing_box_radiance",
            "SCENES"]
 
 
@@ -74,7 +74,7 @@ def furnace(resolution: int = 32, albedo=(0.3, 0.5, 0.7)) -> dict:
     from ..mesh import generate
 
     V, F = generate.uv_sphere(1.0, 24, 48)
-    mesh = _mesh(mi, "sphere", V, F, {"type": "diffuse", "reflectance": {"type": "rgb", "value": list(albedo)}})
+    mesh = mitsuba_mesh(mi, "sphere", V, F, {"type": "diffuse", "reflectance": {"type": "rgb", "value": list(albedo)}})
     return {
         "type": "scene",
         "sphere": mesh,
@@ -86,7 +86,7 @@ def furnace(resolution: int = 32, albedo=(0.3, 0.5, 0.7)) -> dict:
     }
 
 
-def _mesh(mi, name, V, F, bsdf: dict, emitter: dict | None = None):
+def mitsuba_mesh(mi, name, V, F, bsdf: dict, emitter: dict | None = None):
     props = mi.Properties()
     props["bsdf"] = mi.load_dict(bsdf)
     if emitter is not None:
@@ -117,7 +117,7 @@ def glowing_box(resolution: int = 8, albedo: float = 0.6, radiance: float = 0.5)
     its centre: every ray hits a wall, so a path of k + 1 vertices gathers exactly L_e Σ_{j ≤ k} ρʲ
     (:func:`glowing_box_radiance`) — a closed form for every estimator and depth."""
     mi = _mi()
-    box = _mesh(mi, "box", _CUBE_CORNERS, _CUBE_INWARD_FACES,
+    box = mitsuba_mesh(mi, "box", _CUBE_CORNERS, _CUBE_INWARD_FACES,
                 {"type": "diffuse", "reflectance": {"type": "rgb", "value": [albedo] * 3}},
                 {"type": "area", "radiance": {"type": "rgb", "value": [radiance] * 3}})
     return {

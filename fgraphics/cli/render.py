@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["render_command", "MITSUBA_INTEGRATORS"]
+__all__ = ["render_command", "MITSUBA_INTEGRATORS", "add_parser"]
 
 #: The Mitsuba integrator each reference integrator is compared with (AO: ``direct`` in a white world).
 MITSUBA_INTEGRATORS = {"ao": "direct", "direct": "direct", "path": "path", "recursive": "path"}
@@ -21,7 +21,7 @@ def _srgb(linear: np.ndarray) -> np.ndarray:
 
 
 def _scene_dict(source: str, resolution: int):
-    from .oracles import mitsuba_scenes
+    from ..oracles import mitsuba_scenes
 
     if source in mitsuba_scenes.SCENES:
         return mitsuba_scenes.SCENES[source](resolution)
@@ -40,13 +40,13 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
 
     import mitsuba as mi
 
-    from . import fast
-    from .rendering import integrators, scene, validation
+    from .. import fast
+    from ..rendering import integrators, scene, validation
 
     ok, _ = fast.available()
     mi.set_variant("llvm_ad_rgb" if ok else "scalar_rgb")
     if ok:
-        from .fast import integrators as fast_integrators
+        from ..fast import integrators as fast_integrators
 
         fast_integrators.register()
     d = _scene_dict(source, resolution)
@@ -61,7 +61,7 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
     panels = [image.mean if not compare else image.mean @ np.linalg.inv(validation.SRGB_TO_XYZ).T]
     arrays = {"mean": image.mean, "variance": image.variance}
     if compare:
-        from .oracles import mitsuba_render
+        from ..oracles import mitsuba_render
 
         if isinstance(d, str):
             raise ValueError("--compare needs a named test scene (an XML file is rendered as given)")
@@ -92,3 +92,51 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
         np.savez_compressed(Path(out).with_suffix(".npz"), **arrays)
         summary["out"] = out
     return summary
+
+
+EXAMPLES = """\
+examples:
+  fgraphics render cornell --integrator path --spp 16 --out cornell.png
+  fgraphics render cornell --integrator direct --spp 16 --compare --out cornell-vs-mitsuba.png
+  fgraphics render scene.xml --integrator ao --spp 8 --out ao.png"""
+
+
+def add_parser(sub) -> None:
+    from . import parsers
+
+    r = parsers.command(sub, "render", "render a Mitsuba scene with the numpy reference (and compare with Mitsuba)",
+                        EXAMPLES, homework=False)
+    r.add_argument("scene", help="a test scene (cornell, mirror, lobe, ao, furnace, glowing-box) or a Mitsuba XML file")
+    r.add_argument("--integrator", choices=("ao", "direct", "path", "recursive"), default="path",
+                   help="the reference integrator (default path)")
+    r.add_argument("--spp", type=int, default=16, help="samples per pixel (default 16)")
+    r.add_argument("--resolution", type=int, default=64, help="film size of a named test scene (default 64)")
+    r.add_argument("--max-depth", type=int, default=5, help="path vertices, Mitsuba's count (k bounces: k + 1)")
+    r.add_argument("--strategy", choices=("bsdf", "emitter", "mis"), default="mis",
+                   help="path: how the light is sampled at each vertex (default mis)")
+    r.add_argument("--N", type=int, default=1, help="scatter rays per vertex (recursive)")
+    r.add_argument("--seed", type=int, default=0, help="the random generator's seed (default 0)")
+    r.add_argument("--out", metavar="F.png", help="write the image (and F.npz with mean and variance)")
+    r.add_argument("--compare", action="store_true", help="also render with Mitsuba and run the Welch z-test")
+    r.add_argument("--mitsuba-spp", type=int, help="Mitsuba's samples per pixel (default 4 × spp)")
+    r.add_argument("--json", action="store_true", help="print the summary as JSON")
+    r.set_defaults(run=_run)
+
+
+def _run(args) -> int:
+    import json
+    import sys
+
+    summary = render_command(args.scene, args.integrator, args.spp, args.out, resolution=args.resolution,
+                             max_depth=args.max_depth, strategy=args.strategy, N=args.N, seed=args.seed,
+                             compare=args.compare, mitsuba_spp=args.mitsuba_spp)
+    if args.json:
+        json.dump(summary, sys.stdout, indent=2, ensure_ascii=False)
+        print()
+    else:
+        print(f"{summary['scene']}: {summary['integrator']}, {summary['pixels'][0]}×{summary['pixels'][1]} px, "
+              f"{summary['spp']} spp in {summary['seconds']:.2f} s ({summary['samples_per_second'] / 1e6:.3f} "
+              "Msamples/s)" + (f" → {summary['out']}" if summary.get("out") else ""))
+        if "verdict" in summary:
+            print(f"against Mitsuba {summary['mitsuba']['type']}: {summary['verdict']}")
+    return 0 if summary.get("passed", True) else 1

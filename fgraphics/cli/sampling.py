@@ -1,4 +1,4 @@
-"""Answers for ``fgraphics estimate``: one Monte Carlo estimator of the reflection integral
+"""``fgraphics estimate``: one Monte Carlo estimator of the reflection integral
 L_r(ω_r) = ∫_Ω f_r(ω_i, ω_r) L(ω_i) cos θ_i dω_i at a point (§4.2.1), on a configuration a person writes down,
 beside the integral's value by quadrature and the z-score of the estimate.
 
@@ -19,10 +19,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import expressions
-from .homework import _floats, _numeric
+from . import answers, expressions
 
-__all__ = ["estimate_answer", "ESTIMATORS"]
+__all__ = ["add_parser", "estimate_answer", "ESTIMATORS"]
 
 ESTIMATORS = ("uniform", "cosine", "stratified", "lobe", "emitter", "mis")
 _DIRECTION = ("x", "y", "z", "theta", "phi")
@@ -31,15 +30,15 @@ QUADRATURE_RTOL = 1e-10
 
 def _brdf(text: str, wr: np.ndarray):
     """The BRDF callable ω_i ↦ f_r(ω_i, ω_r) and its lobe exponent (None for diffuse)."""
-    from .rendering import brdf
+    from ..rendering import brdf
 
     kind, _, parameters = text.partition(":")
     if kind == "diffuse":
-        (rho,) = _floats(parameters or "1", 1)
+        (rho,) = answers.floats(parameters or "1", 1, "--brdf")
         brdf.diffuse(rho, np.array([0.0, 0.0, 1.0]), wr)  # validates ρ ∈ [0, 1]
         return (lambda wi: brdf.diffuse(rho, wi, wr)), None
     if kind == "lobe":
-        rho, n = _floats(parameters, 2)
+        rho, n = answers.floats(parameters, 2, "--brdf")
         brdf.lobe(rho, n, np.array([0.0, 0.0, 1.0]), wr)  # validates ρ, n ≥ 0
         return (lambda wi: brdf.lobe(rho, n, wi, wr)), (rho, n)
     raise ValueError(f"--brdf: expected diffuse:RHO or lobe:RHO,N, got {text!r}")
@@ -53,6 +52,8 @@ def _environment(formula: str):
     import sympy as sp
 
     expression = expressions.parse(formula, _DIRECTION)
+    if expression.has(sp.I):
+        raise ValueError(f"--radiance: {formula!r} is complex; radiance is a real number")
     symbols = [sp.Symbol(name, real=True) for name in _DIRECTION]
     f = sp.lambdify(symbols, expression, modules="numpy")
 
@@ -61,23 +62,25 @@ def _environment(formula: str):
         theta = np.arccos(np.clip(wi[..., 2], -1.0, 1.0))
         phi = np.arctan2(wi[..., 1], wi[..., 0])
         with np.errstate(all="ignore"):
-            L = np.broadcast_to(np.asarray(f(wi[..., 0], wi[..., 1], wi[..., 2], theta, phi), dtype=np.float64),
-                                wi.shape[:-1])
+            L = np.broadcast_to(np.asarray(f(wi[..., 0] + 0j, wi[..., 1] + 0j, wi[..., 2] + 0j, theta + 0j,
+                                             phi + 0j), dtype=np.complex128), wi.shape[:-1])
         if not np.all(np.isfinite(L)):
             raise ValueError(f"--radiance: {formula!r} is not finite at every sampled direction")
-        return L
+        if np.any(L.imag != 0):
+            raise ValueError(f"--radiance: {formula!r} is complex at some directions (outside its real domain)")
+        return np.ascontiguousarray(L.real)
 
     return radiance
 
 
 def _light(text: str, radiance: str):
-    from .rendering.estimators import AreaLight
+    from ..rendering.estimators import AreaLight
 
     parts = [p for p in text.split(";")]
     if len(parts) != 3:
         raise ValueError("--light: expected 'CORNER; E1; E2' (three vectors separated by ';')")
-    corner, e1, e2 = (_floats(p, 3) for p in parts)
-    return AreaLight(corner, e1, e2, float(expressions.parse(radiance)))
+    corner, e1, e2 = (answers.floats(p, 3, "--light") for p in parts)
+    return AreaLight(corner, e1, e2, answers.to_float(expressions.parse_number(radiance), "--light-radiance"))
 
 
 def _direction(theta, phi):
@@ -85,22 +88,36 @@ def _direction(theta, phi):
     return np.stack(np.broadcast_arrays(s * np.cos(phi), s * np.sin(phi), np.cos(theta)), -1)
 
 
+def _quadrature(integrand, a, b, c, d) -> float:
+    """scipy's ``dblquad`` to :data:`QUADRATURE_RTOL`, refusing an integral it cannot converge on (a pole or a
+    non-integrable radiance) instead of returning its last guess."""
+    import warnings
+
+    from scipy.integrate import IntegrationWarning, dblquad
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", IntegrationWarning)
+        try:
+            value, _ = dblquad(integrand, a, b, c, d, epsabs=1e-12, epsrel=QUADRATURE_RTOL)
+        except IntegrationWarning as exc:
+            raise ValueError("the reflection integral does not converge by quadrature (is the radiance integrable "
+                             f"over the hemisphere?): {str(exc).splitlines()[0]}") from None
+    if not np.isfinite(value):
+        raise ValueError("the reflection integral is not finite: the radiance is not integrable")
+    return value
+
+
 def _reference_environment(f, L) -> float:
     """∫_0^{2π} ∫_0^{π/2} f L cos θ sin θ dθ dφ by adaptive quadrature."""
-    from scipy.integrate import dblquad
-
     def integrand(theta, phi):
         w = _direction(theta, phi)[None]
         return float(f(w)[0] * L(w)[0]) * np.cos(theta) * np.sin(theta)
 
-    value, _ = dblquad(integrand, 0.0, 2 * np.pi, 0.0, np.pi / 2, epsabs=1e-12, epsrel=QUADRATURE_RTOL)
-    return value
+    return _quadrature(integrand, 0.0, 2 * np.pi, 0.0, np.pi / 2)
 
 
 def _reference_emitter(f, light) -> float:
     """The area form ∫∫ f L_e cos θ_i cos θ_s / r² dA over the parallelogram (Definition 4.1.4, §4.1.3)."""
-    from scipy.integrate import dblquad
-
     c, a, b = (np.asarray(x, dtype=np.float64) for x in (light.corner, light.e1, light.e2))
     normal = np.cross(a, b)
     area = np.linalg.norm(normal)
@@ -115,8 +132,7 @@ def _reference_emitter(f, light) -> float:
             return 0.0
         return float(f(w[None])[0]) * light.radiance * w[2] * cos_s / r**2 * area
 
-    value, _ = dblquad(integrand, 0.0, 1.0, 0.0, 1.0, epsabs=1e-12, epsrel=QUADRATURE_RTOL)
-    return value
+    return _quadrature(integrand, 0.0, 1.0, 0.0, 1.0)
 
 
 def estimate_answer(estimator: str, n: int, *, brdf: str = "diffuse:1", wr: str = "0,0,1", radiance: str = "1",
@@ -130,11 +146,11 @@ def estimate_answer(estimator: str, n: int, *, brdf: str = "diffuse:1", wr: str 
     of the lobe), with emitter sampling and MIS of :mod:`fgraphics.rendering.estimators`; the uniform estimator is
     (2π/N) Σ f L cos θ_i, not the notes' 1/(2πN) (E4.2-2).
     """
-    from .rendering import estimators
+    from ..rendering import estimators
 
     if estimator not in ESTIMATORS:
         raise ValueError(f"estimator: expected one of {', '.join(ESTIMATORS)}, got {estimator!r}")
-    w_r = _floats(wr, 3)
+    w_r = answers.floats(wr, 3, "--wr")
     if not np.linalg.norm(w_r) > 0:
         raise ValueError("--wr: the zero vector is not a direction")
     w_r = w_r / np.linalg.norm(w_r)
@@ -169,5 +185,49 @@ def estimate_answer(estimator: str, n: int, *, brdf: str = "diffuse:1", wr: str 
     # z against both uncertainties: the estimator's and the quadrature's (relative tolerance 1e-10)
     spread = np.hypot(error, QUADRATURE_RTOL * max(1.0, abs(reference)))
     z = (result.value - reference) / spread
-    return {"estimate": _numeric(result.value), "standard_error": _numeric(error),
-            "reference": _numeric(reference), "z": _numeric(z), "samples": _numeric(result.n)}
+    if not (np.isfinite(result.value) and np.isfinite(error)):
+        raise ValueError("the estimate or its variance is not finite: the integrand is not square-integrable under "
+                         "this sampling")
+    n = answers.numeric_entry
+    return {"estimate": n(result.value, label="⟨L_r⟩"), "standard_error": n(error, label="√(σ²/N)"),
+            "reference": n(reference, label="L_r by quadrature"), "z": n(z, label="(estimate − reference)/spread"),
+            "samples": n(result.n, label="N")}
+
+
+EXAMPLES = """\
+examples:
+  fgraphics estimate cosine --brdf diffuse:0.5 --radiance z --n 1024
+  fgraphics estimate stratified --brdf diffuse:1 --radiance "1 + x" --n 256
+  fgraphics estimate lobe --brdf lobe:0.8,20 --wr 0,0.6,0.8 --n 4096
+  fgraphics estimate emitter --brdf diffuse:1 --light "-0.5,-0.5,1; 0,1,0; 1,0,0" --n 4096
+  fgraphics estimate mis --brdf lobe:0.8,20 --light "-0.5,-0.5,1; 0,1,0; 1,0,0" --n 2048 --heuristic power"""
+
+
+def add_parser(sub) -> None:
+    from . import parsers
+
+    es = parsers.command(sub, "estimate", "a Monte Carlo estimator of the reflection integral, against quadrature",
+                         EXAMPLES)
+    es.add_argument("estimator", choices=ESTIMATORS, metavar="ESTIMATOR", help=", ".join(ESTIMATORS))
+    es.add_argument("--n", type=int, required=True, help="samples (stratified: a square; mis: per technique)")
+    es.add_argument("--brdf", default="diffuse:1", help="diffuse:RHO or lobe:RHO,N (default diffuse:1)")
+    es.add_argument("--wr", default="0,0,1", metavar="X,Y,Z", help="the outgoing direction ω_r (n̂ = +z; default n̂)")
+    es.add_argument("--radiance", default="1", help="the incident radiance L(ω_i): a formula in x, y, z, theta, phi "
+                    "(default 1, a uniform sky)")
+    es.add_argument("--light", metavar="C; E1; E2",
+                    help="emitter, mis: a one-sided parallelogram light C + a E1 + b E2")
+    es.add_argument("--light-radiance", default="1", help="the light's radiance L_e (default 1)")
+    es.add_argument("--heuristic", choices=("balance", "power"), default="balance", help="mis weights (default "
+                    "balance)")
+    es.add_argument("--seed", type=int, default=0, help="the random generator's seed (default 0)")
+    answers.homework_options(es, at=None, names="estimate, standard_error, reference, z, samples", numeric=False,
+                             latex=False, seconds=120)
+    es.set_defaults(run=_run)
+
+
+def _run(args) -> int:
+    expressions.require_sympy()
+    result, _ = answers.answer(args, lambda: estimate_answer(
+        args.estimator, args.n, brdf=args.brdf, wr=args.wr, radiance=args.radiance, light=args.light,
+        light_radiance=args.light_radiance, seed=args.seed, heuristic=args.heuristic))
+    return answers.report(args, result)

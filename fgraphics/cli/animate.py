@@ -16,15 +16,16 @@ from pathlib import Path
 
 import numpy as np
 
-from . import animation, quaternion
-from .mesh import generate
+from .. import animation, quaternion
+from ..mesh import generate
 
-__all__ = ["SCENES", "demo", "render_frames", "animate_command"]
+__all__ = ["SCENES", "tube", "demo", "render_frames", "animate_command", "add_parser"]
 
 SCENES = ("twist", "bend", "cage")
 
 
-def _tube(length: float = 2.0, radius: float = 0.25, nu: int = 40, nv: int = 24):
+def tube(length: float = 2.0, radius: float = 0.25, nu: int = 40, nv: int = 24):
+    """(V, F) of the demo's open tube along x: radius ``radius``, x ∈ [0, length], ``nu`` × ``nv`` vertices."""
     return generate.grid_mesh(lambda u, w: np.stack([u, radius * np.cos(w), radius * np.sin(w)], -1),
                               (0.0, length), (0.0, 2 * np.pi), nu, nv, periodic_v=True)
 
@@ -49,7 +50,7 @@ def demo(name: str, n_frames: int, *, skinning: str = "dqs"):
             keys.append(moved)
         model = animation.CageMesh(V, cage_V, cage_F)
         return animation.animate(animation.keyframed_positions([0.0, 0.5, 1.0], np.stack(keys)), model, times), F
-    V, F = _tube()
+    V, F = tube()
     weights = 1 / (1 + np.exp(-(V[:, 0] - 1.0) / 0.12))  # the child joint's share, smooth around x = 1
     W = np.stack([1 - weights, weights], -1)
     axis, angle = ([1.0, 0, 0], np.pi) if name == "twist" else ([0.0, 0, 1], np.pi / 2)
@@ -64,7 +65,7 @@ def _variant():
     except ImportError:
         raise ValueError("rendering the frames needs Mitsuba 3: pip install 'fgraphics[oracles]'") from None
 
-    from . import fast
+    from .. import fast
 
     variant = "llvm_ad_rgb" if fast.available()[0] and "llvm_ad_rgb" in mi.variants() else "scalar_rgb"
     mi.set_variant(variant)
@@ -75,12 +76,12 @@ def render_frames(frames: np.ndarray, F: np.ndarray, *, resolution: int = 96, sp
     """Render each frame's mesh with Mitsuba (path tracer, depth 3, two-sided diffuse under a white sky and a
     key light), one camera for the whole animation; returns (uint8 sRGB images (frames, H, W, 3), variant)."""
     mi, variant = _variant()
-    from .oracles.mitsuba_scenes import _mesh
+    from ..oracles.mitsuba_scenes import mitsuba_mesh
 
     lo, hi = frames.reshape(-1, 3).min(axis=0), frames.reshape(-1, 3).max(axis=0)
     centre, size = (lo + hi) / 2, float(np.linalg.norm(hi - lo))
     eye = centre + 1.6 * size * np.array([0.35, -0.8, 0.45]) / np.linalg.norm([0.35, -0.8, 0.45])
-    mesh = _mesh(mi, "mesh", frames[0], F, {"type": "twosided", "bsdf": {
+    mesh = mitsuba_mesh(mi, "mesh", frames[0], F, {"type": "twosided", "bsdf": {
         "type": "diffuse", "reflectance": {"type": "rgb", "value": [0.7, 0.45, 0.2]}}})
     scene = mi.load_dict({
         "type": "scene", "mesh": mesh,
@@ -157,3 +158,42 @@ def animate_command(scene: str, out: str, *, n_frames: int = 24, resolution: int
     return {"scene": scene, "frames": len(images), "resolution": resolution, "spp": spp, "skinning": skinning,
             "variant": variant, "out": str(path), "frames_dir": frames_dir,
             "seconds": time.perf_counter() - start}
+
+
+EXAMPLES = """\
+examples:
+  fgraphics animate twist --out twist.gif
+  fgraphics animate twist --skinning lbs --out candy-wrapper.gif   the LBS collapse
+  fgraphics animate cage --frames 36 --resolution 128 --frames-dir frames/"""
+
+
+def add_parser(sub) -> None:
+    from . import parsers
+
+    an = parsers.command(sub, "animate", "the animation loop (Def 3.0.1): a keyframed demo rendered to a GIF",
+                         EXAMPLES, homework=False)
+    an.add_argument("scene", choices=SCENES, help="twist: a tube twisted 180° on two joints; bend: bent 90°; "
+                    "cage: a sphere carried by a rising, twisting cube cage (3-D mean value coordinates)")
+    an.add_argument("--out", required=True, metavar="F.gif", help="the animation (.gif, or .mp4 with imageio-ffmpeg)")
+    an.add_argument("--frames", type=int, default=24, help="frames over t ∈ [0, 1] (default 24)")
+    an.add_argument("--resolution", type=int, default=96, help="square image size in pixels (default 96)")
+    an.add_argument("--spp", type=int, default=8, help="Mitsuba samples per pixel (default 8)")
+    an.add_argument("--skinning", choices=("dqs", "lbs"), default="dqs", help="twist and bend: the blend (§3.5)")
+    an.add_argument("--frames-dir", metavar="DIR", help="also write every frame as DIR/frame_NNNN.png")
+    an.add_argument("--fps", type=float, default=12.0, help="frames per second of the animation (default 12)")
+    an.add_argument("--json", action="store_true", help="print the summary as JSON")
+    an.set_defaults(run=_run)
+
+
+def _run(args) -> int:
+    import json
+
+    summary = animate_command(args.scene, args.out, n_frames=args.frames, resolution=args.resolution, spp=args.spp,
+                              skinning=args.skinning, frames_dir=args.frames_dir, fps=args.fps)
+    if args.json:
+        json.dump(summary, sys.stdout, indent=2, ensure_ascii=False)
+        print()
+    else:
+        print(f"{summary['scene']}: {summary['frames']} frames, {summary['resolution']}² px, {summary['spp']} spp "
+              f"({summary['variant']}) in {summary['seconds']:.2f} s → {summary['out']}")
+    return 0

@@ -1,0 +1,136 @@
+"""``fgraphics conformance``: every derivation against its oracles, fast paths, mutants or a student's function
+(:mod:`fgraphics.conformance`), with a table, JSON, markdown and the library page."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+__all__ = ["add_parser", "EXAMPLES"]
+
+EXAMPLES = """\
+examples:
+  fgraphics conformance                                  every derivation, every oracle and fast path
+  fgraphics conformance --id def-3.3 --against scipy     one section, one oracle
+  fgraphics conformance --signature sec-1.1.3-curvature   how your function is called, with an example
+  fgraphics conformance --id sec-1.1.3-curvature --subject mymodule:curvature
+      check your own function: it is called like the reference (here curvature(gamma_prime, gamma_second)),
+      by keyword or position, point by point if it takes no batch, on the same cases; estimators are judged by
+      a t-test of 32 runs against the exact value; on failure the smallest failing input is printed once.
+  fgraphics conformance --id def-3.3.1 --mutants         wrong versions of the reference: each must fail
+every row has a kind: oracle (independent), in-house, fast, subject or mutant.
+exit status: 0 nothing failed or errored, 1 a row failed or errored, 2 bad usage or input, 3 an internal error."""
+
+
+def add_parser(sub) -> None:
+    c = sub.add_parser("conformance", help="run derivations against oracles, fast paths or your own function",
+                       epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    c.add_argument("--id", action="append", metavar="ID",
+                   help="an item id or a prefix (def-1.1, sec-1.1.3); repeatable")
+    c.add_argument("--against", action="append", metavar="NAME",
+                   help="only these oracles/fast paths (sympy, fgraphics.fast, libigl, ...); repeatable")
+    c.add_argument("--cases", type=int, default=20, metavar="N", help="random cases per derivation, besides the "
+                   "fixed closed-form and edge cases (default 20)")
+    c.add_argument("--seed", type=int, default=0, help="seed of the case generators (default 0)")
+    c.add_argument("--subject", metavar="PKG.MODULE:FUNCTION", help="check this function against the reference "
+                   "(called like the item's reference function: see --signature; the current folder is importable)")
+    c.add_argument("--strict", action="store_true", help="with --subject: also fail answers on cases where the "
+                   "quantity is undefined (the reference raises ValueError); without it they are only counted")
+    c.add_argument("--mutants", action="store_true", help="also run the standard wrong versions of the reference "
+                   "(scaled, sign, zeros, constant, component, permuted, neighbour): each must fail; a survivor "
+                   "fails the run")
+    c.add_argument("--signature", metavar="ID", help="print how a --subject for this item is called, and exit")
+    c.add_argument("--json", nargs="?", const="-", metavar="FILE",
+                   help="write the JSON report (to stdout with no FILE)")
+    c.add_argument("--markdown", metavar="FILE", help="write the markdown report")
+    c.add_argument("--libraries", metavar="FILE", help="write the library conformance page (markdown): per library, "
+                   "the items it implements, the adapter, the max error, the deviations we document")
+    c.add_argument("--from", dest="from_json", metavar="FILE", help="use this saved --json report instead of running "
+                   "(with --libraries: docs/libraries.md from docs/conformance.json)")
+    c.add_argument("--quiet", action="store_true", help="no progress bar and no table")
+    c.set_defaults(run=_conformance)
+
+
+def _progress(total: int, enabled: bool):
+    """A rich progress bar on stderr (or nothing), as (callback, close)."""
+    if not enabled:
+        return (lambda d: None), (lambda: None)
+    try:
+        from rich.console import Console
+        from rich.progress import Progress
+    except ImportError:
+        return (lambda d: print(f"  {d.id}", file=sys.stderr)), (lambda: None)
+    progress = Progress(console=Console(stderr=True), transient=True)
+    task = progress.add_task("conformance", total=total)
+    progress.start()
+
+    def advance(d):
+        progress.update(task, advance=1, description=d.id)
+
+    return advance, progress.stop
+
+
+def _conformance(args) -> int:
+    from .. import conformance, registry
+
+    if args.cases < 0:
+        raise ValueError(f"--cases: expected a non-negative integer, got {args.cases}")
+    if args.signature:
+        print(conformance.signature(registry.get(args.signature)))
+        return 0
+    if args.from_json:
+        if not args.libraries:
+            raise ValueError("--from needs --libraries: the page to write from the saved report")
+        from ..conformance import libraries
+
+        try:
+            saved = json.loads(Path(args.from_json).read_text(encoding="utf-8"))
+        except (OSError, ValueError) as exc:
+            raise ValueError(f"--from: cannot read {args.from_json!r} as a conformance report ({exc})") from None
+        Path(args.libraries).write_text(libraries.markdown(registry.derivations(), saved), encoding="utf-8")
+        return 0
+    items = conformance.select(registry.derivations(), args.id)
+    subject = None
+    if args.subject:
+        if not args.id:
+            raise ValueError("--subject needs --id: the item whose reference your function is compared with")
+        subject = conformance.load_subject(args.subject)
+    advance, close = _progress(len(items), not args.quiet and sys.stderr.isatty())
+    try:
+        results = conformance.run(items, against=args.against, n_cases=args.cases, seed=args.seed,
+                                  subject=subject, subject_name=args.subject or conformance.SUBJECT,
+                                  mutants=args.mutants, strict=args.strict, progress=advance)
+    finally:
+        close()
+    data = conformance.as_json(results)  # once: the provenance of the JSON and of the pages made from it agree
+    if args.json == "-":
+        json.dump(data, sys.stdout, indent=2, ensure_ascii=False)
+        print()
+    elif args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+    if args.markdown:
+        conformance.write_markdown(results, args.markdown)
+    if args.libraries:
+        from ..conformance import libraries
+
+        Path(args.libraries).write_text(libraries.markdown(items, data), encoding="utf-8")
+    if not args.quiet:
+        console = None
+        if args.json == "-":
+            from rich.console import Console
+
+            console = Console(stderr=True)
+        conformance.print_table(results, console=console)
+        for r in results:
+            if r.counterexample:
+                out = sys.stderr if args.json == "-" else sys.stdout
+                ce = r.counterexample
+                print(f"\n{r.against} fails {r.id} ({r.notes}): {ce['why']}\n  smallest failing case: {ce['case']}\n"
+                      f"  input:     {ce['input']}\n  expected:  {ce['expected']}\n  got:       {ce['got']}\n"
+                      f"  error:     {ce['error']}\n  tolerance: {ce['tolerance']}", file=out)
+    if not results:
+        print("nothing to run: no implemented item matches", file=sys.stderr)
+    return 1 if any(r.status in ("fail", "error") for r in results) else 0

@@ -1,0 +1,141 @@
+"""Rotations and rigid motions as people write them, for the commands of §3.3–§3.5: a quaternion
+``q0 + q1 i + q2 j + q3 k`` or four numbers (``--scalar-last``: x, y, z, w), a 3×3 rotation matrix; a dual
+quaternion ``p + eps q`` or eight numbers, a rigid 4×4 (or 3×4) matrix. Exact (sympy) throughout; a rounded unit
+quaternion is accepted with ``--normalize``, which says how far from unit it was. Reflections (det = −1) are refused
+by name.
+"""
+
+from __future__ import annotations
+
+from . import answers, expressions
+
+__all__ = ["quaternion", "unit_quaternion", "rotation_from_matrix", "dual_quaternion", "unit_dual_quaternion",
+           "motion_from_matrix", "is_matrix", "UNIT_ATOL"]
+
+#: how far from unit a quaternion written with rounded decimals may be and still be taken as one (the reference's
+#: :data:`fgraphics.dualquat.UNIT_ATOL`); further off needs ``--normalize``
+UNIT_ATOL = 1e-9
+
+
+def is_matrix(text: str) -> bool:
+    """A matrix is written row by row with ';' between the rows."""
+    return ";" in text
+
+
+def quaternion(text: str, *, scalar_last: bool = False, what: str = "q") -> list:
+    """Four exact coefficients [q0, q1, q2, q3]; a 3×3 matrix becomes its rotation's quaternion (q0 ≥ 0)."""
+    if is_matrix(text):
+        return rotation_from_matrix(text, what)
+    try:
+        return expressions.parse_quaternion(text, scalar_last=scalar_last)
+    except ValueError as exc:
+        raise ValueError(f"{what}: {exc}") from None
+
+
+def _norm_squared(coefficients) -> object:
+    import sympy as sp
+
+    return sp.nsimplify(sp.simplify(sum(c**2 for c in coefficients)))
+
+
+def unit_quaternion(text: str, *, normalize: bool = False, scalar_last: bool = False,
+                    what: str = "q") -> tuple[list, str]:
+    """A unit quaternion's four exact coefficients and a note ("" or how far from unit it was, when
+    ``normalize`` divided by |q|). Refused when |q| ≠ 1 beyond :data:`UNIT_ATOL` and ``normalize`` is off."""
+    import sympy as sp
+
+    q = quaternion(text, scalar_last=scalar_last, what=what)
+    n2 = _norm_squared(q)
+    if n2 == 1:
+        return q, ""
+    size = answers.to_float(sp.sqrt(n2), f"|{what}|")
+    if size == 0:
+        raise ValueError(f"{what}: the zero quaternion is not a rotation")
+    if not normalize:
+        if abs(size - 1) <= UNIT_ATOL:
+            return q, ""
+        raise ValueError(f"{what}: not a unit quaternion (|{what}| = {answers.format_number(size)}, off by "
+                         f"{abs(size - 1):.2g}); --normalize divides by |{what}|")
+    root = sp.sqrt(n2)
+    return [sp.simplify(c / root) for c in q], (f"{what} normalised: |{what}| was {answers.format_number(size)} "
+                                                  f"(off by {abs(size - 1):.2g})")
+
+
+def _orthonormal(M, what: str) -> None:
+    """Refuse a matrix that is not a rotation: det = −1 (a reflection) or RᵀR ≠ I beyond rounding."""
+    import sympy as sp
+
+    det = answers.to_float(M.det(), f"det {what}")
+    residual = max(abs(answers.to_float(x, what)) for x in (M.T * M - sp.eye(M.shape[0])))
+    if det < 0:
+        raise ValueError(f"{what}: a reflection (det = {answers.format_number(det)}), not a rotation")
+    if residual > 1e-6 or abs(det - 1) > 1e-6:
+        raise ValueError(f"{what}: not a rotation (RᵀR − I is {residual:.2g} away from 0, det = "
+                         f"{answers.format_number(det)})")
+
+
+def rotation_from_matrix(text: str, what: str = "R") -> list:
+    """The unit quaternion (q0 ≥ 0) of a 3×3 rotation matrix, exactly (sympy's ``from_rotation_matrix``)."""
+    import sympy as sp
+    from sympy.algebras.quaternion import Quaternion
+
+    M = sp.Matrix(expressions.parse_matrix(text, shape=(3, 3)))
+    _orthonormal(M, what)
+    q = Quaternion.from_rotation_matrix(M)
+    c = [sp.simplify(x) for x in (q.a, q.b, q.c, q.d)]
+    first = next((x for x in c if x != 0), 1)
+    return [-x for x in c] if (c[0] != 0 and answers.to_float(c[0], what) < 0) or (
+        c[0] == 0 and answers.to_float(first, what) < 0) else c
+
+
+def motion_from_matrix(text: str, what: str = "T") -> list:
+    """The unit dual quaternion σ = r + (ε/2) t r (r0 ≥ 0) of a rigid 4×4 (or 3×4) matrix, exactly."""
+    import sympy as sp
+    from sympy.algebras.quaternion import Quaternion
+
+    rows = expressions.parse_matrix(text, shape=[(4, 4), (3, 4)])
+    M = sp.Matrix(rows)
+    if M.shape == (4, 4) and list(M[3, :]) != [0, 0, 0, 1]:
+        raise ValueError(f"{what}: the last row of a rigid 4×4 matrix is (0, 0, 0, 1)")
+    R, t = M[:3, :3], M[:3, 3]
+    matrix_text = "; ".join(", ".join(str(x) for x in R.row(i)) for i in range(3))
+    r = Quaternion(*rotation_from_matrix(matrix_text, what))
+    s = Quaternion(0, *t) * r / 2
+    return [r.a, r.b, r.c, r.d] + [sp.simplify(x) for x in (s.a, s.b, s.c, s.d)]
+
+
+def dual_quaternion(text: str, what: str = "sigma") -> list:
+    """Eight exact coefficients [p0..p3, q0..q3]; a rigid matrix becomes its motion's unit dual quaternion."""
+    if is_matrix(text):
+        return motion_from_matrix(text, what)
+    try:
+        return expressions.parse_dual_quaternion(text)
+    except ValueError as exc:
+        raise ValueError(f"{what}: {exc}") from None
+
+
+def unit_dual_quaternion(text: str, *, normalize: bool = False, what: str = "sigma") -> tuple[list, str]:
+    """A unit dual quaternion (|p| = 1, p·q = 0) and a note; ``normalize`` divides by the dual norm
+    ‖σ‖ = |p| + ε p·q/|p| (σ/‖σ‖ = p/|p| + ε (q/|p| − p (p·q)/|p|³))."""
+    import sympy as sp
+
+    c = dual_quaternion(text, what)
+    p, q = c[:4], c[4:]
+    n2 = _norm_squared(p)
+    dot = sp.nsimplify(sp.simplify(sum(a * b for a, b in zip(p, q))))
+    size = answers.to_float(sp.sqrt(n2), f"|{what} real part|")
+    if size == 0:
+        raise ValueError(f"{what}: the real part is zero: not a rigid motion")
+    off = max(abs(size - 1), abs(answers.to_float(dot, f"{what} p·q")))
+    if n2 == 1 and dot == 0:
+        return c, ""
+    if not normalize:
+        if off <= UNIT_ATOL:
+            return c, ""
+        raise ValueError(f"{what}: not a unit dual quaternion (|p| = {answers.format_number(size)}, p·q = "
+                         f"{answers.format_number(answers.to_float(dot, 'p·q'))}; both must be 1 and 0); "
+                         "--normalize divides by the dual norm")
+    root = sp.sqrt(n2)
+    p_unit = [sp.simplify(x / root) for x in p]
+    q_unit = [sp.simplify(b / root - a * dot / root**3) for a, b in zip(p, q)]
+    return p_unit + q_unit, f"{what} normalised: it was off unit by {off:.2g}"
