@@ -56,7 +56,7 @@ def _run(argv, cwd=None):
 def test_console_examples_print_what_the_docs_show(argv, shown, status):
     r = _run(argv)
     assert r.returncode == status, r.stderr
-    printed = r.stdout.splitlines()
+    printed = (r.stdout + r.stderr).splitlines()  # a refusal's message is on stderr
     position = 0
     for line in shown:  # the shown lines appear in the output, in order (the docs may shorten a table)
         match = next((i for i in range(position, len(printed)) if _same_line(line, printed[i])), None)
@@ -68,29 +68,58 @@ def test_the_docs_have_examples_for_every_homework_command():
     from fgraphics.cli import HOMEWORK_COMMANDS
 
     documented = {p.values[0][1] for p in console_examples()}
-    assert set(HOMEWORK_COMMANDS) - {"icp"} <= documented  # icp needs two scans: its example is in the help
+    assert set(HOMEWORK_COMMANDS) - {"icp", "horn"} <= documented  # they need files: their examples are in the help
+
+
+def _commands():
+    """name → the subparser of every command."""
+    from fgraphics.cli import parser
+
+    (sub,) = [a for a in parser()._actions if isinstance(a.choices, dict)]
+    return dict(sub.choices)
+
+
+NOT_RUN_HERE = {"render", "animate"}  # minutes at the examples' sizes: tests/test_cli_render.py, test_animation.py
+_EXIT = re.compile(r"\bexit (\d)\b")
 
 
 def _help_examples():
-    """The example lines of the help texts (``fgraphics …`` before the explanation), full conformance runs aside."""
-    from fgraphics.cli import EPILOG_CONFORMANCE, EPILOG_HOMEWORK
-
+    """(command, argv, exit status) of every example line of every command's help (``fgraphics …`` before the
+    explanation; "exit N" in the explanation gives the expected status), full conformance runs aside."""
     out = []
-    for epilog in (EPILOG_CONFORMANCE, EPILOG_HOMEWORK):
-        for line in epilog.splitlines():
+    for name, sub in _commands().items():
+        for line in (sub.epilog or "").splitlines():
             if line.strip().startswith("fgraphics "):
-                argv = shlex.split(re.split(r"\s{3,}", line.strip())[0])
+                command, explanation = (re.split(r"\s{3,}", line.strip(), maxsplit=1) + [""])[:2]
+                argv = shlex.split(command)
+                status = _EXIT.search(explanation)
                 if argv[1] != "conformance" or {"--id", "--signature"} & set(argv):
-                    out.append(argv)
+                    out.append((name, argv, int(status.group(1)) if status else 0))
     return out
 
 
-def test_every_example_in_the_help_runs(workdir):
+def test_every_command_has_its_own_examples_and_every_option_says_what_it_is():
     examples = _help_examples()
-    assert len(examples) >= 20
-    for argv in examples:
-        r = _run(argv, cwd=workdir)
-        assert r.returncode == 0, (argv, r.stderr)
+    for name, sub in _commands().items():
+        own = [argv for command, argv, _ in examples if command == name]
+        assert own or name == "conformance", f"{name} --help has no example"
+        assert all(argv[1] == name for argv in own), (name, own)  # its own examples, not another command's
+        for action in sub._actions:
+            assert action.help, f"fgraphics {name} {'/'.join(action.option_strings) or action.dest}: no help text"
+
+
+def test_every_example_in_the_help_runs(workdir, monkeypatch, capsys):
+    """Each example, in-process (the budgeted work still runs in child processes): the status it documents."""
+    from fgraphics.cli import main
+
+    examples = [e for e in _help_examples() if e[0] not in NOT_RUN_HERE]
+    assert len(examples) >= 40
+    monkeypatch.chdir(workdir)
+    for _, argv, status in examples:
+        code = main(argv[1:])
+        out = capsys.readouterr()
+        assert code == status, (argv, out.err[-2000:])
+        assert "Traceback" not in out.err
 
 
 _SH = re.compile(r"```sh\n(.*?)```", re.S)
@@ -123,6 +152,10 @@ def workdir(tmp_path_factory):
     moved = random_motion(np.random.default_rng(0), np.radians(3), 0.05)(V)
     for name, X in (("model.obj", V), ("target.ply", V), ("scan.ply", moved), ("source.ply", moved)):
         io.save_mesh(d / name, X, F)
+    P = np.random.default_rng(1).normal(size=(4, 3))
+    np.savetxt(d / "P.txt", P)
+    np.savetxt(d / "Q.txt", random_motion(np.random.default_rng(2), np.radians(30), 1.0)(P))
+    np.savetxt(d / "points.xyz", generate.uv_sphere(1.0, 32, 64)[0])
     (d / "mymodule.py").write_text("import numpy as np\n\n\ndef curvature(gamma_prime, gamma_second):\n"
                                    "    c = np.cross(gamma_prime, gamma_second)\n"
                                    "    return np.linalg.norm(np.atleast_2d(c), axis=-1).reshape(np.shape(c)[:-1]) / "

@@ -173,7 +173,7 @@ def _expected(text: str, got) -> tuple[np.ndarray, np.ndarray | None]:
     elif size == 8 and re.search(r"eps|ε", text):
         values, parts = expressions.parse_dual_quaternion(text), None
     else:
-        values = expressions.parse_numbers(text)
+        values = expressions.parse_numbers(text.replace(";", ","))  # a matrix row by row
         stripped = text.strip()
         if stripped[:1] in "([" and stripped[-1:] in ")]":
             stripped = stripped[1:-1]
@@ -232,8 +232,8 @@ def check(answers: dict[str, dict], expectations: list[str], tolerance: float | 
         row |= {"ok": ok, "difference": difference, "tolerance": float(np.max(allowed)), "tolerance_rule": described}
         if not ok:
             if np.all(np.abs(g + e) <= allowed) and np.any(e != 0):
-                row["hint"] = ("got ≈ −expected: a sign convention? (for a quaternion, −q is the same rotation; "
-                               "docs/conventions.md)")
+                same = " (q and −q are the same rotation)" if e.size in (4, 8) else ""
+                row["hint"] = f"got ≈ −expected: a sign convention?{same} See docs/conventions.md"
             elif e.size == 1 and abs(g[0] - e[0] * math.pi / 180) <= 1e-6 * max(1, abs(g[0])):
                 row["hint"] = "the answer is in radians: write the expected angle as 90deg or pi/2"
         out.append(row)
@@ -318,7 +318,8 @@ def report(args, answers: dict[str, dict], note: str = "") -> int:
         if c.get("difference") is None:
             print(f"{verdict} {c['name']}: expected {c['expected']}; {c.get('why', '')}")
             continue
-        got = shown({"value": c["got"]})
+        got = shown({"value": c["got"]} | ({"shape": answers[c["name"]]["shape"]} if "shape" in answers[c["name"]]
+                                           else {}))
         print(f"{verdict} {c['name']}: expected {c['expected']}, got {got}, difference {c['difference']:.3g}, "
               f"tolerance {c['tolerance_rule']}" + (f" — {c['hint']}" if c.get("hint") else ""))
     return 0 if all(c["ok"] for c in checks) else 1

@@ -12,7 +12,7 @@ EXAMPLES = """\
 examples:
   fgraphics catalogue --chapter 3.4                         the items of §3.4, their functions and oracles
   fgraphics catalogue --search torsion
-  fgraphics catalogue --json catalogue.json --markdown docs/catalogue.md"""
+  fgraphics catalogue --json catalogue.json --markdown catalogue.md   the whole catalogue as files"""
 
 
 def add_parser(sub) -> None:

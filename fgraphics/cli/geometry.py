@@ -317,7 +317,7 @@ EXAMPLES = {
 examples:
   fgraphics curve "(2*cos(t), 2*sin(t), t)" --at pi/3 --expect kappa=2/5 --expect tau=1/5
   fgraphics curve "(cos(t), sin(t), t)"                      for every t: the closed forms in t
-  fgraphics curve "(t, t^2)" --at 1                           refused: use ** for powers
+  fgraphics curve "(t, t^2)" --at 1                           exit 2: use ** for powers
   fgraphics curve "(t, 2t**2)" --at 0.5 --expect kappa_s=4/sqrt(5)**3""",
     "surface": """\
 examples:

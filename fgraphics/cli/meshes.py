@@ -113,9 +113,10 @@ def per_vertex(source: str) -> dict[str, list]:
     from ..mesh import curvature, laplacian, topology
 
     V, F = mesh(source)
-    report = topology.is_manifold(V, F)
-    if not report.is_manifold:
-        raise ValueError("--per-vertex needs a manifold mesh: " + "; ".join(report.reasons))
+    edges, vertices = topology.non_manifold_edges(F), topology.non_manifold_vertices(F)
+    if len(edges) or len(vertices):  # the quantities are local: self-intersections elsewhere do not matter
+        raise ValueError(f"--per-vertex needs manifold edges and vertices: {len(edges)} non-manifold edge(s), "
+                         f"{len(vertices)} non-manifold vertex(es)")
     columns = [V[:, 0], V[:, 1], V[:, 2], curvature.angle_defect(V, F), laplacian.vertex_areas(V, F),
                curvature.mean_curvature(V, F), curvature.gaussian_curvature(V, F)]
     return {name: np.asarray(c, dtype=np.float64).tolist() for name, c in zip(PER_VERTEX, columns)}
@@ -192,7 +193,7 @@ examples:
   fgraphics mesh icosahedron --expect euler_characteristic=2 --expect total_gaussian_curvature=4pi
   fgraphics mesh torus:2,1,32,16 --expect genus=1
   fgraphics mesh octahedron --per-vertex                      angle defect, area, H, K of each vertex
-  fgraphics mesh bunny.obj --per-vertex --csv > bunny.csv""",
+  fgraphics mesh model.obj --per-vertex --csv                CSV of each vertex of a mesh file""",
     "icp": """\
 examples:
   fgraphics icp scan.ply model.obj
@@ -204,7 +205,7 @@ examples:
     "mls": """\
 examples:
   fgraphics mls sphere:32,64 --point 0.1,0.2,1.3 --h 0.2
-  fgraphics mls scan.xyz --point 0,0,1 --h 0.05 --degree 1""",
+  fgraphics mls points.xyz --point 0,0,1.1 --h 0.3 --degree 1   a point file: three numbers a line""",
 }
 
 

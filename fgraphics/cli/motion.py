@@ -387,7 +387,7 @@ examples:
     "dlb": """\
 examples:
   fgraphics dlb 1 "k + eps (0.5 i)" --tau 0.25
-  fgraphics dlb 1 "eps i" "eps j" --weights 0.5,0.25,0.25""",
+  fgraphics dlb 1 "1 + eps (0.5 i)" "k + eps (0.5 j)" --weights 0.5,0.25,0.25""",
 }
 
 _NORMALIZE = "divide rounded unit keys by their norm (the note says how far off they were) instead of refusing them"
