@@ -89,7 +89,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{name}: {exc}", file=sys.stderr)
         return 2
     except ImportError as exc:
-        module = (exc.name or "").split(".")[0]
+        cause = exc.__cause__ if isinstance(exc.__cause__, ImportError) else None
+        module = (exc.name or (cause.name if cause else None) or "").split(".")[0]
         if module not in EXTRAS:
             return _internal(name, exc, args.debug)
         print(f"{name}: this needs {module}: pip install 'fgraphics[{EXTRAS[module]}]'", file=sys.stderr)

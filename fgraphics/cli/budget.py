@@ -63,7 +63,8 @@ def _child(write_end: int, fn: Callable[[], Any]) -> None:
     except MissingExtra as exc:
         outcome = ("extra", str(exc))
     except ImportError as exc:
-        outcome = ("import", str(exc), exc.name or "", traceback.format_exc())
+        cause = exc.__cause__ if isinstance(exc.__cause__, ImportError) else None
+        outcome = ("import", str(exc), exc.name or (cause.name if cause else "") or "", traceback.format_exc())
     except (MemoryError, RecursionError) as exc:
         outcome = ("budget", f"{type(exc).__name__}")
     except BaseException as exc:  # noqa: BLE001 — reported to the parent as an internal error

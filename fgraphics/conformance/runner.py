@@ -3,6 +3,8 @@ against the reference."""
 
 from __future__ import annotations
 
+import difflib
+
 import inspect
 import multiprocessing
 import signal
@@ -383,7 +385,9 @@ def select(all_items: Sequence[Derivation], ids: Sequence[str] | None) -> list[D
 
     for i in ids or ():
         if not any(matches(d, i) for d in all_items):
-            raise ValueError(f"--id: no registered item matches {i!r}")
+            close = difflib.get_close_matches(i, [d.id for d in all_items], n=3, cutoff=0.6)
+            raise ValueError(f"--id: no registered item matches {i!r}"
+                             + (f"; did you mean {', '.join(close)}?" if close else ""))
     return [d for d in all_items if d.status == "implemented" and (not ids or any(matches(d, i) for i in ids))]
 
 

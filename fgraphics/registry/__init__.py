@@ -5,6 +5,8 @@ One module per chapter; :func:`derivations` lists them all in the notes' order a
 
 from __future__ import annotations
 
+import difflib
+
 import functools
 import re
 
@@ -43,5 +45,5 @@ def get(id: str) -> Derivation:
     for d in _all():
         if d.id == id:
             return d
-    close = [d.id for d in _all() if d.id.startswith(id.split("-")[0] + "-" + id.split("-")[1][:3])] if "-" in id else []
+    close = difflib.get_close_matches(str(id), [d.id for d in _all()], n=3, cutoff=0.6)
     raise ValueError(f"no derivation {id!r}" + (f"; did you mean {', '.join(close[:5])}?" if close else ""))

@@ -1,0 +1,202 @@
+"""The homework checker never hangs, never prints a traceback, never runs what it is given, and speaks a student's
+notation: a hostile corpus through every formula command (in-process: the budgeted work still runs in child
+processes), and each kind of friction a new user met, as the real command in a subprocess."""
+
+import json
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from cli_run import run
+
+pytest.importorskip("sympy")
+
+from fgraphics.cli import main  # noqa: E402
+
+BUDGET = "1"  # seconds of exact work (then float64): the corpus is about refusing, not about exact answers
+
+
+def _curve(formula, at="0.4"):
+    return ["curve", formula, "--at", at]
+
+
+HOSTILE = [
+    _curve("(__import__('os').system('touch CANARY'), t)"), _curve("().__class__.__bases__[0].__subclasses__()"),
+    _curve("(t.__class__, t)"), _curve("(lambda: 1, t)"), _curve("(f'{t}', t)"), _curve("(t if t else 1, t)"),
+    _curve("([x for x in range(9)], t)"), _curve("(open('/etc/passwd'), t)"), _curve("(eval('1'), t)"),
+    _curve("(getattr(t, 'x'), t)"), _curve("(t[0], t)"), _curve("(sin(t, t), t)"), _curve("(sin(x=t), t)"),
+    _curve("(9**9**9, t)"), _curve("(((((((2**64)**64)**64)**64)**64)**64), t)"),
+    _curve("(((((10**30)**64)**64)**64), t)"), _curve("(t**t, t)"), _curve("(t**1000, t)"),
+    _curve("(2**(10**10), t)"), _curve("(1e400, t)"), _curve("(" + "sin(" * 40 + "t" + ")" * 40 + ", t)"),
+    _curve("(" * 300 + "t" + ")" * 300), _curve("(t" + "+t" * 300 + ", t)"), _curve("(ｅｘｐ(t), t)"),
+    _curve("(sіn(t), t)"), _curve("(t\x00, t)"), _curve("(t ^ 2, t)"), _curve("(t // 2, t)"), _curve("(t % 2, t)"),
+    _curve("(t @ t, t)"), _curve("(~t, t)"), _curve("(not t, t)"), _curve("(t < 1, t)"), _curve("(t and 1, t)"),
+    _curve("('abc', t)"), _curve("(b'abc', t)"), _curve("(None, t)"), _curve("(True, t)"), _curve("(..., t)"),
+    _curve("(1/0, t)"), _curve("(t, 1/t)", "0"), _curve("(t, sqrt(t))", "0"), _curve("(t, log(t))", "-1"),
+    _curve("(sqrt(-1) + t, t)"), _curve("(log(t - t), t)"), _curve("(1/(t - 0.5), t)", "0.5"),
+    _curve("(asin(2*t + 1), t)", "1"), _curve("(exp(exp(exp(exp(20*t)))), t)", "1"), _curve("(exp(10**30), t)"),
+    _curve("(sin(exp(exp(exp(10*t)))), t)"), _curve("(t, t)", "1/0"), _curve("(t, t)", "nan"),
+    _curve("(t, t)", "1e999"), _curve("(t, t)", "__import__('os')"), _curve("(t, t)", "t + 1"), _curve("x"),
+    _curve("(t, t, t, t)"), _curve("(t, t)", "(0, 1)"), _curve("(t,t)", "sin(" * 30 + "1" + ")" * 30),
+    ["surface", "(u, v, u**u)", "--at", "0,0"], ["surface", "(u, v, 1/(u*v))", "--at", "0,0"],
+    ["surface", "(u, v, sqrt(u))", "--at", "0,0"], ["surface", "(u, v)", "--at", "0,0"],
+    ["implicit", "x**2 + y**2 - 1", "--at", "0,0,0,0"], ["implicit", "__import__('os')", "--at", "0,0"],
+    ["implicit", "1/x", "--at", "0,1"], ["quat", "norm", "().__class__"], ["quat", "norm", "sqrt(-1) + i"],
+    ["quat", "mul", "i*j", "--with", "1"], ["quat", "rotate", "0", "--vector", "1,0,0"], ["quat", "inv", "0"],
+    ["quat", "log", "0"], ["quat", "pow", "1 + i", "--rho", "t"], ["quat", "from-matrix", "--matrix", "1,0; 0,1"],
+    ["dualquat", "norm", "eps**2"], ["dualquat", "mul", "1 + eps", "--with", "exec('x')"],
+    ["screw", "--axis", "0,0,0", "--angle", "90deg"], ["screw", "--axis", "0,0,1", "--angle", "1/0"],
+    ["slerp", "1", "2i", "--tau", "1/2"], ["qlb", "1", "i", "--weights", "nan,1"],
+    ["estimate", "uniform", "--n", "64", "--radiance", "sqrt(-1) + z"],
+    ["estimate", "uniform", "--n", "64", "--radiance", "1/(z - 0.5)"],
+    ["estimate", "uniform", "--n", "64", "--radiance", "z**-64*(z - 0.5)**-64"],
+    ["mesh", "torus:2"], ["mesh", "sphere:a,b"], ["mesh", "../../etc/passwd"],
+    _curve("(cos(t)**3, sin(t)**3, cos(2*t))"), ["surface", "(u, v, exp(u*v)*sin(u+v))", "--at", "0.3,0.7"],
+]
+
+
+def test_the_corpus_is_large():
+    assert len(HOSTILE) >= 60
+
+
+@pytest.mark.parametrize("argv", HOSTILE, ids=[" ".join(a)[:60] for a in HOSTILE])
+def test_hostile_input_is_answered_or_refused_in_plain_words(argv, tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    start = time.perf_counter()
+    code = main([*argv, "--budget", BUDGET])
+    seconds = time.perf_counter() - start
+    out = capsys.readouterr()
+    assert code in (0, 2), (code, out.err)
+    assert "Traceback" not in out.err + out.out and "internal error" not in out.err
+    if code == 2:  # one plain line on stderr, nothing on stdout
+        assert out.out == "" and out.err.startswith(f"fgraphics {argv[0]}: ") and out.err.count("\n") == 1, out.err
+        assert "ast." not in out.err and "BinOp" not in out.err and "Traceback" not in out.err
+    # exact work, then float64, each within the budget (1 s), plus the set-up of a fork and sympy's first use
+    assert seconds < 2 * float(BUDGET) + 6
+    assert not (tmp_path / "CANARY").exists()
+
+
+# -- the kinds of friction a new user met, each as the real command in a subprocess --------------------------
+
+
+def _refused(r, *words):
+    assert r.returncode == 2 and r.stdout == "" and "Traceback" not in r.stderr, r.stderr
+    assert r.stderr.count("\n") == 1 and all(w in r.stderr for w in words), r.stderr
+
+
+def test_hangs_become_answers_within_the_budget():
+    start = time.perf_counter()
+    r = run("surface", "(u, v, exp(u*v)*sin(u+v))", "--at", "0.3,0.7", "--budget", "2", "--json")
+    assert time.perf_counter() - start < 15
+    data = json.loads(r.stdout)
+    assert r.returncode == 0 and "float64" in data["note"] and np.isfinite(data["results"]["K"]["value"])
+    _refused(run("curve", "(sin(exp(exp(exp(10*t)))), t, 0)", "--at", "0.4"), "overflows float64")
+    _refused(run("curve", "(((((((2**64)**64)**64)**64)**64)**64), t)", "--at", "1"), "10^±400")
+
+
+def test_tracebacks_become_messages_naming_the_quantity_and_the_point():
+    _refused(run("curve", "(t, 1/t, 0)", "--at", "0"), "γ at t = 0", "infinite")
+    _refused(run("surface", "(u, v, sqrt(u))", "--at", "0,0"), "ψ_u", "u = 0, v = 0", "infinite")
+    _refused(run("curve", "(t, log(t), 0)", "--at", "-1"), "complex")
+
+
+def test_a_students_notation_and_plain_messages():
+    _refused(run("curve", "(t^2, t)", "--at", "1"), "use ** for powers")
+    data = json.loads(run("curve", "-t,2t**2", "--at", "(1+1)/4", "--json").stdout)["results"]
+    assert data["gamma"]["value"] == [-0.5, 0.5]  # a leading '-', an implied product, a formula for --at
+    data = json.loads(run("implicit", "-x+y", "--at", "-1,2", "--json").stdout)["results"]  # values after options
+    assert data["f"]["value"] == 3
+    _refused(run("curve", "(sinn(t), t)", "--at", "1"), "did you mean 'sin'")
+
+
+def test_degrees_and_radians():
+    r = json.loads(run("screw", "--axis", "0,0,1", "--angle", "90", "--json").stdout)
+    assert "read in radians" in r["note"]
+    r = run("screw", "--axis", "0,0,1", "--angle", "90", "--degrees", "--expect", "theta=90deg", "--expect",
+            "theta=pi/2")
+    assert r.returncode == 0 and r.stdout.count("PASS theta") == 2
+
+
+def test_rounded_and_scalar_last_quaternions():
+    _refused(run("quat", "rotate", "0.7071 + 0.7071k", "--vector", "1,0,0"), "--normalize", "off by")
+    r = run("quat", "rotate", "0.7071 + 0.7071k", "--vector", "1,0,0", "--normalize", "--expect", "result=0,1,0")
+    assert r.returncode == 0 and "normalised" in r.stdout
+    r = run("quat", "matrix", "0, 0, 0.7071067811865476, 0.7071067811865476", "--scalar-last", "--json")
+    assert np.allclose(json.loads(r.stdout)["results"]["R"]["value"], [0, -1, 0, 1, 0, 0, 0, 0, 1], atol=1e-12)
+
+
+def test_rotation_matrices_wherever_a_rotation_is_taken():
+    data = json.loads(run("quat", "from-matrix", "--matrix", "0,-1,0; 1,0,0; 0,0,1", "--json").stdout)["results"]
+    assert data["q"]["exact"] == "(sqrt(2)/2, 0, 0, sqrt(2)/2)"
+    half = json.loads(run("slerp", "1", "0,-1,0; 1,0,0; 0,0,1", "--tau", "1/2", "--json").stdout)["results"]
+    assert half["result"]["value"] == pytest.approx([np.cos(np.pi / 8), 0, 0, np.sin(np.pi / 8)], abs=1e-15)
+    _refused(run("quat", "from-matrix", "--matrix", "-1,0,0; 0,1,0; 0,0,1"), "reflection")
+
+
+def test_expect_checks_to_the_digits_written_and_shows_what_it_got():
+    r = run("quat", "from-axis-angle", "--axis", "0,0,1", "--angle", "45deg", "--expect", "q=0.92388,0,0,0.38268")
+    assert r.returncode == 0 and "±5e-06 (the digits written)" in r.stdout
+    r = run("curve", "(t, t**2)", "--at", "1/2", "--expect", "kappa_s=-0.70711")
+    assert r.returncode == 1 and "got 0.7071067811865476" in r.stdout and "sign convention" in r.stdout
+    r = run("quat", "mul", "1 + 2i - 3j + k", "--with", "i", "--expect", "result=-2 + i + j + 3k")
+    assert r.returncode == 0
+    _refused(run("curve", "(t, t)", "--at", "1", "--expect", "kapa=0"), "did you mean 'kappa'")
+
+
+def test_the_help_lists_the_names_and_its_own_examples():
+    r = run("screw", "--help")
+    assert r.returncode == 0 and "axis_point" in r.stdout and "pitch" in r.stdout
+    examples = [line.strip() for line in r.stdout.splitlines() if line.strip().startswith("fgraphics ")]
+    assert len(examples) >= 3 and all(e.startswith("fgraphics screw ") for e in examples), examples
+
+
+def test_numbers_print_in_their_shortest_form_and_matrices_as_matrices():
+    r = run("curve", "(2*cos(t), 2*sin(t), t)", "--at", "pi/3")
+    assert "0.4\n" in r.stdout and "0.40000000000000002" not in r.stdout
+    r = run("dualquat", "matrix", "cos(pi/4) + sin(pi/4) k")
+    assert "[0, -1, 0, 0; 1, 0, 0, 0; 0, 0, 1, 0; 0, 0, 0, 1]" in r.stdout
+
+
+def test_answers_that_were_missing(tmp_path):
+    data = json.loads(run("curve", "(cos(t), sin(t), t)", "--json").stdout)["results"]  # for every t
+    assert data["T"]["exact"] == "(-sqrt(2)*sin(t)/2, sqrt(2)*cos(t)/2, sqrt(2)/2)" and data["kappa"]["value"] == 0.5
+    assert data["prime_x_second"]["exact"] == "(sin(t), -cos(t), 1)"
+    r = json.loads(run("screw", "--axis", "0,0,1", "--angle", "90deg", "--translation", "1,0,2", "--json").stdout)
+    assert r["results"]["axis_point"]["exact"] == "(1/2, 1/2, 0)" and r["results"]["pitch"]["exact"] == "4/pi"
+    r = run("mesh", "dodecahedron", "--per-vertex", "--csv")
+    rows = r.stdout.splitlines()
+    assert rows[0] == "x,y,z,angle_defect,area,H,K" and len(rows) == 21
+    assert sum(float(row.split(",")[3]) for row in rows[1:]) == pytest.approx(4 * np.pi, rel=1e-12)
+    P = np.random.default_rng(0).normal(size=(5, 3))
+    R = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    np.savetxt(tmp_path / "P.txt", P)
+    np.savetxt(tmp_path / "Q.txt", P @ R.T + [1, 2, 3])
+    horn = json.loads(run("horn", str(tmp_path / "P.txt"), str(tmp_path / "Q.txt"), "--json").stdout)["results"]
+    assert np.allclose(horn["R"]["value"], R.ravel(), atol=1e-12) and np.allclose(horn["t"]["value"], [1, 2, 3])
+    cloud = np.random.default_rng(1).normal(size=(200, 3))
+    (tmp_path / "cloud.obj").write_text("".join(f"v {x} {y} {z}\n" for x, y, z in cloud))  # vertices only
+    np.savetxt(tmp_path / "moved.xyz", cloud + [0.01, 0, 0])
+    icp = json.loads(run("icp", str(tmp_path / "cloud.obj"), str(tmp_path / "moved.xyz"), "--json").stdout)
+    assert np.allclose(icp["results"]["t"]["value"], [0.01, 0, 0], atol=1e-9)
+    data = json.loads(run("quat", "from-axis-angle", "--axis", "0,0,0", "--angle", "0", "--json").stdout)
+    assert data["results"]["q"]["value"] == [1, 0, 0, 0]  # the angle 0 needs no axis
+    _refused(run("conformance", "--id", "def-1.1.88"), "did you mean def-1.1.8")
+
+
+def test_a_missing_extra_is_named_in_one_line(tmp_path):
+    """The core install (numpy and scipy): a command that needs sympy, trimesh or Mitsuba says which extra."""
+    block = ("import sys\n"
+             "class Block:\n"
+             "    def find_spec(self, name, path=None, target=None):\n"
+             "        if name.split('.')[0] in ('sympy', 'trimesh', 'mitsuba', 'drjit'):\n"
+             "            raise ModuleNotFoundError(f'No module named {name!r}', name=name)\n"
+             "sys.meta_path.insert(0, Block())\n"
+             "from fgraphics.cli import main\n"
+             "sys.exit(main(sys.argv[1:]))\n")
+    (tmp_path / "tri.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    for argv, extra in ((["curve", "(t, t)", "--at", "0"], "exact"), (["quat", "norm", "1"], "exact"),
+                        (["mesh", str(tmp_path / "tri.obj")], "mesh"), (["render", "cornell", "--spp", "1"], "oracles")):
+        r = subprocess.run([sys.executable, "-c", block, *argv], capture_output=True, text=True, timeout=120)
+        _refused(r, f"fgraphics[{extra}]")
