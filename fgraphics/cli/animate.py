@@ -16,8 +16,6 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import animation, quaternion
-from ..mesh import generate
 
 __all__ = ["SCENES", "tube", "demo", "render_frames", "animate_command", "add_parser"]
 
@@ -26,12 +24,17 @@ SCENES = ("twist", "bend", "cage")
 
 def tube(length: float = 2.0, radius: float = 0.25, nu: int = 40, nv: int = 24):
     """(V, F) of the demo's open tube along x: radius ``radius``, x ∈ [0, length], ``nu`` × ``nv`` vertices."""
+    from ..mesh import generate
+
     return generate.grid_mesh(lambda u, w: np.stack([u, radius * np.cos(w), radius * np.sin(w)], -1),
                               (0.0, length), (0.0, 2 * np.pi), nu, nv, periodic_v=True)
 
 
 def demo(name: str, n_frames: int, *, skinning: str = "dqs"):
     """(frames (n_frames, n, 3), faces) of a demo scene: the keyframed state driving its model over t ∈ [0, 1]."""
+    from .. import animation, quaternion  # here, not at import: `fgraphics --help` need not load the animation stack
+    from ..mesh import generate
+
     if name not in SCENES:
         raise ValueError(f"scene: expected one of {', '.join(SCENES)}, got {name!r}")
     if isinstance(n_frames, bool) or not isinstance(n_frames, int) or n_frames < 2:
