@@ -1,11 +1,16 @@
-"""sympy oracle for §1.1: every quantity recomputed from its *definition*, by exact differentiation.
+"""sympy oracle for §1.1: every quantity recomputed from its *definition*, by differentiation.
 
 Nothing here uses the reference's closed forms: T̂ = γ'/‖γ'‖ (Def 1.1.3), N̂ = T̂'/‖T̂'‖ (Def 1.1.4),
 B̂ = T̂ × N̂ (Def 1.1.7), κ = ‖T̂'‖/s' (Def 1.1.6), τ = −B̂'·N̂/s' (Def 1.1.8), κₛ = φ'/s' with the tangential
-angle φ = atan2(y', x'), the Frenet–Serret matrix as [F_i'·F_j], arc length by 30-digit quadrature. Values are
-evaluated with mpmath at 30 significant digits and returned as float64; the frame's own derivatives B̂' and F_i'
-are taken by mpmath's numerical differentiation of the exact expressions at 30 digits (symbolic B̂' and N̂' were
-90% of the time), and the symbolic frames are kept per curve, which the items share.
+angle φ = atan2(y', x'), the Frenet–Serret matrix as [F_i'·F_j], arc length by 30-digit quadrature. The case's
+curve and its velocity γ' (sympy's exact derivative) are compiled once; every further derivative — γ'', T̂', B̂',
+F_i', φ' — is taken by mpmath's numerical differentiation of the function it differentiates at 30 significant
+digits (mpmath raises its working precision for the difference quotients itself), and values are returned as
+float64. (Differentiating T̂ and B̂ symbolically cost 34 s of def-1.1.8's 37 s; differentiating γ' numerically
+too, nested three deep for B̂', made it slower again.)
+
+A quantity that divides by ‖T̂'‖ is undefined (``ZeroDivisionError``) where ‖T̂'‖ ≤ :data:`ZERO_RTOL` · ‖γ''‖/s'
+(‖T̂'‖ is at most ‖γ''‖/s'); the numerical derivative of a constant T̂ is zero to ~10⁻³⁰ of that.
 
 A case's ``data`` has ``curve`` (with ``.sympy(t) -> sympy.Matrix``) and ``t`` (a float or an array of floats).
 """
@@ -17,8 +22,8 @@ import functools
 import numpy as np
 
 DIGITS = 30
-#: symbolic frames and compiled expressions kept per curve: the registry's items share their random curves, so
-#: T̂′ and B̂′ of a curve are derived once per process, not once per item (def-1.1.8 took 37 s of sympy)
+ZERO_RTOL = 1e-20
+#: compiled derivatives kept per curve: the registry's items share their random curves
 _CACHE = 512
 
 
@@ -36,155 +41,166 @@ def _curve(curve):
     return sp.ImmutableMatrix(curve.sympy(sp.Symbol("t", real=True)))
 
 
-@functools.lru_cache(maxsize=4 * _CACHE)
-def _compiled(t, expr):
-    import sympy as sp
-
-    items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
-    return sp.lambdify(t, items, modules="mpmath", cse=True)
-
-
-def _evaluate(t, expr, t_values) -> np.ndarray:
-    """expr (scalar or Matrix) at each t, to ``DIGITS`` digits, as float64 of shape t.shape (+ vector shape)."""
-    import mpmath
-    import sympy as sp
-
-    f = _compiled(t, sp.ImmutableMatrix(expr) if isinstance(expr, sp.MatrixBase) else expr)
-    t_arr = np.asarray(t_values, dtype=np.float64)
-    with mpmath.workdps(DIGITS):
-        rows = [[float(mpmath.re(x)) for x in f(mpmath.mpf(float(tv)))] for tv in t_arr.reshape(-1)]
-    out = np.array(rows, dtype=np.float64)
-    out = out if isinstance(expr, sp.MatrixBase) else out[:, 0]
-    return out.reshape(t_arr.shape + out.shape[1:])
-
-
-def _require_nonzero(t, expr, t_values, what: str) -> None:
-    """Raise ZeroDivisionError where ``expr`` vanishes: the quantity being defined divides by it."""
-    if np.any(_evaluate(t, expr, t_values) == 0):
-        raise ZeroDivisionError(f"{what} = 0: undefined here")
-
-
-def _evaluate_derivative(t, expr, t_values) -> np.ndarray:
-    """d expr/dt at each t, by mpmath's numerical differentiation of the exact expression at ``DIGITS`` digits
-    (it raises the working precision itself): B̂′ and N̂′ symbolically were 90% of §1.1's sympy time."""
-    import mpmath
-    import sympy as sp
-
-    items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
-    f = _compiled(t, sp.ImmutableMatrix(items))
-    t_arr = np.asarray(t_values, dtype=np.float64)
-    with mpmath.workdps(DIGITS):
-        rows = [[float(mpmath.re(mpmath.diff(lambda x, k=k: f(x)[k], mpmath.mpf(float(tv)))))
-                 for k in range(len(items))] for tv in t_arr.reshape(-1)]
-    out = np.array(rows, dtype=np.float64)
-    return out.reshape(t_arr.shape + out.shape[1:])
-
-
 @functools.lru_cache(maxsize=_CACHE)
-def _frame_expressions(g, t):
+def _jet(g, t):
+    """mpmath callables of γ and γ' (sympy's exact derivative), each returning a list of components. The exact
+    rational coefficients are rounded to DIGITS + 10 digits first: differentiating and compiling expressions of
+    long rationals was 12× slower, for digits that 30-digit evaluation drops anyway."""
     import sympy as sp
 
-    d1 = g.diff(t)
-    s_prime = sp.sqrt(d1.dot(d1))
-    T = d1 / s_prime
-    dT = T.diff(t)
-    return d1, s_prime, T, dT, sp.sqrt(dT.dot(dT))
+    g = g.evalf(DIGITS + 10)
+    return sp.lambdify(t, list(g), modules="mpmath"), sp.lambdify(t, list(g.diff(t)), modules="mpmath")
 
 
-def _frame(sp, t, g, t_values, *, normal: bool):
-    """γ', s', T̂, T̂', ‖T̂'‖; checks s' ≠ 0, and ‖T̂'‖ ≠ 0 when the normal is needed."""
-    d1, s_prime, T, dT, dT_norm = _frame_expressions(g, t)
-    _require_nonzero(t, s_prime, t_values, "the speed ‖γ'‖")
-    if normal:
-        _require_nonzero(t, dT_norm, t_values, "‖T̂'‖")
-    return d1, s_prime, T, dT, dT_norm
+def _norm(v):
+    import mpmath
+
+    return mpmath.sqrt(mpmath.fsum(c * c for c in v))
+
+
+def _d(f, x, n: int) -> list:
+    """d/dt of the n components of f at x, by mpmath's numerical differentiation."""
+    import mpmath
+
+    return [mpmath.diff(lambda y, k=k: f(y)[k], x) for k in range(n)]
+
+
+class _Frame:
+    """The moving frame of one curve from its definitions, as functions of t (mpmath numbers)."""
+
+    def __init__(self, g, t):
+        self.position, self.velocity = _jet(g, t)
+        self.n = g.shape[0]
+
+    def acceleration(self, x):
+        return _d(self.velocity, x, self.n)
+
+    def speed(self, x):
+        return _norm(self.velocity(x))
+
+    def T(self, x):
+        v = self.velocity(x)
+        s = _norm(v)
+        if s == 0:
+            raise ZeroDivisionError("the speed ‖γ'‖ = 0: undefined here")
+        return [c / s for c in v]
+
+    def dT(self, x):
+        return _d(self.T, x, self.n)
+
+    def dT_norm(self, x, *, check: bool = True):
+        norm = _norm(self.dT(x))
+        if check and norm <= ZERO_RTOL * _norm(self.acceleration(x)) / self.speed(x):
+            raise ZeroDivisionError("‖T̂'‖ = 0: undefined here")
+        return norm
+
+    def N(self, x):
+        dT = self.dT(x)
+        norm = self.dT_norm(x)
+        return [c / norm for c in dT]
+
+    def B(self, x):
+        (a1, a2, a3), (b1, b2, b3) = self.T(x), self.N(x)
+        return [a2 * b3 - a3 * b2, a3 * b1 - a1 * b3, a1 * b2 - a2 * b1]
+
+
+def _values(case, quantity) -> np.ndarray:
+    """quantity(frame, t) (an mpmath number or list) at each of the case's t, to ``DIGITS`` digits, as float64."""
+    import mpmath
+
+    sp, t, g = _setup(case)
+    frame = _Frame(g, t)
+    t_arr = np.asarray(case.data.t, dtype=np.float64)
+    with mpmath.workdps(DIGITS):
+        rows = [quantity(frame, mpmath.mpf(float(x))) for x in t_arr.reshape(-1)]
+        out = np.array([[float(mpmath.re(c)) for c in r] if isinstance(r, list) else float(mpmath.re(r))
+                        for r in rows], dtype=np.float64)
+    return out.reshape(t_arr.shape + out.shape[1:])
 
 
 def speed(case):
-    sp, t, g = _setup(case)
-    d1 = g.diff(t)
-    return _evaluate(t, sp.sqrt(d1.dot(d1)), case.data.t)
+    return _values(case, lambda f, x: f.speed(x))
 
 
 def unit_tangent(case):
-    sp, t, g = _setup(case)
-    _d1, _s, T, _dT, _n = _frame(sp, t, g, case.data.t, normal=False)
-    return _evaluate(t, T, case.data.t)
+    return _values(case, lambda f, x: f.T(x))
 
 
 def unit_normal(case):
-    sp, t, g = _setup(case)
-    _d1, _s, _T, dT, dT_norm = _frame(sp, t, g, case.data.t, normal=True)
-    return _evaluate(t, dT / dT_norm, case.data.t)
+    return _values(case, lambda f, x: f.N(x))
 
 
 def binormal(case):
-    sp, t, g = _setup(case)
-    _d1, _s, T, dT, dT_norm = _frame(sp, t, g, case.data.t, normal=True)
-    return _evaluate(t, T.cross(dT / dT_norm), case.data.t)
+    return _values(case, lambda f, x: f.B(x))
+
+
+def _kappa(f, x):
+    """κ = ‖T̂'‖/s' (0 on a straight stretch: only the speed must not vanish)."""
+    f.T(x)
+    return f.dT_norm(x, check=False) / f.speed(x)
 
 
 def curvature(case):
-    sp, t, g = _setup(case)
-    _d1, s_prime, _T, _dT, dT_norm = _frame(sp, t, g, case.data.t, normal=False)
-    return _evaluate(t, dT_norm / s_prime, case.data.t)
+    return _values(case, _kappa)
 
 
 def signed_curvature(case):
-    sp, t, g = _setup(case)
-    d1 = g.diff(t)
-    _require_nonzero(t, sp.sqrt(d1.dot(d1)), case.data.t, "the speed ‖γ'‖")
-    phi = sp.atan2(d1[1], d1[0])
-    return _evaluate(t, phi.diff(t) / sp.sqrt(d1.dot(d1)), case.data.t)
+    """κₛ = φ'/s' with φ = atan2(y', x') the tangential angle (φ' by numerical differentiation)."""
+    import mpmath
+
+    def kappa_s(f, x):
+        s = f.speed(x)
+        if s == 0:
+            raise ZeroDivisionError("the speed ‖γ'‖ = 0: undefined here")
+        return mpmath.diff(lambda y: mpmath.atan2(f.velocity(y)[1], f.velocity(y)[0]), x) / s
+
+    return _values(case, kappa_s)
 
 
-@functools.lru_cache(maxsize=_CACHE)
-def _frenet_expressions(g, t):
-    _d1, s_prime, T, dT, dT_norm = _frame_expressions(g, t)
-    N = dT / dT_norm
-    return s_prime, T, N, T.cross(N), dT_norm / s_prime
+def _tau(f, x):
+    """τ = −B̂'·N̂/s' (B̂' by numerical differentiation of B̂)."""
+    import mpmath
 
-
-def _frenet(sp, t, g, t_values):
-    """(s', T̂, N̂, B̂, κ, τ) with τ = −B̂′·N̂/s' (B̂′ by :func:`_evaluate_derivative`); s'… κ stay symbolic."""
-    _frame(sp, t, g, t_values, normal=True)
-    s_prime, T, N, B, kappa = _frenet_expressions(g, t)
-    dB = _evaluate_derivative(t, B, t_values)
-    tau = -np.sum(dB * _evaluate(t, N, t_values), axis=-1) / _evaluate(t, s_prime, t_values)
-    return s_prime, T, N, B, kappa, tau
+    dB = _d(f.B, x, 3)
+    return -mpmath.fsum(a * b for a, b in zip(dB, f.N(x))) / f.speed(x)
 
 
 def torsion(case):
-    sp, t, g = _setup(case)
-    return _frenet(sp, t, g, case.data.t)[5]
+    return _values(case, _tau)
 
 
 def frenet_frame(case):
     """(T̂, N̂, B̂, κ, τ, s') in the order of :class:`fgraphics.curves.FrenetFrame`."""
-    sp, t, g = _setup(case)
-    s_prime, T, N, B, kappa, tau = _frenet(sp, t, g, case.data.t)
-    return tuple(_evaluate(t, x, case.data.t) for x in (T, N, B, kappa)) + (tau, _evaluate(t, s_prime, case.data.t))
+    parts = _values(case, lambda f, x: [*f.T(x), *f.N(x), *f.B(x), f.dT_norm(x) / f.speed(x), _tau(f, x),
+                                        f.speed(x)])
+    return parts[..., 0:3], parts[..., 3:6], parts[..., 6:9], parts[..., 9], parts[..., 10], parts[..., 11]
 
 
 def frenet_serret_matrix(case):
     """A with A_ij = F_i'·F_j for F = (T̂, N̂, B̂): d/dt F = A F holds for any orthonormal moving frame."""
-    sp, t, g = _setup(case)
-    _frame(sp, t, g, case.data.t, normal=True)
-    F = _frenet_expressions(g, t)[1:4]
-    values = [_evaluate(t, f, case.data.t) for f in F]
-    derivatives = [_evaluate_derivative(t, f, case.data.t) for f in F]
-    A = np.stack([np.stack([np.sum(dFi * Fj, axis=-1) for Fj in values], -1) for dFi in derivatives], -2)
-    return A
+    import mpmath
+
+    def matrix(f, x):
+        frame = [f.T, f.N, f.B]
+        values = [F(x) for F in frame]
+        derivatives = [_d(F, x, 3) for F in frame]
+        return [mpmath.fsum(a * b for a, b in zip(dFi, Fj)) for dFi in derivatives for Fj in values]
+
+    A = _values(case, matrix)
+    return A.reshape(A.shape[:-1] + (3, 3))
 
 
 def osculating_circle(case):
     """(centre γ + N̂/κ, radius 1/κ, plane normal B̂ or None) from the definitions."""
-    sp, t, g = _setup(case)
-    _d1, s_prime, T, dT, dT_norm = _frame(sp, t, g, case.data.t, normal=True)
-    N = dT / dT_norm
-    radius = s_prime / dT_norm
-    normal = _evaluate(t, T.cross(N), case.data.t) if g.shape[0] == 3 else None
-    return _evaluate(t, g + radius * N, case.data.t), _evaluate(t, radius, case.data.t), normal
+    def circle(f, x):
+        radius = f.speed(x) / f.dT_norm(x)
+        centre = [p + radius * c for p, c in zip(f.position(x), f.N(x))]
+        return centre + [radius] + (f.B(x) if f.n == 3 else [])
+
+    parts = _values(case, circle)
+    if parts.shape[-1] == 3:  # a plane curve: the centre (2) and the radius
+        return parts[..., :2], parts[..., 2], None
+    return parts[..., :3], parts[..., 3], parts[..., 4:7]
 
 
 def arc_length(case):
