@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
@@ -44,6 +44,7 @@ def test_c1_check_detects_a_kink():
 
 
 @pytest.mark.notes("def-3.2.1")
+@settings(max_examples=20)  # not the profile's 60: 2001 samples and a 64-panel arc length cost 1 s an example
 @given(keys)
 def test_constant_speed_samples_are_equally_spaced_in_arc_length(Qk):
     derivative = S.catmull_rom_derivative

@@ -209,7 +209,10 @@ def check(answers: dict[str, dict], expectations: list[str], tolerance: float | 
         got = answers[name]["value"]
         row: dict[str, Any] = {"name": name, "expected": text, "got": got}
         if got is None:
-            out.append(row | {"ok": False, "difference": None, "why": answers[name].get("why", "undefined")})
+            why = answers[name].get("why", "undefined")
+            if why == "a formula":
+                why = f"the answer is a formula ({answers[name]['exact']}): give --at to check its value at a point"
+            out.append(row | {"ok": False, "difference": None, "why": why})
             continue
         e, written = _expected(text, got)
         g = np.atleast_1d(np.asarray(got, dtype=np.float64))

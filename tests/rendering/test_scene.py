@@ -141,14 +141,14 @@ def test_bad_scenes_raise():
     d["light"]["emitter"]["radiance"]["value"] = [float("nan"), 1.0, 1.0]
     with pytest.raises(ValueError, match="radiance"):
         sc.scene_from_mitsuba(d)
-    flat = ms._mesh(mi, "flat", np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0.0]]), np.array([[0, 1, 2]]),
+    flat = ms.mitsuba_mesh(mi, "flat", np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0.0]]), np.array([[0, 1, 2]]),
                     {"type": "diffuse"}, {"type": "area"})
     d = ms.cornell_box(8)
     d["flat"] = flat
     with pytest.raises(ValueError, match="zero area"):
         sc.scene_from_mitsuba(d)
     d = ms.cornell_box(8)
-    d["sliver"] = ms._mesh(mi, "sliver", np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0.0], [0, 1, 0]]),
+    d["sliver"] = ms.mitsuba_mesh(mi, "sliver", np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0.0], [0, 1, 0]]),
                            np.array([[0, 1, 2], [0, 1, 3]]), {"type": "diffuse"})
     s = sc.scene_from_mitsuba(d)
     assert s.skipped == 1 and len(s.triangles) == 37  # the collinear triangle is dropped and counted
