@@ -110,8 +110,10 @@ def platonic(name: str, radius: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(f"name: expected one of {', '.join(PLATONIC)}, got {name!r}")
     r = v.positive_scalar(radius, "radius")
     V = np.asarray(PLATONIC[name], dtype=np.float64)
-    V = r * V / np.linalg.norm(V, axis=1, keepdims=True)
+    V = V / np.linalg.norm(V, axis=1, keepdims=True)
+    # the hull of the unit solid, then scaled: Qhull's split of a square or a pentagon would depend on the scale
     F = ConvexHull(V).simplices.astype(np.int64)
+    V = r * V
     normal = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     outward = np.sum(normal * V[F].mean(axis=1), axis=1) > 0
     return V, np.where(outward[:, None], F, F[:, ::-1])

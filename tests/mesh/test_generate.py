@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from fgraphics.mesh import generate
@@ -75,3 +77,59 @@ def test_files_round_trip_and_sample_meshes(tmp_path):
     assert V.shape == (28088, 3) and F.shape == (56172, 3)
     with pytest.raises(ValueError, match="no sample mesh"):
         io.sample_mesh_path("teapot.obj")
+
+
+# the solids' closed forms: (V, E, F of the triangulation, the volume of the solid inscribed in the unit sphere)
+_A_ICOSAHEDRON = 4 / np.sqrt(10 + 2 * np.sqrt(5))  # the edge of each solid in the unit sphere
+_A_DODECAHEDRON = 4 / (np.sqrt(3) * (1 + np.sqrt(5)))
+PLATONIC = {"tetrahedron": (4, 6, 4, 8 / (9 * np.sqrt(3))), "cube": (8, 18, 12, 8 / (3 * np.sqrt(3))),
+            "octahedron": (6, 12, 8, 4 / 3),
+            "icosahedron": (12, 30, 20, 5 / 12 * (3 + np.sqrt(5)) * _A_ICOSAHEDRON**3),
+            "dodecahedron": (20, 54, 36, (15 + 7 * np.sqrt(5)) / 4 * _A_DODECAHEDRON**3)}
+
+
+@pytest.mark.notes("def-2.1.3")
+@pytest.mark.parametrize("name", PLATONIC)
+def test_platonic_solids_are_closed_outward_and_regular(name):
+    n_vertices, n_edges, n_faces, volume = PLATONIC[name]
+    V, F = generate.platonic(name)
+    edges = np.unique(np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0)
+    assert (len(V), len(edges), len(F)) == (n_vertices, n_edges, n_faces) and _euler_characteristic(V, F) == 2
+    assert_allclose(np.linalg.norm(V, axis=1), 1.0, rtol=1e-15)  # inscribed in the unit sphere
+    assert_allclose(_volume(V, F), volume, rtol=1e-12)  # outward faces: the signed volume is the solid's
+    lengths = np.linalg.norm(V[edges[:, 0]] - V[edges[:, 1]], axis=1)
+    shortest = lengths.min()  # the solid's edges all have one length; the diagonals that split faces are longer
+    assert np.sum(np.isclose(lengths, shortest, rtol=1e-12)) == {"cube": 12, "dodecahedron": 30}.get(name, len(edges))
+
+
+@settings(max_examples=20, deadline=None)
+@given(st.sampled_from(sorted(PLATONIC)), st.floats(1e-3, 1e3))
+def test_a_platonic_solid_scales_with_its_radius(name, radius):
+    V1, F1 = generate.platonic(name)
+    V, F = generate.platonic(name, radius)
+    assert np.array_equal(F, F1) and np.allclose(V, radius * V1, rtol=1e-14, atol=0)
+
+
+def test_platonic_refuses_an_unknown_solid():
+    with pytest.raises(ValueError, match="icosahedron"):
+        generate.platonic("icosahedra")
+
+
+@pytest.mark.notes("def-2.1.4")
+def test_point_files_are_read_as_written(tmp_path):
+    pytest.importorskip("trimesh")
+    from fgraphics.mesh import io
+
+    X = np.array([[0.5, -1.0, 2.0], [1e-300, 3.0, -4.5], [1e300, 0.0, 1.0]])
+    (tmp_path / "a.xyz").write_text("# x y z\n" + "".join(f"{a!r} {b!r} {c!r}\n" for a, b, c in X.tolist()))
+    (tmp_path / "b.csv").write_text("".join(f"{a!r},{b!r},{c!r}\n" for a, b, c in X.tolist()))
+    (tmp_path / "c.obj").write_text("".join(f"v {a!r} {b!r} {c!r}\n" for a, b, c in X.tolist()))  # vertices only
+    for name in ("a.xyz", "b.csv", "c.obj"):
+        assert np.array_equal(io.load_points(tmp_path / name), X), name
+    (tmp_path / "bad.txt").write_text("1 2\n3 4\n")
+    for bad in ("bad.txt", "missing.xyz"):
+        with pytest.raises(ValueError):
+            io.load_points(tmp_path / bad)
+    (tmp_path / "nan.txt").write_text("1 2 nan\n")
+    with pytest.raises(ValueError):
+        io.load_points(tmp_path / "nan.txt")
