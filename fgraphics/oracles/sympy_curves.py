@@ -3,11 +3,11 @@
 Nothing here uses the reference's closed forms: T̂ = γ'/‖γ'‖ (Def 1.1.3), N̂ = T̂'/‖T̂'‖ (Def 1.1.4),
 B̂ = T̂ × N̂ (Def 1.1.7), κ = ‖T̂'‖/s' (Def 1.1.6), τ = −B̂'·N̂/s' (Def 1.1.8), κₛ = φ'/s' with the tangential
 angle φ = atan2(y', x'), the Frenet–Serret matrix as [F_i'·F_j], arc length by 30-digit quadrature. The case's
-curve and its velocity γ' (sympy's exact derivative) are compiled once; every further derivative — γ'', T̂', B̂',
-F_i', φ' — is taken by mpmath's numerical differentiation of the function it differentiates at 30 significant
-digits (mpmath raises its working precision for the difference quotients itself), and values are returned as
-float64. (Differentiating T̂ and B̂ symbolically cost 34 s of def-1.1.8's 37 s; differentiating γ' numerically
-too, nested three deep for B̂', made it slower again.)
+curve and its velocity γ' (sympy's exact derivative) are compiled once; T̂' and T̂'' are mpmath's numerical
+derivatives of T̂ = γ'/‖γ'‖ itself (its Taylor coefficients at 30 significant digits: mpmath raises its working
+precision for the difference quotients), N̂' and B̂' follow from them by the quotient and product rules, and φ'
+and γ'' are numerical derivatives too; values are returned as float64. (Differentiating T̂ and B̂ symbolically
+cost 34 s of def-1.1.8's 37 s; nested numerical derivatives of B̂, 6.5 s.)
 
 A quantity that divides by ‖T̂'‖ is undefined (``ZeroDivisionError``) where ‖T̂'‖ ≤ :data:`ZERO_RTOL` · ‖γ''‖/s'
 (‖T̂'‖ is at most ‖γ''‖/s'); the numerical derivative of a constant T̂ is zero to ~10⁻³⁰ of that.
@@ -52,6 +52,15 @@ def _jet(g, t):
     return sp.lambdify(t, list(g), modules="mpmath"), sp.lambdify(t, list(g.diff(t)), modules="mpmath")
 
 
+@functools.lru_cache(maxsize=_CACHE)
+def _speed_function(g, t):
+    """‖γ'‖ as an mpmath callable, for the quadratures (coefficients rounded as in :func:`_jet`)."""
+    import sympy as sp
+
+    d1 = g.evalf(DIGITS + 10).diff(t)
+    return sp.lambdify(t, sp.sqrt(d1.dot(d1)), modules="mpmath")
+
+
 def _norm(v):
     import mpmath
 
@@ -85,8 +94,19 @@ class _Frame:
             raise ZeroDivisionError("the speed ‖γ'‖ = 0: undefined here")
         return [c / s for c in v]
 
+    def _taylor(self, x):
+        """(T̂, T̂', T̂'') at x from mpmath's Taylor coefficients of each component of T̂ (one stencil for both
+        derivatives), kept for the last x."""
+        import mpmath
+
+        if getattr(self, "_at", None) != x:
+            columns = [mpmath.taylor(lambda y, k=k: self.T(y)[k], x, 2) for k in range(self.n)]
+            self._at, self._jet = x, [[c[0] for c in columns], [c[1] for c in columns],
+                                      [2 * c[2] for c in columns]]
+        return self._jet
+
     def dT(self, x):
-        return _d(self.T, x, self.n)
+        return self._taylor(x)[1]
 
     def dT_norm(self, x, *, check: bool = True):
         norm = _norm(self.dT(x))
@@ -99,9 +119,25 @@ class _Frame:
         norm = self.dT_norm(x)
         return [c / norm for c in dT]
 
+    def dN(self, x):
+        """N̂' = (T̂'' − N̂ (N̂·T̂''))/‖T̂'‖: the derivative of N̂ = T̂'/‖T̂'‖ by the quotient rule."""
+        import mpmath
+
+        d2T, N, norm = self._taylor(x)[2], self.N(x), self.dT_norm(x)
+        along = mpmath.fsum(a * b for a, b in zip(N, d2T))
+        return [(a - b * along) / norm for a, b in zip(d2T, N)]
+
     def B(self, x):
-        (a1, a2, a3), (b1, b2, b3) = self.T(x), self.N(x)
-        return [a2 * b3 - a3 * b2, a3 * b1 - a1 * b3, a1 * b2 - a2 * b1]
+        return _cross(self.T(x), self.N(x))
+
+    def dB(self, x):
+        """B̂' = T̂' × N̂ + T̂ × N̂' (the product rule on B̂ = T̂ × N̂)."""
+        return [a + b for a, b in zip(_cross(self.dT(x), self.N(x)), _cross(self.T(x), self.dN(x)))]
+
+
+def _cross(a, b):
+    (a1, a2, a3), (b1, b2, b3) = a, b
+    return [a2 * b3 - a3 * b2, a3 * b1 - a1 * b3, a1 * b2 - a2 * b1]
 
 
 def _values(case, quantity) -> np.ndarray:
@@ -158,10 +194,10 @@ def signed_curvature(case):
 
 
 def _tau(f, x):
-    """τ = −B̂'·N̂/s' (B̂' by numerical differentiation of B̂)."""
+    """τ = −B̂'·N̂/s'."""
     import mpmath
 
-    dB = _d(f.B, x, 3)
+    dB = f.dB(x)
     return -mpmath.fsum(a * b for a, b in zip(dB, f.N(x))) / f.speed(x)
 
 
@@ -181,9 +217,8 @@ def frenet_serret_matrix(case):
     import mpmath
 
     def matrix(f, x):
-        frame = [f.T, f.N, f.B]
-        values = [F(x) for F in frame]
-        derivatives = [_d(F, x, 3) for F in frame]
+        values = [f.T(x), f.N(x), f.B(x)]
+        derivatives = [f.dT(x), f.dN(x), f.dB(x)]
         return [mpmath.fsum(a * b for a, b in zip(dFi, Fj)) for dFi in derivatives for Fj in values]
 
     A = _values(case, matrix)
@@ -208,8 +243,7 @@ def arc_length(case):
     import mpmath
 
     sp, t, g = _setup(case)
-    d1 = g.diff(t)
-    f = sp.lambdify(t, sp.sqrt(d1.dot(d1)), modules="mpmath")
+    f = _speed_function(g, t)
     a, b = case.inputs["a"], case.inputs["b"]
     with mpmath.workdps(DIGITS):
         return float(mpmath.quad(f, [a, b]))
@@ -220,19 +254,24 @@ def parameter_at_arc_length(case):
     import mpmath
 
     sp, t, g = _setup(case)
-    d1 = g.diff(t)
-    f = sp.lambdify(t, sp.sqrt(d1.dot(d1)), modules="mpmath")
+    f = _speed_function(g, t)
     a, b = case.inputs["a"], case.inputs["b"]
     s_values = np.asarray(case.inputs["s"], dtype=np.float64)
-    out = []
     with mpmath.workdps(DIGITS):
         length = mpmath.quad(f, [a, b])
-        for s in s_values.reshape(-1):
-            x = a + (b - a) * s / length
+        flat = s_values.reshape(-1)
+        out = [0.0] * len(flat)
+        known_x, known_s = mpmath.mpf(a), mpmath.mpf(0)  # a point where ∫ₐˣ ‖γ'‖ is known: the last one solved
+        for i in np.argsort(flat):  # in increasing s, each ∫ starts from the last solution, not from a
+            s = flat[i]
+            x = known_x + (b - a) * (s - known_s) / length
+            s_x = known_s + mpmath.quad(f, [known_x, x])  # carried from iterate to iterate by the short ∫
             for _ in range(30):
-                step = (mpmath.quad(f, [a, x]) - s) / f(x)
+                step = (s_x - s) / f(x)
+                s_x += mpmath.quad(f, [x, x - step])
                 x -= step
                 if abs(step) < mpmath.mpf(10) ** (-DIGITS // 2):
                     break
-            out.append(float(x))
+            out[i] = float(x)
+            known_x, known_s = x, s_x
     return np.array(out).reshape(s_values.shape)
