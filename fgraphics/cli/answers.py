@@ -198,6 +198,8 @@ def check(answers: dict[str, dict], expectations: list[str], tolerance: float | 
     ``sqrt(2)/2``) is checked to 1e-9 · max(1, |expected|). ``tolerance`` (``--tolerance``) replaces both:
     |got − expected| ≤ tolerance · max(1, |expected|).
     """
+    if tolerance is not None and not (math.isfinite(tolerance) and tolerance >= 0):
+        raise ValueError(f"--tolerance: expected a number ≥ 0, got {tolerance}")
     out = []
     for item in expectations:
         if "=" not in item:
@@ -237,7 +239,7 @@ def check(answers: dict[str, dict], expectations: list[str], tolerance: float | 
             if np.all(np.abs(g + e) <= allowed) and np.any(e != 0):
                 same = " (q and −q are the same rotation)" if e.size in (4, 8) else ""
                 row["hint"] = f"got ≈ −expected: a sign convention?{same} See docs/conventions.md"
-            elif e.size == 1 and abs(g[0] - e[0] * math.pi / 180) <= 1e-6 * max(1, abs(g[0])):
+            elif e.size == 1 and e[0] != 0 and abs(g[0] - e[0] * math.pi / 180) <= 1e-6 * max(1, abs(g[0])):
                 row["hint"] = "the answer is in radians: write the expected angle as 90deg or pi/2"
         out.append(row)
     return out
