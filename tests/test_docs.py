@@ -79,7 +79,7 @@ def _commands():
     return dict(sub.choices)
 
 
-NOT_RUN_HERE = {"render", "animate"}  # minutes at the examples' sizes: tests/test_cli_render.py, test_animation.py
+NOT_RUN_HERE = {"render", "animate"}  # minutes at the examples' sizes: tests/cli/test_render.py, test_animation.py
 _EXIT = re.compile(r"\bexit (\d)\b")
 
 
