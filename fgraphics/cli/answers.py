@@ -210,11 +210,11 @@ def check(answers: dict[str, dict], expectations: list[str], tolerance: float | 
                              f"answers {', '.join(answers)}")
         got = answers[name]["value"]
         row: dict[str, Any] = {"name": name, "expected": text, "got": got}
+        if got is None and "samples" in answers[name]:
+            out.append(row | _check_formula(answers[name], text, tolerance))
+            continue
         if got is None:
-            why = answers[name].get("why", "undefined")
-            if why == "a formula":
-                why = f"the answer is a formula ({answers[name]['exact']}): give --at to check its value at a point"
-            out.append(row | {"ok": False, "difference": None, "why": why})
+            out.append(row | {"ok": False, "difference": None, "why": answers[name].get("why", "undefined")})
             continue
         e, written = _expected(text, got)
         g = np.atleast_1d(np.asarray(got, dtype=np.float64))
@@ -243,6 +243,34 @@ def check(answers: dict[str, dict], expectations: list[str], tolerance: float | 
                 row["hint"] = "the answer is in radians: write the expected angle as 90deg or pi/2"
         out.append(row)
     return out
+
+
+def _check_formula(entry: dict, text: str, tolerance: float | None) -> dict:
+    """An expected formula against a formula answer: equal at every sample point where the answer is defined
+    (to ``tolerance`` · max(1, |expected|), default 1e-9) — a check of values, not a proof of identity."""
+    import sympy as sp
+
+    samples = entry["samples"]
+    symbols = [sp.Symbol(name, real=True) for name in samples["variables"]]
+    expected = expressions.parse_vector(text, samples["variables"])
+    allowed = DEFAULT_TOLERANCE if tolerance is None else tolerance
+    worst, checked = 0.0, 0
+    for point, got in zip(samples["points"], samples["values"]):
+        if got is None:
+            continue
+        at = dict(zip(symbols, point))
+        e = np.array([to_float(x.subs(at), f"the expected value at {point}") for x in expected])
+        if e.shape != np.shape(got):
+            return {"ok": False, "difference": None, "why": f"expected {e.size} component(s), the answer has "
+                                                             f"{np.size(got)}"}
+        worst = max(worst, float(np.max(np.abs(np.asarray(got) - e) / np.maximum(1.0, np.abs(e)))))
+        checked += 1
+    where = ", ".join("(" + ", ".join(f"{n} = {x:g}" for n, x in zip(samples["variables"], p)) + ")"
+                      for p, g in zip(samples["points"], samples["values"]) if g is not None)
+    if not checked:
+        return {"ok": False, "difference": None, "why": "the answer is undefined at every sample point"}
+    return {"ok": worst <= allowed, "difference": worst, "tolerance": allowed,
+            "tolerance_rule": f"{allowed:g} · max(1, |expected|) at {where}"}
 
 
 def homework_options(parser: argparse.ArgumentParser, *, at: str | None, names: str, numeric: bool = True,
@@ -323,8 +351,9 @@ def report(args, answers: dict[str, dict], note: str = "") -> int:
         if c.get("difference") is None:
             print(f"{verdict} {c['name']}: expected {c['expected']}; {c.get('why', '')}")
             continue
-        got = shown({"value": c["got"]} | ({"shape": answers[c["name"]]["shape"]} if "shape" in answers[c["name"]]
-                                           else {}))
+        entry = answers[c["name"]]
+        got = entry["exact"] if c["got"] is None else shown(
+            {"value": c["got"]} | ({"shape": entry["shape"]} if "shape" in entry else {}))
         print(f"{verdict} {c['name']}: expected {c['expected']}, got {got}, difference {c['difference']:.3g}, "
               f"tolerance {c['tolerance_rule']}" + (f" — {c['hint']}" if c.get("hint") else ""))
     return 0 if all(c["ok"] for c in checks) else 1

@@ -57,27 +57,42 @@ def _precheck(vectors: dict, at: dict, where: str) -> None:
             answers.to_float(component.subs(at), f"{label} at {where} (component {c}: {component})")
 
 
-def _formula_entry(value, label: str) -> dict:
-    """An exact form that may still contain the parameters (the answer for every parameter value)."""
+#: where a formula answer (for every parameter value) is sampled, so that ``--expect`` can check a formula
+SAMPLES = {1: [(0.3,), (0.7,), (1.3,)], 2: [(0.3, 0.7), (0.7, 1.3), (1.3, 0.3)]}
+
+
+def _sampled(items: list, symbols: list) -> dict:
+    """The values of formula components at the :data:`SAMPLES` points (None where undefined there)."""
+    points, values = SAMPLES[len(symbols)], []
+    for point in points:
+        try:
+            values.append([answers.to_float(x.subs(dict(zip(symbols, point))), "the answer") for x in items])
+        except (ValueError, TypeError):
+            values.append(None)
+    return {"variables": [str(x) for x in symbols], "points": [list(p) for p in points], "values": values}
+
+
+def _formula_entry(value, label: str, symbols: list) -> dict:
+    """An exact form that may still contain the parameters (the answer for every parameter value), with its
+    values at the sample points."""
     import sympy as sp
 
-    if isinstance(value, sp.MatrixBase) or isinstance(value, (list, tuple)):
-        items = [sp.simplify(x) for x in value]
-        if not any(x.free_symbols for x in items):
-            return answers.exact_entry(items, label, label=label)
-        return {"exact": "(" + ", ".join(map(str, items)) + ")", "latex": r"\left(" + ", ".join(
-            sp.latex(x) for x in items) + r"\right)", "value": None, "label": label, "why": "a formula"}
-    value = sp.simplify(value)
-    if not value.free_symbols:
-        return answers.exact_entry(value, label, label=label)
-    return {"exact": str(value), "latex": sp.latex(value), "value": None, "label": label, "why": "a formula"}
+    vector = isinstance(value, sp.MatrixBase) or isinstance(value, (list, tuple))
+    items = [sp.simplify(x) for x in (value if vector else [value])]
+    if not any(x.free_symbols for x in items):
+        return answers.exact_entry(items if vector else items[0], label, label=label)
+    exact = "(" + ", ".join(map(str, items)) + ")" if vector else str(items[0])
+    latex = r"\left(" + ", ".join(sp.latex(x) for x in items) + r"\right)" if vector else sp.latex(items[0])
+    return {"exact": exact, "latex": latex, "value": None, "label": label, "why": "a formula",
+            "samples": _sampled(items, symbols)}
 
 
-def _entries(exact: dict, undefined: dict, labels: dict, general: bool) -> dict:
+def _entries(exact: dict, undefined: dict, labels: dict, symbols: list | None) -> dict:
+    """Entries of the exact answers: at a point, or (``symbols`` given) as formulas in those parameters."""
     out = {}
     for name in labels:
         if name in exact:
-            out[name] = (_formula_entry(exact[name], labels[name]) if general
+            out[name] = (_formula_entry(exact[name], labels[name], symbols) if symbols
                          else answers.exact_entry(exact[name], labels[name], label=labels[name]))
         elif name in undefined:
             out[name] = answers.undefined_entry(undefined[name], label=labels[name])
@@ -114,7 +129,7 @@ def curve_answer(formula: str, at: str | None, parameter: str = "t") -> dict[str
     exact.update(gamma_prime=d1, gamma_second=d2, gamma_third=d3)
     if curve.dim == 3:
         exact["prime_x_second"] = d1.cross(d2)
-    return _entries(exact, result.undefined, CURVE_NAMES, general)
+    return _entries(exact, result.undefined, CURVE_NAMES, [t] if general else None)
 
 
 def _lambdified(vectors: list, symbols: list, point: list[float], where: str) -> list[np.ndarray]:
@@ -204,7 +219,7 @@ def surface_answer(formula: str, at: str | None, parameters: tuple[str, str] = (
         _precheck({SURFACE_NAMES[n]: d for n, d in derivatives.items()}, at_point, _where(parameters, (u0, v0)))
     result = surface.at(u0, v0)
     exact = {name: d.subs(at_point) for name, d in derivatives.items()} | dict(result.exact)
-    return _entries(exact, result.undefined, SURFACE_NAMES, general)
+    return _entries(exact, result.undefined, SURFACE_NAMES, [u, v] if general else None)
 
 
 def surface_numeric(formula: str, at: str | None, parameters: tuple[str, str] = ("u", "v")) -> dict[str, dict]:

@@ -85,3 +85,13 @@ def test_implicit_surface_and_curve():
     assert r.returncode == 0 and "PASS kappa: expected 2, got 2" in r.stdout
     assert "singular" in run("implicit", "x**2 + y**2", "--at", "0,0").stdout
     assert json.loads(run("implicit", "x + y", "--at=-1,-1", "--json").stdout)["results"]["side"]["exact"] == "inside"
+
+
+@pytest.mark.notes("def-1.1.6", "def-1.4.3")
+def test_a_formula_answer_is_checked_against_a_formula():
+    """Without --at the answers are formulas; --expect compares an expected formula with them at sample points,
+    whatever form each is written in."""
+    r = run("surface", "(u, v, u*v)", "--expect", "K=-1/(1+u**2+v**2)**2")
+    assert r.returncode == 0 and "PASS K" in r.stdout and "at (u = 0.3, v = 0.7)" in r.stdout
+    r = run("curve", "(t, t**2)", "--expect", "kappa_s=2/(1+4t**2)")  # the power 3/2 forgotten
+    assert r.returncode == 1 and "FAIL kappa_s: expected 2/(1+4t**2), got 2/(4*t**2 + 1)**(3/2)" in r.stdout
