@@ -4,7 +4,10 @@
 from __future__ import annotations
 
 import json
+import re
 import sys
+
+from .expressions import suggest
 
 __all__ = ["add_parser", "EXAMPLES"]
 
@@ -36,8 +39,10 @@ def _catalogue(args) -> int:
     if args.chapter or args.search:  # a filtered view: printed (or as JSON), the files are always the whole
         items = catalogue.select(derivations(), args.chapter, args.search)
         if not items:
+            words = {w.lower() for d in derivations() for w in re.findall(r"[A-Za-z][\w-]{2,}", d.title)}
+            hint = suggest(args.search.lower(), words) if args.search else ""
             raise ValueError("no item matches" + (f" --chapter {args.chapter}" if args.chapter else "")
-                             + (f" --search {args.search!r}" if args.search else ""))
+                             + (f" --search {args.search!r}" if args.search else "") + hint)
         data = catalogue.as_json(items)
     else:
         items = derivations()

@@ -183,6 +183,7 @@ def test_answers_that_were_missing(tmp_path):
     data = json.loads(run("quat", "from-axis-angle", "--axis", "0,0,0", "--angle", "0", "--json").stdout)
     assert data["results"]["q"]["value"] == [1, 0, 0, 0]  # the angle 0 needs no axis
     _refused(run("conformance", "--id", "def-1.1.88"), "did you mean def-1.1.8")
+    _refused(run("catalogue", "--search", "torsionn"), "did you mean 'torsion'")
 
 
 def test_a_missing_extra_is_named_in_one_line(tmp_path):
