@@ -10,6 +10,14 @@ def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.einsum("...i,...i->...", a, b)
 
 
+def scaled_norm(a: np.ndarray) -> np.ndarray:
+    """‖a‖ over the last axis, scaled by the largest |component| first, so that it neither overflows nor
+    underflows from 1e-300 to 1e300 (√(a·a) is 0 below ~1e-154 and inf above ~1e154)."""
+    s = np.max(np.abs(a), axis=-1)
+    scaled = a / np.where(s > 0, s, 1.0)[..., None]
+    return s * np.sqrt(dot(scaled, scaled))
+
+
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """a × b for (..., 3) arrays, component by component (right-handed)."""
     out = np.empty(np.broadcast_shapes(a.shape, b.shape), dtype=np.result_type(a, b))

@@ -23,7 +23,7 @@ import numpy as np
 
 from . import _validate as v
 from . import quaternion as quat
-from ._linalg import cross, dot
+from ._linalg import cross, dot, scaled_norm
 
 __all__ = [
     "multiply",
@@ -116,9 +116,9 @@ def norm(sigma) -> np.ndarray:
     unit σ) and the square root of a dual number (§3.4.1). ``ValueError`` when p = 0 (√ of a dual number with zero real part is undefined).
     """
     p, q = _parts(_dq(sigma))
-    n = np.sqrt(dot(p, p))
+    n = scaled_norm(p)  # scaled: neither overflows nor underflows from 1e-300 to 1e300
     v.nonzero_where(n > 0, "sigma: the real part is zero, the dual norm is undefined")
-    return np.stack([n, dot(p, q) / n], axis=-1)
+    return np.stack([n, dot(p / n[..., None], q)], axis=-1)
 
 
 def is_unit(sigma, atol: float = UNIT_ATOL) -> np.ndarray:
@@ -139,7 +139,7 @@ def normalize(sigma) -> np.ndarray:
     p, q = _parts(sigma)
     ab = norm(sigma)
     a, b = ab[..., :1], ab[..., 1:]
-    return _join(p / a, q / a - b * p / a**2)
+    return _join(p / a, q / a - b * (p / a) / a)
 
 
 def _unit(sigma, name="sigma", normalize_input=False) -> np.ndarray:

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate as v
-from ._linalg import cross, dot
+from ._linalg import cross, dot, scaled_norm
 
 __all__ = [
     "multiply",
@@ -56,7 +56,7 @@ def _q(q, name="q") -> np.ndarray:
 
 def _nonzero(q: np.ndarray, name: str) -> np.ndarray:
     """|q|, refusing the zero quaternion."""
-    n = np.sqrt(dot(q, q))
+    n = scaled_norm(q)
     v.nonzero_where(n > 0, f"{name}: the zero quaternion has no inverse, direction or rotation")
     return n
 
@@ -70,7 +70,8 @@ def _unit(q, name="q", normalize=False) -> np.ndarray:
 def _unit_and_norm(q, name="q", check=True) -> tuple[np.ndarray, np.ndarray]:
     """q checked to be finite and non-zero (and a unit quaternion, when ``check``), with its norm |q|."""
     q = v.vectors(q, name, 4, finite=False)
-    n = np.sqrt(dot(q, q))
+    with np.errstate(invalid="ignore"):  # inf/inf for a non-finite q, refused just below
+        n = scaled_norm(q)
     if not np.all(np.isfinite(n)):  # |q| is finite exactly when q is (short of overflow): one check, not four
         v.finite_array(q, name)
     v.nonzero_where(n > 0, f"{name}: the zero quaternion has no inverse, direction or rotation")
@@ -132,7 +133,7 @@ def norm(q) -> np.ndarray:
     >>> float(norm([1.0, 2, 2, 4]))
     5.0
     """
-    return np.linalg.norm(_q(q), axis=-1)
+    return scaled_norm(_q(q))
 
 
 def inverse(q) -> np.ndarray:
@@ -146,8 +147,8 @@ def inverse(q) -> np.ndarray:
     [0.0, -0.5, -0.0, -0.0]
     """
     q = _q(q)
-    n = _nonzero(q, "q")
-    return conjugate(q) / (n**2)[..., None]
+    n = _nonzero(q, "q")[..., None]
+    return conjugate(q) / n / n  # not / n²: that overflows for |q| above ~1e154
 
 
 def normalize(q) -> np.ndarray:

@@ -219,3 +219,11 @@ def test_log_and_exp_keep_full_accuracy_at_small_angles(theta):
         w = [float(cr[i] / 4 + k / 4 * tt[i] + c * td * om[i]) for i in range(3)]
     assert_allclose(DQ.log(s)[5:], w, rtol=1e-14, atol=1e-15)
     assert_allclose(DQ.exp(DQ.log(s)), s, atol=2e-15)
+
+
+@pytest.mark.notes("def-3.4.7")
+@given(rigid(), st.sampled_from([1e-300, 1e-160, 1.0, 1e160, 1e300]))
+def test_the_dual_norm_and_normalisation_rescale_from_1e_300_to_1e300(sigma, s):
+    """‖s σ‖ = s ‖σ‖ (both parts) and (s σ)/‖s σ‖ = σ for a unit σ, at every scale float64 holds."""
+    assert_allclose(DQ.norm(s * sigma), [s, 0.0], rtol=1e-14, atol=1e-14 * s)
+    assert_allclose(DQ.normalize(s * sigma), sigma, rtol=0, atol=1e-14)

@@ -229,3 +229,18 @@ def test_batches_broadcast():
     assert Q.matrix_from_quaternion(q).shape == (5, 3, 3)
     assert Q.power(q, 0.5).shape == (5, 4)
     assert Q.canonical(-q)[..., 0].min() >= 0
+
+
+scales = st.sampled_from([1e-300, 1e-200, 1e-160, 1e-100, 1.0, 1e100, 1e160, 1e200, 1e300])
+
+
+@pytest.mark.notes("def-3.3.3", "def-3.3.4")
+@given(unit_quaternions(), scales)
+def test_norms_normalisation_and_inverses_rescale_from_1e_300_to_1e300(q, s):
+    """|s q| = s |q|, (s q)/|s q| = q, (s q)⁻¹ = q⁻¹/s and the rotation of s q (normalised) is q's: √(q·q) alone
+    gives 0 below ~1e-154 and inf above ~1e154 (then q/|q| was 0 and rotate returned v unrotated)."""
+    x = s * q
+    assert Q.norm(x) == pytest.approx(s, rel=1e-15)
+    assert_allclose(Q.normalize(x), q, rtol=0, atol=1e-15)
+    assert_allclose(Q.inverse(x) * s, Q.inverse(q), rtol=0, atol=1e-15)
+    assert_allclose(Q.rotate(x, [1.0, 2, 3], normalize=True), Q.rotate(q, [1.0, 2, 3]), rtol=0, atol=1e-14)
