@@ -255,22 +255,23 @@ def screw_answer(axis: str | None = None, angle: str | None = None, translation:
     return _motion_entries(r, q, sigma, point), note
 
 
-def _unit_quaternions(texts, normalize: bool, scalar_last: bool) -> tuple[np.ndarray, str]:
+def _keys(texts, read) -> tuple[np.ndarray, str]:
+    """The keys read by ``read(text, what)`` → (exact coefficients, note), as float64 rows, and their notes."""
     keys, notes = [], []
     for n, text in enumerate(texts, 1):
-        c, note = rotations.unit_quaternion(text, normalize=normalize, scalar_last=scalar_last, what=f"key {n}")
+        c, note = read(text, f"key {n}")
         keys.append(_floats(c, f"key {n}"))
         notes.append(note)
     return np.array(keys), "; ".join(x for x in notes if x)
+
+
+def _unit_quaternions(texts, normalize: bool, scalar_last: bool) -> tuple[np.ndarray, str]:
+    return _keys(texts, lambda text, what: rotations.unit_quaternion(text, normalize=normalize,
+                                                                     scalar_last=scalar_last, what=what))
 
 
 def _unit_dualquats(texts, normalize: bool) -> tuple[np.ndarray, str]:
-    keys, notes = [], []
-    for n, text in enumerate(texts, 1):
-        c, note = rotations.unit_dual_quaternion(text, normalize=normalize, what=f"key {n}")
-        keys.append(_floats(c, f"key {n}"))
-        notes.append(note)
-    return np.array(keys), "; ".join(x for x in notes if x)
+    return _keys(texts, lambda text, what: rotations.unit_dual_quaternion(text, normalize=normalize, what=what))
 
 
 def _tau(text: str) -> float:
