@@ -17,7 +17,8 @@ from . import _validate as v
 
 __all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinates", "mean_value_coordinates_3d",
            "check_cage", "cage_deform",
-           "spring_forces", "spring_jacobians", "spring_energy", "mass_spring_step", "mass_spring_simulate"]
+           "spring_forces", "spring_jacobians", "spring_energy", "stability_limit", "mass_spring_step",
+           "mass_spring_simulate"]
 
 
 def _box(origin, S, T, U):
@@ -79,7 +80,7 @@ def ffd_deform(points, lattice, origin, S, T, U) -> np.ndarray:
 def _springs(x, springs, stiffness, rest):
     S = np.asarray(springs)
     if S.ndim != 2 or S.shape[1] != 2 or not np.issubdtype(S.dtype, np.integer) or np.any(S < 0) or np.any(
-            S >= len(x)) or np.any(S[:, 0] == S[:, 1]):
+            S >= x.shape[-2]) or np.any(S[:, 0] == S[:, 1]):
         raise ValueError("springs: expected an (s, 2) array of distinct particle indices")
     k = np.broadcast_to(v.finite_array(stiffness, "stiffness"), (len(S),))
     L0 = np.broadcast_to(v.finite_array(rest, "rest"), (len(S),))
@@ -94,10 +95,24 @@ def _spring_geometry(x, velocity, springs, stiffness, rest, damping):
     vel = v.vectors(velocity, "velocity", 3)
     S, k, L0 = _springs(x, springs, stiffness, rest)
     c = v.finite_scalar(damping, "damping")
+    return (x, vel, S, k, L0, c) + _directions(x, S)
+
+
+def _directions(x, S):
+    """Each spring's length L = ‖x_i − x_j‖ and direction û (``ValueError`` where L = 0)."""
     d = x[S[:, 0]] - x[S[:, 1]]
     length = np.linalg.norm(d, axis=1)
     v.nonzero_where(length > 0, "x: a spring's two ends coincide (no direction): spring")
-    return x, vel, S, k, L0, c, length, d / length[:, None]
+    return length, d / length[:, None]
+
+
+def _hooke(x, vel, S, k, L0, c, length, u):
+    magnitude = k * (length - L0) + c * np.sum((vel[S[:, 0]] - vel[S[:, 1]]) * u, axis=1)
+    f = -magnitude[:, None] * u
+    F = np.zeros_like(x)
+    np.add.at(F, S[:, 0], f)
+    np.add.at(F, S[:, 1], -f)
+    return F
 
 
 def spring_forces(x, velocity, springs, stiffness, rest, damping=0.0) -> np.ndarray:
@@ -107,26 +122,54 @@ def spring_forces(x, velocity, springs, stiffness, rest, damping=0.0) -> np.ndar
     Notes: §3.1 (elastic deformations: "the surface is given elastic properties … simulated physically (using
     Hooke's law)"). ``ValueError`` for coincident spring ends (no direction).
     """
-    x, vel, S, k, L0, c, length, u = _spring_geometry(x, velocity, springs, stiffness, rest, damping)
-    magnitude = k * (length - L0) + c * np.sum((vel[S[:, 0]] - vel[S[:, 1]]) * u, axis=1)
-    f = -magnitude[:, None] * u
-    F = np.zeros_like(x)
-    np.add.at(F, S[:, 0], f)
-    np.add.at(F, S[:, 1], -f)
-    return F
+    return _hooke(*_spring_geometry(x, velocity, springs, stiffness, rest, damping))
 
 
-def spring_energy(x, velocity, masses, springs, stiffness, rest) -> float:
+def spring_energy(x, velocity, masses, springs, stiffness, rest):
     """Kinetic plus elastic energy Σ ½ m ‖v‖² + Σ ½ k (‖d‖ − L₀)².
 
     Notes: §3.1 (Hooke's law springs); conserved without damping, which the integrators are tested against.
+
+    Parameters
+    ----------
+    x, velocity : (..., n, 3) arrays — one state, or a stack of states; masses : (n,); springs : (s, 2) pairs;
+        stiffness, rest : scalars or (s,).
+
+    Returns
+    -------
+    float for one state, a ``(...)`` array for a stack.
     """
     x = v.vectors(x, "x", 3)
     vel = v.vectors(velocity, "velocity", 3)
+    if x.ndim < 2 or x.shape != vel.shape:
+        raise ValueError(f"x, velocity: expected (..., n, 3) arrays of one shape, got {x.shape} and {vel.shape}")
     m = v.finite_array(masses, "masses")
     S, k, L0 = _springs(x, springs, stiffness, rest)
-    stretch = np.linalg.norm(x[S[:, 0]] - x[S[:, 1]], axis=1) - L0
-    return float(0.5 * np.sum(m * np.sum(vel * vel, axis=1)) + 0.5 * np.sum(k * stretch**2))
+    stretch = np.linalg.norm(x[..., S[:, 0], :] - x[..., S[:, 1], :], axis=-1) - L0
+    E = 0.5 * np.sum(m * np.sum(vel * vel, axis=-1), axis=-1) + 0.5 * np.sum(k * stretch**2, axis=-1)
+    return float(E) if x.ndim == 2 else E
+
+
+def _spring_blocks(x, velocity, springs, stiffness, rest, damping):
+    """Checked inputs and each spring's blocks ∂f_i/∂x_i and ∂f_i/∂v_i, two ``(s, 3, 3)`` arrays (see
+    :func:`spring_jacobians`)."""
+    x, vel, S, k, L0, c, L, u = _spring_geometry(x, velocity, springs, stiffness, rest, damping)
+    uu = u[:, :, None] * u[:, None, :]
+    P = np.eye(3) - uu
+    dv = vel[S[:, 0]] - vel[S[:, 1]]
+    Kx = (-_stiffness_blocks(k, L0, L, u)
+          - (c / L)[:, None, None] * (u[:, :, None] * np.einsum("sk,skl->sl", dv, P)[:, None, :]
+                                      + np.sum(dv * u, axis=1)[:, None, None] * P))
+    return x, S, Kx, -c * uu
+
+
+def _stiffness_blocks(k, L0, L, u):
+    """Each spring's stiffness block k[ûûᵀ + (1 − L₀/L)(I − ûûᵀ)] = −∂f_i/∂x_i at rest velocity, ``(s, 3, 3)``."""
+    uu = u[:, :, None] * u[:, None, :]
+    return k[:, None, None] * (uu + (1 - L0 / L)[:, None, None] * (np.eye(3) - uu))
+
+
+_BLOCK_SIGNS = ((0, 0, 1), (1, 1, 1), (0, 1, -1), (1, 0, -1))  # f_i = f(d), f_j = −f_i with d = x_i − x_j
 
 
 def spring_jacobians(x, velocity, springs, stiffness, rest, damping=0.0):
@@ -139,18 +182,11 @@ def spring_jacobians(x, velocity, springs, stiffness, rest, damping=0.0):
     """
     from scipy import sparse
 
-    x, vel, S, k, L0, c, L, u = _spring_geometry(x, velocity, springs, stiffness, rest, damping)
-    uu = u[:, :, None] * u[:, None, :]
-    P = np.eye(3) - uu
-    dv = vel[S[:, 0]] - vel[S[:, 1]]
-    Kx = (-k[:, None, None] * (uu + (1 - L0 / L)[:, None, None] * P)
-          - (c / L)[:, None, None] * (u[:, :, None] * np.einsum("sk,skl->sl", dv, P)[:, None, :]
-                                      + np.sum(dv * u, axis=1)[:, None, None] * P))
-    Kv = -c * uu
+    x, S, Kx, Kv = _spring_blocks(x, velocity, springs, stiffness, rest, damping)
 
     def assemble(block):
         rows, cols, values = [], [], []
-        for a, b, sign in ((0, 0, 1), (1, 1, 1), (0, 1, -1), (1, 0, -1)):  # f_i = f(d), f_j = −f_i; d = x_i − x_j
+        for a, b, sign in _BLOCK_SIGNS:
             r = 3 * S[:, a][:, None, None] + np.arange(3)[None, :, None]
             q = 3 * S[:, b][:, None, None] + np.arange(3)[None, None, :]
             rows.append(np.broadcast_to(r, block.shape).reshape(-1))
@@ -163,6 +199,110 @@ def spring_jacobians(x, velocity, springs, stiffness, rest, damping=0.0):
     return assemble(Kx), assemble(Kv)
 
 
+def _mass_scaled_eigenvalue(S, block, m) -> float:
+    """λ_max of M^{-1/2} A M^{-1/2} for the symmetric A assembled from one ``(s, 3, 3)`` block per spring (dense
+    for ≤ 3000 unknowns, Lanczos above)."""
+    n = len(m)
+    A = np.zeros((n, 3, n, 3))
+    for a, b, sign in _BLOCK_SIGNS:
+        np.add.at(A, (S[:, a], slice(None), S[:, b]), sign * block)
+    d = 1 / np.sqrt(m)
+    A = (A * d[:, None, None, None] * d[None, None, :, None]).reshape(3 * n, 3 * n)
+    if 3 * n <= 3000:
+        return float(np.linalg.eigvalsh(A)[-1])
+    from scipy import sparse
+    from scipy.sparse.linalg import eigsh
+
+    return float(eigsh(sparse.csr_matrix(A), k=1, which="LA", tol=1e-10, return_eigenvectors=False)[0])
+
+
+def _gershgorin(S, weight, m) -> float:
+    """max_i Σ_{springs (i, j)} w (1/m_i + 1/√(m_i m_j)) ≥ λ_max of M^{-1/2} A M^{-1/2} whenever every spring's
+    block of A is ≤ w I (as K's is, for w = k: its eigenvalues are k and k(1 − L₀/L) < k)."""
+    i, j = S[:, 0], S[:, 1]
+    cross = weight / np.sqrt(m[i] * m[j])
+    rows = np.bincount(i, weight / m[i] + cross, len(m)) + np.bincount(j, weight / m[j] + cross, len(m))
+    return float(rows.max())
+
+
+def _step_limit(lam: float, gamma: float) -> float:
+    """(√(γ² + 4λ) − γ)/λ = 4/(γ + √(γ² + 4λ)), the largest h with λh² + 2γh ≤ 4 (∞ where λ ≤ 0)."""
+    if lam <= 0:
+        return np.inf
+    gamma = max(gamma, 0.0)
+    return 4 / (gamma + np.sqrt(gamma * gamma + 4 * lam))
+
+
+class _StabilityGuard:
+    """Refuses an explicit step h beyond :func:`stability_limit` at x, computing λ and γ exactly only when two cheap
+    upper bounds cannot clear h: Gershgorin's bound on the spring graph (independent of x), then Weyl's
+    λ(x) ≤ λ(x_ref) + ‖A(x) − A(x_ref)‖ from the last state computed exactly, the norm bounded by block
+    Gershgorin with each spring's Frobenius norm. One guard follows one run of steps."""
+
+    def __init__(self, m: np.ndarray, h: float):
+        self.m, self.h, self.ref = m, h, None
+
+    def check(self, S, k, L0, c, L, u) -> None:
+        m, h = self.m, self.h
+        if h <= _step_limit(_gershgorin(S, k, m), _gershgorin(S, np.full(len(S), c), m) if c > 0 else 0.0):
+            return
+        K, C = _stiffness_blocks(k, L0, L, u), c * u[:, :, None] * u[:, None, :]
+        if self.ref is not None:
+            K0, C0, lam0, gamma0 = self.ref
+            lam = lam0 + _gershgorin(S, np.linalg.norm(K - K0, axis=(1, 2)), m)
+            gamma = gamma0 + _gershgorin(S, np.linalg.norm(C - C0, axis=(1, 2)), m) if c > 0 else 0.0
+            if h <= _step_limit(lam, gamma):
+                return
+        lam = _mass_scaled_eigenvalue(S, K, m)
+        gamma = _mass_scaled_eigenvalue(S, C, m) if c > 0 else 0.0
+        self.ref = (K, C, lam, gamma)
+        limit = _step_limit(lam, gamma)
+        if h > limit:
+            raise ValueError(f"dt: {h} is beyond the stability limit {limit:.6g} of explicit integration "
+                             f"(h_max = (√(γ² + 4λ) − γ)/λ, λ = {lam:.6g}, γ = {gamma:.6g} for the springs at x); "
+                             "take a smaller dt or method='implicit'")
+
+
+def _masses(m, n: int) -> np.ndarray:
+    m = v.finite_array(m, "masses")
+    if m.shape != (n,):
+        raise ValueError(f"masses: expected shape ({n},), got shape {m.shape}")
+    v.nonzero_where(m > 0, "masses: expected positive masses")
+    return m
+
+
+def stability_limit(x, masses, springs, stiffness, rest, *, damping=0.0) -> float:
+    """The largest time step h_max at which symplectic Euler is stable for the springs linearised at x:
+    h_max = (√(γ² + 4λ) − γ)/λ, which is 2/√λ without damping, with λ = λ_max(M^{-1/2} K M^{-1/2}) for the
+    assembled stiffness K = −∂F/∂x and γ = λ_max(M^{-1/2} C M^{-1/2}) for the damping C = −∂F/∂v = Σ c ûûᵀ.
+
+    Notes: §3.1 (Hooke's law springs) with §3.0 (explicit time stepping). Each mode ẍ = −λx − γẋ is stepped by
+    symplectic Euler with the matrix [[1 − λh², h(1 − γh)], [−λh, 1 − γh]], whose eigenvalues lie in the unit disc
+    exactly when λh² + 2γh ≤ 4 (Jury's test). The limit is exact without damping and where C ∝ K (c/k the same
+    for every spring); otherwise it pairs the largest λ with the largest γ. One spring between masses m₁, m₂ has
+    λ = k(1/m₁ + 1/m₂); a node joined by six collinear springs to its neighbours has λ = 7k/m, not the per-spring
+    4k/m (which overstates the limit by 1/0.756).
+
+    Parameters
+    ----------
+    x : (n, 3) array — particle positions, at which the springs are linearised (a stretched spring's transverse
+        stiffness k(1 − L₀/L) counts).
+    masses : (n,) array of positive masses.
+    springs : (s, 2) integer array of particle pairs; stiffness, rest : scalars or (s,) arrays (k > 0, L₀ ≥ 0).
+    damping : float — the damping constant c (negative damping counts as none: it adds energy at any h).
+
+    Returns
+    -------
+    float — h_max, ``inf`` where no spring is stiff at x (λ ≤ 0). Exact eigenvalues: dense for ≤ 3000 unknowns,
+    Lanczos (scipy ``eigsh``, tolerance 1e-10) above.
+    """
+    x = v.vectors(x, "x", 3)
+    m = _masses(masses, len(x))
+    c = v.finite_scalar(damping, "damping")
+    x, S, Kx, Kv = _spring_blocks(x, np.zeros_like(x), springs, stiffness, rest, c)
+    return _step_limit(_mass_scaled_eigenvalue(S, -Kx, m), _mass_scaled_eigenvalue(S, -Kv, m) if c > 0 else 0.0)
+
+
 def mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt, *, damping=0.0,
                      method: str = "symplectic", tol: float = 1e-12, max_iterations: int = 50
                      ) -> tuple[np.ndarray, np.ndarray]:
@@ -173,32 +313,49 @@ def mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt, *, dampi
     stable at any h, dissipating energy (Baraff and Witkin 1998 take one Newton step of it).
 
     Notes: §3.0 (physics-based animation: "motion determined by mass and force") and §3.1 (Hooke's law).
-    ``ValueError`` for non-positive masses or time step, and, for the two explicit methods, above the stability
-    limit h > 2/ω_max, ω_max = √(max 4k/m), where both blow up; the implicit step raises if Newton does not
-    converge within ``max_iterations``.
+    ``ValueError`` for non-positive masses or time step, and, for the two explicit methods, for h beyond
+    :func:`stability_limit` at x, past which symplectic Euler blows up exponentially. (Explicit Euler is unstable
+    for undamped springs at every h: each mode's amplitude grows by √(1 + λh²) per step. The same limit is
+    applied to it.) Gershgorin's bound on λ and γ accepts most steps without an eigenvalue computation.
+
+    Parameters
+    ----------
+    x, velocity : (n, 3) arrays; masses : (n,) positive; springs : (s, 2) particle pairs; stiffness, rest :
+        scalars or (s,); dt : positive float; damping : float c; tol, max_iterations : Newton's (implicit only).
+
+    Returns
+    -------
+    (x₁, v₁) : two (n, 3) arrays, the state after one step.
 
     References: Baraff & Witkin 1998 (doi:10.1145/280814.280821).
     """
-    x = v.vectors(x, "x", 3)
-    vel = v.vectors(velocity, "velocity", 3)
-    m = v.finite_array(masses, "masses")
-    if m.shape != (len(x),):
-        raise ValueError(f"masses: expected shape ({len(x)},), got shape {m.shape}")
-    v.nonzero_where(m > 0, "masses: expected positive masses")
+    return _stepper(x, velocity, masses, springs, stiffness, rest, dt, damping, method, tol, max_iterations)()
+
+
+def _stepper(x, velocity, masses, springs, stiffness, rest, dt, damping, method, tol, max_iterations):
+    """The checked inputs, bound into a function that takes one step from the current state each call."""
+    state = [v.vectors(x, "x", 3), v.vectors(velocity, "velocity", 3)]
+    m = _masses(masses, len(state[0]))
     h = v.positive_scalar(dt, "dt")
     if method not in ("symplectic", "explicit", "implicit"):
         raise ValueError(f"method: expected 'symplectic', 'explicit' or 'implicit', got {method!r}")
-    S, k, _ = _springs(x, springs, stiffness, rest)
-    if method == "implicit":
-        return _backward_euler(x, vel, m, springs, stiffness, rest, h, damping, tol, max_iterations)
-    omega = np.sqrt(np.max(4 * k / np.minimum(m[S[:, 0]], m[S[:, 1]])))
-    if h > 2 / omega:
-        raise ValueError(f"dt: {h} is beyond the stability limit 2/ω_max = {2 / omega:.3g} of explicit integration")
-    a = spring_forces(x, vel, springs, stiffness, rest, damping) / m[:, None]
-    if method == "explicit":
-        return x + h * vel, vel + h * a
-    vel = vel + h * a
-    return x + h * vel, vel
+    S, k, L0 = _springs(state[0], springs, stiffness, rest)
+    c = v.finite_scalar(damping, "damping")
+    guard = _StabilityGuard(m, h)
+
+    def step():
+        x, vel = state
+        if method == "implicit":
+            x, vel = _backward_euler(x, vel, m, S, k, L0, h, c, tol, max_iterations)
+        else:
+            L, u = _directions(x, S)
+            guard.check(S, k, L0, c, L, u)
+            a = _hooke(x, vel, S, k, L0, c, L, u) / m[:, None]
+            x, vel = (x + h * vel, vel + h * a) if method == "explicit" else (x + h * (vel + h * a), vel + h * a)
+        state[:] = x, vel
+        return x, vel
+
+    return step
 
 
 def mass_spring_simulate(x, velocity, masses, springs, stiffness, rest, dt, steps: int, *, damping=0.0,
@@ -213,14 +370,13 @@ def mass_spring_simulate(x, velocity, masses, springs, stiffness, rest, dt, step
     if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 0:
         raise ValueError(f"steps: expected a non-negative integer, got {steps!r}")
     xs, vs = [v.vectors(x, "x", 3)], [v.vectors(velocity, "velocity", 3)]
-    energies = [spring_energy(xs[0], vs[0], masses, springs, stiffness, rest)]
+    step = _stepper(xs[0], vs[0], masses, springs, stiffness, rest, dt, damping, method, 1e-12, 50)
     for _ in range(int(steps)):
-        xn, vn = mass_spring_step(xs[-1], vs[-1], masses, springs, stiffness, rest, dt, damping=damping,
-                                  method=method)
+        xn, vn = step()
         xs.append(xn)
         vs.append(vn)
-        energies.append(spring_energy(xn, vn, masses, springs, stiffness, rest))
-    return np.stack(xs), np.stack(vs), np.array(energies)
+    X, V = np.stack(xs), np.stack(vs)
+    return X, V, spring_energy(X, V, masses, springs, stiffness, rest)
 
 
 def _backward_euler(x, v0, m, springs, stiffness, rest, h, damping, tol, max_iterations):

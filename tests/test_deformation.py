@@ -161,6 +161,133 @@ def test_implicit_euler_is_first_order():
     assert np.all((ratios > 1.8) & (ratios < 2.2)), ratios
 
 
+def _chain(n=10):
+    x = np.c_[np.arange(n, dtype=float), np.zeros(n), np.zeros(n)]
+    return x, np.c_[np.arange(n - 1), np.arange(1, n)], np.ones(n)
+
+
+def _star():
+    # a node joined by six collinear springs, three on each side, all along the x axis
+    x = np.c_[np.arange(-3, 4, dtype=float), np.zeros(7), np.zeros(7)]
+    return x, np.array([[3, 0], [3, 1], [3, 2], [3, 4], [3, 5], [3, 6]]), np.ones(7)
+
+
+def _cloth(n=8):
+    # an n × n sheet with structural and shear (diagonal) springs, masses 1.5 on the border and 1 inside
+    index = np.arange(n * n).reshape(n, n)
+    x = np.c_[np.argwhere(index >= 0).astype(float), np.zeros(n * n)]
+    springs = np.concatenate([np.c_[index[:-1].ravel(), index[1:].ravel()],
+                              np.c_[index[:, :-1].ravel(), index[:, 1:].ravel()],
+                              np.c_[index[:-1, :-1].ravel(), index[1:, 1:].ravel()],
+                              np.c_[index[1:, :-1].ravel(), index[:-1, 1:].ravel()]])
+    m = np.ones(n * n)
+    m[[0, n - 1, -n, -1]] = 1.5
+    return x, springs, m
+
+
+SYSTEMS = {"chain": _chain, "collinear star": _star, "cloth with shear springs": _cloth}
+
+
+def _rest_lengths(x, springs):
+    return np.linalg.norm(x[springs[:, 0]] - x[springs[:, 1]], axis=1)
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+def test_stability_limit_closed_forms():
+    # one spring between m₁ = 1 and m₂ = 3: λ = k(1/m₁ + 1/m₂); undamped h_max = 2/√λ
+    x, springs = np.array([[0.0, 0, 0], [1.0, 0, 0]]), np.array([[0, 1]])
+    assert_allclose(D.stability_limit(x, [1.0, 3.0], springs, 2.0, 1.0), 2 / np.sqrt(2 * (1 + 1 / 3)), rtol=1e-14)
+    # damped: λh² + 2γh = 4 with γ = c(1/m₁ + 1/m₂)
+    lam, gamma = 2 * (1 + 1 / 3), 0.5 * (1 + 1 / 3)
+    h = D.stability_limit(x, [1.0, 3.0], springs, 2.0, 1.0, damping=0.5)
+    assert_allclose(lam * h * h + 2 * gamma * h, 4, rtol=1e-14)
+    # a path of n unit masses: the largest Laplacian eigenvalue 2 + 2cos(π/n); the collinear star: 7k/m (the
+    # per-spring bound √(4k/m) overstated both limits, the star's by 1/0.756)
+    x, springs, m = _chain()
+    assert_allclose(D.stability_limit(x, m, springs, 1.0, 1.0), 2 / np.sqrt(2 + 2 * np.cos(np.pi / 10)), rtol=1e-13)
+    x, springs, m = _star()
+    assert_allclose(D.stability_limit(x, m, springs, 3.0, 1.0), 2 / np.sqrt(7 * 3.0), rtol=1e-13)
+    # springs at no tension with no stiff direction: none (a single spring at L = L₀ is stiff along itself)
+    assert D.stability_limit(x, m, springs, 1.0, 1.0, damping=-1.0) == D.stability_limit(x, m, springs, 1.0, 1.0)
+
+
+def _step_matrix_radius(x, m, springs, k, rest, c, h):
+    """Spectral radius of symplectic Euler's step map linearised at (x, v = 0), with ∂F/∂x and ∂F/∂v by central
+    differences of the forces (not the library's Jacobians or its eigenvalue routine)."""
+    n = 3 * len(x)
+    eps = 1e-6
+    zero = np.zeros_like(x)
+
+    def derivative(of_velocity):
+        columns = []
+        for e in np.eye(n):
+            e = eps * e.reshape(x.shape)
+            plus = D.spring_forces(x, zero + e, springs, k, rest, c) if of_velocity else \
+                D.spring_forces(x + e, zero, springs, k, rest, c)
+            minus = D.spring_forces(x, zero - e, springs, k, rest, c) if of_velocity else \
+                D.spring_forces(x - e, zero, springs, k, rest, c)
+            columns.append((plus - minus).reshape(-1) / (2 * eps))
+        return np.stack(columns, axis=1) / np.repeat(m, 3)[:, None]
+
+    A, B = -derivative(False), -derivative(True)
+    eye = np.eye(n)
+    J = np.block([[eye - h * h * A, h * (eye - h * B)], [-h * A, eye - h * B]])
+    return np.abs(np.linalg.eigvals(J)).max()
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+@pytest.mark.parametrize("name", SYSTEMS)
+@pytest.mark.parametrize("damping", [0.0, 0.2])
+def test_the_stability_limit_is_where_the_step_map_leaves_the_unit_disc(name, damping):
+    # damping 0.2 on springs of k = 1 is C ∝ K at rest, where the damped limit is exact too. Tolerance 1e-4: the
+    # rigid motions give eigenvalue 1 in Jordan blocks, which a perturbation ε (1e-10 from the central
+    # differences) moves by √ε
+    x, springs, m = SYSTEMS[name]()
+    rest = _rest_lengths(x, springs)
+    h = D.stability_limit(x, m, springs, 1.0, rest, damping=damping)
+    assert _step_matrix_radius(x, m, springs, 1.0, rest, damping, 0.95 * h) <= 1 + 1e-4
+    assert _step_matrix_radius(x, m, springs, 1.0, rest, damping, 1.05 * h) > 1.01
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+@pytest.mark.parametrize("name", SYSTEMS)
+@pytest.mark.parametrize("steps", [2000, pytest.param(10_000, marks=pytest.mark.slow)])
+def test_symplectic_euler_is_stable_at_095_of_the_limit_and_refused_at_105(name, steps):
+    x, springs, m = SYSTEMS[name]()
+    rest = _rest_lengths(x, springs)
+    h = D.stability_limit(x, m, springs, 1.0, rest)
+    v0 = 1e-3 * np.random.default_rng(0).normal(size=x.shape)
+    X, V, energies = D.mass_spring_simulate(x, v0, m, springs, 1.0, rest, 0.95 * h, steps)
+    # bounded: symplectic Euler conserves a modified energy that differs from E by O(hω), so near the limit
+    # (hω ≈ 1.9) E oscillates by a factor of a few (measured: at most 2.5 E₀ over 10⁴ steps), while a mode past the
+    # limit grows by ≥ 1.8× per step
+    assert np.all(np.isfinite(X)) and energies.max() < 4 * energies[0]
+    with pytest.raises(ValueError, match="stability limit"):
+        D.mass_spring_simulate(x, v0, m, springs, 1.0, rest, 1.05 * h, steps)
+    with pytest.raises(ValueError, match="stability limit"):
+        D.mass_spring_step(x, v0, m, springs, 1.0, rest, 1.05 * h, method="explicit")
+
+
+@pytest.mark.notes("sec-3.1-mass-spring")
+def test_a_run_is_refused_at_the_step_where_its_state_passes_the_limit():
+    # an expanding cloth: stretched springs stiffen sideways (k(1 − L₀/L)), so the limit falls below h = 0.99 h_max
+    # after a few steps. A run refuses exactly at the first state whose own limit is below h, as single steps do
+    x, springs, m = _cloth()
+    rest = _rest_lengths(x, springs)
+    h = 0.99 * D.stability_limit(x, m, springs, 1.0, rest)
+    state, first = (x, 0.03 * (x - x.mean(0))), None
+    for n in range(50):
+        if D.stability_limit(state[0], m, springs, 1.0, rest) < h:
+            first = n
+            break
+        state = D.mass_spring_step(*state, m, springs, 1.0, rest, h)
+    assert first is not None and first > 1
+    X, _, _ = D.mass_spring_simulate(x, 0.03 * (x - x.mean(0)), m, springs, 1.0, rest, h, first)
+    assert_allclose(X[-1], state[0], rtol=0, atol=1e-14)
+    with pytest.raises(ValueError, match="stability limit"):
+        D.mass_spring_simulate(x, 0.03 * (x - x.mean(0)), m, springs, 1.0, rest, h, first + 1)
+
+
 @pytest.mark.notes("sec-3.1-mass-spring")
 def test_bad_springs():
     x, vel = np.array([[0.0, 0, 0], [1.0, 0, 0]]), np.zeros((2, 3))
