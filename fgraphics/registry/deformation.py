@@ -281,7 +281,7 @@ DERIVATIONS = (
                answer=answers.last_positions,
                functions=("fgraphics.deformation.mass_spring_step", "fgraphics.deformation.spring_forces",
                           "fgraphics.deformation.spring_energy", "fgraphics.deformation.spring_jacobians",
-                          "fgraphics.deformation.mass_spring_simulate"),
+                          "fgraphics.deformation.mass_spring_simulate", "fgraphics.deformation.stability_limit"),
                cases=_spring_cases, tolerance=Tolerance(1e-12, "the same steps: rounding"),
                oracles=(Oracle("scipy", ko.mass_spring_ivp,
                                Tolerance(1e-4, "symplectic and backward Euler are first order: h = 1e-4 over "
