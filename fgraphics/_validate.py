@@ -31,9 +31,17 @@ def _shape_text(shape: tuple[int | None, ...]) -> str:
 
 
 def as_array(x, name: str) -> np.ndarray:
-    """``x`` as a float64 array; ``ValueError`` naming ``name`` if it is not numeric."""
+    """``x`` as a float64 array; ``ValueError`` naming ``name`` if it is not numeric, or complex with a non-zero
+    imaginary part (numpy would drop it with only a warning)."""
     if isinstance(x, np.ndarray) and x.dtype == np.float64:
         return x
+    if np.iscomplexobj(x):
+        z = np.asarray(x)
+        if np.any(z.imag != 0):
+            bad = np.argwhere(z.imag != 0)[0]
+            raise ValueError(f"{name}: expected real values, got the complex {z[tuple(bad)]} at index "
+                             f"{tuple(int(i) for i in bad)}")
+        x = z.real
     try:
         a = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError) as exc:
@@ -84,6 +92,8 @@ def faces(f, name: str, n_vertices: int | None = None) -> np.ndarray:
         if not np.all(np.isfinite(a)) or not np.all(a == np.round(a)):
             raise ValueError(f"{name}: expected integer vertex indices, got dtype {a.dtype}")
     a = a.astype(np.int64, copy=False)  # no copy of int64 input (nothing here writes into F)
+    if a.size and a.min() < 0:
+        raise ValueError(f"{name}: vertex indices must be non-negative, got {a.min()} in face {np.argmin(a) // 3}")
     if n_vertices is not None and a.size and (a.min() < 0 or a.max() >= n_vertices):
         raise ValueError(f"{name}: vertex indices must lie in [0, {n_vertices}), got [{a.min()}, {a.max()}]")
     return a

@@ -16,7 +16,7 @@ from scipy.special import comb
 from . import _validate as v
 
 __all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinates", "mean_value_coordinates_3d",
-           "check_cage", "cage_deform",
+           "check_polygon", "check_cage", "cage_deform",
            "spring_forces", "spring_jacobians", "spring_energy", "stability_limit", "mass_spring_step",
            "mass_spring_simulate"]
 
@@ -406,23 +406,26 @@ def mean_value_coordinates(cage, points, *, atol: float = 1e-12) -> np.ndarray:
     coordinate is 1; on an edge the two end coordinates interpolate linearly. Linear precision Σ wᵢ vᵢ = x holds
     everywhere; wᵢ > 0 inside a convex cage.
 
+    The cage must be a simple polygon (:func:`check_polygon`: ``ValueError`` for repeated vertices, zero area or
+    crossing edges, where the coordinates are NaN or unbounded).
+
     References: Floater 2003; Hormann & Floater 2006 (the tan(α/2) = (rᵢ rᵢ₊₁ − dᵢ·dᵢ₊₁)/Aᵢ form used here).
     """
-    V = v.vectors(cage, "cage", 2)
-    if V.ndim != 2 or len(V) < 3:
-        raise ValueError(f"cage: expected a polygon of shape (n, 2), n ≥ 3, got shape {V.shape}")
+    V = check_polygon(cage)
     X = v.vectors(points, "points", 2)
-    flat = X.reshape(-1, 2)
+    # the coordinates are invariant under translation and uniform scaling: work in units of the cage's size, so
+    # that the squares and products below neither underflow (cages of 1e-300) nor overflow (1e300)
+    centre, size = V.mean(axis=0), np.max(np.ptp(V, axis=0))
+    V, flat = (V - centre) / size, (X.reshape(-1, 2) - centre) / size
     d = V[None, :, :] - flat[:, None, :]  # dᵢ = vᵢ − x, (m, n, 2)
     r = np.linalg.norm(d, axis=-1)
     d_next = np.roll(d, -1, axis=1)
     r_next = np.roll(r, -1, axis=1)
     A = 0.5 * (d[..., 0] * d_next[..., 1] - d[..., 1] * d_next[..., 0])  # signed area of (x, vᵢ, vᵢ₊₁)
     D = np.sum(d * d_next, axis=-1)
-    scale = np.max(np.ptp(V, axis=0))
     W = np.zeros(r.shape)
-    at_vertex = r <= atol * scale
-    on_edge = (np.abs(A) <= atol * scale * scale) & (D < 0)  # x between vᵢ and vᵢ₊₁
+    at_vertex = r <= atol  # atol relative to the cage's size, now 1
+    on_edge = (np.abs(A) <= atol) & (D < 0)  # x between vᵢ and vᵢ₊₁
     special = at_vertex.any(axis=1) | on_edge.any(axis=1)
     regular = ~special
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -441,6 +444,60 @@ def mean_value_coordinates(cage, points, *, atol: float = 1e-12) -> np.ndarray:
     total = W.sum(axis=1, keepdims=True)
     v.nonzero_where(np.abs(total[:, 0]) > 0, "points: mean value coordinates are undefined here (Σ w = 0)")
     return (W / total).reshape(X.shape[:-1] + (len(V),))
+
+
+def _orientation(a, b, c):
+    """Twice the signed area of the triangles (a, b, c), last axis x, y."""
+    return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])
+
+
+def check_polygon(cage, *, rtol: float = 1e-12) -> np.ndarray:
+    """A simple polygon cage for 2-D mean value coordinates, ``(n, 2)`` (``ValueError`` naming the defect
+    otherwise): n ≥ 3 distinct vertices, non-zero area, and no two non-adjacent edges that cross or touch.
+
+    Notes: §3.1 (cage-based deformation), the 2-D counterpart of :func:`check_cage`. Thresholds are relative to
+    the cage's size s = max extent: vertices nearer than ``rtol`` · s coincide, an area below ``rtol`` · s² is
+    zero, and an orientation below ``rtol`` · s² counts as touching. A closed polygon is written without repeating
+    its first vertex (a repeat is refused as coinciding vertices 0 and n − 1).
+
+    Parameters
+    ----------
+    cage : (n, 2) array — the polygon's vertices in order, either orientation.
+    rtol : float — the relative threshold above.
+
+    Returns
+    -------
+    (n, 2) float64 array — the checked cage.
+    """
+    V = v.vectors(cage, "cage", 2)
+    if V.ndim != 2 or len(V) < 3:
+        raise ValueError(f"cage: expected a polygon of shape (n, 2), n ≥ 3, got shape {V.shape}")
+    n, size = len(V), np.max(np.ptp(V, axis=0))
+    if not size > 0:
+        raise ValueError("cage: all its vertices coincide")
+    U = (V - V.mean(axis=0)) / size  # in units of the cage's size s (no under/overflow)
+    i, j = np.triu_indices(n, 1)
+    close = np.linalg.norm(U[i] - U[j], axis=1) <= rtol
+    if np.any(close):
+        a, b = int(i[close][0]), int(j[close][0])
+        hint = " (a closed polygon is written without repeating its first vertex)" if (a, b) == (0, n - 1) else ""
+        raise ValueError(f"cage: vertices {a} and {b} coincide{hint}")
+    nxt = np.roll(U, -1, axis=0)
+    adjacent = (j == i + 1) | ((i == 0) & (j == n - 1))
+    i, j = i[~adjacent], j[~adjacent]
+    a, b, c, d = U[i], nxt[i], U[j], nxt[j]
+    o = [np.where(np.abs(x) <= rtol, 0.0, np.sign(x)) for x in
+         (_orientation(a, b, c), _orientation(a, b, d), _orientation(c, d, a), _orientation(c, d, b))]
+    boxes = np.all((np.minimum(a, b) <= np.maximum(c, d) + rtol) & (np.minimum(c, d) <= np.maximum(a, b) + rtol),
+                   axis=1)
+    meet = (o[0] * o[1] <= 0) & (o[2] * o[3] <= 0) & boxes
+    if np.any(meet):
+        k = int(np.argmax(meet))
+        raise ValueError(f"cage: edges {int(i[k])}–{(int(i[k]) + 1) % n} and {int(j[k])}–{(int(j[k]) + 1) % n} "
+                         "cross or touch (the polygon is not simple)")
+    if abs(0.5 * np.sum(_orientation(np.zeros(2), U, nxt))) <= rtol:
+        raise ValueError("cage: the polygon has zero area (its vertices are collinear)")
+    return V
 
 
 def check_cage(V, F) -> tuple[np.ndarray, np.ndarray]:

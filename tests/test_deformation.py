@@ -325,6 +325,37 @@ def test_mean_value_coordinates_properties(seed):
 
 
 @pytest.mark.notes("sec-3.1-cage-deformation")
+@settings(max_examples=30)
+@given(st.integers(0, 10_000), st.integers(-300, 300))
+def test_mean_value_coordinates_do_not_depend_on_the_cages_scale_or_place(seed, exponent):
+    rng = np.random.default_rng(seed)
+    cage = _convex(rng)
+    x = np.concatenate([rng.dirichlet(np.ones(len(cage)), 5) @ cage, cage[:2], [0.5 * (cage[0] + cage[1])]])
+    s, shift = 10.0**exponent, rng.normal(size=2)
+    assert_allclose(D.mean_value_coordinates((cage + shift) * s, (x + shift) * s), D.mean_value_coordinates(cage, x),
+                    atol=1e-11)
+
+
+@pytest.mark.notes("sec-3.1-cage-deformation")
+def test_polygon_cages_that_have_no_coordinates_are_refused_by_name():
+    square = np.array([[0.0, 0], [1, 0], [1, 1], [0, 1]])
+    for cage, message in ((np.r_[square, square[:1]], "vertices 0 and 4 coincide .*without repeating"),
+                          (np.r_[square[:2], square[1:]], "vertices 1 and 2 coincide"),
+                          ([[0.0, 0], [1, 0], [2, 0]], "zero area"),
+                          ([[0.0, 0], [1, 1], [1, 0], [0, 1]], "edges 0–1 and 2–3 cross"),
+                          ([[0.0, 0], [2, 0], [2, 2], [1, 0], [0, 2]], "edges 0–1 and 2–3 cross or touch"),
+                          ([[0.0, 0], [1, 0], [np.nan, 1]], "finite"),
+                          (np.ones((3, 2)), "all its vertices coincide")):
+        with pytest.raises(ValueError, match=message):
+            D.mean_value_coordinates(cage, [[0.5, 0.5]])
+    # each defect scaled to 1e-200 or 1e200 is the same defect (relative thresholds)
+    for s in (1e-200, 1e200):
+        with pytest.raises(ValueError, match="vertices 0 and 4 coincide"):
+            D.check_polygon(np.r_[square, square[:1]] * s)
+        assert_allclose(D.check_polygon(square * s), square * s)
+
+
+@pytest.mark.notes("sec-3.1-cage-deformation")
 def test_mean_value_coordinates_are_continuous_onto_the_cage():
     cage = np.array([[0.0, 0], [2, 0], [2, 1], [1, 2], [0, 1]])
     on_edge = D.mean_value_coordinates(cage, [1.5, 0.0])

@@ -13,6 +13,8 @@ Conventions
   read literally; ``"pymeshlab"`` (VCG's ``MeanAndGaussian``, behind pymeshlab's discrete curvature filter)
   Θ = 2π − Σθ − φ at boundary vertices, φ the angle between the vertex's two boundary edges — on a flat patch
   2(π − φ), twice the boundary's turning angle, so Σ_v Θ = 2πχ + Σ_b (π − φ) and Gauss–Bonnet fails.
+* Non-manifold meshes: the per-vertex values follow :mod:`fgraphics.mesh.laplacian`'s rule (every incident face
+  counts, as in libigl); :func:`gauss_bonnet_defect`, a statement about surfaces, refuses them by name.
 """
 
 from __future__ import annotations
@@ -22,7 +24,8 @@ import numpy as np
 from .. import _validate as v
 from .laplacian import _face_geometry, _mesh, _mixed_corner_areas, corner_sum, cotangent_laplace_beltrami
 from .normals import vertex_normals
-from .topology import boundary_turns, boundary_vertices, euler_characteristic
+from .topology import (boundary_turns, boundary_vertices, euler_characteristic, non_manifold_edges,
+                       non_manifold_vertices)
 
 __all__ = ["mean_curvature_normal", "mean_curvature", "angle_defect", "gaussian_curvature",
            "principal_curvatures", "gauss_bonnet_defect"]
@@ -127,9 +130,17 @@ def principal_curvatures(V, F) -> tuple[np.ndarray, np.ndarray]:
 
 
 def gauss_bonnet_defect(V, F) -> float:
-    """Σ_v Θ(v) − 2πχ with the ``"gauss-bonnet"`` rule: zero to rounding on every mesh (discrete Gauss–Bonnet).
+    """Σ_v Θ(v) − 2πχ with the ``"gauss-bonnet"`` rule: zero to rounding on every manifold mesh, open or closed
+    (discrete Gauss–Bonnet).
 
-    Notes: §1.6.1 (angle deficits) with Definition 2.1.3 (χ = V − E + F).
+    Notes: §1.6.1 (angle deficits) with Definition 2.1.3 (χ = V − E + F). The theorem is about surfaces:
+    ``ValueError`` naming the first non-manifold edge or vertex (Σθ = πF and 2E = 3F + B hold only where every edge
+    has one or two faces and every vertex one fan; a pinched vertex would pass the count without being a surface).
     """
     V, F = _mesh(V, F)
+    edges_, vertices = non_manifold_edges(F), non_manifold_vertices(F, len(V))
+    if len(edges_) or len(vertices):
+        where = (f"edge {edges_[0].tolist()} is in more than two faces" if len(edges_) else
+                 f"vertex {int(vertices[0])} joins several fans of faces")
+        raise ValueError(f"F: Gauss–Bonnet is a theorem about surfaces, and this mesh is not a manifold: {where}")
     return float(np.sum(angle_defect(V, F)) - 2 * np.pi * euler_characteristic(F))

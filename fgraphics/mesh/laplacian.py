@@ -12,6 +12,10 @@ Conventions
   mixed areas, the notes' A(v)) or ``"barycentric"`` (a third of each incident face).
 * Matrices are ``scipy.sparse.csr_matrix``. Degenerate (zero-area) faces make the cotangents infinite:
   ``ValueError`` naming the first one.
+* Non-manifold meshes are accepted by one rule, libigl's: every face adds its own terms, so an edge in k > 2 faces
+  carries k half cotangents and a vertex where several fans meet sums the areas and angles of all of them
+  (tested equal to ``igl.cotmatrix``, ``igl.massmatrix`` and ``igl.gaussian_curvature`` on such meshes). The
+  values are then sums over faces, not a surface's curvature; :func:`fgraphics.mesh.topology.is_manifold` tells.
 
 References: Meyer, Desbrun, Schröder & Barr 2003 (mixed Voronoi areas); Pinkall & Polthier 1993 (cotangents).
 """

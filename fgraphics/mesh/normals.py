@@ -2,7 +2,8 @@
 
 Conventions: a face (i, j, k) is counter-clockwise seen from its normal, n = (vⱼ − vᵢ) × (vₖ − vᵢ) / ‖·‖
 (right-hand rule). A degenerate (zero-area) face has no normal: ``ValueError`` naming it. Vertex normals are
-the normalised weighted sums of the normals of the faces around the vertex; a vertex in no face has none.
+the normalised weighted sums of the normals of the faces around the vertex; a vertex in no face has none. At a
+non-manifold edge or vertex the sum runs over every incident face, as libigl's ``per_vertex_normals`` does.
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
 """Topology of a triangle mesh (Def 2.1.3): edges, edge–face incidence, boundary loops, non-manifold edges and
 vertices, self-intersections, the Euler characteristic and the genus.
 
-Conventions: faces are int index triples into V (:func:`fgraphics._validate.faces` checks the range); an edge is
-an unordered pair (i < j); a boundary edge has one face, a manifold interior edge two, a non-manifold edge more.
+Conventions: faces are int index triples into V of three distinct, non-negative indices (``ValueError``
+otherwise); the counts χ and g refuse an empty mesh, the lists return empty arrays for it. An edge is an unordered
+pair (i < j); a boundary edge has one face, a manifold interior edge two, a non-manifold edge more.
 A vertex is non-manifold when its faces form more than one fan (edge-connected around it) — the notes' "incident
 to two fans". Two faces intersect when they have a point in common that is not on a vertex or edge they share
 (touching counts); see :func:`self_intersections` for the four cases.
@@ -31,6 +32,19 @@ __all__ = [
 ]
 
 
+def _faces(F, n_vertices: int | None = None, *, nonempty: bool = False) -> np.ndarray:
+    """F checked: an ``(n, 3)`` array of non-negative indices (below ``n_vertices`` when given), three distinct
+    vertices per face, and at least one face when ``nonempty``."""
+    F = v.faces(F, "F", n_vertices)
+    repeated = (F[:, 0] == F[:, 1]) | (F[:, 1] == F[:, 2]) | (F[:, 2] == F[:, 0])
+    if np.any(repeated):
+        k = int(np.argmax(repeated))
+        raise ValueError(f"F: face {k} {F[k].tolist()} repeats a vertex (a face has three distinct vertices)")
+    if nonempty and len(F) == 0:
+        raise ValueError("F: expected at least one face (an empty mesh has no surface)")
+    return F
+
+
 def _half_edges(F: np.ndarray):
     """(face, a, b) for the three directed edges a → b of each face, and the unordered edge as one int64 code
     min · n + max (n = the largest index + 1), which sorts and compares ten times faster than index pairs."""
@@ -51,7 +65,7 @@ def edges(F) -> np.ndarray:
 
     Notes: Definition 2.1.3 (E ⊂ V², the edges of the mesh graph).
     """
-    F = v.faces(F, "F")
+    F = _faces(F)
     return _decode(np.unique(_half_edges(F)[3]), F)
 
 
@@ -61,7 +75,7 @@ def edge_faces(F) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
     Notes: Definition 2.1.3 (edge–face incidence).
     """
-    F = v.faces(F, "F")
+    F = _faces(F)
     _, _, _, key = _half_edges(F)
     codes, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
     return _decode(codes, F), counts, inverse.reshape(-1, 3)
@@ -89,7 +103,7 @@ def boundary_vertices(F) -> np.ndarray:
 
     Notes: Definition 2.1.3 (boundary edges); the vertices where §1.6.1's angle deficit takes π − Σθ.
     """
-    F = v.faces(F, "F")
+    F = _faces(F)
     k = np.sort(_half_edges(F)[3])
     return np.unique(_decode(k[_single(k)], F))
 
@@ -111,7 +125,7 @@ def boundary_loops(F) -> list[np.ndarray]:
     Notes: Definition 2.1.3; an edge with one incident face is a boundary edge. ``ValueError`` when the boundary
     is not a set of simple loops (a vertex with more than one outgoing boundary edge: non-manifold boundary).
     """
-    start, end = boundary_half_edges(v.faces(F, "F"))
+    start, end = boundary_half_edges(_faces(F))
     following = dict(zip(start.tolist(), end.tolist()))
     loops, seen = [], set()
     for s in start.tolist():
@@ -141,7 +155,7 @@ def non_manifold_vertices(F, n_vertices: int | None = None) -> np.ndarray:
     Notes: Definition 2.1.3 ("a non-manifold vertex is incident to two fans of triangles"). Corners (f, v) of one
     vertex are joined when their faces share an edge through v; a vertex with several components is non-manifold.
     """
-    F = v.faces(F, "F", n_vertices)
+    F = _faces(F, n_vertices)
     label = _corner_fans(F)
     pairs = np.unique(np.stack([F.reshape(-1), label], -1), axis=0)
     fans = np.bincount(pairs[:, 0], minlength=int(F.max()) + 1 if F.size else 0)
@@ -321,7 +335,7 @@ def self_intersections(V, F) -> np.ndarray:
     from scipy.spatial import cKDTree
 
     V = v.vectors(V, "V", 3)
-    F = v.faces(F, "F", len(V))
+    F = _faces(F, len(V))
     if len(F) < 2:
         return np.zeros((0, 2), dtype=np.int64)
     T = V[F]  # (n, 3, 3)
@@ -346,21 +360,23 @@ def self_intersections(V, F) -> np.ndarray:
 def euler_characteristic(F) -> int:
     """χ = V − E + F, counting the vertices the faces reference.
 
-    Notes: Definition 2.1.3 (the mesh graph); χ = 2 − 2g − b for a connected orientable surface.
+    Notes: Definition 2.1.3 (the mesh graph); χ = 2 − 2g − b for a connected orientable surface. ``ValueError``
+    for an empty mesh, negative indices or a face that repeats a vertex.
     """
-    F = v.faces(F, "F")
+    F = _faces(F, nonempty=True)
     return int(len(np.unique(F)) - len(edges(F)) + len(F))
 
 
 def genus(F) -> int:
     """g = (2c − χ − b)/2 with c connected components and b boundary loops (orientable manifold meshes).
 
-    Notes: Definition 2.1.3; sphere 0, torus 1. ``ValueError`` for a non-manifold mesh.
+    Notes: Definition 2.1.3; sphere 0, torus 1. ``ValueError`` for a non-manifold mesh, an empty mesh, negative
+    indices or a face that repeats a vertex.
     """
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
-    F = v.faces(F, "F")
+    F = _faces(F, nonempty=True)
     if len(non_manifold_edges(F)) or len(non_manifold_vertices(F)):
         raise ValueError("F: the genus is defined here for manifold meshes (non-manifold edges or vertices found)")
     E = edges(F)
@@ -399,6 +415,6 @@ def is_manifold(V, F) -> ManifoldReport:
     vertices or self-intersections"); boundaries are allowed (a manifold with boundary).
     """
     V = v.vectors(V, "V", 3)
-    F = v.faces(F, "F", len(V))
+    F = _faces(F, len(V))
     ne, nv, si = non_manifold_edges(F), non_manifold_vertices(F, len(V)), self_intersections(V, F)
     return ManifoldReport(not (len(ne) or len(nv) or len(si)), ne, nv, si)

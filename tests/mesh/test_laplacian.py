@@ -203,3 +203,34 @@ def test_fast_paths_agree_and_keep_the_checks(fast_backend):
     flat = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0]])
     with pytest.raises(ValueError, match="degenerate"):
         fast_mesh.angle_defect(flat, [[0, 1, 2], [0, 1, 3]])
+
+
+def _non_manifold_meshes():
+    # a book (three pages on the spine 0–1: a non-manifold edge) and two pyramids joined at their apex 0 (a vertex
+    # where two closed fans meet)
+    book = (np.array([[0, 0, 0], [0, 0, 1], [1, 0, 0.3], [-0.5, 0.8, 0.5], [-0.4, -0.9, 0.6]], float),
+            np.array([[0, 1, 2], [1, 0, 3], [0, 1, 4]]))
+    base = np.array([[1, 0, 1], [0, 1, 1.2], [-1, 0, 0.9], [0, -1, 1.1]])
+    pinched = (np.concatenate([[[0.0, 0, 0]], base, -base * [1, 1, 0.8]]),
+               np.array([[0, k % 4 + 1, (k + 1) % 4 + 1] for k in range(4)]
+                        + [[0, (k + 1) % 4 + 5, k % 4 + 5] for k in range(4)]))
+    return {"book": book, "pinched": pinched}
+
+
+@pytest.mark.notes("sec-1.6.1-cotangent-laplacian", "sec-1.6.1-mass-matrix", "sec-1.6.1-discrete-curvature")
+@pytest.mark.parametrize("name", ["book", "pinched"])
+def test_non_manifold_meshes_follow_libigls_rule_and_gauss_bonnet_refuses_them(name):
+    import igl
+
+    from fgraphics.mesh import normals, topology
+
+    V, F = _non_manifold_meshes()[name]
+    assert not topology.is_manifold(V, F).is_manifold
+    assert_allclose(laplacian.cotangent_laplacian(V, F).toarray(), igl.cotmatrix(V, F).toarray(), atol=1e-14)
+    assert_allclose(laplacian.mass_matrix(V, F).diagonal(),
+                    igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal(), rtol=1e-13)
+    assert_allclose(curvature.angle_defect(V, F, boundary="interior"), igl.gaussian_curvature(V, F), atol=1e-14)
+    assert_allclose(normals.vertex_normals(V, F, "angle"),
+                    igl.per_vertex_normals(V, F, igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_ANGLE), atol=1e-14)
+    with pytest.raises(ValueError, match="not a manifold: " + ("edge" if name == "book" else "vertex 0")):
+        curvature.gauss_bonnet_defect(V, F)

@@ -137,6 +137,17 @@ def test_bad_faces():
         topology.edges([[0, 1]])
     with pytest.raises(ValueError, match="integer"):
         topology.edges([[0, 1, 2.5]])
+    # negative indices are refused everywhere (numpy would wrap them round to the last vertices)
+    for f in (topology.euler_characteristic, topology.genus, topology.edges, topology.boundary_vertices,
+              topology.non_manifold_vertices):
+        with pytest.raises(ValueError, match="non-negative, got -1 in face 0"):
+            f([[0, 1, -1]])
+    with pytest.raises(ValueError, match="repeats a vertex"):
+        topology.euler_characteristic([[0, 1, 2], [2, 3, 3]])
+    for f in (topology.euler_characteristic, topology.genus):  # counts of nothing: refused, not 0
+        with pytest.raises(ValueError, match="at least one face"):
+            f(np.zeros((0, 3), dtype=int))
+    assert topology.edges(np.zeros((0, 3), dtype=int)).shape == (0, 2)  # lists of nothing: empty
 
 
 @pytest.mark.notes("def-2.1.3")
