@@ -21,7 +21,8 @@ __all__ = ["Estimate", "AreaLight", "estimate_uniform", "estimate_cosine", "esti
 
 
 class Estimate(NamedTuple):
-    """The estimate, the estimated variance of it (σ²/N), and the number of samples."""
+    """The estimate, the estimated variance of it (σ²/N, ``inf`` where that exceeds float64), and the number of
+    samples."""
 
     value: float
     variance: float
@@ -35,9 +36,16 @@ def _count(n, name="n"):
 
 
 def _mean(values) -> Estimate:
+    """The sample mean and σ²/N, computed in units of the largest |value| s, so that neither overflows before the
+    result does (the variance is s · (var(u)/N) · s, ``inf`` only when σ²/N itself exceeds float64)."""
     values = v.finite_array(values, "integrand")
     n = len(values)
-    return Estimate(float(values.mean()), float(values.var(ddof=1) / n), n)
+    s = float(np.max(np.abs(values)))
+    if s == 0:
+        return Estimate(0.0, 0.0, n)
+    u = values / s
+    with np.errstate(over="ignore"):
+        return Estimate(float(s * u.mean()), float(s * (u.var(ddof=1) / n) * s), n)
 
 
 def _integrand(brdf, radiance, wi):
@@ -101,9 +109,13 @@ def stratified_with(warp, brdf, radiance, n_u, n_v, rng) -> Estimate:
     u = sampling.stratified_samples(n_u, n_v, rng)
     g = 2 * np.pi * _integrand(brdf, radiance, warp(u))
     N = len(g)
-    pairs = g[: N - N % 2].reshape(-1, 2)
+    s = float(np.max(np.abs(g)))  # in units of the largest value, as in _mean: no overflow before the result's
+    if s == 0:
+        return Estimate(0.0, 0.0, N)
+    pairs = g[: N - N % 2].reshape(-1, 2) / s
     variance = float(np.sum((pairs[:, 0] - pairs[:, 1]) ** 2) / (2 * N * N) * (N / (2 * len(pairs))))
-    return Estimate(float(g.mean()), variance, N)
+    with np.errstate(over="ignore"):
+        return Estimate(float(s * np.mean(g / s)), float(s * variance * s), N)
 
 
 def estimate_lobe(brdf: Callable, radiance: Callable, wr, n_lobe: float, n: int,

@@ -103,3 +103,29 @@ def test_bad_input():
         E.estimate_uniform(f, lambda w: np.full(len(w), np.nan), 10, np.random.default_rng(0))
     with pytest.raises(ValueError, match="sampling_kind"):
         E.ambient_occlusion(lambda w: w[..., 2] > 0, 10, np.random.default_rng(0), sampling_kind="qmc")
+
+
+@pytest.mark.notes("sec-4.2.1-uniform-estimator", "sec-4.2.1-importance-estimator")
+def test_complex_radiance_is_refused_not_truncated():
+    f, _ = furnace()
+    for estimate in (E.estimate_uniform, E.estimate_cosine):
+        with pytest.raises(ValueError, match="radiance.*complex"):
+            estimate(f, lambda w: 1 + 1j * w[..., 0], 10, np.random.default_rng(0))
+    # a complex array whose imaginary parts are all 0 is the real array
+    value = E.estimate_cosine(f, lambda w: np.ones(len(w)) + 0j, 10, np.random.default_rng(0)).value
+    assert_allclose(value, 0.7, rtol=1e-14)
+
+
+@pytest.mark.notes("sec-4.2.1-uniform-estimator", "sec-4.2.1-stratified-estimator")
+@pytest.mark.parametrize("scale", [1e-150, 1e154, 1e300])
+def test_estimates_rescale_with_the_radiance(scale):
+    # L_f × s gives the estimate × s and the variance × s² from the same samples, until σ²/N itself leaves float64:
+    # then the variance is reported as inf (not nan, not a silent 0 from an overflow of the squares)
+    f, L = sky()
+    for estimate in (lambda L: E.estimate_uniform(f, L, 64, np.random.default_rng(1)),
+                     lambda L: E.estimate_stratified(f, L, 8, 8, np.random.default_rng(1))):
+        one, scaled = estimate(L), estimate(lambda w: scale * L(w))
+        assert_allclose(scaled.value, scale * one.value, rtol=1e-14)
+        expected = scale * one.variance * scale
+        assert (scaled.variance == np.inf) if expected == np.inf else np.isclose(scaled.variance, expected,
+                                                                                   rtol=1e-12)
