@@ -159,7 +159,7 @@ def _slerp_unit(a: np.ndarray, b: np.ndarray, tau: np.ndarray, c: np.ndarray | N
     return out.T.reshape(shape)
 
 
-def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
+def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False, normalize: bool = False) -> np.ndarray:
     """Slerp(τ; r₁, r₂) = sin((1 − τ)φ)/sin φ r₁ + sin(τφ)/sin φ r₂, cos φ = r₁·r₂ (the sin form).
 
     Notes: §3.5.2 (spherical linear interpolation on the unit 3-sphere, shortest path by the sign of r₂).
@@ -169,6 +169,8 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> n
     Identical keys (φ = 0) give r₁ (the series limit, no 0/0). Antipodal keys r₂ = −r₁ are the same rotation and
     give r₁ with ``shortest=True``; with ``shortest=False`` the great circle between them is not unique:
     ``ValueError``.
+    ``normalize=True`` divides every key by its norm first (a key rounded to a few digits), instead of refusing a
+    key that is not a unit quaternion.
 
     Examples
     --------
@@ -177,8 +179,11 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> n
     >>> np.round(r, 12).tolist()
     [0.923879532511, 0.0, 0.0, 0.382683432365]
     """
-    r1, n1 = quat._unit_and_norm(r1, "r1")
-    r2, n2 = quat._unit_and_norm(r2, "r2")
+    r1, n1 = quat._unit_and_norm(r1, "r1", check=not normalize)
+    r2, n2 = quat._unit_and_norm(r2, "r2", check=not normalize)
+    if normalize:
+        r1, r2 = r1 / n1[..., None], r2 / n2[..., None]
+        n1, n2 = np.sqrt(dot(r1, r1)), np.sqrt(dot(r2, r2))
     tau = _tau(tau, extrapolate)[..., None]
     c = dot(r1, r2)
     if shortest:  # the shortest-path sign (_align, with c at hand), applied to r2's weight
@@ -187,13 +192,16 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> n
     return _slerp_unit(r1, r2, tau, c, norms=(n1, n2))
 
 
-def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
+def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False,
+                normalize: bool = False) -> np.ndarray:
     """Slerp(τ; r₁, r₂) = r₁ (r₁⁻¹ r₂)^τ (the power form; equal to :func:`slerp`).
 
     Notes: §3.5.2 ("Slerp may be written as r₁(r₁⁻¹r₂)^τ = (r₂r₁⁻¹)^τ r₁").
+    ``normalize=True`` divides every key by its norm first (a key rounded to a few digits), instead of refusing a
+    key that is not a unit quaternion.
     """
-    r1 = quat._unit(r1, "r1")
-    r2 = quat._unit(r2, "r2")
+    r1 = quat._unit(r1, "r1", normalize)
+    r2 = quat._unit(r2, "r2", normalize)
     tau = _tau(tau, extrapolate)
     if shortest:
         r2 = _align(r2, r1)
@@ -211,13 +219,15 @@ def _pivot_index(w: np.ndarray, pivot) -> np.ndarray:
     raise ValueError(f"pivot: expected 'heaviest' or a key index in [0, {w.shape[-1]}), got {pivot!r}")
 
 
-def qlb(weights, rotations, *, pivot="heaviest") -> np.ndarray:
+def qlb(weights, rotations, *, pivot="heaviest", normalize: bool = False) -> np.ndarray:
     """QLB(w; r₁, …, rₙ) = Σ wᵢ rᵢ / ‖Σ wᵢ rᵢ‖, every rᵢ first aligned to the pivot's hemisphere.
 
     Notes: §3.5.2 (QLB). The notes omit the normalisation; without it L_q scales vectors by |Σ wᵢrᵢ|²
     (``docs/errata.md``). ``ValueError`` where the sum vanishes.
+    ``normalize=True`` divides every key by its norm first (a key rounded to a few digits), instead of refusing a
+    key that is not a unit quaternion.
     """
-    R = quat._unit(rotations, "rotations")
+    R = quat._unit(rotations, "rotations", normalize)
     if R.ndim != 2:
         raise ValueError(f"rotations: expected shape (n, 4), got shape {R.shape}")
     w = _weights(weights, R.shape[0])
@@ -229,13 +239,16 @@ def qlb(weights, rotations, *, pivot="heaviest") -> np.ndarray:
     return s / n[..., None]
 
 
-def sclerp(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
+def sclerp(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False,
+           normalize: bool = False) -> np.ndarray:
     """ScLERP(τ; σ₁, σ₂) = σ₁ (σ₁⁻¹ σ₂)^τ: the screw motion from σ₁ to σ₂ at constant speed.
 
     Notes: §3.5.3. With ``shortest`` σ₂ is replaced by −σ₂ when their real parts point apart.
+    ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
+    a key that is not a unit dual quaternion.
     """
-    s1 = dq._unit(sigma1, "sigma1")
-    s2 = dq._unit(sigma2, "sigma2")
+    s1 = dq._unit(sigma1, "sigma1", normalize)
+    s2 = dq._unit(sigma2, "sigma2", normalize)
     tau = _tau(tau, extrapolate)
     if shortest:
         s2 = np.where((dot(s1[..., :4], s2[..., :4]) < 0)[..., None], -s2, s2)
@@ -243,14 +256,17 @@ def sclerp(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = Fa
     return dq.multiply(s1, dq.power(relative, tau))
 
 
-def dlb(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False) -> np.ndarray:
+def dlb(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False,
+        normalize: bool = False) -> np.ndarray:
     """DLB(τ; σ₁, σ₂) = ((1 − τ)σ₁ + τσ₂) / ‖(1 − τ)σ₁ + τσ₂‖ with the dual-number norm √(σσ*).
 
     Notes: §3.5.3. The notes write |·|; only the dual-number norm makes the result a unit dual quaternion
     (``docs/errata.md``).
+    ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
+    a key that is not a unit dual quaternion.
     """
-    s1 = dq._unit(sigma1, "sigma1")
-    s2 = dq._unit(sigma2, "sigma2")
+    s1 = dq._unit(sigma1, "sigma1", normalize)
+    s2 = dq._unit(sigma2, "sigma2", normalize)
     tau = _tau(tau, extrapolate)[..., None]
     if shortest:
         s2 = np.where((dot(s1[..., :4], s2[..., :4]) < 0)[..., None], -s2, s2)
@@ -263,17 +279,19 @@ def _normalized(s: np.ndarray) -> np.ndarray:
     return dq.normalize(s)
 
 
-def dlb_n(weights, sigmas, *, pivot="heaviest") -> np.ndarray:
+def dlb_n(weights, sigmas, *, pivot="heaviest", normalize: bool = False) -> np.ndarray:
     """n-way DLB(w; σ₁, …, σₙ) = Σ wᵢσᵢ / ‖Σ wᵢσᵢ‖ (dual-number norm), keys aligned to the pivot's hemisphere.
 
     Notes: §3.5.3 (DLB for n transformations, as in dual quaternion skinning).
+    ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
+    a key that is not a unit dual quaternion.
     """
-    w, S = _dlb_inputs(weights, sigmas)
+    w, S = _dlb_inputs(weights, sigmas, normalize)
     return _normalized(_aligned_weights(w, S, pivot) @ S)
 
 
-def _dlb_inputs(weights, sigmas) -> tuple[np.ndarray, np.ndarray]:
-    S = dq._unit(sigmas, "sigmas")
+def _dlb_inputs(weights, sigmas, normalize: bool) -> tuple[np.ndarray, np.ndarray]:
+    S = dq._unit(sigmas, "sigmas", normalize)
     if S.ndim != 2:
         raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
     return _weights(weights, S.shape[0]), S
@@ -303,7 +321,7 @@ def linear_blend_skinning(vertices, weights, transforms) -> np.ndarray:
     return np.einsum("...ij,...j->...i", T[..., :3, :3], x) + T[..., :3, 3]
 
 
-def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest") -> np.ndarray:
+def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", normalize: bool = False) -> np.ndarray:
     """DQS: x' = L_σ(x) with σ = DLB(w; σ₁, …, σₙ) per vertex.
 
     Notes: §3.5.3 (DLB used for skinning) with Def 3.4.7 (the dual-number norm) and Thm 3.4.1. One bone with
@@ -315,9 +333,11 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest") -> 
     x' = x + (2/a²) [ **p** × (p₀x + **p** × x + **q**) + p₀**q** − q₀**p** ],
     evaluated here coordinates-first (rows of all vertices), which is what makes the reference fast.
     ``ValueError`` where the blended real part vanishes.
+    ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
+    a key that is not a unit dual quaternion.
     """
     x = v.vectors(vertices, "vertices", 3)
-    w, S = _dlb_inputs(weights, sigmas)
+    w, S = _dlb_inputs(weights, sigmas, normalize)
     if w.shape[:-1] != x.shape[:-1]:
         raise ValueError(f"weights: expected one row per vertex ({x.shape[:-1]}), got {w.shape[:-1]}")
     lead = x.shape[:-1]

@@ -33,6 +33,7 @@ __all__ = [
     "norm",
     "is_unit",
     "normalize",
+    "canonical",
     "inverse",
     "dualquat_from_rotation_translation",
     "rotation_translation_from_dualquat",
@@ -140,6 +141,26 @@ def normalize(sigma) -> np.ndarray:
     ab = norm(sigma)
     a, b = ab[..., :1], ab[..., 1:]
     return _join(p / a, q / a - b * (p / a) / a)
+
+
+def canonical(sigma) -> np.ndarray:
+    """The representative of ±σ whose real part has p0 ≥ 0 (its first non-zero component positive when p0 = 0).
+
+    Notes: Definition 3.4.8 (L_σ = L_{−σ}: σ and −σ are the same rigid motion, as ±q are the same rotation, §3.5.2
+    antipodality), the dual-quaternion counterpart of :func:`fgraphics.quaternion.canonical`.
+
+    Parameters
+    ----------
+    sigma : (..., 8) array — dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+
+    Returns
+    -------
+    (..., 8) array — σ or −σ, the whole of it negated (both parts) where the real part's sign says so.
+    """
+    sigma = _dq(sigma)
+    p = sigma[..., :4]
+    first = np.take_along_axis(p, np.argmax(p != 0, axis=-1)[..., None], axis=-1)
+    return np.where(first < 0, -sigma, sigma)
 
 
 def _unit(sigma, name="sigma", normalize_input=False) -> np.ndarray:

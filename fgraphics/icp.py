@@ -27,6 +27,7 @@ __all__ = [
     "centroid",
     "correspondence_matrices",
     "horn_matrix",
+    "lambda_from_cross_covariance",
     "optimal_quaternion",
     "horn",
     "registration_error",
@@ -40,7 +41,7 @@ __all__ = [
 GAP_RTOL = 1e-8
 
 
-def _pairs(p, q, w):
+def _pairs(p, q, w, minimum: int = 3):
     p = v.vectors(p, "p", 3)
     q = v.vectors(q, "q", 3)
     if p.ndim != 2:
@@ -53,9 +54,9 @@ def _pairs(p, q, w):
         if w.shape != (len(p),):
             raise ValueError(f"w: expected shape ({len(p)},), got shape {w.shape}")
         v.nonzero_where(w >= 0, "w: expected non-negative weights, got a negative weight")
-    if np.count_nonzero(w) < 3:
-        raise ValueError(f"p, q: a rotation needs at least 3 corresponding points with positive weight, got "
-                         f"{np.count_nonzero(w)}")
+    if np.count_nonzero(w) < minimum:
+        raise ValueError(f"p, q: a rotation needs at least {minimum} corresponding points with positive weight, "
+                         f"got {np.count_nonzero(w)}")
     return p, q, w
 
 
@@ -153,16 +154,30 @@ def optimal_quaternion(Lam, *, scale: float | None = None) -> tuple[np.ndarray, 
     return quaternion.canonical(V[:, 0]), lam
 
 
-def horn(p, q, w=None) -> RigidTransform:
+def horn(p, q, w=None, *, centre: bool = True) -> RigidTransform:
     """The rigid motion T(x) = R x + t minimising Σ wᵢ ‖T(pᵢ) − qᵢ‖² (P onto Q), in closed form.
 
     Notes: Theorem 2.2.1. R = L_q with q the top eigenvector of Λ (:func:`optimal_quaternion`) and
     t = q̄ − R p̄, i.e. T(x) = L_q(x − p̄) + q̄. The notes print t = R p̄ − q̄, which moves the centroid to
-    2 R p̄ − q̄ instead of q̄ (docs/errata.md, E2.2-1).
+    2 R p̄ − q̄ instead of q̄ (docs/errata.md, E2.2-1). With ``centre=False`` the rotation about the origin
+    minimising Σ wᵢ ‖R pᵢ − qᵢ‖² (t = 0: Λ from the uncentred Σ wᵢ pᵢ qᵢᵀ), the problem of aligning directions.
 
-    ``p``, ``q``: ``(n, 3)`` corresponding points, n ≥ 3, not collinear; ``w``: optional ``(n,)`` weights ≥ 0.
+    Parameters
+    ----------
+    p, q : (n, 3) arrays — corresponding points, n ≥ 3 with positive weight and not collinear (with
+        ``centre=False``: not all on one line through the origin, n ≥ 2).
+    w : (n,) array of weights ≥ 0, or None for 1.
+    centre : bool — fit a translation (the notes' problem) or only a rotation about the origin.
+
+    Returns
+    -------
+    RigidTransform — R ``(3, 3)`` and t ``(3,)``; ``ValueError`` where the optimal rotation is not unique.
     """
-    p_bar, q_bar, p_c, q_c, w = _centred(p, q, w)
+    if centre:
+        p_bar, q_bar, p_c, q_c, w = _centred(p, q, w)
+    else:
+        p_c, q_c, w = _pairs(p, q, w, minimum=2)
+        p_bar = q_bar = np.zeros(3)
     scale = 0.5 * float(w @ (np.einsum("ij,ij->i", p_c, p_c) + np.einsum("ij,ij->i", q_c, q_c)))
     r, _ = optimal_quaternion(lambda_from_cross_covariance((w[:, None] * p_c).T @ q_c), scale=scale)
     R = quaternion.matrix_from_quaternion(r, normalize=True)

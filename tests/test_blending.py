@@ -248,3 +248,32 @@ def test_libigl_251_dqs_blends_without_hemisphere_alignment():
     flipped = sigmas * np.array([[1.0], [-1.0]])
     assert_allclose(B.dual_quaternion_skinning(x, w, flipped), ours, atol=1e-12)
     assert np.abs(igl_dqs.dqs(x, w, flipped) - ours).max() > 0.1
+
+
+@pytest.mark.notes("sec-3.5.2-slerp", "sec-3.5.2-qlb", "sec-3.5.3-sclerp", "sec-3.5.3-dlb",
+                   "sec-3.5.3-dual-quaternion-skinning")
+@given(unit_q(), unit_q(), rigid(), rigid(), st.floats(0, 1), st.floats(0.5, 2.0))
+def test_normalize_accepts_keys_rounded_or_scaled_and_means_dividing_by_the_norm(r1, r2, s1, s2, tau, k):
+    # keys written to 4 digits and scaled by k: refused as they are, and with normalize=True the same as the
+    # functions of the exactly normalised keys
+    rq1, rq2 = k * np.round(r1, 4), np.round(r2, 4)
+    rs1, rs2 = k * np.round(s1, 4), np.round(s2, 4)
+    assume(Q.norm(rq1) > 0.1 and Q.norm(rq2) > 0.1 and np.linalg.norm(rs1[:4]) > 0.1 and np.linalg.norm(rs2[:4]) > 0.1)
+    assume(abs(np.dot(r1, r2)) < 0.999)
+    n1, n2 = Q.normalize(rq1), Q.normalize(rq2)
+    d1, d2 = DQ.normalize(rs1), DQ.normalize(rs2)
+    w = np.array([1 - tau, tau])
+    x = np.array([[0.2, 0.4, -1.0]])
+    pairs = [(lambda **o: B.slerp(rq1, rq2, tau, **o), lambda: B.slerp(n1, n2, tau)),
+             (lambda **o: B.slerp_power(rq1, rq2, tau, **o), lambda: B.slerp_power(n1, n2, tau)),
+             (lambda **o: B.sclerp(rs1, rs2, tau, **o), lambda: B.sclerp(d1, d2, tau)),
+             (lambda **o: B.dlb(rs1, rs2, tau, **o), lambda: B.dlb(d1, d2, tau)),
+             (lambda **o: B.dlb_n(w, np.stack([rs1, rs2]), **o), lambda: B.dlb_n(w, np.stack([d1, d2]))),
+             (lambda **o: B.dual_quaternion_skinning(x, w[None], np.stack([rs1, rs2]), **o),
+              lambda: B.dual_quaternion_skinning(x, w[None], np.stack([d1, d2])))]
+    if abs(np.dot(n1, n2)) > 1e-3:  # QLB of two keys 90° apart in 4-D vanishes at some τ
+        pairs.append((lambda **o: B.qlb(w, np.stack([rq1, rq2]), **o), lambda: B.qlb(w, np.stack([n1, n2]))))
+    for given_keys, exact in pairs:
+        with pytest.raises(ValueError, match="unit|norm"):
+            given_keys()
+        assert_allclose(given_keys(normalize=True), exact(), atol=1e-12)

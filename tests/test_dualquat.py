@@ -227,3 +227,16 @@ def test_the_dual_norm_and_normalisation_rescale_from_1e_300_to_1e300(sigma, s):
     """‖s σ‖ = s ‖σ‖ (both parts) and (s σ)/‖s σ‖ = σ for a unit σ, at every scale float64 holds."""
     assert_allclose(DQ.norm(s * sigma), [s, 0.0], rtol=1e-14, atol=1e-14 * s)
     assert_allclose(DQ.normalize(s * sigma), sigma, rtol=0, atol=1e-14)
+
+
+@pytest.mark.notes("def-3.4.8")
+@given(rigid())
+def test_canonical_picks_the_p0_positive_sign_of_the_same_motion(sigma):
+    x = np.array([[0.3, -1.0, 2.0], [1.0, 0.5, 0.0]])
+    for s in (sigma, -sigma):
+        c = DQ.canonical(s)
+        assert c[0] >= 0 and (np.array_equal(c, s) or np.array_equal(c, -s))
+        assert_allclose(DQ.transform(c, x), DQ.transform(s, x), atol=1e-12)
+        assert np.array_equal(DQ.canonical(c), c)
+    # p0 = 0: the first non-zero component of p decides (a half turn about −z becomes one about +z)
+    assert DQ.canonical([0, 0, 0, -1.0, 0, 1, 0, 0]).tolist() == [0, 0, 0, 1, 0, -1, 0, 0]

@@ -421,3 +421,22 @@ def test_horn_matrix_is_the_notes_sum_of_matrix_products(p, seed):
     P, Q = icp.correspondence_matrices(p - icp.centroid(p, w), q - icp.centroid(q, w))
     literal = np.einsum("n,nji,njk->ik", w, P, Q)
     assert_allclose(icp.horn_matrix(p, q, w), literal, atol=1e-11 * max(1.0, np.abs(literal).max()))
+
+
+@pytest.mark.notes("thm-2.2.1")
+@given(unit_quaternions(), st.integers(0, 1000))
+def test_uncentred_horn_is_the_rotation_about_the_origin_and_agrees_with_scipy(r, seed):
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(seed)
+    p = rng.normal(size=(8, 3)) + [2.0, 0, 0]  # off-centre: the centred and uncentred problems differ
+    R = quaternion.matrix_from_quaternion(r)
+    q = p @ R.T + 0.05 * rng.normal(size=p.shape)
+    T = icp.horn(p, q, centre=False)
+    assert np.array_equal(T.t, np.zeros(3))
+    expected, _ = Rotation.align_vectors(q, p)  # Kabsch/Markley: min Σ ‖R pᵢ − qᵢ‖² over rotations
+    assert_allclose(T.R, expected.as_matrix(), atol=1e-10)
+    # two directions are enough for a rotation about the origin, one line through it is not
+    assert_allclose(icp.horn(p[:2], p[:2] @ R.T, centre=False).R, R, atol=1e-10)
+    with pytest.raises(ValueError, match="not unique"):
+        icp.horn([[1.0, 0, 0], [2.0, 0, 0]], [[0, 1.0, 0], [0, 2.0, 0]], centre=False)

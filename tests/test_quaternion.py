@@ -195,7 +195,7 @@ def test_undefined_points_raise():
     axis, angle = Q.axis_angle_from_quaternion([1.0, 0, 0, 0], undefined="nan")
     assert angle == 0 and np.all(np.isnan(axis))
     assert_allclose(Q.rotation_vector_from_quaternion([1.0, 0, 0, 0]), 0.0)  # the limit value
-    with pytest.raises(ValueError, match="axis: a rotation axis must be non-zero"):
+    with pytest.raises(ValueError, match="axis: a rotation by a non-zero angle needs a non-zero axis"):
         Q.quaternion_from_axis_angle([0.0, 0, 0], 1.0)  # pytransform3d returns the identity here
 
 
@@ -244,3 +244,64 @@ def test_norms_normalisation_and_inverses_rescale_from_1e_300_to_1e300(q, s):
     assert_allclose(Q.normalize(x), q, rtol=0, atol=1e-15)
     assert_allclose(Q.inverse(x) * s, Q.inverse(q), rtol=0, atol=1e-15)
     assert_allclose(Q.rotate(x, [1.0, 2, 3], normalize=True), Q.rotate(q, [1.0, 2, 3]), rtol=0, atol=1e-14)
+
+
+# ------------------------------------------------------------------------------ rotation vectors, angles, matrices
+@pytest.mark.notes("thm-3.3.1", "thm-3.3.2")
+@given(vectors3)
+def test_rotation_vectors_round_trip_and_agree_with_scipy(r):
+    from scipy.spatial.transform import Rotation
+
+    q = Q.quaternion_from_rotation_vector(r)
+    assert_allclose(Q.norm(q), 1, rtol=1e-15)
+    assert_allclose(q, Q.exp(np.r_[0.0, r / 2]), atol=1e-15)  # q = e^{r/2}
+    assert_allclose(Q.canonical(q), Rotation.from_rotvec(r).as_quat(canonical=True)[[3, 0, 1, 2]], atol=1e-15)
+    theta = np.linalg.norm(r)
+    assume(theta < np.pi - 1e-6)  # θ ≥ π comes back as the equivalent 2π − θ about −û
+    assert_allclose(Q.rotation_vector_from_quaternion(q), r, atol=1e-14)
+
+
+@pytest.mark.notes("thm-3.3.1")
+def test_rotation_vector_and_axis_closed_forms_and_limits():
+    assert_allclose(Q.quaternion_from_rotation_vector([0, 0, np.pi / 2]), [np.sqrt(0.5), 0, 0, np.sqrt(0.5)],
+                    rtol=1e-15)
+    assert Q.quaternion_from_rotation_vector([0.0, 0, 0]).tolist() == [1, 0, 0, 0]
+    tiny = Q.quaternion_from_rotation_vector([1e-300, 0, 0])  # sin(θ/2)/θ → ½, no 0/0 and no underflow of θ
+    assert tiny[1] == 5e-301 and tiny[0] == 1
+    # a zero axis is only an axis of the identity: allowed at θ = 0, refused otherwise
+    assert Q.quaternion_from_axis_angle([0.0, 0, 0], 0.0).tolist() == [1, 0, 0, 0]
+    with pytest.raises(ValueError, match="non-zero axis"):
+        Q.quaternion_from_axis_angle([0.0, 0, 0], 0.1)
+    assert_allclose(Q.quaternion_from_axis_angle([0, 0, 1e-300], np.pi), [0, 0, 0, 1], atol=1e-16)
+
+
+@pytest.mark.notes("thm-3.3.1")
+@given(st.floats(0, np.pi), st.sampled_from([1.0, 1e-8, 1e-15]))
+def test_axis_angle_recovers_theta_to_two_ulps(theta, scale):
+    import mpmath
+
+    # θ as 2·atan2(‖q‖, q0) of the float quaternion, evaluated in 40 digits; near 0 and π included
+    theta = theta * scale if scale < 1 else theta
+    q = Q.quaternion_from_axis_angle([0.3, -0.5, 0.8], theta)
+    _, got = Q.axis_angle_from_quaternion(q, undefined="nan")
+    with mpmath.workdps(40):
+        n = mpmath.sqrt(sum(mpmath.mpf(float(x)) ** 2 for x in q[1:]))
+        exact = float(2 * mpmath.atan2(n, mpmath.mpf(float(q[0]))))
+    assert abs(got - exact) <= 2 * np.spacing(max(exact, 1e-300))
+
+
+@pytest.mark.notes("def-3.3.5")
+def test_quaternion_from_matrix_projects_near_rotations_as_scipy_does():
+    from scipy.spatial.transform import Rotation
+
+    R = Rotation.random(50, random_state=3).as_matrix()
+    rng = np.random.default_rng(0)
+    for near in (np.round(R, 7), R + 1e-3 * rng.normal(size=R.shape)):  # printed to 7 digits; visibly off
+        with pytest.raises(ValueError, match="project=True"):
+            Q.quaternion_from_matrix(near)
+        expected = Rotation.from_matrix(near).as_quat(canonical=True)[:, [3, 0, 1, 2]]
+        assert_allclose(Q.quaternion_from_matrix(near, project=True), expected, atol=1e-15)
+    # an exact rotation is its own projection; a reflection has none
+    assert_allclose(Q.quaternion_from_matrix(R, project=True), Q.quaternion_from_matrix(R), atol=1e-15)
+    with pytest.raises(ValueError, match="reflection"):
+        Q.quaternion_from_matrix(np.diag([1.0, 1, -1]), project=True)

@@ -28,7 +28,7 @@ __all__ = [
     "sample_uniform_sphere", "uniform_sphere_pdf", "invert_uniform_sphere",
     "stratified_samples",
     "sample_lobe", "lobe_pdf", "invert_lobe",
-    "sample_uniform_triangle", "uniform_triangle_pdf",
+    "sample_uniform_triangle", "uniform_triangle_pdf", "invert_uniform_triangle",
     "sample_parallelogram", "parallelogram_pdf",
     "solid_angle_pdf", "frame",
 ]
@@ -41,8 +41,8 @@ def _unit_square(u):
     return u
 
 
-def _directions(w):
-    return v.unit_vectors(w, "w", 3, atol=1e-6)
+def _directions(w, name: str = "w"):
+    return v.unit_vectors(w, name, 3, atol=1e-6)
 
 
 def square_to_disk_concentric(u) -> np.ndarray:
@@ -185,7 +185,7 @@ def frame(n) -> np.ndarray:
     Notes: §4.1.3 (the local frame of the reflection integral). ``local @ frame(n)`` takes local directions to
     world space.
     """
-    n = _directions(n)
+    n = _directions(n, "n")
     sign = np.where(n[..., 2] >= 0, 1.0, -1.0)
     a = -1 / (sign + n[..., 2])
     b = n[..., 0] * n[..., 1] * a
@@ -209,6 +209,7 @@ def sample_lobe(u, axis, n) -> np.ndarray:
     """
     u = _unit_square(u)
     n = _lobe_exponent(n)
+    axis = _directions(axis, "axis")
     cos_a = u[..., 0] ** (1 / (n + 1))
     sin_a = np.sqrt(np.maximum(0.0, 1 - cos_a * cos_a))
     phi = 2 * np.pi * u[..., 1]
@@ -222,7 +223,7 @@ def lobe_pdf(w, axis, n) -> np.ndarray:
     Notes: Definition 4.1.6.
     """
     w = _directions(w)
-    axis = _directions(axis)
+    axis = _directions(axis, "axis")
     n = _lobe_exponent(n)
     c = np.sum(w * axis, -1)
     return np.where(c > 0, (n + 1) / (2 * np.pi) * np.maximum(c, 0.0) ** n, 0.0)
@@ -235,7 +236,7 @@ def invert_lobe(w, axis, n) -> np.ndarray:
     """
     w = _directions(w)
     n = _lobe_exponent(n)
-    local = np.einsum("...ij,...j->...i", frame(axis), w)
+    local = np.einsum("...ij,...j->...i", frame(_directions(axis, "axis")), w)
     phi = np.mod(np.arctan2(local[..., 1], local[..., 0]), 2 * np.pi)
     return np.stack([np.clip(local[..., 2], 0, 1) ** (n + 1), phi / (2 * np.pi)], -1)
 
@@ -257,6 +258,40 @@ def sample_uniform_triangle(u, p0, p1, p2) -> np.ndarray:
     t = np.sqrt(1 - u[..., 0])
     b1, b2 = (1 - t)[..., None], (t * u[..., 1])[..., None]
     return a * (1 - b1 - b2) + b * b1 + c * b2
+
+
+def invert_uniform_triangle(x, p0, p1, p2, *, atol: float = 1e-9) -> np.ndarray:
+    """u with ``sample_uniform_triangle(u, p0, p1, p2) = x``: the barycentrics (b₁, b₂) of x on (p1, p2), then
+    t = 1 − b₁, u = (1 − t², b₂/t) (u_y = 0 at x = p1, where t = 0 and every u_y maps there).
+
+    Notes: §4.1.3 (sampling an emitter's surface), the inverse that the other warps have. ``ValueError`` for a
+    point off the triangle: farther than ``atol`` · (its longest edge) from its plane or from its edges.
+
+    Parameters
+    ----------
+    x : (..., 3) array of points on the triangle; p0, p1, p2 : (..., 3) its corners.
+
+    Returns
+    -------
+    (..., 2) array — u ∈ [0, 1]².
+    """
+    x = v.vectors(x, "x", 3)
+    (a, b, c), _ = _triangle(p0, p1, p2)
+    e1, e2, d = b - a, c - a, x - a
+    g11, g12, g22 = np.sum(e1 * e1, -1), np.sum(e1 * e2, -1), np.sum(e2 * e2, -1)
+    r1, r2 = np.sum(e1 * d, -1), np.sum(e2 * d, -1)
+    det = g11 * g22 - g12 * g12
+    b1, b2 = (g22 * r1 - g12 * r2) / det, (g11 * r2 - g12 * r1) / det
+    size = np.sqrt(np.maximum(np.maximum(g11, g22), np.sum((c - b) ** 2, -1)))
+    off_plane = np.linalg.norm(d - b1[..., None] * e1 - b2[..., None] * e2, axis=-1)
+    slack = atol * size / np.sqrt(np.minimum(g11, g22))  # atol · size as a barycentric distance, roughly
+    v.nonzero_where((off_plane <= atol * size) & (b1 >= -slack) & (b2 >= -slack) & (b1 + b2 <= 1 + slack),
+                    "x: not a point of the triangle (p0, p1, p2)")
+    b1, b2 = np.clip(b1, 0, 1), np.clip(b2, 0, 1)
+    t = np.clip(1 - b1, 0, 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        uy = np.where(t > 0, b2 / t, 0.0)
+    return np.stack([1 - t * t, np.clip(uy, 0, 1)], -1)
 
 
 def uniform_triangle_pdf(p0, p1, p2) -> np.ndarray:
@@ -295,7 +330,7 @@ def solid_angle_pdf(pdf_area, x, y, n_y) -> np.ndarray:
     """
     p = v.finite_array(pdf_area, "pdf_area")
     x, y = v.vectors(x, "x", 3), v.vectors(y, "y", 3)
-    n = _directions(n_y)
+    n = _directions(n_y, "n_y")
     d = x - y
     r2 = np.sum(d * d, -1)
     v.nonzero_where(r2 > 0, "x, y: the sampled point coincides with x")

@@ -133,3 +133,11 @@ def test_point_files_are_read_as_written(tmp_path):
     (tmp_path / "nan.txt").write_text("1 2 nan\n")
     with pytest.raises(ValueError):
         io.load_points(tmp_path / "nan.txt")
+
+
+def test_fgraphics_mesh_re_exports_every_public_function_of_its_modules():
+    import fgraphics.mesh as mesh
+
+    for module in (mesh.curvature, mesh.generate, mesh.io, mesh.laplacian, mesh.normals, mesh.topology):
+        for name in module.__all__:
+            assert getattr(mesh, name) is getattr(module, name) and name in mesh.__all__

@@ -172,3 +172,20 @@ def test_fast_lobe_parallelogram_and_triangle_warps_agree(fast_backend):
         F.sample_uniform_triangle(u, p[0], p[1], 2 * p[1])
     with pytest.raises(ValueError, match="exponent"):
         F.sample_lobe(u, AXIS, -1.0)
+
+
+@pytest.mark.notes("sec-4.1.3-area-sampling")
+@given(st.integers(0, 10_000))
+def test_invert_uniform_triangle_inverts_the_warp(seed):
+    rng = np.random.default_rng(seed)
+    p = rng.normal(size=(3, 3))
+    u = rng.uniform([0, 0], [0.99, 1], (200, 2))  # t = √(1 − u_x) ≥ 0.1: u_y = b₂/t keeps its digits
+    x = S.sample_uniform_triangle(u, *p)
+    assert_allclose(S.invert_uniform_triangle(x, *p), u, atol=1e-12)
+    assert_allclose(S.sample_uniform_triangle(S.invert_uniform_triangle(x, *p), *p), x, atol=1e-13)
+    # the corner p1 (t = 0) maps back to u = (1, 0); points off the triangle or its plane are refused
+    assert_allclose(S.invert_uniform_triangle(p[1], *p), [1, 0], atol=1e-12)
+    normal = np.cross(p[1] - p[0], p[2] - p[0])
+    for outside in (p[0] + 1.5 * (p[1] - p[0]), p.mean(0) + 1e-3 * normal / np.linalg.norm(normal)):
+        with pytest.raises(ValueError, match="not a point of the triangle"):
+            S.invert_uniform_triangle(outside, *p)
