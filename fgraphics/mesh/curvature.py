@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
+from .._linalg import unit_size
 from .laplacian import _face_geometry, _mesh, _mixed_corner_areas, corner_sum, cotangent_laplace_beltrami
 from .normals import vertex_normals
 from .topology import (boundary_turns, boundary_vertices, euler_characteristic, non_manifold_edges,
@@ -72,7 +73,8 @@ def angle_defect(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     """
     V, F = _mesh(V, F)
     check_boundary_rule(boundary)
-    return defect_from_angle_sums(V, F, _angle_sums(F, len(V), _face_geometry(V, F, lengths=False)[2]), boundary)
+    U, _ = unit_size(V)  # angles do not depend on the size
+    return defect_from_angle_sums(U, F, _angle_sums(F, len(V), _face_geometry(U, F, lengths=False)[2]), boundary)
 
 
 BOUNDARY_RULES = ("gauss-bonnet", "interior", "pymeshlab")
@@ -111,10 +113,11 @@ def gaussian_curvature(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     """
     V, F = _mesh(V, F)
     check_boundary_rule(boundary)
-    geometry = _face_geometry(V, F)  # once, for the angles and the areas
+    U, size = unit_size(V)  # at size 1, then K(V) = K(U)/s²
+    geometry = _face_geometry(U, F)  # once, for the angles and the areas
     A = corner_sum(F, _mixed_corner_areas(*geometry), len(V))
     v.nonzero_where(A > 0, "V: a vertex with zero area (in no face) has no pointwise curvature: vertex")
-    return defect_from_angle_sums(V, F, _angle_sums(F, len(V), geometry[2]), boundary) / A
+    return defect_from_angle_sums(U, F, _angle_sums(F, len(V), geometry[2]), boundary) / A / size / size
 
 
 def principal_curvatures(V, F) -> tuple[np.ndarray, np.ndarray]:
@@ -123,10 +126,12 @@ def principal_curvatures(V, F) -> tuple[np.ndarray, np.ndarray]:
     Notes: §1.6.1 with Definition 1.4.3 (K = κ1κ2, H = (κ1 + κ2)/2). Where the discrete H² < K the root is
     clamped to 0 (an umbilic to discretisation accuracy).
     """
-    H = mean_curvature(V, F)
-    K = gaussian_curvature(V, F)
+    V, F = _mesh(V, F)
+    U, size = unit_size(V)  # H² and K at size 1 (at 1e-200 both are 1e400 and H² − K would be inf − inf)
+    H = mean_curvature(U, F)
+    K = gaussian_curvature(U, F)
     root = np.sqrt(np.maximum(H * H - K, 0.0))
-    return H + root, H - root
+    return (H + root) / size, (H - root) / size
 
 
 def gauss_bonnet_defect(V, F) -> float:

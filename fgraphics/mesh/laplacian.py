@@ -12,6 +12,8 @@ Conventions
   mixed areas, the notes' A(v)) or ``"barycentric"`` (a third of each incident face).
 * Matrices are ``scipy.sparse.csr_matrix``. Degenerate (zero-area) faces make the cotangents infinite:
   ``ValueError`` naming the first one.
+* Scale: every quantity is computed on the mesh moved and scaled to size 1 and then given its units (areas × s²,
+  L_cot × 1/s²), so a mesh holds from 1e-300 to 1e300 wherever the answer itself is a float64.
 * Non-manifold meshes are accepted by one rule, libigl's: every face adds its own terms, so an edge in k > 2 faces
   carries k half cotangents and a vertex where several fans meet sums the areas and angles of all of them
   (tested equal to ``igl.cotmatrix``, ``igl.massmatrix`` and ``igl.gaussian_curvature`` on such meshes). The
@@ -25,7 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
-from .._linalg import cross, dot
+from .._linalg import cross, dot, unit_size
 from .topology import edges
 
 __all__ = ["uniform_laplacian", "cotangent_weights", "cotangent_laplacian", "mass_matrix",
@@ -117,7 +119,8 @@ def cotangent_laplacian(V, F):
     Notes: §1.6.1 (the cotangent discrete Laplacian, weak form: L_cot = M⁻¹ C). Equal to libigl's ``cotmatrix``.
     """
     V, F = _mesh(V, F)
-    return assemble_stiffness(F, len(V), 0.5 * _face_geometry(V, F, lengths=False)[2])
+    U, _ = unit_size(V)  # cotangents do not depend on the size; computed at size 1 they cannot under/overflow
+    return assemble_stiffness(F, len(V), 0.5 * _face_geometry(U, F, lengths=False)[2])
 
 
 def assemble_stiffness(F, n: int, half_cot) -> "scipy.sparse.csr_matrix":  # noqa: F821
@@ -148,7 +151,8 @@ def mass_matrix(V, F, kind: str = "voronoi"):
     from scipy.sparse import diags
 
     V, F = _mesh(V, F)
-    return diags(vertex_areas(V, F, kind), format="csr")
+    U, size = unit_size(V)  # areas at size 1, then × s² (inf or 0 only where A(v) itself leaves float64)
+    return diags(vertex_areas(U, F, kind) * size * size, format="csr")
 
 
 def vertex_areas(V, F, kind: str = "voronoi") -> np.ndarray:
@@ -193,11 +197,12 @@ def cotangent_laplace_beltrami(V, F, f=None) -> np.ndarray:
     that also runs libigl and pymeshlab; the assembly's fresh memory is what costs.)
     """
     V, F = _mesh(V, F)
-    f = V if f is None else v.finite_array(f, "f")
+    U, size = unit_size(V)  # computed at size 1: (M⁻¹Cf)(V) = (M⁻¹Cf)(U)/s², and M⁻¹CV = M⁻¹CU/s (C·1 = 0)
+    f, unit = (U, size) if f is None else (v.finite_array(f, "f"), size * size)
     if f.shape[0] != len(V):
         raise ValueError(f"f: expected one value per vertex ({len(V)}), got shape {f.shape}")
     n = len(V)
-    squared, doubled_area, cot = _face_geometry(V, F)
+    squared, doubled_area, cot = _face_geometry(U, F)
     A = corner_sum(F, _mixed_corner_areas(squared, doubled_area, cot), n)
     v.nonzero_where(A > 0, "V: a vertex with zero area (in no face) has no Laplacian: vertex")
     del squared, doubled_area
@@ -210,4 +215,4 @@ def cotangent_laplace_beltrami(V, F, f=None) -> np.ndarray:
         values = np.ascontiguousarray(values)
         weighted = half_cot * (values[j] - values[i])
         out[:, c] = (np.bincount(i, weighted, n) - np.bincount(j, weighted, n)) / A
-    return out.reshape(f.shape)
+    return (out / unit).reshape(f.shape)

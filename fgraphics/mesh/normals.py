@@ -1,7 +1,8 @@
 """Face areas, face normals and vertex normals of a triangle mesh (V, F).
 
 Conventions: a face (i, j, k) is counter-clockwise seen from its normal, n = (vⱼ − vᵢ) × (vₖ − vᵢ) / ‖·‖
-(right-hand rule). A degenerate (zero-area) face has no normal: ``ValueError`` naming it. Vertex normals are
+(right-hand rule). A degenerate (zero-area) face has no normal: ``ValueError`` naming it (2A below 1e-14 of the
+mesh's squared size: the mesh is scaled to size 1 first, so that this holds from 1e-300 to 1e300). Vertex normals are
 the normalised weighted sums of the normals of the faces around the vertex; a vertex in no face has none. At a
 non-manifold edge or vertex the sum runs over every incident face, as libigl's ``per_vertex_normals`` does.
 """
@@ -11,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
+from .._linalg import unit_size
 
 __all__ = ["face_areas", "face_normals", "vertex_normals"]
 
@@ -35,7 +37,8 @@ def face_areas(V, F) -> np.ndarray:
     Notes: Definition 2.1.3 (the faces of a triangle mesh); the areas weight §1.6.1's discrete operators.
     """
     V, F = _mesh(V, F)
-    return 0.5 * np.linalg.norm(_doubled_area_vectors(V, F), axis=1)
+    U, size = unit_size(V)  # at size 1, then × s²
+    return 0.5 * np.linalg.norm(_doubled_area_vectors(U, F), axis=1) * size * size
 
 
 def face_normals(V, F) -> np.ndarray:
@@ -44,10 +47,10 @@ def face_normals(V, F) -> np.ndarray:
     Notes: Definition 2.1.3; the discrete Gauss map (Definition 1.2.7) of a triangle mesh, constant per face.
     """
     V, F = _mesh(V, F)
-    x = _doubled_area_vectors(V, F)
+    U, _ = unit_size(V)  # normals do not depend on the size: at size 1 no cross product under/overflows
+    x = _doubled_area_vectors(U, F)
     length = np.linalg.norm(x, axis=1)
-    scale = np.max(np.abs(V)) if len(V) else 1.0
-    v.nonzero_where(length > 1e-14 * scale * scale, "F: a degenerate (zero-area) face has no normal: face")
+    v.nonzero_where(length > 1e-14, "F: a degenerate (zero-area) face has no normal: face")
     return x / length[:, None]
 
 
@@ -63,6 +66,7 @@ def vertex_normals(V, F, weighting: str = "area") -> np.ndarray:
     V, F = _mesh(V, F)
     if weighting not in ("area", "angle", "uniform"):
         raise ValueError(f"weighting: expected 'area', 'angle' or 'uniform', got {weighting!r}")
+    V, _ = unit_size(V)  # the normals do not depend on the size (the area weights all scale by s²)
     n = face_normals(V, F)
     if weighting == "area":
         corner = np.repeat(face_areas(V, F)[:, None], 3, axis=1)

@@ -234,3 +234,37 @@ def test_non_manifold_meshes_follow_libigls_rule_and_gauss_bonnet_refuses_them(n
                     igl.per_vertex_normals(V, F, igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_ANGLE), atol=1e-14)
     with pytest.raises(ValueError, match="not a manifold: " + ("edge" if name == "book" else "vertex 0")):
         curvature.gauss_bonnet_defect(V, F)
+
+
+def _dense(x):
+    return x.toarray() if hasattr(x, "toarray") else np.asarray(x)
+
+
+def _scaled_quantities():
+    from fgraphics.mesh import normals
+
+    # each mesh quantity with its units (the power of length it scales by)
+    return {"face areas": (normals.face_areas, 2), "face normals": (normals.face_normals, 0),
+            "vertex normals": (lambda V, F: normals.vertex_normals(V, F, "angle"), 0),
+            "cotangent Laplacian": (laplacian.cotangent_laplacian, 0),
+            "mass matrix": (lambda V, F: laplacian.mass_matrix(V, F).diagonal(), 2),
+            "pointwise L_cot of f": (lambda V, F: laplacian.cotangent_laplace_beltrami(V, F, V[:, 0] ** 0 + V[:, 1]
+                                                                                        / np.abs(V).max()), -2),
+            "angle defect": (curvature.angle_defect, 0), "Gaussian curvature": (curvature.gaussian_curvature, -2),
+            "mean curvature": (curvature.mean_curvature, -1),
+            "principal curvatures": (lambda V, F: np.stack(curvature.principal_curvatures(V, F)), -1)}
+
+
+@pytest.mark.notes("sec-1.6.1-cotangent-laplacian", "sec-1.6.1-mass-matrix", "sec-1.6.1-discrete-curvature",
+                   "sec-1.6.1-mean-curvature-normal")
+@pytest.mark.parametrize("name", list(_scaled_quantities()))
+@given(st.integers(0, 100), st.floats(-1, 1))
+def test_mesh_quantities_scale_with_the_mesh_from_1e_minus_300_to_1e300(name, seed, t):
+    # V × s gives the quantity × s^k for s from 1e-300 to 1e300 wherever s^k stays a float64 (|k| ≤ 2: the exponent
+    # is limited to ±300/|k|); at 1e±200 √(a·a) alone would underflow to 0 or overflow (a valid face "degenerate")
+    f, k = _scaled_quantities()[name]
+    V, F = noisy_sphere(seed)
+    exponent = round(t * (300 // max(abs(k), 1)))
+    s = 10.0**exponent
+    base = _dense(f(V, F))
+    assert_allclose(_dense(f(V * s, F)) / s**k, base, rtol=1e-12, atol=1e-12 * np.abs(base).max())
