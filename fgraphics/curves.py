@@ -61,6 +61,15 @@ def norm(x: np.ndarray) -> np.ndarray:
     return m * np.sqrt(np.sum((x / safe[..., None]) ** 2, axis=-1))
 
 
+def scaled(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(x/m, m) with m the largest |component| of each vector (1 for a zero vector): the derivatives are scaled
+    to size 1 before products and cubes, and the result given its units after (γ′ → aγ′, γ″ → bγ″, γ‴ → cγ‴
+    give κ → (b/a²)κ and τ → (c/(ab))τ), so they hold from 1e-300 to 1e300 wherever the answer is a float64."""
+    m = np.max(np.abs(x), axis=-1)
+    m = np.where(m > 0, m, 1.0)
+    return x / m[..., None], m
+
+
 def check_undefined(undefined: str) -> None:
     """``undefined`` must be "raise" or "nan"."""
     if undefined not in ("raise", "nan"):
@@ -393,6 +402,7 @@ def binormal(gamma_prime, gamma_second, *, t=None, undefined: Undefined = "raise
     """
     check_undefined(undefined)
     d1, d2 = derivatives(t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second))
+    (d1, _), (d2, _) = scaled(d1), scaled(d2)  # B̂ depends only on the directions
     _s, _T, _perp, perp_norm = _normal_parts(d1, d2, t, undefined)
     c = np.cross(d1, d2)
     return c / np.where(np.isnan(perp_norm), np.nan, norm(c))[..., None]
@@ -418,9 +428,10 @@ def signed_curvature(gamma_prime, gamma_second, *, t=None, undefined: Undefined 
     """
     check_undefined(undefined)
     d1, d2 = derivatives(t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second), dim=2)
+    (d1, a), (d2, b) = scaled(d1), scaled(d2)
     s_prime, _T = _tangent_parts(d1, t, undefined)
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        k = (d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0]) / s_prime**3
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore", under="ignore"):
+        k = (d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0]) / s_prime**3 * (b / a) / a
     return check_finite(k, "the signed curvature", t, undefined)
 
 
@@ -439,10 +450,11 @@ def curvature(gamma_prime, gamma_second, *, t=None, undefined: Undefined = "rais
     """
     check_undefined(undefined)
     d1, d2 = derivatives(t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second))
+    (d1, a), (d2, b) = scaled(d1), scaled(d2)
     s_prime, T = _tangent_parts(d1, t, undefined)
     perp = d2 - np.sum(d2 * T, axis=-1, keepdims=True) * T
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        k = norm(perp) / s_prime**2
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore", under="ignore"):
+        k = norm(perp) / s_prime**2 * (b / a) / a
     return check_finite(k, "the curvature", t, undefined)
 
 
@@ -464,10 +476,12 @@ def torsion(gamma_prime, gamma_second, gamma_third, *, t=None, undefined: Undefi
     d1, d2, d3 = derivatives(
         t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second), ("gamma_third", gamma_third), dim=3
     )
+    (d1, a), (d2, b), (d3, c3) = scaled(d1), scaled(d2), scaled(d3)
     _s, _T, _perp, perp_norm = _normal_parts(d1, d2, t, undefined)
     c = np.cross(d1, d2)
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        tau = np.where(np.isnan(perp_norm), np.nan, np.sum(c * d3, axis=-1) / np.sum(c * c, axis=-1))
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore", under="ignore"):
+        tau = np.where(np.isnan(perp_norm), np.nan,
+                       np.sum(c * d3, axis=-1) / np.sum(c * c, axis=-1) * (c3 / a) / b)
     return check_finite(tau, "the torsion", t, undefined)
 
 
@@ -498,17 +512,19 @@ def frenet_frame(gamma_prime, gamma_second, gamma_third, *, t=None, undefined: U
     d1, d2, d3 = derivatives(
         t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second), ("gamma_third", gamma_third), dim=3
     )
+    speed_ = norm(d1)
+    (d1, a), (d2, b), (d3, c3) = scaled(d1), scaled(d2), scaled(d3)
     s_prime, T, _perp, perp_norm = _normal_parts(d1, d2, t, undefined)
     c = np.cross(d1, d2)
     c_norm = norm(c)
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore", under="ignore"):
         B = c / np.where(np.isnan(perp_norm), np.nan, c_norm)[..., None]
         N = np.cross(B, T)
-        kappa = c_norm / s_prime**3
-        tau = np.sum(B * d3, axis=-1) / c_norm
+        kappa = c_norm / s_prime**3 * (b / a) / a
+        tau = np.sum(B * d3, axis=-1) / c_norm * (c3 / a) / b
     kappa = check_finite(kappa, "the curvature", t, undefined)
     tau = check_finite(tau, "the torsion", t, undefined)
-    return FrenetFrame(T, N, B, kappa, tau, s_prime)
+    return FrenetFrame(T, N, B, kappa, tau, speed_)
 
 
 def frenet_serret_matrix(gamma_prime, gamma_second, gamma_third, *, t=None, undefined: Undefined = "raise"):
@@ -545,12 +561,12 @@ def frenet_serret_residual(gamma_prime, gamma_second, gamma_third, *, t=None, un
         t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second), ("gamma_third", gamma_third), dim=3
     )
     f = frenet_frame(d1, d2, d3, t=t, undefined=undefined)
-    dT = (d2 - np.sum(d2 * f.T, -1, keepdims=True) * f.T) / f.speed[..., None]
+    (d1, a), (d2, b), (d3, c3) = scaled(d1), scaled(d2), scaled(d3)  # T̂' has units b/a, B̂' c/b
+    dT = (d2 - np.sum(d2 * f.T, -1, keepdims=True) * f.T) / norm(d1)[..., None] * (b / a)[..., None]
     c_prime = np.cross(d1, d3)
     with np.errstate(invalid="ignore", divide="ignore"):
-        dB = (c_prime - np.sum(c_prime * f.B, -1, keepdims=True) * f.B) / norm(np.cross(d1, d2))[
-            ..., None
-        ]
+        dB = ((c_prime - np.sum(c_prime * f.B, -1, keepdims=True) * f.B) / norm(np.cross(d1, d2))[..., None]
+              * (c3 / b)[..., None])
     dN = np.cross(dB, f.T) + np.cross(f.B, dT)
     frame = np.stack([f.T, f.N, f.B], axis=-2)
     return np.stack([dT, dN, dB], axis=-2) - _frenet_serret_matrix(f) @ frame

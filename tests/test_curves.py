@@ -332,3 +332,33 @@ def test_batched_shapes():
     f = curves.frenet_frame(*d)
     assert f.T.shape == (3, 4, 3) and f.kappa.shape == (3, 4)
     assert curves.frenet_serret_matrix(*d).shape == (3, 4, 3, 3)
+
+
+@pytest.mark.notes("def-1.1.3", "def-1.1.4", "def-1.1.7", "def-1.1.8", "sec-1.1.3-curvature")
+@given(curve_strategy(), parameters, st.integers(-300, 300), st.integers(-100, 100), st.integers(-100, 100))
+def test_the_frenet_apparatus_holds_from_1e_minus_300_to_1e300(curve, t, e, f, g):
+    # γ' → aγ', γ'' → bγ'', γ''' → cγ''' (a = 10^e, b = 10^(e+f), c = 10^(e+g): any space scale and time rates)
+    # leave T̂, N̂, B̂ as they are and give κ → (b/a²)κ, τ → (c/(ab))τ, s' → a s'; the unscaled formulas gave 0,
+    # inf or NaN past 1e±154 (a cube of the speed, a cross product). Exponents are kept where the answers stay
+    # floats: |e − f| ≤ 300 for κ, |g − e − f| ≤ 300 for τ
+    d1, d2, d3 = jet(curve, t)
+    assume(well_conditioned(d1, d2))
+    assume(abs(e - f) <= 300 and abs(g - e - f) <= 300 and abs(e + f) <= 300 and abs(e + g) <= 300)
+    a, b, c = 10.0**e, 10.0 ** (e + f), 10.0 ** (e + g)
+    one, scaled = curves.frenet_frame(d1, d2, d3), curves.frenet_frame(a * d1, b * d2, c * d3)
+    # τ and a projection's κₛ may be 0 (a planar curve): compared to within their rounding, relative to the
+    # sizes they are made of
+    cross = np.linalg.norm(np.cross(d1, d2))
+    tau_atol = PROPERTY_RTOL * (c / a) / b * np.linalg.norm(d3) * np.linalg.norm(d1) * np.linalg.norm(d2) / cross**2
+    assume(np.linalg.norm(d1[:2]) > 1e-2 * np.linalg.norm(d1))  # the projection to the plane still moves
+    kappa_atol = PROPERTY_RTOL * (b / a) / a * np.linalg.norm(d2) / np.linalg.norm(d1[:2]) ** 2
+    for field in ("T", "N", "B"):
+        assert_allclose(getattr(scaled, field), getattr(one, field), atol=PROPERTY_RTOL)
+    assert_allclose(scaled.kappa, one.kappa * (b / a) / a, rtol=PROPERTY_RTOL)
+    assert_allclose(scaled.tau, one.tau * (c / a) / b, rtol=PROPERTY_RTOL, atol=tau_atol)
+    assert_allclose(scaled.speed, one.speed * a, rtol=1e-15)
+    assert_allclose(curves.curvature(a * d1, b * d2), one.kappa * (b / a) / a, rtol=PROPERTY_RTOL)
+    assert_allclose(curves.torsion(a * d1, b * d2, c * d3), one.tau * (c / a) / b, rtol=PROPERTY_RTOL, atol=tau_atol)
+    assert_allclose(curves.binormal(a * d1, b * d2), one.B, atol=PROPERTY_RTOL)
+    assert_allclose(curves.signed_curvature(a * d1[:2], b * d2[:2]),
+                    curves.signed_curvature(d1[:2], d2[:2]) * (b / a) / a, rtol=PROPERTY_RTOL, atol=kappa_atol)
