@@ -255,7 +255,8 @@ DERIVATIONS = (
                                ("scipy.interpolate",), domain=lambda c: not c.undefined))),
     Derivation("sec-3.1-cage-deformation", "§3.1", "Cage-based deformation with 2-D mean value coordinates",
                "implemented", reference=deformation.mean_value_coordinates,
-               functions=("fgraphics.deformation.mean_value_coordinates", "fgraphics.deformation.cage_deform"),
+               functions=("fgraphics.deformation.mean_value_coordinates", "fgraphics.deformation.cage_deform",
+                          "fgraphics.deformation.check_polygon"),
                cases=_mvc_cases, tolerance=Tolerance(1e-12, "tangents of half angles: rounding"),
                oracles=(Oracle("quadrature", ko.mvc_quadrature,
                                Tolerance(1e-6, "the defining integral over 2·10⁵ directions by the midpoint rule: "

@@ -134,7 +134,8 @@ DERIVATIONS = (
         "thm-2.2.1", "Theorem 2.2.1", "Horn's closed-form absolute orientation", "implemented",
         reference=_horn_motion, public=icp.horn, answer=answers.rigid_parts,
         functions=("fgraphics.icp.horn", "fgraphics.icp.horn_matrix", "fgraphics.icp.correspondence_matrices",
-                   "fgraphics.icp.optimal_quaternion", "fgraphics.fast.icp.horn", "fgraphics.fast.icp.horn_matrix"),
+                   "fgraphics.icp.optimal_quaternion", "fgraphics.icp.lambda_from_cross_covariance",
+                   "fgraphics.fast.icp.horn", "fgraphics.fast.icp.horn_matrix"),
         cases=_horn_cases, tolerance=Tolerance(1e-10, "rounding of Λ and of its top eigenvector, amplified by "
                                                       "1/(λ1 − λ2) ≥ 1e-2 relative on these cases"),
         fast=_fast_horn_motion,

@@ -597,6 +597,7 @@ DERIVATIONS = (
                functions=("fgraphics.rendering.sampling.sample_uniform_triangle",
                           "fgraphics.fast.sampling.sample_uniform_triangle",
                           "fgraphics.rendering.sampling.uniform_triangle_pdf",
+                          "fgraphics.rendering.sampling.invert_uniform_triangle",
                           "fgraphics.rendering.sampling.sample_parallelogram",
                           "fgraphics.rendering.sampling.parallelogram_pdf",
                           "fgraphics.rendering.sampling.solid_angle_pdf"),
