@@ -52,15 +52,30 @@ def _tau(tau, extrapolate: bool) -> np.ndarray:
     return tau
 
 
-def _weights(w, n_keys: int | None = None) -> np.ndarray:
-    """(..., n) convex weights: finite, non-negative, summing to one."""
+def _weights(w, n_keys: int | None = None, *, allow_unweighted: bool = False) -> np.ndarray:
+    """(..., n) convex weights: finite, non-negative, summing to one (or, with ``allow_unweighted``, all zero)."""
     w = v.vectors(w, "weights", None)
     if n_keys is not None and w.shape[-1] != n_keys:
         raise ValueError(f"weights: expected {n_keys} weights per row (one per key), got {w.shape[-1]}")
     if w.size and w.min() < 0:  # one pass over all the weights; the row-wise test only to name the row
         v.nonzero_where(np.all(w >= 0, axis=-1), "weights: expected non-negative weights")
-    v.nonzero_where(np.abs(w @ np.ones(w.shape[-1]) - 1) <= WEIGHT_ATOL, "weights: expected weights summing to 1")
+    total = w @ np.ones(w.shape[-1])
+    ok = np.abs(total - 1) <= WEIGHT_ATOL
+    if allow_unweighted:
+        ok |= total == 0
+    v.nonzero_where(ok, "weights: expected weights summing to 1" + (" (or all 0: unweighted)" if allow_unweighted
+                                                                      else " (unweighted='identity' allows all 0)"))
     return w
+
+
+UNWEIGHTED = ("raise", "identity")
+
+
+def _unweighted_rows(w: np.ndarray, unweighted: str) -> np.ndarray:
+    """Whether each row of weights is all zero (a vertex bound to no bone), for ``unweighted="identity"``."""
+    if unweighted not in UNWEIGHTED:
+        raise ValueError(f"unweighted: expected 'raise' or 'identity', got {unweighted!r}")
+    return np.all(w == 0, axis=-1)
 
 
 def matrix_blend(weights, matrices) -> np.ndarray:
@@ -305,23 +320,55 @@ def _aligned_weights(w: np.ndarray, S: np.ndarray, pivot) -> np.ndarray:
     return np.where(side < 0, -w, w)
 
 
-def linear_blend_skinning(vertices, weights, transforms) -> np.ndarray:
-    """LBS: x' = (Σⱼ wᵢⱼ Tⱼ) xᵢ for each vertex i with its bone weights.
+def linear_blend_skinning(vertices, weights, transforms, *, normals=None, unweighted: str = "raise"):
+    """LBS: x' = (Σⱼ wᵢⱼ Tⱼ) xᵢ for each vertex i with its bone weights; normals by the inverse transpose of the
+    blended linear part A, n' = cof(A) n rescaled to ‖n‖ (cof(A) = det(A) A⁻ᵀ, so a reflection-free blend keeps
+    the side, and a singular A, the candy-wrapper's pinch, still has one).
 
     Notes: §3.5 (T = Σ wᵢ Tᵢ applied to p ∈ M) and §3.5.1.
 
     Parameters
     ----------
     vertices : (m, 3). weights : (m, n) convex per vertex. transforms : (n, 4, 4) bone (skinning) transforms.
+    normals : (m, 3) or None — vertex normals to skin with the vertices.
+    unweighted : ``"raise"`` (weights must sum to 1) or ``"identity"`` (a row of zeros leaves its vertex and normal
+        where they are, as if bound to an identity bone).
+
+    Returns
+    -------
+    (m, 3) skinned vertices; with ``normals``, (vertices, normals).
     """
     x = v.vectors(vertices, "vertices", 3)
-    T = matrix_blend(weights, transforms)
+    Tk = v.finite_array(transforms, "transforms")
+    if Tk.ndim != 3 or Tk.shape[1:] != (4, 4):
+        raise ValueError(f"transforms: expected shape (n, 4, 4), got shape {Tk.shape}")
+    w = _weights(weights, Tk.shape[0], allow_unweighted=True)
+    rest = _unweighted_rows(w, unweighted)
+    if unweighted == "raise":
+        _weights(w, Tk.shape[0])
+    T = np.einsum("...i,ijk->...jk", w, Tk)
+    T[rest] = np.eye(4)
     if T.shape[:-2] != x.shape[:-1]:
         raise ValueError(f"weights: expected one row per vertex ({x.shape[:-1]}), got {T.shape[:-2]}")
-    return np.einsum("...ij,...j->...i", T[..., :3, :3], x) + T[..., :3, 3]
+    moved = np.einsum("...ij,...j->...i", T[..., :3, :3], x) + T[..., :3, 3]
+    if normals is None:
+        return moved
+    n = v.vectors(normals, "normals", 3)
+    if n.shape != x.shape:
+        raise ValueError(f"normals: expected shape {x.shape}, got {n.shape}")
+    A = T[..., :3, :3]
+    cof = np.stack([np.cross(A[..., 1, :], A[..., 2, :]), np.cross(A[..., 2, :], A[..., 0, :]),
+                    np.cross(A[..., 0, :], A[..., 1, :])], -2)  # rows of cof(A) = columns of det(A) A⁻¹
+    turned = np.einsum("...ij,...j->...i", cof, n)
+    length = np.linalg.norm(turned, axis=-1)
+    v.nonzero_where((length > 0) | (np.linalg.norm(n, axis=-1) == 0),
+                    "normals: the blended transform flattens this normal to 0 (cof(A) n = 0)")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return moved, turned * (np.linalg.norm(n, axis=-1) / np.where(length > 0, length, 1.0))[..., None]
 
 
-def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", normalize: bool = False) -> np.ndarray:
+def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", normalize: bool = False, normals=None,
+                             unweighted: str = "raise"):
     """DQS: x' = L_σ(x) with σ = DLB(w; σ₁, …, σₙ) per vertex.
 
     Notes: §3.5.3 (DLB used for skinning) with Def 3.4.7 (the dual-number norm) and Thm 3.4.1. One bone with
@@ -334,21 +381,46 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", nor
     evaluated here coordinates-first (rows of all vertices), which is what makes the reference fast.
     ``ValueError`` where the blended real part vanishes.
     ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
-    a key that is not a unit dual quaternion.
+    a key that is not a unit dual quaternion. Normals are turned by the blend's rotation alone,
+    n' = L_{p/a}(n) = n + (2/a²) **p** × (p₀n + **p** × n) (the closed form above with **q** = 0).
+
+    Parameters
+    ----------
+    vertices : (m, 3). weights : (m, n) convex per vertex. sigmas : (n, 8) unit dual quaternions of the bones.
+    pivot : ``"heaviest"`` or a key index — the hemisphere the keys are aligned to.
+    normals : (m, 3) or None — vertex normals to skin with the vertices.
+    unweighted : ``"raise"`` (weights must sum to 1) or ``"identity"`` (a row of zeros leaves its vertex and normal
+        where they are, as OpenCV's ``dqs`` does for a vertex with no bones).
+
+    Returns
+    -------
+    (m, 3) skinned vertices; with ``normals``, (vertices, normals).
     """
     x = v.vectors(vertices, "vertices", 3)
-    w, S = _dlb_inputs(weights, sigmas, normalize)
+    S = dq._unit(sigmas, "sigmas", normalize)
+    if S.ndim != 2:
+        raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
+    w = _weights(weights, S.shape[0], allow_unweighted=unweighted == "identity")
     if w.shape[:-1] != x.shape[:-1]:
         raise ValueError(f"weights: expected one row per vertex ({x.shape[:-1]}), got {w.shape[:-1]}")
+    rest = _unweighted_rows(w, unweighted).reshape(-1)
     lead = x.shape[:-1]
     blend = S.T @ _aligned_weights(w, S, pivot).reshape(-1, len(S)).T  # σ̂ coordinates-first: (8, m)
+    blend[0, rest] = 1.0  # an unweighted vertex: the identity 1 + ε0
     p0, p, q0, q = blend[0], blend[1:4], blend[4], blend[5:]
     a2 = p0 * p0 + np.einsum("im,im->m", p, p)
     v.nonzero_where(a2 > 1e-24, "the blended dual quaternion has a vanishing real part: DLB is undefined")
     X = x.reshape(-1, 3).T  # (3, m)
     inner = p0 * X + _cross_rows(p, X) + q
-    moved = X + (2.0 / a2) * (_cross_rows(p, inner) + p0 * q - q0 * p)
-    return moved.T.reshape(lead + (3,))
+    moved = (X + (2.0 / a2) * (_cross_rows(p, inner) + p0 * q - q0 * p)).T.reshape(lead + (3,))
+    if normals is None:
+        return moved
+    n = v.vectors(normals, "normals", 3)
+    if n.shape != x.shape:
+        raise ValueError(f"normals: expected shape {x.shape}, got {n.shape}")
+    N = n.reshape(-1, 3).T
+    turned = N + (2.0 / a2) * _cross_rows(p, p0 * N + _cross_rows(p, N))
+    return moved, turned.T.reshape(lead + (3,))
 
 
 def _cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -277,3 +277,38 @@ def test_normalize_accepts_keys_rounded_or_scaled_and_means_dividing_by_the_norm
         with pytest.raises(ValueError, match="unit|norm"):
             given_keys()
         assert_allclose(given_keys(normalize=True), exact(), atol=1e-12)
+
+
+@pytest.mark.notes("sec-3.5.1-linear-blend-skinning", "sec-3.5.3-dual-quaternion-skinning")
+@given(unit_q(), st.integers(0, 1000))
+def test_skinned_normals_turn_with_the_surface_and_unweighted_vertices_stay(r, seed):
+    rng = np.random.default_rng(seed)
+    x, n = rng.normal(size=(6, 3)), rng.normal(size=(6, 3))
+    t = rng.normal(size=3)
+    # one rigid bone: both skin the normals by its rotation R (lengths kept)
+    R = Q.matrix_from_quaternion(r)
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, t
+    w = np.ones((6, 1))
+    for skin, key in ((B.linear_blend_skinning, T[None]), (B.dual_quaternion_skinning,
+                                                            DQ.dualquat_from_rotation_translation(r, t)[None])):
+        moved, normals = skin(x, w, key, normals=n)
+        assert_allclose(moved, x @ R.T + t, atol=1e-12)
+        assert_allclose(normals, n @ R.T, atol=1e-12)
+    # a non-rigid LBS blend A: a normal stays perpendicular to every tangent A·e with e ⟂ n (inverse transpose)
+    A = np.eye(4)
+    A[:3, :3] = np.diag([2.0, 0.5, 1.5]) @ R
+    _, normals = B.linear_blend_skinning(x, w, A[None], normals=n)
+    tangent = np.cross(n, rng.normal(size=(6, 3)))
+    assert_allclose(np.sum(normals * (tangent @ A[:3, :3].T), axis=1), 0, atol=1e-10)
+    assert_allclose(np.linalg.norm(normals, axis=1), np.linalg.norm(n, axis=1), rtol=1e-12)
+    # unweighted vertices: refused by default, left where they are with unweighted="identity"
+    w0 = w.copy()
+    w0[2] = 0
+    for skin, key in ((B.linear_blend_skinning, T[None]), (B.dual_quaternion_skinning,
+                                                            DQ.dualquat_from_rotation_translation(r, t)[None])):
+        with pytest.raises(ValueError, match="unweighted='identity'"):
+            skin(x, w0, key)
+        moved, normals = skin(x, w0, key, normals=n, unweighted="identity")
+        assert_allclose(moved[2], x[2], atol=1e-15) and assert_allclose(normals[2], n[2], atol=1e-15)
+        assert_allclose(moved[3], x[3] @ R.T + t, atol=1e-12)
