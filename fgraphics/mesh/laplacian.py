@@ -52,8 +52,8 @@ def check_faces(V, doubled_area) -> None:
 
 
 FACE_BLOCK = 16384
-"""Faces per block in :func:`_face_geometry`: the block's temporaries stay in the CPU cache (measured at 898k
-faces: 62 ms in blocks of 4k–32k faces, 138 ms in one pass)."""
+"""Faces per block in :func:`_face_geometry`: the block's temporaries stay in the CPU cache (the measurement is on
+docs/benchmarks.md, "Design measurements")."""
 
 
 def _face_geometry(V, F, *, lengths: bool = True):
@@ -125,9 +125,8 @@ def cotangent_laplacian(V, F):
 
 def assemble_stiffness(F, n: int, half_cot) -> "scipy.sparse.csr_matrix":  # noqa: F821
     """C from the half cotangents ``(3, n_faces)`` of the corners: the angle at corner k is opposite the edge
-    (k+1, k+2), so its ½ cot goes to (i, j) and (j, i); then C_ii = −Σⱼ C_ij. (Off-diagonal CSR first, the
-    diagonal subtracted after: measured 150 ms against 230–260 ms for one COO holding the diagonal too, at 449k
-    vertices.)
+    (k+1, k+2), so its ½ cot goes to (i, j) and (j, i); then C_ii = −Σⱼ C_ij: the off-diagonal CSR first and the
+    diagonal subtracted after (faster than one COO holding the diagonal too: docs/benchmarks.md).
 
     Notes: §1.6.1 (shared by the reference and the fast path, which computes the cotangents in drjit).
     """
@@ -193,8 +192,7 @@ def cotangent_laplace_beltrami(V, F, f=None) -> np.ndarray:
 
     Summed face by face, C never assembled: corner k's ½ cot θₖ weighs its opposite edge (i, j) = corners
     (k+1, k+2), adding ½ cot θₖ (f(j) − f(i)) at i and the negative at j — each edge collects ½(cot α + cot β)
-    from its two faces. (At 449k vertices: 310 ms against 600–800 ms for assembling C and multiplying, in a process
-    that also runs libigl and pymeshlab; the assembly's fresh memory is what costs.)
+    from its two faces (twice as fast as assembling C and multiplying: docs/benchmarks.md).
     """
     V, F = _mesh(V, F)
     U, size = unit_size(V)  # computed at size 1: (M⁻¹Cf)(V) = (M⁻¹Cf)(U)/s², and M⁻¹CV = M⁻¹CU/s (C·1 = 0)
