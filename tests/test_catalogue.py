@@ -73,3 +73,14 @@ def test_docs_libraries_page_is_generated_from_the_committed_conformance_result(
     for d in derivations():
         for o in d.independent_oracles:
             assert (d.id, o.name) in measured, f"{d.id} {o.name}: not in docs/conformance.json — re-record it"
+
+
+def test_erratum_frenet_is_spelled_fernet_in_the_notes(capsys):
+    # notes (§1.5): "the fernet frame", "the Fernet equations": the Frenet (–Serret) frame. A student searching
+    # with the notes' spelling is pointed to the items
+    from fgraphics.cli import main
+
+    assert main(["catalogue", "--search", "fernet"]) == 2
+    assert "did you mean 'frenet'" in capsys.readouterr().err
+    assert main(["catalogue", "--search", "frenet"]) == 0
+    assert "sec-1.1.3-frenet-serret" in capsys.readouterr().out

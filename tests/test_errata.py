@@ -185,3 +185,20 @@ def test_erratum_naive_axis_identity_precedence():
     n = np.cross(u1, u2) / np.linalg.norm(np.cross(u1, u2))
     assert np.abs(np.cross(u1, n) - (np.cos(phi) * u1 - u2 / np.sin(phi))).max() > 0.1
     assert_allclose(np.cross(u1, n), (np.cos(phi) * u1 - u2) / np.sin(phi), atol=1e-15)
+
+
+def test_every_erratum_names_a_test_that_exists():
+    # docs/errata.md cites a test for each entry ("**Test:** `file::name`" or "`name`"): each must be a test
+    # function of the suite, so that a citation of an erratum leads to the evidence
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    text = (root / "docs" / "errata.md").read_text()
+    cited = re.findall(r"\*\*Test:\*\* `([^`]+)`", text)
+    sources = {p: p.read_text() for p in (root / "tests").rglob("test_*.py")}
+    assert len(cited) >= 40
+    for ref in cited:
+        path, _, name = ref.rpartition("::")
+        files = [root / path] if path else list(sources)
+        assert any(f"def {name}(" in sources.get(f, "") for f in files), f"errata.md cites {ref}, which is no test"

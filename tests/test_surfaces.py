@@ -447,3 +447,57 @@ def test_fast_principal_curvatures_agree_and_keep_the_checks(fast_backend):
     assert np.all(np.isnan(fast_surfaces.principal_curvatures(*sphere, umbilic="nan").e1))
     with pytest.raises(ValueError, match="singular"):
         fast_surfaces.principal_curvatures(*jet("sphere r = 2", 0.0, 0.3))
+
+
+@pytest.mark.notes("def-1.2.7", "def-1.3.2")
+def test_erratum_the_shape_operator_is_minus_the_differential_of_the_gauss_map():
+    # notes (§1.2.2): d_pN̂ "is known as the Shape Operator". With the notes' L_ij = −N̂_j·ψ_i its eigenvalues are
+    # −κ1, −κ2: on a sphere of radius 2 (outward N̂) d_pN̂ = +½ I while κ_n = −½ in every direction; the operator
+    # whose eigenvalues are the principal curvatures is −d_pN̂ = g⁻¹L
+    j = jet("sphere r = 2", 1.0, 0.5)
+    dN = surfaces.shape_operator(*j)  # the matrix of d_pN̂ in the basis (ψ_u, ψ_v)
+    g, L = surfaces.first_fundamental_form(*j[:2]), surfaces.second_fundamental_form(*j)
+    assert_allclose(np.linalg.eigvals(dN), [0.5, 0.5], atol=1e-14)
+    assert_allclose(np.linalg.eigvals(np.linalg.solve(g, L)), [-0.5, -0.5], atol=1e-14)
+    assert_allclose(surfaces.normal_curvature(*j, np.array([0.3, 0.8])), -0.5, rtol=1e-14)
+    # the same on the torus, where κ1 ≠ κ2
+    j = jet("torus R = 2, r = 1", 0.4, 0.5)
+    pc = surfaces.principal_curvatures(*j)
+    assert_allclose(np.sort(np.linalg.eigvals(surfaces.shape_operator(*j)).real), np.sort([-pc.kappa1, -pc.kappa2]),
+                    atol=1e-13)
+
+
+@pytest.mark.notes("def-1.5.3")
+@pytest.mark.parametrize("c", [0.5, -1.5])
+def test_erratum_geodesic_torsion_is_minus_the_turn_of_the_normal_towards_u(c):
+    # notes: "geodesic torsion is the rate of change N̂' in the direction Û", i.e. N̂'·Û = s'τ_g. Def 1.5.3 says
+    # Û'·N̂ = s'τ_g, and Û·N̂ = 0 gives N̂'·Û = −Û'·N̂ = −s'τ_g. On the cylinder (r cos u, r sin u, v) along the
+    # helix u = t, v = ct (outward N̂ = (cos t, sin t, 0)): Û = (c sin t, −c cos t, r)/s', τ_g = c/(r² + c²)
+    r, t = 2.0, np.linspace(0, 6, 7)
+    s = np.hypot(r, c)
+    gamma_1 = np.stack([-r * np.sin(t), r * np.cos(t), np.full_like(t, c)], -1)
+    N = np.stack([np.cos(t), np.sin(t), 0 * t], -1)
+    N_1 = np.stack([-np.sin(t), np.cos(t), 0 * t], -1)
+    U = surfaces.darboux_frame(gamma_1, N).U
+    U_1 = np.stack([c * np.cos(t), c * np.sin(t), 0 * t], -1) / s  # d/dt of Û, by hand
+    assert_allclose(U, np.stack([c * np.sin(t), -c * np.cos(t), np.full_like(t, r)], -1) / s, atol=1e-15)
+    tau_g = surfaces.geodesic_torsion(gamma_1, N, N_1)
+    assert_allclose(tau_g, c / (r * r + c * c), rtol=1e-14)
+    assert_allclose(np.sum(U_1 * N, -1), s * tau_g, rtol=1e-14)  # Def 1.5.3
+    assert_allclose(np.sum(N_1 * U, -1), -s * tau_g, rtol=1e-14)  # the rate of N̂ towards Û: the opposite sign
+
+
+@pytest.mark.notes("def-1.5.2")
+def test_erratum_geodesic_curvature_belongs_to_the_curve_not_the_surface():
+    # notes (Def 1.5.2): "the geodesic curvature of M". Through the same point of the same sphere (radius 2) in the
+    # same direction, the great circle has κ_g = 0 and the circle of latitude 60° has κ_g = tan(60°)/2: κ_g is a
+    # property of the curve γ on M (both have κ_n = −1/2, the surface's, in that direction)
+    R, lat = 2.0, np.radians(60)
+    p = R * np.array([np.cos(lat), 0, np.sin(lat)])
+    N, T = p / R, np.array([0.0, 1, 0])
+    great_2 = -p / R**2  # unit speed along the great circle through p in direction T
+    latitude_2 = -np.array([1.0, 0, 0]) / (R * np.cos(lat))  # unit speed round the z axis, radius R cos(lat)
+    assert_allclose(surfaces.geodesic_curvature(T, great_2, N), 0, atol=1e-15)
+    assert_allclose(abs(surfaces.geodesic_curvature(T, latitude_2, N)), np.tan(lat) / R, rtol=1e-14)
+    for second in (great_2, latitude_2):
+        assert_allclose(surfaces.curve_normal_curvature(T, second, N), -1 / R, rtol=1e-14)

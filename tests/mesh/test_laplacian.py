@@ -268,3 +268,39 @@ def test_mesh_quantities_scale_with_the_mesh_from_1e_minus_300_to_1e300(name, se
     s = 10.0**exponent
     base = _dense(f(V, F))
     assert_allclose(_dense(f(V * s, F)) / s**k, base, rtol=1e-12, atol=1e-12 * np.abs(base).max())
+
+
+@pytest.mark.notes("def-1.6.1", "sec-1.6.1-cotangent-laplacian")
+def test_erratum_the_laplacian_is_div_grad_not_the_gradient():
+    # notes (Def 1.6.1): "∇f = div ∇f = Σ ∂²f/∂x_i²". The Laplacian is Δf = div ∇f, a scalar; ∇f is the vector of
+    # first derivatives. For f = x² + y² on a flat grid: ∇f = (2x, 2y) varies from vertex to vertex, while the
+    # pointwise cotangent Laplacian gives Δf = 4 at every interior vertex (exact for quadratics on this grid)
+    V, F = generate.grid_mesh(lambda u, v: np.stack([u, v, 0 * u], -1), (-1, 1), (-1, 1), 9, 9)
+    f = V[:, 0] ** 2 + V[:, 1] ** 2
+    interior = (np.abs(V[:, 0]) < 1 - 1e-9) & (np.abs(V[:, 1]) < 1 - 1e-9)
+    delta = laplacian.cotangent_laplace_beltrami(V, F, f)
+    assert_allclose(delta[interior], 4.0, rtol=1e-12)
+    gradient = 2 * V[interior, :2]
+    assert np.ptp(gradient[:, 0]) > 1 and gradient.shape[1] == 2  # a vector field, not the constant scalar 4
+
+
+@pytest.mark.notes("def-2.1.3", "sec-1.6.1-cotangent-laplacian")
+def test_erratum_meshes_are_continuous_but_not_differentiable():
+    # notes (§1.6.1): "triangle meshes are discontinuous". A mesh is continuous — two faces that share an edge
+    # give the same points along it — but not differentiable there: its normal jumps (90° across a cube's edge)
+    from fgraphics.mesh import normals, topology
+
+    V, F = generate.cube(1.0)
+    E, _, incidence = topology.edge_faces(F)
+    n = normals.face_normals(V, F)
+    jumps = []
+    for e, (i, j) in enumerate(E):
+        f1, f2 = np.flatnonzero((incidence == e).any(axis=1))
+        for s in np.linspace(0, 1, 5):  # the point (1 − s) v_i + s v_j, by barycentric interpolation in each face
+            point = (1 - s) * V[i] + s * V[j]
+            for face in (f1, f2):
+                b = np.zeros(3)
+                b[list(F[face]).index(i)], b[list(F[face]).index(j)] = 1 - s, s
+                assert_allclose(b @ V[F[face]], point, atol=1e-15)
+        jumps.append(np.degrees(np.arccos(np.clip(n[f1] @ n[f2], -1, 1))))
+    assert np.isclose(max(jumps), 90) and np.isclose(min(jumps), 0, atol=1e-6)  # cube edges; face diagonals

@@ -81,3 +81,25 @@ def test_erratum_mirror_brdf():
     assert_allclose(printed, rho * (1 + 3 * np.sin(theta)) * np.cos(theta), rtol=2e-2)
     s = B.sample_mirror(rho, wr)
     assert_allclose(s.direction, B.reflect(wr)) and s.weight == rho
+
+
+@pytest.mark.notes("def-4.1.6")
+def test_erratum_the_lobe_exponent_measures_smoothness_not_roughness():
+    # notes: f_r = ρ (R(ω_i)·ω_r)ⁿ "where n is the 'roughness coefficient'". The lobe narrows as n grows — a
+    # larger n is a smoother, more mirror-like surface — so n is a shininess (Phong) exponent: the mean cosine
+    # between ω_r and the mirror direction, (n + 1)/(n + 2) for the normalised lobe, rises towards 1
+    from scipy.integrate import quad
+
+    def mean_cosine(n):
+        # ∫ cos α (cos α)ⁿ dω / ∫ (cos α)ⁿ dω around the mirror direction (the lobe alone, ω_i = +z)
+        top = quad(lambda a: np.cos(a) ** (n + 1) * np.sin(a), 0, np.pi / 2)[0]
+        return top / quad(lambda a: np.cos(a) ** n * np.sin(a), 0, np.pi / 2)[0]
+
+    means = [mean_cosine(n) for n in (1, 10, 100)]
+    assert_allclose(means, [(n + 1) / (n + 2) for n in (1, 10, 100)], rtol=1e-10)
+    assert means[0] < means[1] < means[2]  # narrower with n: smoother, not rougher
+    # and fgraphics's lobe, looked at 20° off the mirror direction, falls with n
+    up = np.array([0.0, 0, 1])
+    off = np.array([np.sin(np.radians(20)), 0, np.cos(np.radians(20))])
+    values = [float(B.lobe(1.0, n, up, off)) for n in (1, 10, 100)]
+    assert values[0] > values[1] > values[2]
