@@ -18,15 +18,22 @@ def scaled_norm(a: np.ndarray) -> np.ndarray:
     return s * np.sqrt(dot(scaled, scaled))
 
 
-def unit_size(V: np.ndarray) -> tuple[np.ndarray, float]:
-    """(U, s): points ``(n, d)`` moved and scaled to U = (V − c)/s, with c the centre of their bounding box and s
-    its largest extent, so that geometry computed on U neither underflows nor overflows (V from 1e-300 to 1e300);
-    (V, 1.0) where the extent is 0 (every point the same) and there is nothing to scale by."""
+def bounding_box(V: np.ndarray) -> tuple[np.ndarray, float]:
+    """(c, s): the centre of the bounding box of points ``(n, d)`` and its largest extent; (0, 1.0) where the
+    extent is 0 or not finite (every point the same: nothing to scale by)."""
     hi, lo = V.max(axis=0), V.min(axis=0)
     s = float(np.max(hi - lo)) if len(V) else 0.0
     if not 0 < s < np.inf:
-        return V, 1.0
-    return (V - (0.5 * hi + 0.5 * lo)) / s, s
+        return np.zeros(V.shape[1:]), 1.0
+    return 0.5 * hi + 0.5 * lo, s
+
+
+def unit_size(V: np.ndarray) -> tuple[np.ndarray, float]:
+    """(U, s): points ``(n, d)`` moved and scaled to U = (V − c)/s (:func:`bounding_box`), so that geometry
+    computed on U neither underflows nor overflows (V from 1e-300 to 1e300); (V, 1.0) where there is nothing to
+    scale by."""
+    c, s = bounding_box(V)
+    return ((V - c) / s, s) if s != 1.0 or np.any(c) else (V, 1.0)
 
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:

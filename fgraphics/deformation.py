@@ -14,6 +14,7 @@ import numpy as np
 from scipy.special import comb
 
 from . import _validate as v
+from ._linalg import bounding_box, unit_size
 
 __all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinates", "mean_value_coordinates_3d",
            "check_polygon", "check_cage", "cage_deform",
@@ -519,7 +520,7 @@ def check_cage(V, F) -> tuple[np.ndarray, np.ndarray]:
     directed = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
     if len(np.unique(directed, axis=0)) != len(directed):
         raise ValueError("cage: the faces are not consistently oriented (an edge is traversed twice the same way)")
-    if len(topology.self_intersections(V, F)):
+    if len(topology.self_intersections(unit_size(V)[0], F)):  # at size 1: its k-d tree and tests are relative
         raise ValueError("cage: the mesh intersects itself")
     return V, F
 
@@ -578,7 +579,9 @@ def mean_value_coordinates_3d(V, F, points, *, atol: float = 1e-12) -> np.ndarra
     """
     V, F = check_cage(V, F)
     X = v.vectors(points, "points", 3)
-    flat = X.reshape(-1, 3)
+    # the coordinates are invariant under translation and uniform scaling: the cage at size 1 (no under/overflow)
+    centre, size = bounding_box(V)
+    V, flat = (V - centre) / size, (X.reshape(-1, 3) - centre) / size
     from scipy import sparse
 
     n_faces = len(F)

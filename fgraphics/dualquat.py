@@ -169,7 +169,8 @@ def _unit(sigma, name="sigma", normalize_input=False) -> np.ndarray:
         return normalize(sigma)
     p, q = _parts(sigma)
     v.unit_norms(np.sqrt(dot(p, p)), f"{name} (real part)", atol=UNIT_ATOL)
-    v.nonzero_where(np.abs(dot(p, q)) <= UNIT_ATOL,
+    # p·q = 0 to UNIT_ATOL relative to ‖q‖ = ‖t‖/2 once the translation is longer than 2: its rounding grows with it
+    v.nonzero_where(np.abs(dot(p, q)) <= UNIT_ATOL * np.maximum(1.0, scaled_norm(q)),
                     f"{name}: not a unit dual quaternion (p0q0 + p·q ≠ 0; pass normalize=True to project)")
     return sigma
 

@@ -178,6 +178,9 @@ def horn(p, q, w=None, *, centre: bool = True) -> RigidTransform:
     else:
         p_c, q_c, w = _pairs(p, q, w, minimum=2)
         p_bar = q_bar = np.zeros(3)
+    size = max(float(np.abs(p_c).max()), float(np.abs(q_c).max()))
+    if size > 0:  # R does not depend on the size: Λ at size 1 (its entries are products of coordinates)
+        p_c, q_c = p_c / size, q_c / size
     scale = 0.5 * float(w @ (np.einsum("ij,ij->i", p_c, p_c) + np.einsum("ij,ij->i", q_c, q_c)))
     r, _ = optimal_quaternion(lambda_from_cross_covariance((w[:, None] * p_c).T @ q_c), scale=scale)
     R = quaternion.matrix_from_quaternion(r, normalize=True)

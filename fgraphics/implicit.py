@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate as v
+from ._linalg import scaled_norm
 
 __all__ = [
     "implicit_normal",
@@ -35,17 +36,22 @@ __all__ = [
 
 def _gradient(gradient, dims=(2, 3)):
     d = v.vectors(gradient, "gradient", dims)
-    length = np.linalg.norm(d, axis=-1)
+    length = scaled_norm(d)  # ‖∇f‖ from 1e-300 to 1e300 (√(d·d) under- or overflows past 1e∓154)
     v.nonzero_where(length > 0, "gradient: ∇f = 0 is a singular point of f = 0 (no normal)")
     return d, length
 
 
 def _hessian(gradient, hessian, dim):
-    d, length = _gradient(gradient, (dim,))
+    """∇f and H_f divided by m = max |∂f/∂xᵢ| (with ‖∇f‖/m): the curvatures are homogeneous of degree 0 in
+    (∇f, H_f) — f and c·f have one zero set — so they are computed at size 1, whatever the scale of f."""
+    d, _ = _gradient(gradient, (dim,))
     Hf = v.finite_array(hessian, "hessian")
     if Hf.shape != d.shape + (dim,):
         raise ValueError(f"hessian: expected shape {d.shape + (dim,)}, got shape {Hf.shape}")
-    return d, length, 0.5 * (Hf + np.swapaxes(Hf, -1, -2))
+    m = np.max(np.abs(d), axis=-1)[..., None]
+    d = d / m
+    Hf = Hf / m[..., None]
+    return d, np.linalg.norm(d, axis=-1), 0.5 * (Hf + np.swapaxes(Hf, -1, -2))
 
 
 def implicit_normal(gradient, *, unit: bool = True) -> np.ndarray:

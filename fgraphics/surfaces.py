@@ -85,11 +85,30 @@ def _first(psi_u, psi_v):
     a = v.vectors(psi_u, "psi_u", 3)
     b = v.vectors(psi_v, "psi_v", 3)
     v.same_leading_shape(psi_u=a, psi_v=b)
-    n = np.cross(a, b)
+    # N̂ and the singular test depend on the directions only: each vector at size 1 first (no under/overflow)
+    ua, ub = a / _size(a)[..., None], b / _size(b)[..., None]
+    n = np.cross(ua, ub)
     length = np.linalg.norm(n, axis=-1)
-    v.nonzero_where(length > SINGULAR_RTOL * np.linalg.norm(a, axis=-1) * np.linalg.norm(b, axis=-1),
+    v.nonzero_where(length > SINGULAR_RTOL * np.linalg.norm(ua, axis=-1) * np.linalg.norm(ub, axis=-1),
                     "psi_u, psi_v: singular parameterisation (ψ_u × ψ_v = 0, no tangent plane or normal)")
     return a, b, n / length[..., None]
+
+
+def _size(x: np.ndarray) -> np.ndarray:
+    """The largest |component| of each vector, 1 for a zero vector."""
+    m = np.max(np.abs(x), axis=-1)
+    return np.where(m > 0, m, 1.0)
+
+
+def _unit_jet(psi_u, psi_v, *second):
+    """The jet divided by m, the largest |component| of ψ_u and ψ_v at each point, and m: quantities of length
+    units k are computed at size 1 and multiplied by mᵏ after (g by m², L by m, κ by 1/m), so that charts from
+    1e-300 to 1e300 give the answer wherever it is a float64."""
+    a, b, _ = _first(psi_u, psi_v)
+    m = np.maximum(_size(a), _size(b))
+    names = ("psi_uu", "psi_uv", "psi_vv")
+    scaled = [v.vectors(x, name, 3) / m[..., None] for x, name in zip(second, names)]
+    return (a / m[..., None], b / m[..., None], *scaled), m
 
 
 def _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
@@ -188,9 +207,9 @@ def first_fundamental_form(psi_u, psi_v) -> np.ndarray:
 
     Notes: Definition 1.3.1; I_p(x, y) = xᵀ g y, (ds)² = E du² + 2F du dv + G dv².
     """
-    a, b, _ = _first(psi_u, psi_v)
+    (a, b), m = _unit_jet(psi_u, psi_v)
     F = _dot(a, b)
-    return _matrix(_dot(a, a), F, F, _dot(b, b))
+    return _matrix(_dot(a, a), F, F, _dot(b, b)) * (m * m)[..., None, None]
 
 
 def area_element(psi_u, psi_v) -> np.ndarray:
@@ -198,8 +217,8 @@ def area_element(psi_u, psi_v) -> np.ndarray:
 
     Notes: Definition 1.3.1 (the area element √det g).
     """
-    a, b, _ = _first(psi_u, psi_v)
-    return np.linalg.norm(np.cross(a, b), axis=-1)
+    (a, b), m = _unit_jet(psi_u, psi_v)
+    return np.linalg.norm(np.cross(a, b), axis=-1) * m * m
 
 
 def first_form_speed(psi_u, psi_v, du, dv) -> np.ndarray:
@@ -238,6 +257,12 @@ def second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     return _matrix(_dot(N, uu), f, f, _dot(N, vv))
 
 
+def _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
+    """g and L of the jet at size 1 (:func:`_unit_jet`), and m: the true forms are m² g and m L."""
+    jet, m = _unit_jet(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    return first_fundamental_form(*jet[:2]), second_fundamental_form(*jet), m
+
+
 def shape_operator(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     """The matrix a = −g⁻¹L of the shape operator d_pN̂ in the basis (ψ_u, ψ_v): d_pN̂(x) = a x.
 
@@ -245,9 +270,8 @@ def shape_operator(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     N̂_j = a_j¹ ψ_u + a_j² ψ_v; −L = g a (the notes' "−L_ij = Σ_ℓ a_i^ℓ g_ℓj" is its transpose, the same
     equation because g and L are symmetric).
     """
-    g = first_fundamental_form(psi_u, psi_v)
-    L = second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
-    return -np.linalg.solve(g, L)
+    g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    return -np.linalg.solve(g, L) / m[..., None, None]
 
 
 # ------------------------------------------------------------------------------------------ §1.4 curvatures
@@ -259,12 +283,12 @@ def normal_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv, direction) -> np.ndar
     Notes: Definition 1.4.1 and Theorem 1.4.1 (κ_n(0) = II_p(x̂) for a unit x̂; any length here).
     ``direction`` is ``(..., 2)`` coordinates; ``ValueError`` for the zero direction.
     """
-    g = first_fundamental_form(psi_u, psi_v)
-    L = second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     x = v.vectors(direction, "direction", 2)
+    x = x / _size(x)[..., None]  # κ_n does not depend on the direction's length
     Ix = np.einsum("...i,...ij,...j->...", x, g, x)
     v.nonzero_where(Ix > 0, "direction: the zero vector has no normal curvature")
-    return np.einsum("...i,...ij,...j->...", x, L, x) / Ix
+    return np.einsum("...i,...ij,...j->...", x, L, x) / Ix / m
 
 
 class PrincipalCurvatures(NamedTuple):
@@ -289,9 +313,9 @@ def principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv, *, umbilic: Umbil
     """
     if umbilic not in ("raise", "nan"):
         raise ValueError(f"umbilic: expected 'raise' or 'nan', got {umbilic!r}")
-    a, b, _ = _first(psi_u, psi_v)
+    (a, b, uu, uv, vv), m = _unit_jet(psi_u, psi_v, psi_uu, psi_uv, psi_vv)  # κ at size 1, then / m
     g = first_fundamental_form(a, b)
-    L = second_fundamental_form(a, b, psi_uu, psi_uv, psi_vv)
+    L = second_fundamental_form(a, b, uu, uv, vv)
     C = np.linalg.cholesky(g)
     Ci = np.linalg.inv(C)
     kappa, Y = np.linalg.eigh(Ci @ L @ np.swapaxes(Ci, -1, -2))
@@ -311,7 +335,7 @@ def principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv, *, umbilic: Umbil
     else:
         e1 = np.where(is_umbilic[..., None], np.nan, e1)
         e2 = np.where(is_umbilic[..., None], np.nan, e2)
-    return PrincipalCurvatures(k1, k2, e1, e2)
+    return PrincipalCurvatures(k1 / m, k2 / m, e1, e2)
 
 
 def gaussian_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
@@ -319,9 +343,8 @@ def gaussian_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
 
     Notes: Definition 1.4.3. Independent of the orientation of N̂.
     """
-    g = first_fundamental_form(psi_u, psi_v)
-    L = second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
-    return np.linalg.det(L) / np.linalg.det(g)
+    g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    return np.linalg.det(L) / np.linalg.det(g) / m / m
 
 
 def mean_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
@@ -329,9 +352,8 @@ def mean_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
 
     Notes: Definition 1.4.3. Changes sign with the orientation of N̂ (negative on a sphere with outward N̂).
     """
-    g = first_fundamental_form(psi_u, psi_v)
-    L = second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
-    return 0.5 * np.trace(np.linalg.solve(g, L), axis1=-2, axis2=-1)
+    g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    return 0.5 * np.trace(np.linalg.solve(g, L), axis1=-2, axis2=-1) / m
 
 
 def euler_formula(kappa1, kappa2, theta) -> np.ndarray:
@@ -351,7 +373,8 @@ def mean_of_normal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarra
     Notes: Definition 1.4.3 (H = (1/2π) ∫ κ_n(θ) dθ). κ_n(θ) is a trigonometric polynomial of degree 2 in θ, so
     the 8-point trapezoid rule over an orthonormal tangent frame (ψ_u/‖ψ_u‖, N̂ × that) is exact.
     """
-    a, b, N = _first(psi_u, psi_v)
+    (a, b, uu, uv, vv), m = _unit_jet(psi_u, psi_v, psi_uu, psi_uv, psi_vv)  # at size 1, then / m
+    N = _first(a, b)[2]
     t1 = a / np.linalg.norm(a, axis=-1, keepdims=True)
     t2 = np.cross(N, t1)
     g = first_fundamental_form(a, b)
@@ -360,8 +383,8 @@ def mean_of_normal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarra
     c2 = np.linalg.solve(g, np.stack([_dot(t2, a), _dot(t2, b)], -1)[..., None])[..., 0]
     theta = 2 * np.pi * np.arange(8) / 8
     x = np.cos(theta)[:, None] * c1[..., None, :] + np.sin(theta)[:, None] * c2[..., None, :]
-    expand = [np.asarray(z)[..., None, :] for z in (a, b, psi_uu, psi_uv, psi_vv)]
-    return np.mean(normal_curvature(*expand, x), axis=-1)
+    expand = [np.asarray(z)[..., None, :] for z in (a, b, uu, uv, vv)]
+    return np.mean(normal_curvature(*expand, x), axis=-1) / m
 
 
 # ------------------------------------------------------------------------- intrinsic geometry, Laplace–Beltrami
@@ -372,7 +395,7 @@ def christoffel_symbols(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
 
     Notes: §1.5.2 (the geodesic equation u_k'' + Γᵏᵢⱼ u_i' u_j' = 0 makes κ_g = 0, Def 1.5.4).
     """
-    a, b, _, (uu, uv, vv) = _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    (a, b, uu, uv, vv), _ = _unit_jet(psi_u, psi_v, psi_uu, psi_uv, psi_vv)  # Γ does not depend on the size
     g = first_fundamental_form(a, b)
     second = np.stack([np.stack([uu, uv], -2), np.stack([uv, vv], -2)], -3)  # (..., i, j, 3)
     basis = np.stack([a, b], -2)  # (..., l, 3)
@@ -426,14 +449,15 @@ def laplace_beltrami(f_u, f_v, f_uu, f_uv, f_vv, psi_u, psi_v, psi_uu, psi_uv, p
     for a d-vector-valued f (d = 1 for a scalar).
     """
     Gamma = christoffel_symbols(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
-    g_inv = np.linalg.inv(first_fundamental_form(psi_u, psi_v))
+    (a, b), m = _unit_jet(psi_u, psi_v)
+    g_inv = np.linalg.inv(first_fundamental_form(a, b))  # at size 1: the true g⁻¹ is this / m²
     fu, fv, fuu, fuv, fvv = (v.vectors(x, name, None) for x, name in
                              ((f_u, "f_u"), (f_v, "f_v"), (f_uu, "f_uu"), (f_uv, "f_uv"), (f_vv, "f_vv")))
     v.same_leading_shape(f_u=fu, f_v=fv, f_uu=fuu, f_uv=fuv, f_vv=fvv)
     hessian = np.stack([np.stack([fuu, fuv], -2), np.stack([fuv, fvv], -2)], -3)  # (..., i, j, d)
     gradient = np.stack([fu, fv], -2)  # (..., k, d)
     covariant = hessian - np.einsum("...kij,...kd->...ijd", Gamma, gradient)
-    return np.einsum("...ij,...ijd->...d", g_inv, covariant)
+    return np.einsum("...ij,...ijd->...d", g_inv, covariant) / m[..., None] / m[..., None]
 
 
 def laplace_beltrami_of_position(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:

@@ -459,3 +459,15 @@ def test_3d_fast_path_agrees_on_and_off_the_cage(fast_backend):
     assert_allclose(W @ V, X, atol=1e-12)
     with pytest.raises(ValueError, match="open"):
         fast.mean_value_coordinates_3d(V, F[1:], X)
+
+
+@pytest.mark.notes("sec-3.1-cage-deformation")
+@settings(max_examples=10, deadline=None)
+@given(st.integers(0, 100), st.integers(-300, 300))
+def test_mean_value_coordinates_3d_do_not_depend_on_the_cages_scale_or_place(seed, e):
+    rng = np.random.default_rng(seed)
+    V, F = _convex_cage(rng)
+    x = rng.dirichlet(np.ones(len(V)), 4) @ V
+    s, shift = 10.0**e, rng.normal(size=3)
+    assert_allclose(D.mean_value_coordinates_3d((V + shift) * s, F, (x + shift) * s),
+                    D.mean_value_coordinates_3d(V, F, x), atol=1e-11)

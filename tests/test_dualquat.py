@@ -240,3 +240,15 @@ def test_canonical_picks_the_p0_positive_sign_of_the_same_motion(sigma):
         assert np.array_equal(DQ.canonical(c), c)
     # p0 = 0: the first non-zero component of p decides (a half turn about −z becomes one about +z)
     assert DQ.canonical([0, 0, 0, -1.0, 0, 1, 0, 0]).tolist() == [0, 0, 0, 1, 0, -1, 0, 0]
+
+
+@pytest.mark.notes("def-3.4.8", "thm-3.4.1")
+@given(rotations(), st.integers(-300, 300))
+def test_motions_with_translations_from_1e_minus_300_to_1e300(r, e):
+    # a translation and points × s move together: the unit check p·q = 0 is relative to ‖q‖ = ‖t‖/2 (absolute
+    # 1e-9, it refused σ = r + ε t r/2 for ‖t‖ ≳ 1e7: the rounding of p·q grows with t)
+    s = 10.0**e
+    t, x = np.array([1.0, -2.0, 0.5]), np.array([[0.3, 0.2, -1.0], [2.0, 1.0, 0.0]])
+    sigma, scaled = DQ.dualquat_from_rotation_translation(r, t), DQ.dualquat_from_rotation_translation(r, t * s)
+    assert_allclose(DQ.transform(scaled, x * s) / s, DQ.transform(sigma, x), atol=1e-12)
+    assert_allclose(DQ.rotation_translation_from_dualquat(scaled)[1] / s, t, rtol=1e-13)

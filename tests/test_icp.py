@@ -440,3 +440,17 @@ def test_uncentred_horn_is_the_rotation_about_the_origin_and_agrees_with_scipy(r
     assert_allclose(icp.horn(p[:2], p[:2] @ R.T, centre=False).R, R, atol=1e-10)
     with pytest.raises(ValueError, match="not unique"):
         icp.horn([[1.0, 0, 0], [2.0, 0, 0]], [[0, 1.0, 0], [0, 2.0, 0]], centre=False)
+
+
+@pytest.mark.notes("thm-2.2.1")
+@given(unit_quaternions(), st.integers(0, 100), st.integers(-300, 300), st.booleans())
+def test_horn_holds_from_1e_minus_300_to_1e300(r, seed, e, centre):
+    # P, Q × s give the same R and t × s: Λ is formed at size 1 (its entries are products of coordinates, which
+    # under- or overflowed past 1e∓154: "the two largest eigenvalues coincide" or a NaN Λ)
+    rng = np.random.default_rng(seed)
+    p = rng.normal(size=(8, 3))
+    q = p @ quaternion.matrix_from_quaternion(r).T + rng.normal(size=3) + 0.05 * rng.normal(size=p.shape)
+    s = 10.0**e
+    one, scaled = icp.horn(p, q, centre=centre), icp.horn(p * s, q * s, centre=centre)
+    assert_allclose(scaled.R, one.R, atol=1e-12)
+    assert_allclose(scaled.t / s, one.t, atol=1e-12 * max(1.0, np.abs(one.t).max()))

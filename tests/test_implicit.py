@@ -128,3 +128,19 @@ def test_bad_input():
         implicit.classify([1.0], atol=0)
     with pytest.raises(ValueError):
         implicit.union()
+
+
+@pytest.mark.notes("def-2.1.1")
+@given(st.integers(-300, 300), st.integers(-100, 100))
+def test_implicit_curvatures_do_not_depend_on_the_scale_of_f(e, f_):
+    # f and c·f have one zero set: ∇f and H_f scaled together by c = 10^e leave N̂, K, H and κ as they are; a change
+    # of length unit (∇f by 1/s, H_f by 1/s², s = 10^f_) scales the curvatures by 1/s
+    gradient = np.array([[0.3, -1.2, 0.8]])
+    hessian = np.array([[[2, 0.1, 0], [0.1, 1, 0.3], [0, 0.3, -0.5]]])
+    c, s = 10.0**e, 10.0**f_
+    assume(abs(e - f_) <= 300 and abs(e - 2 * f_) <= 300)
+    for fn, units in ((implicit.implicit_normal, 0), (implicit.implicit_gaussian_curvature, 2),
+                      (implicit.implicit_mean_curvature, 1)):
+        base = fn(gradient) if units == 0 else fn(gradient, hessian)
+        scaled = fn(c * gradient) if units == 0 else fn(c / s * gradient, c / s / s * hessian) * s**units
+        assert_allclose(scaled, base, rtol=1e-12)

@@ -501,3 +501,26 @@ def test_erratum_geodesic_curvature_belongs_to_the_curve_not_the_surface():
     assert_allclose(abs(surfaces.geodesic_curvature(T, latitude_2, N)), np.tan(lat) / R, rtol=1e-14)
     for second in (great_2, latitude_2):
         assert_allclose(surfaces.curve_normal_curvature(T, second, N), -1 / R, rtol=1e-14)
+
+
+def _scaled_surface_quantities():
+    return {"N̂": (lambda *j: surfaces.gauss_map(*j[:2]), 0), "g": (lambda *j: surfaces.first_fundamental_form(*j[:2]), 2),
+            "area element": (lambda *j: surfaces.area_element(*j[:2]), 2),
+            "L": (surfaces.second_fundamental_form, 1), "shape operator": (surfaces.shape_operator, -1),
+            "κ_n": (lambda *j: surfaces.normal_curvature(*j, np.array([0.3, 0.8])), -1),
+            "κ1, κ2": (lambda *j: np.stack(surfaces.principal_curvatures(*j)[:2]), -1),
+            "K": (surfaces.gaussian_curvature, -2), "H": (surfaces.mean_curvature, -1),
+            "mean of κ_n": (surfaces.mean_of_normal_curvatures, -1), "Γ": (surfaces.christoffel_symbols, 0),
+            "Δ_M x": (surfaces.laplace_beltrami_of_position, -1)}
+
+
+@pytest.mark.notes("def-1.3.1", "def-1.3.2", "def-1.4.2", "def-1.4.3", "thm-1.6.1")
+@pytest.mark.parametrize("name", list(_scaled_surface_quantities()))
+@given(st.floats(0.1, 6.0), st.floats(0.1, 3.0), st.floats(-1, 1))
+def test_surface_quantities_scale_with_the_surface_from_1e_minus_300_to_1e300(name, u, w, t):
+    # ψ × s gives each quantity × s^k (k its length units) for s = 10^e, |e| ≤ 300/|k| so that the answer stays a
+    # float64; computed unscaled, ψ_u × ψ_v under- or overflowed past 1e∓154 and every quantity was refused
+    f, k = _scaled_surface_quantities()[name]
+    j = jet("torus R = 2, r = 1", u, w)
+    s = 10.0 ** round(t * (300 // max(abs(k), 1)))
+    assert_allclose(f(*(x * s for x in j)) / s**k, f(*j), rtol=1e-12, atol=1e-13 * np.abs(f(*j)).max())
