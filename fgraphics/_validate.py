@@ -17,6 +17,7 @@ __all__ = [
     "vectors",
     "same_leading_shape",
     "faces",
+    "mesh",
     "unit_vectors",
     "unit_norms",
     "positive_scalar",
@@ -97,6 +98,20 @@ def faces(f, name: str, n_vertices: int | None = None) -> np.ndarray:
     if n_vertices is not None and a.size and (a.min() < 0 or a.max() >= n_vertices):
         raise ValueError(f"{name}: vertex indices must lie in [0, {n_vertices}), got [{a.min()}, {a.max()}]")
     return a
+
+
+def mesh(V, F, *, nonempty: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """(V, F) checked: V an ``(n, 3)`` array of finite positions — or ``(n, 2)``, a mesh in the plane, embedded as
+    z = 0 — and F ``(m, 3)`` indices into it (at least one face when ``nonempty``)."""
+    V = vectors(V, "V", (2, 3))
+    if V.ndim != 2:
+        raise ValueError(f"V: expected shape (n, 3) or (n, 2), got shape {V.shape}")
+    if V.shape[1] == 2:
+        V = np.concatenate([V, np.zeros((len(V), 1))], axis=1)
+    F = faces(F, "F", len(V))
+    if nonempty and len(F) == 0:
+        raise ValueError("F: expected at least one face")
+    return V, F
 
 
 def unit_vectors(x, name: str, dim: int = 3, *, atol: float = 1e-9) -> np.ndarray:

@@ -386,7 +386,7 @@ def exp(sigma) -> np.ndarray:
     return _join(es[..., None] * real, es[..., None] * (dual + s_b[..., None] * real))
 
 
-def log(sigma, *, normalize: bool = False) -> np.ndarray:
+def log(sigma, *, normalize: bool = False, unit: bool = True) -> np.ndarray:
     """ln σ = (θ̄/2) l for a unit σ = cos(θ̄/2) + sin(θ̄/2) l: real part (θ/2) û = ln r, dual part
     w = ¼ t × ω + ¼ θcot(θ/2) t + (½ − ¼ θcot(θ/2))(t·ω)ω/θ² with ω = θû the rotation vector.
 
@@ -396,8 +396,16 @@ def log(sigma, *, normalize: bool = False) -> np.ndarray:
     Conventions
     -----------
     θ/2 = atan2(‖**r**‖, r0) ∈ [0, π) from σ as given (not its q0 ≥ 0 sign); ``ValueError`` when r = −1
-    (θ = 2π: no principal logarithm), as for quaternions.
+    (θ = 2π: no principal logarithm), as for quaternions. With ``unit=False`` σ is any dual quaternion with a
+    non-zero real part: σ = ‖σ‖ σ̂ with the dual-number norm ‖σ‖ = a + εb (Def 3.4.7), a dual scalar that commutes
+    with everything, so ln σ = ln‖σ‖ + ln σ̂ with ln(a + εb) = ln a + ε b/a, and e^{ln σ} = σ.
+    (``normalize=True`` instead drops the norm: the logarithm of σ̂.)
     """
+    if not unit:
+        ab = norm(sigma)
+        scalar = np.zeros(ab.shape[:-1] + (8,))
+        scalar[..., 0], scalar[..., 4] = np.log(ab[..., 0]), ab[..., 1] / ab[..., 0]
+        return scalar + log(sigma, normalize=True)
     r, t = rotation_translation_from_dualquat(sigma, normalize=normalize)
     half = quat.log(r)  # (0, θ/2 û)
     omega = 2.0 * half[..., 1:]
@@ -412,10 +420,11 @@ def log(sigma, *, normalize: bool = False) -> np.ndarray:
     return _join(_cat(np.zeros(theta.shape + (1,)), half[..., 1:]), _cat(np.zeros(theta.shape + (1,)), w))
 
 
-def power(sigma, rho, *, normalize: bool = False) -> np.ndarray:
+def power(sigma, rho, *, normalize: bool = False, unit: bool = True) -> np.ndarray:
     """σ^ρ = cos(ρθ̄/2) + sin(ρθ̄/2) l = e^{ρ ln σ}: the screw motion with ρθ and ρd about the same axis.
 
-    Notes: Definition 3.4.11. Defined at the identity (σ^ρ = 1) and for pure translations (ρ t).
+    Notes: Definition 3.4.11. Defined at the identity (σ^ρ = 1) and for pure translations (ρ t). With
+    ``unit=False``, any σ with a non-zero real part: e^{ρ ln σ} = ‖σ‖^ρ σ̂^ρ (:func:`log`), so σ² = σσ.
     """
     rho = v.finite_array(rho, "rho")
-    return exp(rho[..., None] * log(sigma, normalize=normalize))
+    return exp(rho[..., None] * log(sigma, normalize=normalize, unit=unit))

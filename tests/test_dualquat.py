@@ -252,3 +252,18 @@ def test_motions_with_translations_from_1e_minus_300_to_1e300(r, e):
     sigma, scaled = DQ.dualquat_from_rotation_translation(r, t), DQ.dualquat_from_rotation_translation(r, t * s)
     assert_allclose(DQ.transform(scaled, x * s) / s, DQ.transform(sigma, x), atol=1e-12)
     assert_allclose(DQ.rotation_translation_from_dualquat(scaled)[1] / s, t, rtol=1e-13)
+
+
+@pytest.mark.notes("sec-3.4.5-logarithm", "def-3.4.11")
+@given(rigid(), st.floats(0.2, 5.0), st.floats(-3, 3), st.floats(-2, 2))
+def test_log_and_power_of_a_non_unit_dual_quaternion(sigma, a, b, rho):
+    # σ = (a + εb) σ̂ with σ̂ unit: ln σ = ln a + ε b/a + ln σ̂ (the dual scalar commutes), e^{ln σ} = σ, and σ^ρ is
+    # (a + εb)^ρ σ̂^ρ = (a^ρ + ε ρ a^{ρ−1} b) σ̂^ρ
+    scalar = np.array([a, 0, 0, 0, b, 0, 0, 0])
+    s = DQ.multiply(scalar, sigma)
+    assume(sigma[0] > -0.99)  # away from θ = 2π (no principal logarithm)
+    assert_allclose(DQ.exp(DQ.log(s, unit=False)), s, atol=1e-11 * max(1, np.abs(s).max()))
+    expected = DQ.multiply(np.array([a**rho, 0, 0, 0, rho * a ** (rho - 1) * b, 0, 0, 0]), DQ.power(sigma, rho))
+    assert_allclose(DQ.power(s, rho, unit=False), expected, atol=1e-10 * max(1, np.abs(expected).max()))
+    with pytest.raises(ValueError, match="unit"):  # a non-unit σ needs unit=False (or normalize=True)
+        DQ.log(DQ.multiply([2.0, 0, 0, 0, 0, 0, 0, 0], sigma))

@@ -12,6 +12,8 @@ Conventions
   mixed areas, the notes' A(v)) or ``"barycentric"`` (a third of each incident face).
 * Matrices are ``scipy.sparse.csr_matrix``. Degenerate (zero-area) faces make the cotangents infinite:
   ``ValueError`` naming the first one.
+* A mesh in the plane may be given with ``(n, 2)`` positions: it is embedded as z = 0 (every formula here holds
+  in the plane; the angle defect and K are then 0 at interior vertices).
 * Scale: every quantity is computed on the mesh moved and scaled to size 1 and then given its units (areas × s²,
   L_cot × 1/s²), so a mesh holds from 1e-300 to 1e300 wherever the answer itself is a float64.
 * Non-manifold meshes are accepted by one rule, libigl's: every face adds its own terms, so an edge in k > 2 faces
@@ -35,13 +37,7 @@ __all__ = ["uniform_laplacian", "cotangent_weights", "cotangent_laplacian", "mas
 
 
 def _mesh(V, F):
-    V = v.vectors(V, "V", 3)
-    if V.ndim != 2:
-        raise ValueError(f"V: expected shape (n, 3), got shape {V.shape}")
-    F = v.faces(F, "F", len(V))
-    if len(F) == 0:
-        raise ValueError("F: expected at least one face")
-    return V, F
+    return v.mesh(V, F)
 
 
 def check_faces(V, doubled_area) -> None:

@@ -18,11 +18,7 @@ __all__ = ["face_areas", "face_normals", "vertex_normals"]
 
 
 def _mesh(V, F):
-    V = v.vectors(V, "V", 3)
-    if V.ndim != 2:
-        raise ValueError(f"V: expected shape (n, 3), got shape {V.shape}")
-    F = v.faces(F, "F", len(V))
-    return V, F
+    return v.mesh(V, F, nonempty=False)  # (n, 2) positions: a mesh in the plane z = 0
 
 
 def _doubled_area_vectors(V, F) -> np.ndarray:

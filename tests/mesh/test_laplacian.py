@@ -304,3 +304,19 @@ def test_erratum_meshes_are_continuous_but_not_differentiable():
                 assert_allclose(b @ V[F[face]], point, atol=1e-15)
         jumps.append(np.degrees(np.arccos(np.clip(n[f1] @ n[f2], -1, 1))))
     assert np.isclose(max(jumps), 90) and np.isclose(min(jumps), 0, atol=1e-6)  # cube edges; face diagonals
+
+
+@pytest.mark.notes("sec-1.6.1-cotangent-laplacian", "sec-1.6.1-mass-matrix", "sec-1.6.1-discrete-curvature")
+def test_a_mesh_in_the_plane_may_be_given_in_two_dimensions():
+    from fgraphics.mesh import normals
+
+    V, F = generate.grid_mesh(lambda u, v: np.stack([u + 0.3 * v * v, v, 0 * u], -1), (0, 1), (0, 2), 5, 6)
+    flat = V[:, :2]
+    assert_allclose(laplacian.cotangent_laplacian(flat, F).toarray(), laplacian.cotangent_laplacian(V, F).toarray(),
+                    atol=0)
+    assert_allclose(laplacian.mass_matrix(flat, F).diagonal(), laplacian.mass_matrix(V, F).diagonal(), atol=0)
+    assert_allclose(curvature.angle_defect(flat, F), curvature.angle_defect(V, F), atol=0)
+    assert_allclose(normals.face_areas(flat, F), normals.face_areas(V, F), atol=0)
+    assert_allclose(normals.face_normals(flat, F), np.tile([0, 0, 1.0], (len(F), 1)), atol=1e-15)
+    with pytest.raises(ValueError, match=r"V: expected shape"):
+        laplacian.cotangent_laplacian(np.zeros((4, 4)), F[:1])
