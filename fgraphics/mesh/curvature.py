@@ -36,6 +36,18 @@ def mean_curvature_normal(V, F) -> np.ndarray:
     """Δx = M⁻¹ C x per vertex, ``(n, 3)``: the discrete 2H N̂ (Thm 1.6.1, sign as in :mod:`fgraphics.surfaces`).
 
     Notes: Theorem 1.6.1 and §1.6.1 (½‖L_cot x‖ = |H|). Converges to 2H N̂ under refinement on smooth surfaces.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    (n, 3) array
+        Δx = 2H N̂ per vertex, in units of 1/length.
     """
     return cotangent_laplace_beltrami(V, F)
 
@@ -45,6 +57,20 @@ def mean_curvature(V, F, *, signed: bool = True) -> np.ndarray:
 
     Notes: §1.6.1 (‖H‖ = ‖Δ_M x‖/2). The uniform Laplacian does not give |H| (E1.6-2): only the area-normalised
     cotangent operator does.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+    signed : bool
+        H (the notes' sign, −1/r on a sphere with outward normals) or |H|.
+
+    Returns
+    -------
+    (n,) array
+        H per vertex, in units of 1/length.
     """
     return mean_curvature_from_normal(V, F, mean_curvature_normal(V, F), signed)
 
@@ -70,6 +96,20 @@ def angle_defect(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     Notes: §1.6.1 (K(v) A(v) = 2π − Σθᵢ). ``ValueError`` for an unknown rule, degenerate faces, and (rule
     ``"pymeshlab"``) faces that disagree in orientation around a boundary vertex. Where several boundary fans meet
     at a vertex, the ``"pymeshlab"`` rule subtracts each fan's φ, as VCG does.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+    boundary : {"gauss-bonnet", "interior", "pymeshlab"}
+        The rule at boundary vertices (module docstring).
+
+    Returns
+    -------
+    (n,) array
+        Θ(v) in radians (the integrated Gaussian curvature); 0 at a vertex in no face.
     """
     V, F = _mesh(V, F)
     check_boundary_rule(boundary)
@@ -110,6 +150,20 @@ def gaussian_curvature(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     """Pointwise K(v) = Θ(v) / A(v), with A the mixed Voronoi area.
 
     Notes: §1.6.1 (K(v) = (2π − Σθᵢ)/A(v)). ``ValueError`` for a vertex with zero area.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+    boundary : {"gauss-bonnet", "interior", "pymeshlab"}
+        The boundary rule of :func:`angle_defect`.
+
+    Returns
+    -------
+    (n,) array
+        K(v) = Θ(v)/A(v), in units of 1/length².
     """
     V, F = _mesh(V, F)
     check_boundary_rule(boundary)
@@ -125,6 +179,18 @@ def principal_curvatures(V, F) -> tuple[np.ndarray, np.ndarray]:
 
     Notes: §1.6.1 with Definition 1.4.3 (K = κ1κ2, H = (κ1 + κ2)/2). Where the discrete H² < K the root is
     clamped to 0 (an umbilic to discretisation accuracy).
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    (kappa1, kappa2) : two (n,) arrays
+        κ1 ≥ κ2 per vertex, in units of 1/length.
     """
     V, F = _mesh(V, F)
     U, size = unit_size(V)  # H² and K at size 1 (at 1e-200 both are 1e400 and H² − K would be inf − inf)
@@ -141,6 +207,18 @@ def gauss_bonnet_defect(V, F) -> float:
     Notes: §1.6.1 (angle deficits) with Definition 2.1.3 (χ = V − E + F). The theorem is about surfaces:
     ``ValueError`` naming the first non-manifold edge or vertex (Σθ = πF and 2E = 3F + B hold only where every edge
     has one or two faces and every vertex one fan; a pinched vertex would pass the count without being a surface).
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    float
+        Σ Θ(v) − 2πχ in radians: 0 to rounding on a manifold mesh.
     """
     V, F = _mesh(V, F)
     edges_, vertices = non_manifold_edges(F), non_manifold_vertices(F, len(V))

@@ -38,6 +38,21 @@ def grid_mesh(psi, u_range, v_range, nu: int, nv: int, *, periodic_u: bool = Fal
     Notes: Definition 2.1.3 (a triangle mesh) sampling a parametric surface (Definition 1.2.3). ``psi`` maps two
     equal-shape arrays u, v to a ``(..., 3)`` array. A periodic direction leaves out its end value and stitches
     the last column to the first.
+
+    Parameters
+    ----------
+    psi : callable
+        ψ(u, v) for two equal-shape arrays, returning (..., 3) points.
+    u_range, v_range : (2,) arrays
+        [u0, u1] and [v0, v1].
+    nu, nv : int
+        Samples along u and v (≥ 2, or ≥ 3 when periodic).
+    periodic_u, periodic_v : bool
+        Stitch the last column (row) to the first.
+
+    Returns
+    -------
+    (V, F) : (nu·nv, 3) float array and (2(nu − 1)(nv − 1), 3) int array (fewer cells' worth when periodic).
     """
     nu, nv = _count(nu, "nu", 2 + periodic_u), _count(nv, "nv", 2 + periodic_v)
     (u0, u1), (v0, v1) = (tuple(v.finite_array(r, name)) for r, name in ((u_range, "u_range"), (v_range, "v_range")))
@@ -52,6 +67,17 @@ def uv_sphere(radius: float = 1.0, n_latitude: int = 16, n_longitude: int = 32) 
     """A sphere of the given radius: ``n_latitude − 1`` rings of ``n_longitude`` vertices plus the two poles.
 
     Notes: Definition 2.1.3; the sphere ψ(θ, φ) = r (sin θ cos φ, sin θ sin φ, cos θ) with outward faces.
+
+    Parameters
+    ----------
+    radius : float
+        r > 0.
+    n_latitude, n_longitude : int
+        Rings and segments.
+
+    Returns
+    -------
+    (V, F) : ((n_latitude − 1) n_longitude + 2, 3) float array and (2 (n_latitude − 1) n_longitude, 3) int array, outward.
     """
     r = v.positive_scalar(radius, "radius")
     nt, nphi = _count(n_latitude, "n_latitude", 2), _count(n_longitude, "n_longitude", 3)
@@ -74,6 +100,17 @@ def cube(half: float = 1.0, *, inward: bool = False) -> tuple[np.ndarray, np.nda
     inside).
 
     Notes: §2.1.3 (a closed triangle mesh, V − E + F = 2).
+
+    Parameters
+    ----------
+    half : float
+        h > 0, half the edge length.
+    inward : bool
+        Faces seen from inside (a closed room).
+
+    Returns
+    -------
+    (V, F) : (8, 3) float array and (12, 3) int array.
     """
     h = v.positive_scalar(half, "half")
     V = h * np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0) for z in (-1.0, 1.0)])
@@ -103,6 +140,17 @@ def platonic(name: str, radius: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     into triangles: 12 and 36 faces). χ = V − E + F = 2.
 
     Notes: Definition 2.1.3 (closed triangle meshes of genus 0; the total angle defect is 4π, §1.6.1).
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`PLATONIC` (tetrahedron, cube, octahedron, dodecahedron, icosahedron).
+    radius : float
+        The circumscribed sphere's radius.
+
+    Returns
+    -------
+    (V, F) : float and int arrays; every vertex on the sphere, faces outward.
     """
     from scipy.spatial import ConvexHull
 
@@ -123,6 +171,17 @@ def torus(R: float = 2.0, r: float = 1.0, nu: int = 32, nv: int = 16) -> tuple[n
     """The closed torus ψ(u, v) = ((R + r cos v) cos u, (R + r cos v) sin u, r sin v), R > r > 0.
 
     Notes: Definition 2.1.3 sampling the torus of §1.4 (elliptic outside, hyperbolic inside).
+
+    Parameters
+    ----------
+    R, r : float
+        Centre-line and tube radii, R > r > 0.
+    nu, nv : int
+        Samples around the centre line and the tube.
+
+    Returns
+    -------
+    (V, F) : (nu·nv, 3) float array and (2 nu nv, 3) int array, outward.
     """
     R, r = v.positive_scalar(R, "R"), v.positive_scalar(r, "r")
     if not R > r:
@@ -140,6 +199,17 @@ def bumpy_torus(nu: int = 48, nv: int = 24, seed: int = 5) -> tuple[np.ndarray, 
 
     Notes: Definition 2.1.3; test data for registration (§2.2.1), where symmetric shapes and regular samplings
     give ICP spurious local minima.
+
+    Parameters
+    ----------
+    nu, nv : int
+        Samples around the centre line and the tube.
+    seed : int
+        The bumps' random placement.
+
+    Returns
+    -------
+    (V, F) : (nu·nv, 3) float array and (2 nu nv, 3) int array.
     """
     nu, nv = _count(nu, "nu", 3), _count(nv, "nv", 3)
     jitter = np.random.default_rng(seed)

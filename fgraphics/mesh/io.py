@@ -30,6 +30,15 @@ def load_mesh(path) -> tuple[np.ndarray, np.ndarray]:
 
     Notes: Definition 2.1.3 (a triangle mesh as vertices and faces). Several objects in one file are concatenated;
     polygons are triangulated by trimesh.
+
+    Parameters
+    ----------
+    path : str or Path
+        A mesh file.
+
+    Returns
+    -------
+    (V, F) : (n, 3) float64 and (m, 3) int64 arrays.
     """
     path = Path(path)
     if not path.is_file():
@@ -49,6 +58,15 @@ def load_points(path) -> np.ndarray:
     vertex-only OBJ or PLY is a point cloud).
 
     Notes: Definition 2.1.4 (a point set).
+
+    Parameters
+    ----------
+    path : str or Path
+        A text point file, or a mesh file whose vertices are taken.
+
+    Returns
+    -------
+    (n, 3) float64 array.
     """
     path = Path(path)
     if not path.is_file():
@@ -74,6 +92,17 @@ def save_mesh(path, V, F) -> None:
     """Write (V, F) to ``path``; the format follows the suffix.
 
     Notes: Definition 2.1.3.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file to write; its suffix picks the format.
+    V : (n, 3) array
+    F : (m, 3) int array
+
+    Returns
+    -------
+    None
     """
     V = v.vectors(V, "V", 3)
     F = v.faces(F, "F", len(V))
@@ -85,6 +114,16 @@ def sample_mesh_path(name: str) -> Path:
     ``bone.ply``, ``rangemaps/face000.ply``, ...), located at run time — never copied into this repository.
 
     Notes: Definition 2.1.3 (test data). ``ValueError`` when pymeshlab or the file is missing.
+
+    Parameters
+    ----------
+    name : str
+        A file name under pymeshlab's ``tests/sample_meshes``.
+
+    Returns
+    -------
+    Path
+        The installed file (``ValueError`` naming the choices if it is not there).
     """
     try:
         import pymeshlab

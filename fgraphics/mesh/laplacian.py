@@ -86,6 +86,18 @@ def uniform_laplacian(V, F):
 
     Notes: §1.6.1 (the uniform discrete Laplacian). It has no area scaling: ½‖L_u x‖ is not |H| (it shrinks
     like the squared edge length under refinement; docs/errata.md, E1.6-2). ``ValueError`` for a vertex in no face.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix (n, n)
+        L_u, rows summing to 0 (−1 on the diagonal).
     """
     from scipy.sparse import coo_matrix, diags
 
@@ -102,6 +114,20 @@ def cotangent_weights(V, F) -> tuple[np.ndarray, np.ndarray]:
     """The edges (i < j) and their weights wᵢⱼ = ½(cot αᵢⱼ + cot βᵢⱼ) (one cotangent on a boundary edge).
 
     Notes: §1.6.1 (α, β are the angles opposite the edge in its two faces).
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    E : (e, 2) int array
+        The edges (i < j).
+    w : (e,) array
+        Their weights ½(cot α + cot β); dimensionless.
     """
     V, F = _mesh(V, F)
     C = cotangent_laplacian(V, F)
@@ -113,6 +139,18 @@ def cotangent_laplacian(V, F):
     """The cotangent stiffness matrix C: C_ij = ½(cot αᵢⱼ + cot βᵢⱼ), C_ii = −Σⱼ C_ij (negative semi-definite).
 
     Notes: §1.6.1 (the cotangent discrete Laplacian, weak form: L_cot = M⁻¹ C). Equal to libigl's ``cotmatrix``.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix (n, n)
+        C: symmetric, negative semi-definite, rows summing to 0; dimensionless.
     """
     V, F = _mesh(V, F)
     U, _ = unit_size(V)  # cotangents do not depend on the size; computed at size 1 they cannot under/overflow
@@ -142,6 +180,20 @@ def mass_matrix(V, F, kind: str = "voronoi"):
     Notes: §1.6.1 (A(v), the Voronoi area around v). Mixed rule (Meyer et al. 2003): in a non-obtuse triangle
     the vertex gets its Voronoi part ⅛(|PR|² cot Q + |PQ|² cot R); in an obtuse one, half the area if its own
     angle is obtuse, a quarter otherwise. Same as libigl's ``MASSMATRIX_TYPE_VORONOI``.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+    kind : {"voronoi", "barycentric"}
+        The area rule.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix (n, n)
+        diag(A(v)), in units of length²; the diagonal sums to the surface area.
     """
     from scipy.sparse import diags
 
@@ -189,6 +241,20 @@ def cotangent_laplace_beltrami(V, F, f=None) -> np.ndarray:
     Summed face by face, C never assembled: corner k's ½ cot θₖ weighs its opposite edge (i, j) = corners
     (k+1, k+2), adding ½ cot θₖ (f(j) − f(i)) at i and the negative at j — each edge collects ½(cot α + cot β)
     from its two faces (twice as fast as assembling C and multiplying: docs/benchmarks.md).
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+    f : (n,) or (n, d) array, optional
+        Vertex values; the positions V when omitted.
+
+    Returns
+    -------
+    array of f's shape ((n, 3) without f)
+        L_cot f = M⁻¹ C f, in f's units per length².
     """
     V, F = _mesh(V, F)
     U, size = unit_size(V)  # computed at size 1: (M⁻¹Cf)(V) = (M⁻¹Cf)(U)/s², and M⁻¹CV = M⁻¹CU/s (C·1 = 0)

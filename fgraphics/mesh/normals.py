@@ -31,6 +31,18 @@ def face_areas(V, F) -> np.ndarray:
     """Aᶠ = ½ ‖(vⱼ − vᵢ) × (vₖ − vᵢ)‖ for each face (zero for a degenerate face).
 
     Notes: Definition 2.1.3 (the faces of a triangle mesh); the areas weight §1.6.1's discrete operators.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    (m,) array
+        Aᶠ ≥ 0, in units of length².
     """
     V, F = _mesh(V, F)
     U, size = unit_size(V)  # at size 1, then × s²
@@ -41,6 +53,18 @@ def face_normals(V, F) -> np.ndarray:
     """Unit normals nᶠ = (vⱼ − vᵢ) × (vₖ − vᵢ) / ‖·‖; ``ValueError`` for a degenerate face.
 
     Notes: Definition 2.1.3; the discrete Gauss map (Definition 1.2.7) of a triangle mesh, constant per face.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    (m, 3) array
+        Unit normals, right-handed in the faces' vertex order.
     """
     V, F = _mesh(V, F)
     U, _ = unit_size(V)  # normals do not depend on the size: at size 1 no cross product under/overflows
@@ -58,6 +82,20 @@ def vertex_normals(V, F, weighting: str = "area") -> np.ndarray:
     point-to-plane ICP, §2.2.1). ``ValueError`` for a degenerate face, a vertex in no face, or weights that cancel.
 
     References: Thürmer & Wüthrich 1998 (angle weights).
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+    weighting : {"area", "angle", "uniform"}
+        The face weights ω_f.
+
+    Returns
+    -------
+    (n, 3) array
+        Unit vertex normals.
     """
     V, F = _mesh(V, F)
     if weighting not in ("area", "angle", "uniform"):

@@ -64,6 +64,16 @@ def edges(F) -> np.ndarray:
     """The unique undirected edges {i, j}, i < j, as an ``(m, 2)`` int array in lexicographic order.
 
     Notes: Definition 2.1.3 (E ⊂ V², the edges of the mesh graph).
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+        Faces: three distinct, non-negative vertex indices each.
+
+    Returns
+    -------
+    (e, 2) int array
+        The edges {i, j}, i < j, sorted lexicographically (empty for no faces).
     """
     F = _faces(F)
     return _decode(np.unique(_half_edges(F)[3]), F)
@@ -74,6 +84,20 @@ def edge_faces(F) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     edge from corner k to corner k+1 — the index of its edge in E, ``(n_faces, 3)``.
 
     Notes: Definition 2.1.3 (edge–face incidence).
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+        Faces: three distinct, non-negative vertex indices each.
+
+    Returns
+    -------
+    E : (e, 2) int array
+        The edges, as :func:`edges`.
+    counts : (e,) int array
+        The number of faces on each edge (1: boundary, 2: interior, more: non-manifold).
+    incidence : (m, 3) int array
+        For corner-edge (f, k), from corner k to k + 1 of face f, its row in E.
     """
     F = _faces(F)
     _, _, _, key = _half_edges(F)
@@ -102,6 +126,16 @@ def boundary_vertices(F) -> np.ndarray:
     """The sorted vertices on a boundary edge (an edge with one incident face).
 
     Notes: Definition 2.1.3 (boundary edges); the vertices where §1.6.1's angle deficit takes π − Σθ.
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+        Faces: three distinct, non-negative vertex indices each.
+
+    Returns
+    -------
+    (b,) int array
+        The sorted indices of the vertices on a boundary edge.
     """
     F = _faces(F)
     k = np.sort(_half_edges(F)[3])
@@ -124,6 +158,16 @@ def boundary_loops(F) -> list[np.ndarray]:
 
     Notes: Definition 2.1.3; an edge with one incident face is a boundary edge. ``ValueError`` when the boundary
     is not a set of simple loops (a vertex with more than one outgoing boundary edge: non-manifold boundary).
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+        Faces: three distinct, non-negative vertex indices each.
+
+    Returns
+    -------
+    list of (k,) int arrays
+        Each boundary loop's vertices in order (empty list for a closed mesh).
     """
     start, end = boundary_half_edges(_faces(F))
     following = dict(zip(start.tolist(), end.tolist()))
@@ -144,6 +188,16 @@ def non_manifold_edges(F) -> np.ndarray:
     """Edges with more than two incident faces, ``(k, 2)``.
 
     Notes: Definition 2.1.3 ("a non-manifold edge has more than two incident triangles").
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+        Faces: three distinct, non-negative vertex indices each.
+
+    Returns
+    -------
+    (k, 2) int array
+        The edges in three or more faces.
     """
     E, counts, _ = edge_faces(F)
     return E[counts > 2]
@@ -154,6 +208,18 @@ def non_manifold_vertices(F, n_vertices: int | None = None) -> np.ndarray:
 
     Notes: Definition 2.1.3 ("a non-manifold vertex is incident to two fans of triangles"). Corners (f, v) of one
     vertex are joined when their faces share an edge through v; a vertex with several components is non-manifold.
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+        Faces: three distinct, non-negative vertex indices each.
+    n_vertices : int or None
+        The number of vertices, to check the indices' range.
+
+    Returns
+    -------
+    (k,) int array
+        The sorted indices of the vertices where more than one fan of faces meets.
     """
     F = _faces(F, n_vertices)
     label = _corner_fans(F)
@@ -331,6 +397,18 @@ def self_intersections(V, F) -> np.ndarray:
     Shared *indices* only: coincident vertices with different indices are separate points that touch.
     Candidate pairs come from a KD-tree on the face centroids (radius: twice the largest centroid-to-corner
     distance), then an AABB overlap test: O(F log F), not O(F²).
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    (k, 2) int array
+        Pairs (i, j), i < j, of faces that meet away from their shared vertices and edges, sorted.
     """
     from scipy.spatial import cKDTree
 
@@ -362,6 +440,16 @@ def euler_characteristic(F) -> int:
 
     Notes: Definition 2.1.3 (the mesh graph); χ = 2 − 2g − b for a connected orientable surface. ``ValueError``
     for an empty mesh, negative indices or a face that repeats a vertex.
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+        Faces: three distinct, non-negative vertex indices each.
+
+    Returns
+    -------
+    int
+        χ = V − E + F over the vertices the faces use (``ValueError`` for no faces).
     """
     F = _faces(F, nonempty=True)
     return int(len(np.unique(F)) - len(edges(F)) + len(F))
@@ -372,6 +460,16 @@ def genus(F) -> int:
 
     Notes: Definition 2.1.3; sphere 0, torus 1. ``ValueError`` for a non-manifold mesh, an empty mesh, negative
     indices or a face that repeats a vertex.
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+        Faces: three distinct, non-negative vertex indices each.
+
+    Returns
+    -------
+    int
+        g ≥ 0 of an orientable manifold mesh (``ValueError`` for a non-manifold or empty one).
     """
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
@@ -413,6 +511,18 @@ def is_manifold(V, F) -> ManifoldReport:
 
     Notes: Definition 2.1.3 ("a mesh is a 2-manifold iff it doesn't contain any non-manifold edges, non-manifold
     vertices or self-intersections"); boundaries are allowed (a manifold with boundary).
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        Vertex positions ((n, 2): a mesh in the plane, embedded at z = 0).
+    F : (m, 3) int array
+        Faces: counter-clockwise vertex indices into V.
+
+    Returns
+    -------
+    ManifoldReport
+        ``is_manifold`` and the offending edges ``(k, 2)``, vertices ``(k,)`` and face pairs ``(k, 2)``.
     """
     V = v.vectors(V, "V", 3)
     F = _faces(F, len(V))
