@@ -87,6 +87,11 @@ def matrix_blend(weights, matrices) -> np.ndarray:
     ----------
     weights : (..., n) convex weights.
     matrices : (n, 4, 4) key transformations.
+
+    Returns
+    -------
+    (..., 4, 4) array
+        The blended matrices, one per row of weights.
     """
     T = v.finite_array(matrices, "matrices")
     if T.ndim != 3 or T.shape[1:] != (4, 4):
@@ -100,6 +105,16 @@ def rigidity_defect(T) -> tuple[np.ndarray, np.ndarray]:
     the stretch P; returns (‖P − I‖₂, det P) — (0, 1) exactly for a rotation.
 
     Notes: §3.5.1 (the blended matrix "may contain scale / shear factors").
+
+    Parameters
+    ----------
+    T : (..., 4, 4) or (..., 3, 3) array
+        Blended transformations (their linear parts are used).
+
+    Returns
+    -------
+    (stretch, det) : two (...) arrays
+        ‖P − I‖₂ and det P of the polar decomposition's stretch P: (0, 1) for a rotation.
     """
     T = v.finite_array(T, "T")
     if T.ndim < 2 or T.shape[-2:] not in ((4, 4), (3, 3)):
@@ -124,6 +139,20 @@ def naive_interpolation(r1, r2, tau, *, extrapolate: bool = False) -> np.ndarray
 
     Conventions: each key's (û, θ) is its q0 ≥ 0 axis–angle (θ ∈ [0, π]); an identity key (no axis) takes the
     other key's axis. Two identity keys give the identity.
+
+    Parameters
+    ----------
+    r1, r2 : (..., 4) arrays
+        Unit quaternions (q0, q1, q2, q3), the keys at τ = 0 and τ = 1.
+    tau : float or (...) array
+        τ ∈ [0, 1] (any real with ``extrapolate=True``).
+    extrapolate : bool
+        Allow τ outside [0, 1].
+
+    Returns
+    -------
+    (..., 4) array
+        The unit quaternion r(τ).
     """
     tau = _tau(tau, extrapolate)[..., None]
     (u1, t1), (u2, t2) = (quat.axis_angle_from_quaternion(r, undefined="nan") for r in (r1, r2))
@@ -193,6 +222,24 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False, norm
     >>> r = slerp([1.0, 0, 0, 0], [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)], 0.5)  # half of 90° about z
     >>> np.round(r, 12).tolist()
     [0.923879532511, 0.0, 0.0, 0.382683432365]
+
+    Parameters
+    ----------
+    r1, r2 : (..., 4) arrays
+        Unit quaternions (q0, q1, q2, q3), the keys at τ = 0 and τ = 1.
+    tau : float or (...) array
+        τ ∈ [0, 1] (any real with ``extrapolate=True``).
+    shortest : bool
+        Flip the second key to the first's hemisphere first (the shorter path).
+    extrapolate : bool
+        Allow τ outside [0, 1].
+    normalize : bool
+        Divide the keys by their norms instead of refusing non-unit ones.
+
+    Returns
+    -------
+    (..., 4) array
+        The unit quaternion Slerp(τ; r₁, r₂).
     """
     r1, n1 = quat._unit_and_norm(r1, "r1", check=not normalize)
     r2, n2 = quat._unit_and_norm(r2, "r2", check=not normalize)
@@ -214,6 +261,24 @@ def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False
     Notes: §3.5.2 ("Slerp may be written as r₁(r₁⁻¹r₂)^τ = (r₂r₁⁻¹)^τ r₁").
     ``normalize=True`` divides every key by its norm first (a key rounded to a few digits), instead of refusing a
     key that is not a unit quaternion.
+
+    Parameters
+    ----------
+    r1, r2 : (..., 4) arrays
+        Unit quaternions (q0, q1, q2, q3), the keys at τ = 0 and τ = 1.
+    tau : float or (...) array
+        τ ∈ [0, 1] (any real with ``extrapolate=True``).
+    shortest : bool
+        Flip the second key to the first's hemisphere first (the shorter path).
+    extrapolate : bool
+        Allow τ outside [0, 1].
+    normalize : bool
+        Divide the keys by their norms instead of refusing non-unit ones.
+
+    Returns
+    -------
+    (..., 4) array
+        r₁ (r₁⁻¹ r₂)^τ.
     """
     r1 = quat._unit(r1, "r1", normalize)
     r2 = quat._unit(r2, "r2", normalize)
@@ -241,6 +306,22 @@ def qlb(weights, rotations, *, pivot="heaviest", normalize: bool = False) -> np.
     (``docs/errata.md``). ``ValueError`` where the sum vanishes.
     ``normalize=True`` divides every key by its norm first (a key rounded to a few digits), instead of refusing a
     key that is not a unit quaternion.
+
+    Parameters
+    ----------
+    weights : (..., n) array
+        Convex weights, one per key.
+    rotations : (n, 4) array
+        Unit quaternion keys.
+    pivot : "heaviest" or int
+        The key whose hemisphere the others are aligned to.
+    normalize : bool
+        Divide the keys by their norms instead of refusing non-unit ones.
+
+    Returns
+    -------
+    (..., 4) array
+        The normalised blend.
     """
     R = quat._unit(rotations, "rotations", normalize)
     if R.ndim != 2:
@@ -261,6 +342,24 @@ def sclerp(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = Fa
     Notes: §3.5.3. With ``shortest`` σ₂ is replaced by −σ₂ when their real parts point apart.
     ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
     a key that is not a unit dual quaternion.
+
+    Parameters
+    ----------
+    sigma1, sigma2 : (..., 8) arrays
+        Unit dual quaternions (p0, p1, p2, p3, q0, q1, q2, q3), the keys at τ = 0 and τ = 1.
+    tau : float or (...) array
+        τ ∈ [0, 1] (any real with ``extrapolate=True``).
+    shortest : bool
+        Flip the second key to the first's hemisphere first (the shorter path).
+    extrapolate : bool
+        Allow τ outside [0, 1].
+    normalize : bool
+        Divide the keys by their dual-number norms instead of refusing non-unit ones.
+
+    Returns
+    -------
+    (..., 8) array
+        The unit dual quaternion σ₁ (σ₁⁻¹ σ₂)^τ.
     """
     s1 = dq._unit(sigma1, "sigma1", normalize)
     s2 = dq._unit(sigma2, "sigma2", normalize)
@@ -279,6 +378,24 @@ def dlb(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False
     (``docs/errata.md``).
     ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
     a key that is not a unit dual quaternion.
+
+    Parameters
+    ----------
+    sigma1, sigma2 : (..., 8) arrays
+        Unit dual quaternions (p0, p1, p2, p3, q0, q1, q2, q3), the keys at τ = 0 and τ = 1.
+    tau : float or (...) array
+        τ ∈ [0, 1] (any real with ``extrapolate=True``).
+    shortest : bool
+        Flip the second key to the first's hemisphere first (the shorter path).
+    extrapolate : bool
+        Allow τ outside [0, 1].
+    normalize : bool
+        Divide the keys by their dual-number norms instead of refusing non-unit ones.
+
+    Returns
+    -------
+    (..., 8) array
+        The unit dual quaternion DLB(τ; σ₁, σ₂).
     """
     s1 = dq._unit(sigma1, "sigma1", normalize)
     s2 = dq._unit(sigma2, "sigma2", normalize)
@@ -300,6 +417,22 @@ def dlb_n(weights, sigmas, *, pivot="heaviest", normalize: bool = False) -> np.n
     Notes: §3.5.3 (DLB for n transformations, as in dual quaternion skinning).
     ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
     a key that is not a unit dual quaternion.
+
+    Parameters
+    ----------
+    weights : (..., n) array
+        Convex weights, one per key.
+    sigmas : (n, 8) array
+        Unit dual quaternion keys.
+    pivot : "heaviest" or int
+        The key whose hemisphere the others are aligned to.
+    normalize : bool
+        Divide the keys by their dual-number norms instead of refusing non-unit ones.
+
+    Returns
+    -------
+    (..., 8) array
+        The normalised blend.
     """
     w, S = _dlb_inputs(weights, sigmas, normalize)
     return _normalized(_aligned_weights(w, S, pivot) @ S)
@@ -329,8 +462,14 @@ def linear_blend_skinning(vertices, weights, transforms, *, normals=None, unweig
 
     Parameters
     ----------
-    vertices : (m, 3). weights : (m, n) convex per vertex. transforms : (n, 4, 4) bone (skinning) transforms.
-    normals : (m, 3) or None — vertex normals to skin with the vertices.
+    vertices : (m, 3) array
+        Rest positions.
+    weights : (m, n) array
+        Convex bone weights per vertex.
+    transforms : (n, 4, 4) array
+        The bones' skinning transforms (column vectors).
+    normals : (m, 3) array or None
+        Vertex normals to skin with the vertices.
     unweighted : ``"raise"`` (weights must sum to 1) or ``"identity"`` (a row of zeros leaves its vertex and normal
         where they are, as if bound to an identity bone).
 
@@ -386,9 +525,18 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", nor
 
     Parameters
     ----------
-    vertices : (m, 3). weights : (m, n) convex per vertex. sigmas : (n, 8) unit dual quaternions of the bones.
-    pivot : ``"heaviest"`` or a key index — the hemisphere the keys are aligned to.
-    normals : (m, 3) or None — vertex normals to skin with the vertices.
+    vertices : (m, 3) array
+        Rest positions.
+    weights : (m, n) array
+        Convex bone weights per vertex.
+    sigmas : (n, 8) array
+        Unit dual quaternions of the bones.
+    pivot : "heaviest" or int
+        The key whose hemisphere the others are aligned to.
+    normalize : bool
+        Divide the keys by their dual-number norms instead of refusing non-unit ones.
+    normals : (m, 3) array or None
+        Vertex normals to skin with the vertices.
     unweighted : ``"raise"`` (weights must sum to 1) or ``"identity"`` (a row of zeros leaves its vertex and normal
         where they are, as OpenCV's ``dqs`` does for a vertex with no bones).
 

@@ -80,6 +80,16 @@ def multiply(sigma1, sigma2) -> np.ndarray:
     >>> e = [0.0, 0, 0, 0, 1, 0, 0, 0]  # ε
     >>> multiply(e, e).tolist()  # ε² = 0
     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+
+    Parameters
+    ----------
+    sigma1, sigma2 : (..., 8) arrays
+        Dual quaternions, broadcast against each other.
+
+    Returns
+    -------
+    (..., 8) array
+        σ₁σ₂ (not commutative).
     """
     p1, q1 = _parts(_dq(sigma1, "sigma1"))
     p2, q2 = _parts(_dq(sigma2, "sigma2"))
@@ -90,6 +100,16 @@ def dual_conjugate(sigma) -> np.ndarray:
     """σ• = p − εq.
 
     Notes: Definition 3.4.4; (σ₁σ₂)• = σ₁•σ₂•, (σ•)• = σ.
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+
+    Returns
+    -------
+    (..., 8) array
+        σ•.
     """
     return _dq(sigma) * np.r_[np.ones(4), -np.ones(4)]
 
@@ -98,6 +118,16 @@ def quaternion_conjugate(sigma) -> np.ndarray:
     """σ* = p* + εq*.
 
     Notes: Definition 3.4.5; (σ₁σ₂)* = σ₂*σ₁*, σσ* = |p|² + 2ε(p0q0 + **p**·**q**).
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+
+    Returns
+    -------
+    (..., 8) array
+        σ* (σ⁻¹ for a unit σ).
     """
     return _dq(sigma) * np.r_[1.0, -1, -1, -1, 1, -1, -1, -1]
 
@@ -106,6 +136,16 @@ def composite_conjugate(sigma) -> np.ndarray:
     """σ° = (σ*)• = p* − εq*.
 
     Notes: Definition 3.4.6; (σ₁σ₂)° = σ₂°σ₁°.
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+
+    Returns
+    -------
+    (..., 8) array
+        σ°.
     """
     return _dq(sigma) * np.r_[1.0, -1, -1, -1, -1, 1, 1, 1]
 
@@ -115,6 +155,16 @@ def norm(sigma) -> np.ndarray:
 
     Notes: Definitions 3.4.5 and 3.4.7 (σσ* is the dual number |p|² + 2ε(p0q0 + **p**·**q**), equal to 1 for a
     unit σ) and the square root of a dual number (§3.4.1). ``ValueError`` when p = 0 (√ of a dual number with zero real part is undefined).
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+
+    Returns
+    -------
+    (..., 2) array
+        (a, b) with ‖σ‖ = a + εb; (1, 0) for a unit σ.
     """
     p, q = _parts(_dq(sigma))
     n = scaled_norm(p)  # scaled: neither overflows nor underflows from 1e-300 to 1e300
@@ -126,6 +176,17 @@ def is_unit(sigma, atol: float = UNIT_ATOL) -> np.ndarray:
     """σσ* = 1, i.e. |p| = 1 and p0q0 + **p**·**q** = 0 (within ``atol``).
 
     Notes: Definition 3.4.7 (printed "σ × σ*": the product is meant).
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+    atol : float
+        The tolerance of both conditions.
+
+    Returns
+    -------
+    (...) bool array
     """
     p, q = _parts(_dq(sigma))
     return (np.abs(dot(p, p) - 1) <= 2 * atol) & (np.abs(dot(p, q)) <= atol)
@@ -135,6 +196,16 @@ def normalize(sigma) -> np.ndarray:
     """σ/‖σ‖ with the dual-number norm, which makes σσ* = 1 exactly (in exact arithmetic).
 
     Notes: Definition 3.4.7; (p + εq)/(a + εb) = p/a + ε(q/a − b p/a²).
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+
+    Returns
+    -------
+    (..., 8) array
+        The unit dual quaternion σ/‖σ‖ (``ValueError`` where p = 0).
     """
     sigma = _dq(sigma)
     p, q = _parts(sigma)
@@ -179,6 +250,16 @@ def inverse(sigma) -> np.ndarray:
     """σ⁻¹ = p⁻¹(1 − ε q p⁻¹) = p⁻¹ − ε p⁻¹ q p⁻¹, for p ≠ 0 (``ValueError`` otherwise).
 
     Notes: §3.4.2 (the inverse after Def 3.4.3). For a unit σ it is σ*.
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+
+    Returns
+    -------
+    (..., 8) array
+        σ⁻¹, with σσ⁻¹ = σ⁻¹σ = 1.
     """
     p, q = _parts(_dq(sigma))
     p_inv = quat.inverse(p)
@@ -194,6 +275,20 @@ def dualquat_from_rotation_translation(r, t, *, normalize: bool = False) -> np.n
     --------
     >>> dualquat_from_rotation_translation([1.0, 0, 0, 0], [2.0, 0, 0]).tolist()
     [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]
+
+    Parameters
+    ----------
+    r : (..., 4) array
+        Unit quaternions of the rotations.
+    t : (..., 3) array
+        Translations, applied after the rotation.
+    normalize : bool
+        Divide r by its norm first.
+
+    Returns
+    -------
+    (..., 8) array
+        The unit dual quaternions r + (ε/2) t r.
     """
     r = quat._unit(r, "r", normalize)
     t = v.vectors(t, "t", 3)
@@ -204,6 +299,18 @@ def rotation_translation_from_dualquat(sigma, *, normalize: bool = False):
     """(r, t) with σ = r + (ε/2) t r: r the real part, t = 2 q r* (vector part).
 
     Notes: Theorem 3.4.1 read backwards.
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Unit dual quaternions (σσ* = 1), as (p0, p1, p2, p3, q0, q1, q2, q3).
+    normalize : bool
+        Divide σ by its dual-number norm first instead of refusing a non-unit σ.
+
+    Returns
+    -------
+    (r, t) : (..., 4) and (..., 3) arrays
+        The rotation's unit quaternion and the translation.
     """
     p, q = _parts(_unit(sigma, normalize_input=normalize))
     return p, 2.0 * quat.multiply(q, quat.conjugate(p))[..., 1:]
@@ -213,6 +320,18 @@ def dualquat_from_matrix(T, *, atol: float = 1e-9) -> np.ndarray:
     """σ (real part q0 ≥ 0) of a 4 × 4 homogeneous rigid transformation [[R, t], [0, 1]].
 
     Notes: Theorem 3.4.1 with r from R (column vectors).
+
+    Parameters
+    ----------
+    T : (..., 4, 4) array
+        Homogeneous rigid transformations acting on column vectors.
+    atol : float
+        The tolerance of the rotation check and of the last row (0, 0, 0, 1).
+
+    Returns
+    -------
+    (..., 8) array
+        Unit dual quaternions with q0 ≥ 0 in the real part.
     """
     T = v.finite_array(T, "T")
     if T.ndim < 2 or T.shape[-2:] != (4, 4):
@@ -227,6 +346,18 @@ def matrix_from_dualquat(sigma, *, normalize: bool = False) -> np.ndarray:
     """The 4 × 4 homogeneous matrix [[R, t], [0, 1]] of a unit dual quaternion.
 
     Notes: Theorem 3.4.1.
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Unit dual quaternions (σσ* = 1), as (p0, p1, p2, p3, q0, q1, q2, q3).
+    normalize : bool
+        Divide σ by its dual-number norm first instead of refusing a non-unit σ.
+
+    Returns
+    -------
+    (..., 4, 4) array
+        [[R, t], [0, 1]].
     """
     r, t = rotation_translation_from_dualquat(sigma, normalize=normalize)
     lead = r.shape[:-1]
@@ -249,6 +380,20 @@ def transform(sigma, points, *, normalize: bool = False) -> np.ndarray:
     >>> s = dualquat_from_rotation_translation([np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)], [0, 0, 1.0])
     >>> np.round(transform(s, [1.0, 0, 0]), 12).tolist()  # 90° about z, then up by 1
     [0.0, 1.0, 1.0]
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Unit dual quaternions (σσ* = 1), as (p0, p1, p2, p3, q0, q1, q2, q3).
+    points : (..., 3) array
+        Points, broadcast against σ.
+    normalize : bool
+        Divide σ by its dual-number norm first instead of refusing a non-unit σ.
+
+    Returns
+    -------
+    (..., 3) array
+        L_σ(v) = L_r(v) + t.
     """
     r, t = rotation_translation_from_dualquat(sigma, normalize=normalize)
     return quat.rotate(r, v.vectors(points, "points", 3)) + t
@@ -258,6 +403,20 @@ def transform_sandwich(sigma, points, *, normalize: bool = False) -> np.ndarray:
     """L_σ(v) = 𝔇⁻¹(σ ⊗ 𝔇(v) ⊗ σ°) with 𝔇(v) = 1 + εv, by three dual quaternion products.
 
     Notes: Definition 3.4.8.
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Unit dual quaternions (σσ* = 1), as (p0, p1, p2, p3, q0, q1, q2, q3).
+    points : (..., 3) array
+        Points, broadcast against σ.
+    normalize : bool
+        Divide σ by its dual-number norm first instead of refusing a non-unit σ.
+
+    Returns
+    -------
+    (..., 3) array
+        L_σ(v), equal to :func:`transform`.
     """
     sigma = _unit(sigma, normalize_input=normalize)
     pts = v.vectors(points, "points", 3)
@@ -278,6 +437,18 @@ def screw_coordinates(point, direction):
     >>> l, m = screw_coordinates([0.0, 1, 0], [0, 0, 2.0])
     >>> l.tolist(), m.tolist()
     ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0])
+
+    Parameters
+    ----------
+    point : (..., 3) array
+        A point p on the line.
+    direction : (..., 3) array
+        Its direction (normalised here; ``ValueError`` if zero).
+
+    Returns
+    -------
+    (l_hat, m) : two (..., 3) arrays
+        The unit direction and the moment p × l̂ (the same for every point of the line).
     """
     p = v.vectors(point, "point", 3)
     d = v.vectors(direction, "direction", 3)
@@ -304,6 +475,20 @@ def screw_from_transform(r, t, *, normalize: bool = False):
     -----------
     θ ∈ (0, π] about the axis of the q0 ≥ 0 representative of r. θ = 0: a pure translation, l̂ = t/‖t‖, m = 0,
     d = ‖t‖; the identity (θ = 0, t = 0) has no axis: ``ValueError``.
+
+    Parameters
+    ----------
+    r : (..., 4) array
+        Unit quaternions of the rotations.
+    t : (..., 3) array
+        Translations.
+    normalize : bool
+        Divide r by its norm first.
+
+    Returns
+    -------
+    (l_hat, m, theta, d) : (..., 3), (..., 3), (...), (...) arrays
+        Axis direction, moment, angle θ and slide d along the axis (the conventions above).
     """
     r = quat.canonical(quat._unit(r, "r", normalize))
     t = v.vectors(t, "t", 3)
@@ -326,6 +511,18 @@ def screw_from_dualquat(sigma, *, normalize: bool = False):
 
     Notes: Theorems 3.4.2 and 3.4.3 (θ̄ = θ + εd, l = l̂ + εm). Conventions and limits as
     :func:`screw_from_transform`; σ is taken with real part q0 ≥ 0.
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Unit dual quaternions (σσ* = 1), as (p0, p1, p2, p3, q0, q1, q2, q3).
+    normalize : bool
+        Divide σ by its dual-number norm first instead of refusing a non-unit σ.
+
+    Returns
+    -------
+    (l_hat, m, theta, d) : (..., 3), (..., 3), (...), (...) arrays
+        As :func:`screw_from_transform`.
     """
     r, t = rotation_translation_from_dualquat(sigma, normalize=normalize)
     return screw_from_transform(r, t)
@@ -336,6 +533,22 @@ def dualquat_from_screw(l_hat, m, theta, d) -> np.ndarray:
     (cos(θ/2) + l̂ sin(θ/2)) + ε(−(d/2) sin(θ/2) + m sin(θ/2) + (d/2) cos(θ/2) l̂).
 
     Notes: Theorem 3.4.3 (the dual-number Taylor expansions of sin and cos). l̂ must be a unit vector and m ⊥ l̂.
+
+    Parameters
+    ----------
+    l_hat : (..., 3) array
+        Unit axis directions.
+    m : (..., 3) array
+        Moments, perpendicular to l̂.
+    theta : (...) array
+        Angles in radians.
+    d : (...) array
+        Slides along the axis.
+
+    Returns
+    -------
+    (..., 8) array
+        Unit dual quaternions.
     """
     l_hat = v.unit_vectors(l_hat, "l_hat", 3, atol=UNIT_ATOL)
     m = v.vectors(m, "m", 3)
@@ -361,6 +574,16 @@ def exp(sigma) -> np.ndarray:
     --------
     >>> exp([0.0, 0, 0, 0, 0, 1, 0, 0]).tolist()  # e^{ε i} = 1 + ε i: a translation by (2, 0, 0)
     [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+
+    Returns
+    -------
+    (..., 8) array
+        e^σ (``ValueError`` where e^{p0} overflows).
     """
     p, q = _parts(_dq(sigma))
     s_a, s_b = p[..., 0], q[..., 0]
@@ -400,6 +623,20 @@ def log(sigma, *, normalize: bool = False, unit: bool = True) -> np.ndarray:
     non-zero real part: σ = ‖σ‖ σ̂ with the dual-number norm ‖σ‖ = a + εb (Def 3.4.7), a dual scalar that commutes
     with everything, so ln σ = ln‖σ‖ + ln σ̂ with ln(a + εb) = ln a + ε b/a, and e^{ln σ} = σ.
     (``normalize=True`` instead drops the norm: the logarithm of σ̂.)
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+    normalize : bool
+        Divide σ by its dual-number norm first instead of refusing a non-unit σ.
+    unit : bool
+        Require a unit σ (``False``: any σ with p ≠ 0, the norm's logarithm included).
+
+    Returns
+    -------
+    (..., 8) array
+        ln σ, with e^{ln σ} = σ.
     """
     if not unit:
         ab = norm(sigma)
@@ -425,6 +662,22 @@ def power(sigma, rho, *, normalize: bool = False, unit: bool = True) -> np.ndarr
 
     Notes: Definition 3.4.11. Defined at the identity (σ^ρ = 1) and for pure translations (ρ t). With
     ``unit=False``, any σ with a non-zero real part: e^{ρ ln σ} = ‖σ‖^ρ σ̂^ρ (:func:`log`), so σ² = σσ.
+
+    Parameters
+    ----------
+    sigma : (..., 8) array
+        Dual quaternions p + εq as (p0, p1, p2, p3, q0, q1, q2, q3).
+    rho : float or (...) array
+        The exponent ρ.
+    normalize : bool
+        Divide σ by its dual-number norm first instead of refusing a non-unit σ.
+    unit : bool
+        As in :func:`log`.
+
+    Returns
+    -------
+    (..., 8) array
+        σ^ρ.
     """
     rho = v.finite_array(rho, "rho")
     return exp(rho[..., None] * log(sigma, normalize=normalize, unit=unit))

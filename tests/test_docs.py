@@ -192,3 +192,30 @@ def test_the_site_builds_offline(tmp_path):
     assert "fgraphics.dualquat.screw_from_dualquat" in page and "Theorem 3.4.2" in page
     catalogue = (tmp_path / "site" / "catalogue" / "index.html").read_text(encoding="utf-8")
     assert 'id="thm-3-4-2"' in catalogue
+
+
+# modules whose public functions carry full numpydoc sections (issue 23, item 5); the rest still describe shapes in
+# their prose, and join this list as they are written up
+NUMPYDOC_MODULES = ["mesh.topology", "mesh.laplacian", "mesh.curvature", "mesh.normals", "mesh.generate", "mesh.io",
+                    "blending", "dualquat"]
+
+
+@pytest.mark.parametrize("module_name", NUMPYDOC_MODULES)
+def test_public_functions_document_every_parameter_and_the_return(module_name):
+    import importlib
+    import inspect
+    import re
+
+    module = importlib.import_module(f"fgraphics.{module_name}")
+    for name in module.__all__:
+        obj = getattr(module, name)
+        if not callable(obj) or inspect.isclass(obj):
+            continue
+        doc = inspect.getdoc(obj) or ""
+        assert "\nParameters\n----------\n" in doc and "\nReturns\n-------\n" in doc, f"{module_name}.{name}"
+        section = doc.split("\nParameters\n----------\n")[1].split("\nReturns\n")[0]
+        documented = {n for line in section.splitlines() if " : " in line and not line.startswith(" ")
+                      for n in re.split(r",\s*", line.split(" : ")[0])}
+        documented |= {line.strip() for line in section.splitlines() if re.fullmatch(r"\w+", line.strip())}
+        for parameter in inspect.signature(obj).parameters:
+            assert parameter in documented, f"{module_name}.{name}: parameter {parameter!r} is not documented"
