@@ -197,6 +197,8 @@ def test_the_site_builds_offline(tmp_path):
 # modules whose public functions carry full numpydoc sections (issue 23, item 5); the rest still describe shapes in
 # their prose, and join this list as they are written up
 NUMPYDOC_MODULES = ["mesh.topology", "mesh.laplacian", "mesh.curvature", "mesh.normals", "mesh.generate", "mesh.io",
+                    "rendering.sampling", "rendering.brdf", "rendering.estimators", "rendering.radiometry",
+                    "rendering.raycast", "rendering.scene", "rendering.integrators", "rendering.validation",
                     "blending", "dualquat"]
 
 

@@ -33,6 +33,16 @@ def reflect(w) -> np.ndarray:
     """R(ω) = 2(ω·n̂)n̂ − ω = (−ω_x, −ω_y, ω_z) in the local frame.
 
     Notes: Definition 4.1.6 (the reflection operator of the specular lobe and the mirror).
+
+    Parameters
+    ----------
+    w : (..., 3) array
+        Unit directions in the local frame (n̂ = +z).
+
+    Returns
+    -------
+    (..., 3) array
+        R(ω).
     """
     w = v.vectors(w, "w", 3)
     return w * np.array([-1.0, -1.0, 1.0])
@@ -42,6 +52,18 @@ def diffuse(rho, wi, wr) -> np.ndarray:
     """f_r = ρ/π (Lambertian), ρ ∈ [0, 1]; reciprocal and energy conserving: ∫ f_r cos θ_i dω_i = ρ.
 
     Notes: Definition 4.1.6 (diffuse example).
+
+    Parameters
+    ----------
+    rho : float or (...) array
+        The albedo ρ ∈ [0, 1].
+    wi, wr : (..., 3) arrays
+        Unit incident and reflected directions in the local frame (n̂ = +z).
+
+    Returns
+    -------
+    (...) array
+        f_r per steradian (0 where either direction is below the surface).
     """
     rho = _albedo(rho)
     wi, wr, up = _pair(wi, wr)
@@ -53,6 +75,20 @@ def lobe(rho, n, wi, wr) -> np.ndarray:
 
     Notes: Definition 4.1.6 (specular example). Reciprocal (R(ω_i)·ω_r = ω_i·R(ω_r)); energy conserving for every
     ω_r iff ρ ≤ (n + 2)/(2π) (:func:`lobe_albedo_bound`). ρ here is a lobe scale in sr⁻¹, not an albedo.
+
+    Parameters
+    ----------
+    rho : float or (...) array
+        The lobe scale ρ ≥ 0, in sr⁻¹.
+    n : float
+        The exponent n ≥ 0.
+    wi, wr : (..., 3) arrays
+        Unit incident and reflected directions in the local frame (n̂ = +z).
+
+    Returns
+    -------
+    (...) array
+        f_r per steradian.
     """
     rho = v.finite_array(rho, "rho")
     n = v.finite_scalar(n, "n")
@@ -68,6 +104,16 @@ def lobe_albedo_bound(n) -> float:
 
     Notes: Definition 4.1.6 (energy conservation ∫ f_r cos θ_i dω_i ≤ 1). The albedo ρ ∫ (R(ω_i)·ω_r)ⁿ cos θ_i
     dω_i is largest at ω_r = n̂, where it is ρ ∫ cos^(n+1) θ dω = 2πρ/(n + 2).
+
+    Parameters
+    ----------
+    n : float
+        The exponent n ≥ 0.
+
+    Returns
+    -------
+    float
+        (n + 2)/(2π).
     """
     n = v.finite_scalar(n, "n")
     if n < 0:
@@ -87,6 +133,18 @@ def sample_mirror(rho, wr) -> MirrorSample:
 
     Notes: Definition 4.1.6. The notes print ρ δ(ω_i − ω_r), which reflects back towards the viewer and, through
     the cos θ_i of the reflection integral, dims the image of the mirror by cos θ (docs/errata.md, E4.1-1).
+
+    Parameters
+    ----------
+    rho : float or (...) array
+        The mirror's reflectance ρ ∈ [0, 1].
+    wr : (..., 3) array
+        Unit reflected (outgoing) directions, z > 0.
+
+    Returns
+    -------
+    MirrorSample
+        ``direction`` (..., 3), ω_i = R(ω_r), and ``weight`` (...) = ρ.
     """
     rho = _albedo(rho)
     wr = v.unit_vectors(wr, "wr", 3, atol=1e-6)

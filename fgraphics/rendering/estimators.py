@@ -58,6 +58,22 @@ def estimate_uniform(brdf: Callable, radiance: Callable, n: int, rng: np.random.
     """L̂_r = (2π/N) Σ f_r L_f cos θ_i with ω_i uniform on the hemisphere (pdf 1/2π).
 
     Notes: §4.2.1 (the uniform estimator; the notes' 1/(2πN) should be 2π/N: docs/errata.md, E4.2-2).
+
+    Parameters
+    ----------
+    brdf : callable
+        f_r(ω_i) for local incident directions ``(N, 3)`` (ω_r fixed), returning ``(N,)``.
+    radiance : callable
+        L_f(ω_i), likewise.
+    n : int
+        Samples N ≥ 2.
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    Estimate
+        (value, variance of the estimate σ²/N, samples N).
     """
     return uniform_with(sampling.sample_uniform_hemisphere, brdf, radiance, n, rng)
 
@@ -75,6 +91,22 @@ def estimate_cosine(brdf: Callable, radiance: Callable, n: int, rng: np.random.G
     """L̂_r = (π/N) Σ f_r L_f with ω_i cosine-distributed (pdf cos θ/π): the cosine cancels.
 
     Notes: §4.2.1 (importance sampling); zero variance for a diffuse BRDF under constant radiance.
+
+    Parameters
+    ----------
+    brdf : callable
+        f_r(ω_i) for local incident directions ``(N, 3)`` (ω_r fixed), returning ``(N,)``.
+    radiance : callable
+        L_f(ω_i), likewise.
+    n : int
+        Samples N ≥ 2.
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    Estimate
+        (value, variance of the estimate σ²/N, samples N).
     """
     return cosine_with(sampling.sample_cosine_hemisphere, brdf, radiance, n, rng)
 
@@ -96,6 +128,22 @@ def estimate_stratified(brdf: Callable, radiance: Callable, n_u: int, n_v: int,
     Notes: §4.2.1 (stratified sampling). The variance of the estimate is Σ_cells Var(cell) / N², estimated from the
     differences of neighbouring cells (paired along u): Σ (g_2k − g_2k+1)² / (2 N²) — conservative.
     Var ∝ N⁻² for smooth integrands in 2-D (the notes say O(N): E4.2-3).
+
+    Parameters
+    ----------
+    brdf : callable
+        f_r(ω_i) for local incident directions ``(N, 3)`` (ω_r fixed), returning ``(N,)``.
+    radiance : callable
+        L_f(ω_i), likewise.
+    n_u, n_v : int
+        The grid's cells (N = n_u n_v ≥ 2).
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    Estimate
+        (value, variance of the estimate σ²/N, samples N).
     """
     return stratified_with(sampling.sample_uniform_hemisphere, brdf, radiance, n_u, n_v, rng)
 
@@ -123,6 +171,26 @@ def estimate_lobe(brdf: Callable, radiance: Callable, wr, n_lobe: float, n: int,
     """BRDF importance sampling of the notes' lobe: ω_i ∝ (ω_i·R(ω_r))ⁿ (:func:`sampling.sample_lobe`).
 
     Notes: §4.2.1 (importance sampling) with Definition 4.1.6. Samples below the horizon contribute 0.
+
+    Parameters
+    ----------
+    brdf : callable
+        f_r(ω_i) for local incident directions ``(N, 3)`` (ω_r fixed), returning ``(N,)``.
+    radiance : callable
+        L_f(ω_i), likewise.
+    wr : (3,) array
+        The unit reflected direction ω_r.
+    n_lobe : float
+        The lobe exponent sampled.
+    n : int
+        Samples N ≥ 2.
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    Estimate
+        (value, variance of the estimate σ²/N, samples N).
     """
     return lobe_with(sampling.sample_lobe, brdf, radiance, wr, n_lobe, n, rng)
 
@@ -147,6 +215,22 @@ def ambient_occlusion(visible: Callable, n: int, rng: np.random.Generator, *,
 
     Notes: Definition 4.2.3. ``visible(wi)`` returns 1 (or True) for unoccluded directions. Cosine sampling
     averages V; uniform sampling averages 2 V cos θ.
+
+    Parameters
+    ----------
+    visible : callable
+        V(ω) for local directions ``(N, 3)``: 1 (True) where unoccluded, 0 (False) where occluded.
+    n : int
+        Samples N ≥ 2.
+    rng : numpy.random.Generator
+        The random stream.
+    sampling_kind : {"cosine", "uniform"}
+        The hemisphere warp.
+
+    Returns
+    -------
+    Estimate
+        (value, variance of the estimate σ²/N, samples N).
     """
     warps = {"cosine": sampling.sample_cosine_hemisphere, "uniform": sampling.sample_uniform_hemisphere}
     return ambient_occlusion_with(warps, visible, n, rng, sampling_kind=sampling_kind)
@@ -220,6 +304,22 @@ def estimate_emitter(brdf: Callable, light: AreaLight, n: int, rng: np.random.Ge
     L̂ = (1/N) Σ f_r L_e cos θ_i / p_ω (unoccluded).
 
     Notes: §4.2.1 (importance sampling ∝ the emissive surfaces) with §4.1.3's area form.
+
+    Parameters
+    ----------
+    brdf : callable
+        f_r(ω_i) for local incident directions ``(N, 3)``, returning ``(N,)``.
+    light : AreaLight
+        The parallelogram emitter (corner, e1, e2, radiance) in the shading point's local frame.
+    n : int
+        Samples N ≥ 2.
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    Estimate
+        (value, variance of the estimate σ²/N, samples N).
     """
     return emitter_with(sampling.sample_parallelogram, brdf, light, n, rng)
 
@@ -242,6 +342,24 @@ def estimate_mis(brdf: Callable, light: AreaLight, n: int, rng: np.random.Genera
 
     Notes: §4.2.1 (importance sampling), combined beyond the notes as renderers do (Mitsuba's direct integrator).
     The variance is the sum of the two techniques' variances of their weighted means.
+
+    Parameters
+    ----------
+    brdf : callable
+        f_r(ω_i) for local incident directions ``(N, 3)``, returning ``(N,)``.
+    light : AreaLight
+        The parallelogram emitter (corner, e1, e2, radiance) in the shading point's local frame.
+    n : int
+        Samples per technique (≥ 2).
+    rng : numpy.random.Generator
+        The random stream.
+    heuristic : {"balance", "power"}
+        The MIS weights.
+
+    Returns
+    -------
+    Estimate
+        (value, variance of the estimate σ²/N, samples N).
     """
     return mis_with(sampling.sample_cosine_hemisphere, sampling.sample_parallelogram, brdf, light, n, rng,
                     heuristic=heuristic)

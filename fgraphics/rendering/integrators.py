@@ -62,6 +62,20 @@ def geometry_term(x, n_x, y, n_y, visible=1.0) -> np.ndarray:
     each clamped at 0 (surfaces facing away exchange no light).
 
     Notes: §4.1.3 (the area form of the reflection integral: L_r = ∫ f_r L G dA). ``ValueError`` where x = x'.
+
+    Parameters
+    ----------
+    x, n_x : (..., 3) arrays
+        Receiving points and their unit normals.
+    y, n_y : (..., 3) arrays
+        Emitting points and their unit normals.
+    visible : float or (...) array
+        V(x, x') ∈ {0, 1}.
+
+    Returns
+    -------
+    (...) array
+        G per unit area, in units of 1/length².
     """
     x, y = v.vectors(x, "x", 3), v.vectors(y, "y", 3)
     n_x, n_y = v.unit_vectors(n_x, "n_x", 3, atol=1e-6), v.unit_vectors(n_y, "n_y", 3, atol=1e-6)
@@ -81,6 +95,24 @@ def irradiance_area_form(radiance, corner, e1, e2, x, n) -> float:
 
     Notes: §4.1.3 (dω_i = cos θ_s dA / ‖x − x'‖²: L_r = ∫ f_r L_f G dA; with f_r = ρ/π, L_r = ρ H/π). Equal to
     the solid-angle form's closed form (Lambert's polygon formula, :func:`.radiometry.polygon_irradiance`).
+
+    Parameters
+    ----------
+    radiance : float
+        L_e.
+    corner : (3,) array
+        One corner of the emitter.
+    e1, e2 : (3,) arrays
+        Its edges.
+    x : (3,) array
+        The receiving point.
+    n : (3,) array
+        Its unit normal.
+
+    Returns
+    -------
+    float
+        H(x).
     """
     from scipy import integrate
 
@@ -345,10 +377,42 @@ def render(scene: Scene, integrator: str = "path", spp: int = 16, *, seed: int =
     vertices, Mitsuba's convention; the notes' M is ``max_depth − 1``), ``strategy`` (``bsdf``, ``emitter``,
     ``mis``), ``N`` (scatter rays per vertex, ``recursive`` only), ``rr_depth`` (Russian roulette from that depth;
     None: off), ``ao_distance`` (the ray length of ambient occlusion). Pixels are rendered in tiles of at most
-    ``max_rays`` rays (times N^M for ``recursive``), which bounds the memory: the peak is about 4 KB per ray of a
-    tile (measured with tracemalloc: 17 MiB at 2¹², 60 MiB at 2¹⁴, 210 MiB at 2¹⁶ on the Cornell box; smaller
-    tiles are also faster, so the default is 2¹⁴). Seeded: the same arguments give the same image. ``color="xyz"`` reports CIE XYZ (each sample mapped before the statistics, as Mitsuba's ``moment``
-    integrator does).
+    ``max_rays`` rays (times N^M for ``recursive``), which bounds the memory: about 4 KB per ray of a tile (the
+    measurement behind the default 2¹⁴ is on docs/benchmarks.md, "Design measurements"). Seeded: the same
+    arguments give the same image. ``color="xyz"`` reports CIE XYZ (each sample mapped before the statistics, as
+    Mitsuba's ``moment`` integrator does).
+
+    Parameters
+    ----------
+    scene : Scene
+        From :func:`.scene.scene_from_mitsuba` or built directly.
+    integrator : str
+        One of :data:`INTEGRATORS`.
+    spp : int
+        Samples per pixel.
+    seed : int
+        The random seed.
+    max_depth : int
+        Path vertices (Mitsuba's convention).
+    strategy : {"bsdf", "emitter", "mis"}
+        How direct light is gathered.
+    N : int
+        Scatter rays per vertex (``recursive`` only).
+    rr_depth : int or None
+        Russian roulette from this depth (None: off).
+    ao_distance : float
+        The ray length of ambient occlusion.
+    max_rays : int
+        Rays per tile (bounds the memory).
+    color : {"rgb", "xyz"}
+        The colour space of the statistics.
+    renderer : Renderer or None
+        The tracing back end (None: the numpy reference).
+
+    Returns
+    -------
+    Image
+        ``mean`` (H, W, 3), ``variance`` of that mean per pixel (H, W, 3), and ``spp``.
     """
     if not isinstance(scene, Scene):
         raise ValueError(f"scene: expected a fgraphics.rendering.scene.Scene, got {type(scene).__name__}")

@@ -25,6 +25,16 @@ def photon_energy(wavelength) -> np.ndarray:
     """q = h f = h c / λ (J) for wavelengths λ in metres.
 
     Notes: §4.1.1 (the energy of a photon).
+
+    Parameters
+    ----------
+    wavelength : float or (...) array
+        λ > 0 in metres.
+
+    Returns
+    -------
+    (...) array
+        q in joules.
     """
     lam = v.finite_array(wavelength, "wavelength")
     v.nonzero_where(lam > 0, "wavelength: expected a positive wavelength")
@@ -36,6 +46,18 @@ def integrate_spectrum(wavelengths, values) -> float:
 
     Notes: Definitions 4.1.1 and 4.1.2 (spectral → total). ``wavelengths`` strictly increasing, ``values`` the
     spectral density at them.
+
+    Parameters
+    ----------
+    wavelengths : (k,) array
+        Strictly increasing sample wavelengths.
+    values : (k,) or (k, ...) array
+        The spectral density at them.
+
+    Returns
+    -------
+    float
+        The integral (units of the density × wavelength).
     """
     lam = v.finite_array(wavelengths, "wavelengths")
     q = v.finite_array(values, "values")
@@ -48,6 +70,16 @@ def lambertian_radiosity(radiance) -> np.ndarray:
     """E = ∫_Ω L cos θ dω = π L for a Lambertian surface of radiance L.
 
     Notes: Definition 4.1.5 (L_s = ∂E / ∂Ω cos θ, integrated over the hemisphere).
+
+    Parameters
+    ----------
+    radiance : float or (...) array
+        L ≥ 0.
+
+    Returns
+    -------
+    (...) array
+        E = πL.
     """
     L = v.finite_array(radiance, "radiance")
     return np.pi * L
@@ -57,6 +89,20 @@ def point_source_irradiance(intensity, distance, cos_theta) -> np.ndarray:
     """H = I cos θ / d² from a point source of intensity I at distance d (the inverse square law).
 
     Notes: Definitions 4.1.3 and 4.1.4 (I = ∂Φ/∂Ω, dω = cos θ dA / d²).
+
+    Parameters
+    ----------
+    intensity : float or (...) array
+        I.
+    distance : float or (...) array
+        d > 0.
+    cos_theta : float or (...) array
+        The cosine at the receiver (clamped at 0).
+
+    Returns
+    -------
+    (...) array
+        H.
     """
     I = v.finite_array(intensity, "intensity")
     d = v.finite_array(distance, "distance")
@@ -69,6 +115,20 @@ def disk_irradiance(radiance, radius, distance) -> np.ndarray:
     """H = π L R² / (R² + d²) on the axis of a Lambertian disk of radius R, facing it at distance d.
 
     Notes: Definition 4.1.4 (H = ∫ L cos θ dω over the disk's solid angle: π L sin²α, tan α = R/d).
+
+    Parameters
+    ----------
+    radiance : float or (...) array
+        L.
+    radius : float or (...) array
+        R > 0.
+    distance : float or (...) array
+        d > 0 along the axis.
+
+    Returns
+    -------
+    (...) array
+        H.
     """
     L, R, d = (v.finite_array(x, name) for x, name in ((radiance, "radiance"), (radius, "radius"),
                                                        (distance, "distance")))
@@ -80,6 +140,20 @@ def sphere_irradiance(radiance, radius, distance) -> np.ndarray:
     """H = π L (r/d)² facing a Lambertian sphere of radius r whose centre is at distance d > r.
 
     Notes: Definition 4.1.4 (the sphere subtends a cap of sin α = r/d: π L sin²α).
+
+    Parameters
+    ----------
+    radiance : float or (...) array
+        L.
+    radius : float or (...) array
+        r > 0.
+    distance : float or (...) array
+        d > r, to the centre.
+
+    Returns
+    -------
+    (...) array
+        H.
     """
     L, r, d = (v.finite_array(x, name) for x, name in ((radiance, "radiance"), (radius, "radius"),
                                                        (distance, "distance")))
@@ -93,6 +167,22 @@ def polygon_irradiance(radiance, vertices, x, n) -> float:
 
     Notes: Definition 4.1.4 and §4.1.3 (the area form of the reflection integral for a constant L). The vertices are
     counter-clockwise seen from x; the result is positive.
+
+    Parameters
+    ----------
+    radiance : float
+        L of the polygon.
+    vertices : (k, 3) array
+        The polygon's vertices, counter-clockwise seen from x, k ≥ 3.
+    x : (3,) array
+        The receiving point.
+    n : (3,) array
+        Its unit normal.
+
+    Returns
+    -------
+    float
+        H ≥ 0.
     """
     L = v.finite_scalar(radiance, "radiance")
     P = v.vectors(vertices, "vertices", 3)

@@ -68,6 +68,18 @@ def build_bvh(triangles, leaf_size: int | None = None) -> BVH:
     triangles per leaf (default: one leaf for T ≤ :data:`ONE_LEAF`, else 4).
 
     Notes: §4.2.2 (scene.intersect needs the nearest surface along a ray; a hierarchy makes it O(log T)).
+
+    Parameters
+    ----------
+    triangles : (T, 3, 3) array
+        Corner positions of each triangle.
+    leaf_size : int or None
+        Triangles per leaf (default as above).
+
+    Returns
+    -------
+    BVH
+        The hierarchy (flat node arrays and the triangles in leaf order).
     """
     tri = v.finite_array(triangles, "triangles")
     if tri.ndim != 3 or tri.shape[1:] != (3, 3) or len(tri) == 0:
@@ -206,6 +218,22 @@ def intersect(bvh: BVH, origins, directions, t_max=np.inf, ignore=None) -> Hit:
 
     Notes: §4.2.2 (``scene.intersect(x, ω)``: the point r(x, ω) of §4.2). Directions must be unit vectors, so
     λ is the distance.
+
+    Parameters
+    ----------
+    bvh : BVH
+        From :func:`build_bvh`.
+    origins, directions : (R, 3) arrays
+        Ray origins and unit directions.
+    t_max : float or (R,) array
+        The farthest distance considered.
+    ignore : None or (R,) int array
+        A triangle to skip per ray (the one a ray leaves), −1 for none.
+
+    Returns
+    -------
+    Hit
+        ``t`` (R,) distances (inf for a miss) and ``triangle`` (R,) indices (−1 for a miss).
     """
     o, d, t_max, ignore = _rays(origins, directions, t_max, ignore)
     return _traverse(bvh, o, d, t_max, ignore, any_hit=False)
@@ -216,6 +244,22 @@ def occluded(bvh: BVH, origins, directions, t_max=np.inf, ignore=None) -> np.nda
 
     Notes: §4.1.3 (the visibility term V of the geometry term G), §4.2.2 (shadow rays). For a shadow ray to a point x' on an emitter,
     pass t_max = (1 − 1e-7)‖x' − x‖ so the emitter itself does not occlude.
+
+    Parameters
+    ----------
+    bvh : BVH
+        From :func:`build_bvh`.
+    origins, directions : (R, 3) arrays
+        Ray origins and unit directions.
+    t_max : float or (R,) array
+        The segment's length.
+    ignore : None or (R,) int array
+        A triangle to skip per ray, −1 for none.
+
+    Returns
+    -------
+    (R,) bool array
+        True where something lies on the ray before t_max.
     """
     o, d, t_max, ignore = _rays(origins, directions, t_max, ignore)
     return _traverse(bvh, o, d, t_max, ignore, any_hit=True).valid

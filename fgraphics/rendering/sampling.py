@@ -50,6 +50,16 @@ def square_to_disk_concentric(u) -> np.ndarray:
 
     Notes: §4.2.1 (the warp under cosine and hemisphere sampling). x = 2u_x − 1, y = 2u_y − 1; if |x| < |y|:
     r = y, φ = π/2 − (π/4)(x/y), else r = x, φ = (π/4)(y/x); the point is r (cos φ, sin φ).
+
+    Parameters
+    ----------
+    u : (..., 2) array
+        Points of the unit square [0, 1]².
+
+    Returns
+    -------
+    (..., 2) array
+        Points of the unit disk.
     """
     u = _unit_square(u)
     x, y = 2 * u[..., 0] - 1, 2 * u[..., 1] - 1
@@ -65,6 +75,16 @@ def disk_concentric_to_square(p) -> np.ndarray:
     """The inverse of :func:`square_to_disk_concentric`.
 
     Notes: §4.2.1.
+
+    Parameters
+    ----------
+    p : (..., 2) array
+        Points of the closed unit disk.
+
+    Returns
+    -------
+    (..., 2) array
+        u ∈ [0, 1]².
     """
     p = v.vectors(p, "p", 2)
     r = np.hypot(p[..., 0], p[..., 1])
@@ -84,6 +104,16 @@ def sample_uniform_hemisphere(u) -> np.ndarray:
     """A direction uniform over the upper hemisphere: p = disk(u), z = 1 − ‖p‖², (x, y) = p √(1 + z).
 
     Notes: §4.2.1 (uniform sampling of Ω). Pdf :func:`uniform_hemisphere_pdf` = 1/2π.
+
+    Parameters
+    ----------
+    u : (..., 2) array
+        Points of the unit square [0, 1]².
+
+    Returns
+    -------
+    (..., 3) array
+        Unit directions with z ≥ 0.
     """
     p = square_to_disk_concentric(u)
     z = 1 - np.sum(p * p, -1)
@@ -94,6 +124,16 @@ def uniform_hemisphere_pdf(w) -> np.ndarray:
     """1/2π per steradian for z > 0 (zero below the horizon).
 
     Notes: §4.2.1.
+
+    Parameters
+    ----------
+    w : (..., 3) array
+        Unit directions in the local frame (n̂ = +z).
+
+    Returns
+    -------
+    (...) array
+        The density per steradian.
     """
     w = _directions(w)
     return np.where(w[..., 2] > 0, 0.5 / np.pi, 0.0)
@@ -103,6 +143,16 @@ def invert_uniform_hemisphere(w) -> np.ndarray:
     """u with ``sample_uniform_hemisphere(u) = w`` (z > 0).
 
     Notes: §4.2.1.
+
+    Parameters
+    ----------
+    w : (..., 3) array
+        Unit directions in the local frame (n̂ = +z).
+
+    Returns
+    -------
+    (..., 2) array
+        u ∈ [0, 1]².
     """
     w = _directions(w)
     scale = np.sqrt(1 + w[..., 2])
@@ -113,6 +163,16 @@ def sample_cosine_hemisphere(u) -> np.ndarray:
     """Malley's method: p = disk(u), z = √(1 − ‖p‖²); density cos θ / π.
 
     Notes: §4.2.1 (importance sampling of the cosine in the reflection integral).
+
+    Parameters
+    ----------
+    u : (..., 2) array
+        Points of the unit square [0, 1]².
+
+    Returns
+    -------
+    (..., 3) array
+        Unit directions with z ≥ 0.
     """
     p = square_to_disk_concentric(u)
     z = np.sqrt(np.maximum(0.0, 1 - np.sum(p * p, -1)))
@@ -123,6 +183,16 @@ def cosine_hemisphere_pdf(w) -> np.ndarray:
     """cos θ / π per steradian for z > 0, else 0.
 
     Notes: §4.2.1.
+
+    Parameters
+    ----------
+    w : (..., 3) array
+        Unit directions in the local frame (n̂ = +z).
+
+    Returns
+    -------
+    (...) array
+        The density per steradian.
     """
     w = _directions(w)
     return np.where(w[..., 2] > 0, w[..., 2] / np.pi, 0.0)
@@ -132,6 +202,16 @@ def invert_cosine_hemisphere(w) -> np.ndarray:
     """u with ``sample_cosine_hemisphere(u) = w``.
 
     Notes: §4.2.1.
+
+    Parameters
+    ----------
+    w : (..., 3) array
+        Unit directions in the local frame (n̂ = +z).
+
+    Returns
+    -------
+    (..., 2) array
+        u ∈ [0, 1]².
     """
     return disk_concentric_to_square(_directions(w)[..., :2])
 
@@ -140,6 +220,16 @@ def sample_uniform_sphere(u) -> np.ndarray:
     """z = 1 − 2u_y, φ = 2πu_x: a direction uniform over S² (pdf 1/4π).
 
     Notes: §4.2.1 (and ambient occlusion, Def 4.2.3, over the whole sphere).
+
+    Parameters
+    ----------
+    u : (..., 2) array
+        Points of the unit square [0, 1]².
+
+    Returns
+    -------
+    (..., 3) array
+        Unit directions.
     """
     u = _unit_square(u)
     z = 1 - 2 * u[..., 1]
@@ -152,6 +242,16 @@ def uniform_sphere_pdf(w) -> np.ndarray:
     """1/4π per steradian.
 
     Notes: §4.2.1.
+
+    Parameters
+    ----------
+    w : (..., 3) array
+        Unit directions in the local frame (n̂ = +z).
+
+    Returns
+    -------
+    (...) array
+        1/4π everywhere.
     """
     return np.full(_directions(w).shape[:-1], 0.25 / np.pi)
 
@@ -160,6 +260,16 @@ def invert_uniform_sphere(w) -> np.ndarray:
     """u with ``sample_uniform_sphere(u) = w``.
 
     Notes: §4.2.1.
+
+    Parameters
+    ----------
+    w : (..., 3) array
+        Unit directions in the local frame (n̂ = +z).
+
+    Returns
+    -------
+    (..., 2) array
+        u ∈ [0, 1]².
     """
     w = _directions(w)
     phi = np.mod(np.arctan2(w[..., 1], w[..., 0]), 2 * np.pi)
@@ -170,6 +280,18 @@ def stratified_samples(n_u: int, n_v: int, rng: np.random.Generator) -> np.ndarr
     """Jittered samples: one uniform point in each of the n_u × n_v cells of [0, 1)², ``(n_u · n_v, 2)``.
 
     Notes: §4.2.1 (the stratified estimator). Feed them to any warp above.
+
+    Parameters
+    ----------
+    n_u, n_v : int
+        The grid's cells along u and v (≥ 1).
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    (n_u · n_v, 2) array
+        One uniform point per cell, cells in row-major order.
     """
     for n, name in ((n_u, "n_u"), (n_v, "n_v")):
         if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
@@ -184,6 +306,16 @@ def frame(n) -> np.ndarray:
 
     Notes: §4.1.3 (the local frame of the reflection integral). ``local @ frame(n)`` takes local directions to
     world space.
+
+    Parameters
+    ----------
+    n : (..., 3) array
+        Unit normals.
+
+    Returns
+    -------
+    (..., 3, 3) array
+        Rows s, t, n̂ (right-handed, orthonormal).
     """
     n = _directions(n, "n")
     sign = np.where(n[..., 2] >= 0, 1.0, -1.0)
@@ -206,6 +338,20 @@ def sample_lobe(u, axis, n) -> np.ndarray:
     φ = 2πu_y, in the axis' frame.
 
     Notes: Definition 4.1.6 (the notes' specular lobe ρ (R(ω_i)·ω_r)ⁿ, sampled in proportion to it).
+
+    Parameters
+    ----------
+    u : (..., 2) array
+        Points of the unit square [0, 1]².
+    axis : (..., 3) array
+        The lobe's unit axis (the mirror direction).
+    n : float
+        The lobe exponent, n ≥ 0.
+
+    Returns
+    -------
+    (..., 3) array
+        Unit directions with axis·ω ≥ 0.
     """
     u = _unit_square(u)
     n = _lobe_exponent(n)
@@ -221,6 +367,20 @@ def lobe_pdf(w, axis, n) -> np.ndarray:
     """(n + 1)/(2π) (axis·ω)ⁿ per steradian where axis·ω > 0, else 0.
 
     Notes: Definition 4.1.6.
+
+    Parameters
+    ----------
+    w : (..., 3) array
+        Unit directions.
+    axis : (..., 3) array
+        The lobe's unit axis.
+    n : float
+        The lobe exponent, n ≥ 0.
+
+    Returns
+    -------
+    (...) array
+        The density per steradian.
     """
     w = _directions(w)
     axis = _directions(axis, "axis")
@@ -233,6 +393,20 @@ def invert_lobe(w, axis, n) -> np.ndarray:
     """u with ``sample_lobe(u, axis, n) = w``.
 
     Notes: Definition 4.1.6.
+
+    Parameters
+    ----------
+    w : (..., 3) array
+        Unit directions with axis·ω ≥ 0.
+    axis : (..., 3) array
+        The lobe's unit axis.
+    n : float
+        The lobe exponent, n ≥ 0.
+
+    Returns
+    -------
+    (..., 2) array
+        u ∈ [0, 1]².
     """
     w = _directions(w)
     n = _lobe_exponent(n)
@@ -252,6 +426,18 @@ def sample_uniform_triangle(u, p0, p1, p2) -> np.ndarray:
     """A point uniform on the triangle: t = √(1 − u_x), barycentrics (1 − t, t u_y) on (p1, p2).
 
     Notes: §4.1.3 (the area form of the reflection integral: sampling an emitter's surface).
+
+    Parameters
+    ----------
+    u : (..., 2) array
+        Points of the unit square [0, 1]².
+    p0, p1, p2 : (..., 3) arrays
+        The triangle's corners (non-degenerate).
+
+    Returns
+    -------
+    (..., 3) array
+        Points of the triangle.
     """
     u = _unit_square(u)
     (a, b, c), _ = _triangle(p0, p1, p2)
@@ -269,11 +455,17 @@ def invert_uniform_triangle(x, p0, p1, p2, *, atol: float = 1e-9) -> np.ndarray:
 
     Parameters
     ----------
-    x : (..., 3) array of points on the triangle; p0, p1, p2 : (..., 3) its corners.
+    x : (..., 3) array
+        Points on the triangle.
+    p0, p1, p2 : (..., 3) arrays
+        Its corners (non-degenerate).
+    atol : float
+        The tolerance of "on the triangle", relative to its longest edge.
 
     Returns
     -------
-    (..., 2) array — u ∈ [0, 1]².
+    (..., 2) array
+        u ∈ [0, 1]².
     """
     x = v.vectors(x, "x", 3)
     (a, b, c), _ = _triangle(p0, p1, p2)
@@ -298,6 +490,16 @@ def uniform_triangle_pdf(p0, p1, p2) -> np.ndarray:
     """1/A per unit area.
 
     Notes: §4.1.3.
+
+    Parameters
+    ----------
+    p0, p1, p2 : (..., 3) arrays
+        The triangle's corners.
+
+    Returns
+    -------
+    (...) array
+        1/A per unit area.
     """
     return 1 / _triangle(p0, p1, p2)[1]
 
@@ -306,6 +508,20 @@ def sample_parallelogram(u, corner, e1, e2) -> np.ndarray:
     """x = corner + u_x e1 + u_y e2, uniform on the parallelogram.
 
     Notes: §4.1.3 (a rectangular area light).
+
+    Parameters
+    ----------
+    u : (..., 2) array
+        Points of the unit square [0, 1]².
+    corner : (..., 3) array
+        One corner.
+    e1, e2 : (..., 3) arrays
+        Its two edges from that corner (independent).
+
+    Returns
+    -------
+    (..., 3) array
+        Points of the parallelogram.
     """
     u = _unit_square(u)
     c, a, b = (v.vectors(x, name, 3) for x, name in ((corner, "corner"), (e1, "e1"), (e2, "e2")))
@@ -316,6 +532,16 @@ def parallelogram_pdf(e1, e2) -> np.ndarray:
     """1/‖e1 × e2‖ per unit area.
 
     Notes: §4.1.3.
+
+    Parameters
+    ----------
+    e1, e2 : (..., 3) arrays
+        The parallelogram's edges.
+
+    Returns
+    -------
+    (...) array
+        1/A per unit area.
     """
     area = np.linalg.norm(np.cross(v.vectors(e1, "e1", 3), v.vectors(e2, "e2", 3)), axis=-1)
     v.nonzero_where(area > 0, "e1, e2: a degenerate parallelogram has no area to sample")
@@ -327,6 +553,22 @@ def solid_angle_pdf(pdf_area, x, y, n_y) -> np.ndarray:
     point y sampled on a surface with density p_A.
 
     Notes: §4.1.3 (dω_i = cos θ_s dA / ‖x − x'‖²). ``ValueError`` where y = x or the surface is seen edge-on.
+
+    Parameters
+    ----------
+    pdf_area : float or (...) array
+        p_A, per unit area.
+    x : (..., 3) array
+        The shading point.
+    y : (..., 3) array
+        The sampled surface points.
+    n_y : (..., 3) array
+        Unit surface normals at y.
+
+    Returns
+    -------
+    (...) array
+        p_ω per steradian.
     """
     p = v.finite_array(pdf_area, "pdf_area")
     x, y = v.vectors(x, "x", 3), v.vectors(y, "y", 3)

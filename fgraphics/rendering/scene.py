@@ -139,6 +139,17 @@ def camera_rays(camera: Camera, position) -> tuple[np.ndarray, np.ndarray, np.nd
 
     Notes: §4.2.2 (the primary rays of ray tracing). Conventions in the module docstring; equal to Mitsuba's
     ``PerspectiveCamera.sample_ray`` to float32 precision (tests/rendering/test_scene.py).
+
+    Parameters
+    ----------
+    camera : Camera
+        The scene's perspective camera.
+    position : (..., 2) array
+        Film positions in [0, 1]².
+
+    Returns
+    -------
+    (origins, directions, lengths) : (..., 3), (..., 3) and (...) arrays
     """
     s = v.vectors(position, "position", 2)
     if np.any((s < 0) | (s > 1)):
@@ -241,6 +252,16 @@ def scene_from_mitsuba(source) -> Scene:
     ``ply``, ``mi.Mesh``) are supported; analytic shapes (``sphere``, ``disk``, ...), textures, other BSDFs and
     emitters raise :class:`UnsupportedScene` naming the plugin. Degenerate triangles are dropped and counted in
     ``Scene.skipped``; an emitter with no area left raises ``ValueError``.
+
+    Parameters
+    ----------
+    source : mitsuba.Scene, dict or path
+        A loaded scene, a scene dict, or an XML file.
+
+    Returns
+    -------
+    Scene
+        Triangles, materials, emitters and the camera (``UnsupportedScene`` names what cannot be converted).
     """
     mi = _mitsuba()
     if isinstance(source, (str, Path)):

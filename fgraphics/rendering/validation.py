@@ -33,6 +33,16 @@ def xyz_from_rgb(rgb) -> np.ndarray:
     """(..., 3) linear sRGB → CIE XYZ (a linear map, so it commutes with averaging).
 
     Notes: §4.2.2 (comparing renders in the colour space of Mitsuba's moments).
+
+    Parameters
+    ----------
+    rgb : (..., 3) array
+        Linear sRGB.
+
+    Returns
+    -------
+    (..., 3) array
+        CIE XYZ.
     """
     return v.vectors(rgb, "rgb", 3) @ SRGB_TO_XYZ.T
 
@@ -78,6 +88,26 @@ def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,
     Notes: §4.2.1 (Monte Carlo estimates are approximately normal with the sample variance: the z-test on means),
     §4.2.2 (validating the renderers).
     σ has a floor of ``RESOLUTION`` · |μ| (float32 films), so noiseless pixels pass iff they agree to 1e-6 relative.
+
+    Parameters
+    ----------
+    mean_a, variance_a : (H, W, C) arrays
+        One render's mean image and per-pixel variance of the mean.
+    mean_b, variance_b : (H, W, C) arrays
+        The other's.
+    alpha : float
+        The family-wise level.
+    min_pass_fraction : float
+        The fraction of pixels that must pass.
+    n_a, n_b : int or None
+        Samples per pixel of each (for Student's t and the variance floors).
+    same_estimator : bool
+        Both sides run the same estimator (as above).
+
+    Returns
+    -------
+    Comparison
+        ``z`` and ``p`` per pixel (H, W, C), the per-pixel level ``alpha_pixel``, ``pass_fraction`` and ``passed``.
     """
     a, b = v.finite_array(mean_a, "mean_a"), v.finite_array(mean_b, "mean_b")
     va, vb = v.as_array(variance_a, "variance_a"), v.as_array(variance_b, "variance_b")
