@@ -82,6 +82,15 @@ def multiply(d1: Dual, d2: Dual) -> Dual:
     """(a₁ + εb₁)(a₂ + εb₂) = a₁a₂ + ε(a₁b₂ + b₁a₂), since ε² = 0.
 
     Notes: Definition 3.4.1.
+
+    Parameters
+    ----------
+    d1, d2 : Dual
+        Dual numbers, broadcast against each other.
+
+    Returns
+    -------
+    Dual
     """
     return Dual(d1.a * d2.a, d1.a * d2.b + d1.b * d2.a)
 
@@ -94,6 +103,16 @@ def inverse(d: Dual) -> Dual:
     """(a + εb)⁻¹ = (1/a)(1 − ε b/a) for a ≠ 0 (``ValueError`` at a = 0: dual numbers are a ring, not a field).
 
     Notes: Definition 3.4.2.
+
+    Parameters
+    ----------
+    d : Dual
+        Dual numbers a + εb (arrays of one shape).
+
+    Returns
+    -------
+    Dual
+        d⁻¹.
 
     Examples
     --------
@@ -108,6 +127,15 @@ def sin(d) -> Dual:
     """sin(a + εb) = sin a + ε b cos a.
 
     Notes: §3.4.1, f(a + εb) = f(a) + ε b f'(a) (the Taylor series stops at ε¹).
+
+    Parameters
+    ----------
+    d : Dual
+        Dual numbers a + εb (arrays of one shape).
+
+    Returns
+    -------
+    Dual
     """
     d = Dual.lift(d)
     return Dual(np.sin(d.a), d.b * np.cos(d.a))
@@ -117,6 +145,15 @@ def cos(d) -> Dual:
     """cos(a + εb) = cos a − ε b sin a.
 
     Notes: §3.4.1, f(a + εb) = f(a) + ε b f'(a).
+
+    Parameters
+    ----------
+    d : Dual
+        Dual numbers a + εb (arrays of one shape).
+
+    Returns
+    -------
+    Dual
     """
     d = Dual.lift(d)
     return Dual(np.cos(d.a), -d.b * np.sin(d.a))
@@ -126,6 +163,15 @@ def exp(d) -> Dual:
     """e^(a + εb) = e^a (1 + εb).
 
     Notes: §3.4.1, f(a + εb) = f(a) + ε b f'(a).
+
+    Parameters
+    ----------
+    d : Dual
+        Dual numbers a + εb (arrays of one shape).
+
+    Returns
+    -------
+    Dual
     """
     d = Dual.lift(d)
     with np.errstate(over="ignore"):
@@ -138,6 +184,15 @@ def tan(d) -> Dual:
     """tan(a + εb) = tan a + ε b sec² a; ``ValueError`` where cos a = 0.
 
     Notes: §3.4.1, f(a + εb) = f(a) + ε b f'(a).
+
+    Parameters
+    ----------
+    d : Dual
+        Dual numbers a + εb (arrays of one shape).
+
+    Returns
+    -------
+    Dual
     """
     d = Dual.lift(d)
     c = np.cos(d.a)
@@ -149,6 +204,15 @@ def log(d) -> Dual:
     """ln(a + εb) = ln a + ε b/a for a > 0 (``ValueError`` otherwise).
 
     Notes: §3.4.1, f(a + εb) = f(a) + ε b f'(a).
+
+    Parameters
+    ----------
+    d : Dual
+        Dual numbers a + εb (arrays of one shape).
+
+    Returns
+    -------
+    Dual
     """
     d = Dual.lift(d)
     v.nonzero_where(d.a > 0, "d: log needs a positive real part")
@@ -159,6 +223,15 @@ def sqrt(d) -> Dual:
     """√(a + εb) = √a + ε b/(2√a) for a > 0 (``ValueError`` otherwise: √ is not differentiable at 0).
 
     Notes: §3.4.1, f(a + εb) = f(a) + ε b f'(a).
+
+    Parameters
+    ----------
+    d : Dual
+        Dual numbers a + εb (arrays of one shape).
+
+    Returns
+    -------
+    Dual
     """
     d = Dual.lift(d)
     v.nonzero_where(d.a > 0, "d: sqrt needs a positive real part")
@@ -170,6 +243,17 @@ def power(d, rho) -> Dual:
     """(a + εb)^ρ = a^ρ + ε b ρ a^(ρ−1); a > 0 for non-integer ρ, a ≠ 0 for negative integer ρ.
 
     Notes: the lifting f(a + εb) = f(a) + ε b f'(a) of §3.4.1 with f(x) = x^ρ.
+
+    Parameters
+    ----------
+    d : Dual
+        Dual numbers a + εb (arrays of one shape).
+    rho : float
+        The exponent ρ.
+
+    Returns
+    -------
+    Dual
     """
     d = Dual.lift(d)
     rho = v.finite_scalar(rho, "rho")
@@ -188,6 +272,18 @@ def derivative(f: Callable[[Dual], Dual], x) -> np.ndarray:
 
     Notes: §3.4.1 (f(a + εb) = f(a) + ε b f'(a) with b = 1). ``f`` must be built from :class:`Dual` arithmetic and
     the functions of this module.
+
+    Parameters
+    ----------
+    f : callable
+        A function of a :class:`Dual`, built from Dual arithmetic and this module's functions.
+    x : float or array
+        The points.
+
+    Returns
+    -------
+    array of x's shape
+        f'(x).
 
     Examples
     --------

@@ -29,6 +29,16 @@ def quaternion_to_scalar_last(q) -> np.ndarray:
     """(q0, q1, q2, q3) → (q1, q2, q3, q0): the layout of scipy's ``Rotation.as_quat()`` and of drjit's storage.
 
     Notes: Definition 3.3.1 (q = q0 + q1 i + q2 j + q3 k); the convention table is in ``docs/conventions.md``.
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+
+    Returns
+    -------
+    (..., 4) array
+        (q1, q2, q3, q0).
     """
     q = v.vectors(q, "q", 4)
     return np.concatenate([q[..., 1:], q[..., :1]], axis=-1)
@@ -38,6 +48,16 @@ def quaternion_from_scalar_last(xyzw) -> np.ndarray:
     """(x, y, z, w) → (w, x, y, z).
 
     Notes: Definition 3.3.1.
+
+    Parameters
+    ----------
+    xyzw : (..., 4) array
+        Quaternions with the scalar last.
+
+    Returns
+    -------
+    (..., 4) array
+        (w, x, y, z).
     """
     a = v.vectors(xyzw, "xyzw", 4)
     return np.concatenate([a[..., 3:], a[..., :3]], axis=-1)
@@ -47,6 +67,15 @@ def to_scipy_rotation(q):
     """A ``scipy.spatial.transform.Rotation`` of unit quaternions q (scalar-first here, scalar-last in scipy).
 
     Notes: Definition 3.3.5 (L_q and scipy's ``apply`` are the same rotation; scipy normalises its input).
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Unit quaternions (q0, q1, q2, q3).
+
+    Returns
+    -------
+    scipy.spatial.transform.Rotation
     """
     from scipy.spatial.transform import Rotation
 
@@ -59,6 +88,16 @@ def from_scipy_rotation(rotation) -> np.ndarray:
     """The unit quaternions (scalar-first, q0 ≥ 0) of a scipy ``Rotation``.
 
     Notes: Definition 3.3.5.
+
+    Parameters
+    ----------
+    rotation : scipy.spatial.transform.Rotation
+        One rotation or a stack.
+
+    Returns
+    -------
+    (4,) or (n, 4) array
+        Unit quaternions, q0 ≥ 0.
     """
     from .quaternion import canonical
 
@@ -69,6 +108,15 @@ def to_numpy_quaternion(q):
     """A numpy-quaternion array (dtype ``quaternion``, scalar-first like us).
 
     Notes: Definition 3.3.1.
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+
+    Returns
+    -------
+    numpy array of dtype quaternion, shape (...)
     """
     import quaternion as npq
 
@@ -79,6 +127,15 @@ def from_numpy_quaternion(h) -> np.ndarray:
     """Float array (..., 4) of a numpy-quaternion array.
 
     Notes: Definition 3.3.1.
+
+    Parameters
+    ----------
+    h : numpy array of dtype quaternion
+        Quaternions of numpy-quaternion.
+
+    Returns
+    -------
+    (..., 4) float array
     """
     import quaternion as npq
 
@@ -90,6 +147,22 @@ def screw_to_pytransform3d(l_hat, m, theta, d):
     pitch h = d/θ; a pure translation (θ = 0) becomes h = ∞ with the distance d in θ, as pytransform3d writes it.
 
     Notes: Theorem 3.4.2 (d = t·l̂ is what the notes call the pitch) and Definition 3.4.9 (m = p × l̂).
+
+    Parameters
+    ----------
+    l_hat : (3,) array
+        The unit axis direction.
+    m : (3,) array
+        The moment.
+    theta : float
+        The angle.
+    d : float
+        The slide along the axis.
+
+    Returns
+    -------
+    (q, s, h, theta) : (3,), (3,), float, float
+        pytransform3d's screw parameters.
     """
     l_hat = v.unit_vectors(l_hat, "l_hat", 3, atol=dualquat.UNIT_ATOL)
     m = v.vectors(m, "m", 3)
@@ -104,6 +177,21 @@ def screw_from_pytransform3d(q, s, h, theta):
     """pytransform3d's (q, s, h, θ) → (l̂, m, θ, d) with m = q × ŝ and d = hθ (h = ∞: θ = 0, d = the given θ).
 
     Notes: Theorem 3.4.2 and Definition 3.4.9.
+
+    Parameters
+    ----------
+    q : (3,) array
+        A point on the axis.
+    s : (3,) array
+        The unit axis direction.
+    h : float
+        The pitch (∞: a pure translation).
+    theta : float
+        The angle (the distance when h = ∞).
+
+    Returns
+    -------
+    (l_hat, m, theta, d) : (3,), (3,), float, float
     """
     q = v.vectors(q, "q", 3)
     l_hat = v.unit_vectors(s, "s", 3, atol=dualquat.UNIT_ATOL)

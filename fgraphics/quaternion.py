@@ -96,6 +96,11 @@ def multiply(p, q) -> np.ndarray:
     ----------
     p, q : (..., 4) arrays, broadcast against each other.
 
+    Returns
+    -------
+    (..., 4) array
+        pq (not commutative).
+
     Examples
     --------
     >>> i, j = [0.0, 1, 0, 0], [0.0, 0, 1, 0]
@@ -115,6 +120,16 @@ def conjugate(q) -> np.ndarray:
 
     Notes: Definition 3.3.2; (q*)* = q, q + q* = 2q0, q*q = qq*, (pq)* = q*p*.
 
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+
+    Returns
+    -------
+    (..., 4) array
+        q*.
+
     Examples
     --------
     >>> conjugate([1.0, 2, 3, 4]).tolist()
@@ -129,6 +144,16 @@ def norm(q) -> np.ndarray:
 
     Notes: Definition 3.3.3; |pq| = |p||q|.
 
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+
+    Returns
+    -------
+    (...) array
+        |q| (scale-safe from 1e-300 to 1e300).
+
     Examples
     --------
     >>> float(norm([1.0, 2, 2, 4]))
@@ -141,6 +166,16 @@ def inverse(q) -> np.ndarray:
     """Inverse q⁻¹ = q*/|q|² (q*/1 = q* for a unit quaternion); ``ValueError`` for q = 0.
 
     Notes: Definition 3.3.4; q⁻¹q = qq⁻¹ = 1.
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+
+    Returns
+    -------
+    (..., 4) array
+        q⁻¹.
 
     Examples
     --------
@@ -156,6 +191,16 @@ def normalize(q) -> np.ndarray:
     """q/|q|, the unit quaternion in the direction of q; ``ValueError`` for q = 0.
 
     Notes: Definition 3.3.3 (|q/|q|| = 1).
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+
+    Returns
+    -------
+    (..., 4) array
+        The unit quaternion q/|q|.
     """
     q = _q(q)
     return q / _nonzero(q, "q")[..., None]
@@ -165,6 +210,16 @@ def pure(vector) -> np.ndarray:
     """The pure quaternion 0 + **v** of a vector **v** ∈ ℝ³.
 
     Notes: Definition 3.3.1 with q0 = 0; §3.3.2 ("a vector v ∈ ℝ³ is a pure quaternion q = 0 + v").
+
+    Parameters
+    ----------
+    vector : (..., 3) array
+        Vectors **v**.
+
+    Returns
+    -------
+    (..., 4) array
+        (0, v1, v2, v3).
     """
     vec = v.vectors(vector, "vector", 3)
     return np.concatenate([np.zeros(vec.shape[:-1] + (1,)), vec], axis=-1)
@@ -174,6 +229,16 @@ def canonical(q) -> np.ndarray:
     """The representative of ±q with q0 ≥ 0 (first non-zero component positive when q0 = 0).
 
     Notes: Definition 3.3.5 (L_{−q} = L_q: q and −q are the same rotation; antipodality, §3.5.2).
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+
+    Returns
+    -------
+    (..., 4) array
+        q or −q.
     """
     q = _q(q)
     nz = q != 0
@@ -185,6 +250,17 @@ def same_rotation(p, q, atol: float = 1e-12) -> np.ndarray:
     """Whether unit quaternions p and q are the same rotation: p = ±q within ``atol``.
 
     Notes: Definition 3.3.5 (L_{−q} = L_q).
+
+    Parameters
+    ----------
+    p, q : (..., 4) arrays
+        Unit quaternions, broadcast against each other.
+    atol : float
+        The tolerance of p = ±q (componentwise).
+
+    Returns
+    -------
+    (...) bool array
     """
     p, q = _q(p, "p"), _q(q, "q")
     return np.minimum(np.abs(p - q).max(axis=-1), np.abs(p + q).max(axis=-1)) <= atol
@@ -201,6 +277,11 @@ def rotate(q, vector, *, normalize: bool = False) -> np.ndarray:
     q : (..., 4) unit quaternions.
     vector : (..., 3), broadcast against q.
     normalize : divide q by |q| instead of requiring |q| = 1.
+
+    Returns
+    -------
+    (..., 3) array
+        L_q(v).
 
     Examples
     --------
@@ -226,6 +307,20 @@ def rotate_sandwich(q, vector, *, normalize: bool = False) -> np.ndarray:
     """L_q(**v**) = q **v** q* by two Hamilton products (the definition; :func:`rotate` is its expansion).
 
     Notes: Definition 3.3.5.
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Unit quaternions (q0, q1, q2, q3).
+    vector : (..., 3) array
+        Vectors, broadcast against q.
+    normalize : bool
+        Divide q by |q| first instead of refusing a non-unit q.
+
+    Returns
+    -------
+    (..., 3) array
+        L_q(v), equal to :func:`rotate`.
     """
     q = _unit(q, "q", normalize)
     return multiply(multiply(q, pure(vector)), conjugate(q))[..., 1:]
@@ -290,6 +385,18 @@ def rotation_vector_from_quaternion(q, *, normalize: bool = False) -> np.ndarray
     """The rotation vector θû of a unit quaternion, with θ = 2·atan2(‖**q**‖, q0) ∈ [0, π] after choosing q0 ≥ 0.
 
     Notes: Theorem 3.3.1 read backwards; θû = 2 ln q for q0 ≥ 0 (§3.3.3). Zero at the identity (no 0/0).
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Unit quaternions (q0, q1, q2, q3).
+    normalize : bool
+        Divide q by |q| first instead of refusing a non-unit q.
+
+    Returns
+    -------
+    (..., 3) array
+        θû with θ ∈ [0, π] (0 at the identity).
     """
     q = canonical(_unit(q, "q", normalize))
     return 2.0 * _log_vector(q, np.ones(q.shape[:-1]))
@@ -332,6 +439,18 @@ def matrix_from_quaternion(q, *, normalize: bool = False) -> np.ndarray:
     """The 3 × 3 rotation matrix R with R **v** = L_q(**v**) (column vectors).
 
     Notes: Definition 3.3.5 written as a matrix: the columns are L_q(e₁), L_q(e₂), L_q(e₃).
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Unit quaternions (q0, q1, q2, q3).
+    normalize : bool
+        Divide q by |q| first instead of refusing a non-unit q.
+
+    Returns
+    -------
+    (..., 3, 3) array
+        Rotation matrices acting on column vectors.
     """
     q = _unit(q, "q", normalize)
     w, x, y, z = np.moveaxis(q, -1, 0)
@@ -404,6 +523,16 @@ def exp(q) -> np.ndarray:
     Notes: Definition 3.3.6 (the series Σ qᵏ/k!) and Theorem 3.3.2 (its closed form). Stable at **q** = 0
     (û sin θ = **q** · sin θ/θ).
 
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+
+    Returns
+    -------
+    (..., 4) array
+        e^q (``ValueError`` where e^{q0} overflows).
+
     Examples
     --------
     >>> import numpy as np
@@ -440,6 +569,16 @@ def log(q) -> np.ndarray:
     ``ValueError`` for q = 0, and for a negative real q (**q** = 0, q0 < 0: θ = π with no axis). ln(−q) ≠ ln q:
     choose the hemisphere first (:func:`canonical`) when q stands for a rotation.
 
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+
+    Returns
+    -------
+    (..., 4) array
+        ln q.
+
     Examples
     --------
     >>> import numpy as np
@@ -458,6 +597,18 @@ def power(q, rho) -> np.ndarray:
     """q^ρ = |q|^ρ (cos ρθ + û sin ρθ) = e^{ρ ln q}, ρ ∈ ℝ.
 
     Notes: Definition 3.3.7. The same limits as :func:`log`: q = 0 and negative real q raise ``ValueError``.
+
+    Parameters
+    ----------
+    q : (..., 4) array
+        Quaternions (q0, q1, q2, q3) = q0 + q1 i + q2 j + q3 k.
+    rho : float or (...) array
+        The exponent ρ.
+
+    Returns
+    -------
+    (..., 4) array
+        q^ρ.
 
     Examples
     --------

@@ -30,7 +30,20 @@ def check_rigid(R, t, *, atol: float = ORTHOGONAL_ATOL) -> tuple[np.ndarray, np.
     """Validate a proper rigid motion (R, t): R orthogonal with det R = +1, t finite, n = 2 or 3.
 
     Notes: Definition 3.1.1 — T(x) = R(x) + t with R orthogonal; here det R = +1 as well (SE(n), no reflections).
-    Returns float64 ``(R, t)``; ``ValueError`` naming the first offending transform otherwise.
+    ``ValueError`` naming the first offending transform otherwise.
+
+    Parameters
+    ----------
+    R : (..., n, n) array
+        Rotations, n = 2 or 3.
+    t : (..., n) array
+        Translations, broadcast against R.
+    atol : float
+        The tolerance of RᵀR = I.
+
+    Returns
+    -------
+    (R, t) : (..., n, n) and (..., n) float64 arrays
     """
     R = v.finite_array(R, "R")
     if R.ndim < 2 or R.shape[-1] != R.shape[-2] or R.shape[-1] not in (2, 3):
@@ -50,6 +63,20 @@ def apply(R, t, points) -> np.ndarray:
     """T(x) = R x + t for each point (column-vector convention: ``points @ R.T + t``).
 
     Notes: Definition 3.1.1. ``points`` is ``(..., n)``; R ``(..., n, n)`` and t ``(..., n)`` broadcast with it.
+
+    Parameters
+    ----------
+    R : (..., n, n) array
+        Rotations (n = 2 or 3).
+    t : (..., n) array
+        Translations.
+    points : (..., n) array
+        Points, broadcast against (R, t).
+
+    Returns
+    -------
+    (..., n) array
+        R x + t.
     """
     R, t = check_rigid(R, t)
     x = v.vectors(points, "points", R.shape[-1])
@@ -60,6 +87,18 @@ def compose(R1, t1, R2, t2) -> tuple[np.ndarray, np.ndarray]:
     """T1 ∘ T2: x ↦ R1 (R2 x + t2) + t1 = (R1 R2) x + (R1 t2 + t1).
 
     Notes: Definition 3.1.1 (rigid motions form a group: the composition of two is rigid).
+
+    Parameters
+    ----------
+    R1, t1 : (..., n, n) and (..., n) arrays
+        The outer motion T1.
+    R2, t2 : (..., n, n) and (..., n) arrays
+        The inner motion T2.
+
+    Returns
+    -------
+    (R, t) : (..., n, n) and (..., n) arrays
+        T1 ∘ T2.
     """
     R1, t1 = check_rigid(R1, t1)
     R2, t2 = check_rigid(R2, t2)
@@ -70,6 +109,18 @@ def inverse(R, t) -> tuple[np.ndarray, np.ndarray]:
     """T⁻¹: x ↦ Rᵀ (x − t), i.e. (Rᵀ, −Rᵀ t).
 
     Notes: Definition 3.1.1 (the inverse of a rigid motion is rigid).
+
+    Parameters
+    ----------
+    R : (..., n, n) array
+        Rotations (n = 2 or 3).
+    t : (..., n) array
+        Translations.
+
+    Returns
+    -------
+    (R, t) : (..., n, n) and (..., n) arrays
+        T⁻¹.
     """
     R, t = check_rigid(R, t)
     Rt = np.swapaxes(R, -1, -2)
@@ -80,6 +131,17 @@ def homogeneous(R, t) -> np.ndarray:
     """The (n+1) × (n+1) homogeneous matrix [[R, t], [0ᵀ, 1]] acting on columns (x, 1).
 
     Notes: Definition 3.1.1, written as one matrix so that composition is the matrix product.
+
+    Parameters
+    ----------
+    R : (..., n, n) array
+        Rotations (n = 2 or 3).
+    t : (..., n) array
+        Translations.
+
+    Returns
+    -------
+    (..., n + 1, n + 1) array
     """
     R, t = check_rigid(R, t)
     n = R.shape[-1]
@@ -95,6 +157,17 @@ def from_homogeneous(T, *, atol: float = ORTHOGONAL_ATOL) -> tuple[np.ndarray, n
     """(R, t) from a homogeneous matrix [[R, t], [0ᵀ, 1]]; the bottom row must be (0, …, 0, 1) to ``atol``.
 
     Notes: Definition 3.1.1.
+
+    Parameters
+    ----------
+    T : (..., n + 1, n + 1) array
+        Homogeneous rigid motions (n = 2 or 3).
+    atol : float
+        The tolerance of the bottom row and of the rotation check.
+
+    Returns
+    -------
+    (R, t) : (..., n, n) and (..., n) arrays
     """
     T = v.finite_array(T, "T")
     if T.ndim < 2 or T.shape[-1] != T.shape[-2] or T.shape[-1] not in (3, 4):

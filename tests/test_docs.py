@@ -199,7 +199,7 @@ def test_the_site_builds_offline(tmp_path):
 NUMPYDOC_MODULES = ["mesh.topology", "mesh.laplacian", "mesh.curvature", "mesh.normals", "mesh.generate", "mesh.io",
                     "rendering.sampling", "rendering.brdf", "rendering.estimators", "rendering.radiometry",
                     "rendering.raycast", "rendering.scene", "rendering.integrators", "rendering.validation",
-                    "blending", "dualquat"]
+                    "blending", "dualquat", "quaternion", "dual", "rigid", "interop"]
 
 
 @pytest.mark.parametrize("module_name", NUMPYDOC_MODULES)
