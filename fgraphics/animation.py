@@ -24,6 +24,19 @@ def animate(state: Callable[[float], np.ndarray], model: Callable[[np.ndarray], 
 
     Notes: Definition 3.0.1 (an animation is a state q(t) that varies in time and determines the model, here
     through p = f(q): §3.0's forward kinematics, deformation or skinning).
+
+    Parameters
+    ----------
+    state : callable
+        t ↦ q(t).
+    model : callable
+        q ↦ the model's vertices (n, 3).
+    times : (frames,) array
+        The frame times.
+
+    Returns
+    -------
+    (frames, n, 3) array
     """
     t = v.finite_array(times, "times")
     if t.ndim != 1 or t.size == 0:
@@ -41,6 +54,18 @@ def keyframed_joint_rotations(times, keys) -> Callable[[float], np.ndarray]:
 
     Notes: Definition 3.0.1 (the state q(t) of an animation) keyframed by Definition 3.2.1, with §3.5.2's slerp
     between consecutive keys.
+
+    Parameters
+    ----------
+    times : (k,) array
+        Strictly increasing key times.
+    keys : (k, n_joints, 4) array
+        Unit quaternions at the keys.
+
+    Returns
+    -------
+    callable
+        t ↦ (n_joints, 4) unit quaternions.
     """
     K = v.vectors(keys, "keys", 4)
     T = v.finite_array(times, "times")
@@ -60,6 +85,18 @@ def keyframed_positions(times, keys) -> Callable[[float], np.ndarray]:
 
     Notes: Definition 3.0.1 (the state q(t) of an animation) keyframed by Definition 3.2.1 (a C¹ animation curve
     through the keys).
+
+    Parameters
+    ----------
+    times : (k,) array
+        Uniformly spaced key times.
+    keys : (k, n, 3) array
+        Positions at the keys.
+
+    Returns
+    -------
+    callable
+        t ↦ (n, 3) positions.
     """
     K = v.vectors(keys, "keys", 3)
     T = v.finite_array(times, "times")

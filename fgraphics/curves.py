@@ -178,6 +178,11 @@ def arc_length(gamma_prime: Callable, a, b, *, rtol: float = 1e-12) -> float:
     -----------
     Signed: arc_length(γ', b, a) = −arc_length(γ', a, b), so s is additive over adjacent intervals.
 
+    Returns
+    -------
+    float
+        The signed length s.
+
     Examples
     --------
     >>> import numpy as np
@@ -260,7 +265,13 @@ class ArcLengthParameterization:
         return np.clip(np.searchsorted(self._knots, t, side="right") - 1, 0, len(self._knots) - 2)
 
     def arc_length(self, t) -> np.ndarray:
-        """s(t) = ∫ₐᵗ ‖γ'‖, for t in [a, b]."""
+        """s(t) = ∫ₐᵗ ‖γ'‖, for t in [a, b].
+
+        Returns
+        -------
+        float
+            The signed length s.
+        """
         t = v.finite_array(t, "t")
         if np.any((t < self.a) | (t > self.b)):
             raise ValueError(f"t: expected values in [{self.a}, {self.b}], got [{t.min()}, {t.max()}]")
@@ -304,6 +315,20 @@ def unit_speed_reparameterization(gamma_prime: Callable, a, b, *, panels: int = 
     Returns an :class:`ArcLengthParameterization`; ``phi.parameter(sigma)`` gives t = φ(σ), so that
     γ̃(σ) = γ(φ(σ)) has ‖γ̃'(σ)‖ = ‖γ'(φ(σ))‖ φ'(σ) = 1.
 
+    Parameters
+    ----------
+    gamma_prime : callable
+        t ↦ γ'(t) for an array of t (a scalar-only callable is wrapped).
+    a, b : float
+        The parameter interval, a < b.
+    panels : int
+        Tabulation panels of s(t).
+
+    Returns
+    -------
+    ArcLengthParameterization
+        ``length`` and ``parameter(σ)`` = φ(σ).
+
     Examples
     --------
     >>> import numpy as np
@@ -319,6 +344,20 @@ def parameter_at_arc_length(gamma_prime: Callable, a, b, s) -> np.ndarray:
 
     Notes: Definition 1.1.5 (the reparameterisation map φ of the unit-speed curve γ̃ = γ ∘ φ).
     One-shot form of ``unit_speed_reparameterization(gamma_prime, a, b).parameter(s)``.
+
+    Parameters
+    ----------
+    gamma_prime : callable
+        t ↦ γ'(t) for an array of t (a scalar-only callable is wrapped).
+    a, b : float
+        The parameter interval, a < b.
+    s : float or array
+        Arc lengths measured from a, in [0, s(b)].
+
+    Returns
+    -------
+    array of s's shape
+        t = φ(s).
 
     Examples
     --------
@@ -342,6 +381,11 @@ def unit_tangent(gamma_prime, *, t=None, undefined: Undefined = "raise") -> np.n
     undefined : {"raise", "nan"}
         At zero speed: raise ``ValueError`` (default) or return NaN there.
 
+    Returns
+    -------
+    (..., n) array
+        T̂.
+
     Examples
     --------
     >>> unit_tangent([0.0, 2.0, 0.0]).tolist()
@@ -362,6 +406,22 @@ def unit_normal(gamma_prime, gamma_second, *, t=None, undefined: Undefined = "ra
     N̂ points towards the centre of curvature; it is undefined (``ValueError``, or NaN with
     ``undefined="nan"``) where γ'' is parallel to γ' (κ = 0), e.g. along a straight line or at an inflection.
 
+    Parameters
+    ----------
+    gamma_prime : (..., n) array
+        Velocities γ'(t).
+    gamma_second : (..., n) array
+        Accelerations γ''(t).
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
+
+    Returns
+    -------
+    (..., n) array
+        N̂.
+
     Examples
     --------
     >>> unit_normal([0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]).tolist()  # unit circle at t = 0
@@ -379,6 +439,20 @@ def signed_unit_normal(gamma_prime, *, t=None, undefined: Undefined = "raise") -
     Notes: Definition 1.1.6. With this normal T̂' = s' κₛ N̂ₛ holds with a sign; with Def 1.1.4's N̂ it cannot
     (that N̂ always makes the coefficient ≥ 0: ``docs/errata.md``).
 
+    Parameters
+    ----------
+    gamma_prime : (..., 2) array
+        Velocities of a plane curve.
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
+
+    Returns
+    -------
+    (..., 2) array
+        N̂ₛ.
+
     Examples
     --------
     >>> signed_unit_normal([1.0, 0.0]).tolist()
@@ -394,6 +468,22 @@ def binormal(gamma_prime, gamma_second, *, t=None, undefined: Undefined = "raise
     """Unit binormal B̂ = T̂ × N̂ = (γ' × γ'') / ‖γ' × γ''‖ of a space curve.
 
     Notes: Definition 1.1.7 ("bi-tangent"); {T̂, N̂, B̂} is a right-handed orthonormal frame.
+
+    Parameters
+    ----------
+    gamma_prime : (..., 3) array
+        Velocities γ'(t).
+    gamma_second : (..., 3) array
+        Accelerations γ''(t).
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
+
+    Returns
+    -------
+    (..., 3) array
+        B̂.
 
     Examples
     --------
@@ -419,6 +509,20 @@ def signed_curvature(gamma_prime, gamma_second, *, t=None, undefined: Undefined 
     Positive when the tangent turns counter-clockwise (a counter-clockwise circle of radius R has κₛ = +1/R).
     The notes' "clockwise is positive" contradicts their own circle example; see ``docs/errata.md``.
 
+    Parameters
+    ----------
+    gamma_prime, gamma_second : (..., 2) arrays
+        γ' and γ'' of a plane curve.
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
+
+    Returns
+    -------
+    (...) array
+        κₛ, in units of 1/length.
+
     Examples
     --------
     >>> float(signed_curvature([0.0, 2.0], [-2.0, 0.0]))  # (2 cos t, 2 sin t) at t = 0: radius 2
@@ -443,6 +547,22 @@ def curvature(gamma_prime, gamma_second, *, t=None, undefined: Undefined = "rais
     Valid in any dimension n ≥ 2: γ''⊥ = γ'' − (γ''·T̂)T̂ avoids the cancellation of
     √(‖γ'‖²‖γ''‖² − (γ'·γ'')²). κ = 0 is a valid answer (a straight line); only zero speed is undefined.
 
+    Parameters
+    ----------
+    gamma_prime : (..., n) array
+        Velocities γ'(t).
+    gamma_second : (..., n) array
+        Accelerations γ''(t).
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
+
+    Returns
+    -------
+    (...) array
+        κ ≥ 0, in units of 1/length.
+
     Examples
     --------
     >>> round(float(curvature([0.0, 2.0, 1.0], [-2.0, 0.0, 0.0])), 12)  # helix a = 2, b = 1: a/(a²+b²)
@@ -466,6 +586,20 @@ def torsion(gamma_prime, gamma_second, gamma_third, *, t=None, undefined: Undefi
     Conventions
     -----------
     τ > 0 for a right-handed helix. Undefined where κ = 0 (γ' × γ'' = 0).
+
+    Parameters
+    ----------
+    gamma_prime, gamma_second, gamma_third : (..., 3) arrays
+        γ', γ'', γ'''.
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
+
+    Returns
+    -------
+    (...) array
+        τ, in units of 1/length.
 
     Examples
     --------
@@ -502,6 +636,20 @@ def frenet_frame(gamma_prime, gamma_second, gamma_third, *, t=None, undefined: U
     Notes: Definitions 1.1.3, 1.1.4, 1.1.7, 1.1.8 and §1.1.3.
     T̂ = γ'/s', B̂ = (γ' × γ'')/‖γ' × γ''‖, N̂ = B̂ × T̂, κ = ‖γ' × γ''‖/s'³, τ = (γ' × γ'')·γ'''/‖γ' × γ''‖².
 
+    Parameters
+    ----------
+    gamma_prime, gamma_second, gamma_third : (..., 3) arrays
+        γ', γ'', γ'''.
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
+
+    Returns
+    -------
+    FrenetFrame
+        T, N, B (..., 3) and kappa, tau, speed (...).
+
     Examples
     --------
     >>> f = frenet_frame([0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0])  # unit circle at t = 0
@@ -532,6 +680,15 @@ def frenet_serret_matrix(gamma_prime, gamma_second, gamma_third, *, t=None, unde
 
     Notes: §1.1.3, the Frenet–Serret equations (general parameter t, speed s').
 
+    Parameters
+    ----------
+    gamma_prime, gamma_second, gamma_third : (..., 3) arrays
+        γ', γ'', γ'''.
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
+
     Returns
     -------
     (..., 3, 3) array, skew-symmetric.
@@ -552,6 +709,15 @@ def frenet_serret_residual(gamma_prime, gamma_second, gamma_third, *, t=None, un
 
     Notes: §1.1.3. The frame derivatives are differentiated directly, independently of κ and τ:
     T̂' = γ''⊥/s'; with c = γ' × γ'' (so c' = γ' × γ'''), B̂' = (c' − (c'·B̂)B̂)/‖c‖; N̂' = B̂' × T̂ + B̂ × T̂'.
+
+    Parameters
+    ----------
+    gamma_prime, gamma_second, gamma_third : (..., 3) arrays
+        γ', γ'', γ'''.
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
 
     Returns
     -------
@@ -588,6 +754,24 @@ def osculating_circle(gamma, gamma_prime, gamma_second, *, t=None, undefined: Un
     Conventions
     -----------
     Undefined where κ = 0 (``ValueError``; with ``undefined="nan"`` the centre is NaN and the radius ``inf``).
+
+    Parameters
+    ----------
+    gamma : (..., n) array
+        Points γ(t).
+    gamma_prime : (..., n) array
+        Velocities γ'(t).
+    gamma_second : (..., n) array
+        Accelerations γ''(t).
+    t : array, optional
+        The parameter values, only named in error messages.
+    undefined : {"raise", "nan"}
+        Where the quantity is undefined: raise ``ValueError`` (default) or return NaN there.
+
+    Returns
+    -------
+    OsculatingCircle
+        center (..., n), radius (...), and the plane's normal B̂ (..., 3) for space curves (else None).
 
     Examples
     --------

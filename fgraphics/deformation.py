@@ -34,6 +34,22 @@ def ffd_coordinates(points, origin, S, T, U, *, atol: float = 1e-12) -> np.ndarr
     """(s, t, u) with X = origin + s S + t T + u U, for each point; ``ValueError`` outside [0, 1]³ (to ``atol``).
 
     Notes: §3.1 (free-form deformation: the points' coordinates in the lattice's frame).
+
+    Parameters
+    ----------
+    points : (..., 3) array
+        Points in the lattice box.
+    origin : (3,) array
+        The box's corner.
+    S, T, U : (3,) arrays
+        Its independent edge vectors.
+    atol : float
+        How far outside [0, 1]³ still counts as inside.
+
+    Returns
+    -------
+    (..., 3) array
+        (s, t, u).
     """
     o, M = _box(origin, S, T, U)
     X = v.vectors(points, "points", 3)
@@ -47,6 +63,19 @@ def ffd_lattice(origin, S, T, U, degrees=(3, 3, 3)) -> np.ndarray:
     """The rest lattice P_ijk = origin + (i/l) S + (j/m) T + (k/n) U, ``(l+1, m+1, n+1, 3)``.
 
     Notes: §3.1.
+
+    Parameters
+    ----------
+    origin : (3,) array
+        The box's corner.
+    S, T, U : (3,) arrays
+        Its independent edge vectors.
+    degrees : (l, m, n) ints
+        The Bernstein degrees, each ≥ 1.
+
+    Returns
+    -------
+    (l + 1, m + 1, n + 1, 3) array
     """
     o, M = _box(origin, S, T, U)
     l, m, n = (int(d) for d in degrees)
@@ -68,6 +97,22 @@ def ffd_deform(points, lattice, origin, S, T, U) -> np.ndarray:
 
     Notes: §3.1 (free-form deformation: "modifying the positions of vertices … interpolated to produce the
     modified geometry"). With the rest lattice of :func:`ffd_lattice` this is the identity.
+
+    Parameters
+    ----------
+    points : (..., 3) array
+        Points in the box.
+    lattice : (l + 1, m + 1, n + 1, 3) array
+        The (moved) control points.
+    origin : (3,) array
+        The box's corner.
+    S, T, U : (3,) arrays
+        Its edge vectors.
+
+    Returns
+    -------
+    (..., 3) array
+        X'.
     """
     P = v.finite_array(lattice, "lattice")
     if P.ndim != 4 or P.shape[-1] != 3 or min(P.shape[:3]) < 2:
@@ -122,6 +167,22 @@ def spring_forces(x, velocity, springs, stiffness, rest, damping=0.0) -> np.ndar
 
     Notes: §3.1 (elastic deformations: "the surface is given elastic properties … simulated physically (using
     Hooke's law)"). ``ValueError`` for coincident spring ends (no direction).
+
+    Parameters
+    ----------
+    x, velocity : (n, 3) arrays
+        Positions and velocities.
+    springs : (s, 2) int array
+        Particle pairs.
+    stiffness, rest : float or (s,) arrays
+        k > 0 and L₀ ≥ 0.
+    damping : float
+        c.
+
+    Returns
+    -------
+    (n, 3) array
+        F.
     """
     return _hooke(*_spring_geometry(x, velocity, springs, stiffness, rest, damping))
 
@@ -133,12 +194,19 @@ def spring_energy(x, velocity, masses, springs, stiffness, rest):
 
     Parameters
     ----------
-    x, velocity : (..., n, 3) arrays — one state, or a stack of states; masses : (n,); springs : (s, 2) pairs;
-        stiffness, rest : scalars or (s,).
+    x, velocity : (..., n, 3) arrays
+        One state, or a stack of states.
+    masses : (n,) array
+        Positive masses.
+    springs : (s, 2) int array
+        Particle pairs.
+    stiffness, rest : float or (s,) arrays
+        k > 0 and L₀ ≥ 0.
 
     Returns
     -------
-    float for one state, a ``(...)`` array for a stack.
+    float or (...) array
+        The energy of one state, or of each state of a stack.
     """
     x = v.vectors(x, "x", 3)
     vel = v.vectors(velocity, "velocity", 3)
@@ -180,6 +248,22 @@ def spring_jacobians(x, velocity, springs, stiffness, rest, damping=0.0):
     P = I − ûûᵀ and Δv = v_i − v_j: ∂f_i/∂x_i = −k[ûûᵀ + (1 − L₀/L) P] − (c/L)[û Δvᵀ P + (Δv·û) P] and
     ∂f_i/∂v_i = −c ûûᵀ; the (i, j) blocks are their negatives and f_j = −f_i (so every block column sums to 0:
     internal forces conserve momentum).
+
+    Parameters
+    ----------
+    x, velocity : (n, 3) arrays
+        Positions and velocities.
+    springs : (s, 2) int array
+        Particle pairs.
+    stiffness, rest : float or (s,) arrays
+        k > 0 and L₀ ≥ 0.
+    damping : float
+        c.
+
+    Returns
+    -------
+    (Kx, Kv) : two scipy.sparse.csr_matrix (3n, 3n)
+        ∂F/∂x and ∂F/∂v.
     """
     from scipy import sparse
 
@@ -286,16 +370,23 @@ def stability_limit(x, masses, springs, stiffness, rest, *, damping=0.0) -> floa
 
     Parameters
     ----------
-    x : (n, 3) array — particle positions, at which the springs are linearised (a stretched spring's transverse
-        stiffness k(1 − L₀/L) counts).
-    masses : (n,) array of positive masses.
-    springs : (s, 2) integer array of particle pairs; stiffness, rest : scalars or (s,) arrays (k > 0, L₀ ≥ 0).
-    damping : float — the damping constant c (negative damping counts as none: it adds energy at any h).
+    x : (n, 3) array
+        Particle positions, at which the springs are linearised (a stretched spring's transverse stiffness
+        k(1 − L₀/L) counts).
+    masses : (n,) array
+        Positive masses.
+    springs : (s, 2) int array
+        Particle pairs.
+    stiffness, rest : float or (s,) arrays
+        k > 0 and L₀ ≥ 0.
+    damping : float
+        The damping constant c (negative damping counts as none: it adds energy at any h).
 
     Returns
     -------
-    float — h_max, ``inf`` where no spring is stiff at x (λ ≤ 0). Exact eigenvalues: dense for ≤ 3000 unknowns,
-    Lanczos (scipy ``eigsh``, tolerance 1e-10) above.
+    float
+        h_max, ``inf`` where no spring is stiff at x (λ ≤ 0). Exact eigenvalues: dense for ≤ 3000 unknowns,
+        Lanczos (scipy ``eigsh``, tolerance 1e-10) above.
     """
     x = v.vectors(x, "x", 3)
     m = _masses(masses, len(x))
@@ -321,12 +412,27 @@ def mass_spring_step(x, velocity, masses, springs, stiffness, rest, dt, *, dampi
 
     Parameters
     ----------
-    x, velocity : (n, 3) arrays; masses : (n,) positive; springs : (s, 2) particle pairs; stiffness, rest :
-        scalars or (s,); dt : positive float; damping : float c; tol, max_iterations : Newton's (implicit only).
+    x, velocity : (n, 3) arrays
+        The state.
+    masses : (n,) array
+        Positive masses.
+    springs : (s, 2) int array
+        Particle pairs.
+    stiffness, rest : float or (s,) arrays
+        k > 0 and L₀ ≥ 0.
+    dt : float
+        The time step h > 0.
+    damping : float
+        c.
+    method : {"symplectic", "explicit", "implicit"}
+        The integrator.
+    tol, max_iterations : float, int
+        Newton's tolerance and iteration limit (implicit only).
 
     Returns
     -------
-    (x₁, v₁) : two (n, 3) arrays, the state after one step.
+    (x₁, v₁) : two (n, 3) arrays
+        The state after one step.
 
     References: Baraff & Witkin 1998 (doi:10.1145/280814.280821).
     """
@@ -367,6 +473,29 @@ def mass_spring_simulate(x, velocity, masses, springs, stiffness, rest, dt, step
     decaying for implicit Euler).
 
     Notes: §3.0 (physics-based animation) and §3.1 (Hooke's law springs).
+
+    Parameters
+    ----------
+    x, velocity : (n, 3) arrays
+        The initial state.
+    masses : (n,) array
+        Positive masses.
+    springs : (s, 2) int array
+        Particle pairs.
+    stiffness, rest : float or (s,) arrays
+        k > 0 and L₀ ≥ 0.
+    dt : float
+        The time step h > 0.
+    steps : int
+        The number of steps ≥ 0.
+    damping : float
+        c.
+    method : {"symplectic", "explicit", "implicit"}
+        The integrator (:func:`mass_spring_step`).
+
+    Returns
+    -------
+    (X, V, E) : (steps + 1, n, 3), (steps + 1, n, 3), (steps + 1,) arrays
     """
     if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 0:
         raise ValueError(f"steps: expected a non-negative integer, got {steps!r}")
@@ -411,6 +540,20 @@ def mean_value_coordinates(cage, points, *, atol: float = 1e-12) -> np.ndarray:
     crossing edges, where the coordinates are NaN or unbounded).
 
     References: Floater 2003; Hormann & Floater 2006 (the tan(α/2) = (rᵢ rᵢ₊₁ − dᵢ·dᵢ₊₁)/Aᵢ form used here).
+
+    Parameters
+    ----------
+    cage : (n, 2) array
+        A simple polygon, n ≥ 3, either orientation.
+    points : (..., 2) array
+        Points anywhere (the cage included).
+    atol : float
+        The on-vertex and on-edge tolerance, relative to the cage's size.
+
+    Returns
+    -------
+    (..., n) array
+        Coordinates summing to 1.
     """
     V = check_polygon(cage)
     X = v.vectors(points, "points", 2)
@@ -463,12 +606,15 @@ def check_polygon(cage, *, rtol: float = 1e-12) -> np.ndarray:
 
     Parameters
     ----------
-    cage : (n, 2) array — the polygon's vertices in order, either orientation.
-    rtol : float — the relative threshold above.
+    cage : (n, 2) array
+        The polygon's vertices in order, either orientation.
+    rtol : float
+        The relative threshold above.
 
     Returns
     -------
-    (n, 2) float64 array — the checked cage.
+    (n, 2) float64 array
+        The checked cage.
     """
     V = v.vectors(cage, "cage", 2)
     if V.ndim != 2 or len(V) < 3:
@@ -506,6 +652,17 @@ def check_cage(V, F) -> tuple[np.ndarray, np.ndarray]:
     naming the defect otherwise): what 3-D mean value coordinates need.
 
     Notes: §3.1 (cage-based deformation) with Definition 2.1.3 (manifoldness, boundary, self-intersection).
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        The cage's vertices.
+    F : (m, 3) int array
+        Its faces.
+
+    Returns
+    -------
+    (V, F) : float64 and int64 arrays
     """
     from .mesh import topology
 
@@ -576,6 +733,22 @@ def mean_value_coordinates_3d(V, F, points, *, atol: float = 1e-12) -> np.ndarra
     oriented (:func:`check_cage`); its orientation does not change the coordinates.
 
     References: Ju, Schaefer & Warren 2005 (doi:10.1145/1073204.1073229); Floater, Kós & Reimers 2005.
+
+    Parameters
+    ----------
+    V : (n, 3) array
+        The cage's vertices.
+    F : (m, 3) int array
+        Its faces (closed, consistently oriented).
+    points : (..., 3) array
+        Points anywhere.
+    atol : float
+        The on-cage tolerance, relative to the cage's size.
+
+    Returns
+    -------
+    (..., n) array
+        Coordinates summing to 1.
     """
     V, F = check_cage(V, F)
     X = v.vectors(points, "points", 3)
@@ -612,6 +785,18 @@ def cage_deform(weights, cage_points) -> np.ndarray:
     """x = Σᵢ wᵢ(x) pᵢ: the points carried by the moved cage vertices pᵢ.
 
     Notes: §3.1 (cage-based deformation, "modifying the positions pᵢ deforms S").
+
+    Parameters
+    ----------
+    weights : (..., n) array
+        Cage coordinates of the points.
+    cage_points : (n, d) array
+        The moved cage vertices.
+
+    Returns
+    -------
+    (..., d) array
+        The moved points.
     """
     W = v.finite_array(weights, "weights")
     P = v.vectors(cage_points, "cage_points", None)

@@ -64,6 +64,18 @@ def centroid(x, w=None) -> np.ndarray:
     """The (weighted) centroid x̄ = Σ wᵢ xᵢ / Σ wᵢ of ``(n, d)`` points; w = 1 gives the notes' (1/n) Σ xᵢ.
 
     Notes: §2.2.1 step 2 (p̄ and q̄; with weights, the weighted mean makes Thm 2.2.1's cross term vanish).
+
+    Parameters
+    ----------
+    x : (n, d) array
+        Points, n ≥ 1.
+    w : (n,) array or None
+        Non-negative weights with a positive sum (None: all 1).
+
+    Returns
+    -------
+    (d,) array
+        x̄.
     """
     x = v.vectors(x, "x", None)
     if x.ndim != 2 or len(x) == 0:
@@ -85,6 +97,15 @@ def correspondence_matrices(p_prime, q_prime) -> tuple[np.ndarray, np.ndarray]:
 
     Both are skew-symmetric and commute, so Pᵢᵀ Qᵢ is symmetric with trace 0. Inputs ``(..., 3)``, outputs
     ``(..., 4, 4)``.
+
+    Parameters
+    ----------
+    p_prime, q_prime : (..., 3) arrays
+        Centred points p'ᵢ and q'ᵢ.
+
+    Returns
+    -------
+    (P, Q) : two (..., 4, 4) arrays
     """
     p = v.vectors(p_prime, "p_prime", 3)
     r = v.vectors(q_prime, "q_prime", 3)
@@ -102,6 +123,18 @@ def horn_matrix(p, q, w=None) -> np.ndarray:
 
     Notes: Theorem 2.2.1 and §2.2.1 step 3. Λ is symmetric with trace 0 and in general indefinite;
     qᵀ Λ q = Σ wᵢ L_q(p'ᵢ) · q'ᵢ for a unit q.
+
+    Parameters
+    ----------
+    p, q : (n, 3) arrays
+        Corresponding points, n ≥ 3.
+    w : (n,) array or None
+        Weights ≥ 0 (None: all 1).
+
+    Returns
+    -------
+    (4, 4) array
+        Λ, symmetric with trace 0.
     """
     _, _, p_c, q_c, w = _centred(p, q, w)
     return lambda_from_cross_covariance((w[:, None] * p_c).T @ q_c)
@@ -120,6 +153,16 @@ def lambda_from_cross_covariance(S) -> np.ndarray:
     ``(..., 4, 4)``, symmetric by construction (tests check it against the literal sum of the notes' matrices).
 
     Notes: Theorem 2.2.1 (proof: the matrices Pᵢ, Qᵢ of :func:`correspondence_matrices`).
+
+    Parameters
+    ----------
+    S : (..., 3, 3) array
+        The cross-covariance sums S_ab.
+
+    Returns
+    -------
+    (..., 4, 4) array
+        Λ.
     """
     (xx, xy, xz), (yx, yy, yz), (zx, zy, zz) = np.moveaxis(np.asarray(S), (-2, -1), (0, 1))
     rows = ((xx + yy + zz, yz - zy, zx - xz, xy - yx),
@@ -138,6 +181,18 @@ def optimal_quaternion(Lam, *, scale: float | None = None) -> tuple[np.ndarray, 
 
     Returns ``(q, eigenvalues)`` with q0 ≥ 0 and λ1 ≥ λ2 ≥ λ3 ≥ λ4. Raises ``ValueError`` when λ1 − λ2 ≤
     ``GAP_RTOL`` · scale (the maximiser is not unique); ``scale`` defaults to max |λ|.
+
+    Parameters
+    ----------
+    Lam : (4, 4) array
+        A symmetric Λ.
+    scale : float or None
+        The size the eigen-gap test is relative to (None: max |λ|).
+
+    Returns
+    -------
+    (q, eigenvalues) : (4,) and (4,) arrays
+        The unit maximiser with q0 ≥ 0, and λ1 ≥ λ2 ≥ λ3 ≥ λ4.
     """
     Lam = v.finite_array(Lam, "Lambda")
     if Lam.shape != (4, 4):
@@ -193,6 +248,22 @@ def registration_error(R, t, p, q, w=None) -> float:
     Notes: Definition 2.2.1 and §2.2.1 step 5. With w = 1 this is d_{‖·‖²}(T(P), Q) summed over the
     *correspondences* (pᵢ, qᵢ): the notes write a double sum over all pairs, Σ_{p∈P} Σ_{q∈Q}, which depends on the
     rotation only through R p̄ and so cannot register anything (docs/errata.md, E2.2-4).
+
+    Parameters
+    ----------
+    R : (3, 3) array
+        The rotation of T.
+    t : (3,) array
+        Its translation.
+    p, q : (n, 3) arrays
+        Corresponding points.
+    w : (n,) array or None
+        Weights (None: all 1).
+
+    Returns
+    -------
+    float
+        E(T), in units of length².
     """
     T = RigidTransform(R, t)
     p = v.vectors(p, "p", 3)
@@ -211,6 +282,16 @@ def correspondence_weights(d) -> np.ndarray:
 
     Notes: §2.2.1 step 1. The farthest pair gets weight 0. Limits: all dᵢ = 0 (already aligned) gives wᵢ = 1;
     all dᵢ equal and positive makes every notes weight 0, and uniform weights wᵢ = 1 are returned instead.
+
+    Parameters
+    ----------
+    d : (n,) array
+        Correspondence distances ≥ 0, n ≥ 1.
+
+    Returns
+    -------
+    (n,) array
+        wᵢ ∈ [0, 1].
     """
     d = v.finite_array(d, "d")
     if d.ndim != 1 or len(d) == 0 or np.any(d < 0):
@@ -307,6 +388,36 @@ def icp(source, target, *, weights: str = "notes", max_iterations: int = 100, th
     With uniform weights and no rejection the error never increases from one iteration to the next.
     Raises ``ValueError`` for fewer than three matched pairs (no overlap), degenerate (collinear) matches and bad
     input.
+
+    Parameters
+    ----------
+    source, target : (n, 3) arrays, (V, F) pairs or mesh objects
+        P, moved onto Q.
+    weights : {"notes", "uniform"}
+        The correspondence weights.
+    max_iterations : int
+        At most this many iterations.
+    threshold : float or None
+        Stop when E ≤ threshold (None: rounding level).
+    relative_tolerance : float
+        Stop when |ΔE| ≤ this · E_prev.
+    max_distance : float or None
+        Reject pairs farther apart.
+    trim : float or None
+        Keep this fraction of the closest pairs.
+    initial : RigidTransform or None
+        The starting motion.
+    method : {"point-to-point", "point-to-plane"}
+        The error minimised.
+    target_normals : (m, 3) array or None
+        Unit normals of the target (point-to-plane).
+    workers : int
+        Threads of the nearest-neighbour queries (−1: all).
+
+    Returns
+    -------
+    ICPResult
+        transform (RigidTransform), errors per iteration, iterations, converged, reason, correspondences.
     """
     return iterate(horn, source, target, weights=weights, max_iterations=max_iterations, threshold=threshold,
                    relative_tolerance=relative_tolerance, max_distance=max_distance, trim=trim, initial=initial,

@@ -58,6 +58,18 @@ def implicit_normal(gradient, *, unit: bool = True) -> np.ndarray:
     """The normal n = ∇f(p) of f = 0 at p (outward), normalised to ∇f/‖∇f‖ unless ``unit=False``.
 
     Notes: Definition 2.1.1 and §2.1.1 (n = ∇f(p)).
+
+    Parameters
+    ----------
+    gradient : (..., 2) or (..., 3) array
+        ∇f(p) ≠ 0.
+    unit : bool
+        Normalise.
+
+    Returns
+    -------
+    array of the gradient's shape
+        n.
     """
     d, length = _gradient(gradient)
     return d / length[..., None] if unit else d
@@ -67,6 +79,19 @@ def tangent_plane_residual(r, p, gradient) -> np.ndarray:
     """(r − p)·∇f(p): zero exactly when r lies on the tangent line (plane) of f = 0 at p.
 
     Notes: §2.1.1 (the tangent line or plane (r − p)·∇f(p) = 0).
+
+    Parameters
+    ----------
+    r : (..., n) array
+        Points to test.
+    p : (..., n) array
+        Points of f = 0.
+    gradient : (..., n) array
+        ∇f(p).
+
+    Returns
+    -------
+    (...) array
     """
     d, _ = _gradient(gradient)
     r = v.vectors(r, "r", d.shape[-1])
@@ -79,6 +104,20 @@ def classify(value, gradient=None, *, atol: float = 1e-12) -> np.ndarray:
 
     Notes: §2.1.1 (the sign test). "On" is |f|/‖∇f‖ ≤ ``atol`` with the gradient (a distance), |f| ≤ ``atol``
     without it — an exact f = 0 test is meaningless in floating point.
+
+    Parameters
+    ----------
+    value : (...) array
+        f at the points.
+    gradient : (..., n) array or None
+        ∇f there (for a distance tolerance).
+    atol : float
+        The on-surface tolerance.
+
+    Returns
+    -------
+    (...) int array
+        −1, 0 or +1.
     """
     f = v.finite_array(value, "value")
     atol = v.positive_scalar(atol, "atol")
@@ -93,6 +132,16 @@ def union(*values) -> np.ndarray:
 
     Notes: §2.1.1, combination. The notes say implicit surfaces combine "by simply adding them"; f + g = 0 is
     neither the union nor the intersection of f = 0 and g = 0 (docs/errata.md, E2.1-1). min/max are.
+
+    Parameters
+    ----------
+    *values : arrays
+        f_i at the same points (broadcast).
+
+    Returns
+    -------
+    array
+        min_i f_i.
     """
     if len(values) < 1:
         raise ValueError("union: expected at least one implicit function value")
@@ -103,6 +152,16 @@ def intersection(*values) -> np.ndarray:
     """The intersection of the solids f_i < 0: max_i f_i.
 
     Notes: §2.1.1, combination (docs/errata.md, E2.1-1).
+
+    Parameters
+    ----------
+    *values : arrays
+        f_i at the same points (broadcast).
+
+    Returns
+    -------
+    array
+        max_i f_i.
     """
     if len(values) < 1:
         raise ValueError("intersection: expected at least one implicit function value")
@@ -113,6 +172,16 @@ def difference(a, b) -> np.ndarray:
     """The solid a < 0 minus the solid b < 0: max(a, −b).
 
     Notes: §2.1.1, combination (docs/errata.md, E2.1-1).
+
+    Parameters
+    ----------
+    a, b : arrays
+        The two functions at the same points.
+
+    Returns
+    -------
+    array
+        max(a, −b).
     """
     return np.maximum(v.finite_array(a, "a"), -v.finite_array(b, "b"))
 
@@ -121,6 +190,18 @@ def implicit_gaussian_curvature(gradient, hessian) -> np.ndarray:
     """K = −det [[H_f, ∇f], [∇fᵀ, 0]] / ‖∇f‖⁴ on the surface f = 0 (Goldman 2005, eq. 4.1).
 
     Notes: §2.1.1 with Definition 1.4.3; equal to the parametric K of the same surface.
+
+    Parameters
+    ----------
+    gradient : (..., 3) array
+        ∇f ≠ 0.
+    hessian : (..., 3, 3) array
+        H_f (symmetrised here).
+
+    Returns
+    -------
+    (...) array
+        K, in units of 1/length².
     """
     d, length, Hf = _hessian(gradient, hessian, 3)
     bordered = np.zeros(d.shape[:-1] + (4, 4))
@@ -134,6 +215,18 @@ def implicit_mean_curvature(gradient, hessian) -> np.ndarray:
     """H = (∇f H_f ∇fᵀ − ‖∇f‖² tr H_f) / (2‖∇f‖³) = −½ div(∇f/‖∇f‖) (Goldman 2005, eq. 4.2).
 
     Notes: §2.1.1 with Definition 1.4.3, N̂ = ∇f/‖∇f‖ (a sphere gives −1/r, as in :mod:`fgraphics.surfaces`).
+
+    Parameters
+    ----------
+    gradient : (..., 3) array
+        ∇f ≠ 0.
+    hessian : (..., 3, 3) array
+        H_f.
+
+    Returns
+    -------
+    (...) array
+        H, in units of 1/length.
     """
     d, length, Hf = _hessian(gradient, hessian, 3)
     quadratic = np.einsum("...i,...ij,...j->...", d, Hf, d)
@@ -144,6 +237,17 @@ def implicit_principal_curvatures(gradient, hessian) -> tuple[np.ndarray, np.nda
     """κ1,2 = H ± √(H² − K) from Goldman's K and H (H² ≥ K up to rounding, clamped at 0).
 
     Notes: §2.1.1 with Definition 1.4.2.
+
+    Parameters
+    ----------
+    gradient : (..., 3) array
+        ∇f ≠ 0.
+    hessian : (..., 3, 3) array
+        H_f.
+
+    Returns
+    -------
+    (kappa1, kappa2) : two (...) arrays
     """
     K = implicit_gaussian_curvature(gradient, hessian)
     H = implicit_mean_curvature(gradient, hessian)
@@ -156,6 +260,18 @@ def implicit_curve_curvature(gradient, hessian) -> np.ndarray:
 
     Notes: Definition 2.1.1 (implicit curves) with Definition 1.1.6: +1/r on a circle, the signed curvature of
     the counter-clockwise traversal (inside f < 0 on the left).
+
+    Parameters
+    ----------
+    gradient : (..., 2) array
+        ∇f ≠ 0.
+    hessian : (..., 2, 2) array
+        H_f.
+
+    Returns
+    -------
+    (...) array
+        κ, in units of 1/length.
     """
     d, length, Hf = _hessian(gradient, hessian, 2)
     fx, fy = d[..., 0], d[..., 1]

@@ -22,6 +22,16 @@ def joint_order(parents) -> np.ndarray:
     parent index out of range.
 
     Notes: Definition 3.2.2 (the joints "ordered into some hierarchy").
+
+    Parameters
+    ----------
+    parents : (n,) int array
+        Each joint's parent, −1 for a root.
+
+    Returns
+    -------
+    (n,) int array
+        The joints, parents first.
     """
     p = np.asarray(parents)
     if p.ndim != 1 or len(p) == 0 or not np.issubdtype(p.dtype, np.integer):
@@ -46,6 +56,17 @@ def world_transforms(parents, local) -> np.ndarray:
 
     Notes: Definition 3.2.2 and §3.0 (forward kinematics: the joints' rigid transformations composed along the
     hierarchy). ``local`` must hold proper rigid motions.
+
+    Parameters
+    ----------
+    parents : (n,) int array
+        Each joint's parent, −1 for a root.
+    local : (n, 4, 4) array
+        Each joint's transform in its parent's frame.
+
+    Returns
+    -------
+    (n, 4, 4) array
     """
     order = joint_order(parents)
     T = v.finite_array(local, "local")
@@ -63,6 +84,17 @@ def skinning_transforms(world, bind) -> np.ndarray:
     """S_i = world[i] @ bind[i]⁻¹: the rigid motion of joint i from the rest pose, for the blends of §3.5.
 
     Notes: Definition 3.2.2 (the transformations T_i applied to the joints, in p' = (Σ wᵢ Tᵢ) p).
+
+    Parameters
+    ----------
+    world : (n, 4, 4) array
+        The posed world transforms.
+    bind : (n, 4, 4) array
+        The rest (bind) pose's world transforms.
+
+    Returns
+    -------
+    (n, 4, 4) array
     """
     W = v.finite_array(world, "world")
     B = v.finite_array(bind, "bind")
@@ -78,6 +110,17 @@ def local_transforms(offsets, rotations) -> np.ndarray:
 
     Notes: Definition 3.2.2 and §3.0 (the state q of a rigged figure: its joints' transformations) with
     Theorem 3.3.1 (L_q as a matrix).
+
+    Parameters
+    ----------
+    offsets : (n, 3) array
+        Each joint's position in its parent's frame.
+    rotations : (n, 4) array
+        Unit quaternions of the joints.
+
+    Returns
+    -------
+    (n, 4, 4) array
     """
     o = v.vectors(offsets, "offsets", 3)
     R = quaternion.matrix_from_quaternion(rotations)
@@ -90,5 +133,18 @@ def joint_positions(parents, offsets, rotations) -> np.ndarray:
     """p = f(q): the world position of every joint for joint rotations q (unit quaternions), ``(n, 3)``.
 
     Notes: Definition 3.2.2 and §3.0 ("(forward) kinematics describes the motion of points p = f(q)").
+
+    Parameters
+    ----------
+    parents : (n,) int array
+        Each joint's parent, −1 for a root.
+    offsets : (n, 3) array
+        Each joint's position in its parent's frame.
+    rotations : (n, 4) array
+        Unit quaternions of the joints.
+
+    Returns
+    -------
+    (n, 3) array
     """
     return world_transforms(parents, local_transforms(offsets, rotations))[:, :3, 3]

@@ -38,6 +38,19 @@ def sample_curve(gamma: Callable, domain, n: int) -> tuple[np.ndarray, np.ndarra
     """n points γ(tᵢ) at equally spaced tᵢ ∈ [a, b] (end points included): ``(t (n,), points (n, dim))``.
 
     Notes: Definition 2.1.2 ("easy to generate points on the curve by sampling the parameter domain").
+
+    Parameters
+    ----------
+    gamma : callable
+        t ↦ γ(t) for an array of t.
+    domain : (2,) array
+        [a, b].
+    n : int
+        The number of samples ≥ 2.
+
+    Returns
+    -------
+    (t, points) : (n,) and (n, dim) arrays
     """
     a, b = _domain(domain)
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2:
@@ -54,6 +67,23 @@ def closest_parameter(gamma: Callable, gamma_prime: Callable, gamma_second: Call
     parameters t"). The best of ``samples`` equally spaced parameters brackets the minimum; Newton's method on
     g(t) = (γ(t) − x)·γ'(t), g'(t) = ‖γ'‖² + (γ(t) − x)·γ''(t), kept inside the bracket (bisection where a step
     leaves it), refines it to rounding; an end point wins when it is closer. ``ValueError`` for bad input.
+
+    Parameters
+    ----------
+    gamma, gamma_prime, gamma_second : callables
+        γ and its derivatives for an array of t.
+    points : (..., dim) array
+        Points x.
+    domain : (2,) array
+        [a, b].
+    samples : int
+        Coarse samples before Newton refinement.
+    iterations : int
+        Newton iterations at most.
+
+    Returns
+    -------
+    (t, distance) : two (...) arrays
     """
     a, b = _domain(domain)
     X = v.finite_array(points, "points")
@@ -98,6 +128,21 @@ def on_curve(gamma: Callable, gamma_prime: Callable, gamma_second: Callable, poi
     """Whether each point lies on C: ‖γ(t*) − x‖ ≤ atol · (1 + ‖x‖) with t* from :func:`closest_parameter`.
 
     Notes: Definition 2.1.2 (the membership test of a parametric representation).
+
+    Parameters
+    ----------
+    gamma, gamma_prime, gamma_second : callables
+        γ and its derivatives for an array of t.
+    points : (..., dim) array
+        Points x.
+    domain : (2,) array
+        [a, b].
+    atol : float
+        The tolerance, relative to 1 + ‖x‖.
+
+    Returns
+    -------
+    (...) bool array
     """
     atol = v.positive_scalar(atol, "atol")
     X = v.finite_array(points, "points")

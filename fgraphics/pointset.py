@@ -63,6 +63,22 @@ def mls_step(points, r, h: float, *, degree: int = 2) -> np.ndarray:
     """One projection step r ↦ a + g(0, 0) n̂ (steps 1–3 of the notes' projection procedure) for each r.
 
     Notes: Definition 2.1.4 and §2.1.4 (projection procedure). ``points`` ``(N, 3)``; ``r`` ``(..., 3)``.
+
+    Parameters
+    ----------
+    points : (N, 3) array
+        The point set P.
+    r : (..., 3) array
+        Points to project.
+    h : float
+        The Gaussian weight's width, h > 0.
+    degree : int
+        The local polynomial's degree.
+
+    Returns
+    -------
+    (..., 3) array
+        The points after one step.
     """
     from scipy.spatial import cKDTree
 
@@ -88,6 +104,26 @@ def mls_project(points, r, h: float, *, degree: int = 2, tol: float = 1e-10, max
     Notes: Definition 2.1.4 and §2.1.4 (F(r) = F(F(r))). Returns ``(projected, normals)``, each ``(..., 3)``;
     the normal is the reference plane's n̂ at the fixed point (its sign is arbitrary). ``ValueError`` if the steps do
     not settle within ``max_iterations``.
+
+    Parameters
+    ----------
+    points : (N, 3) array
+        The point set P.
+    r : (..., 3) array
+        Points to project.
+    h : float
+        The Gaussian weight's width, h > 0.
+    degree : int
+        The local polynomial's degree.
+    tol : float
+        Stop when a step moves less than this (relative to h).
+    max_iterations : int
+        At most this many steps.
+
+    Returns
+    -------
+    (projected, normals) : two (..., 3) arrays
+        F(r) and the reference plane's unit normal there (its sign is arbitrary).
     """
     from scipy.spatial import cKDTree
 

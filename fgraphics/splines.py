@@ -35,6 +35,18 @@ def bezier(control_points, t) -> np.ndarray:
 
     Notes: §2.1.2 ("Bezier curves") and Definition 3.2.1 (a parametric animation curve).
 
+    Parameters
+    ----------
+    control_points : (d + 1, n) array
+        P₀ … P_d.
+    t : float or (...) array
+        Parameters in [0, 1].
+
+    Returns
+    -------
+    (..., n) array
+        B(t).
+
     Examples
     --------
     >>> bezier([[0.0, 0], [1, 2], [3, 2], [4, 0]], 0.5).tolist()
@@ -55,6 +67,18 @@ def bezier_derivative(control_points, t) -> np.ndarray:
     """B'(t) = d Σᵢ (P_{i+1} − Pᵢ) b_{i,d−1}(t): the Bézier curve of the scaled differences.
 
     Notes: §2.1.2 (Bézier curves); used for C¹ joins and arc length.
+
+    Parameters
+    ----------
+    control_points : (d + 1, n) array
+        P₀ … P_d, d ≥ 1.
+    t : float or (...) array
+        Parameters in [0, 1].
+
+    Returns
+    -------
+    (..., n) array
+        B'(t).
     """
     P = _control(control_points)
     if P.shape[0] == 2:  # a line: constant derivative
@@ -93,6 +117,17 @@ def catmull_rom(keys, u) -> np.ndarray:
 
     Notes: Definition 3.2.1 (the animation curve through the keyframes must be C¹: Catmull–Rom is).
 
+    Parameters
+    ----------
+    keys : (K, n) array
+        Keyframes, K ≥ 2.
+    u : float or (...) array
+        Parameters in [0, K − 1].
+
+    Returns
+    -------
+    (..., n) array
+
     Examples
     --------
     >>> catmull_rom([[0.0], [1.0], [4.0]], [0.0, 1.0, 2.0]).ravel().tolist()  # passes through every key
@@ -105,6 +140,18 @@ def catmull_rom_derivative(keys, u) -> np.ndarray:
     """dγ/du of :func:`catmull_rom` (continuous across the keys).
 
     Notes: Definition 3.2.1.
+
+    Parameters
+    ----------
+    keys : (K, n) array
+        Keyframes, K ≥ 2.
+    u : float or (...) array
+        Parameters in [0, K − 1].
+
+    Returns
+    -------
+    (..., n) array
+        dγ/du.
     """
     return _hermite(keys, u, derivative=True)
 
@@ -114,6 +161,16 @@ def catmull_rom_segments(keys) -> np.ndarray:
     P₂ = q_{i+1} − m_{i+1}/3, P₃ = q_{i+1} (segment i over u ∈ [i, i + 1]).
 
     Notes: Definition 3.2.1 and §2.1.2 (a Hermite segment is a cubic Bézier curve).
+
+    Parameters
+    ----------
+    keys : (K, n) array
+        Keyframes, K ≥ 2.
+
+    Returns
+    -------
+    (K − 1, 4, n) array
+        Bézier control points per segment.
     """
     Q = _control(keys, "keys")
     m = _tangents(Q)
@@ -125,6 +182,15 @@ def c1_jumps(segments) -> tuple[np.ndarray, np.ndarray]:
     derivative jump ‖3(P₁⁽ᵏ⁺¹⁾ − P₀⁽ᵏ⁺¹⁾) − 3(P₃⁽ᵏ⁾ − P₂⁽ᵏ⁾)‖ (both zero exactly when the curve is C¹).
 
     Notes: Definition 3.2.1 (the animation curve must be C¹).
+
+    Parameters
+    ----------
+    segments : (S, 4, n) array
+        Cubic Bézier segments.
+
+    Returns
+    -------
+    (gaps, jumps) : two (S − 1,) arrays
     """
     S = v.finite_array(segments, "segments")
     if S.ndim != 3 or S.shape[1] != 4 or S.shape[0] < 2:
@@ -139,6 +205,17 @@ def constant_speed_samples(keys, count: int) -> np.ndarray:
 
     Notes: Definition 3.2.1 ("unit-speed parameterisation prevents non-uniform interpolation") with the arc
     length of §1.1.1 and its inverse (Definition 1.1.5).
+
+    Parameters
+    ----------
+    keys : (K, n) array
+        Keyframes, K ≥ 2.
+    count : int
+        The number of samples ≥ 2.
+
+    Returns
+    -------
+    (count, n) array
     """
     Q = _control(keys, "keys")
     if not isinstance(count, (int, np.integer)) or count < 2:
@@ -152,6 +229,20 @@ def keyframed_rotation(times, rotations, t) -> np.ndarray:
     """The rotation at time t from keyed unit quaternions: slerp (shortest path) between the two keys around t.
 
     Notes: Definition 3.2.1 with §3.5.2's slerp between consecutive keys.
+
+    Parameters
+    ----------
+    times : (k,) array
+        Strictly increasing key times.
+    rotations : (k, 4) array
+        Unit quaternions at the keys.
+    t : float or (...) array
+        Times in [times[0], times[-1]].
+
+    Returns
+    -------
+    (..., 4) array
+        Unit quaternions.
     """
     times = v.finite_array(times, "times")
     if times.ndim != 1 or times.size < 2 or np.any(np.diff(times) <= 0):

@@ -199,7 +199,8 @@ def test_the_site_builds_offline(tmp_path):
 NUMPYDOC_MODULES = ["mesh.topology", "mesh.laplacian", "mesh.curvature", "mesh.normals", "mesh.generate", "mesh.io",
                     "rendering.sampling", "rendering.brdf", "rendering.estimators", "rendering.radiometry",
                     "rendering.raycast", "rendering.scene", "rendering.integrators", "rendering.validation",
-                    "blending", "dualquat", "quaternion", "dual", "rigid", "interop"]
+                    "blending", "dualquat", "quaternion", "dual", "rigid", "interop", "curves", "icp", "deformation",
+                    "implicit", "kinematics", "animation", "pointset", "splines", "parametric"]
 
 
 @pytest.mark.parametrize("module_name", NUMPYDOC_MODULES)
@@ -217,7 +218,7 @@ def test_public_functions_document_every_parameter_and_the_return(module_name):
         assert "\nParameters\n----------\n" in doc and "\nReturns\n-------\n" in doc, f"{module_name}.{name}"
         section = doc.split("\nParameters\n----------\n")[1].split("\nReturns\n")[0]
         documented = {n for line in section.splitlines() if " : " in line and not line.startswith(" ")
-                      for n in re.split(r",\s*", line.split(" : ")[0])}
+                      for n in re.split(r",\s*", line.split(" : ")[0].lstrip("*"))}
         documented |= {line.strip() for line in section.splitlines() if re.fullmatch(r"\w+", line.strip())}
         for parameter in inspect.signature(obj).parameters:
             assert parameter in documented, f"{module_name}.{name}: parameter {parameter!r} is not documented"
