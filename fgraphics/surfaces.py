@@ -136,6 +136,20 @@ def differential(f: Callable, x, *, step: float | None = None) -> np.ndarray:
     array. Fourth-order central differences, (−f(x+2h) + 8f(x+h) − 8f(x−h) + f(x−2h)) / 12h, with
     h = ε^(1/5) max(1, |x_j|): error about 1e-12 relative for smooth f (truncation h⁴ f⁽⁵⁾/30, rounding ε/h).
     For exact Jacobians use :mod:`fgraphics.symbolic`.
+
+    Parameters
+    ----------
+    f : callable
+        ℝⁿ → ℝᵐ, an (n,) array to an (m,) array.
+    x : (n,) array
+        The point.
+    step : float or None
+        The difference step (None: as above).
+
+    Returns
+    -------
+    (m, n) array
+        d_x f.
     """
     x = v.vectors(x, "x", None)
     if x.ndim != 1:
@@ -159,6 +173,20 @@ def differential_map(dpsi, df_coordinates, dpsi_tilde) -> np.ndarray:
     Notes: Definition 1.2.6. ``dpsi`` (k × n) is d₀ψ of M's chart, ``df_coordinates`` (m × n) is d₀f' of the map
     in coordinates f' = φ̃ ∘ f ∘ ψ, ``dpsi_tilde`` (ℓ × m) is d₀ψ̃ of N's chart. (d₀ψ)⁻¹ is the inverse on the
     tangent space, the pseudo-inverse (d₀ψᵀ d₀ψ)⁻¹ d₀ψᵀ; ψ must be an immersion (rank n).
+
+    Parameters
+    ----------
+    dpsi : (k, n) array
+        d₀ψ of M's chart.
+    df_coordinates : (m, n) array
+        d₀f' in coordinates.
+    dpsi_tilde : (ℓ, m) array
+        d₀ψ̃ of N's chart.
+
+    Returns
+    -------
+    (ℓ, k) array
+        d_p f on ambient tangent vectors.
     """
     A = v.finite_array(dpsi, "dpsi")
     B = v.finite_array(df_coordinates, "df_coordinates")
@@ -176,6 +204,16 @@ def tangent_basis(psi_u, psi_v) -> np.ndarray:
     """The basis {ψ_u, ψ_v} of T_pM, as ``(..., 2, 3)`` rows; ``ValueError`` where ψ_u × ψ_v = 0.
 
     Notes: Theorem 1.2.2 (the basis (∂ψ/∂x_i)₀ of T_pM) and Definition 1.2.5 (T_pM = d₀ψ(ℝ²)).
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+
+    Returns
+    -------
+    (..., 2, 3) array
+        Rows ψ_u, ψ_v.
     """
     a, b, _ = _first(psi_u, psi_v)
     return np.stack([a, b], axis=-2)
@@ -186,6 +224,16 @@ def tangent_projector(psi_u, psi_v) -> np.ndarray:
 
     Notes: Theorem 1.2.1 — T_pM does not depend on the chart, so two parameterisations of the same surface give
     the same P at the same point. Definition 1.2.5.
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+
+    Returns
+    -------
+    (..., 3, 3) array
+        P = I − N̂N̂ᵀ.
     """
     _, _, N = _first(psi_u, psi_v)
     return np.eye(3) - N[..., :, None] * N[..., None, :]
@@ -195,6 +243,16 @@ def gauss_map(psi_u, psi_v) -> np.ndarray:
     """N̂ = ψ_u × ψ_v / ‖ψ_u × ψ_v‖, a point of the unit sphere S² (the notes print S³).
 
     Notes: Definition 1.2.7 (docs/errata.md, E1.2-1).
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+
+    Returns
+    -------
+    (..., 3) array
+        N̂.
     """
     return _first(psi_u, psi_v)[2]
 
@@ -206,6 +264,16 @@ def first_fundamental_form(psi_u, psi_v) -> np.ndarray:
     """g = [[E, F], [F, G]] = [[ψ_u·ψ_u, ψ_u·ψ_v], [ψ_v·ψ_u, ψ_v·ψ_v]], ``(..., 2, 2)``.
 
     Notes: Definition 1.3.1; I_p(x, y) = xᵀ g y, (ds)² = E du² + 2F du dv + G dv².
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+
+    Returns
+    -------
+    (..., 2, 2) array
+        g, in units of length².
     """
     (a, b), m = _unit_jet(psi_u, psi_v)
     F = _dot(a, b)
@@ -216,6 +284,16 @@ def area_element(psi_u, psi_v) -> np.ndarray:
     """dA/(du dv) = √(EG − F²) = ‖ψ_u × ψ_v‖ (computed as the latter: no cancellation when EG ≈ F²).
 
     Notes: Definition 1.3.1 (the area element √det g).
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+
+    Returns
+    -------
+    (...) array
+        √det g, in units of length².
     """
     (a, b), m = _unit_jet(psi_u, psi_v)
     return np.linalg.norm(np.cross(a, b), axis=-1) * m * m
@@ -225,6 +303,18 @@ def first_form_speed(psi_u, psi_v, du, dv) -> np.ndarray:
     """ds/dt = √(E u'² + 2F u'v' + G v'²) = √I(α', α') for a curve α(t) = (u(t), v(t)) in the chart.
 
     Notes: Definition 1.3.1 ((ds)² = E du² + 2F du dv + G dv²).
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    du, dv : float or (...) arrays
+        u'(t), v'(t).
+
+    Returns
+    -------
+    (...) array
+        ds/dt.
     """
     g = first_fundamental_form(psi_u, psi_v)
     w = np.stack(np.broadcast_arrays(v.finite_array(du, "du"), v.finite_array(dv, "dv")), -1)
@@ -237,6 +327,24 @@ def length_on_surface(surface: ParametricSurface, alpha: Callable, alpha_prime: 
 
     Notes: Definition 1.3.1 (arc length through the first fundamental form). ``alpha(t)`` and ``alpha_prime(t)``
     return the pairs (u, v) and (u', v') for an array t.
+
+    Parameters
+    ----------
+    surface : ParametricSurface
+        A chart with its jet (``jet(u, v)``).
+    alpha : callable
+        t ↦ (u(t), v(t)) for an array t.
+    alpha_prime : callable
+        t ↦ (u'(t), v'(t)).
+    t_range : (2,) array
+        [t0, t1].
+    n : int
+        Gauss–Legendre nodes.
+
+    Returns
+    -------
+    float
+        The length.
     """
     t0, t1 = v.finite_array(t_range, "t_range")
     t, w = _rule(n, float(t0), float(t1))
@@ -251,6 +359,18 @@ def second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
 
     Notes: Definition 1.3.2. The notes' expansion ends "= −Σ x_i L_ij x_j", the opposite sign of their own
     II_p(x) = xᵀLx and L_ij = −N̂_j·ψ_i (docs/errata.md, E1.3-1); xᵀLx is right.
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+
+    Returns
+    -------
+    (..., 2, 2) array
+        L, in units of length.
     """
     _, _, N, (uu, uv, vv) = _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     f = _dot(N, uv)
@@ -269,6 +389,18 @@ def shape_operator(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     Notes: Definition 1.3.2 (end of §1.3) and §1.2.2. The columns hold N̂_u and N̂_v in the basis:
     N̂_j = a_j¹ ψ_u + a_j² ψ_v; −L = g a (the notes' "−L_ij = Σ_ℓ a_i^ℓ g_ℓj" is its transpose, the same
     equation because g and L are symmetric).
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+
+    Returns
+    -------
+    (..., 2, 2) array
+        The matrix of d_pN̂ in the basis (ψ_u, ψ_v), in units of 1/length.
     """
     g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     return -np.linalg.solve(g, L) / m[..., None, None]
@@ -282,6 +414,20 @@ def normal_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv, direction) -> np.ndar
 
     Notes: Definition 1.4.1 and Theorem 1.4.1 (κ_n(0) = II_p(x̂) for a unit x̂; any length here).
     ``direction`` is ``(..., 2)`` coordinates; ``ValueError`` for the zero direction.
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+    direction : (..., 2) array
+        Tangent coordinates (x1, x2), any non-zero length.
+
+    Returns
+    -------
+    (...) array
+        κ_n, in units of 1/length.
     """
     g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     x = v.vectors(direction, "direction", 2)
@@ -310,6 +456,20 @@ def principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv, *, umbilic: Umbil
     Signs: e1·ψ_u > 0 (e1·ψ_v > 0 if e1 ⟂ ψ_u) and e2 = N̂ × e1, so (e1, e2, N̂) is right-handed. At an umbilic
     (κ1 − κ2 ≤ 1e-9 max(1, |κ|)) every direction is principal: ``ValueError``, or NaN directions with
     ``umbilic="nan"``.
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+    umbilic : {"raise", "nan"}
+        At an umbilic: raise, or NaN directions.
+
+    Returns
+    -------
+    PrincipalCurvatures
+        kappa1 ≥ kappa2 (...), e1, e2 (..., 3).
     """
     if umbilic not in ("raise", "nan"):
         raise ValueError(f"umbilic: expected 'raise' or 'nan', got {umbilic!r}")
@@ -342,6 +502,18 @@ def gaussian_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     """K = κ1 κ2 = det(g⁻¹L) = (eg − f²)/(EG − F²) = det d_pN̂.
 
     Notes: Definition 1.4.3. Independent of the orientation of N̂.
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+
+    Returns
+    -------
+    (...) array
+        K, in units of 1/length².
     """
     g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     return np.linalg.det(L) / np.linalg.det(g) / m / m
@@ -351,6 +523,18 @@ def mean_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     """H = (κ1 + κ2)/2 = ½ tr(g⁻¹L) = (eG − 2fF + gE) / (2(EG − F²)) = −½ tr d_pN̂.
 
     Notes: Definition 1.4.3. Changes sign with the orientation of N̂ (negative on a sphere with outward N̂).
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+
+    Returns
+    -------
+    (...) array
+        H, in units of 1/length.
     """
     g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     return 0.5 * np.trace(np.linalg.solve(g, L), axis1=-2, axis2=-1) / m
@@ -360,6 +544,18 @@ def euler_formula(kappa1, kappa2, theta) -> np.ndarray:
     """κ_n(θ) = κ1 cos²θ + κ2 sin²θ, θ the angle from the principal direction e1 (e1 ⟂ e2).
 
     Notes: Theorem 1.4.2.
+
+    Parameters
+    ----------
+    kappa1, kappa2 : float or (...) arrays
+        The principal curvatures.
+    theta : float or (...) array
+        The angle from e1.
+
+    Returns
+    -------
+    (...) array
+        κ_n(θ).
     """
     k1 = v.finite_array(kappa1, "kappa1")
     k2 = v.finite_array(kappa2, "kappa2")
@@ -372,6 +568,18 @@ def mean_of_normal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarra
 
     Notes: Definition 1.4.3 (H = (1/2π) ∫ κ_n(θ) dθ). κ_n(θ) is a trigonometric polynomial of degree 2 in θ, so
     the 8-point trapezoid rule over an orthonormal tangent frame (ψ_u/‖ψ_u‖, N̂ × that) is exact.
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+
+    Returns
+    -------
+    (...) array
+        (1/2π) ∫ κ_n dθ = H.
     """
     (a, b, uu, uv, vv), m = _unit_jet(psi_u, psi_v, psi_uu, psi_uv, psi_vv)  # at size 1, then / m
     N = _first(a, b)[2]
@@ -394,6 +602,18 @@ def christoffel_symbols(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     """Γᵏᵢⱼ = g^{kℓ} ψ_ij·ψ_ℓ (the tangential part of ψ_ij), as ``(..., 2, 2, 2)`` indexed [k, i, j].
 
     Notes: §1.5.2 (the geodesic equation u_k'' + Γᵏᵢⱼ u_i' u_j' = 0 makes κ_g = 0, Def 1.5.4).
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+
+    Returns
+    -------
+    (..., 2, 2, 2) array
+        Γ[k, i, j].
     """
     (a, b, uu, uv, vv), _ = _unit_jet(psi_u, psi_v, psi_uu, psi_uv, psi_vv)  # Γ does not depend on the size
     g = first_fundamental_form(a, b)
@@ -408,6 +628,18 @@ def christoffel_symbols_from_metric(g, g_u, g_v) -> np.ndarray:
 
     Notes: §1.5.2; the same symbols as :func:`christoffel_symbols`, without the embedding. ``g``, ``g_u``,
     ``g_v`` are ``(..., 2, 2)`` (g positive definite).
+
+    Parameters
+    ----------
+    g : (..., 2, 2) array
+        The first fundamental form.
+    g_u, g_v : (..., 2, 2) arrays
+        Its partial derivatives.
+
+    Returns
+    -------
+    (..., 2, 2, 2) array
+        Γ[k, i, j].
     """
     g = v.finite_array(g, "g")
     dg = np.stack([v.finite_array(g_u, "g_u"), v.finite_array(g_v, "g_v")], -3)  # (..., m, i, j): ∂_m g_ij
@@ -425,6 +657,20 @@ def brioschi_gaussian_curvature(E, F, G, E_u, E_v, F_u, F_v, G_u, G_v, E_vv, F_u
     [F_v − G_u/2, E, F], [G_v/2, F, G]], B = [[0, E_v/2, G_u/2], [E_v/2, E, F], [G_u/2, F, G]].
 
     Notes: Definition 1.4.3 (K), computed intrinsically — equal to det(g⁻¹L), a strong check of both.
+
+    Parameters
+    ----------
+    E, F, G : float or (...) arrays
+        The first fundamental form's coefficients.
+    E_u, E_v, F_u, F_v, G_u, G_v : float or (...) arrays
+        Their first derivatives.
+    E_vv, F_uv, G_uu : float or (...) arrays
+        The second derivatives Brioschi's formula needs.
+
+    Returns
+    -------
+    (...) array
+        K.
     """
     names = ("E", "F", "G", "E_u", "E_v", "F_u", "F_v", "G_u", "G_v", "E_vv", "F_uv", "G_uu")
     E, F, G, Eu, Ev, Fu, Fv, Gu, Gv, Evv, Fuv, Guu = np.broadcast_arrays(
@@ -447,6 +693,20 @@ def laplace_beltrami(f_u, f_v, f_uu, f_uv, f_vv, psi_u, psi_v, psi_uu, psi_uv, p
 
     Notes: Definition 1.6.1 (Δ_M f = div_M ∇_M f). ``f_*`` are the partial derivatives of f ∘ ψ, ``(..., d)``
     for a d-vector-valued f (d = 1 for a scalar).
+
+    Parameters
+    ----------
+    f_u, f_v, f_uu, f_uv, f_vv : (..., d) arrays
+        Partial derivatives of f ∘ ψ.
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+
+    Returns
+    -------
+    (..., d) array
+        Δ_M f.
     """
     Gamma = christoffel_symbols(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     (a, b), m = _unit_jet(psi_u, psi_v)
@@ -465,6 +725,18 @@ def laplace_beltrami_of_position(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.nda
 
     Notes: Theorem 1.6.1 (docs/errata.md, E1.6-1). g^{ij}(ψ_ij − Γᵏᵢⱼ ψ_k) keeps the normal part of ψ_ij:
     g^{ij} L_ij N̂ = tr(g⁻¹L) N̂ = 2H N̂.
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+
+    Returns
+    -------
+    (..., 3) array
+        Δ_M x = 2H N̂.
     """
     return laplace_beltrami(psi_u, psi_v, psi_uu, psi_uv, psi_vv, psi_u, psi_v, psi_uu, psi_uv, psi_vv)
 
@@ -488,6 +760,22 @@ def curve_on_surface(psi_u, psi_v, psi_uu, psi_uv, psi_vv, du, dv, ddu, ddv) -> 
     with a = −g⁻¹L (the shape operator).
 
     Notes: §1.3 (γ' = (d ψ)(u', v'), the chain rule) and §1.5, for Defs 1.5.1–1.5.3.
+
+    Parameters
+    ----------
+    psi_u, psi_v : (..., 3) arrays
+        The chart's first partial derivatives ψ_u, ψ_v (independent).
+    psi_uu, psi_uv, psi_vv : (..., 3) arrays
+        Its second partial derivatives.
+    du, dv : float or (...) arrays
+        u'(t), v'(t).
+    ddu, ddv : float or (...) arrays
+        u''(t), v''(t).
+
+    Returns
+    -------
+    SurfaceCurveJet
+        gamma_1, gamma_2, normal, normal_1, each (..., 3).
     """
     a, b, N, (uu, uv, vv) = _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     lead = a.shape[:-1]
@@ -524,6 +812,18 @@ def darboux_frame(gamma_1, normal) -> DarbouxFrame:
     """{T̂, Û, N̂} with T̂ = γ'/‖γ'‖, Û = N̂ × T̂ (so N̂ = T̂ × Û and T̂ = Û × N̂).
 
     Notes: Definition 1.5.1. ``normal`` is the Gauss map at γ(t); γ' must be tangent to it.
+
+    Parameters
+    ----------
+    gamma_1 : (..., 3) array
+        γ' of a curve on the surface (tangent to it).
+    normal : (..., 3) array
+        The unit surface normal N̂ at γ(t).
+
+    Returns
+    -------
+    DarbouxFrame
+        T, U, N, each (..., 3).
     """
     _, _, T, N = _tangent_curve(gamma_1, normal)
     return DarbouxFrame(T, np.cross(N, T), N)
@@ -533,6 +833,20 @@ def curve_normal_curvature(gamma_1, gamma_2, normal) -> np.ndarray:
     """κ_n = T̂'·N̂ / s' = γ''·N̂ / s'² along a curve on the surface.
 
     Notes: Definition 1.4.1 (equal to II(T̂) by Thm 1.4.1).
+
+    Parameters
+    ----------
+    gamma_1 : (..., 3) array
+        γ' of a curve on the surface (tangent to it).
+    normal : (..., 3) array
+        The unit surface normal N̂ at γ(t).
+    gamma_2 : (..., 3) array
+        γ''.
+
+    Returns
+    -------
+    (...) array
+        κ_n.
     """
     d1, s, _, N = _tangent_curve(gamma_1, normal)
     d2 = v.vectors(gamma_2, "gamma_2", 3)
@@ -544,6 +858,20 @@ def geodesic_curvature(gamma_1, gamma_2, normal) -> np.ndarray:
     """κ_g = [T̂', N̂, T̂] / s' = T̂'·Û / s' = γ''·(N̂ × T̂) / s'².
 
     Notes: Definition 1.5.2. κ_s² = κ_n² + κ_g².
+
+    Parameters
+    ----------
+    gamma_1 : (..., 3) array
+        γ' of a curve on the surface (tangent to it).
+    normal : (..., 3) array
+        The unit surface normal N̂ at γ(t).
+    gamma_2 : (..., 3) array
+        γ''.
+
+    Returns
+    -------
+    (...) array
+        κ_g.
     """
     d1, s, T, N = _tangent_curve(gamma_1, normal)
     d2 = v.vectors(gamma_2, "gamma_2", 3)
@@ -555,6 +883,20 @@ def geodesic_torsion(gamma_1, normal, normal_1) -> np.ndarray:
     """τ_g = Û'·N̂ / s' = −Û·N̂' / s' (Û·N̂ = 0), with N̂' = dN̂/dt along the curve.
 
     Notes: Definition 1.5.3. (The notes' "rate of change N̂' in the direction Û" is −s'τ_g.)
+
+    Parameters
+    ----------
+    gamma_1 : (..., 3) array
+        γ' of a curve on the surface (tangent to it).
+    normal : (..., 3) array
+        The unit surface normal N̂ at γ(t).
+    normal_1 : (..., 3) array
+        dN̂/dt along the curve.
+
+    Returns
+    -------
+    (...) array
+        τ_g.
     """
     d1, s, T, N = _tangent_curve(gamma_1, normal)
     dN = v.vectors(normal_1, "normal_1", 3)
@@ -566,6 +908,16 @@ def darboux_matrix(kappa_g, kappa_n, tau_g, speed) -> np.ndarray:
     """s' [[0, κ_g, κ_n], [−κ_g, 0, τ_g], [−κ_n, −τ_g, 0]], so that d/dt [T̂; Û; N̂] = this @ [T̂; Û; N̂].
 
     Notes: §1.5.1 (the Darboux equations, after Def 1.5.3).
+
+    Parameters
+    ----------
+    kappa_g, kappa_n, tau_g, speed : float or (...) arrays
+        κ_g, κ_n, τ_g and s'.
+
+    Returns
+    -------
+    (..., 3, 3) array
+        Skew-symmetric.
     """
     kg, kn, tg, s = np.broadcast_arrays(*(v.finite_array(x, name) for x, name in
                                           ((kappa_g, "kappa_g"), (kappa_n, "kappa_n"), (tau_g, "tau_g"),
@@ -579,6 +931,21 @@ def is_geodesic(gamma_1, gamma_2, normal, *, atol: float = 1e-9) -> np.ndarray:
     """Whether κ_g = 0 (to ``atol`` · max(1, κ_s)) at each point: the geodesic test.
 
     Notes: Definition 1.5.4.
+
+    Parameters
+    ----------
+    gamma_1 : (..., 3) array
+        γ' of a curve on the surface (tangent to it).
+    normal : (..., 3) array
+        The unit surface normal N̂ at γ(t).
+    gamma_2 : (..., 3) array
+        γ''.
+    atol : float
+        The tolerance, relative to max(1, κ_s).
+
+    Returns
+    -------
+    (...) bool array
     """
     kg = geodesic_curvature(gamma_1, gamma_2, normal)
     d1 = np.asarray(gamma_1, dtype=np.float64)
@@ -647,6 +1014,26 @@ def geodesic(surface: ParametricSurface, u0, v0, du0, dv0, t_end, *, n: int = 10
     ``solve_ivp`` (DOP853, ``rtol``, ``atol``), sampled at ``n`` equally spaced t. Geodesics are only *locally*
     length-minimising: a great circle beyond the antipode is a geodesic and not the shortest path (the notes'
     Thm 1.5.1 says "if and only if": docs/errata.md, E1.5-1). ``ValueError`` if the path meets a singular point.
+
+    Parameters
+    ----------
+    surface : ParametricSurface
+        A chart with its jet (``jet(u, v)``).
+    u0, v0 : float
+        The start in the chart.
+    du0, dv0 : float
+        The initial velocity in the chart.
+    t_end : float
+        The parameter to integrate to.
+    n : int
+        Samples of the solution.
+    rtol, atol : float
+        solve_ivp's tolerances.
+
+    Returns
+    -------
+    Geodesic
+        t, u, v, du, dv (n,) and the points x (n, 3).
     """
     from scipy.integrate import solve_ivp
 
@@ -680,6 +1067,21 @@ def surface_integral(surface: ParametricSurface, integrand: Callable[[SurfaceJet
 
     Notes: Definition 1.3.1 (dA = √det g du dv). ``integrand(jet)`` returns the values of f at the nodes;
     the nodes avoid the rectangle's edges (a sphere's poles). Spectrally accurate for smooth integrands.
+
+    Parameters
+    ----------
+    surface : ParametricSurface
+        A chart with its jet (``jet(u, v)``).
+    integrand : callable
+        SurfaceJet ↦ the values of f at the nodes.
+    u_range, v_range : (2,) arrays
+        [u0, u1] and [v0, v1].
+    n : int
+        Gauss–Legendre nodes per direction.
+
+    Returns
+    -------
+    float
     """
     (u0, u1), (v0, v1) = (tuple(v.finite_array(r, name)) for r, name in ((u_range, "u_range"), (v_range, "v_range")))
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
@@ -695,6 +1097,20 @@ def surface_area(surface: ParametricSurface, u_range, v_range, *, n: int = 64) -
     """A = ∫∫ ‖ψ_u × ψ_v‖ du dv = ∫∫ √(EG − F²) du dv.
 
     Notes: Definition 1.3.1 (area).
+
+    Parameters
+    ----------
+    surface : ParametricSurface
+        A chart with its jet (``jet(u, v)``).
+    u_range, v_range : (2,) arrays
+        [u0, u1] and [v0, v1].
+    n : int
+        Gauss–Legendre nodes per direction.
+
+    Returns
+    -------
+    float
+        ∫∫ dA.
     """
     return surface_integral(surface, lambda jet: np.ones(jet.psi.shape[:-1]), u_range, v_range, n=n)
 
@@ -703,5 +1119,19 @@ def total_gaussian_curvature(surface: ParametricSurface, u_range, v_range, *, n:
     """∫∫ K dA: 2πχ on a closed surface (Gauss–Bonnet; 4π on a sphere, 0 on a torus).
 
     Notes: Definition 1.4.3 (K), integrated (beyond the notes: the Gauss–Bonnet theorem).
+
+    Parameters
+    ----------
+    surface : ParametricSurface
+        A chart with its jet (``jet(u, v)``).
+    u_range, v_range : (2,) arrays
+        [u0, u1] and [v0, v1].
+    n : int
+        Gauss–Legendre nodes per direction.
+
+    Returns
+    -------
+    float
+        ∫∫ K dA.
     """
     return surface_integral(surface, lambda jet: gaussian_curvature(*jet.second), u_range, v_range, n=n)

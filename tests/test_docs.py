@@ -200,7 +200,7 @@ NUMPYDOC_MODULES = ["mesh.topology", "mesh.laplacian", "mesh.curvature", "mesh.n
                     "rendering.sampling", "rendering.brdf", "rendering.estimators", "rendering.radiometry",
                     "rendering.raycast", "rendering.scene", "rendering.integrators", "rendering.validation",
                     "blending", "dualquat", "quaternion", "dual", "rigid", "interop", "curves", "icp", "deformation",
-                    "implicit", "kinematics", "animation", "pointset", "splines", "parametric"]
+                    "implicit", "kinematics", "animation", "pointset", "splines", "parametric", "surfaces"]
 
 
 @pytest.mark.parametrize("module_name", NUMPYDOC_MODULES)
