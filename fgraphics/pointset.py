@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate as v
+from ._linalg import bounding_box
 
 __all__ = ["mls_step", "mls_project"]
 
@@ -82,12 +83,14 @@ def mls_step(points, r, h: float, *, degree: int = 2) -> np.ndarray:
     """
     from scipy.spatial import cKDTree
 
-    P, R, h, degree = _inputs(points, r, h, degree)
+    P, R, h, degree, centre, size = _inputs(points, r, h, degree)
     tree = cKDTree(P)
-    return np.stack([_step(P, tree, x, h, degree)[0] for x in R.reshape(-1, 3)]).reshape(R.shape)
+    return np.stack([_step(P, tree, x, h, degree)[0] for x in R.reshape(-1, 3)]).reshape(R.shape) * size + centre
 
 
 def _inputs(points, r, h, degree):
+    """Checked inputs moved and scaled to the point set's size 1 — the projection commutes with similarities, and
+    its k-d tree, weights e^{−d²/h²} and fits neither under- nor overflow there — with (centre, size) to undo it."""
     P = v.vectors(points, "points", 3)
     if P.ndim != 2 or len(P) < 3:
         raise ValueError(f"points: expected an (N, 3) array with N ≥ 3, got shape {P.shape}")
@@ -95,7 +98,8 @@ def _inputs(points, r, h, degree):
     h = v.positive_scalar(h, "h")
     if isinstance(degree, bool) or not isinstance(degree, (int, np.integer)) or not 0 <= degree <= 4:
         raise ValueError(f"degree: expected an integer in [0, 4], got {degree!r}")
-    return P, R, h, int(degree)
+    centre, size = bounding_box(P)
+    return (P - centre) / size, (R - centre) / size, h / size, int(degree), centre, size
 
 
 def mls_project(points, r, h: float, *, degree: int = 2, tol: float = 1e-10, max_iterations: int = 100):
@@ -127,7 +131,7 @@ def mls_project(points, r, h: float, *, degree: int = 2, tol: float = 1e-10, max
     """
     from scipy.spatial import cKDTree
 
-    P, R, h, degree = _inputs(points, r, h, degree)
+    P, R, h, degree, centre, size = _inputs(points, r, h, degree)
     tol = v.positive_scalar(tol, "tol")
     tree = cKDTree(P)
     out, normals = [], []
@@ -142,4 +146,4 @@ def mls_project(points, r, h: float, *, degree: int = 2, tol: float = 1e-10, max
             raise ValueError(f"mls_project: no fixed point within {max_iterations} steps (last move {moved:.3g})")
         out.append(x)
         normals.append(n)
-    return np.stack(out).reshape(R.shape), np.stack(normals).reshape(R.shape)
+    return np.stack(out).reshape(R.shape) * size + centre, np.stack(normals).reshape(R.shape)

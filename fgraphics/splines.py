@@ -17,6 +17,7 @@ import numpy as np
 
 from . import _validate as v
 from . import blending
+from ._linalg import bounding_box
 from .curves import ArcLengthParameterization
 
 __all__ = ["bezier", "bezier_derivative", "catmull_rom", "catmull_rom_derivative", "catmull_rom_segments",
@@ -220,9 +221,11 @@ def constant_speed_samples(keys, count: int) -> np.ndarray:
     Q = _control(keys, "keys")
     if not isinstance(count, (int, np.integer)) or count < 2:
         raise ValueError(f"count: expected an integer ≥ 2, got {count!r}")
-    phi = ArcLengthParameterization(lambda u: catmull_rom_derivative(Q, np.clip(u, 0, Q.shape[0] - 1)),
-                                    0.0, float(Q.shape[0] - 1), panels=16 * (Q.shape[0] - 1))
-    return catmull_rom(Q, phi.parameter(np.linspace(0, phi.length, count)))
+    centre, size = bounding_box(Q)  # at size 1: the arc-length table's thresholds are relative to it
+    U = (Q - centre) / size
+    phi = ArcLengthParameterization(lambda u: catmull_rom_derivative(U, np.clip(u, 0, U.shape[0] - 1)),
+                                    0.0, float(U.shape[0] - 1), panels=16 * (U.shape[0] - 1))
+    return catmull_rom(U, phi.parameter(np.linspace(0, phi.length, count))) * size + centre
 
 
 def keyframed_rotation(times, rotations, t) -> np.ndarray:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
+from .._linalg import scaled_norm
 
 __all__ = ["photon_energy", "integrate_spectrum", "lambertian_radiosity",
            "point_source_irradiance", "disk_irradiance", "sphere_irradiance", "polygon_irradiance"]
@@ -191,7 +192,7 @@ def polygon_irradiance(radiance, vertices, x, n) -> float:
     x = v.vectors(x, "x", 3)
     n = v.unit_vectors(n, "n", 3, atol=1e-9)
     u = P - x
-    dist = np.linalg.norm(u, axis=1)
+    dist = scaled_norm(u)  # the directions only matter: no under/overflow of ‖v − x‖² from 1e-300 to 1e300
     v.nonzero_where(dist > 0, "vertices: a vertex coincides with x")
     u = u / dist[:, None]
     w = np.roll(u, -1, axis=0)
