@@ -78,3 +78,19 @@ def test_pymeshlab_apss_runs_only_in_isolation():
     else:
         (outcome,) = got
         assert_allclose(outcome.value, pointset.mls_project(**cases[0].inputs)[0], atol=1e-4)
+
+
+@pytest.mark.notes("sec-2.1.4-mls-projection")
+@given(st.integers(0, 100), st.integers(-300, 300))
+def test_mls_projection_commutes_with_scale_and_translation_from_1e_minus_300_to_1e300(seed, e):
+    # P, r, h scaled by s (and moved) give the projection scaled (and moved): computed at the point set's size 1,
+    # so its k-d tree, weights and fits neither under- nor overflow (at 1e±200 it failed to converge or overflowed)
+    rng = np.random.default_rng(seed)
+    u = rng.uniform(-1, 1, (150, 2))
+    P = np.c_[u, 0.1 * u[:, 0] ** 2 + 0.05 * u[:, 1]]
+    r = np.array([[0.1, 0.2, 0.3], [-0.3, 0.1, -0.2]])
+    s, shift = 10.0**e, rng.normal(size=3)
+    projected, normals = pointset.mls_project(P, r, 0.4)
+    scaled, scaled_normals = pointset.mls_project((P + shift) * s, (r + shift) * s, 0.4 * s)
+    assert_allclose(scaled / s - shift, projected, atol=1e-9)
+    assert_allclose(np.abs(np.sum(scaled_normals * normals, axis=-1)), 1, atol=1e-9)

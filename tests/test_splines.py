@@ -84,3 +84,12 @@ def test_keyframed_rotations_hit_the_keys_and_slerp_between():
 def test_bad_input(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+@pytest.mark.notes("def-3.2.1")
+@settings(max_examples=10, deadline=None)
+@given(st.integers(0, 100), st.integers(-300, 300))
+def test_constant_speed_samples_scale_with_the_keys(seed, e):
+    keys = np.random.default_rng(seed).normal(size=(5, 3))
+    s = 10.0**e
+    assert_allclose(S.constant_speed_samples(keys * s, 7) / s, S.constant_speed_samples(keys, 7), atol=1e-12)

@@ -3,8 +3,9 @@ hierarchy, vectorised over rays in float64 (§4.2.2's ``scene.intersect`` and th
 
 Conventions
 -----------
-* A ray is x + λ ω with λ ∈ (λ_min, λ_max); λ_min = ``EPSILON`` · (1 + ‖x‖) keeps a ray leaving a surface from
-  hitting it again (together with ``ignore``, the index of the triangle the ray leaves, which is never hit).
+* A ray is x + λ ω with λ ∈ (λ_min, λ_max); λ_min = ``EPSILON`` · (1 + ‖x‖), with x in the scene's units (moved
+  and scaled to size 1: :class:`BVH`), keeps a ray leaving a surface from hitting it again (together with
+  ``ignore``, the index of the triangle the ray leaves, which is never hit).
 * Triangles are two-sided for visibility: a hit is a hit whichever way the triangle faces.
 * The BVH splits at the median centroid along the widest axis, down to ``leaf_size`` triangles per leaf. Its
   traversal is a wavefront over (ray, node) pairs: every level tests all live pairs' slabs at once, a pair is
@@ -16,12 +17,13 @@ Conventions
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
 
 from .. import _validate as v
+from .._linalg import bounding_box
 
 __all__ = ["BVH", "Hit", "build_bvh", "intersect", "occluded", "EPSILON", "ONE_LEAF"]
 
@@ -31,14 +33,18 @@ __all__ = ["BVH", "Hit", "build_bvh", "intersect", "occluded", "EPSILON", "ONE_L
 #: leaves of 4; a 2208-triangle sphere at 0.096 with leaves of 4, 0.062 with leaves of 64.
 ONE_LEAF = 64
 
-#: Relative ray offset: λ_min = EPSILON (1 + ‖x‖) (float64 rounding of the hit point is ~1e-16 ‖x‖).
+#: Relative ray offset: λ_min = EPSILON (1 + ‖x‖) in the scene's units (float64 rounding of the hit point is
+#: ~1e-16 ‖x‖).
 EPSILON = 1e-9
 
 
 @dataclass(frozen=True)
 class BVH:
     """Flat BVH: node boxes ``lo``/``hi`` (3, K); inner nodes have ``left``/``right`` children and ``count`` 0;
-    leaves hold ``count`` triangles ``order[start:start + count]``. Triangles as p0 and edges e1, e2 (3, T)."""
+    leaves hold ``count`` triangles ``order[start:start + count]``. Triangles as p0 and edges e1, e2 (3, T).
+    Everything is stored moved and scaled to the scene's size 1 (world = ``centre`` + ``size`` · stored), so that
+    the intersection tests neither under- nor overflow for scenes from 1e-300 to 1e300; rays are mapped the same
+    way and distances scaled back."""
 
     lo: np.ndarray
     hi: np.ndarray
@@ -50,6 +56,8 @@ class BVH:
     p0: np.ndarray
     e1: np.ndarray
     e2: np.ndarray
+    centre: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    size: float = 1.0
 
 
 class Hit(NamedTuple):
@@ -88,6 +96,8 @@ def build_bvh(triangles, leaf_size: int | None = None) -> BVH:
         leaf_size = len(tri) if len(tri) <= ONE_LEAF else 4
     if isinstance(leaf_size, bool) or not isinstance(leaf_size, (int, np.integer)) or leaf_size < 1:
         raise ValueError(f"leaf_size: expected a positive integer, got {leaf_size!r}")
+    centre, size = bounding_box(tri.reshape(-1, 3))
+    tri = (tri - centre) / size
     t_lo, t_hi, centroid = tri.min(axis=1), tri.max(axis=1), tri.mean(axis=1)
     order = np.arange(len(tri))
     lo, hi, left, right, start, count = [], [], [], [], [], []
@@ -119,7 +129,7 @@ def build_bvh(triangles, leaf_size: int | None = None) -> BVH:
         return np.ascontiguousarray(np.asarray(a).T)
 
     return BVH(rows(lo), rows(hi), np.array(left), np.array(right), np.array(start), np.array(count), order,
-               rows(tri[:, 0]), rows(tri[:, 1] - tri[:, 0]), rows(tri[:, 2] - tri[:, 0]))
+               rows(tri[:, 0]), rows(tri[:, 1] - tri[:, 0]), rows(tri[:, 2] - tri[:, 0]), centre, size)
 
 
 def _rays(origins, directions, t_max, ignore):
@@ -187,6 +197,7 @@ def _leaf_hits(bvh: BVH, o, d, ray, leaf, t_min, ignore, best, tri_best):
 
 
 def _traverse(bvh: BVH, o, d, t_max, ignore, any_hit: bool):
+    o, t_max = (o - bvh.centre) / bvh.size, t_max / bvh.size  # into the BVH's units (directions unchanged)
     o, d = np.ascontiguousarray(o.T), np.ascontiguousarray(d.T)
     R = o.shape[1]
     best = t_max.copy()
@@ -210,7 +221,7 @@ def _traverse(bvh: BVH, o, d, t_max, ignore, any_hit: bool):
             ray, node = ray[keep], node[keep]
         ray = np.concatenate([ray, ray])
         node = np.concatenate([bvh.left[node], bvh.right[node]])
-    return Hit(np.where(tri_best >= 0, best, np.inf), tri_best)
+    return Hit(np.where(tri_best >= 0, best * bvh.size, np.inf), tri_best)
 
 
 def intersect(bvh: BVH, origins, directions, t_max=np.inf, ignore=None) -> Hit:

@@ -86,3 +86,13 @@ def test_erratum_spectral_radiance_and_radiosity():
     omega = np.array([1e-3, 2e-3])
     flux = I(dA) * omega
     assert_allclose(np.diff(flux) / np.diff(omega), I(dA), rtol=1e-12)  # ∂Φ_λ/∂Ω = I_λ (Def 4.1.3)
+
+
+@pytest.mark.notes("sec-4.1.3-polygon-irradiance")
+@given(st.integers(-300, 300))
+def test_polygon_irradiance_does_not_depend_on_the_scale(e):
+    # H from a polygon depends on the directions to its vertices only: the same for the scene × s
+    square = np.array([[-1.0, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]])
+    s = 10.0**e
+    assert_allclose(R.polygon_irradiance(2.0, square * s, np.zeros(3), [0, 0, 1.0]),
+                    R.polygon_irradiance(2.0, square, np.zeros(3), [0, 0, 1.0]), rtol=1e-13)

@@ -81,3 +81,18 @@ def test_default_leaf_size():
     small, large = _soup(0, rc.ONE_LEAF), _soup(0, rc.ONE_LEAF + 1)
     assert rc.build_bvh(small).lo.shape == (3, 1) and rc.build_bvh(small).count[0] == rc.ONE_LEAF
     assert rc.build_bvh(large).count.max() <= 4
+
+
+@pytest.mark.notes("sec-4.2.2-recursive-ray-tracing")
+@given(st.integers(-300, 300), st.floats(0.05, 0.45), st.floats(0.05, 0.45))
+def test_hits_scale_with_the_scene_from_1e_minus_300_to_1e300(e, a, b):
+    # the BVH stores the scene at size 1 and maps rays into it: a scene × s gives the same hits at distances × s
+    # (before, λ_min = 1e-9 (1 + ‖x‖) swallowed every hit of a 1e-200 scene and the tests overflowed at 1e200)
+    tri = np.array([[[0.0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0.0, 0, 2], [1, 0, 2], [0, 1, 2]]])
+    s = 10.0**e
+    o, d = np.array([[a, b, 1.0], [a, b, 3.0]]), np.array([[0, 0, -1.0], [0, 0, -1.0]])
+    one, scaled = rc.intersect(rc.build_bvh(tri), o, d), rc.intersect(rc.build_bvh(tri * s), o * s, d)
+    assert one.triangle.tolist() == scaled.triangle.tolist() == [0, 1]
+    assert_allclose(scaled.t / s, one.t, rtol=1e-12)
+    assert rc.occluded(rc.build_bvh(tri * s), o * s, d, t_max=2.5 * s).tolist() == [True, True]
+    assert rc.occluded(rc.build_bvh(tri * s), o * s, d, t_max=0.5 * s).tolist() == [False, False]
