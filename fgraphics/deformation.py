@@ -14,7 +14,7 @@ import numpy as np
 from scipy.special import comb
 
 from . import _validate as v
-from ._linalg import bounding_box, unit_size
+from ._linalg import bounding_box, scaled_norm, unit_size
 
 __all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinates", "mean_value_coordinates_3d",
            "check_polygon", "check_cage", "cage_deform",
@@ -25,7 +25,8 @@ __all__ = ["ffd_coordinates", "ffd_lattice", "ffd_deform", "mean_value_coordinat
 def _box(origin, S, T, U):
     o, a, b, c = (v.vectors(x, name, 3) for x, name in ((origin, "origin"), (S, "S"), (T, "T"), (U, "U")))
     M = np.stack([a, b, c], -1)
-    if not abs(np.linalg.det(M)) > 1e-12 * np.linalg.norm(a) * np.linalg.norm(b) * np.linalg.norm(c):
+    unit = M / max(float(np.abs(M).max()), np.finfo(float).tiny)  # the test at size 1: no under/overflow of det
+    if not abs(np.linalg.det(unit)) > 1e-12 * np.prod(np.linalg.norm(unit, axis=0)):
         raise ValueError("S, T, U: the lattice edges are linearly dependent (a flat box)")
     return o, M
 
@@ -147,7 +148,7 @@ def _spring_geometry(x, velocity, springs, stiffness, rest, damping):
 def _directions(x, S):
     """Each spring's length L = ‖x_i − x_j‖ and direction û (``ValueError`` where L = 0)."""
     d = x[S[:, 0]] - x[S[:, 1]]
-    length = np.linalg.norm(d, axis=1)
+    length = scaled_norm(d)  # from 1e-300 to 1e300 (√(d·d) under- or overflows past 1e∓154)
     v.nonzero_where(length > 0, "x: a spring's two ends coincide (no direction): spring")
     return length, d / length[:, None]
 
@@ -214,7 +215,7 @@ def spring_energy(x, velocity, masses, springs, stiffness, rest):
         raise ValueError(f"x, velocity: expected (..., n, 3) arrays of one shape, got {x.shape} and {vel.shape}")
     m = v.finite_array(masses, "masses")
     S, k, L0 = _springs(x, springs, stiffness, rest)
-    stretch = np.linalg.norm(x[..., S[:, 0], :] - x[..., S[:, 1], :], axis=-1) - L0
+    stretch = scaled_norm(x[..., S[:, 0], :] - x[..., S[:, 1], :]) - L0
     E = 0.5 * np.sum(m * np.sum(vel * vel, axis=-1), axis=-1) + 0.5 * np.sum(k * stretch**2, axis=-1)
     return float(E) if x.ndim == 2 else E
 

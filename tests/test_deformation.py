@@ -471,3 +471,20 @@ def test_mean_value_coordinates_3d_do_not_depend_on_the_cages_scale_or_place(see
     s, shift = 10.0**e, rng.normal(size=3)
     assert_allclose(D.mean_value_coordinates_3d((V + shift) * s, F, (x + shift) * s),
                     D.mean_value_coordinates_3d(V, F, x), atol=1e-11)
+
+
+@pytest.mark.notes("sec-3.1-free-form-deformation", "sec-3.1-mass-spring")
+@given(st.integers(-300, 300), st.integers(0, 100))
+def test_ffd_and_spring_forces_scale_with_the_scene(e, seed):
+    # the box test and the spring lengths at size 1: a box or a spring network × s is the same deformation × s
+    # (det(S, T, U) and √(d·d) under- or overflowed past 1e∓100, calling a box flat or a spring's ends coincident)
+    rng = np.random.default_rng(seed)
+    s = 10.0**e
+    X = rng.uniform(0, 1, (5, 3)) * [2, 1, 3]
+    lattice = D.ffd_lattice(**BOX, degrees=(2, 2, 2)) + 0.1 * rng.normal(size=(3, 3, 3, 3))
+    scaled_box = {k: val * s for k, val in BOX.items()}
+    assert_allclose(D.ffd_deform(X * s, lattice * s, **scaled_box) / s, D.ffd_deform(X, lattice, **BOX), atol=1e-13)
+    x, springs = rng.normal(size=(4, 3)), np.array([[0, 1], [1, 2], [2, 3], [3, 0]])
+    rest = rng.uniform(0.5, 1.5, 4)
+    assert_allclose(D.spring_forces(x * s, 0 * x, springs, 1.0, rest * s) / s,
+                    D.spring_forces(x, 0 * x, springs, 1.0, rest), atol=1e-12)
