@@ -312,3 +312,34 @@ def test_skinned_normals_turn_with_the_surface_and_unweighted_vertices_stay(r, s
         moved, normals = skin(x, w0, key, normals=n, unweighted="identity")
         assert_allclose(moved[2], x[2], atol=1e-15) and assert_allclose(normals[2], n[2], atol=1e-15)
         assert_allclose(moved[3], x[3] @ R.T + t, atol=1e-12)
+
+
+@pytest.mark.notes("sec-3.5.1-linear-blend-skinning", "sec-3.5.3-dual-quaternion-skinning", "sec-3.5.3-sclerp",
+                   "sec-3.5.3-dlb", "def-3.2.2")
+@given(unit_q(), st.integers(-300, 300))
+def test_skinning_blends_and_kinematics_scale_with_the_translations(r, e):
+    # vertices and translations × s (rotations as they are) give every skinned vertex, interpolated translation and
+    # joint position × s
+    from fgraphics import kinematics as K
+
+    s = 10.0**e
+    x, w = np.array([[0.3, 0.2, 1.0], [1.0, 1.0, 1.0]]), np.array([[0.3, 0.7], [1.0, 0.0]])
+    t = np.array([1.0, 2.0, 3.0])
+    T = np.stack([np.eye(4), np.eye(4)])
+    T[1, :3, :3], T[1, :3, 3] = Q.matrix_from_quaternion(r), t
+    Ts = T.copy()
+    Ts[1, :3, 3] = t * s
+    keys = np.stack([DQ.dualquat_from_rotation_translation([1.0, 0, 0, 0], np.zeros(3)),
+                     DQ.dualquat_from_rotation_translation(r, t)])
+    keys_s = np.stack([keys[0], DQ.dualquat_from_rotation_translation(r, t * s)])
+    assert_allclose(B.linear_blend_skinning(x * s, w, Ts) / s, B.linear_blend_skinning(x, w, T), atol=1e-12)
+    assume(np.dot(keys[0, :4], keys[1, :4]) > -0.99)  # DLB's blended real part stays away from 0
+    assert_allclose(B.dual_quaternion_skinning(x * s, w, keys_s) / s, B.dual_quaternion_skinning(x, w, keys),
+                    atol=1e-12)
+    for blend in (B.sclerp, B.dlb):
+        assert_allclose(DQ.rotation_translation_from_dualquat(blend(keys_s[0], keys_s[1], 0.3))[1] / s,
+                        DQ.rotation_translation_from_dualquat(blend(keys[0], keys[1], 0.3))[1], atol=1e-12)
+    offsets, parents = np.array([[0.0, 0, 0], [1, 0, 0], [1, 0.5, 0]]), np.array([-1, 0, 1])
+    rotations = np.stack([r, r, np.array([1.0, 0, 0, 0])])
+    assert_allclose(K.joint_positions(parents, offsets * s, rotations) / s,
+                    K.joint_positions(parents, offsets, rotations), atol=1e-12)
