@@ -14,6 +14,7 @@ from typing import Callable, NamedTuple
 import numpy as np
 
 from .. import _validate as v
+from .._linalg import scaled_norm
 from . import sampling
 
 __all__ = ["Estimate", "AreaLight", "estimate_uniform", "estimate_cosine", "estimate_stratified", "estimate_lobe",
@@ -282,7 +283,7 @@ def _light_pdf_and_radiance(light: AreaLight, wi):
     alpha, beta, t = solution[:, 0], solution[:, 1], solution[:, 2]
     facing = wi @ normal < 0  # the light's emitting side faces the point
     hit = ok & (t > 0) & (alpha >= 0) & (alpha <= 1) & (beta >= 0) & (beta <= 1) & facing
-    area = np.linalg.norm(np.cross(a, b))
+    area = float(scaled_norm(np.cross(a, b)))
     cos_s = np.abs(wi @ normal)
     pdf = np.where(hit, t**2 / (area * np.maximum(cos_s, 1e-300)), 0.0)
     return pdf, np.where(hit, L, 0.0)

@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
+from .._linalg import scaled_norm
 
 __all__ = [
     "square_to_disk_concentric", "disk_concentric_to_square",
@@ -417,7 +418,7 @@ def invert_lobe(w, axis, n) -> np.ndarray:
 
 def _triangle(p0, p1, p2):
     p = [v.vectors(x, name, 3) for x, name in ((p0, "p0"), (p1, "p1"), (p2, "p2"))]
-    area = 0.5 * np.linalg.norm(np.cross(p[1] - p[0], p[2] - p[0]), axis=-1)
+    area = 0.5 * scaled_norm(np.cross(p[1] - p[0], p[2] - p[0]))  # no underflow of its square
     v.nonzero_where(area > 0, "p0, p1, p2: a degenerate triangle has no area to sample")
     return p, area
 
@@ -543,7 +544,7 @@ def parallelogram_pdf(e1, e2) -> np.ndarray:
     (...) array
         1/A per unit area.
     """
-    area = np.linalg.norm(np.cross(v.vectors(e1, "e1", 3), v.vectors(e2, "e2", 3)), axis=-1)
+    area = scaled_norm(np.cross(v.vectors(e1, "e1", 3), v.vectors(e2, "e2", 3)))
     v.nonzero_where(area > 0, "e1, e2: a degenerate parallelogram has no area to sample")
     return 1 / area
 

@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import _validate as v
+from .._linalg import bounding_box
 
 __all__ = ["Camera", "Scene", "MATERIALS", "scene_from_mitsuba", "camera_rays", "UnsupportedScene"]
 
@@ -96,7 +97,8 @@ class Scene:
         shape = np.asarray(self.shape, dtype=np.int64)
         if shape.shape != (len(tri),) or shape.min() < 0 or shape.max() >= S:
             raise ValueError("shape: expected one shape index in [0, S) per triangle")
-        cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        _, size = bounding_box(tri.reshape(-1, 3))  # normals at size 1: no under/overflow of the cross products
+        cross = np.cross((tri[:, 1] - tri[:, 0]) / size, (tri[:, 2] - tri[:, 0]) / size)
         double_area = np.linalg.norm(cross, axis=1)
         v.nonzero_where(double_area > 0, "triangles: a degenerate (zero-area) triangle; scene_from_mitsuba skips "
                                          "and counts them")
@@ -118,7 +120,7 @@ class Scene:
                             ("two_sided", np.asarray(self.two_sided, dtype=bool).reshape(S))):
             object.__setattr__(self, name, value)
         object.__setattr__(self, "normals", cross / double_area[:, None])
-        object.__setattr__(self, "areas", double_area / 2)
+        object.__setattr__(self, "areas", double_area / 2 * size * size)
 
     @property
     def emitters(self) -> np.ndarray:

@@ -301,3 +301,23 @@ def test_peak_memory_is_bounded_by_the_tile():
         tracemalloc.stop()
     assert peaks[2**13] > 2.5 * peaks[2**11]
     assert peaks[2**13] < 8192 * 2**13  # under 8 KB per ray of the tile
+
+
+@pytest.mark.notes("sec-4.2.2-path-tracing", "def-4.2.1", "def-4.2.3")
+@pytest.mark.parametrize("integrator", ["direct", "path", "ao"])
+def test_a_scaled_scene_renders_the_same_image(integrator):
+    # radiance does not depend on the scene's size: the Cornell box × s (camera and clip distances with it) gives
+    # the same image from the same seed, for s from 1e-140 to 1e140 — as far as its areas (∝ s², in the emitter
+    # pdf) stay float64. Before, the scene's normals came out 0 past 1e±100 (‖e1 × e2‖ overflowed): a black image
+    import dataclasses
+
+    s = sc.scene_from_mitsuba(_scenes().cornell_box(8))
+    one = ig.render(s, integrator, 4, seed=5, max_depth=3)
+    for k in (1e-140, 1e140):
+        M = np.array(s.camera.to_world, float)
+        M[:3, 3] *= k
+        camera = dataclasses.replace(s.camera, to_world=M, near_clip=s.camera.near_clip * k,
+                                     far_clip=s.camera.far_clip * k)
+        scaled = ig.render(dataclasses.replace(s, triangles=s.triangles * k, camera=camera), integrator, 4, seed=5,
+                           max_depth=3)
+        assert_allclose(scaled.mean, one.mean, atol=1e-13)
