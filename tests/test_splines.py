@@ -87,7 +87,7 @@ def test_bad_input(call, message):
 
 
 @pytest.mark.notes("def-3.2.1")
-@settings(max_examples=10, deadline=None)
+@settings(max_examples=4, deadline=None)  # each example tabulates two arc-length functions (~0.5 s)
 @given(st.integers(0, 100), st.integers(-300, 300))
 def test_constant_speed_samples_scale_with_the_keys(seed, e):
     keys = np.random.default_rng(seed).normal(size=(5, 3))
