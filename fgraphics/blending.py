@@ -213,8 +213,6 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False, norm
     Identical keys (φ = 0) give r₁ (the series limit, no 0/0). Antipodal keys r₂ = −r₁ are the same rotation and
     give r₁ with ``shortest=True``; with ``shortest=False`` the great circle between them is not unique:
     ``ValueError``.
-    ``normalize=True`` divides every key by its norm first (a key rounded to a few digits), instead of refusing a
-    key that is not a unit quaternion.
 
     Examples
     --------
@@ -259,8 +257,6 @@ def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False
     """Slerp(τ; r₁, r₂) = r₁ (r₁⁻¹ r₂)^τ (the power form; equal to :func:`slerp`).
 
     Notes: §3.5.2 ("Slerp may be written as r₁(r₁⁻¹r₂)^τ = (r₂r₁⁻¹)^τ r₁").
-    ``normalize=True`` divides every key by its norm first (a key rounded to a few digits), instead of refusing a
-    key that is not a unit quaternion.
 
     Parameters
     ----------
@@ -304,8 +300,6 @@ def qlb(weights, rotations, *, pivot="heaviest", normalize: bool = False) -> np.
 
     Notes: §3.5.2 (QLB). The notes omit the normalisation; without it L_q scales vectors by |Σ wᵢrᵢ|²
     (``docs/errata.md``). ``ValueError`` where the sum vanishes.
-    ``normalize=True`` divides every key by its norm first (a key rounded to a few digits), instead of refusing a
-    key that is not a unit quaternion.
 
     Parameters
     ----------
@@ -335,13 +329,21 @@ def qlb(weights, rotations, *, pivot="heaviest", normalize: bool = False) -> np.
     return s / n[..., None]
 
 
+def _dual_keys(sigma1, sigma2, shortest: bool, normalize: bool):
+    """The two checked (or normalised) unit dual quaternion keys, σ₂ flipped to σ₁'s hemisphere when
+    ``shortest`` (real parts with a negative 4-D dot product)."""
+    s1 = dq._unit(sigma1, "sigma1", normalize)
+    s2 = dq._unit(sigma2, "sigma2", normalize)
+    if shortest:
+        s2 = np.where((dot(s1[..., :4], s2[..., :4]) < 0)[..., None], -s2, s2)
+    return s1, s2
+
+
 def sclerp(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False,
            normalize: bool = False) -> np.ndarray:
     """ScLERP(τ; σ₁, σ₂) = σ₁ (σ₁⁻¹ σ₂)^τ: the screw motion from σ₁ to σ₂ at constant speed.
 
     Notes: §3.5.3. With ``shortest`` σ₂ is replaced by −σ₂ when their real parts point apart.
-    ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
-    a key that is not a unit dual quaternion.
 
     Parameters
     ----------
@@ -361,11 +363,8 @@ def sclerp(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = Fa
     (..., 8) array
         The unit dual quaternion σ₁ (σ₁⁻¹ σ₂)^τ.
     """
-    s1 = dq._unit(sigma1, "sigma1", normalize)
-    s2 = dq._unit(sigma2, "sigma2", normalize)
+    s1, s2 = _dual_keys(sigma1, sigma2, shortest, normalize)
     tau = _tau(tau, extrapolate)
-    if shortest:
-        s2 = np.where((dot(s1[..., :4], s2[..., :4]) < 0)[..., None], -s2, s2)
     relative = dq.multiply(dq.quaternion_conjugate(s1), s2)  # σ₁⁻¹ = σ₁* for a unit σ₁
     return dq.multiply(s1, dq.power(relative, tau))
 
@@ -376,8 +375,6 @@ def dlb(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False
 
     Notes: §3.5.3. The notes write |·|; only the dual-number norm makes the result a unit dual quaternion
     (``docs/errata.md``).
-    ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
-    a key that is not a unit dual quaternion.
 
     Parameters
     ----------
@@ -397,11 +394,8 @@ def dlb(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False
     (..., 8) array
         The unit dual quaternion DLB(τ; σ₁, σ₂).
     """
-    s1 = dq._unit(sigma1, "sigma1", normalize)
-    s2 = dq._unit(sigma2, "sigma2", normalize)
+    s1, s2 = _dual_keys(sigma1, sigma2, shortest, normalize)
     tau = _tau(tau, extrapolate)[..., None]
-    if shortest:
-        s2 = np.where((dot(s1[..., :4], s2[..., :4]) < 0)[..., None], -s2, s2)
     return _normalized((1 - tau) * s1 + tau * s2)
 
 
@@ -415,8 +409,6 @@ def dlb_n(weights, sigmas, *, pivot="heaviest", normalize: bool = False) -> np.n
     """n-way DLB(w; σ₁, …, σₙ) = Σ wᵢσᵢ / ‖Σ wᵢσᵢ‖ (dual-number norm), keys aligned to the pivot's hemisphere.
 
     Notes: §3.5.3 (DLB for n transformations, as in dual quaternion skinning).
-    ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
-    a key that is not a unit dual quaternion.
 
     Parameters
     ----------
@@ -518,9 +510,7 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", nor
     the rotation expanded (Def 3.3.5) this is Kavan et al.'s closed form
     x' = x + (2/a²) [ **p** × (p₀x + **p** × x + **q**) + p₀**q** − q₀**p** ],
     evaluated here coordinates-first (rows of all vertices), which is what makes the reference fast.
-    ``ValueError`` where the blended real part vanishes.
-    ``normalize=True`` divides each key by its dual-number norm first (``dualquat.normalize``) instead of refusing
-    a key that is not a unit dual quaternion. Normals are turned by the blend's rotation alone,
+    ``ValueError`` where the blended real part vanishes. Normals are turned by the blend's rotation alone,
     n' = L_{p/a}(n) = n + (2/a²) **p** × (p₀n + **p** × n) (the closed form above with **q** = 0).
 
     Parameters
