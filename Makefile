@@ -52,13 +52,15 @@ conformance-record: setup
 bench: setup
 	$(BIN)/python -m benchmarks --json benchmarks/results/latest.json
 
-# the site (build/site), offline: the catalogue from the registry, the plots, then mkdocs; the examples run as tests
+# the site (build/site), offline: the catalogue from the registry, the plots and figures of the item pages, then
+# mkdocs (which generates a page per notes item, docs/hooks.py); the examples run as tests
 docs: setup
 	$(BIN)/fgraphics catalogue --markdown docs/catalogue.md --json build/catalogue.json
 	$(BIN)/fgraphics conformance --from docs/conformance.json --libraries docs/libraries.md
 	$(BIN)/python docs/plots/estimators.py
 	$(BIN)/python docs/plots/curvature.py
-	$(BIN)/fgraphics render cornell --integrator path --spp 64 --resolution 64 --compare --mitsuba-spp 1024 \
+	$(BIN)/python docs/plots/items.py
+	$(BIN)/fgraphics render cornell --integrator path --spp 16 --resolution 256 --compare --mitsuba-spp 256 \
 	  --out docs/images/cornell-path.png
 	$(BIN)/fgraphics render ao --integrator ao --spp 64 --resolution 64 --compare --out docs/images/ao.png
 	$(BIN)/mkdocs build --strict

@@ -1,9 +1,12 @@
-# `make docs` builds the site into build/site, offline (no CDN: Unicode formulas, no web fonts).
+# `make docs` builds the site into build/site, offline (no CDN, no web fonts: equations are MathML made at build
+# time, other formulas Unicode text). `validation: anchors: warn` makes a broken #anchor fail the strict build.
 site_name: fgraphics
 site_description: The reference implementation of the mathematics in the Further Graphics notes
 docs_dir: docs
 site_dir: build/site
 strict: true
+validation:
+  anchors: warn
 exclude_docs: |
   hooks.py
   plots/*.py
@@ -51,6 +54,7 @@ nav:
   - "The command line": cli.md
   - "Fast paths": fast-paths.md
   - Benchmarks: benchmarks.md
+  - "Items of the notes": items/index.md
   - Catalogue: catalogue.md
   - Libraries: libraries.md
   - "Adding a notes item": adding-an-item.md

@@ -25,6 +25,8 @@ def test_json_lists_every_numbered_item_with_the_contract_fields():
             assert i["independent_oracles"] or i["no_oracle_reason"]
             assert set(i["independent_oracles"] + i["in_house_checks"]) <= set(i["oracles"])
             assert "fgraphics.fast" not in i["independent_oracles"]
+        assert i["equation"] and i["page"] == f"items/{catalogue.anchor(i['id'])}/"  # issue 24: keys added
+        assert i["equation_corrected"] is None or i["equation_corrected"] != i["equation"]
 
 
 def test_fast_paths_and_in_house_checks_are_not_counted_as_oracles():

@@ -191,7 +191,22 @@ def test_the_site_builds_offline(tmp_path):
     page = (tmp_path / "site" / "chapters" / "animation" / "index.html").read_text(encoding="utf-8")
     assert "fgraphics.dualquat.screw_from_dualquat" in page and "Theorem 3.4.2" in page
     catalogue = (tmp_path / "site" / "catalogue" / "index.html").read_text(encoding="utf-8")
-    assert 'id="thm-3-4-2"' in catalogue
+    assert 'id="thm-3-4-2"' in catalogue and 'href="../items/thm-3-4-2/"' in catalogue
+    assert "<math" in page  # the chapter tables show each item's equation as MathML
+    # issue 24: a page per item with its equation as MathML, its evidence table, its anchor; the figures exist
+    # (the strict build with validation.anchors also fails on any broken link, image or #anchor)
+    from fgraphics.catalogue import anchor
+    from fgraphics.pages import FIGURES
+    from fgraphics.registry import derivations
+
+    for d in derivations():
+        html = (tmp_path / "site" / "items" / anchor(d.id) / "index.html").read_text(encoding="utf-8")
+        assert f'id="{anchor(d.id)}"' in html and "<math" in html and "How to cite this item" in html, d.id
+        if d.status == "implemented":
+            assert "<th>max error</th>" in html and "<td>pass</td>" in html, d.id
+    for figures in FIGURES.values():
+        for path, _ in figures:
+            assert (tmp_path / "site" / path).stat().st_size > 10_000, path
 
 
 # modules whose public functions carry full numpydoc sections (issue 23, item 5); the rest still describe shapes in

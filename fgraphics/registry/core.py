@@ -218,6 +218,14 @@ class Derivation:
         return tuple(o for o in self.oracles if o.kind == "in-house")
 
     @property
+    def equation(self):
+        """The item's :class:`~fgraphics.registry.equations.Equation` (LaTeX: the notes' form, the corrected form
+        where an erratum applies, the errata), or ``None``."""
+        from .equations import EQUATIONS
+
+        return EQUATIONS.get(self.id)
+
+    @property
     def function_names(self) -> tuple[str, ...]:
         if self.functions:
             return self.functions

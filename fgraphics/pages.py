@@ -1,0 +1,214 @@
+"""A citable page per notes item (markdown for the site): the equation as MathML, the functions that implement it,
+the evidence from a committed conformance result, the errata that touch it, how to check it and how to cite it.
+
+The pages are generated at ``make docs`` (``docs/hooks.py`` adds them to the site as ``items/<anchor>.md``), so
+nothing here is kept by hand. The equations come from :mod:`fgraphics.registry.equations` and are converted to
+MathML with ``latex2mathml`` (the ``docs`` extra): offline, no JavaScript, no CDN.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import re
+import unicodedata
+from functools import lru_cache
+from pathlib import Path
+from typing import Iterable
+
+from .catalogue import anchor
+from .registry import Derivation, derivations
+
+__all__ = ["FIGURES", "errata_headings", "index_page", "item_page", "mathml", "pages"]
+
+# figures made at build time (docs/plots/*.py, `fgraphics render`), by item: path under docs/, caption
+FIGURES: dict[str, tuple[tuple[str, str], ...]] = {
+    "sec-1.1.3-frenet-serret": (("plots/frenet-helix.png", "The Frenet frame {T̂, N̂, B̂} along the helix "
+                                 "(2 cos t, 2 sin t, t): N̂ points to the axis, B̂ leans by atan(a/b)."),),
+    "def-1.4.2": (("plots/torus-principal.png", "Principal directions on a torus (R = 2, r = 0.7): e₁ (black, "
+                   "κ₁ ≥ κ₂) and e₂ (orange) follow its parallels and meridians; colour is K = κ₁κ₂."),),
+    "def-1.4.3": (("plots/torus-principal.png", "K = κ₁κ₂ on a torus: positive outside, negative inside, 0 on "
+                   "the top and bottom circles."),),
+    "sec-1.6.1-mean-curvature-normal": (("plots/curvature.png", "Discrete H and K on pymeshlab's bunny, colours "
+                                         "clipped at the 2nd and 98th percentiles."),),
+    "sec-1.6.1-discrete-curvature": (("plots/curvature.png", "Discrete H and K on pymeshlab's bunny, colours "
+                                      "clipped at the 2nd and 98th percentiles."),),
+    "sec-3.5.1-linear-blend-skinning": (("plots/candy-wrapper.png", "A cylinder twisted by π at one joint: LBS "
+                                         "collapses the middle (the candy wrapper), DQS keeps its radius."),),
+    "sec-3.5.3-dual-quaternion-skinning": (("plots/candy-wrapper.png", "A cylinder twisted by π at one joint: "
+                                            "LBS collapses the middle, DQS keeps its radius."),),
+    "sec-4.2.1-uniform-estimator": (("plots/estimators.png", "RMSE against N of the §4.2.1 estimators on "
+                                     "scenes with closed forms (200 seeds per N)."),),
+    "sec-4.2.1-stratified-estimator": (("plots/estimators.png", "RMSE against N: the stratified estimator "
+                                        "converges faster than N^-½."),),
+    "sec-4.2.1-importance-estimator": (("plots/estimators.png", "RMSE against N of the §4.2.1 estimators."),),
+    "sec-4.2.1-emitter-estimator": (("plots/estimators.png", "RMSE against N of the §4.2.1 estimators."),),
+    "sec-4.2.1-mis-estimator": (("plots/estimators.png", "RMSE against N of the §4.2.1 estimators."),),
+    "sec-4.2.2-path-tracing": (("images/cornell-path.png", "The Cornell box by our path tracer beside Mitsuba "
+                                "3's, and the per-pixel Welch test between them."),),
+    "def-4.2.2": (("images/cornell-path.png", "Global illumination of the Cornell box: ours beside Mitsuba 3's."),),
+    "def-4.2.3": (("images/ao.png", "Ambient occlusion, ours beside Mitsuba 3's aov integrator."),),
+}
+
+_ERRATUM = re.compile(r'^### (E\d+\.\d+-\d+|Naming — "(\w+)")(.*)$', re.M)
+
+
+def mathml(latex: str, display: str = "inline") -> str:
+    """``latex`` as one line of MathML (``<math …>…</math>``); ``ValueError`` where a command is not converted."""
+    from latex2mathml.converter import convert
+
+    out = convert(latex, display=display).replace("\n", "")
+    if "\\" in out:
+        raise ValueError(f"latex2mathml left a command unconverted in {latex!r}")
+    return out
+
+
+def _slug(heading: str) -> str:
+    """Python-Markdown's default toc slug (what mkdocs gives a heading as its id)."""
+    text = unicodedata.normalize("NFKD", heading).encode("ascii", "ignore").decode("ascii")
+    text = re.sub(r"[^\w\s-]", "", text).strip().lower()
+    return re.sub(r"[-\s]+", "-", text)
+
+
+def errata_headings(errata_md: str | Path = "docs/errata.md") -> dict[str, tuple[str, str]]:
+    """Erratum id (``E1.1-1``, ``Naming-fernet``) → (heading, anchor on the errata page)."""
+    text = Path(errata_md).read_text(encoding="utf-8")
+    out = {}
+    for m in _ERRATUM.finditer(text):
+        key = f"Naming-{m.group(2)}" if m.group(2) else m.group(1)
+        heading = m.group(0)[4:]
+        out[key] = (heading, _slug(heading))
+    return out
+
+
+@lru_cache(maxsize=4)
+def _conformance(path: str) -> dict:
+    return json.loads(Path(path).read_text(encoding="utf-8"))
+
+
+def _signature(name: str) -> tuple[str, str, str]:
+    """(``module.function(signature)``, summary paragraph, the numpydoc Parameters and Returns text)."""
+    import importlib
+
+    module, _, attr = name.rpartition(".")
+    obj = getattr(importlib.import_module(module), attr)
+    try:
+        signature = f"{name}{inspect.signature(obj)}"
+    except (TypeError, ValueError):
+        signature = name
+    doc = inspect.getdoc(obj) or ""
+    summary = doc.split("\n\n")[0].replace("\n", " ")
+    sections = ""
+    if "\nParameters\n----------\n" in doc:
+        sections = "Parameters\n----------\n" + doc.split("\nParameters\n----------\n", 1)[1]
+        sections = re.split(r"\n(?:Examples|Notes|See Also|References)\n-{5,}\n", sections)[0].rstrip()
+    return signature, summary, sections
+
+
+def _subject_name(d: Derivation) -> str:
+    function = d.subject_signature
+    name = getattr(function, "__name__", "")
+    return name if name.isidentifier() and not name.startswith("_") else "my_function"
+
+
+def _number(error) -> str:
+    return "–" if error is None else f"{error:.3g}"
+
+
+def _evidence(d: Derivation, record: dict) -> list[str]:
+    rows = [r for r in record["results"] if r["id"] == d.id and r.get("kind") != "mutant"]
+    if not rows:
+        return ["No conformance result is recorded for this item (it is not computational)."]
+    lines = [f"From the committed conformance record `docs/conformance.json` (fgraphics {record.get('version')}, "
+             f"{record.get('date')}, {record.get('machine')}, commit {record.get('commit')}):", "",
+             "| check | kind | cases | max error | tolerance | verdict | why this tolerance |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        detail = str(r.get("detail", "")).replace("|", "/").replace("\n", " ")
+        lines.append(f"| {r['against']} | {r.get('kind', 'oracle')} | {r.get('cases', '–')} | "
+                     f"{_number(r.get('max_error'))} | {_number(r.get('tolerance'))} | {r['status']} | {detail} |")
+    mutation = record.get("mutation", {}).get("per_item", {}).get(d.id)
+    if mutation:
+        survived = ", ".join(mutation.get("survived", [])) or "none"
+        lines += ["", f"**Mutants:** {mutation['killed']} of {mutation['applicable']} wrong versions of the "
+                  f"reference fail this check ({mutation['equivalent']} equivalent; survived: {survived})."]
+    return lines
+
+
+def item_page(d: Derivation, record: dict | None = None, errata: dict[str, tuple[str, str]] | None = None,
+              version: str = "") -> str:
+    """The markdown page of one item (its anchor is the catalogue's: ``thm-3-4-2``)."""
+    equation = d.equation
+    errata = errata or {}
+    title = d.title.replace("{", "\\{").replace("}", "\\}")  # braces would be read as attributes
+    out = [f"# {d.notes} — {title} {{#{anchor(d.id)}}}", "",
+           f"Notes item `{d.id}` · status **{d.status}** · [catalogue entry](../catalogue.md#{anchor(d.id)})", ""]
+    if equation is not None:
+        out += ["## The equation", "", "As the notes state it:", "",
+                f'<div class="fg-equation">{mathml(equation.notes, "block")}</div>', ""]
+        if equation.corrected:
+            out += ["As corrected, and as fgraphics computes it:", "",
+                    f'<div class="fg-equation">{mathml(equation.corrected, "block")}</div>', ""]
+        out += ["LaTeX (from `fgraphics.registry.equations`):", "", "```latex", equation.corrected or
+                equation.notes, "```", ""]
+    if d.status != "implemented":
+        out += ["## Why there is no function", "", d.reason, ""]
+    for path, caption in FIGURES.get(d.id, ()):
+        out += [f"![{caption}](../{path})", "", f"*{caption}*", ""]
+    if d.function_names:
+        out += ["## Implemented by", ""]
+        for name in d.function_names:
+            signature, summary, sections = _signature(name)
+            out += [f"### [`{name}`][{name}]", "", "```python", signature, "```", "", summary, ""]
+            if sections:
+                out += ["```text", sections, "```", ""]
+    if record is not None and d.status == "implemented":
+        out += ["## Evidence", "", *_evidence(d, record), ""]
+        independent = [o.name for o in d.independent_oracles]
+        if not independent:
+            out += [f"No independent oracle: {d.no_oracle_reason}", ""]
+    if equation is not None and equation.errata:
+        out += ["## Errata", ""]
+        for key in equation.errata:
+            heading, slug = errata.get(key, (key, ""))
+            out.append(f"- [{heading}](../errata.md#{slug})" if slug else f"- {heading}")
+        out.append("")
+    if d.status == "implemented":
+        out += ["## Check it yourself", "", "```console", f"fgraphics conformance --id {d.id}",
+                f"fgraphics conformance --signature {d.id}",
+                f"fgraphics conformance --id {d.id} --subject mymodule:{_subject_name(d)}", "```", "",
+                "The first line runs the reference against every oracle; the second prints the signature a subject "
+                "must have; the third judges your implementation by the same checks (see the "
+                "[tutorial](../tutorial.md)).", ""]
+    out += ["## How to cite this item", "", "```text",
+            f"fgraphics developers (2026). fgraphics {version}: {d.notes}, {d.title}. "
+            f"items/{anchor(d.id)}/ (notes id {d.id}).",
+            f"O'Brien, A. (2021). Further Graphics, {d.notes}.", "```", "",
+            "Cite the version you used (`fgraphics --version`); `CITATION.cff` holds the full reference "
+            "([how to cite](../cite.md)). Where an erratum applies, cite its id beside the notes item.", ""]
+    return "\n".join(out)
+
+
+def index_page(items: Iterable[Derivation]) -> str:
+    """The list of every item page, with the equation fgraphics computes."""
+    out = ["# Items of the notes", "",
+           "One page per item: the equation (as the notes print it and as corrected), the functions, the evidence "
+           "from the committed conformance record, the errata, and how to cite it.", "",
+           "| item | title | equation |", "| --- | --- | --- |"]
+    for d in items:
+        equation = d.equation
+        cell = mathml(equation.corrected or equation.notes) if equation else "–"
+        out.append(f"| [{d.notes}]({anchor(d.id)}.md) | {d.title} | {cell} |")
+    return "\n".join(out) + "\n"
+
+
+def pages(conformance_json: str | Path = "docs/conformance.json", errata_md: str | Path = "docs/errata.md",
+          version: str = "") -> dict[str, str]:
+    """Every page, ``{"items/index.md": …, "items/thm-3-4-2.md": …}``."""
+    record = _conformance(str(conformance_json))
+    errata = errata_headings(errata_md)
+    items = derivations()
+    out = {"items/index.md": index_page(items)}
+    for d in items:
+        out[f"items/{anchor(d.id)}.md"] = item_page(d, record, errata, version or record.get("version", ""))
+    return out

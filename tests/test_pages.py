@@ -1,0 +1,102 @@
+"""The citable item pages (issue 24): every item's equation as LaTeX that converts to MathML, the errata tied to
+the items they touch, and a page per item with the equation, the functions, the evidence and the citation. The
+built site itself (every page, its anchor, the figures) is checked by tests/test_docs.py::test_the_site_builds_offline.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+from fgraphics import pages
+from fgraphics.catalogue import anchor
+from fgraphics.registry import derivations, get
+from fgraphics.registry.equations import EQUATIONS, Equation
+
+ROOT = Path(__file__).parent.parent
+RECORD = json.loads((ROOT / "docs" / "conformance.json").read_text(encoding="utf-8"))
+
+
+def test_every_item_has_its_equation_and_no_equation_is_orphaned():
+    ids = [d.id for d in derivations()]
+    assert sorted(EQUATIONS) == sorted(ids)
+    assert all(isinstance(get(i).equation, Equation) for i in ids)
+
+
+@pytest.mark.parametrize("item_id", sorted(EQUATIONS))
+def test_the_equation_converts_to_mathml_without_a_leftover_command(item_id):
+    equation = EQUATIONS[item_id]
+    for form in filter(None, (equation.notes, equation.corrected)):
+        out = pages.mathml(form, "block")
+        assert out.startswith("<math") and out.endswith("</math>") and 'display="block"' in out
+        assert form.count("{") == form.count("}"), "unbalanced braces"
+    assert equation.corrected != equation.notes, "a corrected form must differ from the notes' form"
+    if equation.corrected:
+        assert equation.errata, "a corrected form needs the erratum that says why"
+
+
+def test_mathml_refuses_a_command_it_cannot_convert():
+    with pytest.raises(ValueError, match="unconverted"):
+        pages.mathml(r"\notacommand x")
+
+
+def test_errata_are_tied_to_the_items_they_touch_and_every_erratum_to_one():
+    headings = pages.errata_headings(ROOT / "docs" / "errata.md")
+    used = {e for q in EQUATIONS.values() for e in q.errata}
+    assert used <= set(headings), f"unknown errata: {sorted(used - set(headings))}"
+    assert set(headings) <= used, f"errata tied to no item: {sorted(set(headings) - used)}"
+    heading, slug = headings["E3.4-2"]
+    assert heading.startswith("E3.4-2 — the sign of the screw moment") and slug.startswith("e34-2-the-sign")
+    assert "E3.4-2" in get("thm-3.4.2").equation.errata and "E2.2-1" in get("thm-2.2.1").equation.errata
+
+
+def test_an_item_page_carries_equation_functions_evidence_errata_and_citation():
+    d = get("thm-3.4.2")
+    text = pages.item_page(d, RECORD, pages.errata_headings(ROOT / "docs" / "errata.md"), "0.1.0")
+    assert text.startswith("# Theorem 3.4.2 — ") and "{#thm-3-4-2}" in text.splitlines()[0]
+    assert text.count("<math") == 1 and "\\cot" in text  # one form (no correction), and its LaTeX
+    for name in d.function_names:
+        assert f"[`{name}`][{name}]" in text
+    rows = [r for r in RECORD["results"] if r["id"] == d.id and r["kind"] != "mutant"]
+    assert rows and all(f"| {r['against']} | {r['kind']} | {r['cases']} | {r['max_error']:.3g} |" in text for r in rows)
+    assert "wrong versions of the reference fail" in text
+    assert "](../errata.md#e34-2-the-sign-of-the-screw-moment" in text
+    assert "fgraphics conformance --id thm-3.4.2 --subject mymodule:" in text and "fgraphics 0.1.0" in text
+
+
+def test_a_corrected_item_shows_both_forms():
+    text = pages.item_page(get("thm-1.6.1"), RECORD, pages.errata_headings(ROOT / "docs" / "errata.md"))
+    assert text.count("<math") == 2 and "As corrected" in text and "E1.6-1" in text
+
+
+def test_every_page_is_generated_and_the_index_links_them():
+    out = pages.pages(ROOT / "docs" / "conformance.json", ROOT / "docs" / "errata.md")
+    items = derivations()
+    assert len(out) == len(items) + 1
+    index = out["items/index.md"]
+    for d in items:
+        assert f"]({anchor(d.id)}.md)" in index
+        page = out[f"items/{anchor(d.id)}.md"]
+        assert "<math" in page and "## How to cite this item" in page
+        if d.status == "implemented":
+            assert "## Evidence" in page and "| check | kind | cases | max error | tolerance |" in page
+    for item_id, figures in pages.FIGURES.items():
+        get(item_id)
+        for path, _ in figures:
+            assert f"](../{path})" in out[f"items/{anchor(item_id)}.md"]
+
+
+def test_the_figures_are_made_by_their_script(tmp_path):
+    pytest.importorskip("matplotlib")
+    import runpy
+
+    runpy.run_path(str(ROOT / "docs" / "plots" / "items.py"))["main"](tmp_path)
+    made = sorted(p.name for p in tmp_path.iterdir())
+    assert made == ["candy-wrapper.png", "frenet-helix.png", "torus-principal.png"]
+    assert all(p.stat().st_size > 10_000 for p in tmp_path.iterdir())
+    for figures in pages.FIGURES.values():  # every figure a page shows is committed (make docs regenerates them)
+        for path, _ in figures:
+            assert (ROOT / "docs" / path).is_file(), path
