@@ -348,23 +348,32 @@ def _point_to_plane_step(x, q, n, w):
     return RigidTransform(R, c + xi[3:] - R @ c)
 
 
-def _nearest(tree, X, Q, previous, max_distance, workers):
-    """Exact nearest neighbours in Q of the rows of X within ``max_distance`` (inf and len(Q) beyond it).
+class _PrunedSearch:
+    """Exact nearest neighbours in Q of the rows of X within ``max_distance`` (inf and len(Q) beyond it), by
+    ``scipy.spatial.cKDTree`` (built once, without compact nodes: faster queries from far-off starts, measured 2×).
 
     Pruned by the last iteration's matches (−1: none): uᵢ = ‖Xᵢ − Q[previousᵢ]‖ bounds the nearest distance from
     above, so a first query bounded by the 90th percentile of u answers most points and the rest are asked again with
     their largest uᵢ — the same neighbours as one unbounded query, found with less search.
     """
-    if np.all(previous < 0):
-        return tree.query(X, workers=workers, distance_upper_bound=max_distance)
-    u = np.where(previous >= 0, np.linalg.norm(X - Q[previous], axis=1) * (1 + 1e-12) + 1e-300, np.inf)
-    first = min(float(np.quantile(u, 0.9)), max_distance)
-    d, j = tree.query(X, workers=workers, distance_upper_bound=first)
-    miss = ~np.isfinite(d)
-    second = min(float(np.max(u[miss], initial=0.0)), max_distance)
-    if np.any(miss) and second > first:
-        d[miss], j[miss] = tree.query(X[miss], workers=workers, distance_upper_bound=second)
-    return d, j
+
+    def __init__(self, Q):
+        from scipy.spatial import cKDTree
+
+        self.Q = Q
+        self.tree = cKDTree(Q, compact_nodes=False)
+
+    def __call__(self, X, previous, max_distance, workers):
+        if np.all(previous < 0):
+            return self.tree.query(X, workers=workers, distance_upper_bound=max_distance)
+        u = np.where(previous >= 0, np.linalg.norm(X - self.Q[previous], axis=1) * (1 + 1e-12) + 1e-300, np.inf)
+        first = min(float(np.quantile(u, 0.9)), max_distance)
+        d, j = self.tree.query(X, workers=workers, distance_upper_bound=first)
+        miss = ~np.isfinite(d)
+        second = min(float(np.max(u[miss], initial=0.0)), max_distance)
+        if np.any(miss) and second > first:
+            d[miss], j[miss] = self.tree.query(X[miss], workers=workers, distance_upper_bound=second)
+        return d, j
 
 
 def icp(source, target, *, weights: str = "notes", max_iterations: int = 100, threshold: float | None = None,
@@ -426,11 +435,12 @@ def icp(source, target, *, weights: str = "notes", max_iterations: int = 100, th
 
 def iterate(solve, source, target, *, weights="notes", max_iterations=100, threshold=None, relative_tolerance=1e-10,
             max_distance=None, trim=None, initial=None, method="point-to-point", target_normals=None,
-            workers=-1) -> ICPResult:
-    """The loop of :func:`icp` with the point-to-point step ``solve(p, q, w) -> RigidTransform`` as a parameter
-    (the fast path passes its own Horn solver); same arguments and result as :func:`icp`."""
-    from scipy.spatial import cKDTree
-
+            workers=-1, nearest=None) -> ICPResult:
+    """The loop of :func:`icp` with the point-to-point step ``solve(p, q, w) -> RigidTransform`` and the
+    correspondence search as parameters (the fast path passes its own): ``nearest(Q)`` returns ``search(X,
+    previous, max_distance, workers) -> (d, j)``, the exact nearest neighbours in Q of the rows of X (inf and len(Q)
+    beyond ``max_distance``; ``previous``, the last matches or −1, may prune the search); same arguments and
+    result as :func:`icp`."""
     P = _points(source, "source")
     Q = _points(target, "target")
     if weights not in ("notes", "uniform"):
@@ -458,13 +468,13 @@ def iterate(solve, source, target, *, weights="notes", max_iterations=100, thres
     if not isinstance(T, RigidTransform):
         raise ValueError(f"initial: expected a RigidTransform, got {type(T).__name__}")
 
-    tree = cKDTree(Q, compact_nodes=False)  # faster queries from far-off starts (measured: 2×)
+    search = (_PrunedSearch if nearest is None else nearest)(Q)
     errors: list[float] = []
     reason = "max iterations"
     index = matched = np.full(len(P), -1)
     for _ in range(max_iterations):
         X = T(P)
-        d, j = _nearest(tree, X, Q, matched, np.inf if max_distance is None else max_distance, workers)
+        d, j = search(X, matched, np.inf if max_distance is None else max_distance, workers)
         keep = np.isfinite(d)
         if trim is not None:
             keep &= d <= np.quantile(d[keep], trim) if np.any(keep) else keep

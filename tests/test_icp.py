@@ -273,6 +273,60 @@ def test_fast_batch_equals_the_reference_problem_by_problem(fast_backend):
     assert_allclose(L32, icp.horn_matrix(p[0], q[0], w[0]), atol=1e-5 * np.abs(L32).max())
 
 
+@pytest.mark.notes("sec-2.2.1-icp")
+@given(seed=st.integers(0, 2**16), steps=st.integers(2, 6), grid=st.booleans(),
+       bound=st.sampled_from([None, 0.05, 0.3]))
+def test_fast_search_finds_the_exact_neighbours_at_every_iteration(seed, steps, grid, bound):
+    # the fast ICP keeps a match where the second-nearest bound proves it unchanged: along a sequence of shrinking
+    # motions (an ICP's), every answer must be cKDTree's exact one — the same distance, and the same point wherever
+    # the nearest is unique (a grid target holds many ties, which are asked again)
+    from scipy.spatial import cKDTree
+
+    pytest.importorskip("pykdtree")
+    rng = np.random.default_rng(seed)
+    Q = (np.stack(np.meshgrid(*[np.arange(8.0)] * 3), -1).reshape(-1, 3) / 8 if grid
+         else rng.uniform(size=(400, 3)))
+    X = rng.uniform(-0.1, 1.1, size=(300, 3))
+    search, tree = fast_icp._CertifiedSearch(Q), cKDTree(Q)
+    max_distance = np.inf if bound is None else bound
+    for k in range(steps):
+        d, j = search(X, np.full(len(X), -1), max_distance, -1)
+        d_ref, j_ref = tree.query(X, k=2)
+        assert_allclose(np.where(d_ref[:, 0] <= max_distance, d_ref[:, 0], np.inf), d, rtol=1e-15, atol=0)
+        unique = (d_ref[:, 1] - d_ref[:, 0] > 1e-12) & (d_ref[:, 0] <= max_distance)
+        assert np.array_equal(j[unique], j_ref[unique, 0])
+        assert np.all(j[~np.isfinite(d)] == len(Q))
+        X = random_motion(rng, 0.2 / 2**k, 0.05 / 2**k)(X)
+
+
+@pytest.mark.notes("sec-2.2.1-icp")
+def test_fast_icp_takes_the_reference_steps_on_the_bunny():
+    # the same exact neighbours and the same Horn step: the same ten transforms (to rounding of the sums)
+    pytest.importorskip("pykdtree")
+    V, _ = _sample("bunny.obj")
+    c = V.mean(0)
+    R = quaternion.matrix_from_quaternion(quaternion.quaternion_from_axis_angle([1.0, 2.0, 0.5], np.radians(10)))
+    Q = RigidTransform(R, c - R @ c + 0.05 * np.ptp(V, axis=0))(V)
+    options = dict(weights="uniform", max_iterations=10, threshold=-1.0, relative_tolerance=0.0)
+    fast, ref = fast_icp.icp(V, Q, **options), icp.icp(V, Q, **options)
+    assert_allclose(fast.transform.matrix(), ref.transform.matrix(), rtol=0, atol=1e-12)
+    assert_allclose(fast.errors, ref.errors, rtol=1e-10)
+    assert np.array_equal(fast.correspondences, ref.correspondences)
+
+
+def test_fast_icp_without_pykdtree_warns_and_runs_the_reference(monkeypatch):
+    import sys
+
+    from fgraphics.fast import FastPathUnavailable
+
+    monkeypatch.setitem(sys.modules, "pykdtree.kdtree", None)  # import fails
+    p = blob(24, 12)[0]
+    q = random_motion(np.random.default_rng(3), 0.3, 0.1)(p)
+    with pytest.warns(FastPathUnavailable, match="pykdtree"):
+        result = fast_icp.icp(p, q, weights="uniform")
+    assert_allclose(result.transform.matrix(), icp.icp(p, q, weights="uniform").transform.matrix(), atol=1e-12)
+
+
 # ---------------------------------------------------------------------------------------------- real scans
 
 

@@ -5,12 +5,12 @@ batch of equal-size problems, then the symmetric eigen-solve (in drjit for a bat
 then S about them, so no large-offset cancellation) and assembled in closed form (Horn 1987's N matrix,
 identical to the notes' Σ wᵢ Pᵢᵀ Qᵢ — 9 sums per point instead of 64 products). The 4 × 4 symmetric eigen-solve
 is a cyclic Jacobi iteration in drjit, vectorised over the batch (8 sweeps: it converges quadratically and reaches
-rounding after 5, measured 1.2e-14 against LAPACK). Correspondences stay with ``cKDTree``, as in the reference.
+rounding after 5, measured 1.2e-14 against LAPACK). The fast ICP finds its correspondences with ``pykdtree``.
 """
 
 from __future__ import annotations
 
-import functools
+import warnings
 
 import numpy as np
 
@@ -18,7 +18,7 @@ from .. import _validate as v
 from .. import icp as reference
 from .. import quaternion
 from ..rigid import RigidTransform
-from . import Batch, falls_back_to
+from . import Batch, FastPathUnavailable, falls_back_to
 
 __all__ = ["horn_matrix", "horn", "icp"]
 
@@ -132,7 +132,61 @@ def horn(p, q, w=None, *, precision: str = "float64"):
     return RigidTransform(R, t) if R.ndim == 2 else (R, t)
 
 
-@falls_back_to(reference.icp)
-def icp(source, target, *, precision: str = "float64", **options) -> reference.ICPResult:
-    """Fast :func:`fgraphics.icp.icp` (Notes: §2.2.1): the reference loop with the drjit Horn step."""
-    return reference.iterate(functools.partial(horn, precision=precision), source, target, **options)
+class _CertifiedSearch:
+    """Exact nearest neighbours in Q by ``pykdtree`` (k-d tree queries in parallel with OpenMP), re-using the last
+    iteration's match wherever a bound proves it unchanged.
+
+    A query asks for the two nearest points: the match jᵢ at dᵢ and Lᵢ, the distance to the second (or
+    ``max_distance`` where that lies beyond it). When Xᵢ then moves by δᵢ = ‖Xᵢ' − Xᵢ‖, every point of Q but jᵢ
+    stays at least Lᵢ − δᵢ away, so ‖Xᵢ' − Q_jᵢ‖ < Lᵢ − δᵢ proves that jᵢ is still the nearest (Lᵢ ← Lᵢ − δᵢ);
+    only the other points are asked again. The answer is that of a full query — the same neighbours as
+    ``cKDTree`` (a tie is always asked again) — with the search shrinking as ICP converges. ``previous`` and
+    ``workers`` are not needed (OpenMP takes the cores: ``OMP_NUM_THREADS``).
+    """
+
+    MARGIN = 1e-12  # relative slack on both sides of the bound: rounding of the float64 distances
+
+    def __init__(self, Q):
+        from pykdtree.kdtree import KDTree
+
+        self.Q = np.ascontiguousarray(Q, dtype=np.float64)
+        self.tree = KDTree(self.Q)
+        self.X = None
+
+    def _ask(self, X, max_distance):
+        bound = float(max_distance) if np.isfinite(max_distance) else None
+        d, j = self.tree.query(np.ascontiguousarray(X), k=2, distance_upper_bound=bound)
+        return d[:, 0], j[:, 0].astype(np.intp), np.minimum(d[:, 1], max_distance)
+
+    def __call__(self, X, previous, max_distance, workers):
+        n = len(self.Q)
+        if self.X is None:
+            self.d, self.j, self.L = self._ask(X, max_distance)
+        else:
+            delta = np.linalg.norm(X - self.X, axis=1)
+            matched = self.j < n
+            d_match = np.linalg.norm(X - self.Q[np.where(matched, self.j, 0)], axis=1)
+            L = self.L - delta * (1 + self.MARGIN)
+            kept = matched & (d_match * (1 + self.MARGIN) < L * (1 - self.MARGIN))
+            self.d[kept], self.L[kept] = d_match[kept], L[kept]
+            ask = ~kept
+            if np.any(ask):
+                self.d[ask], self.j[ask], self.L[ask] = self._ask(X[ask], max_distance)
+        self.X = X.copy()
+        d = np.where(self.d <= max_distance, self.d, np.inf)
+        return d, np.where(np.isfinite(d), self.j, n)
+
+
+def icp(source, target, **options) -> reference.ICPResult:
+    """Fast :func:`fgraphics.icp.icp` (Notes: §2.2.1): the reference loop, its correspondences found by
+    ``pykdtree`` and kept where a bound proves them unchanged (:class:`_CertifiedSearch`: the same exact nearest
+    neighbours as ``cKDTree``), its Horn step the reference's numpy one — measured faster for one problem than the drjit Horn (bunny, 28k pairs: 3.8 ms against
+    5.3 ms), and it leaves no drjit thread pool to contend with OpenMP's. Without pykdtree (the ``fast`` extra)
+    it warns (:class:`~fgraphics.fast.FastPathUnavailable`) and runs the reference."""
+    try:
+        import pykdtree.kdtree  # noqa: F401
+    except ImportError:
+        warnings.warn("pykdtree is not installed (pip install 'fgraphics[fast]'): the fast ICP runs the reference",
+                      FastPathUnavailable, stacklevel=2)
+        return reference.icp(source, target, **options)
+    return reference.iterate(reference.horn, source, target, nearest=_CertifiedSearch, **options)
