@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.fgraphics-installed
 
-.PHONY: setup llvm igl251 test conformance conformance-record bench docs clean
+.PHONY: setup llvm igl251 anchors test conformance conformance-record bench docs clean
 
 setup: $(STAMP) llvm igl251
 
@@ -49,7 +49,18 @@ conformance: setup
 conformance-record: setup
 	$(BIN)/fgraphics conformance --mutants --quiet --json docs/conformance.json --libraries docs/libraries.md
 
-bench: setup
+# the anchors the benchmarks time against (Open3D, which imports only with Debian's libusb-1.0-0)
+anchors: setup
+	$(BIN)/python -m pip install --quiet -e '.[all,anchors]'
+	@if ! ldconfig -p 2>/dev/null | grep -q libusb-1.0; then \
+	   if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
+	     echo "installing Debian's libusb-1.0-0 for Open3D"; \
+	     (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libusb-1.0-0 >/dev/null) \
+	       || echo "could not install libusb-1.0-0: the Open3D benchmarks will be skipped"; \
+	   else echo "no libusb-1.0 and no root apt-get: the Open3D benchmarks will be skipped"; fi; \
+	 fi
+
+bench: anchors
 	$(BIN)/python -m benchmarks --json benchmarks/results/latest.json
 
 # the site (build/site), offline: the catalogue from the registry, the plots and figures of the item pages, then

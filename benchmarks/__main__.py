@@ -37,6 +37,12 @@ def measure(bench: Benchmark, runs: int) -> list[dict]:
     if not ok:
         print(f"  {bench.name}: skipped ({why})", file=sys.stderr)
         return []
+    anchor = next((impl for impl in bench.implementations if impl.role == "anchor"), None)
+    if anchor is not None:  # the ratios are against this anchor or none: never against another library
+        ok, why = anchor.available()
+        if not ok:
+            print(f"  {bench.name}: skipped (its anchor {anchor.name} is missing: {why})", file=sys.stderr)
+            return []
     args = bench.setup()
     usable = []
     for impl in bench.implementations:
@@ -79,6 +85,29 @@ def measure(bench: Benchmark, runs: int) -> list[dict]:
     return rows
 
 
+def provenance() -> dict:
+    """Where the results come from: ``machine``, ``date``, ``commit`` and the ``versions`` of what was timed."""
+    import datetime
+    import platform
+    import subprocess
+    from importlib.metadata import PackageNotFoundError, version
+
+    versions = {"python": platform.python_version()}
+    for package in ("fgraphics", "numpy", "scipy", "drjit", "mitsuba", "libigl", "pymeshlab", "open3d", "pykdtree",
+                    "numpy-quaternion", "pytransform3d", "opencv-python-headless"):
+        try:
+            versions[package] = version(package)
+        except PackageNotFoundError:
+            pass
+    try:
+        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=Path(__file__).parent, text=True,
+                                capture_output=True, timeout=10).stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        commit = None
+    return {"machine": f"{platform.system()} {platform.machine()}, {os.cpu_count()} cores",
+            "date": datetime.date.today().isoformat(), "commit": commit, "versions": versions}
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
     p.add_argument("--only", nargs="+", action="extend", metavar="NAME", help="run only these benchmarks")
@@ -93,11 +122,13 @@ def main(argv=None) -> int:
         if unknown:
             p.error(f"--only: unknown benchmark(s) {', '.join(sorted(unknown))}; have {', '.join(b.name for b in benches)}")
         benches = [b for b in benches if b.name in args.only]
-    results = []
+    results, skipped = [], []
     for bench in benches:
         rows = measure(bench, args.runs)
         results += rows
-        anchor = next((r for r in rows if r["role"] == "anchor"), None)  # the first anchor listed
+        if not rows:
+            skipped.append(bench.name)
+        anchor = next((r for r in rows if r["role"] == "anchor"), None)  # the first anchor listed (measure checks)
         for r in rows:
             ratio = (f"  {r['median_s'] / anchor['median_s']:.2f}x the time of {anchor['implementation']}"
                      if anchor and r is not anchor else "")
@@ -110,7 +141,7 @@ def main(argv=None) -> int:
                   f"median {r['median_s'] * 1e3:9.2f} ms over {r['runs']} runs{ratio}{memory}")
     out = Path(args.json)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"results": results}, indent=2) + "\n")
+    out.write_text(json.dumps({"results": results, "skipped": skipped, **provenance()}, indent=2) + "\n")
     print(f"wrote {out}")
     return 0
 

@@ -1,6 +1,8 @@
 """icp_iteration: ten point-to-point ICP iterations (Notes §2.2.1) from a 10° / 5% start, on pymeshlab's bunny
-(28k vertices) and range scan (85k points) — anchor Open3D's ``registration_icp`` (not a dependency:
-``pip install open3d``, which needs Debian's libusb-1.0 here), libigl's and pymeshlab's ICP for comparison.
+(28k vertices) and range scan (85k points) — anchor Open3D's ``registration_icp`` (the ``anchors`` extra, which
+``make bench`` installs with Debian's libusb-1.0 that Open3D needs to import; without it these benchmarks are
+skipped), libigl's and pymeshlab's ICP for comparison. Open3D's point clouds are converted from numpy once, at the
+warm-up call (conversions timed on neither side); pymeshlab's timing includes building its MeshSet.
 
 Every implementation runs exactly ten iterations: uniform weights, no early stop (ours: ``threshold=-1``,
 ``relative_tolerance=0``; Open3D: relative criteria 0). libigl and pymeshlab sample the source (all its points
@@ -69,12 +71,24 @@ def _ours(solver):
     return run
 
 
+_CLOUDS: dict[int, tuple] = {}
+
+
+def _cloud(X):
+    """X as an Open3D point cloud, converted once (at the warm-up call), so that conversions are timed on neither
+    side: ours take the numpy arrays as they are."""
+    import open3d as o3d
+
+    if id(X) not in _CLOUDS:
+        _CLOUDS[id(X)] = (X, o3d.geometry.PointCloud(o3d.utility.Vector3dVector(X)))  # X kept: its id stays valid
+    return _CLOUDS[id(X)][1]
+
+
 def _open3d(V, F, Q):
     import open3d as o3d
 
     reg = o3d.pipelines.registration
-    source = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(V))
-    target = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(Q))
+    source, target = _cloud(V), _cloud(Q)
     criteria = reg.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0, max_iteration=ITERATIONS)
     diagonal = float(np.linalg.norm(np.ptp(Q, axis=0)))
     return reg.registration_icp(source, target, diagonal, np.eye(4), reg.TransformationEstimationPointToPoint(),

@@ -38,6 +38,25 @@ def test_a_benchmark_without_its_data_is_skipped():
     assert harness.measure(missing, runs=5) == []
 
 
+def test_a_benchmark_whose_anchor_is_missing_is_skipped_not_ratioed_against_another():
+    from benchmarks import Implementation
+
+    other = Implementation("numpy", "anchor", np.ones)
+    missing = Implementation("open3d", "anchor", np.ones, lambda: (False, "open3d is not installed"))
+    ours = Implementation("fgraphics", "ours", np.arange)
+    assert harness.measure(Benchmark("b", 10, lambda: (10,), (missing, ours, other)), runs=5) == []
+    rows = harness.measure(Benchmark("b", 10, lambda: (10,), (other, ours, missing)), runs=5)
+    assert [r["implementation"] for r in rows] == ["numpy", "fgraphics"]
+
+
+def test_the_results_file_says_where_it_comes_from(tmp_path):
+    out = tmp_path / "r.json"
+    assert harness.main(["--only", "curve_frames", "--json", str(out), "--runs", "5"]) == 0
+    data = __import__("json").loads(out.read_text())
+    assert {"results", "skipped", "machine", "date", "commit", "versions"} <= set(data)
+    assert data["versions"]["numpy"] == np.__version__ and data["results"]
+
+
 def test_peak_memory_is_measured_where_asked():
     from benchmarks import Implementation
     from benchmarks._memory import peak_bytes

@@ -173,8 +173,7 @@ class _CertifiedSearch:
             if np.any(ask):
                 self.d[ask], self.j[ask], self.L[ask] = self._ask(X[ask], max_distance)
         self.X = X.copy()
-        d = np.where(self.d <= max_distance, self.d, np.inf)
-        return d, np.where(np.isfinite(d), self.j, n)
+        return self.d.copy(), self.j.copy()  # a kept match is nearer than L ≤ max_distance: never beyond the bound
 
 
 def icp(source, target, **options) -> reference.ICPResult:
