@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.fgraphics-installed
 
-.PHONY: setup llvm igl251 anchors test conformance conformance-record bench docs clean
+.PHONY: setup llvm igl251 anchors test conformance conformance-record bench bench-record docs clean
 
 setup: $(STAMP) llvm igl251
 
@@ -62,6 +62,11 @@ anchors: setup
 
 bench: anchors
 	$(BIN)/python -m benchmarks --json benchmarks/results/latest.json
+
+# the committed record that docs/benchmarks.md's table is generated from: run it, review, commit both
+bench-record: anchors
+	$(BIN)/python -m benchmarks --json benchmarks/results/recorded.json
+	$(BIN)/python -m benchmarks.report benchmarks/results/recorded.json --markdown docs/benchmarks.md
 
 # the site (build/site), offline: the catalogue from the registry, the plots and figures of the item pages, then
 # mkdocs (which generates a page per notes item, docs/hooks.py); the examples run as tests

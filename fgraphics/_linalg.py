@@ -11,11 +11,19 @@ def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def scaled_norm(a: np.ndarray) -> np.ndarray:
-    """‖a‖ over the last axis, scaled by the largest |component| first, so that it neither overflows nor
-    underflows from 1e-300 to 1e300 (√(a·a) is 0 below ~1e-154 and inf above ~1e154)."""
-    s = np.max(np.abs(a), axis=-1)
-    scaled = a / np.where(s > 0, s, 1.0)[..., None]
-    return s * np.sqrt(dot(scaled, scaled))
+    """‖a‖ over the last axis, neither overflowing nor underflowing from 1e-300 to 1e300 (√(a·a) is 0 below
+    ~1e-154 and inf above ~1e154): √(a·a) where a·a lies in [1e-290, 1e290] (where it is as accurate), and the
+    rows outside — tiny, huge, zero or not finite — scaled by their largest |component| first."""
+    n2 = dot(a, a)
+    rescale = ~((n2 >= 1e-290) & (n2 <= 1e290))
+    if not np.any(rescale):
+        return np.sqrt(n2)
+    out = np.sqrt(np.atleast_1d(n2))
+    rows = np.atleast_2d(a)[np.atleast_1d(rescale)]
+    s = np.max(np.abs(rows), axis=-1)
+    scaled = rows / np.where(s > 0, s, 1.0)[..., None]
+    out[np.atleast_1d(rescale)] = s * np.sqrt(dot(scaled, scaled))
+    return out.reshape(np.shape(n2))
 
 
 def bounding_box(V: np.ndarray) -> tuple[np.ndarray, float]:

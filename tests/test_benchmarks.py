@@ -70,3 +70,26 @@ def test_peak_memory_is_measured_where_asked():
                                                           Implementation("fgraphics", "ours", np.arange)), memory=True)
     rows = harness.measure(bench, runs=5)
     assert all(list(r) == [*KEYS, "peak_memory_bytes"] and r["peak_memory_bytes"] > 4e6 for r in rows)
+
+
+def test_the_report_takes_ratios_against_the_first_anchor_of_each_benchmark():
+    from benchmarks import report
+
+    rows = [{"benchmark": "b", "size": 1000, "implementation": "open3d", "role": "anchor", "median_s": 0.2, "runs": 5},
+            {"benchmark": "b", "size": 1000, "implementation": "fgraphics", "role": "ours", "median_s": 0.5, "runs": 5},
+            {"benchmark": "b", "size": 1000, "implementation": "fgraphics.fast", "role": "ours", "median_s": 0.1,
+             "runs": 5},
+            {"benchmark": "b", "size": 1000, "implementation": "libigl", "role": "anchor", "median_s": 0.8, "runs": 5},
+            {"benchmark": "c", "size": 10, "implementation": "fgraphics", "role": "anchor", "median_s": 2.0, "runs": 5,
+             "peak_memory_bytes": 100},
+            {"benchmark": "c", "size": 10, "implementation": "fgraphics.fast", "role": "ours", "median_s": 0.5,
+             "runs": 5, "peak_memory_bytes": 25}]
+    text = report.table({"results": rows, "skipped": ["d"], "date": "2026-12-18", "machine": "m", "commit": "abc",
+                         "versions": {"numpy": "2"}})
+    assert "| `b` | 1,000 | open3d 200 ms | 2.50× | 0.50× | libigl 4.00× |" in text
+    assert "| `c` | 10 | fgraphics 2 s | — | 0.25× (mem 0.25×) | — |" in text
+    assert "Recorded 2026-12-18 on m at commit abc (numpy 2)" in text and "`d`" in text
+    page = f"intro\n{report.START}\nold\n{report.END}\nrest\n"
+    assert report.update(page, {"results": rows}).startswith(f"intro\n{report.START}\nRecorded")
+    with pytest.raises(ValueError, match="section"):
+        report.update("no markers", {"results": rows})
