@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.fgraphics-installed
 
-.PHONY: setup llvm igl251 anchors test conformance conformance-record bench bench-record docs clean
+.PHONY: setup llvm igl251 anchors test conformance conformance-record bench bench-record sweep-record docs clean
 
 setup: $(STAMP) llvm igl251
 
@@ -67,6 +67,11 @@ bench: anchors
 bench-record: anchors
 	$(BIN)/python -m benchmarks --json benchmarks/results/recorded.json
 	$(BIN)/python -m benchmarks.report benchmarks/results/recorded.json --markdown docs/benchmarks.md
+
+# growth curves: the committed sweep record, its table in docs/benchmarks.md and its figure docs/plots/sweep.png
+sweep-record: anchors
+	$(BIN)/python -m benchmarks --sweep --json benchmarks/results/sweep-recorded.json --plot docs/plots/sweep.png
+	$(BIN)/python -m benchmarks.report benchmarks/results/sweep-recorded.json --markdown docs/benchmarks.md
 
 # the site (build/site), offline: the catalogue from the registry, the plots and figures of the item pages, then
 # mkdocs (which generates a page per notes item, docs/hooks.py); the examples run as tests

@@ -1,4 +1,5 @@
-"""Run the benchmarks and write ``benchmarks/results/latest.json``."""
+"""Run the benchmarks and write ``benchmarks/results/latest.json``; ``--sweep`` runs the growth curves instead
+(:mod:`benchmarks.sweep`)."""
 
 from __future__ import annotations
 
@@ -109,10 +110,16 @@ def provenance() -> dict:
 
 
 def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if "--sweep" in argv:  # growth curves: benchmarks/sweep.py
+        from . import sweep
+
+        return sweep.main([a for a in argv if a != "--sweep"])
     p = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
     p.add_argument("--only", nargs="+", action="extend", metavar="NAME", help="run only these benchmarks")
     p.add_argument("--json", default=str(RESULTS), metavar="FILE", help=f"where to write results ({RESULTS})")
     p.add_argument("--runs", type=int, default=7, help="timed runs per implementation (at least 5; default 7)")
+    p.add_argument("--sweep", action="store_true", help="run the growth curves instead (see --sweep --help)")
     args = p.parse_args(argv)
     if args.runs < 5:
         p.error("--runs: at least 5 timed runs are needed for a median worth quoting")

@@ -36,7 +36,7 @@ def _mitsuba(integrator: dict, size=SIZE, spp=SPP):
     return run
 
 
-def _numpy(max_depth: int):
+def _numpy(max_depth: int, size=64, spp=16):
     def run():
         import mitsuba as mi
 
@@ -44,8 +44,8 @@ def _numpy(max_depth: int):
         from fgraphics.oracles import mitsuba_scenes
         from fgraphics.rendering import integrators, scene
 
-        s = scene.scene_from_mitsuba(mitsuba_scenes.cornell_box(64))
-        return integrators.render(s, "path", 16, max_depth=max_depth, strategy="mis", rr_depth=5).mean
+        s = scene.scene_from_mitsuba(mitsuba_scenes.cornell_box(size))
+        return integrators.render(s, "path", spp, max_depth=max_depth, strategy="mis", rr_depth=5).mean
 
     return run
 

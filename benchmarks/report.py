@@ -1,5 +1,6 @@
-"""The ratio table of ``docs/benchmarks.md``, generated from a results file (never typed by hand):
-``python -m benchmarks.report [RESULTS] [--markdown docs/benchmarks.md]``.
+"""The tables of ``docs/benchmarks.md``, generated from results files (never typed by hand):
+``python -m benchmarks.report [RESULTS] [--markdown docs/benchmarks.md]`` — the ratio table from a benchmark
+record, or the growth table from a sweep record (``benchmarks/results/sweep-recorded.json``).
 
 ``RESULTS`` defaults to the committed record ``benchmarks/results/recorded.json`` (``make bench-record`` writes
 it: review, then commit). The table goes between the ``<!-- benchmarks:table -->`` and
@@ -16,6 +17,7 @@ from pathlib import Path
 
 RECORDED = Path(__file__).parent / "results" / "recorded.json"
 START, END = "<!-- benchmarks:table -->", "<!-- /benchmarks:table -->"
+SWEEP_START, SWEEP_END = "<!-- benchmarks:sweep -->", "<!-- /benchmarks:sweep -->"
 
 # what each benchmark must show: time of the reference / of the fast path over the anchor's
 TARGETS = {
@@ -76,12 +78,30 @@ def table(record: dict) -> str:
     return "\n".join(out)
 
 
-def update(page: str, record: dict) -> str:
-    """``page`` with its generated section replaced by the table of ``record``."""
-    pattern = re.compile(re.escape(START) + r".*?" + re.escape(END), re.S)
+def sweep_table(record: dict) -> str:
+    """The growth table of a sweep record (:mod:`benchmarks.sweep`): per sweep and implementation, the sizes, the
+    exponents of time and memory, and the largest size that fits in 24 GiB."""
+    versions = ", ".join(f"{k} {v}" for k, v in record.get("versions", {}).items())
+    out = [f"Recorded {record.get('date', '?')} on {record.get('machine', '?')} at commit {record.get('commit', '?')} "
+           f"({versions}).", "",
+           "| sweep | implementation | sizes | time ∝ nᵏ, k = | memory ∝ nᵏ, k = | largest size in 24 GiB |",
+           "| --- | --- | --- | --- | --- | --- |"]
+    units = {r["sweep"]: r["unit"] for r in record["sweeps"]}
+    for f in record["fits"]:
+        k_time = "–" if f["time_exponent"] is None else f"{f['time_exponent']:.2f}"
+        k_mem = "–" if f["memory_exponent"] is None else f"{f['memory_exponent']:.2f}"
+        largest = f"{f['largest_size_in_24_GiB']:.2g}" if f["largest_size_in_24_GiB"] else "–"
+        out.append(f"| `{f['sweep']}` | {f['implementation']} | {f['sizes'][0]:,}–{f['sizes'][1]:,} "
+                   f"{units[f['sweep']]} | {k_time} | {k_mem} | {largest} |")
+    return "\n".join(out)
+
+
+def update(page: str, record: dict, start: str = START, end: str = END, render=table) -> str:
+    """``page`` with its generated section (between ``start`` and ``end``) replaced by ``render(record)``."""
+    pattern = re.compile(re.escape(start) + r".*?" + re.escape(end), re.S)
     if not pattern.search(page):
-        raise ValueError(f"no {START} … {END} section in the page")
-    return pattern.sub(lambda _: f"{START}\n{table(record)}\n{END}", page)
+        raise ValueError(f"no {start} … {end} section in the page")
+    return pattern.sub(lambda _: f"{start}\n{render(record)}\n{end}", page)
 
 
 def main(argv=None) -> int:
@@ -90,12 +110,14 @@ def main(argv=None) -> int:
     p.add_argument("--markdown", metavar="PAGE", help="rewrite the generated section of this page")
     args = p.parse_args(argv)
     record = json.loads(Path(args.results).read_text(encoding="utf-8"))
+    sweep = "sweeps" in record
+    render, start, end = (sweep_table, SWEEP_START, SWEEP_END) if sweep else (table, START, END)
     if args.markdown:
         page = Path(args.markdown)
-        page.write_text(update(page.read_text(encoding="utf-8"), record), encoding="utf-8")
+        page.write_text(update(page.read_text(encoding="utf-8"), record, start, end, render), encoding="utf-8")
         print(f"wrote {page}")
     else:
-        print(table(record))
+        print(render(record))
     return 0
 
 

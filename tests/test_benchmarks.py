@@ -93,3 +93,48 @@ def test_the_report_takes_ratios_against_the_first_anchor_of_each_benchmark():
     assert report.update(page, {"results": rows}).startswith(f"intro\n{report.START}\nRecorded")
     with pytest.raises(ValueError, match="section"):
         report.update("no markers", {"results": rows})
+
+
+def test_sweep_fits_the_exponents_and_the_largest_size_that_fits():
+    from benchmarks import sweep
+
+    rows = [{"sweep": "s", "unit": "points", "size": n, "implementation": "fgraphics", "role": "ours",
+             "seconds": 1e-6 * n**1.5, "peak_memory_bytes": 1000 * n} for n in (1_000, 10_000, 100_000)]
+    rows.append({**rows[0], "size": 100, "seconds": 1e-4})  # below 2 ms: left out of the time fit
+    (fit,) = sweep.fits(rows)
+    assert abs(fit["time_exponent"] - 1.5) < 1e-12 and abs(fit["memory_exponent"] - 1.0) < 1e-9
+    assert fit["sizes"] == [100, 100_000]
+    assert abs(fit["largest_size_in_24_GiB"] - 24 * 2**30 / 1000) <= 2
+
+
+def test_sweep_measures_every_size_and_writes_the_contract(tmp_path):
+    from benchmarks import Implementation
+    from benchmarks import sweep
+
+    s = sweep.Sweep("ones", "entries", (1_000, 100_000), lambda n: ((n,), (
+        Implementation("numpy", "anchor", np.ones), Implementation("fgraphics", "ours", np.arange),
+        Implementation("missing", "ours", np.ones, lambda: (False, "not installed")))))
+    rows = sweep.measure(s, runs=1)
+    assert [(r["size"], r["implementation"]) for r in rows] == [(1_000, "numpy"), (1_000, "fgraphics"),
+                                                                (100_000, "numpy"), (100_000, "fgraphics")]
+    assert all(r["seconds"] > 0 and set(r) >= {"sweep", "unit", "role", "peak_memory_bytes"} for r in rows)
+    assert len(sweep.SWEEPS) >= 8 and all(max(x.sizes) >= 100 * min(x.sizes) for x in sweep.SWEEPS)
+    with pytest.raises(SystemExit):
+        harness.main(["--sweep", "--only", "no_such_sweep", "--json", str(tmp_path / "s.json")])
+
+
+def test_the_docs_tables_are_generated_from_the_committed_records():
+    import json
+    from pathlib import Path
+
+    from benchmarks import report
+
+    root = Path(__file__).parent.parent
+    page = (root / "docs" / "benchmarks.md").read_text(encoding="utf-8")
+    record = json.loads((root / "benchmarks" / "results" / "recorded.json").read_text(encoding="utf-8"))
+    assert report.update(page, record) == page, "docs/benchmarks.md is stale: make bench-record"
+    assert {"machine", "date", "commit", "versions"} <= set(record) and record["versions"].get("open3d")
+    sweep = json.loads((root / "benchmarks" / "results" / "sweep-recorded.json").read_text(encoding="utf-8"))
+    assert report.update(page, sweep, report.SWEEP_START, report.SWEEP_END, report.sweep_table) == page, (
+        "docs/benchmarks.md is stale: make sweep-record")
+    assert (root / "docs" / "plots" / "sweep.png").is_file()
