@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import assume, example, given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
@@ -101,6 +101,14 @@ def test_unit_speed_reparameterisation_of_a_parabola():
 # ----------------------------------------------------------------------------------------------- properties
 
 
+def tau_rounding(d1, d2, d3) -> float:
+    """τ's absolute rounding error: each component of γ′ × γ″ is rounded by ~2ε‖γ′‖‖γ″‖, which the triple product
+    carries as ~ε‖γ′‖‖γ″‖‖γ‴‖ over ‖γ′ × γ″‖² (large where γ′ and γ″ are near parallel, or where τ is 0 only
+    because a component cancels exactly) — with a factor 8 for the three products and the division."""
+    cross = np.linalg.norm(np.cross(d1, d2))
+    return 8 * np.finfo(float).eps * np.linalg.norm(d1) * np.linalg.norm(d2) * np.linalg.norm(d3) / cross**2
+
+
 @pytest.mark.notes("sec-1.1.3-curvature", "def-1.1.8")
 @given(curve_strategy(), parameters, rotations(), st.tuples(*[st.floats(-5, 5)] * 3))
 def test_curvature_and_torsion_invariant_under_rigid_motion(c, t, R, shift):
@@ -129,6 +137,9 @@ def test_reflection_flips_torsion_not_curvature(c, t):
 @pytest.mark.notes("def-1.1.5", "sec-1.1.3-curvature", "def-1.1.8", "def-1.1.3")
 @given(curve_strategy(), parameters, st.floats(0.2, 3.0), st.floats(-2.0, 2.0), st.floats(0.0, 1.0),
        st.sampled_from([1.0, -1.0]))
+# a plane curve whose τ = 0 comes from an exact cancellation in γ′ × γ″ (found by hypothesis in CI: −5e-13)
+@example(TrigPolyCurve("plane", ((0.0, 0.0, 0.0), (0.0, 1.0, 0.75), (0.125, 0.0, 0.0), (0.0, 0.0, 0.0)), (),
+                       (), ()), 0.0, 0.2, 1.0, 0.0, 1.0)
 def test_invariance_under_reparameterisation(c, u, alpha, beta, gamma3, orientation):
     # γ̃(u) = γ(φ(u)), φ(u) = ±(αu + βu²/2... ) via its derivatives at u: φ' = ±α, φ'' = β, φ''' = γ3;
     # chain rule: γ̃' = γ'φ', γ̃'' = γ''φ'² + γ'φ'', γ̃''' = γ'''φ'³ + 3γ''φ'φ'' + γ'φ'''.
@@ -142,7 +153,8 @@ def test_invariance_under_reparameterisation(c, u, alpha, beta, gamma3, orientat
     assume(well_conditioned(e1, e2))
     f, g = curves.frenet_frame(d1, d2, d3), curves.frenet_frame(e1, e2, e3)
     assert_allclose(g.kappa, f.kappa, rtol=PROPERTY_RTOL)
-    assert_allclose(g.tau, f.tau, rtol=PROPERTY_RTOL, atol=1e-12 * abs(f.kappa))
+    assert_allclose(g.tau, f.tau, rtol=PROPERTY_RTOL,
+                    atol=1e-12 * abs(f.kappa) + tau_rounding(d1, d2, d3) + tau_rounding(e1, e2, e3))
     assert_allclose(g.T, orientation * f.T, atol=1e-12)
     assert_allclose(g.N, f.N, atol=1e-7)
 
