@@ -49,9 +49,14 @@ def test_a_benchmark_whose_anchor_is_missing_is_skipped_not_ratioed_against_anot
     assert [r["implementation"] for r in rows] == ["numpy", "fgraphics"]
 
 
-def test_the_results_file_says_where_it_comes_from(tmp_path):
+def test_the_results_file_says_where_it_comes_from(tmp_path, monkeypatch):
+    from benchmarks import Implementation
+
+    tiny = Benchmark("tiny", 10, lambda: (10,), (Implementation("numpy", "anchor", np.ones),
+                                                 Implementation("fgraphics", "ours", np.arange)))
+    monkeypatch.setattr(harness, "discover", lambda: [tiny])
     out = tmp_path / "r.json"
-    assert harness.main(["--only", "curve_frames", "--json", str(out), "--runs", "5"]) == 0
+    assert harness.main(["--only", "tiny", "--json", str(out), "--runs", "5"]) == 0
     data = __import__("json").loads(out.read_text())
     assert {"results", "skipped", "machine", "date", "commit", "versions"} <= set(data)
     assert data["versions"]["numpy"] == np.__version__ and data["results"]
