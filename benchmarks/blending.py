@@ -31,13 +31,13 @@ def _slerp_numpy_quaternion(r1, r2, tau):
     return npq.as_float_array(np.exp(tau * np.log(b * np.conjugate(a))) * a)
 
 
-def setup_skinning(bones: int):
+def setup_skinning(bones: int, vertices: int = VERTICES):
     def setup():
         rng = np.random.default_rng(1)
         sigmas = dualquat.dualquat_from_rotation_translation(quaternion.normalize(rng.normal(size=(bones, 4))),
                                                             rng.normal(size=(bones, 3)))
-        w = rng.random((VERTICES, bones)) ** 4
-        return rng.normal(size=(VERTICES, 3)), w / w.sum(axis=1, keepdims=True), sigmas
+        w = rng.random((vertices, bones)) ** 4
+        return rng.normal(size=(vertices, 3)), w / w.sum(axis=1, keepdims=True), sigmas
 
     return setup
 

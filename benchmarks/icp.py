@@ -56,12 +56,16 @@ def _setup(name):
         remap = np.full(len(V), -1)
         remap[used] = np.arange(len(used))
         V, F = V[used], remap[F]
-        c = V.mean(0)
-        R = quaternion.matrix_from_quaternion(quaternion.quaternion_from_axis_angle([1.0, 2.0, 0.5], np.radians(10)))
-        T = RigidTransform(R, c - R @ c + 0.05 * np.ptp(V, axis=0))
-        return V, F, T(V)
+        return V, F, moved(V)
 
     return setup
+
+
+def moved(V):
+    """The target: V turned by 10° about its centroid and shifted by 5% of its extent (the benchmarks' start)."""
+    c = V.mean(0)
+    R = quaternion.matrix_from_quaternion(quaternion.quaternion_from_axis_angle([1.0, 2.0, 0.5], np.radians(10)))
+    return RigidTransform(R, c - R @ c + 0.05 * np.ptp(V, axis=0))(V)
 
 
 def _ours(solver):

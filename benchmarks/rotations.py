@@ -14,10 +14,10 @@ from . import Benchmark, Implementation, requires
 SIZE = 1_000_000
 
 
-def setup():
+def setup(n: int = SIZE):
     rng = np.random.default_rng(0)
-    q = rng.normal(size=(SIZE, 4))
-    return q / np.linalg.norm(q, axis=-1, keepdims=True), rng.normal(size=(SIZE, 3))
+    q = rng.normal(size=(n, 4))
+    return q / np.linalg.norm(q, axis=-1, keepdims=True), rng.normal(size=(n, 3))
 
 
 def _scipy(q, vec):

@@ -58,40 +58,26 @@ def _mesh(kernel: str):
 
 
 def _icp_case(points: int):
-    from fgraphics import quaternion
-    from fgraphics.rigid import RigidTransform
-
     from . import icp
 
     V, F = _torus(2 * points)
-    c = V.mean(0)
-    R = quaternion.matrix_from_quaternion(quaternion.quaternion_from_axis_angle([1.0, 2.0, 0.5], np.radians(10)))
-    Q = RigidTransform(R, c - R @ c + 0.05 * np.ptp(V, axis=0))(V)
     keep = tuple(i for i in icp._implementations() if i.name in ("open3d", "fgraphics", "fgraphics.fast"))
-    return (V, F, Q), keep
+    return (V, F, icp.moved(V)), keep
 
 
 def _rotate_case(n: int):
     from . import rotations
 
-    rng = np.random.default_rng(0)
-    q = rng.normal(size=(n, 4))
     keep = tuple(i for i in rotations.BENCHMARKS[0].implementations if "float32" not in i.name)
-    return (q / np.linalg.norm(q, axis=-1, keepdims=True), rng.normal(size=(n, 3))), keep
+    return rotations.setup(n), keep
 
 
 def _dqs_case(n: int):
     from . import blending
 
-    rng = np.random.default_rng(1)
-    from fgraphics import dualquat, quaternion
-
-    sigmas = dualquat.dualquat_from_rotation_translation(quaternion.normalize(rng.normal(size=(4, 4))),
-                                                        rng.normal(size=(4, 3)))
-    w = rng.random((n, 4)) ** 4
     bench = next(b for b in blending.BENCHMARKS if b.name == "dqs_skinning_4_bones")
     keep = tuple(i for i in bench.implementations if i.name in ("libigl-2.5.1 dqs", "fgraphics", "fgraphics.fast"))
-    return (rng.normal(size=(n, 3)), w / w.sum(axis=1, keepdims=True), sigmas), keep
+    return blending.setup_skinning(4, n)(), keep
 
 
 def _render_case(pixels: int):
