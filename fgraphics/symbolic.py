@@ -292,7 +292,7 @@ class SymbolicSurface:
         e, f, g = (sp.simplify(N.dot(x)) for x in (puu, puv, pvv))
         K = sp.simplify((e * g - f**2) / (E * G - F**2))
         H = sp.simplify((e * G - 2 * f * F + g * E) / (2 * (E * G - F**2)))
-        root = sp.sqrt(sp.simplify(H**2 - K))
+        root = sp.sqrt(sp.factor(sp.simplify(H**2 - K)))  # factored, a perfect square leaves the root
         exact.update(N=sp.simplify(N), E=E, F=F, G=G, e=e, f=f, g=g, K=K, H=H,
                      kappa1=sp.simplify(H + root), kappa2=sp.simplify(H - root))
         return SurfaceAnswer(u0, v0, exact, {})

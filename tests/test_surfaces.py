@@ -346,6 +346,17 @@ def test_symbolic_surface_exact_answers():
         SymbolicSurface([U, V])
 
 
+@pytest.mark.notes("def-1.4.3")
+def test_symbolic_principal_curvatures_for_every_u_v_are_the_paraboloid_s_closed_forms():
+    """z = u² + v² (r² = u² + v²): κ1 = 2/√(1 + 4r²) along the parallel, κ2 = 2/(1 + 4r²)^(3/2) along the
+    meridian. √(H² − K) is taken of the factored H² − K, a perfect square, so the forms come out simplified."""
+    a = SymbolicSurface([U, V, U**2 + V**2], U, V).at(U, V)
+    w = 1 + 4 * (U**2 + V**2)
+    assert sp.simplify(a.exact["kappa1"] - 2 / sp.sqrt(w)) == 0
+    assert sp.simplify(a.exact["kappa2"] - 2 / w**sp.Rational(3, 2)) == 0
+    assert not a.exact["kappa1"].has(sp.Abs) and sp.count_ops(a.exact["kappa1"]) <= sp.count_ops(2 / sp.sqrt(w))
+
+
 # ------------------------------------------------------------------------------------------------------- errata
 
 

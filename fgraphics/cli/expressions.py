@@ -69,9 +69,16 @@ _OPERATORS = {ast.BitXor: "^ is not a power here: use ** for powers (t**2)", ast
 
 
 def require_sympy():
-    """sympy, or :class:`MissingExtra` naming the extra that installs it."""
+    """sympy, or :class:`MissingExtra` naming the extra that installs it.
+
+    Also imports what sympy's first ``simplify`` imports lazily (units, combinatorics, tensors: 0.3 s), so that
+    each budgeted child, forked from this process, spends its budget on the work and not on that import.
+    """
     try:
         import sympy
+        import sympy.combinatorics  # noqa: F401
+        import sympy.physics.units  # noqa: F401
+        import sympy.tensor.tensor  # noqa: F401
     except ImportError:
         raise MissingExtra("formulas need sympy: pip install 'fgraphics[exact]'") from None
     return sympy

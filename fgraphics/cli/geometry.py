@@ -74,11 +74,12 @@ def _sampled(items: list, symbols: list) -> dict:
 
 def _formula_entry(value, label: str, symbols: list) -> dict:
     """An exact form that may still contain the parameters (the answer for every parameter value), with its
-    values at the sample points."""
+    values at the sample points. ``value`` is already simplified (by :mod:`fgraphics.symbolic` or the caller):
+    simplifying again doubled the work of a formula answer."""
     import sympy as sp
 
     vector = isinstance(value, sp.MatrixBase) or isinstance(value, (list, tuple))
-    items = [sp.simplify(x) for x in (value if vector else [value])]
+    items = list(value) if vector else [value]
     if not any(x.free_symbols for x in items):
         return answers.exact_entry(items if vector else items[0], label, label=label)
     exact = "(" + ", ".join(map(str, items)) + ")" if vector else str(items[0])
@@ -128,7 +129,7 @@ def curve_answer(formula: str, at: str | None, parameter: str = "t") -> dict[str
     d1, d2, d3 = (sp.simplify(curve.derivative(r).subs(t, t0)) for r in (1, 2, 3))
     exact.update(gamma_prime=d1, gamma_second=d2, gamma_third=d3)
     if curve.dim == 3:
-        exact["prime_x_second"] = d1.cross(d2)
+        exact["prime_x_second"] = sp.simplify(d1.cross(d2))
     return _entries(exact, result.undefined, CURVE_NAMES, [t] if general else None)
 
 
@@ -209,6 +210,8 @@ def surface_answer(formula: str, at: str | None, parameters: tuple[str, str] = (
 
     Notes: Definitions 1.2.7, 1.3.1, 1.3.2, 1.4.2, 1.4.3, through :class:`fgraphics.symbolic.SymbolicSurface`.
     """
+    import sympy as sp
+
     at = _strip(at)
     surface, u, v = _surface(formula, parameters)
     general = _general(at, list(parameters))
@@ -218,7 +221,7 @@ def surface_answer(formula: str, at: str | None, parameters: tuple[str, str] = (
     if not general:
         _precheck({SURFACE_NAMES[n]: d for n, d in derivatives.items()}, at_point, _where(parameters, (u0, v0)))
     result = surface.at(u0, v0)
-    exact = {name: d.subs(at_point) for name, d in derivatives.items()} | dict(result.exact)
+    exact = {name: sp.simplify(d.subs(at_point)) for name, d in derivatives.items()} | dict(result.exact)
     return _entries(exact, result.undefined, SURFACE_NAMES, [u, v] if general else None)
 
 
