@@ -11,8 +11,8 @@ A configuration is
   ``theta, phi`` (default ``1``, a uniform sky), or a one-sided parallelogram emitter ``"CORNER; E1; E2"`` of
   radiance ``light_radiance`` (the sky then black; it emits on the side of E1 × E2).
 
-The reference value is the same integral by adaptive quadrature (scipy ``dblquad``, over (θ, φ) for an
-environment and over the parallelogram's area form for an emitter), to 1e-10.
+The reference value is the same integral by adaptive quadrature (scipy ``cubature``, else ``dblquad``, over
+(θ, φ) for an environment and over the parallelogram's area form for an emitter), to 1e-10.
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ __all__ = ["add_parser", "estimate_answer", "ESTIMATORS"]
 ESTIMATORS = ("uniform", "cosine", "stratified", "lobe", "emitter", "mis")
 _DIRECTION = ("x", "y", "z", "theta", "phi")
 QUADRATURE_RTOL = 1e-10
+CUBATURE_SUBDIVISIONS = 200  # about 0.6 s of cubature before dblquad takes over (see _quadrature)
 
 
 def _brdf(text: str, wr: np.ndarray):
@@ -88,17 +89,34 @@ def _direction(theta, phi):
     return np.stack(np.broadcast_arrays(s * np.cos(phi), s * np.sin(phi), np.cos(theta)), -1)
 
 
-def _quadrature(integrand, a, b, c, d) -> float:
-    """scipy's ``dblquad`` to :data:`QUADRATURE_RTOL`, refusing an integral it cannot converge on (a pole or a
-    non-integrable radiance) instead of returning its last guess."""
+def _quadrature(integrand, lower, upper) -> float:
+    """∫ over the rectangle ``lower``–``upper`` to :data:`QUADRATURE_RTOL`; ``integrand`` maps (N, 2) points to (N,)
+    values.
+
+    First scipy's adaptive ``cubature`` (a Gauss–Kronrod product rule, vectorised over its nodes: 0.05 s for a lobe
+    of exponent 20, where nested ``dblquad`` calling the integrand once per point took 3.8 s). Its product rule
+    splits every axis, so an endpoint singularity (a radiance like 1/√z at the horizon) does not converge in
+    :data:`CUBATURE_SUBDIVISIONS`; then QUADPACK's ``dblquad``, whose extrapolation handles it, refusing an
+    integral that does not converge either (a pole, a non-integrable radiance) instead of returning its last guess.
+    """
     import warnings
 
-    from scipy.integrate import IntegrationWarning, dblquad
+    from scipy.integrate import IntegrationWarning, cubature, dblquad
 
-    with warnings.catch_warnings():
+    with np.errstate(all="ignore"):
+        result = cubature(integrand, lower, upper, rtol=QUADRATURE_RTOL, atol=1e-12,
+                          max_subdivisions=CUBATURE_SUBDIVISIONS)
+    if result.status == "converged" and np.isfinite(result.estimate):
+        return float(result.estimate)
+
+    def pointwise(y, x):
+        return float(integrand(np.array([[x, y]]))[0])
+
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
         warnings.simplefilter("error", IntegrationWarning)
         try:
-            value, _ = dblquad(integrand, a, b, c, d, epsabs=1e-12, epsrel=QUADRATURE_RTOL)
+            value, _ = dblquad(pointwise, lower[0], upper[0], lower[1], upper[1], epsabs=1e-12,
+                               epsrel=QUADRATURE_RTOL)
         except IntegrationWarning as exc:
             raise ValueError("the reflection integral does not converge by quadrature (is the radiance integrable "
                              f"over the hemisphere?): {str(exc).splitlines()[0]}") from None
@@ -108,31 +126,35 @@ def _quadrature(integrand, a, b, c, d) -> float:
 
 
 def _reference_environment(f, L) -> float:
-    """∫_0^{2π} ∫_0^{π/2} f L cos θ sin θ dθ dφ by adaptive quadrature."""
-    def integrand(theta, phi):
-        w = _direction(theta, phi)[None]
-        return float(f(w)[0] * L(w)[0]) * np.cos(theta) * np.sin(theta)
+    """∫_0^{2π} ∫_0^{π/2} f L cos θ sin θ dθ dφ by adaptive cubature over (θ, φ)."""
+    def integrand(points):
+        theta, phi = points[:, 0], points[:, 1]
+        w = _direction(theta, phi)
+        return f(w) * L(w) * np.cos(theta) * np.sin(theta)
 
-    return _quadrature(integrand, 0.0, 2 * np.pi, 0.0, np.pi / 2)
+    return _quadrature(integrand, [0.0, 0.0], [np.pi / 2, 2 * np.pi])
 
 
 def _reference_emitter(f, light) -> float:
-    """The area form ∫∫ f L_e cos θ_i cos θ_s / r² dA over the parallelogram (Definition 4.1.4, §4.1.3)."""
+    """The area form ∫∫ f L_e cos θ_i cos θ_s / r² dA over the parallelogram (Definition 4.1.4, §4.1.3), by
+    adaptive cubature over its (α, β) ∈ [0, 1]²."""
     c, a, b = (np.asarray(x, dtype=np.float64) for x in (light.corner, light.e1, light.e2))
     normal = np.cross(a, b)
     area = np.linalg.norm(normal)
     normal = normal / area
 
-    def integrand(beta, alpha):
-        y = c + alpha * a + beta * b
-        r = np.linalg.norm(y)
-        w = y / r
+    def integrand(points):
+        y = c + points[:, :1] * a + points[:, 1:] * b
+        r = np.linalg.norm(y, axis=1)
+        w = y / r[:, None]
         cos_s = -w @ normal
-        if cos_s <= 0 or w[2] <= 0:
-            return 0.0
-        return float(f(w[None])[0]) * light.radiance * w[2] * cos_s / r**2 * area
+        seen = (cos_s > 0) & (w[:, 2] > 0)
+        out = np.zeros(len(points))
+        if np.any(seen):
+            out[seen] = f(w[seen]) * light.radiance * w[seen, 2] * cos_s[seen] / r[seen] ** 2 * area
+        return out
 
-    return _quadrature(integrand, 0.0, 1.0, 0.0, 1.0)
+    return _quadrature(integrand, [0.0, 0.0], [1.0, 1.0])
 
 
 def estimate_answer(estimator: str, n: int, *, brdf: str = "diffuse:1", wr: str = "0,0,1", radiance: str = "1",

@@ -48,6 +48,12 @@ def test_estimators_against_their_closed_forms():
         assert r["reference"]["value"] == pytest.approx(expected, rel=1e-9) and abs(r["z"]["value"]) < Z_BOUND
     r = results("estimate", "lobe", "--brdf", "lobe:0.5,20", "--wr", "0.6,0,0.8", "--n", "2048")
     assert abs(r["z"]["value"]) < Z_BOUND
+    # seen from n̂ the lobe is ρ cosⁿ θ: ∫ ρ cosⁿ⁺¹ θ dω = 2πρ/(n + 2), by the vectorised cubature
+    r = results("estimate", "lobe", "--brdf", "lobe:0.5,20", "--n", "256")
+    assert r["reference"]["value"] == pytest.approx(np.pi / 22, rel=1e-10)
+    # L = 1/√cos θ, singular at the horizon, where the cubature gives way to dblquad: ∫ (ρ/π) √cos θ dω = 4ρ/3
+    r = results("estimate", "uniform", "--brdf", "diffuse:0.5", "--radiance", "1/sqrt(z)", "--n", "256")
+    assert r["reference"]["value"] == pytest.approx(2 / 3, rel=1e-9)
     r = results("estimate", "stratified", "--radiance", "exp(-theta)*cos(phi)**2", "--n", "1024")
     assert abs(r["z"]["value"]) < Z_BOUND
 

@@ -1,4 +1,5 @@
-"""The homework commands, run as a user runs them (a subprocess), with their table, JSON and exit status."""
+"""The homework commands, run as a user types them (``cli_run.run``: the command line, in-process), with their
+table, JSON and exit status."""
 
 import json
 

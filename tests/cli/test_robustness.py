@@ -1,6 +1,7 @@
 """The homework checker never hangs, never prints a traceback, never runs what it is given, and speaks a student's
 notation: a hostile corpus through every formula command (in-process: the budgeted work still runs in child
-processes), and each kind of friction a new user met, as the real command in a subprocess."""
+processes), and each kind of friction a new user met, as the real command line (in-process; a hang in a process
+of its own)."""
 
 import json
 import subprocess
@@ -9,7 +10,7 @@ import time
 
 import numpy as np
 import pytest
-from cli_run import run
+from cli_run import run, run_process
 
 pytest.importorskip("sympy")
 
@@ -78,7 +79,7 @@ def test_hostile_input_is_answered_or_refused_in_plain_words(argv, tmp_path, mon
     assert not (tmp_path / "CANARY").exists()
 
 
-# -- the kinds of friction a new user met, each as the real command in a subprocess --------------------------
+# -- the kinds of friction a new user met, each as the real command line ------------------------------------
 
 
 def _refused(r, *words):
@@ -87,13 +88,14 @@ def _refused(r, *words):
 
 
 def test_hangs_become_answers_within_the_budget():
+    """In a process of its own, as a user runs it: a hang here would otherwise hang the test run."""
     start = time.perf_counter()
-    r = run("surface", "(u, v, exp(u*v)*sin(u+v))", "--at", "0.3,0.7", "--budget", "2", "--json")
+    r = run_process("surface", "(u, v, exp(u*v)*sin(u+v))", "--at", "0.3,0.7", "--budget", "2", "--json")
     assert time.perf_counter() - start < 15
     data = json.loads(r.stdout)
     assert r.returncode == 0 and "float64" in data["note"] and np.isfinite(data["results"]["K"]["value"])
-    _refused(run("curve", "(sin(exp(exp(exp(10*t)))), t, 0)", "--at", "0.4"), "overflows float64")
-    _refused(run("curve", "(((((((2**64)**64)**64)**64)**64)**64), t)", "--at", "1"), "10^±400")
+    _refused(run_process("curve", "(sin(exp(exp(exp(10*t)))), t, 0)", "--at", "0.4"), "overflows float64")
+    _refused(run_process("curve", "(((((((2**64)**64)**64)**64)**64)**64), t)", "--at", "1"), "10^±400")
 
 
 def test_tracebacks_become_messages_naming_the_quantity_and_the_point():
