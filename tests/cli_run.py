@@ -1,10 +1,10 @@
 """Run the ``fgraphics`` command for the CLI tests: in this process (``run``, the default: ``main(argv)`` with
-stdout and stderr captured) or as a user runs it, in a process of its own (``run_process``).
+stdout and stderr captured) or as a user runs it, in a process of its own (``spawn``).
 
 A process of its own costs about a second of interpreter, numpy, scipy and sympy start-up per call, which the
 CLI tests paid about a hundred times; in-process, the command still runs its budgeted work in forked children,
 so the budget is exercised the same way. The tests that are about the process itself (a hang that the budget
-must end, a crash that must not print a traceback) use ``run_process``.
+must end, a crash that must not print a traceback) use ``spawn``.
 """
 
 import contextlib
@@ -27,7 +27,7 @@ def run(*args):
     return subprocess.CompletedProcess(["fgraphics", *args], code, out.getvalue(), err.getvalue())
 
 
-def run_process(*args, timeout=120):
+def spawn(*args, timeout=120):
     """``python -m fgraphics ARGS`` in a process of its own, as a user runs it."""
     return subprocess.run([sys.executable, "-m", "fgraphics", *args], capture_output=True, text=True,
                           timeout=timeout)

@@ -1,7 +1,6 @@
 """The homework checker never hangs, never prints a traceback, never runs what it is given, and speaks a student's
 notation: a hostile corpus through every formula command (in-process: the budgeted work still runs in child
-processes), and each kind of friction a new user met, as the real command line (in-process; a hang in a process
-of its own)."""
+processes), and each kind of friction a new user met, as the real command in a process of its own."""
 
 import json
 import subprocess
@@ -10,7 +9,7 @@ import time
 
 import numpy as np
 import pytest
-from cli_run import run, run_process
+from cli_run import spawn
 
 pytest.importorskip("sympy")
 
@@ -79,7 +78,7 @@ def test_hostile_input_is_answered_or_refused_in_plain_words(argv, tmp_path, mon
     assert not (tmp_path / "CANARY").exists()
 
 
-# -- the kinds of friction a new user met, each as the real command line ------------------------------------
+# -- the kinds of friction a new user met (issue #21), each as the real command in a process of its own ------
 
 
 def _refused(r, *words):
@@ -90,84 +89,84 @@ def _refused(r, *words):
 def test_hangs_become_answers_within_the_budget():
     """In a process of its own, as a user runs it: a hang here would otherwise hang the test run."""
     start = time.perf_counter()
-    r = run_process("surface", "(u, v, exp(u*v)*sin(u+v))", "--at", "0.3,0.7", "--budget", "2", "--json")
+    r = spawn("surface", "(u, v, exp(u*v)*sin(u+v))", "--at", "0.3,0.7", "--budget", "2", "--json")
     assert time.perf_counter() - start < 15
     data = json.loads(r.stdout)
     assert r.returncode == 0 and "float64" in data["note"] and np.isfinite(data["results"]["K"]["value"])
-    _refused(run_process("curve", "(sin(exp(exp(exp(10*t)))), t, 0)", "--at", "0.4"), "overflows float64")
-    _refused(run_process("curve", "(((((((2**64)**64)**64)**64)**64)**64), t)", "--at", "1"), "10^±400")
+    _refused(spawn("curve", "(sin(exp(exp(exp(10*t)))), t, 0)", "--at", "0.4"), "overflows float64")
+    _refused(spawn("curve", "(((((((2**64)**64)**64)**64)**64)**64), t)", "--at", "1"), "10^±400")
 
 
 def test_tracebacks_become_messages_naming_the_quantity_and_the_point():
-    _refused(run("curve", "(t, 1/t, 0)", "--at", "0"), "γ at t = 0", "infinite")
-    _refused(run("surface", "(u, v, sqrt(u))", "--at", "0,0"), "ψ_u", "u = 0, v = 0", "infinite")
-    _refused(run("curve", "(t, log(t), 0)", "--at", "-1"), "complex")
+    _refused(spawn("curve", "(t, 1/t, 0)", "--at", "0"), "γ at t = 0", "infinite")
+    _refused(spawn("surface", "(u, v, sqrt(u))", "--at", "0,0"), "ψ_u", "u = 0, v = 0", "infinite")
+    _refused(spawn("curve", "(t, log(t), 0)", "--at", "-1"), "complex")
 
 
 def test_a_students_notation_and_plain_messages():
-    _refused(run("curve", "(t^2, t)", "--at", "1"), "use ** for powers")
-    data = json.loads(run("curve", "-t,2t**2", "--at", "(1+1)/4", "--json").stdout)["results"]
+    _refused(spawn("curve", "(t^2, t)", "--at", "1"), "use ** for powers")
+    data = json.loads(spawn("curve", "-t,2t**2", "--at", "(1+1)/4", "--json").stdout)["results"]
     assert data["gamma"]["value"] == [-0.5, 0.5]  # a leading '-', an implied product, a formula for --at
-    data = json.loads(run("implicit", "-x+y", "--at", "-1,2", "--json").stdout)["results"]  # values after options
+    data = json.loads(spawn("implicit", "-x+y", "--at", "-1,2", "--json").stdout)["results"]  # values after options
     assert data["f"]["value"] == 3
-    _refused(run("curve", "(sinn(t), t)", "--at", "1"), "did you mean 'sin'")
+    _refused(spawn("curve", "(sinn(t), t)", "--at", "1"), "did you mean 'sin'")
 
 
 def test_degrees_and_radians():
-    r = json.loads(run("screw", "--axis", "0,0,1", "--angle", "90", "--json").stdout)
+    r = json.loads(spawn("screw", "--axis", "0,0,1", "--angle", "90", "--json").stdout)
     assert "read in radians" in r["note"]
-    r = run("screw", "--axis", "0,0,1", "--angle", "90", "--degrees", "--expect", "theta=90deg", "--expect",
+    r = spawn("screw", "--axis", "0,0,1", "--angle", "90", "--degrees", "--expect", "theta=90deg", "--expect",
             "theta=pi/2")
     assert r.returncode == 0 and r.stdout.count("PASS theta") == 2
 
 
 def test_rounded_and_scalar_last_quaternions():
-    _refused(run("quat", "rotate", "0.7071 + 0.7071k", "--vector", "1,0,0"), "--normalize", "off by")
-    r = run("quat", "rotate", "0.7071 + 0.7071k", "--vector", "1,0,0", "--normalize", "--expect", "result=0,1,0")
+    _refused(spawn("quat", "rotate", "0.7071 + 0.7071k", "--vector", "1,0,0"), "--normalize", "off by")
+    r = spawn("quat", "rotate", "0.7071 + 0.7071k", "--vector", "1,0,0", "--normalize", "--expect", "result=0,1,0")
     assert r.returncode == 0 and "normalised" in r.stdout
-    r = run("quat", "matrix", "0, 0, 0.7071067811865476, 0.7071067811865476", "--scalar-last", "--json")
+    r = spawn("quat", "matrix", "0, 0, 0.7071067811865476, 0.7071067811865476", "--scalar-last", "--json")
     assert np.allclose(json.loads(r.stdout)["results"]["R"]["value"], [0, -1, 0, 1, 0, 0, 0, 0, 1], atol=1e-12)
 
 
 def test_rotation_matrices_wherever_a_rotation_is_taken():
-    data = json.loads(run("quat", "from-matrix", "--matrix", "0,-1,0; 1,0,0; 0,0,1", "--json").stdout)["results"]
+    data = json.loads(spawn("quat", "from-matrix", "--matrix", "0,-1,0; 1,0,0; 0,0,1", "--json").stdout)["results"]
     assert data["q"]["exact"] == "(sqrt(2)/2, 0, 0, sqrt(2)/2)"
-    half = json.loads(run("slerp", "1", "0,-1,0; 1,0,0; 0,0,1", "--tau", "1/2", "--json").stdout)["results"]
+    half = json.loads(spawn("slerp", "1", "0,-1,0; 1,0,0; 0,0,1", "--tau", "1/2", "--json").stdout)["results"]
     assert half["result"]["value"] == pytest.approx([np.cos(np.pi / 8), 0, 0, np.sin(np.pi / 8)], abs=1e-15)
-    _refused(run("quat", "from-matrix", "--matrix", "-1,0,0; 0,1,0; 0,0,1"), "reflection")
+    _refused(spawn("quat", "from-matrix", "--matrix", "-1,0,0; 0,1,0; 0,0,1"), "reflection")
 
 
 def test_expect_checks_to_the_digits_written_and_shows_what_it_got():
-    r = run("quat", "from-axis-angle", "--axis", "0,0,1", "--angle", "45deg", "--expect", "q=0.92388,0,0,0.38268")
+    r = spawn("quat", "from-axis-angle", "--axis", "0,0,1", "--angle", "45deg", "--expect", "q=0.92388,0,0,0.38268")
     assert r.returncode == 0 and "±5e-06 (the digits written)" in r.stdout
-    r = run("curve", "(t, t**2)", "--at", "1/2", "--expect", "kappa_s=-0.70711")
+    r = spawn("curve", "(t, t**2)", "--at", "1/2", "--expect", "kappa_s=-0.70711")
     assert r.returncode == 1 and "got 0.7071067811865476" in r.stdout and "sign convention" in r.stdout
-    r = run("quat", "mul", "1 + 2i - 3j + k", "--with", "i", "--expect", "result=-2 + i + j + 3k")
+    r = spawn("quat", "mul", "1 + 2i - 3j + k", "--with", "i", "--expect", "result=-2 + i + j + 3k")
     assert r.returncode == 0
-    _refused(run("curve", "(t, t)", "--at", "1", "--expect", "kapa=0"), "did you mean 'kappa'")
+    _refused(spawn("curve", "(t, t)", "--at", "1", "--expect", "kapa=0"), "did you mean 'kappa'")
 
 
 def test_the_help_lists_the_names_and_its_own_examples():
-    r = run("screw", "--help")
+    r = spawn("screw", "--help")
     assert r.returncode == 0 and "axis_point" in r.stdout and "pitch" in r.stdout
     examples = [line.strip() for line in r.stdout.splitlines() if line.strip().startswith("fgraphics ")]
     assert len(examples) >= 3 and all(e.startswith("fgraphics screw ") for e in examples), examples
 
 
 def test_numbers_print_in_their_shortest_form_and_matrices_as_matrices():
-    r = run("curve", "(2*cos(t), 2*sin(t), t)", "--at", "pi/3")
+    r = spawn("curve", "(2*cos(t), 2*sin(t), t)", "--at", "pi/3")
     assert "0.4\n" in r.stdout and "0.40000000000000002" not in r.stdout
-    r = run("dualquat", "matrix", "cos(pi/4) + sin(pi/4) k")
+    r = spawn("dualquat", "matrix", "cos(pi/4) + sin(pi/4) k")
     assert "[0, -1, 0, 0; 1, 0, 0, 0; 0, 0, 1, 0; 0, 0, 0, 1]" in r.stdout
 
 
 def test_answers_that_were_missing(tmp_path):
-    data = json.loads(run("curve", "(cos(t), sin(t), t)", "--json").stdout)["results"]  # for every t
+    data = json.loads(spawn("curve", "(cos(t), sin(t), t)", "--json").stdout)["results"]  # for every t
     assert data["T"]["exact"] == "(-sqrt(2)*sin(t)/2, sqrt(2)*cos(t)/2, sqrt(2)/2)" and data["kappa"]["value"] == 0.5
     assert data["prime_x_second"]["exact"] == "(sin(t), -cos(t), 1)"
-    r = json.loads(run("screw", "--axis", "0,0,1", "--angle", "90deg", "--translation", "1,0,2", "--json").stdout)
+    r = json.loads(spawn("screw", "--axis", "0,0,1", "--angle", "90deg", "--translation", "1,0,2", "--json").stdout)
     assert r["results"]["axis_point"]["exact"] == "(1/2, 1/2, 0)" and r["results"]["pitch"]["exact"] == "4/pi"
-    r = run("mesh", "dodecahedron", "--per-vertex", "--csv")
+    r = spawn("mesh", "dodecahedron", "--per-vertex", "--csv")
     rows = r.stdout.splitlines()
     assert rows[0] == "x,y,z,angle_defect,area,H,K" and len(rows) == 21
     assert sum(float(row.split(",")[3]) for row in rows[1:]) == pytest.approx(4 * np.pi, rel=1e-12)
@@ -175,17 +174,17 @@ def test_answers_that_were_missing(tmp_path):
     R = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
     np.savetxt(tmp_path / "P.txt", P)
     np.savetxt(tmp_path / "Q.txt", P @ R.T + [1, 2, 3])
-    horn = json.loads(run("horn", str(tmp_path / "P.txt"), str(tmp_path / "Q.txt"), "--json").stdout)["results"]
+    horn = json.loads(spawn("horn", str(tmp_path / "P.txt"), str(tmp_path / "Q.txt"), "--json").stdout)["results"]
     assert np.allclose(horn["R"]["value"], R.ravel(), atol=1e-12) and np.allclose(horn["t"]["value"], [1, 2, 3])
     cloud = np.random.default_rng(1).normal(size=(200, 3))
     (tmp_path / "cloud.obj").write_text("".join(f"v {x} {y} {z}\n" for x, y, z in cloud))  # vertices only
     np.savetxt(tmp_path / "moved.xyz", cloud + [0.01, 0, 0])
-    icp = json.loads(run("icp", str(tmp_path / "cloud.obj"), str(tmp_path / "moved.xyz"), "--json").stdout)
+    icp = json.loads(spawn("icp", str(tmp_path / "cloud.obj"), str(tmp_path / "moved.xyz"), "--json").stdout)
     assert np.allclose(icp["results"]["t"]["value"], [0.01, 0, 0], atol=1e-9)
-    data = json.loads(run("quat", "from-axis-angle", "--axis", "0,0,0", "--angle", "0", "--json").stdout)
+    data = json.loads(spawn("quat", "from-axis-angle", "--axis", "0,0,0", "--angle", "0", "--json").stdout)
     assert data["results"]["q"]["value"] == [1, 0, 0, 0]  # the angle 0 needs no axis
-    _refused(run("conformance", "--id", "def-1.1.88"), "did you mean def-1.1.8")
-    _refused(run("catalogue", "--search", "torsionn"), "did you mean 'torsion'")
+    _refused(spawn("conformance", "--id", "def-1.1.88"), "did you mean def-1.1.8")
+    _refused(spawn("catalogue", "--search", "torsionn"), "did you mean 'torsion'")
 
 
 def test_a_missing_extra_is_named_in_one_line(tmp_path):
