@@ -164,24 +164,46 @@ def test_the_comparison_has_power():
     assert not V.welch_test(brighter.mean, brighter.variance, base.mean, base.variance).passed
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name,ours,theirs", [
-    ("cornell", dict(integrator="path", max_depth=6, strategy="emitter", rr_depth=5),
-     {"type": "path", "max_depth": 6}),
-    ("cornell", dict(integrator="recursive", max_depth=3, N=3, strategy="emitter"), {"type": "path", "max_depth": 3}),
+# (id, scene, ours, Mitsuba's, the notes items, spp and Mitsuba's spp at 12² pixels in the default suite — None:
+# the slow tier only). The slow tier runs every row again at 24², 512/4096 spp. False failures over 10 seeds at the
+# default sizes (measured): 0/10 each; the recursive tracer 0/30 at 512/2048 (2/20 at 256/2048: its emitter-sampled
+# pixels are skewed, and few samples underestimate their σ).
+_MORE_SCENES = [
+    ("cornell-path-rr", "cornell", dict(integrator="path", max_depth=6, strategy="mis", rr_depth=5),
+     {"type": "path", "max_depth": 6}, ("def-4.2.2", "sec-4.2.2-path-tracing"), (128, 1024)),
+    # the notes' accurate direct lighting alone, without MIS's BSDF half: its 1/r² tails false-fail 1 seed in 10
+    # at 12² and 512 spp. The recursive tracer below samples the emitter the same way in the default suite.
+    ("cornell-path-emitter-rr", "cornell", dict(integrator="path", max_depth=6, strategy="emitter", rr_depth=5),
+     {"type": "path", "max_depth": 6}, ("def-4.2.2", "sec-4.2.2-path-tracing"), None),
+    ("cornell-recursive", "cornell", dict(integrator="recursive", max_depth=3, N=3, strategy="emitter"),
+     {"type": "path", "max_depth": 3}, ("sec-4.2.2-recursive-ray-tracing",), (512, 2048)),
     # the mirror seen directly and its reflections of the lit room (longer paths add caustics — floor → mirror →
     # light, found only by BSDF sampling — whose heavy-tailed pixel estimates the z-test cannot judge at this spp)
-    ("mirror", dict(integrator="direct"), {"type": "direct"}),
-    ("lobe", dict(integrator="path", max_depth=5, strategy="mis"), {"type": "path", "max_depth": 5}),
-    ("furnace", dict(integrator="path", max_depth=5, strategy="mis"), {"type": "path", "max_depth": 5}),
-])
-def test_more_scenes_match_mitsuba(name, ours, theirs):
+    ("mirror-direct", "mirror", dict(integrator="direct"), {"type": "direct"}, ("sec-4.1.2-mirror-brdf", "def-4.2.1"),
+     (128, 1024)),
+    # the lobe's BSDF on Mitsuba's side is our fg_lobe plugin (in-house); Mitsuba's path integrator is not ours
+    ("lobe-path", "lobe", dict(integrator="path", max_depth=5, strategy="mis"), {"type": "path", "max_depth": 5},
+     ("def-4.1.6", "def-4.2.2"), (128, 1024)),
+    ("furnace-path", "furnace", dict(integrator="path", max_depth=5, strategy="mis"), {"type": "path", "max_depth": 5},
+     ("def-4.2.2",), (128, 1024)),
+]
+
+
+def _more_scenes():
+    for id, name, ours, theirs, notes, default in _MORE_SCENES:
+        if default is not None:
+            yield pytest.param(name, ours, theirs, 12, *default, id=f"{id}-12", marks=pytest.mark.notes(*notes))
+        # 24²: at 16² Mitsuba's 99.75% bar lets no pixel fail, and the mirror's heavy-tailed direct light put one
+        # pixel 3σ high on our side and 3σ low on Mitsuba's (|z| = 4.25; at 16384 and 65536 spp both agree there)
+        yield pytest.param(name, ours, theirs, 24, 512, 4096, id=f"{id}-24", marks=pytest.mark.slow)
+
+
+@pytest.mark.parametrize("name,ours,theirs,size,spp,mitsuba_spp", list(_more_scenes()))
+def test_more_scenes_match_mitsuba(name, ours, theirs, size, spp, mitsuba_spp):
     mitsuba(jit_only=name == "lobe")
     from fgraphics.oracles import mitsuba_scenes as ms
 
-    # 24² pixels: at 16² Mitsuba's 99.75% bar lets no pixel fail, and the mirror's heavy-tailed direct light put
-    # one pixel 3σ high on our side and 3σ low on Mitsuba's (|z| = 4.25; at 16384 and 65536 spp both agree there)
-    result = _against_mitsuba(ms.SCENES[name](24), ours, theirs, spp=512, mitsuba_spp=4096)
+    result = _against_mitsuba(ms.SCENES[name](size), ours, theirs, spp=spp, mitsuba_spp=mitsuba_spp)
     assert result.passed, result.summary()
 
 
