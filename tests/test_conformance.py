@@ -133,3 +133,31 @@ def test_the_error_measure_scales_with_the_quantity():
     assert scaled_error(np.array(3.0), np.array(2.0), "absolute") == 1.0
     assert scaled_error(np.array(1e-13), np.array(0.0), scale=1e-3) == 1e-10
     assert scaled_error(np.ones(2), np.ones(3)) == np.inf
+
+
+def test_the_welch_measure_judges_images_pixel_by_pixel():
+    # the measure of Monte Carlo images (Tolerance(measure="welch")): the fraction of pixels whose per-pixel Welch
+    # test fails. Two independent estimates of one image pass; 5% brighter fails everywhere, one pixel 20% off
+    # fails that pixel; a closed form (spp 0, variance 0) is judged by the normal; shapes that differ are inf
+    from fgraphics.conformance.compare import scaled_error
+    from fgraphics.rendering.integrators import Image
+
+    rng = np.random.default_rng(0)
+    truth = rng.uniform(0.2, 1.0, (6, 6, 3))
+    spp, sigma = 256, 0.05  # per-sample σ: the mean's σ is 0.003, a 5% change of a value ≥ 0.2 is ≥ 2.3σ of the difference
+
+    def estimate(mean):
+        samples = mean[..., None] + sigma * rng.standard_normal((6, 6, 3, spp))
+        return Image(samples.mean(-1), samples.var(-1, ddof=1) / spp, spp)
+
+    assert scaled_error(estimate(truth), estimate(truth), "welch") == 0.0
+    assert scaled_error(estimate(1.05 * truth), estimate(truth), "welch") > 0.9
+    one_off = truth.copy()
+    one_off[2, 3] *= 1.2
+    assert scaled_error(estimate(one_off), estimate(truth), "welch") == pytest.approx(1 / 36)
+    exact = Image(truth, np.zeros_like(truth), 0)
+    assert scaled_error(estimate(truth), exact, "welch") == 0.0
+    assert scaled_error(estimate(1.05 * truth), exact, "welch") > 0.9
+    assert scaled_error(estimate(truth), Image(truth[:5], np.zeros((5, 6, 3)), 0), "welch") == np.inf
+    with pytest.raises(ValueError, match="welch"):
+        Tolerance(0.01, "a typo", measure="welsh")

@@ -53,7 +53,9 @@ def scaled_error(got: Any, expected: Any, measure: str = "relative", floor: floa
     ``relative``: max over leaves of max |got − expected| / max(‖expected‖∞ of the leaf, ``floor`` · S, ``scale``),
     S the largest |expected| of the whole case (absolute where S = 0 and no scale). ``absolute``:
     max |got − expected|. ``inf`` when the structures, shapes or None-ness differ or a non-finite value is not
-    matched."""
+    matched. ``welch``: the fraction of pixels that fail :func:`welch_fraction`'s test."""
+    if measure == "welch":
+        return welch_fraction(got, expected)
     pairs = _finite_pairs(got, expected)
     if pairs is None:
         return np.inf
@@ -66,6 +68,24 @@ def scaled_error(got: Any, expected: Any, measure: str = "relative", floor: floa
     case_scale = max(magnitudes)
     least = max(floor * case_scale, scale or 0.0) if case_scale > 0 or scale else 1.0
     return max(float(np.max(np.abs(a - b))) / max(m, least) for (a, b), m in zip(pairs, magnitudes))
+
+
+def welch_fraction(got: Any, expected: Any) -> float:
+    """1 − the fraction of pixels that pass the per-pixel Welch test (family-wise α = 0.01, Šidák-corrected) of two
+    Monte Carlo images ``(mean (H, W, C), variance of the mean, spp)``; Student's t with both sample counts where
+    both are ≥ 2, the normal where one side is exact (spp 0: a closed form, variance 0). ``inf`` where the
+    structures or shapes differ."""
+    from ..rendering.validation import welch_test
+
+    try:
+        (a, va, n_a), (b, vb, n_b) = got, expected
+    except (TypeError, ValueError):
+        return np.inf
+    a, va, b, vb = (np.asarray(x, dtype=np.float64) for x in (a, va, b, vb))
+    if not (a.shape == va.shape == b.shape == vb.shape) or a.ndim != 3:
+        return np.inf
+    counts = dict(n_a=int(n_a), n_b=int(n_b)) if min(n_a, n_b) >= 2 else {}
+    return 1.0 - welch_test(a, va, b, vb, **counts).pass_fraction
 
 
 def reports_undefined(value: Any) -> bool:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["mitsuba_mesh", "cornell_box", "furnace", "ao_box", "mirror_box", "lobe_box", "glowing_box", "glowing_box_radiance",
+__all__ = ["mitsuba_mesh", "triangle_scene", "cornell_box", "furnace", "ao_box", "mirror_box", "lobe_box", "glowing_box", "glowing_box_radiance",
            "SCENES"]
 
 
@@ -128,6 +128,29 @@ def glowing_box(resolution: int = 8, albedo: float = 0.6, radiance: float = 0.5)
                    "film": {"type": "hdrfilm", "width": int(resolution), "height": int(resolution),
                             "rfilter": {"type": "box"}}},
     }
+
+
+def triangle_scene(triangles, shape, reflectance, emission, to_world, x_fov: float, resolution: int) -> dict:
+    """A scene of one-sided diffuse triangles given as arrays: ``triangles`` (T, 3, 3) corners (counter-clockwise
+    about the front normal), ``shape`` (T,) an index into the per-shape ``reflectance`` (S, 3) albedo and
+    ``emission`` (S, 3) area-light radiance (0: none), seen by a pinhole camera ``to_world`` (4 × 4, looking along
+    its +z column, Mitsuba's convention) with horizontal field of view ``x_fov`` at ``resolution``² pixels."""
+    mi = _mi()
+    triangles = np.asarray(triangles, dtype=np.float64)
+    shape = np.asarray(shape)
+    d = {"type": "scene"}
+    for k in range(len(reflectance)):
+        corners = triangles[shape == k].reshape(-1, 3)
+        faces = np.arange(len(corners)).reshape(-1, 3)
+        bsdf = {"type": "diffuse", "reflectance": {"type": "rgb", "value": [float(x) for x in reflectance[k]]}}
+        light = ({"type": "area", "radiance": {"type": "rgb", "value": [float(x) for x in emission[k]]}}
+                 if np.any(np.asarray(emission[k]) > 0) else None)
+        d[f"shape-{k}"] = mitsuba_mesh(mi, f"shape-{k}", corners, faces, bsdf, light)
+    d["sensor"] = {"type": "perspective", "fov": float(x_fov), "fov_axis": "x",
+                   "to_world": mi.ScalarTransform4f(np.asarray(to_world, dtype=np.float64)),
+                   "film": {"type": "hdrfilm", "width": int(resolution), "height": int(resolution),
+                            "rfilter": {"type": "box"}}}
+    return d
 
 
 def glowing_box_radiance(albedo: float, radiance: float, max_depth: int) -> float:

@@ -31,7 +31,10 @@ class Tolerance:
     reason): outputs smaller than it are compared absolutely, to ``value`` · ``scale`` — for a quantity that is 0
     at some cases (K on a cone, H on a minimal surface) and only rounding-level there. When every expected value
     of a case is 0 and no ``scale`` is given, the comparison is absolute. ``measure="absolute"``:
-    max |got − expected| ≤ ``value`` (integer counts, 0/1 flags).
+    max |got − expected| ≤ ``value`` (integer counts, 0/1 flags). ``measure="welch"`` (Monte Carlo images, each an
+    ``integrators.Image`` of mean, variance of the mean and spp): the per-pixel Welch test of
+    :func:`fgraphics.rendering.validation.welch_test` at family-wise level 0.01, and pass when the fraction of
+    failing pixels is ≤ ``value`` (Mitsuba's render-test bar is 0.0025).
 
     ``reason`` says in one line why this much error is expected (float64 rounding, float32 fast path, quadrature
     accuracy, Monte Carlo standard error, ...).
@@ -39,7 +42,7 @@ class Tolerance:
 
     value: float
     reason: str
-    measure: Literal["relative", "absolute"] = "relative"
+    measure: Literal["relative", "absolute", "welch"] = "relative"
     floor: float = 1e-3
     scale: float | None = None
 
@@ -48,8 +51,8 @@ class Tolerance:
             raise ValueError(f"Tolerance.value: expected a positive number, got {self.value}")
         if not self.reason.strip():
             raise ValueError("Tolerance.reason: a tolerance needs a one-line justification")
-        if self.measure not in ("relative", "absolute"):
-            raise ValueError(f"Tolerance.measure: expected 'relative' or 'absolute', got {self.measure!r}")
+        if self.measure not in ("relative", "absolute", "welch"):
+            raise ValueError(f"Tolerance.measure: expected 'relative', 'absolute' or 'welch', got {self.measure!r}")
         if not 0 < self.floor <= 1:
             raise ValueError(f"Tolerance.floor: expected a number in (0, 1], got {self.floor}")
         if self.scale is not None and not self.scale > 0:

@@ -348,11 +348,13 @@ def _lambert(case):
     return lambert_polygon_irradiance(case.inputs["radiance"], polygon, case.inputs["x"], case.inputs["n"])
 
 
-# ----------------------------------------------------- images: the glowing box (a closed form at every depth)
+# ------------------------------- images: the glowing box (a closed form at every depth) and a room (against Mitsuba)
 
 _GLOW_RHO, _GLOW_LE = 0.6, 0.5
-_RENDER_MC = Tolerance(1e-2, "Monte Carlo: 1024 (MIS) or 4096 spp on 4 × 4 pixels, image-mean σ ≤ 1.2e-3 measured (8σ: "
-                             "shadow rays near the box's edges have a 1/r² tail)")
+#: Linear sRGB → CIE XYZ row sums (Mitsuba's srgb_to_xyz): the XYZ of a grey radiance L is L times these.
+_GREY_XYZ = np.array([0.950456, 1.0, 1.088754])
+_WELCH = Tolerance(0.0025, "Monte Carlo: the per-pixel Welch test (family-wise α = 0.01, Šidák-corrected over the "
+                           "pixels); at most 0.25% of the pixels may fail (Mitsuba's render-test bar)", measure="welch")
 
 
 def _glowing_box() -> scene.Scene:
@@ -363,16 +365,68 @@ def _glowing_box() -> scene.Scene:
                        [[_GLOW_LE] * 3], [0.0] * 3, camera)
 
 
-def _render_mean(integrator, max_depth, strategy, spp, seed, N=1):
-    """The mean over the image of ``integrators.render`` on the glowing box."""
-    image = integrators.render(_glowing_box(), integrator, spp, seed=seed, max_depth=max_depth, strategy=strategy,
-                               N=N)
-    return float(image.mean.mean())
+def _quad(corner, u, v) -> list:
+    """Two triangles of the parallelogram corner + [0, 1]² (u, v), counter-clockwise about u × v (its front)."""
+    c, u, v = (np.asarray(x, dtype=np.float64) for x in (corner, u, v))
+    return [[c, c + u, c + u + v], [c, c + u + v, c + v]]
+
+
+#: A Cornell-like room [−1, 1]³ open at z = +1: white floor, ceiling and back wall, a red left and a green right
+#: wall, a small light under the ceiling, a white block on the floor that casts shadows; (name, albedo, radiance,
+#: quads), every front facing into the room (towards the camera for the block). Its 22 triangles are one BVH leaf
+#: (``raycast.ONE_LEAF``): the traversal is checked against brute force in tests/rendering/test_raycast.py and on
+#: the 2208-triangle furnace against Mitsuba (a 2 × 2 grid per quad, 88 triangles, made each room case 4× slower).
+_ROOM = (
+    ("white", (0.7, 0.7, 0.7), 0.0, [((-1, -1, -1), (0, 0, 2), (2, 0, 0)),  # floor, +y
+                                     ((-1, 1, -1), (2, 0, 0), (0, 0, 2)),  # ceiling, −y
+                                     ((-1, -1, -1), (2, 0, 0), (0, 2, 0))]),  # back wall, +z
+    ("red", (0.6, 0.1, 0.1), 0.0, [((-1, -1, -1), (0, 2, 0), (0, 0, 2))]),  # left, +x
+    ("green", (0.1, 0.6, 0.1), 0.0, [((1, -1, -1), (0, 0, 2), (0, 2, 0))]),  # right, −x
+    ("light", (0.0, 0.0, 0.0), 6.0, [((-0.3, 0.98, -0.3), (0.6, 0, 0), (0, 0, 0.6))]),  # −y
+    ("block", (0.7, 0.7, 0.7), 0.0, [((-0.6, -0.1, -0.7), (0, 0, 0.5), (0.5, 0, 0)),  # top, +y
+                                     ((-0.6, -1, -0.2), (0.5, 0, 0), (0, 0.9, 0)),  # front, +z
+                                     ((-0.6, -1, -0.7), (0, 0.9, 0), (0.5, 0, 0)),  # back, −z
+                                     ((-0.6, -1, -0.7), (0, 0, 0.5), (0, 0.9, 0)),  # left, −x
+                                     ((-0.1, -1, -0.7), (0, 0.9, 0), (0, 0, 0.5))]),  # right, +x
+)
+_ROOM_PIXELS, _ROOM_FOV = 8, 40.0
+_ROOM_CAMERA = np.array([[-1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 3.4], [0, 0, 0, 1]])  # at z = 3.4, looking −z
+
+
+def _room_arrays() -> dict:
+    """The room as plain arrays (the Mitsuba oracle builds its own scene from them)."""
+    triangles, shape = [], []
+    for k, (_, _, _, quads) in enumerate(_ROOM):
+        for q in quads:
+            triangles += _quad(*q)
+            shape += [k, k]
+    return {"triangles": np.array(triangles), "shape": np.array(shape),
+            "reflectance": np.array([rho for _, rho, _, _ in _ROOM]),
+            "emission": np.array([[le] * 3 for _, _, le, _ in _ROOM]), "to_world": _ROOM_CAMERA,
+            "x_fov": _ROOM_FOV, "resolution": _ROOM_PIXELS}
+
+
+def _room() -> scene.Scene:
+    r = _room_arrays()
+    S = len(_ROOM)
+    camera = scene.Camera(r["to_world"], r["x_fov"], r["resolution"], r["resolution"])
+    return scene.Scene(r["triangles"], r["shape"], tuple(name for name, *_ in _ROOM), [0] * S, r["reflectance"],
+                       [0.0] * S, [False] * S, r["emission"], [0.0] * 3, camera)
+
+
+_SCENE_BUILDERS = {"glowing-box": _glowing_box, "room": _room}
+
+
+def _render_image(scene, integrator, max_depth, strategy, spp, seed, N=1) -> integrators.Image:
+    """``integrators.render`` of the named scene (``glowing-box`` or ``room``) in CIE XYZ: the mean image, the
+    variance of each pixel's mean, spp."""
+    return integrators.render(_SCENE_BUILDERS[scene](), integrator, spp, seed=seed, max_depth=max_depth,
+                              strategy=strategy, N=N, color="xyz")
 
 
 def _mitsuba_integrator(inputs, ours: bool):
     if inputs["integrator"] == "direct":
-        return {"type": "fg_direct" if ours else "direct"}
+        return {"type": "fg_direct", "strategy": inputs["strategy"]} if ours else {"type": "direct"}
     if ours and inputs["integrator"] == "recursive":
         return {"type": "fg_recursive", "max_depth": inputs["max_depth"], "N": inputs.get("N", 1),
                 "strategy": inputs["strategy"]}
@@ -381,62 +435,77 @@ def _mitsuba_integrator(inputs, ours: bool):
     return {"type": "path", "max_depth": inputs["max_depth"]}
 
 
-def _mitsuba_mean(inputs, ours: bool, spp: int = 1024) -> float:
-    from ..oracles import mitsuba_render, mitsuba_scenes
+def _mitsuba_scene(name: str, arrays: dict | None) -> dict:
+    from ..oracles import mitsuba_scenes
 
-    d = mitsuba_scenes.glowing_box(4, _GLOW_RHO, _GLOW_LE)
-    image = mitsuba_render.render_moments(d, _mitsuba_integrator(inputs, ours), spp, inputs["seed"] + 1)
-    return float(image.mean[..., 1].mean())  # Y: a grey scene's value
+    if name == "glowing-box":
+        return mitsuba_scenes.glowing_box(4, _GLOW_RHO, _GLOW_LE)
+    return mitsuba_scenes.triangle_scene(**arrays)
 
 
 def _mitsuba_oracle(case):
+    """Mitsuba's own ``direct`` or ``path`` (NEE + MIS) at 1024 spp (XYZ moments)."""
     import mitsuba as mi
 
+    from ..oracles import mitsuba_render
+
     mi.set_variant("scalar_rgb")
-    return _mitsuba_mean(case.inputs, ours=False)
+    d = _mitsuba_scene(case.inputs["scene"], case.data)
+    return mitsuba_render.render_moments(d, _mitsuba_integrator(case.inputs, ours=False), 1024,
+                                         case.inputs["seed"] + 1)
 
 
-@falls_back_to(_render_mean)
-def _fast_render_mean(integrator, max_depth, strategy, spp, seed, N=1):
-    """The same estimator as a Mitsuba integrator (fg_path / fg_direct / fg_recursive) on the Mitsuba glowing
-    box."""
+@falls_back_to(_render_image)
+def _fast_render_image(scene, integrator, max_depth, strategy, spp, seed, N=1):
+    """The same estimator as a Mitsuba integrator (fg_path / fg_direct / fg_recursive) on the same scene."""
     import mitsuba as mi
 
     from ..fast import integrators as fast_integrators
+    from ..oracles import mitsuba_render
 
     mi.set_variant(fast_integrators.variant())
     fast_integrators.register()
-    inputs = dict(integrator=integrator, max_depth=max_depth, strategy=strategy, seed=seed)
-    return _mitsuba_mean(inputs, ours=True, spp=spp)
+    inputs = dict(integrator=integrator, max_depth=max_depth, strategy=strategy, seed=seed, N=N)
+    d = _mitsuba_scene(scene, _room_arrays() if scene == "room" else None)
+    return mitsuba_render.render_moments(d, _mitsuba_integrator(inputs, ours=True), spp, seed + 1)
 
 
 def _glow_closed_form(case):
-    return _GLOW_LE * sum(_GLOW_RHO**j for j in range(case.inputs["max_depth"] if
-                                                      case.inputs["integrator"] != "direct" else 2))
+    """L_e Σ_{j < M} ρʲ at every pixel (grey, in XYZ), known exactly: variance 0."""
+    i = case.inputs
+    L = _GLOW_LE * sum(_GLOW_RHO**j for j in range(i["max_depth"] if i["integrator"] != "direct" else 2))
+    return integrators.Image(np.broadcast_to(L * _GREY_XYZ, (4, 4, 3)).copy(), np.zeros((4, 4, 3)), 0)
 
 
-def _render_cases(integrator: str, runs, N: int = 1):
-    """Cases for (strategy, max_depth) pairs. The notes' accurate direct lighting (``emitter``) appears only at
+def _render_cases(integrator: str, runs, room, N: int = 1):
+    """Cases on the glowing box for (strategy, max_depth) pairs, and on the room for ``room`` (strategy,
+    max_depth, spp) triples. The notes' accurate direct lighting (``emitter``) appears in the glowing box only at
     max_depth 2: deeper, its shadow rays from points near the box's edges to the adjacent wall (G ∝ 1/r²) give an
-    estimator of unbounded variance — MIS bounds it."""
+    estimator of unbounded variance — MIS bounds it. BSDF sampling alone is not judged in the room: its pixels
+    that find the small light are heavy-tailed, and a few hundred samples underestimate their variance."""
 
     def cases(n: int = 20, seed: int = 0) -> list[Case]:
         out = []
         for k, (strategy, depth) in enumerate(runs):
             spp = {"bsdf": 16, "mis": 1024}.get(strategy, 4096)  # cosine sampling is exact here: 16 suffice
-            out.append(Case(f"{integrator}, {strategy}, max_depth {depth}, {spp} spp, seed {seed + k}",
-                            {"integrator": integrator, "max_depth": depth, "strategy": strategy, "spp": spp,
-                             "seed": seed + k, "N": N}))
-        out.append(Case("spp = 0", {"integrator": integrator, "max_depth": 2, "strategy": "bsdf", "spp": 0,
-                                    "seed": 0, "N": N}, undefined=True))
+            out.append(Case(f"glowing box: {integrator}, {strategy}, max_depth {depth}, {spp} spp, seed {seed + k}",
+                            {"scene": "glowing-box", "integrator": integrator, "max_depth": depth,
+                             "strategy": strategy, "spp": spp, "seed": seed + k, "N": N}))
+        for k, (strategy, depth, spp) in enumerate(room):
+            out.append(Case(f"room: {integrator}, {strategy}, max_depth {depth}, {spp} spp, seed {seed + k}",
+                            {"scene": "room", "integrator": integrator, "max_depth": depth, "strategy": strategy,
+                             "spp": spp, "seed": seed + k, "N": N}, data=_room_arrays()))
+        out.append(Case("spp = 0", {"scene": "glowing-box", "integrator": integrator, "max_depth": 2,
+                                    "strategy": "bsdf", "spp": 0, "seed": 0, "N": N}, undefined=True))
         return out
 
     return cases
 
 
 def _render_oracles():
-    return (Oracle("closed-form", _glow_closed_form, _RENDER_MC, (), domain=lambda c: not c.undefined),
-            Oracle("mitsuba", _mitsuba_oracle, _RENDER_MC, ("mitsuba",), domain=lambda c: not c.undefined))
+    return (Oracle("closed-form", _glow_closed_form, _WELCH, (),
+                   domain=lambda c: not c.undefined and c.inputs["scene"] == "glowing-box"),
+            Oracle("mitsuba", _mitsuba_oracle, _WELCH, ("mitsuba",), domain=lambda c: not c.undefined))
 
 
 _RENDER_FUNCTIONS = ("fgraphics.rendering.integrators.render", "fgraphics.rendering.scene.scene_from_mitsuba",
@@ -448,10 +517,11 @@ _RENDER_FUNCTIONS = ("fgraphics.rendering.integrators.render", "fgraphics.render
 
 
 def _render_item(id, notes, title, cases, functions=("fgraphics.rendering.integrators.render",)) -> Derivation:
-    """A rendering item: the glowing box's image mean, against its closed form, Mitsuba and the fg_* fast path."""
-    return Derivation(id, notes, title, "implemented", reference=_render_mean, functions=functions, cases=cases,
+    """A rendering item: images of the glowing box (against its closed form and Mitsuba) and of the room (against
+    Mitsuba), each judged pixel by pixel by the Welch test; the fg_* integrators as the fast path."""
+    return Derivation(id, notes, title, "implemented", reference=_render_image, functions=functions, cases=cases,
                       tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
-                      fast=_fast_render_mean, fast_tolerance=_RENDER_MC)
+                      fast=_fast_render_image, fast_tolerance=_WELCH)
 
 
 # ------------------------------------------------ Monte Carlo items: how an estimator written by someone else is judged
@@ -612,9 +682,10 @@ DERIVATIONS = (
                oracles=(Oracle("closed-form", _lambert, Tolerance(1e-9, "dblquad of the area form, epsrel 1e-11"), (),
                                domain=lambda c: not c.undefined),)),
     _render_item("def-4.2.1", "Definition 4.2.1", "Direct illumination: emitter, BSDF and MIS sampling",
-                 _render_cases("direct", (("bsdf", 2), ("emitter", 2), ("mis", 2), ("bsdf", 2)))),
+                 _render_cases("direct", (("bsdf", 2), ("emitter", 2), ("mis", 2)),
+                               room=(("mis", 2, 512), ("emitter", 2, 512)))),
     _render_item("def-4.2.2", "Definition 4.2.2", "Global illumination: paths to depth M, next-event estimation",
-                 _render_cases("path", (("mis", 3), ("mis", 5), ("mis", 2), ("bsdf", 3)))),
+                 _render_cases("path", (("mis", 3), ("mis", 5), ("bsdf", 3)), room=(("mis", 4, 512), ("mis", 3, 512)))),
     Derivation("def-4.2.3", "Definition 4.2.3", "Ambient occlusion A = (1/π) ∫ V cos θ dω", "implemented",
                reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",
                                          "fgraphics.fast.estimators.ambient_occlusion"), cases=_ao_cases,
@@ -668,7 +739,9 @@ DERIVATIONS = (
                oracles=_closed(_light_closed_form),
                monte_carlo=MonteCarlo(estimators.estimate_mis, _light_arguments, _light_closed_form)),
     _render_item("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing: N scatter rays, depth M",
-                 _render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2), ("bsdf", 1)), N=3)),
+                 _render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2)), room=(("emitter", 3, 512),),
+                               N=3)),
     _render_item("sec-4.2.2-path-tracing", "§4.2.2", "Path tracing (N = 1), with and without accurate direct lighting",
-                 _render_cases("path", (("bsdf", 1), ("bsdf", 2), ("bsdf", 4), ("emitter", 2))), _RENDER_FUNCTIONS),
+                 _render_cases("path", (("bsdf", 1), ("bsdf", 4), ("emitter", 2)), room=(("emitter", 3, 512),)),
+                 _RENDER_FUNCTIONS),
 )
