@@ -32,7 +32,7 @@ def _scene_dict(source: str, resolution: int):
 
 
 def render_command(source: str, integrator: str, spp: int, out: str | None, *, resolution: int = 64,
-                   max_depth: int = 5, strategy: str = "mis", N: int = 1, seed: int = 0,
+                   max_depth: int = 5, strategy: str | None = None, N: int = 1, seed: int = 0,
                    compare: bool = False, mitsuba_spp: int | None = None) -> dict:
     """Render, write ``out`` (PNG; with ``compare``: ours | Mitsuba | z-score side by side) and ``out``.npz, and
     return a summary dict (timings, the comparison's verdict)."""
@@ -72,7 +72,7 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
         reference = mitsuba_render.render_moments(d, nested, n_mitsuba, seed + 1)
         # Mitsuba's direct and path (NEE + MIS) are our direct and our path with strategy "mis": the same
         # estimators, so Mitsuba's per-sample variance is a floor of ours (skewed pixels at low spp)
-        same = integrator == "direct" or (integrator == "path" and strategy == "mis")
+        same = integrator in ("direct", "path") and strategy in (None, "mis")
         result = validation.welch_test(image.mean, image.variance, reference.mean, reference.variance, n_a=spp,
                                        n_b=n_mitsuba, same_estimator=same)
         summary.update({"mitsuba": nested, "passed": result.passed, "pass_fraction": result.pass_fraction,
@@ -112,8 +112,8 @@ def add_parser(sub) -> None:
     r.add_argument("--spp", type=int, default=16, help="samples per pixel (default 16)")
     r.add_argument("--resolution", type=int, default=64, help="film size of a named test scene (default 64)")
     r.add_argument("--max-depth", type=int, default=5, help="path vertices, Mitsuba's count (k bounces: k + 1)")
-    r.add_argument("--strategy", choices=("bsdf", "emitter", "mis"), default="mis",
-                   help="path: how the light is sampled at each vertex (default mis)")
+    r.add_argument("--strategy", choices=("bsdf", "emitter", "mis"),
+                   help="how the light is sampled at each vertex (default mis; recursive: bsdf, it has no mis)")
     r.add_argument("--N", type=int, default=1, help="scatter rays per vertex (recursive)")
     r.add_argument("--seed", type=int, default=0, help="the random generator's seed (default 0)")
     r.add_argument("--out", metavar="F.png", help="write the image (and F.npz with mean and variance)")

@@ -13,8 +13,8 @@ All are one loop over path vertices (a wavefront: every live path advances one b
   ``path``). Russian roulette from ``rr_depth`` (Mitsuba's rule: survive with q = min(max β, 0.95), β ← β/q).
 * ``direct`` — direct illumination (Def 4.2.1): ``path`` with ``max_depth = 2``.
 * ``recursive`` — the notes' recursive ray tracing: N scatter rays at every vertex, depth M (``max_depth`` =
-  M + 1), each ray weighted 1/N, with or without accurate direct lighting (``strategy`` ``"bsdf"`` or
-  ``"emitter"``). N^M rays per camera sample.
+  M + 1), each ray weighted 1/N, with or without accurate direct lighting (``strategy`` ``"bsdf"``, the default,
+  or ``"emitter"``; ``"mis"`` is refused). N^M rays per camera sample.
 * ``ao`` — ambient occlusion (Def 4.2.3) at the first hit, cosine-sampled: A = mean of V. Pixels that see no
   surface are 1 (the open sky), as Mitsuba's ``direct`` renders them under a unit environment.
 
@@ -368,7 +368,7 @@ def _positive_int(x, name, low=1):
 
 
 def render(scene: Scene, integrator: str = "path", spp: int = 16, *, seed: int = 0, max_depth: int = 5,
-           strategy: str = "mis", N: int = 1, rr_depth: int | None = None, ao_distance: float = np.inf,
+           strategy: str | None = None, N: int = 1, rr_depth: int | None = None, ao_distance: float = np.inf,
            max_rays: int = 2**14, color: str = "rgb", renderer: Renderer | None = None) -> Image:
     """Render ``scene`` with one of :data:`INTEGRATORS`; the mean image and its per-pixel variance.
 
@@ -394,8 +394,8 @@ def render(scene: Scene, integrator: str = "path", spp: int = 16, *, seed: int =
         The random seed.
     max_depth : int
         Path vertices (Mitsuba's convention).
-    strategy : {"bsdf", "emitter", "mis"}
-        How direct light is gathered.
+    strategy : {"bsdf", "emitter", "mis"} or None
+        How direct light is gathered; None: ``"mis"``, or ``"bsdf"`` for ``recursive`` (which has no MIS).
     N : int
         Scatter rays per vertex (``recursive`` only).
     rr_depth : int or None
@@ -418,6 +418,8 @@ def render(scene: Scene, integrator: str = "path", spp: int = 16, *, seed: int =
         raise ValueError(f"scene: expected a fgraphics.rendering.scene.Scene, got {type(scene).__name__}")
     if integrator not in INTEGRATORS:
         raise ValueError(f"integrator: expected one of {INTEGRATORS}, got {integrator!r}")
+    if strategy is None:
+        strategy = "bsdf" if integrator == "recursive" else "mis"
     if strategy not in STRATEGIES:
         raise ValueError(f"strategy: expected one of {STRATEGIES}, got {strategy!r}")
     spp = _positive_int(spp, "spp")
@@ -428,7 +430,7 @@ def render(scene: Scene, integrator: str = "path", spp: int = 16, *, seed: int =
     if integrator != "recursive" and N != 1:
         raise ValueError("N: several scatter rays per vertex belong to the 'recursive' integrator")
     if integrator == "recursive" and strategy == "mis":
-        strategy = "bsdf"
+        raise ValueError("strategy: the recursive tracer takes 'bsdf' or 'emitter' (MIS belongs to path tracing)")
     if integrator == "direct":
         max_depth = 2
     if color not in ("rgb", "xyz"):

@@ -100,6 +100,7 @@ def test_bad_arguments_raise():
     for kwargs, match in ((dict(spp=0), "spp"), (dict(integrator="photon"), "integrator"),
                           (dict(strategy="nee"), "strategy"), (dict(N=2), "recursive"),
                           (dict(integrator="recursive", N=8, max_depth=8), "max_rays"),
+                          (dict(integrator="recursive", strategy="mis"), "recursive tracer"),
                           (dict(color="hsv"), "color"), (dict(ao_distance=0.0), "ao_distance")):
         with pytest.raises(ValueError, match=match):
             ig.render(s, **kwargs)
