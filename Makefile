@@ -43,11 +43,11 @@ test: setup
 
 conformance: setup
 	@mkdir -p build
-	$(BIN)/fgraphics conformance --mutants --json build/conformance.json --markdown build/conformance.md
+	$(BIN)/fgraphics conformance --mutants --jobs 0 --json build/conformance.json --markdown build/conformance.md
 
 # the committed result that docs/libraries.md is generated from: run it, review, commit docs/conformance.json
 conformance-record: setup
-	$(BIN)/fgraphics conformance --mutants --quiet --json docs/conformance.json --libraries docs/libraries.md
+	$(BIN)/fgraphics conformance --mutants --jobs 0 --quiet --json docs/conformance.json --libraries docs/libraries.md
 
 # the anchors the benchmarks time against (Open3D, which imports only with Debian's libusb-1.0-0)
 anchors: setup

@@ -161,3 +161,17 @@ def test_the_welch_measure_judges_images_pixel_by_pixel():
     assert scaled_error(estimate(truth), Image(truth[:5], np.zeros((5, 6, 3)), 0), "welch") == np.inf
     with pytest.raises(ValueError, match="welch"):
         Tolerance(0.01, "a typo", measure="welsh")
+
+
+def test_worker_processes_give_the_rows_of_a_run_in_this_process():
+    # `--jobs`: the items run in spawned workers and come back in the registry's order, row for row the same
+    items = conformance.select(registry.derivations(), ["def-3.2.1", "def-3.2.2", "def-1.1.1"])
+    def rows(results):
+        return [(r.id, r.against, r.kind, r.status, r.cases, r.max_error) for r in results]
+
+    here = conformance.run(items, n_cases=2, mutants=True)
+    assert len({r.id for r in here}) == 3
+    assert rows(conformance.run(items, n_cases=2, mutants=True, jobs=2)) == rows(here)
+    for jobs in (-1, 1.5, True):
+        with pytest.raises(ValueError, match="jobs"):
+            conformance.run(items, jobs=jobs)

@@ -50,6 +50,8 @@ def add_parser(sub) -> None:
     c.add_argument("--from", dest="from_json", metavar="FILE", help="use this saved --json report instead of running "
                    "(with --libraries: docs/libraries.md from docs/conformance.json)")
     c.add_argument("--quiet", action="store_true", help="no progress bar and no table")
+    c.add_argument("--jobs", type=int, default=1, metavar="N", help="run the items in N worker processes (0: one "
+                   "per core; default 1); a --subject always runs in this process")
     c.set_defaults(run=_conformance)
 
 
@@ -101,7 +103,7 @@ def _conformance(args) -> int:
     try:
         results = conformance.run(items, against=args.against, n_cases=args.cases, seed=args.seed,
                                   subject=subject, subject_name=args.subject or conformance.SUBJECT,
-                                  mutants=args.mutants, strict=args.strict, progress=advance)
+                                  mutants=args.mutants, strict=args.strict, progress=advance, jobs=args.jobs)
     finally:
         close()
     data = conformance.as_json(results)  # once: the provenance of the JSON and of the pages made from it agree

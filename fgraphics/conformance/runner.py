@@ -3,10 +3,11 @@ against the reference."""
 
 from __future__ import annotations
 
+import concurrent.futures
 import difflib
-
 import inspect
 import multiprocessing
+import os
 import signal
 import time
 import traceback
@@ -391,6 +392,19 @@ def select(all_items: Sequence[Derivation], ids: Sequence[str] | None) -> list[D
     return [d for d in all_items if d.status == "implemented" and (not ids or any(matches(d, i) for i in ids))]
 
 
+def _run_by_id(id: str, options: dict) -> list[Result]:
+    """One derivation's rows in a worker process (the registry is looked up there: derivations hold closures)."""
+    from .. import registry
+
+    return run_derivation(registry.get(id), **options)
+
+
+def _workers(jobs: int) -> int:
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 0:
+        raise ValueError(f"jobs: expected an integer ≥ 0 (0: one per core), got {jobs!r}")
+    return jobs or os.cpu_count() or 1
+
+
 def run(
     items: Sequence[Derivation],
     *,
@@ -402,14 +416,30 @@ def run(
     mutants: bool = False,
     strict: bool = False,
     progress: Callable[[Derivation], None] | None = None,
+    jobs: int = 1,
 ) -> list[Result]:
-    """Run every implemented derivation in ``items``; ``progress(d)`` is called after each one."""
+    """Run every implemented derivation in ``items``; ``progress(d)`` is called after each one. ``jobs`` > 1 (0:
+    one per core) runs the derivations in that many worker processes (spawned: drjit's and Mitsuba's threads do
+    not survive a fork), one derivation at a time each; the rows come back in the order of ``items``, and each
+    row's ``seconds`` is its own. A ``subject`` always runs here, in this process."""
     against = list(against) if against else None
-    results: list[Result] = []
-    for d in items:
-        if d.status == "implemented":
-            results += run_derivation(d, against=against, n_cases=n_cases, seed=seed, subject=subject,
-                                      subject_name=subject_name, mutants=mutants, strict=strict)
-        if progress:
-            progress(d)
-    return results
+    options = dict(against=against, n_cases=n_cases, seed=seed, mutants=mutants, strict=strict)
+    workers = _workers(jobs)
+    implemented = [d for d in items if d.status == "implemented"]
+    if subject is not None or workers == 1 or len(implemented) < 2:
+        results: list[Result] = []
+        for d in items:
+            if d.status == "implemented":
+                results += run_derivation(d, subject=subject, subject_name=subject_name, **options)
+            if progress:
+                progress(d)
+        return results
+    by_id: dict[str, list[Result]] = {}
+    context = multiprocessing.get_context("spawn")
+    with concurrent.futures.ProcessPoolExecutor(min(workers, len(implemented)), mp_context=context) as pool:
+        futures = {pool.submit(_run_by_id, d.id, options): d for d in implemented}
+        for future in concurrent.futures.as_completed(futures):
+            by_id[futures[future].id] = future.result()
+            if progress:
+                progress(futures[future])
+    return [row for d in implemented for row in by_id[d.id]]

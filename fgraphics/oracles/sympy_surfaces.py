@@ -10,6 +10,7 @@ parametric chart of it. A case's ``data`` is a :class:`SurfaceData`.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Any, Callable
 
@@ -36,13 +37,21 @@ def _symbols():
     return sp, sp.Symbol("u", real=True), sp.Symbol("v", real=True), sp.Symbol("t", real=True)
 
 
+@functools.lru_cache(maxsize=None)
+def _compiled(symbols, expr):
+    """``expr`` (a scalar or an immutable Matrix) lambdified for mpmath, once per expression."""
+    import sympy as sp
+
+    items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
+    return sp.lambdify(symbols, items, modules="mpmath", cse=True)
+
+
 def _evaluate(symbols, expr, points) -> np.ndarray:
     """A scalar or Matrix expression at each point (tuples of floats), at 30 digits, as float64."""
     import mpmath
     import sympy as sp
 
-    items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
-    f = sp.lambdify(symbols, items, modules="mpmath", cse=True)
+    f = _compiled(tuple(symbols), sp.ImmutableMatrix(expr) if isinstance(expr, sp.MatrixBase) else expr)
     with mpmath.workdps(DIGITS):
         rows = [[float(mpmath.re(x)) for x in f(*(mpmath.mpf(float(c)) for c in p))] for p in points]
     out = np.array(rows, dtype=np.float64)
@@ -57,8 +66,14 @@ def _points(data: SurfaceData):
 
 
 def _geometry(data: SurfaceData):
+    return _geometry_of(data.psi)
+
+
+@functools.lru_cache(maxsize=None)
+def _geometry_of(psi_function):
+    """ψ, ψ_u, ψ_v and N̂ of one surface, derived once (the cases of every item share them)."""
     sp, u, v, _ = _symbols()
-    psi = sp.Matrix(data.psi(sp, u, v))
+    psi = sp.Matrix(psi_function(sp, u, v))
     pu, pv = psi.diff(u), psi.diff(v)
     n = pu.cross(pv)
     N = n / sp.sqrt(n.dot(n))
@@ -73,7 +88,13 @@ def _at(data, expr, symbols=None):
 
 
 def _forms(data):
-    sp, u, v, psi, pu, pv, N = _geometry(data)
+    return _forms_of(data.psi)
+
+
+@functools.lru_cache(maxsize=None)
+def _forms_of(psi_function):
+    """The geometry with g, L and the shape operator's matrix a of one surface, derived once."""
+    sp, u, v, psi, pu, pv, N = _geometry_of(psi_function)
     g = sp.Matrix([[pu.dot(pu), pu.dot(pv)], [pv.dot(pu), pv.dot(pv)]])
     Nu, Nv = N.diff(u), N.diff(v)
     L = -sp.Matrix([[Nu.dot(pu), Nv.dot(pu)], [Nu.dot(pv), Nv.dot(pv)]])  # L_ij = −N̂_j·ψ_i

@@ -120,7 +120,8 @@ def _meshes(case: Case) -> bool:
 
 
 _ICP_ORACLE = Tolerance(1e-9, "each converges to the exact registration of an exact copy (E = 0); libigl samples "
-                              "the source and stops on its own criterion: measured 5e-16 from it")
+                              "the source, point-to-plane: measured 2.0e-10 from it (the same at 60, 100 and 200 "
+                              "iterations)")
 
 DERIVATIONS = (
     Derivation(
