@@ -71,14 +71,11 @@ _OPERATORS = {ast.BitXor: "^ is not a power here: use ** for powers (t**2)", ast
 def require_sympy():
     """sympy, or :class:`MissingExtra` naming the extra that installs it.
 
-    Also imports what sympy's first ``simplify`` imports lazily (units, combinatorics, tensors: 0.3 s), so that
-    each budgeted child, forked from this process, spends its budget on the work and not on that import.
+    What sympy's first ``simplify`` imports lazily (units, combinatorics, tensors) is left to the budgeted child
+    that simplifies: importing it here cost every command 0.07–0.15 s and saved none (one child per command).
     """
     try:
         import sympy
-        import sympy.combinatorics  # noqa: F401
-        import sympy.physics.units  # noqa: F401
-        import sympy.tensor.tensor  # noqa: F401
     except ImportError:
         raise MissingExtra("formulas need sympy: pip install 'fgraphics[exact]'") from None
     return sympy
