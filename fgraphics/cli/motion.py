@@ -18,7 +18,7 @@ from ..quaternion import quaternion_from_axis_angle
 from . import answers, expressions, rotations
 from .quaternions import agree
 
-__all__ = ["add_parser", "dualquat_answer", "screw_answer", "slerp_answer", "sclerp_answer", "qlb_answer",
+__all__ = ["add_parser", "dualquat_answer", "screw_answer", "screw_numeric", "slerp_answer", "sclerp_answer", "qlb_answer",
            "dlb_answer", "DUALQUAT_OPERATIONS"]
 
 DUALQUAT_OPERATIONS = ("mul", "conj", "norm", "inv", "matrix", "apply", "screw", "from-rt", "from-matrix")
@@ -212,6 +212,40 @@ def _radians_note(text: str, theta, degrees: bool) -> str:
     return ""
 
 
+def _motion(axis, angle, translation, matrix, dualquat, degrees, normalize):
+    """The motion as given — exact (r, q) of σ = r + εq, σ in float64, and a note — from exactly one of
+    ``--axis``/``--angle`` (with ``--translation``), ``--matrix`` or ``--dualquat``."""
+    import sympy as sp
+    from sympy.algebras.quaternion import Quaternion
+
+    from .. import dualquat as dq
+
+    given = [name for name, x in (("--axis/--angle", axis if angle is not None else None), ("--matrix", matrix),
+                                  ("--dualquat", dualquat)) if x is not None]
+    if len(given) != 1:
+        raise ValueError("give the motion one way: --axis with --angle (and --translation), --matrix, or --dualquat")
+    if matrix is not None or dualquat is not None:
+        note = ""
+        if matrix is not None:
+            c = rotations.motion_from_matrix(matrix, "--matrix")
+        else:
+            c, note = rotations.unit_dual_quaternion(dualquat, normalize=normalize, what="--dualquat")
+        p, q = _split(c)
+        return p, q, _floats(c), note
+    u = sp.Matrix(expressions.parse_numbers(axis, length=3))
+    length = sp.sqrt(sp.simplify(u.dot(u)))
+    if length == 0:
+        raise ValueError("--axis: the zero vector has no direction")
+    theta = expressions.parse_angle(angle, degrees=degrees)
+    note = _radians_note(angle, theta, degrees)
+    t = expressions.parse_numbers(translation, length=3)
+    r = Quaternion(sp.cos(theta / 2), *(sp.sin(theta / 2) * u / length))
+    sigma = dq.dualquat_from_rotation_translation(
+        quaternion_from_axis_angle(_floats(list(u), "--axis"), answers.to_float(theta, "--angle")),
+        _floats(t, "--translation"))
+    return r, Quaternion(0, *t) * r / 2, sigma, note
+
+
 def screw_answer(axis: str | None = None, angle: str | None = None, translation: str = "0,0,0", *,
                  matrix: str | None = None, dualquat: str | None = None, point: str | None = None,
                  degrees: bool = False, normalize: bool = False) -> tuple[dict, str]:
@@ -223,36 +257,34 @@ def screw_answer(axis: str | None = None, angle: str | None = None, translation:
     m = 0, d = |t| (the documented limit of :func:`fgraphics.dualquat.screw_from_transform`); the identity has no
     screw axis (``ValueError``).
     """
-    import sympy as sp
-    from sympy.algebras.quaternion import Quaternion
+    r, q, sigma, note = _motion(axis, angle, translation, matrix, dualquat, degrees, normalize)
+    return _motion_entries(r, q, sigma, point), note
 
+
+def screw_numeric(axis: str | None = None, angle: str | None = None, translation: str = "0,0,0", *,
+                  matrix: str | None = None, dualquat: str | None = None, point: str | None = None,
+                  degrees: bool = False, normalize: bool = False) -> tuple[dict, str]:
+    """The answers of :func:`screw_answer` in float64, from the reference alone (σ read exactly, as given): what
+    ``screw`` prints when the exact forms outrun the budget (nested radicals of an angle such as 105°), or with
+    ``--numeric``.
+
+    Notes: Theorems 3.4.1–3.4.3.
+    """
     from .. import dualquat as dq
 
-    given = [name for name, x in (("--axis/--angle", axis if angle is not None else None), ("--matrix", matrix),
-                                  ("--dualquat", dualquat)) if x is not None]
-    if len(given) != 1:
-        raise ValueError("give the motion one way: --axis with --angle (and --translation), --matrix, or --dualquat")
-    note = ""
-    if matrix is not None or dualquat is not None:
-        if matrix is not None:
-            c = rotations.motion_from_matrix(matrix, "--matrix")
-        else:
-            c, note = rotations.unit_dual_quaternion(dualquat, normalize=normalize, what="--dualquat")
-        p, q = _split(c)
-        return _motion_entries(p, q, _floats(c), point), note
-    u = sp.Matrix(expressions.parse_numbers(axis, length=3))
-    length = sp.sqrt(sp.simplify(u.dot(u)))
-    if length == 0:
-        raise ValueError("--axis: the zero vector has no direction")
-    theta = expressions.parse_angle(angle, degrees=degrees)
-    note = _radians_note(angle, theta, degrees)
-    t = expressions.parse_numbers(translation, length=3)
-    r = Quaternion(sp.cos(theta / 2), *(sp.sin(theta / 2) * u / length))
-    q = Quaternion(0, *t) * r / 2
-    sigma = dq.dualquat_from_rotation_translation(
-        quaternion_from_axis_angle(_floats(list(u), "--axis"), answers.to_float(theta, "--angle")),
-        _floats(t, "--translation"))
-    return _motion_entries(r, q, sigma, point), note
+    _, _, sigma, note = _motion(axis, angle, translation, matrix, dualquat, degrees, normalize)
+    l_hat, m, theta, d = dq.screw_from_dualquat(sigma)  # the identity has no screw (ValueError)
+    n = answers.numeric_entry
+    out = {"sigma": n(sigma, label="σ = r + (ε/2) t r"), "l_hat": n(l_hat, label="l̂ (axis direction)"),
+           "m": n(m, label="m (moment)"), "theta": n(theta, label="θ (radians)"), "d": n(d, label="d (slide along l̂)"),
+           "axis_point": n(np.cross(l_hat, m), label="the axis point nearest 0 (l̂ × m)"),
+           "pitch": (answers.undefined_entry("θ = 0: a pure translation has no finite pitch", label="h = d/θ")
+                     if theta == 0 else n(d / theta, label="h = d/θ (pitch)")),
+           "matrix": n(dq.matrix_from_dualquat(sigma), label="T", matrix=True)}
+    if point is not None:
+        x = _floats(expressions.parse_numbers(point, length=3), "--point")
+        out["point"] = n(dq.transform(sigma, x), label="R x + t")
+    return out, note
 
 
 def _keys(texts, read) -> tuple[np.ndarray, str]:
@@ -435,11 +467,13 @@ def add_parser(sub) -> None:
     sc.add_argument("--dualquat", metavar="SIGMA", help="or: the motion as a unit dual quaternion p + eps q")
     sc.add_argument("--point", metavar="X,Y,Z", help="also move this point")
     sc.add_argument("--normalize", action="store_true", help="divide a rounded unit --dualquat by its dual norm")
-    answers.homework_options(sc, at=None, names="sigma, l_hat, m, theta, d, axis_point, pitch, matrix, point",
-                             numeric=False)
-    sc.set_defaults(run=lambda a: _run(a, lambda: screw_answer(
-        a.axis, a.angle, a.translation, matrix=a.matrix, dualquat=a.dualquat, point=a.point, degrees=a.degrees,
-        normalize=a.normalize)))
+    answers.homework_options(sc, at=None, names="sigma, l_hat, m, theta, d, axis_point, pitch, matrix, point")
+
+    def motion(a):
+        return dict(axis=a.axis, angle=a.angle, translation=a.translation, matrix=a.matrix, dualquat=a.dualquat,
+                    point=a.point, degrees=a.degrees, normalize=a.normalize)
+
+    sc.set_defaults(run=lambda a: _run(a, lambda: screw_answer(**motion(a)), lambda: screw_numeric(**motion(a))))
 
     sl = parsers.command(sub, "slerp", "spherical linear interpolation of two unit quaternions", EXAMPLES["slerp"])
     sl.add_argument("q1", help="the first key: " + _Q)
@@ -486,7 +520,8 @@ def add_parser(sub) -> None:
                                                              normalize=a.normalize)))
 
 
-def _run(args, compute) -> int:
+def _run(args, compute, numeric=None) -> int:
+    """Answer exactly under the budget (``numeric``, when given: float64 past it, or with ``--numeric``)."""
     expressions.require_sympy()
-    (result, note), _ = answers.answer(args, compute)
-    return answers.report(args, result, note)
+    (result, note), why = answers.answer(args, compute, numeric)
+    return answers.report(args, result, "; ".join(x for x in (note, why) if x))

@@ -136,6 +136,38 @@ def test_apply_moves_points_like_the_matrix(angle, t, tau):
     assert 2 * np.arccos(min(abs(blended[0]), 1.0)) == pytest.approx(tau * theta, abs=1e-6)
 
 
+@pytest.mark.notes("thm-3.4.2", "thm-3.4.3")
+@pytest.mark.parametrize("motion", [
+    ("--axis", "0,0,1", "--angle", "90deg", "--translation", "1,0,2", "--point", "1,0,0"),
+    ("--axis", "1,1,0", "--angle", "2pi/3", "--translation", "0,-1,1"),
+    ("--matrix", "0,-1,0,1; 1,0,0,0; 0,0,1,2"),
+    ("--dualquat", MOTION),
+    ("--axis", "1,0,0", "--angle", "0", "--translation", "0,3,4"),  # θ = 0: a pure translation, no pitch
+])
+def test_the_float64_screw_is_the_exact_screw(motion):
+    # what screw prints past its budget (or with --numeric): the same quantities, from the reference alone
+    exact, numeric = results("screw", *motion), results("screw", *motion, "--numeric")
+    assert exact.keys() == numeric.keys()
+    for name, entry in exact.items():
+        if entry["value"] is None:
+            assert numeric[name]["value"] is None and numeric[name]["exact"] == "undefined", name
+        else:
+            assert np.allclose(numeric[name]["value"], entry["value"], rtol=1e-14, atol=1e-14), name
+
+
+def test_a_screw_whose_exact_forms_outrun_the_budget_answers_in_float64():
+    # 105° about (1, −3, 2): cos and sin of 7π/24 are nested radicals, and sympy simplifies them for 10–20 s;
+    # the command answered "no answer within the budget" before the float64 fallback
+    args = ("screw", "--axis", "1,-3,2", "--angle", "105deg", "--translation", "1,1,3", "--budget", "0.5")
+    r = run(*args)
+    assert r.returncode == 0 and "float64 answers" in r.stdout, r.stdout + r.stderr
+    got = results(*args)
+    assert got["theta"]["value"] == pytest.approx(np.radians(105), rel=1e-15)
+    l_hat = np.array([1, -3, 2]) / np.sqrt(14)
+    assert np.allclose(got["l_hat"]["value"], l_hat, atol=1e-15)
+    assert got["d"]["value"] == pytest.approx(np.dot([1, 1, 3], l_hat), rel=1e-14)
+
+
 @settings(max_examples=5, deadline=None)  # sympy's simplification costs 1–2 s an example
 @given(st.lists(st.integers(-3, 3), min_size=3, max_size=3).filter(any), st.integers(1, 23),
        st.lists(st.integers(-3, 3), min_size=3, max_size=3))
