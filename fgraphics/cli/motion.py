@@ -16,9 +16,9 @@ import numpy as np
 
 from ..quaternion import quaternion_from_axis_angle
 from . import answers, expressions, rotations
-from .quaternions import agree
+from .quaternions import agree, float64_mode, float64_only
 
-__all__ = ["add_parser", "dualquat_answer", "screw_answer", "screw_numeric", "slerp_answer", "sclerp_answer", "qlb_answer",
+__all__ = ["add_parser", "dualquat_answer", "screw_answer", "slerp_answer", "sclerp_answer", "qlb_answer",
            "dlb_answer", "DUALQUAT_OPERATIONS"]
 
 DUALQUAT_OPERATIONS = ("mul", "conj", "norm", "inv", "matrix", "apply", "screw", "from-rt", "from-matrix")
@@ -42,11 +42,12 @@ def _floats(exact, what: str = "σ") -> np.ndarray:
 
 
 def _rotation_translation_exact(p, q):
-    """R(p) and t = 2 q p* of a unit σ = p + εq (Theorem 3.4.1)."""
+    """R(p) and t = 2 q p* of a unit σ = p + εq (Theorem 3.4.1), simplified unless only float64 is wanted."""
     import sympy as sp
 
     t = 2 * q * p.conjugate()
-    return sp.simplify(p.to_rotation_matrix()), sp.Matrix([t.b, t.c, t.d]).applyfunc(sp.simplify)
+    R, t = p.to_rotation_matrix(), sp.Matrix([t.b, t.c, t.d])
+    return (R, t) if float64_mode() else (sp.simplify(R), t.applyfunc(sp.simplify))
 
 
 def _homogeneous(R, t):
@@ -65,6 +66,13 @@ def _screw_exact(p, t, float_screw) -> dict:
     import sympy as sp
 
     l_float, m_float, theta_float, d_float = float_screw
+    if float64_mode():
+        n = answers.numeric_entry
+        return {"l_hat": n(l_float, label="l̂ (axis direction)"), "m": n(m_float, label="m (moment)"),
+                "theta": n(theta_float, label="θ (radians)"), "d": n(d_float, label="d (slide along l̂)"),
+                "axis_point": n(np.cross(l_float, m_float), label="the axis point nearest 0 (l̂ × m)"),
+                "pitch": (answers.undefined_entry("θ = 0: a pure translation has no finite pitch", label="h = d/θ")
+                          if theta_float == 0 else n(d_float / theta_float, label="h = d/θ (pitch)"))}
     p = [sp.nsimplify(x) if isinstance(x, sp.Float) else x for x in p]
     w = sp.Matrix(p[1:])
     t = sp.Matrix(t)
@@ -261,32 +269,6 @@ def screw_answer(axis: str | None = None, angle: str | None = None, translation:
     return _motion_entries(r, q, sigma, point), note
 
 
-def screw_numeric(axis: str | None = None, angle: str | None = None, translation: str = "0,0,0", *,
-                  matrix: str | None = None, dualquat: str | None = None, point: str | None = None,
-                  degrees: bool = False, normalize: bool = False) -> tuple[dict, str]:
-    """The answers of :func:`screw_answer` in float64, from the reference alone (σ read exactly, as given): what
-    ``screw`` prints when the exact forms outrun the budget (nested radicals of an angle such as 105°), or with
-    ``--numeric``.
-
-    Notes: Theorems 3.4.1–3.4.3.
-    """
-    from .. import dualquat as dq
-
-    _, _, sigma, note = _motion(axis, angle, translation, matrix, dualquat, degrees, normalize)
-    l_hat, m, theta, d = dq.screw_from_dualquat(sigma)  # the identity has no screw (ValueError)
-    n = answers.numeric_entry
-    out = {"sigma": n(sigma, label="σ = r + (ε/2) t r"), "l_hat": n(l_hat, label="l̂ (axis direction)"),
-           "m": n(m, label="m (moment)"), "theta": n(theta, label="θ (radians)"), "d": n(d, label="d (slide along l̂)"),
-           "axis_point": n(np.cross(l_hat, m), label="the axis point nearest 0 (l̂ × m)"),
-           "pitch": (answers.undefined_entry("θ = 0: a pure translation has no finite pitch", label="h = d/θ")
-                     if theta == 0 else n(d / theta, label="h = d/θ (pitch)")),
-           "matrix": n(dq.matrix_from_dualquat(sigma), label="T", matrix=True)}
-    if point is not None:
-        x = _floats(expressions.parse_numbers(point, length=3), "--point")
-        out["point"] = n(dq.transform(sigma, x), label="R x + t")
-    return out, note
-
-
 def _keys(texts, read) -> tuple[np.ndarray, str]:
     """The keys read by ``read(text, what)`` → (exact coefficients, note), as float64 rows, and their notes."""
     keys, notes = [], []
@@ -452,7 +434,7 @@ def add_parser(sub) -> None:
     dq.add_argument("--normalize", action="store_true", help="divide a rounded unit σ by its dual norm")
     answers.homework_options(dq, at=None, names="result (mul norm inv), quaternion_conjugate, dual_conjugate, "
                              "composite_conjugate (conj), matrix, point (apply), l_hat, m, theta, d, axis_point, "
-                             "pitch (screw), sigma (from-rt, from-matrix)", numeric=False)
+                             "pitch (screw), sigma (from-rt, from-matrix)")
     dq.set_defaults(run=lambda a: _run(a, lambda: dualquat_answer(
         a.operation, a.sigma, other=a.other, point=a.point, rotation=a.rotation, translation=a.translation,
         matrix=a.matrix, normalize=a.normalize)))
@@ -473,7 +455,7 @@ def add_parser(sub) -> None:
         return dict(axis=a.axis, angle=a.angle, translation=a.translation, matrix=a.matrix, dualquat=a.dualquat,
                     point=a.point, degrees=a.degrees, normalize=a.normalize)
 
-    sc.set_defaults(run=lambda a: _run(a, lambda: screw_answer(**motion(a)), lambda: screw_numeric(**motion(a))))
+    sc.set_defaults(run=lambda a: _run(a, lambda: screw_answer(**motion(a))))
 
     sl = parsers.command(sub, "slerp", "spherical linear interpolation of two unit quaternions", EXAMPLES["slerp"])
     sl.add_argument("q1", help="the first key: " + _Q)
@@ -520,8 +502,9 @@ def add_parser(sub) -> None:
                                                              normalize=a.normalize)))
 
 
-def _run(args, compute, numeric=None) -> int:
-    """Answer exactly under the budget (``numeric``, when given: float64 past it, or with ``--numeric``)."""
+def _run(args, compute) -> int:
+    """Answer exactly under the budget, and in float64 (``compute`` under :func:`float64_only`) past it or with
+    ``--numeric``."""
     expressions.require_sympy()
-    (result, note), why = answers.answer(args, compute, numeric)
+    (result, note), why = answers.answer(args, compute, float64_only(compute))
     return answers.report(args, result, "; ".join(x for x in (note, why) if x))

@@ -8,22 +8,52 @@ Operations: ``mul conj inv norm rotate exp log pow`` on any quaternion (rotate o
 
 from __future__ import annotations
 
+import contextvars
+from typing import Callable
+
 import numpy as np
 
 from . import answers, expressions, rotations
 from .budget import InternalError
 
-__all__ = ["add_parser", "quaternion_answer", "OPERATIONS", "agree"]
+__all__ = ["add_parser", "quaternion_answer", "OPERATIONS", "agree", "float64_only", "float64_mode"]
 
 OPERATIONS = ("mul", "conj", "inv", "norm", "rotate", "exp", "log", "pow", "matrix", "axis-angle",
               "from-axis-angle", "from-matrix")
 
 
+#: Set while :func:`float64_only` runs a computation: :func:`agree` then gives the reference's value alone.
+_FLOAT64_ONLY = contextvars.ContextVar("float64_only", default=False)
+
+
+def float64_only(compute: Callable[[], tuple[dict, str]]) -> Callable[[], tuple[dict, str]]:
+    """``compute`` with every :func:`agree` answering the float64 reference's value alone, without the exact form
+    (whose simplification is the slow part): the fallback of an exact command past its budget, and ``--numeric``.
+    The values are the ones the exact run reports (its values are the reference's too)."""
+
+    def run():
+        token = _FLOAT64_ONLY.set(True)
+        try:
+            return compute()
+        finally:
+            _FLOAT64_ONLY.reset(token)
+
+    return run
+
+
+def float64_mode() -> bool:
+    """Whether a computation runs under :func:`float64_only` (exact forms are not wanted)."""
+    return _FLOAT64_ONLY.get()
+
+
 def agree(exact_value, value, *, label: str = "", matrix: bool = False) -> dict:
     """The exact answer as an entry after checking that the float64 reference ``value`` gives the same numbers
-    (to 1e-12, relative to max(1, |x|)); the entry's float value is the reference's."""
+    (to 1e-12, relative to max(1, |x|)); the entry's float value is the reference's. Under :func:`float64_only`:
+    the reference's value alone."""
     import sympy as sp
 
+    if _FLOAT64_ONLY.get():
+        return answers.numeric_entry(value, label=label, matrix=matrix)
     if matrix:
         exact_value = sp.Matrix(exact_value)
     out = answers.exact_entry(exact_value, label or "the answer", label=label)
@@ -167,14 +197,17 @@ def add_parser(sub) -> None:
     qu.add_argument("--scalar-last", action="store_true", help="four numbers are x, y, z, w (scipy's order), not "
                     "q0, q1, q2, q3")
     answers.homework_options(qu, at=None, names="result (mul conj inv norm rotate exp log pow), R (matrix), "
-                             "axis and angle (axis-angle), q (from-axis-angle, from-matrix)", numeric=False)
+                             "axis and angle (axis-angle), q (from-axis-angle, from-matrix)")
     qu.set_defaults(run=_run)
 
 
 def _run(args) -> int:
     expressions.require_sympy()
-    (result, note), _ = answers.answer(args, lambda: quaternion_answer(
-        args.operation, args.q, other=args.other, vector=args.vector, rho=args.rho, axis=args.axis,
-        angle=args.angle, matrix=args.matrix, normalize=args.normalize, scalar_last=args.scalar_last,
-        degrees=args.degrees))
-    return answers.report(args, result, note)
+
+    def compute():
+        return quaternion_answer(args.operation, args.q, other=args.other, vector=args.vector, rho=args.rho,
+                                 axis=args.axis, angle=args.angle, matrix=args.matrix, normalize=args.normalize,
+                                 scalar_last=args.scalar_last, degrees=args.degrees)
+
+    (result, note), why = answers.answer(args, compute, float64_only(compute))
+    return answers.report(args, result, "; ".join(x for x in (note, why) if x))

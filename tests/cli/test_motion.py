@@ -136,19 +136,28 @@ def test_apply_moves_points_like_the_matrix(angle, t, tau):
     assert 2 * np.arccos(min(abs(blended[0]), 1.0)) == pytest.approx(tau * theta, abs=1e-6)
 
 
-@pytest.mark.notes("thm-3.4.2", "thm-3.4.3")
-@pytest.mark.parametrize("motion", [
-    ("--axis", "0,0,1", "--angle", "90deg", "--translation", "1,0,2", "--point", "1,0,0"),
-    ("--axis", "1,1,0", "--angle", "2pi/3", "--translation", "0,-1,1"),
-    ("--matrix", "0,-1,0,1; 1,0,0,0; 0,0,1,2"),
-    ("--dualquat", MOTION),
-    ("--axis", "1,0,0", "--angle", "0", "--translation", "0,3,4"),  # θ = 0: a pure translation, no pitch
+@pytest.mark.notes("thm-3.4.2", "thm-3.4.3", "def-3.3.1", "def-3.4.2")
+@pytest.mark.parametrize("command", [
+    ("screw", "--axis", "0,0,1", "--angle", "90deg", "--translation", "1,0,2", "--point", "1,0,0"),
+    ("screw", "--axis", "1,1,0", "--angle", "2pi/3", "--translation", "0,-1,1"),
+    ("screw", "--matrix", "0,-1,0,1; 1,0,0,0; 0,0,1,2"),
+    ("screw", "--dualquat", MOTION),
+    ("screw", "--axis", "1,0,0", "--angle", "0", "--translation", "0,3,4"),  # θ = 0: a pure translation, no pitch
+    ("dualquat", "screw", MOTION),
+    ("dualquat", "apply", MOTION, "--point", "1,2,3"),
+    ("dualquat", "inv", "1 + 2i + eps (3 - j)"),
+    ("quat", "pow", ROTATE_Z_90, "--rho", "1/3"),
+    ("quat", "axis-angle", "cos(pi/8) + sin(pi/8) j"),
+    ("quat", "matrix", ROTATE_Z_90),
+    ("quat", "log", "1 + 2i - 3j + k"),
 ])
-def test_the_float64_screw_is_the_exact_screw(motion):
-    # what screw prints past its budget (or with --numeric): the same quantities, from the reference alone
-    exact, numeric = results("screw", *motion), results("screw", *motion, "--numeric")
+def test_the_float64_answer_is_the_exact_answer_s_value(command):
+    # what an exact command prints past its budget (or with --numeric): the same quantities and values (the
+    # exact run reports the float64 reference's values too, after checking that they agree with the exact forms)
+    exact, numeric = results(*command), results(*command, "--numeric")
     assert exact.keys() == numeric.keys()
     for name, entry in exact.items():
+        assert numeric[name]["exact"] in ("—", "undefined"), name  # no exact form was made
         if entry["value"] is None:
             assert numeric[name]["value"] is None and numeric[name]["exact"] == "undefined", name
         else:
