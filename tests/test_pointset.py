@@ -94,3 +94,22 @@ def test_mls_projection_commutes_with_scale_and_translation_from_1e_minus_300_to
     scaled, scaled_normals = pointset.mls_project((P + shift) * s, (r + shift) * s, 0.4 * s)
     assert_allclose(scaled / s - shift, projected, atol=1e-9)
     assert_allclose(np.abs(np.sum(scaled_normals * normals, axis=-1)), 1, atol=1e-9)
+
+
+@pytest.mark.notes("def-2.1.4", "sec-2.1.4-mls-projection")
+def test_the_closest_point_oracle_tells_a_quadratic_fit_from_a_planar_one():
+    # the registry's ellipsoid and torus cases against the analytic nearest point (scipy, the oracle's own ψ):
+    # the reference's quadratic fit is within the stated tolerance, a planar fit (degree 1) is not
+    from fgraphics import registry
+    from fgraphics.conformance.compare import scaled_error
+
+    d = registry.get("def-2.1.4")
+    oracle = next(o for o in d.oracles if o.name == "scipy-closest-point")
+    cases = [c for c in d.cases(20, 0) if oracle.domain(c)]
+    assert {c.data["surface"] for c in cases} == {"ellipsoid", "torus"}
+    ours, planar = [], []
+    for case in cases:
+        nearest = oracle.function(case)
+        ours.append(scaled_error(pointset.mls_project(**case.inputs)[0], nearest))
+        planar.append(scaled_error(pointset.mls_project(**case.inputs, degree=1)[0], nearest))
+    assert max(ours) <= oracle.tolerance.value < max(planar)

@@ -7,6 +7,7 @@ from ..fast import mesh as fast_mesh
 from ..mesh import curvature, generate, laplacian, normals, topology
 from ..oracles import mesh_normals
 from ..oracles import mesh_oracles as mo
+from ..oracles import scipy_pointset
 from . import answers
 from .core import Case, Derivation, Oracle, Tolerance
 
@@ -148,13 +149,54 @@ def _mls_cases(n: int = 20, seed: int = 0) -> list[Case]:
         q = rng.normal(size=(4, 3))
         q *= rng.uniform(0.9, 1.1, (4, 1)) / np.linalg.norm(q, axis=1, keepdims=True)
         out.append(Case(f"unit sphere, 4 points off it #{i}", {"points": S, "r": q, "h": 0.12}))
+    out += _mls_shape_cases(rng)
     out.append(Case("bandwidth far too small", {"points": S, "r": np.array([1.0, 0, 0]), "h": 1e-4}, undefined=True))
+    return out
+
+
+#: Surfaces with curvature that varies (and, for the torus, changes sign), for the point set surface's cases.
+_MLS_SHAPES = ({"surface": "ellipsoid", "axes": (1.0, 0.7, 0.5)}, {"surface": "torus", "R": 1.0, "r": 0.4})
+
+
+def _mls_shape_cases(rng) -> list[Case]:
+    """8000 random samples of an ellipsoid and of a torus (twice each, with h = 0.08), 4 query points each 5–10%
+    of the shape's size off the surface along its normal, on either side; ``data`` has the analytic surface and
+    the parameters each query point was made at."""
+    out = []
+    for shape in _MLS_SHAPES:
+        for k in range(2):
+            u = rng.uniform(0, 2 * np.pi, 8000)
+            v = np.arccos(rng.uniform(-1, 1, 8000)) if shape["surface"] == "ellipsoid" else rng.uniform(0, 2 * np.pi,
+                                                                                                          8000)
+            P = scipy_pointset.surface_point(shape, u, v)
+            uv = np.stack([rng.uniform(0, 2 * np.pi, 4), rng.uniform(0.4, 2.7, 4)], -1)
+            p = scipy_pointset.surface_point(shape, uv[:, 0], uv[:, 1])
+            du = scipy_pointset.surface_point(shape, uv[:, 0] + 1e-6, uv[:, 1]) - scipy_pointset.surface_point(
+                shape, uv[:, 0] - 1e-6, uv[:, 1])
+            dv = scipy_pointset.surface_point(shape, uv[:, 0], uv[:, 1] + 1e-6) - scipy_pointset.surface_point(
+                shape, uv[:, 0], uv[:, 1] - 1e-6)
+            n = np.cross(du, dv)
+            n /= np.linalg.norm(n, axis=1, keepdims=True)
+            r = p + n * rng.uniform(0.05, 0.1, (4, 1)) * np.array([[1], [-1], [1], [-1]])
+            out.append(Case(f"{shape['surface']}, 8000 random samples, 4 points off it #{k}",
+                            {"points": P, "r": r, "h": 0.08}, {**shape, "uv": uv}))
     return out
 
 
 # pymeshlab's APSS projection (fgraphics.oracles.pymeshlab_mls) is not an oracle here: its filter kills the
 # interpreter (SIGSEGV) in pymeshlab 2025.7 on every input, so it could only ever be skipped;
 # tests/test_pointset.py keeps probing it in isolation.
+
+
+def _on_the_sphere(case: Case) -> bool:
+    return _defined(case) and case.data is None
+
+
+_MLS_CLOSEST = Oracle("scipy-closest-point", scipy_pointset.closest_point,
+                      Tolerance(6e-3, "MLS bias and the irregularity of 8000 random samples with h = 0.08 on an "
+                                      "ellipsoid and a torus: measured ≤ 3.9e-3 over 96 cases of 12 seeds; a "
+                                      "planar (degree 0 or 1) fit is 7.9e-3 off"),
+                      ("scipy",), domain=lambda c: _defined(c) and c.data is not None)
 
 
 def _mls_points(points, r, h):
@@ -234,13 +276,15 @@ DERIVATIONS = (
                                Tolerance(1e-4, "MLS bias on 6000 lattice samples with h = 0.12 (the lattice's "
                                                "irregularity tilts the fit): measured 5e-5"),
                                (),
-                               domain=_defined),)),
+                               domain=_on_the_sphere),
+                        _MLS_CLOSEST)),
     Derivation("sec-2.1.4-mls-projection", "§2.1.4", "Moving least squares projection step", "implemented",
                reference=pointset.mls_step, cases=_mls_cases, tolerance=Tolerance(1e-12, "one weighted fit: rounding"),
                oracles=(Oracle("analytic-sphere", mo.mls_sphere,
                                Tolerance(1e-4, "one step from 10% off the sphere already lands within 5e-5 "
                                                "(measured); the iteration then settles the fixed point"), (),
-                               domain=_defined),)),
+                               domain=_on_the_sphere),
+                        _MLS_CLOSEST)),
     Derivation(
         "sec-1.6.1-vertex-normals", "§1.6.1", "Face and vertex normals (area, angle, uniform weights)",
         "implemented", reference=normals.vertex_normals,
