@@ -55,7 +55,8 @@ def curves_sympy() -> dict:
 
 #: The golden renders: (scene, resolution, our integrator's arguments, Mitsuba's integrator). Mitsuba's path is
 #: NEE + MIS like ours with strategy "mis"; AO is Mitsuba's direct in the AO box's white world; the mirror box only
-#: with direct light (its caustics are heavy-tailed); the lobe box needs the fg_lobe plugin (a JIT variant).
+#: with direct light (its caustics are heavy-tailed); the lobe box with the oracle side's own lobe BSDF
+#: (``oracle_lobe``: the notes' f_r, sampled by Mitsuba's cosine warp; a JIT variant).
 RENDERS = {
     "cornell-direct": ("cornell", 16, {"integrator": "direct"}, {"type": "direct"}),
     "cornell-path4": ("cornell", 12, {"integrator": "path", "max_depth": 4, "strategy": "mis"},
@@ -68,8 +69,9 @@ RENDERS = {
                       {"type": "path", "max_depth": 5}),
 }
 RENDER_SPP = 8192
-#: golden renders that are not independent of fgraphics: what of ours they run (the others are Mitsuba alone)
-IN_HOUSE = {"lobe-path3": "Mitsuba renders the notes' lobe through fgraphics' fg_lobe BSDF plugin"}
+#: golden renders that are not independent of fgraphics: what of ours they run (the others are Mitsuba alone; the
+#: lobe box's was, through fg_lobe, until oracle_lobe)
+IN_HOUSE: dict[str, str] = {}
 
 
 def _scene_arrays(prefix: str, scene) -> dict:
@@ -91,19 +93,16 @@ def mitsuba_renders() -> dict:
     import mitsuba as mi
 
     from fgraphics import fast
-    from fgraphics.fast import integrators as fast_integrators
-    from fgraphics.fast import lobe_bsdf
     from fgraphics.oracles import mitsuba_render, mitsuba_scenes
     from fgraphics.rendering import scene
 
     if not fast.available()[0]:
-        raise RuntimeError("the golden renders need a JIT variant (the lobe box's fg_lobe plugin): no drjit LLVM")
+        raise RuntimeError("the golden renders need a JIT variant (the lobe box's oracle_lobe plugin): no drjit LLVM")
     mi.set_variant("llvm_ad_rgb")
-    fast_integrators.register()
-    lobe_bsdf.register()
+    scenes = {**mitsuba_scenes.SCENES, "lobe": lambda r: mitsuba_scenes.lobe_box(r, bsdf="oracle_lobe")}
     arrays = {}
     for key, (name, resolution, _ours, theirs) in RENDERS.items():
-        d = mitsuba_scenes.SCENES[name](resolution)
+        d = scenes[name](resolution)
         arrays.update(_scene_arrays(key, scene.scene_from_mitsuba(d)))
         image = mitsuba_render.render_moments(d, theirs, RENDER_SPP, seed=7)
         arrays[f"{key}/mean"], arrays[f"{key}/variance"] = image.mean, image.variance

@@ -48,10 +48,19 @@ def mirror_box(resolution: int = 32) -> dict:
     return d
 
 
-def lobe_box(resolution: int = 32, rho: float = 1.5, exponent: float = 12.0) -> dict:
-    """The Cornell box with the notes' specular lobe (``fg_lobe``) on the small box; ρ ≤ (n + 2)/(2π)."""
+def lobe_box(resolution: int = 32, rho: float = 1.5, exponent: float = 12.0, *, bsdf: str = "fg_lobe") -> dict:
+    """The Cornell box with the notes' specular lobe on the small box; ρ ≤ (n + 2)/(2π). ``bsdf``: the fast
+    path's ``fg_lobe`` (registered by ``fgraphics.fast.integrators.register()``), or ``oracle_lobe``, the oracle
+    side's own (:mod:`fgraphics.oracles.mitsuba_lobe`, registered here)."""
+    if bsdf == "oracle_lobe":
+        from . import mitsuba_lobe
+
+        _mi()
+        mitsuba_lobe.register()
+    elif bsdf != "fg_lobe":
+        raise ValueError(f"bsdf: expected 'fg_lobe' or 'oracle_lobe', got {bsdf!r}")
     d = cornell_box(resolution)
-    d["small-box"]["bsdf"] = {"type": "fg_lobe", "rho": rho, "exponent": exponent}
+    d["small-box"]["bsdf"] = {"type": bsdf, "rho": rho, "exponent": exponent}
     return d
 
 

@@ -47,11 +47,10 @@ def test_numpy_renderer_matches_the_golden_mitsuba_render(golden, key):
 
 
 def test_each_golden_render_says_whether_it_is_independent():
-    # the lobe box's golden render runs our fg_lobe BSDF inside Mitsuba: evidence of agreement with Mitsuba's
-    # integrator, not of the lobe itself — labelled in-house; the others are Mitsuba alone
-    kinds = {key: entry["kind"] for key, entry in RENDERS.items()}
-    assert kinds.pop("lobe-path3") == "in-house" and "fg_lobe" in RENDERS["lobe-path3"]["uses"]
-    assert set(kinds.values()) == {"oracle"}
+    # every golden render is Mitsuba alone: the lobe box's lobe is the oracle side's own BSDF (oracle_lobe, the
+    # notes' f_r sampled by Mitsuba's cosine warp), no longer our fg_lobe, which made that render in-house
+    assert {entry["kind"] for entry in RENDERS.values()} == {"oracle"}
+    assert not any("uses" in entry for entry in RENDERS.values())
 
 
 def test_the_golden_comparison_has_power(golden):

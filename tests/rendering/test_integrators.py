@@ -182,7 +182,7 @@ _MORE_SCENES = [
     # light, found only by BSDF sampling — whose heavy-tailed pixel estimates the z-test cannot judge at this spp)
     ("mirror-direct", "mirror", dict(integrator="direct"), {"type": "direct"}, ("sec-4.1.2-mirror-brdf", "def-4.2.1"),
      (128, 1024)),
-    # the lobe's BSDF on Mitsuba's side is our fg_lobe plugin (in-house); Mitsuba's path integrator is not ours
+    # the lobe on Mitsuba's side is the oracle's own BSDF (oracle_lobe: the notes' f_r, cosine-sampled)
     ("lobe-path", "lobe", dict(integrator="path", max_depth=5, strategy="mis"), {"type": "path", "max_depth": 5},
      ("def-4.1.6", "def-4.2.2"), (128, 1024)),
     ("furnace-path", "furnace", dict(integrator="path", max_depth=5, strategy="mis"), {"type": "path", "max_depth": 5},
@@ -204,7 +204,8 @@ def test_more_scenes_match_mitsuba(name, ours, theirs, size, spp, mitsuba_spp):
     mitsuba(jit_only=name == "lobe")
     from fgraphics.oracles import mitsuba_scenes as ms
 
-    result = _against_mitsuba(ms.SCENES[name](size), ours, theirs, spp=spp, mitsuba_spp=mitsuba_spp)
+    d = ms.lobe_box(size, bsdf="oracle_lobe") if name == "lobe" else ms.SCENES[name](size)
+    result = _against_mitsuba(d, ours, theirs, spp=spp, mitsuba_spp=mitsuba_spp)
     assert result.passed, result.summary()
 
 
