@@ -239,6 +239,36 @@ def test_erratum_direct_illumination_needs_the_cosine():
     assert_allclose(image.mean[8, 8, 0], rho, rtol=1e-6)
 
 
+@pytest.mark.notes("def-4.1.6", "sec-4.2.2-path-tracing")
+@pytest.mark.parametrize("theta_o", [0.0, 1.0])
+def test_the_lobe_s_sampled_weight_has_the_lobe_s_albedo(theta_o):
+    # the renderer's lobe sampling (around R(ω_r), weight 2πρ cos θ_i/(n + 1)) averages to the directional albedo
+    # ∫ ρ (R(ω_i)·ω_r)ⁿ cos θ_i dω_i: 2πρ/(n + 2) at normal incidence, by quadrature (written here) at 57°. The
+    # image comparisons cannot see a lobe error (a halved weight passes the golden and live lobe renders)
+    from scipy import integrate
+
+    rho, n_lobe = 1.2, 7.0
+    camera = sc.Camera(np.eye(4), 40.0, 2, 2)
+    s = sc.Scene(np.array([[[-1.0, -1, 0], [1, -1, 0], [0, 1, 0]]]), [0], ("lobe",), [sc.MATERIALS.index("lobe")],
+                 [[rho] * 3], [n_lobe], [False], [[0.0] * 3], [0.0] * 3, camera)
+    P = 200_000
+    normal = np.tile([0.0, 0, 1], (P, 1))
+    wo = np.tile([np.sin(theta_o), 0, np.cos(theta_o)], (P, 1))
+    _, weight, _, _ = ig.Renderer(s).sample_bsdf(np.zeros(P, dtype=int), normal, wo,
+                                                 np.random.default_rng(1).uniform(size=(P, 2)))
+    mean, se = weight[:, 0].mean(), weight[:, 0].std() / np.sqrt(P)
+    r = np.array([-np.sin(theta_o), 0, np.cos(theta_o)])  # R(ω_r): the mirror direction
+
+    def f_cos(t, p):  # ρ max(ω_i·R(ω_r), 0)ⁿ cos θ_i sin θ_i (the solid angle's sin θ)
+        w = np.array([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)])
+        return rho * max(w @ r, 0.0) ** n_lobe * np.cos(t) * np.sin(t)
+
+    albedo, _ = integrate.dblquad(f_cos, 0, 2 * np.pi, 0, np.pi / 2, epsabs=1e-11)
+    if theta_o == 0:
+        assert_allclose(albedo, 2 * np.pi * rho / (n_lobe + 2), rtol=1e-9)
+    assert abs(mean - albedo) < 4 * se, (mean, se, albedo)  # a 4σ z-test
+
+
 def _floor_point(renderer, n_rays, rng):
     """Cosine-sampled scatter rays from the centre of the glowing box's floor: ω, their hits and the normals."""
     s = renderer.scene
