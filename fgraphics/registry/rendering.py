@@ -393,35 +393,24 @@ _ROOM_PIXELS, _ROOM_FOV = 8, 40.0
 _ROOM_CAMERA = np.array([[-1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 3.4], [0, 0, 0, 1]])  # at z = 3.4, looking −z
 
 
-def _room_arrays() -> dict:
-    """The room as plain arrays (the Mitsuba oracle builds its own scene from them)."""
+def _room() -> scene.Scene:
     triangles, shape = [], []
     for k, (_, _, _, quads) in enumerate(_ROOM):
         for q in quads:
             triangles += _quad(*q)
             shape += [k, k]
-    return {"triangles": np.array(triangles), "shape": np.array(shape),
-            "reflectance": np.array([rho for _, rho, _, _ in _ROOM]),
-            "emission": np.array([[le] * 3 for _, _, le, _ in _ROOM]), "to_world": _ROOM_CAMERA,
-            "x_fov": _ROOM_FOV, "resolution": _ROOM_PIXELS}
-
-
-def _room() -> scene.Scene:
-    r = _room_arrays()
     S = len(_ROOM)
-    camera = scene.Camera(r["to_world"], r["x_fov"], r["resolution"], r["resolution"])
-    return scene.Scene(r["triangles"], r["shape"], tuple(name for name, *_ in _ROOM), [0] * S, r["reflectance"],
-                       [0.0] * S, [False] * S, r["emission"], [0.0] * 3, camera)
+    camera = scene.Camera(_ROOM_CAMERA, _ROOM_FOV, _ROOM_PIXELS, _ROOM_PIXELS)
+    return scene.Scene(np.array(triangles), shape, tuple(name for name, *_ in _ROOM), [0] * S,
+                       [rho for _, rho, _, _ in _ROOM], [0.0] * S, [False] * S, [[le] * 3 for _, _, le, _ in _ROOM],
+                       [0.0] * 3, camera)
 
 
-_SCENE_BUILDERS = {"glowing-box": _glowing_box, "room": _room}
-
-
-def _render_image(scene, integrator, max_depth, strategy, spp, seed, N=1) -> integrators.Image:
-    """``integrators.render`` of the named scene (``glowing-box`` or ``room``) in CIE XYZ: the mean image, the
-    variance of each pixel's mean, spp."""
-    return integrators.render(_SCENE_BUILDERS[scene](), integrator, spp, seed=seed, max_depth=max_depth,
-                              strategy=strategy, N=N, color="xyz")
+def _arrays(name: str, s: scene.Scene) -> dict:
+    """A diffuse scene as the plain arrays from which the Mitsuba side builds its own (``triangle_scene``)."""
+    c = s.camera
+    return {"name": name, "triangles": s.triangles, "shape": s.shape, "reflectance": s.reflectance,
+            "emission": s.emission, "to_world": c.to_world, "x_fov": c.x_fov, "resolution": c.width}
 
 
 def _mitsuba_integrator(inputs, ours: bool):
@@ -435,39 +424,40 @@ def _mitsuba_integrator(inputs, ours: bool):
     return {"type": "path", "max_depth": inputs["max_depth"]}
 
 
-def _mitsuba_scene(name: str, arrays: dict | None) -> dict:
+def _mitsuba_scene(arrays: dict) -> dict:
     from ..oracles import mitsuba_scenes
 
-    if name == "glowing-box":
-        return mitsuba_scenes.glowing_box(4, _GLOW_RHO, _GLOW_LE)
-    return mitsuba_scenes.triangle_scene(**arrays)
+    return mitsuba_scenes.triangle_scene(**{k: v for k, v in arrays.items() if k != "name"})
 
 
 def _mitsuba_oracle(case):
-    """Mitsuba's own ``direct`` or ``path`` (NEE + MIS) at 1024 spp (XYZ moments)."""
+    """Mitsuba's own ``direct`` or ``path`` (NEE + MIS) at 1024 spp (XYZ moments), on its own scene built from the
+    case's arrays."""
     import mitsuba as mi
 
     from ..oracles import mitsuba_render
 
     mi.set_variant("scalar_rgb")
-    d = _mitsuba_scene(case.inputs["scene"], case.data)
-    return mitsuba_render.render_moments(d, _mitsuba_integrator(case.inputs, ours=False), 1024,
-                                         case.inputs["seed"] + 1)
+    return mitsuba_render.render_moments(_mitsuba_scene(case.data), _mitsuba_integrator(case.inputs, ours=False),
+                                         1024, case.inputs["seed"] + 1)
 
 
-@falls_back_to(_render_image)
-def _fast_render_image(scene, integrator, max_depth, strategy, spp, seed, N=1):
-    """The same estimator as a Mitsuba integrator (fg_path / fg_direct / fg_recursive) on the same scene."""
+@falls_back_to(integrators.render)
+def _fast_render_image(scene, integrator, spp, *, seed, max_depth, strategy, N=1, color="xyz"):
+    """The same estimator as a Mitsuba integrator (fg_path / fg_direct / fg_recursive) on the same diffuse scene,
+    in XYZ."""
     import mitsuba as mi
 
     from ..fast import integrators as fast_integrators
     from ..oracles import mitsuba_render
 
+    if color != "xyz":
+        raise ValueError("the fg_* integrators are compared in XYZ (Mitsuba's moments): color='xyz'")
     mi.set_variant(fast_integrators.variant())
     fast_integrators.register()
     inputs = dict(integrator=integrator, max_depth=max_depth, strategy=strategy, seed=seed, N=N)
-    d = _mitsuba_scene(scene, _room_arrays() if scene == "room" else None)
-    return mitsuba_render.render_moments(d, _mitsuba_integrator(inputs, ours=True), spp, seed + 1)
+    return mitsuba_render.render_moments(_mitsuba_scene(_arrays("", scene)), _mitsuba_integrator(inputs, ours=True),
+                                         spp, seed + 1)
 
 
 def _glow_closed_form(case):
@@ -485,18 +475,20 @@ def _render_cases(integrator: str, runs, room, N: int = 1):
     that find the small light are heavy-tailed, and a few hundred samples underestimate their variance."""
 
     def cases(n: int = 20, seed: int = 0) -> list[Case]:
+        glowing, room_scene = _glowing_box(), _room()
+        glowing_data, room_data = _arrays("glowing-box", glowing), _arrays("room", room_scene)
         out = []
         for k, (strategy, depth) in enumerate(runs):
             spp = {"bsdf": 16, "mis": 1024}.get(strategy, 4096)  # cosine sampling is exact here: 16 suffice
             out.append(Case(f"glowing box: {integrator}, {strategy}, max_depth {depth}, {spp} spp, seed {seed + k}",
-                            {"scene": "glowing-box", "integrator": integrator, "max_depth": depth,
-                             "strategy": strategy, "spp": spp, "seed": seed + k, "N": N}))
+                            {"scene": glowing, "integrator": integrator, "spp": spp, "seed": seed + k,
+                             "max_depth": depth, "strategy": strategy, "N": N, "color": "xyz"}, glowing_data))
         for k, (strategy, depth, spp) in enumerate(room):
             out.append(Case(f"room: {integrator}, {strategy}, max_depth {depth}, {spp} spp, seed {seed + k}",
-                            {"scene": "room", "integrator": integrator, "max_depth": depth, "strategy": strategy,
-                             "spp": spp, "seed": seed + k, "N": N}, data=_room_arrays()))
-        out.append(Case("spp = 0", {"scene": "glowing-box", "integrator": integrator, "max_depth": 2,
-                                    "strategy": "bsdf", "spp": 0, "seed": 0, "N": N}, undefined=True))
+                            {"scene": room_scene, "integrator": integrator, "spp": spp, "seed": seed + k,
+                             "max_depth": depth, "strategy": strategy, "N": N, "color": "xyz"}, room_data))
+        out.append(Case("spp = 0", {"scene": glowing, "integrator": integrator, "spp": 0, "seed": 0, "max_depth": 2,
+                                    "strategy": "bsdf", "N": N, "color": "xyz"}, glowing_data, undefined=True))
         return out
 
     return cases
@@ -504,7 +496,7 @@ def _render_cases(integrator: str, runs, room, N: int = 1):
 
 def _render_oracles():
     return (Oracle("closed-form", _glow_closed_form, _WELCH, (),
-                   domain=lambda c: not c.undefined and c.inputs["scene"] == "glowing-box"),
+                   domain=lambda c: not c.undefined and c.data["name"] == "glowing-box"),
             Oracle("mitsuba", _mitsuba_oracle, _WELCH, ("mitsuba",), domain=lambda c: not c.undefined))
 
 
@@ -519,7 +511,7 @@ _RENDER_FUNCTIONS = ("fgraphics.rendering.integrators.render", "fgraphics.render
 def _render_item(id, notes, title, cases, functions=("fgraphics.rendering.integrators.render",)) -> Derivation:
     """A rendering item: images of the glowing box (against its closed form and Mitsuba) and of the room (against
     Mitsuba), each judged pixel by pixel by the Welch test; the fg_* integrators as the fast path."""
-    return Derivation(id, notes, title, "implemented", reference=_render_image, functions=functions, cases=cases,
+    return Derivation(id, notes, title, "implemented", reference=integrators.render, functions=functions, cases=cases,
                       tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
                       fast=_fast_render_image, fast_tolerance=_WELCH)
 
