@@ -8,7 +8,7 @@ import numpy as np
 from fgraphics import blending, dualquat, fast, quaternion
 from fgraphics.fast import blending as fast_blending
 
-from fgraphics.oracles import igl_dqs
+from fgraphics.oracles.libigl import dqs as libigl_dqs
 
 from . import Benchmark, Implementation, requires
 
@@ -43,7 +43,7 @@ def setup_skinning(bones: int, vertices: int = VERTICES):
 
 
 def _igl251_available():
-    why = igl_dqs.unavailable()
+    why = libigl_dqs.unavailable()
     return (why is None, why or "")
 
 
@@ -63,8 +63,8 @@ def _skinning(bones: int) -> Benchmark:
     return Benchmark(
         f"dqs_skinning_{bones}_bones", VERTICES, setup_skinning(bones),
         (
-            Implementation("libigl-2.5.1 dqs", "anchor", igl_dqs.dqs, _igl251_available,
-                           timed=lambda V, W, S: igl_dqs.dqs_seconds(V, W, S, repeats=5)),
+            Implementation("libigl-2.5.1 dqs", "anchor", libigl_dqs.dqs, _igl251_available,
+                           timed=lambda V, W, S: libigl_dqs.dqs_seconds(V, W, S, repeats=5)),
             Implementation("libigl lbs", "anchor", _lbs_libigl, requires("igl")),
             Implementation("fgraphics", "ours", blending.dual_quaternion_skinning),
             Implementation("fgraphics.fast", "ours", fast_blending.dual_quaternion_skinning, fast.available),

@@ -93,7 +93,8 @@ def mitsuba_renders() -> dict:
     import mitsuba as mi
 
     from fgraphics import fast
-    from fgraphics.oracles import mitsuba_render, mitsuba_scenes
+    from fgraphics.oracles.mitsuba import render as mitsuba_render
+    from fgraphics.oracles.mitsuba import scenes as mitsuba_scenes
     from fgraphics.rendering import scene
 
     if not fast.available()[0]:

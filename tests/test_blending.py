@@ -232,11 +232,11 @@ def test_extrapolation_on_request():
 def test_libigl_251_dqs_blends_without_hemisphere_alignment():
     """igl.dqs (libigl 2.5.1, its own environment) equals our DQS when the bones share a hemisphere; negating one
     bone's σ (the same motion) leaves ours unchanged — the pivot rule — but not libigl's, which blends as given."""
-    from fgraphics.oracles import igl_dqs
+    from fgraphics.oracles.libigl import dqs as libigl_dqs
     from fgraphics.registry.core import Oracle, Tolerance
 
-    why = igl_dqs.unavailable()
-    assert Oracle("x", igl_dqs.dqs_case, Tolerance(1, "-"), needs=igl_dqs.unavailable).unavailable() == why
+    why = libigl_dqs.unavailable()
+    assert Oracle("x", libigl_dqs.dqs_case, Tolerance(1, "-"), needs=libigl_dqs.unavailable).unavailable() == why
     if why:
         pytest.skip(why)
     rng = np.random.default_rng(3)
@@ -244,10 +244,10 @@ def test_libigl_251_dqs_blends_without_hemisphere_alignment():
     sigmas = DQ.dualquat_from_rotation_translation(r, rng.normal(size=(2, 3)))
     x, w = rng.normal(size=(10, 3)), rng.dirichlet([1.0, 1.0], 10)
     ours = B.dual_quaternion_skinning(x, w, sigmas)
-    assert_allclose(igl_dqs.dqs(x, w, sigmas), ours, atol=1e-12)
+    assert_allclose(libigl_dqs.dqs(x, w, sigmas), ours, atol=1e-12)
     flipped = sigmas * np.array([[1.0], [-1.0]])
     assert_allclose(B.dual_quaternion_skinning(x, w, flipped), ours, atol=1e-12)
-    assert np.abs(igl_dqs.dqs(x, w, flipped) - ours).max() > 0.1
+    assert np.abs(libigl_dqs.dqs(x, w, flipped) - ours).max() > 0.1
 
 
 @pytest.mark.notes("sec-3.5.2-slerp", "sec-3.5.2-qlb", "sec-3.5.3-sclerp", "sec-3.5.3-dlb",

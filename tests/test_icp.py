@@ -11,7 +11,7 @@ from numpy.testing import assert_allclose
 
 from fgraphics import icp, quaternion
 from fgraphics.fast import icp as fast_icp
-from fgraphics.oracles import registration_oracles as ro
+from fgraphics.oracles.closed_form import registration as closed_form_registration
 from fgraphics.registry.core import Case
 from fgraphics.mesh.generate import bumpy_torus as blob
 from fgraphics.registry.registration import random_motion
@@ -136,7 +136,7 @@ def test_horn_is_the_minimum_and_equals_kabsch(p, r, step):
     nudge = motion(quaternion.quaternion_from_axis_angle(rng.normal(size=3), step), rng.normal(size=3) * step)
     U = nudge @ T
     assert E <= icp.registration_error(U.R, U.t, p, q) + 1e-9
-    R_svd, t_svd = ro.horn_kabsch(Case("h", {"p": p, "q": q}))
+    R_svd, t_svd = closed_form_registration.horn_kabsch(Case("h", {"p": p, "q": q}))
     assert_allclose(T.R, R_svd, atol=1e-7)
     assert_allclose(T.t, t_svd, atol=1e-6)
 

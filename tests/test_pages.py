@@ -6,7 +6,6 @@ built site itself (every page, its anchor, the figures) is checked by tests/test
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 
 import pytest

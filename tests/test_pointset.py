@@ -66,12 +66,12 @@ def test_pymeshlab_apss_runs_only_in_isolation():
     # oracle either dies in its child (reported as text) or, once fixed upstream, agrees on the sphere cases
     pytest.importorskip("pymeshlab")
     from fgraphics.conformance.runner import _run_isolated
-    from fgraphics.oracles import pymeshlab_mls
+    from fgraphics.oracles import pymeshlab
     from fgraphics.registry.mesh import _mls_cases
 
-    reason = pymeshlab_mls.unavailable()
+    reason = pymeshlab.unavailable()
     cases = [c for c in _mls_cases(2) if not c.undefined][:1]
-    got = _run_isolated(pymeshlab_mls.mls_apss, cases)
+    got = _run_isolated(pymeshlab.mls_apss, cases)
     if reason is not None:
         assert "SIG" in reason or "probe" in reason
         assert isinstance(got, str) and "isolated process" in got

@@ -21,7 +21,7 @@ def _srgb(linear: np.ndarray) -> np.ndarray:
 
 
 def _scene_dict(source: str, resolution: int):
-    from ..oracles import mitsuba_scenes
+    from ..oracles.mitsuba import scenes as mitsuba_scenes
 
     if source in mitsuba_scenes.SCENES:
         return mitsuba_scenes.SCENES[source](resolution)
@@ -61,7 +61,7 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
     panels = [image.mean if not compare else image.mean @ np.linalg.inv(validation.SRGB_TO_XYZ).T]
     arrays = {"mean": image.mean, "variance": image.variance}
     if compare:
-        from ..oracles import mitsuba_render
+        from ..oracles.mitsuba import render as mitsuba_render
 
         if isinstance(d, str):
             raise ValueError("--compare needs a named test scene (an XML file is rendered as given)")

@@ -26,11 +26,11 @@ DEVIATIONS = (
     ("pymeshlab", "compute_mls_projection_apss/_rimls kill the interpreter (SIGSEGV) in 2025.7 on every input: not an "
      "oracle here", "tests/test_pointset.py::test_pymeshlab_apss_runs_only_in_isolation"),
     ("pymeshlab", "its ICP samples the meshes unseeded: not reproducible, not an oracle",
-     "fgraphics/oracles/registration_oracles.py"),
+     "fgraphics/oracles/scipy/registration.py"),
     ("libigl", "gaussian_curvature takes 2π − Σθ at boundary vertices too (we offer that rule as boundary='interior')",
      "fgraphics/registry/mesh.py (domain of the libigl angle-defect oracle)"),
     ("libigl", "igl.dqs (2.5.1 only; dropped in 2.6) takes scalar-last quaternions and does no hemisphere alignment",
-     "fgraphics/oracles/igl_dqs.py"),
+     "fgraphics/oracles/libigl/dqs.py"),
     ("Mitsuba 3", "the warps' pdfs are not masked outside their domain (a pdf value below the horizon)",
      "tests/rendering/test_sampling.py"),
     ("pytransform3d", "screw parameters (q, s, h, θ) use the pitch h = d/θ, undefined at θ = 0",

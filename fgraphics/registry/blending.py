@@ -6,9 +6,14 @@ import numpy as np
 
 from .. import blending, dualquat, quaternion, rigid
 from ..fast import blending as fast_blending
-from ..oracles import blending_oracles as bo
-from ..oracles import igl_dqs
-from ..oracles import registration_oracles as ro
+from ..oracles.libigl import skinning as libigl_skinning
+from ..oracles import numpy_quaternion
+from ..oracles.pytransform3d import rotations as pytransform3d_rotations
+from ..oracles.pytransform3d import transformations as pytransform3d_transformations
+from ..oracles.scipy import blending as scipy_blending
+from ..oracles.sympy import blending as sympy_blending
+from ..oracles.libigl import dqs as libigl_dqs
+from ..oracles.scipy import registration as scipy_registration
 from .core import Case, Derivation, Oracle, Tolerance
 from .rotations import random_quaternions, random_rigid
 
@@ -154,8 +159,8 @@ DERIVATIONS = (
         functions=("fgraphics.rigid.apply", "fgraphics.rigid.check_rigid", "fgraphics.rigid.compose",
                    "fgraphics.rigid.inverse", "fgraphics.rigid.homogeneous", "fgraphics.rigid.from_homogeneous"),
         cases=_rigid_cases, tolerance=_ROUNDING,
-        oracles=(_oracle("scipy", ro.apply_scipy, ("scipy",), 1e-13, "RigidTransform.apply: rounding", _proper_3d),
-                 _oracle("pytransform3d", ro.apply_pytransform3d, ("pytransform3d",), 1e-13,
+        oracles=(_oracle("scipy", scipy_registration.apply, ("scipy",), 1e-13, "RigidTransform.apply: rounding", _proper_3d),
+                 _oracle("pytransform3d", pytransform3d_transformations.apply, ("pytransform3d",), 1e-13,
                          "homogeneous 4 × 4 product: rounding", _proper_3d)),
     ),
     Derivation(
@@ -163,53 +168,53 @@ DERIVATIONS = (
         reference=blending.matrix_blend,
         functions=("fgraphics.blending.matrix_blend", "fgraphics.blending.rigidity_defect"),
         cases=_matrix_cases, tolerance=_ROUNDING,
-        oracles=(_oracle("sympy", bo.matrix_blend_sympy, ("sympy",), 1e-14, "exact rational arithmetic"),),
+        oracles=(_oracle("sympy", sympy_blending.matrix_blend, ("sympy",), 1e-14, "exact rational arithmetic"),),
     ),
     Derivation(
         "sec-3.5.1-linear-blend-skinning", "§3.5.1", "Linear blend skinning", "implemented",
         reference=blending.linear_blend_skinning, cases=_skinning_cases(False), tolerance=_ROUNDING,
-        oracles=(_oracle("libigl", bo.lbs_libigl, ("igl",)),),
+        oracles=(_oracle("libigl", libigl_skinning.lbs, ("igl",)),),
     ),
     Derivation(
         "sec-3.5.2-naive-interpolation", "§3.5.2", "Naive axis–angle interpolation", "implemented",
         reference=blending.naive_interpolation, cases=_naive_cases,
         tolerance=Tolerance(1e-9, "the axis of a key 2e-9 from another is conditioned like 1/θ"),
-        oracles=(_oracle("scipy", bo.naive_scipy, ("scipy.spatial",), 1e-9,
+        oracles=(_oracle("scipy", scipy_blending.naive, ("scipy.spatial",), 1e-9,
                          "geometric_slerp on S²; axes of nearly equal keys are ill-conditioned"),),
     ),
     Derivation(
         "sec-3.5.2-slerp", "§3.5.2", "Slerp (sin form and power form, shortest path)", "implemented",
         reference=blending.slerp, functions=("fgraphics.blending.slerp", "fgraphics.blending.slerp_power"),
         cases=_slerp_cases, tolerance=_ROUNDING, fast=fast_blending.slerp, fast_tolerance=_FAST,
-        oracles=(_oracle("scipy", bo.slerp_scipy, _SCIPY),
-                 _oracle("pytransform3d", bo.slerp_pytransform3d, ("pytransform3d.rotations",)),
-                 _oracle("numpy-quaternion", bo.slerp_numpy_quaternion, _NPQ)),
+        oracles=(_oracle("scipy", scipy_blending.slerp, _SCIPY),
+                 _oracle("pytransform3d", pytransform3d_rotations.slerp, ("pytransform3d.rotations",)),
+                 _oracle("numpy-quaternion", numpy_quaternion.slerp, _NPQ)),
     ),
     Derivation(
         "sec-3.5.2-qlb", "§3.5.2", "Quaternion linear blending (normalised)", "implemented",
         reference=blending.qlb, cases=_qlb_cases, tolerance=_ROUNDING,
-        oracles=(_oracle("numpy-quaternion", bo.qlb_numpy_quaternion, _NPQ),),
+        oracles=(_oracle("numpy-quaternion", numpy_quaternion.qlb, _NPQ),),
     ),
     Derivation(
         "sec-3.5.3-sclerp", "§3.5.3", "Screw linear interpolation (ScLERP)", "implemented",
         reference=blending.sclerp, cases=_dq_pair_cases,
         tolerance=Tolerance(1e-9, "through the screw parameters; cot(θ/2) near θ = 0"),
-        oracles=(_oracle("pytransform3d", bo.sclerp_pytransform3d, _PT3D, 1e-9,
+        oracles=(_oracle("pytransform3d", pytransform3d_transformations.sclerp, _PT3D, 1e-9,
                          "pytransform3d goes through (q, s, h, θ): rounding grows as θ → 0"),),
     ),
     Derivation(
         "sec-3.5.3-dlb", "§3.5.3", "Dual quaternion linear blending (dual-number norm)", "implemented",
         reference=blending.dlb, functions=("fgraphics.blending.dlb", "fgraphics.blending.dlb_n"),
         cases=_dq_pair_cases, tolerance=_ROUNDING,
-        oracles=(_oracle("pytransform3d", bo.dlb_pytransform3d, _PT3D),),
+        oracles=(_oracle("pytransform3d", pytransform3d_transformations.dlb, _PT3D),),
     ),
     Derivation(
         "sec-3.5.3-dual-quaternion-skinning", "§3.5.3", "Dual quaternion skinning", "implemented",
         reference=blending.dual_quaternion_skinning, cases=_skinning_cases(True), tolerance=_ROUNDING,
         fast=fast_blending.dual_quaternion_skinning, fast_tolerance=_FAST,
-        oracles=(_oracle("pytransform3d", bo.dqs_pytransform3d, _PT3D),
-                 Oracle("libigl-2.5.1", igl_dqs.dqs_case,
+        oracles=(_oracle("pytransform3d", pytransform3d_transformations.dqs, _PT3D),
+                 Oracle("libigl-2.5.1", libigl_dqs.dqs_case,
                         Tolerance(1e-12, "igl.dqs in its own environment (float64, no hemisphere flips): rounding"),
-                        domain=igl_dqs.one_hemisphere, needs=igl_dqs.unavailable)),
+                        domain=libigl_dqs.one_hemisphere, needs=libigl_dqs.unavailable)),
     ),
 )

@@ -9,7 +9,8 @@ import numpy as np
 
 from .. import curves, symbolic
 from ..fast import curves as fast_curves
-from ..oracles import scipy_curves, sympy_curves
+from ..oracles.scipy import curves as scipy_curves
+from ..oracles.sympy import curves as sympy_curves
 from .core import Case, Derivation, Oracle, Tolerance
 
 # ---------------------------------------------------------------------------------------------------- curve family

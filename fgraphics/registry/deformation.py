@@ -6,8 +6,11 @@ import numpy as np
 
 from .. import animation, deformation, kinematics, splines
 from ..fast import deformation as fast_deformation
-from ..oracles import deformation_oracles as ko
-from ..oracles import scipy_splines
+from ..oracles.closed_form import deformation as closed_form_deformation
+from ..oracles import in_house
+from ..oracles.pytransform3d import transformations as pytransform3d_transformations
+from ..oracles.scipy import deformation as scipy_deformation
+from ..oracles.scipy import splines as scipy_splines
 from . import answers
 from .core import Case, Derivation, Oracle, Tolerance
 from .rotations import random_quaternions
@@ -217,7 +220,7 @@ DERIVATIONS = (
                           "fgraphics.animation.keyframed_positions", "fgraphics.animation.SkinnedMesh",
                           "fgraphics.animation.CageMesh"),
                cases=_animation_cases, tolerance=Tolerance(1e-12, "slerps and products of rigid motions: rounding"),
-               oracles=(Oracle("scipy", ko.animation_scipy,
+               oracles=(Oracle("scipy", scipy_deformation.animation,
                                Tolerance(1e-10, "scipy's Slerp (via rotation vectors) and Rotation composition: "
                                                "rounding, measured ≤ 1e-14"), ("scipy", "pytransform3d"),
                                domain=lambda c: not c.undefined),)),
@@ -247,10 +250,10 @@ DERIVATIONS = (
                functions=("fgraphics.deformation.ffd_deform", "fgraphics.deformation.ffd_coordinates",
                           "fgraphics.deformation.ffd_lattice"),
                cases=_ffd_cases, tolerance=Tolerance(1e-12, "a tensor-product Bernstein sum: rounding"),
-               oracles=(Oracle("de-casteljau", ko.ffd_de_casteljau,
+               oracles=(Oracle("de-casteljau", closed_form_deformation.ffd_de_casteljau,
                                Tolerance(1e-12, "repeated linear interpolation of the same lattice: rounding"),
                                domain=lambda c: not c.undefined),
-                        Oracle("scipy", ko.ffd_scipy,
+                        Oracle("scipy", scipy_deformation.ffd,
                                Tolerance(1e-12, "scipy's BPoly Bernstein basis, tensor-contracted: rounding"),
                                ("scipy.interpolate",), domain=lambda c: not c.undefined))),
     Derivation("sec-3.1-cage-deformation", "§3.1", "Cage-based deformation with 2-D mean value coordinates",
@@ -258,7 +261,7 @@ DERIVATIONS = (
                functions=("fgraphics.deformation.mean_value_coordinates", "fgraphics.deformation.cage_deform",
                           "fgraphics.deformation.check_polygon"),
                cases=_mvc_cases, tolerance=Tolerance(1e-12, "tangents of half angles: rounding"),
-               oracles=(Oracle("quadrature", ko.mvc_quadrature,
+               oracles=(Oracle("quadrature", closed_form_deformation.mvc_quadrature,
                                Tolerance(1e-6, "the defining integral over 2·10⁵ directions by the midpoint rule: "
                                                "O(N⁻²) away from the cage, measured 4e-10"),
                                domain=lambda c: not c.undefined and "edge" not in c.name),)),
@@ -272,7 +275,7 @@ DERIVATIONS = (
                fast_tolerance=Tolerance(1e-10, "the same float64 closed forms summed in another order; the form "
                                                "divides by sᵢ, small near a face's plane (measured ≤ 2e-10 for "
                                                "points outside a 1k-face sphere, 1e-14 inside)"),
-               oracles=(Oracle("quadrature", ko.mvc_3d_quadrature,
+               oracles=(Oracle("quadrature", closed_form_deformation.mvc_3d_quadrature,
                                Tolerance(1e-9, "the area form by 160² (faces nearer than 1.5 diameters) or 48² "
                                                "Gauss–Legendre nodes per face: spectral away from the cage "
                                                "(measured ≤ 1e-12; 128² leaves 1e-10 at 0.085 from a face)"),
@@ -284,7 +287,7 @@ DERIVATIONS = (
                           "fgraphics.deformation.spring_energy", "fgraphics.deformation.spring_jacobians",
                           "fgraphics.deformation.mass_spring_simulate", "fgraphics.deformation.stability_limit"),
                cases=_spring_cases, tolerance=Tolerance(1e-12, "the same steps: rounding"),
-               oracles=(Oracle("scipy", ko.mass_spring_ivp,
+               oracles=(Oracle("scipy", scipy_deformation.mass_spring_ivp,
                                Tolerance(1e-4, "symplectic and backward Euler are first order: h = 1e-4 over "
                                                "T ≤ 0.1 leaves a global error O(hT) ≤ 1e-5 (measured 8e-6)"),
                                ("scipy",),
@@ -295,10 +298,10 @@ DERIVATIONS = (
                           "fgraphics.kinematics.skinning_transforms", "fgraphics.kinematics.local_transforms",
                           "fgraphics.kinematics.joint_positions"),
                cases=_skeleton_cases, tolerance=Tolerance(1e-12, "products of a few 4 × 4 matrices: rounding"),
-               oracles=(Oracle("pytransform3d", ko.world_pytransform3d,
+               oracles=(Oracle("pytransform3d", pytransform3d_transformations.world,
                                Tolerance(1e-12, "TransformManager's graph composition: rounding"),
                                ("pytransform3d",), domain=lambda c: not c.undefined),
-                        Oracle("dual-quaternions", ko.world_dualquats,
+                        Oracle("dual-quaternions", in_house.world_dualquats,
                                Tolerance(1e-12, "unit dual quaternions composed along each path: rounding"),
                                domain=lambda c: not c.undefined, kind="in-house",
                                uses="fgraphics.dualquat (matrix ↔ dual quaternion, the product)"))),

@@ -5,9 +5,11 @@ import numpy as np
 from .. import pointset
 from ..fast import mesh as fast_mesh
 from ..mesh import curvature, generate, laplacian, normals, topology
-from ..oracles import mesh_normals
-from ..oracles import mesh_oracles as mo
-from ..oracles import scipy_pointset
+from ..oracles.libigl import mesh as libigl_mesh
+from ..oracles import trimesh
+from ..oracles.closed_form import pointset as closed_form_pointset
+from ..oracles import pymeshlab
+from ..oracles.scipy import pointset as scipy_pointset
 from . import answers
 from .core import Case, Derivation, Oracle, Tolerance
 
@@ -210,7 +212,7 @@ DERIVATIONS = (
                equivalent_mutants={"neighbour": "L_u depends on the connectivity alone: the cases whose answers share "
                                                 "a shape are noisy copies of one sphere (one connectivity), so "
                                                 "the next case's answer is the right one"},
-               oracles=(Oracle("libigl", mo.uniform_laplacian_libigl, Tolerance(1e-14, "adjacency_matrix: rounding"),
+               oracles=(Oracle("libigl", libigl_mesh.uniform_laplacian, Tolerance(1e-14, "adjacency_matrix: rounding"),
                                ("igl",), domain=_defined),)),
     Derivation("sec-1.6.1-cotangent-laplacian", "§1.6.1", "Cotangent Laplacian (stiffness C, the notes' M⁻¹C)",
                "implemented", reference=_dense(laplacian.cotangent_laplacian), public=laplacian.cotangent_laplacian,
@@ -219,7 +221,7 @@ DERIVATIONS = (
                           "fgraphics.fast.mesh.cotangent_laplacian"),
                cases=_mesh_cases, tolerance=Tolerance(1e-11, "cotangents of thin triangles: rounding × cot"),
                fast=_dense(fast_mesh.cotangent_laplacian), fast_tolerance=_FAST,
-               oracles=(Oracle("libigl", mo.cotmatrix_libigl, Tolerance(1e-11, "cotmatrix: the same weights, "
+               oracles=(Oracle("libigl", libigl_mesh.cotmatrix, Tolerance(1e-11, "cotmatrix: the same weights, "
                                                                               "rounding"), ("igl",),
                                domain=_defined),)),
     Derivation("sec-1.6.1-mass-matrix", "§1.6.1", "Mass matrices: mixed Voronoi A(v) and barycentric", "implemented",
@@ -227,7 +229,7 @@ DERIVATIONS = (
                functions=("fgraphics.mesh.laplacian.mass_matrix", "fgraphics.fast.mesh.mass_matrix"),
                cases=_mass_cases, tolerance=Tolerance(1e-13, "sums of a few areas: rounding"),
                fast=_dense(fast_mesh.mass_matrix), fast_tolerance=_FAST,
-               oracles=(Oracle("libigl", mo.massmatrix_libigl, Tolerance(1e-13, "massmatrix: rounding"), ("igl",),
+               oracles=(Oracle("libigl", libigl_mesh.massmatrix, Tolerance(1e-13, "massmatrix: rounding"), ("igl",),
                                domain=_defined),)),
     Derivation("sec-1.6.1-discrete-curvature", "§1.6.1", "Angle deficit (integrated Gaussian curvature)",
                "implemented", reference=curvature.angle_defect,
@@ -236,10 +238,10 @@ DERIVATIONS = (
                           "fgraphics.mesh.curvature.gauss_bonnet_defect", "fgraphics.fast.mesh.angle_defect"),
                cases=_defect_cases, tolerance=Tolerance(1e-12, "sums of arctangents: rounding"),
                fast=fast_mesh.angle_defect, fast_tolerance=_FAST,
-               oracles=(Oracle("libigl", mo.angle_defect_libigl, Tolerance(1e-12, "gaussian_curvature (2π − Σθ "
+               oracles=(Oracle("libigl", libigl_mesh.angle_defect, Tolerance(1e-12, "gaussian_curvature (2π − Σθ "
                                                                                  "everywhere): rounding"),
                                ("igl",), domain=_interior_rule),
-                        Oracle("pymeshlab", mo.angle_defect_pymeshlab,
+                        Oracle("pymeshlab", pymeshlab.angle_defect,
                                Tolerance(2e-6, "VCG's MeanAndGaussian runs in float32 (measured 3.4e-7)"),
                                ("pymeshlab", "igl"), domain=_pymeshlab_rule))),
     Derivation("sec-1.6.1-mean-curvature-normal", "§1.6.1", "Mean-curvature normal Δx = M⁻¹Cx = 2H N̂ and H",
@@ -248,7 +250,7 @@ DERIVATIONS = (
                           "fgraphics.fast.mesh.mean_curvature_normal", "fgraphics.fast.mesh.mean_curvature"),
                cases=_mesh_cases, tolerance=Tolerance(1e-10, "cotangents over areas: rounding"),
                fast=fast_mesh.mean_curvature_normal, fast_tolerance=_FAST,
-               oracles=(Oracle("libigl", mo.mean_curvature_normal_libigl,
+               oracles=(Oracle("libigl", libigl_mesh.mean_curvature_normal,
                                Tolerance(1e-10, "cotmatrix and massmatrix: rounding"), ("igl",), domain=_defined),)),
     Derivation("def-2.1.3", "Definition 2.1.3", "Triangle mesh: edges, boundary, manifoldness, χ, genus",
                "implemented", reference=_topology,
@@ -259,20 +261,20 @@ DERIVATIONS = (
                           "fgraphics.mesh.topology.euler_characteristic", "fgraphics.mesh.topology.genus",
                           "fgraphics.mesh.topology.is_manifold"),
                cases=_topology_cases, tolerance=_COUNTS,
-               oracles=(Oracle("libigl", mo.topology_libigl, _COUNTS, ("igl",)),
-                        Oracle("pymeshlab", mo.topology_pymeshlab, _COUNTS, ("pymeshlab",),
+               oracles=(Oracle("libigl", libigl_mesh.topology, _COUNTS, ("igl",)),
+                        Oracle("pymeshlab", pymeshlab.topology, _COUNTS, ("pymeshlab",),
                                domain=lambda c: "fin" not in c.name))),
     Derivation("sec-2.1.3-self-intersections", "§2.1.3 (Definition 2.1.3)", "Self-intersecting faces of a mesh",
                "implemented", reference=_self_intersecting_faces,
                functions=("fgraphics.mesh.topology.self_intersections",), cases=_self_intersection_cases,
                tolerance=_FLAGS,
-               oracles=(Oracle("pymeshlab", mo.self_intersecting_faces_pymeshlab, _FLAGS,
+               oracles=(Oracle("pymeshlab", pymeshlab.self_intersecting_faces, _FLAGS,
                                ("pymeshlab",), domain=lambda c: not c.inputs.get("point_contact")),)),
     Derivation("def-2.1.4", "Definition 2.1.4", "Point set surface S_P (the MLS surface of samples)", "implemented",
                reference=_mls_points, public=pointset.mls_project, answer=answers.first,
                functions=("fgraphics.pointset.mls_project",), cases=_mls_cases,
                tolerance=Tolerance(1e-9, "fixed point to 1e-10 h"),
-               oracles=(Oracle("analytic-sphere", mo.mls_sphere,
+               oracles=(Oracle("analytic-sphere", closed_form_pointset.mls_sphere,
                                Tolerance(1e-4, "MLS bias on 6000 lattice samples with h = 0.12 (the lattice's "
                                                "irregularity tilts the fit): measured 5e-5"),
                                (),
@@ -280,7 +282,7 @@ DERIVATIONS = (
                         _MLS_CLOSEST)),
     Derivation("sec-2.1.4-mls-projection", "§2.1.4", "Moving least squares projection step", "implemented",
                reference=pointset.mls_step, cases=_mls_cases, tolerance=Tolerance(1e-12, "one weighted fit: rounding"),
-               oracles=(Oracle("analytic-sphere", mo.mls_sphere,
+               oracles=(Oracle("analytic-sphere", closed_form_pointset.mls_sphere,
                                Tolerance(1e-4, "one step from 10% off the sphere already lands within 5e-5 "
                                                "(measured); the iteration then settles the fixed point"), (),
                                domain=_on_the_sphere),
@@ -291,9 +293,9 @@ DERIVATIONS = (
         functions=("fgraphics.mesh.normals.vertex_normals", "fgraphics.mesh.normals.face_normals",
                    "fgraphics.mesh.normals.face_areas"),
         cases=_normal_cases, tolerance=Tolerance(1e-12, "float64 rounding of cross products and sums"),
-        oracles=(Oracle("libigl", mesh_normals.vertex_normals_libigl,
+        oracles=(Oracle("libigl", libigl_mesh.vertex_normals,
                         Tolerance(1e-12, "the same weighted sums: rounding"), ("igl",), domain=_defined),
-                 Oracle("trimesh", mesh_normals.vertex_normals_trimesh,
+                 Oracle("trimesh", trimesh.vertex_normals,
                         Tolerance(1e-12, "angle weights, summed in another order: rounding"), ("trimesh",),
                         domain=lambda c: c.inputs["weighting"] == "angle" and not c.undefined)),
     ),

@@ -7,7 +7,9 @@ import numpy as np
 from .. import icp, quaternion
 from ..fast import icp as fast_icp
 from ..mesh import generate, normals
-from ..oracles import registration_oracles as ro
+from ..oracles.closed_form import registration as closed_form_registration
+from ..oracles.libigl import registration as libigl_registration
+from ..oracles.scipy import registration as scipy_registration
 from ..rigid import RigidTransform
 from . import answers
 from .core import Case, Derivation, Oracle, Tolerance
@@ -129,7 +131,7 @@ DERIVATIONS = (
         "implemented", reference=icp.registration_error,
         functions=("fgraphics.icp.registration_error", "fgraphics.icp.centroid"),
         cases=_error_cases, tolerance=_ROUNDING,
-        oracles=(Oracle("scipy", ro.registration_error_scipy, _ROUNDING, ("scipy",)),),
+        oracles=(Oracle("scipy", scipy_registration.registration_error, _ROUNDING, ("scipy",)),),
     ),
     Derivation(
         "thm-2.2.1", "Theorem 2.2.1", "Horn's closed-form absolute orientation", "implemented",
@@ -141,9 +143,9 @@ DERIVATIONS = (
                                                       "1/(λ1 − λ2) ≥ 1e-2 relative on these cases"),
         fast=_fast_horn_motion,
         fast_tolerance=Tolerance(1e-10, "Λ from the 3 × 3 cross-covariance instead of Σ Pᵢᵀ Qᵢ: rounding only"),
-        oracles=(Oracle("scipy", ro.horn_scipy, Tolerance(1e-10, "Rotation.align_vectors (SVD): rounding"),
+        oracles=(Oracle("scipy", scipy_registration.horn, Tolerance(1e-10, "Rotation.align_vectors (SVD): rounding"),
                         ("scipy",), domain=_meshes),
-                 Oracle("kabsch-svd", ro.horn_kabsch, Tolerance(1e-10, "SVD with the determinant fix: rounding"),
+                 Oracle("kabsch-svd", closed_form_registration.horn_kabsch, Tolerance(1e-10, "SVD with the determinant fix: rounding"),
                         domain=_meshes)),
     ),
     Derivation(
@@ -154,6 +156,6 @@ DERIVATIONS = (
                                                     "over up to 500 iterations"),
         fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "the drjit Horn step differs by rounding per "
                                                               "iteration; both converge to the exact registration"),
-        oracles=(Oracle("libigl", ro.icp_libigl, _ICP_ORACLE, ("igl",), domain=_meshes),),
+        oracles=(Oracle("libigl", libigl_registration.icp, _ICP_ORACLE, ("igl",), domain=_meshes),),
     ),
 )

@@ -6,8 +6,8 @@ import numpy as np
 
 from ..fast import estimators as fast_estimators
 from ..fast import sampling as fast_sampling
-from ..oracles import mitsuba_rendering as mr
-from ..oracles import scipy_radiometry as sr
+from ..oracles.mitsuba import sampling as mitsuba_sampling
+from ..oracles.scipy import radiometry as scipy_radiometry
 from ..oracles.closed_form.radiometry import lambert_polygon_irradiance
 from ..fast import falls_back_to
 from ..mesh import generate
@@ -425,7 +425,7 @@ def _mitsuba_integrator(inputs, ours: bool):
 
 
 def _mitsuba_scene(arrays: dict) -> dict:
-    from ..oracles import mitsuba_scenes
+    from ..oracles.mitsuba import scenes as mitsuba_scenes
 
     return mitsuba_scenes.triangle_scene(**{k: v for k, v in arrays.items() if k != "name"})
 
@@ -435,7 +435,7 @@ def _mitsuba_oracle(case):
     case's arrays."""
     import mitsuba as mi
 
-    from ..oracles import mitsuba_render
+    from ..oracles.mitsuba import render as mitsuba_render
 
     mi.set_variant("scalar_rgb")
     return mitsuba_render.render_moments(_mitsuba_scene(case.data), _mitsuba_integrator(case.inputs, ours=False),
@@ -449,7 +449,7 @@ def _fast_render_image(scene, integrator, spp, *, seed, max_depth, strategy, N=1
     import mitsuba as mi
 
     from ..fast import integrators as fast_integrators
-    from ..oracles import mitsuba_render
+    from ..oracles.mitsuba import render as mitsuba_render
 
     if color != "xyz":
         raise ValueError("the fg_* integrators are compared in XYZ (Mitsuba's moments): color='xyz'")
@@ -559,18 +559,18 @@ DERIVATIONS = (
     Derivation("sec-4.1.1-photon-energy", "§4.1.1", "Photon energy q = hf = hc/λ", "implemented",
                reference=radiometry.photon_energy, cases=_photon_cases,
                tolerance=Tolerance(1e-15, "one division"),
-               oracles=(Oracle("scipy", sr.photon_energy, Tolerance(1e-15, "scipy.constants h, c (exact SI)"),
+               oracles=(Oracle("scipy", scipy_radiometry.photon_energy, Tolerance(1e-15, "scipy.constants h, c (exact SI)"),
                                ("scipy",), domain=lambda c: not c.undefined),)),
     Derivation("def-4.1.1", "Definition 4.1.1", "Spectral energy distribution: Q[λ₀, λ₁] = ∫ Q_λ dλ",
                "implemented", reference=radiometry.integrate_spectrum, cases=_spectrum_cases,
                tolerance=Tolerance(1e-12, "a sum of 40 000 terms: rounding"),
-               oracles=(Oracle("scipy", sr.trapezoid, Tolerance(1e-12, "scipy.integrate.trapezoid: rounding"),
+               oracles=(Oracle("scipy", scipy_radiometry.trapezoid, Tolerance(1e-12, "scipy.integrate.trapezoid: rounding"),
                                ("scipy",), domain=lambda c: not c.undefined),)),
     Derivation("def-4.1.2", "Definition 4.1.2", "Radiant power Φ = ∫ Φ_λ dλ (the Stefan–Boltzmann check)",
                "implemented", reference=radiometry.integrate_spectrum,
                functions=("fgraphics.rendering.radiometry.integrate_spectrum",), cases=_spectrum_cases,
                tolerance=Tolerance(1e-12, "rounding"),
-               oracles=(Oracle("stefan-boltzmann", sr.stefan_boltzmann_radiance,
+               oracles=(Oracle("stefan-boltzmann", scipy_radiometry.stefan_boltzmann_radiance,
                                Tolerance(1e-6, "trapezoid on 40 000 log-spaced samples from 10 nm to 1 m: "
                                                "discretisation and truncated tails, measured 3.5e-8 relative"),
                                ("scipy",), domain=lambda c: not c.undefined),)),
@@ -586,35 +586,35 @@ DERIVATIONS = (
                           "fgraphics.rendering.radiometry.sphere_irradiance",
                           "fgraphics.rendering.radiometry.polygon_irradiance"),
                cases=_cone_cases, tolerance=Tolerance(1e-14, "a few operations"),
-               oracles=(Oracle("scipy-quadrature", sr.cone_irradiance, Tolerance(1e-10, "dblquad at 1e-13"),
+               oracles=(Oracle("scipy-quadrature", scipy_radiometry.cone_irradiance, Tolerance(1e-10, "dblquad at 1e-13"),
                                ("scipy",), domain=lambda c: not c.undefined),)),
     Derivation("sec-4.1.1-sphere-irradiance", "§4.1.1", "Irradiance facing a spherical source π L (r/d)²",
                "implemented", reference=radiometry.sphere_irradiance, cases=_sphere_cases,
                tolerance=Tolerance(1e-14, "a few operations"),
-               oracles=(Oracle("scipy-quadrature", sr.cone_irradiance, Tolerance(1e-10, "dblquad at 1e-13"),
+               oracles=(Oracle("scipy-quadrature", scipy_radiometry.cone_irradiance, Tolerance(1e-10, "dblquad at 1e-13"),
                                ("scipy",), domain=lambda c: not c.undefined),)),
     Derivation("sec-4.1.3-polygon-irradiance", "§4.1.3", "Irradiance from a polygonal Lambertian emitter (area form)",
                "implemented", reference=radiometry.polygon_irradiance, cases=_polygon_cases,
                tolerance=Tolerance(1e-13, "a few arctangents"),
-               oracles=(Oracle("scipy-quadrature", sr.polygon_irradiance_quadrature,
+               oracles=(Oracle("scipy-quadrature", scipy_radiometry.polygon_irradiance_quadrature,
                                Tolerance(1e-8, "dblquad of cos θ_i cos θ_s / r² dA at 1e-11"), ("scipy",),
                                domain=lambda c: not c.undefined),)),
     Derivation("def-4.1.5", "Definition 4.1.5", "Surface radiance: the radiosity of a Lambertian emitter E = π L",
                "implemented", reference=radiometry.lambertian_radiosity, cases=_radiosity_cases,
                tolerance=Tolerance(1e-15, "one product"),
-               oracles=(Oracle("scipy-quadrature", sr.radiosity_quadrature, Tolerance(1e-12, "dblquad at 1e-13"),
+               oracles=(Oracle("scipy-quadrature", scipy_radiometry.radiosity_quadrature, Tolerance(1e-12, "dblquad at 1e-13"),
                                ("scipy",), domain=lambda c: not c.undefined),)),
     Derivation("def-4.1.6", "Definition 4.1.6", "BRDF: diffuse ρ/π, the notes' lobe, the perfect mirror",
                "implemented", reference=brdf.diffuse,
                functions=("fgraphics.rendering.brdf.diffuse", "fgraphics.rendering.brdf.lobe",
                           "fgraphics.rendering.brdf.lobe_albedo_bound", "fgraphics.rendering.brdf.reflect"),
                cases=_diffuse_cases, tolerance=Tolerance(1e-15, "ρ/π: one division"),
-               oracles=(Oracle("mitsuba", mr.diffuse_bsdf, _FLOAT32, ("mitsuba",), domain=lambda c: not c.undefined),)),
+               oracles=(Oracle("mitsuba", mitsuba_sampling.diffuse_bsdf, _FLOAT32, ("mitsuba",), domain=lambda c: not c.undefined),)),
     Derivation("sec-4.1.2-mirror-brdf", "§4.1.2", "Perfect mirror ρ δ(ω_r − R(ω_i))/cos θ_i as a sampled event",
                "implemented", reference=_mirror, public=brdf.sample_mirror,
                functions=("fgraphics.rendering.brdf.sample_mirror",),
                cases=_mirror_cases, tolerance=Tolerance(1e-15, "a sign flip"),
-               oracles=(Oracle("mitsuba", mr.mirror_conductor,
+               oracles=(Oracle("mitsuba", mitsuba_sampling.mirror_conductor,
                                Tolerance(1e-6, "Mitsuba's conductor in float32: rounding of the reflected direction"),
                                ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
@@ -631,7 +631,7 @@ DERIVATIONS = (
                           "fgraphics.rendering.sampling.sample_lobe", "fgraphics.rendering.sampling.lobe_pdf",
                           "fgraphics.rendering.sampling.invert_lobe"),
                cases=_square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
-               oracles=(Oracle("mitsuba", mr.cosine_hemisphere, _FLOAT32, ("mitsuba",),
+               oracles=(Oracle("mitsuba", mitsuba_sampling.cosine_hemisphere, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.2.1-uniform-hemisphere-sampling", "§4.2.1", "Uniform hemisphere warp and pdf 1/2π",
                "implemented", reference=sampling.sample_uniform_hemisphere, fast=fast_sampling.sample_uniform_hemisphere,
@@ -641,7 +641,7 @@ DERIVATIONS = (
                           "fgraphics.rendering.sampling.uniform_hemisphere_pdf",
                           "fgraphics.rendering.sampling.invert_uniform_hemisphere"),
                cases=_square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
-               oracles=(Oracle("mitsuba", mr.uniform_hemisphere, _FLOAT32, ("mitsuba",),
+               oracles=(Oracle("mitsuba", mitsuba_sampling.uniform_hemisphere, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.2.1-sphere-sampling", "§4.2.1", "Uniform sphere warp and pdf 1/4π", "implemented",
                reference=sampling.sample_uniform_sphere, fast=fast_sampling.sample_uniform_sphere,
@@ -651,7 +651,7 @@ DERIVATIONS = (
                           "fgraphics.rendering.sampling.uniform_sphere_pdf",
                           "fgraphics.rendering.sampling.invert_uniform_sphere"),
                cases=_square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
-               oracles=(Oracle("mitsuba", mr.uniform_sphere, _FLOAT32, ("mitsuba",),
+               oracles=(Oracle("mitsuba", mitsuba_sampling.uniform_sphere, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.1.3-area-sampling", "§4.1.3", "Area sampling of emitters (triangle, parallelogram), dω ↔ dA",
                "implemented", reference=sampling.sample_uniform_triangle,
@@ -664,7 +664,7 @@ DERIVATIONS = (
                           "fgraphics.rendering.sampling.parallelogram_pdf",
                           "fgraphics.rendering.sampling.solid_angle_pdf"),
                cases=_triangle_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
-               oracles=(Oracle("mitsuba", mr.uniform_triangle, _FLOAT32, ("mitsuba",),
+               oracles=(Oracle("mitsuba", mitsuba_sampling.uniform_triangle, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.1.3-rendering-equation", "§4.1.3", "Reflection equation in area form: dω = cos θ_s dA/r², G",
                "implemented", reference=integrators.irradiance_area_form,

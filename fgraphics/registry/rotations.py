@@ -7,8 +7,13 @@ import numpy as np
 from .. import dual, dualquat, quaternion
 from ..fast import dualquat as fast_dualquat
 from ..fast import quaternion as fast_quaternion
-from ..oracles import (drjit_rotations, npquaternion, pytransform3d_dualquat, pytransform3d_rotations,
-                       scipy_dualquat, scipy_rotations, sympy_dual)
+from ..oracles import drjit
+from ..oracles import numpy_quaternion
+from ..oracles.pytransform3d import rotations as pytransform3d_rotations
+from ..oracles.pytransform3d import transformations as pytransform3d_transformations
+from ..oracles.scipy import dualquat as scipy_dualquat
+from ..oracles.scipy import rotations as scipy_rotations
+from ..oracles.sympy import dual as sympy_dual
 from .core import Case, Derivation, Oracle, Tolerance
 
 
@@ -333,7 +338,7 @@ DUAL_DERIVATIONS = (
     Derivation(
         "def-3.4.3", "Definition 3.4.3", "Dual quaternion and its product", "implemented",
         reference=dualquat.multiply, cases=_general_dq_cases(("sigma1", "sigma2")), tolerance=_ROUNDING,
-        oracles=(_dq_oracle(pytransform3d_dualquat.multiply),),
+        oracles=(_dq_oracle(pytransform3d_transformations.multiply),),
     ),
     Derivation(
         "def-3.4.4", "Definition 3.4.4", "Dual conjugate σ• = p − εq", "implemented",
@@ -344,12 +349,12 @@ DUAL_DERIVATIONS = (
     Derivation(
         "def-3.4.5", "Definition 3.4.5", "Quaternion conjugate σ* = p* + εq*", "implemented",
         reference=dualquat.quaternion_conjugate, cases=_general_dq_cases(("sigma",)), tolerance=_ROUNDING,
-        oracles=(_dq_oracle(pytransform3d_dualquat.quaternion_conjugate),),
+        oracles=(_dq_oracle(pytransform3d_transformations.quaternion_conjugate),),
     ),
     Derivation(
         "def-3.4.6", "Definition 3.4.6", "Composite conjugate σ° = p* − εq*", "implemented",
         reference=dualquat.composite_conjugate, cases=_general_dq_cases(("sigma",)), tolerance=_ROUNDING,
-        oracles=(_dq_oracle(pytransform3d_dualquat.composite_conjugate),),
+        oracles=(_dq_oracle(pytransform3d_transformations.composite_conjugate),),
     ),
     Derivation(
         "def-3.4.7", "Definition 3.4.7", "Unit dual quaternion and the dual-number norm", "implemented",
@@ -371,25 +376,25 @@ DUAL_DERIVATIONS = (
         functions=("fgraphics.dualquat.transform", "fgraphics.dualquat.transform_sandwich",
                    "fgraphics.dualquat.canonical"),
         cases=_dq_unit_cases(_rotate_points), tolerance=_ROUNDING, fast=fast_dualquat.transform,
-        fast_tolerance=_FAST, oracles=(_dq_oracle(pytransform3d_dualquat.transform),),
+        fast_tolerance=_FAST, oracles=(_dq_oracle(pytransform3d_transformations.transform),),
     ),
     Derivation(
         "thm-3.4.1", "Theorem 3.4.1", "σ = r + (ε/2) t r is the rigid motion L_r(x) + t", "implemented",
         reference=dualquat.dualquat_from_rotation_translation,
         functions=("fgraphics.dualquat.dualquat_from_rotation_translation",
                    "fgraphics.dualquat.rotation_translation_from_dualquat"),
-        cases=_rt_cases, tolerance=_ROUNDING, oracles=(_dq_oracle(pytransform3d_dualquat.from_rotation_translation),),
+        cases=_rt_cases, tolerance=_ROUNDING, oracles=(_dq_oracle(pytransform3d_transformations.from_rotation_translation),),
     ),
     Derivation(
         "sec-3.4.3-homogeneous-matrix", "§3.4.3", "Homogeneous matrix of a unit dual quaternion", "implemented",
         reference=dualquat.matrix_from_dualquat,
         functions=("fgraphics.dualquat.matrix_from_dualquat", "fgraphics.dualquat.dualquat_from_matrix"),
-        cases=_dq_unit_cases(), tolerance=_ROUNDING, oracles=(_dq_oracle(pytransform3d_dualquat.matrix),),
+        cases=_dq_unit_cases(), tolerance=_ROUNDING, oracles=(_dq_oracle(pytransform3d_transformations.matrix),),
     ),
     Derivation(
         "def-3.4.9", "Definition 3.4.9", "Screw coordinates (l̂, m = p × l̂) of a line", "implemented",
         reference=dualquat.screw_coordinates, cases=_line_cases, tolerance=_ROUNDING,
-        oracles=(_dq_oracle(pytransform3d_dualquat.screw_coordinates),),
+        oracles=(_dq_oracle(pytransform3d_transformations.screw_coordinates),),
     ),
     Derivation(
         "thm-3.4.2", "Theorem 3.4.2", "Screw axis (l̂, m), angle θ and translation d of a rigid motion",
@@ -398,14 +403,14 @@ DUAL_DERIVATIONS = (
                    "fgraphics.interop.screw_to_pytransform3d", "fgraphics.interop.screw_from_pytransform3d"),
         cases=_screw_cases, tolerance=Tolerance(1e-9, "cot(θ/2) amplifies rounding near θ = 0"),
         # pytransform3d gives the identity the axis (1, 0, 0) by convention; we raise: not asked of it
-        oracles=(_dq_oracle(pytransform3d_dualquat.screw_from_dualquat, 1e-9,
+        oracles=(_dq_oracle(pytransform3d_transformations.screw_from_dualquat, 1e-9,
                             "cot(θ/2) and atan2 near θ = 1e-12 amplify rounding in both",
                             domain=lambda case: not case.undefined),),
     ),
     Derivation(
         "thm-3.4.3", "Theorem 3.4.3", "Screw form σ = cos(θ̄/2) + sin(θ̄/2) l", "implemented",
         reference=dualquat.dualquat_from_screw, cases=_from_screw_cases, tolerance=_ROUNDING,
-        oracles=(_dq_oracle(pytransform3d_dualquat.dualquat_from_screw, 1e-10,
+        oracles=(_dq_oracle(pytransform3d_transformations.dualquat_from_screw, 1e-10,
                             "pytransform3d goes through the pitch h = d/θ: rounding grows as θ → 0"),),
     ),
     Derivation(
@@ -434,7 +439,7 @@ DUAL_DERIVATIONS = (
     Derivation(
         "def-3.4.11", "Definition 3.4.11", "Dual quaternion power σ^ρ (screw motion scaled by ρ)", "implemented",
         reference=dualquat.power, cases=_canonical_sigma(_dq_unit_cases(_dq_rho)), tolerance=_ROUNDING,
-        oracles=(_dq_oracle(pytransform3d_dualquat.power, 1e-9, "pytransform3d goes through (q, s, h, θ)",
+        oracles=(_dq_oracle(pytransform3d_transformations.power, 1e-9, "pytransform3d goes through (q, s, h, θ)",
                             domain=_single),),
     ),
 )
@@ -446,8 +451,8 @@ DERIVATIONS = (
                    "fgraphics.interop.quaternion_to_scalar_last", "fgraphics.interop.quaternion_from_scalar_last",
                    "fgraphics.interop.to_numpy_quaternion", "fgraphics.interop.from_numpy_quaternion"),
         cases=_product_cases(unit=False), tolerance=_ROUNDING, fast=fast_quaternion.multiply, fast_tolerance=_FAST,
-        oracles=(_oracle(_PT3D, pytransform3d_rotations.multiply), _oracle(_NPQ, npquaternion.multiply),
-                 _oracle(_DRJIT, drjit_rotations.multiply)),
+        oracles=(_oracle(_PT3D, pytransform3d_rotations.multiply), _oracle(_NPQ, numpy_quaternion.multiply),
+                 _oracle(_DRJIT, drjit.multiply)),
     ),
     Derivation(
         "sec-3.3.2-composition", "§3.3.2", "Composition of rotations L_q ∘ L_p = L_qp", "implemented",
@@ -457,17 +462,17 @@ DERIVATIONS = (
     Derivation(
         "def-3.3.2", "Definition 3.3.2", "Quaternion conjugate", "implemented",
         reference=quaternion.conjugate, cases=_q_cases(False, True), tolerance=_ROUNDING,
-        oracles=(_oracle(_PT3D, pytransform3d_rotations.conjugate), _oracle(_NPQ, npquaternion.conjugate)),
+        oracles=(_oracle(_PT3D, pytransform3d_rotations.conjugate), _oracle(_NPQ, numpy_quaternion.conjugate)),
     ),
     Derivation(
         "def-3.3.3", "Definition 3.3.3", "Quaternion norm", "implemented",
         reference=quaternion.norm, functions=("fgraphics.quaternion.norm", "fgraphics.quaternion.normalize"),
-        cases=_q_cases(False, True), tolerance=_ROUNDING, oracles=(_oracle(_NPQ, npquaternion.norm),),
+        cases=_q_cases(False, True), tolerance=_ROUNDING, oracles=(_oracle(_NPQ, numpy_quaternion.norm),),
     ),
     Derivation(
         "def-3.3.4", "Definition 3.3.4", "Quaternion inverse", "implemented",
         reference=quaternion.inverse, cases=_q_cases(True, True), tolerance=_ROUNDING,
-        oracles=(_oracle(_NPQ, npquaternion.inverse), ),
+        oracles=(_oracle(_NPQ, numpy_quaternion.inverse), ),
     ),
     Derivation(
         "sec-3.3.2-unit-inverse", "§3.3.1", "Inverse of a unit quaternion is its conjugate (rotation inverse)",
@@ -482,7 +487,7 @@ DERIVATIONS = (
                    "fgraphics.interop.to_scipy_rotation", "fgraphics.interop.from_scipy_rotation"),
         cases=_rotate_cases, tolerance=_ROUNDING, fast=fast_quaternion.rotate, fast_tolerance=_FAST,
         oracles=(_oracle(_SCIPY, scipy_rotations.rotate), _oracle(_PT3D, pytransform3d_rotations.rotate),
-                 _oracle(_NPQ, npquaternion.rotate)),
+                 _oracle(_NPQ, numpy_quaternion.rotate)),
     ),
     Derivation(
         "sec-3.3.2-rotation-matrix", "§3.3.2", "Rotation matrix of a unit quaternion", "implemented",
@@ -521,7 +526,7 @@ DERIVATIONS = (
     Derivation(
         "thm-3.3.2", "Theorem 3.3.2", "Closed form e^q = e^{q0}(cos θ + û sin θ)", "implemented",
         reference=quaternion.exp, cases=_q_cases(False, True), tolerance=_ROUNDING,
-        oracles=(_oracle(_NPQ, npquaternion.exp), _oracle(_DRJIT, drjit_rotations.exp, domain=_has_vector_part)),
+        oracles=(_oracle(_NPQ, numpy_quaternion.exp), _oracle(_DRJIT, drjit.exp, domain=_has_vector_part)),
     ),
     Derivation(
         "sec-3.3.3-logarithm", "§3.3.3", "Quaternion logarithm ln q = ln|q| + ûθ", "implemented",
@@ -531,8 +536,8 @@ DERIVATIONS = (
                         Tolerance(1e-9, "scipy.linalg.logm (inverse scaling and squaring): ~1e-12 relative, but "
                                         "absolute at θ → 0 (7.5e-4 relative at θ = 1e-12): compared absolutely below "
                                         "|ln q| = 1", scale=1.0), requires=("scipy.spatial.transform",)),
-                 _oracle(_NPQ, npquaternion.log),
-                 Oracle(_DRJIT, drjit_rotations.log,
+                 _oracle(_NPQ, numpy_quaternion.log),
+                 Oracle(_DRJIT, drjit.log,
                         Tolerance(1e-12, "drjit's log: float64 rounding, but its vector part is absolute near θ = 0 "
                                          "(θ = 1e-12 comes back as 0): compared absolutely below |ln q| = 1",
                                   scale=1.0), requires=("drjit.scalar",), domain=_has_vector_part)),
@@ -541,7 +546,7 @@ DERIVATIONS = (
         "def-3.3.7", "Definition 3.3.7", "Quaternion power q^ρ = |q|^ρ(cos ρθ + û sin ρθ)", "implemented",
         reference=quaternion.power, cases=_power_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_rotations.power, 1e-10, "scipy goes through the rotation vector: ~1e-15"),
-                 _oracle(_NPQ, npquaternion.power, 1e-12)),
+                 _oracle(_NPQ, numpy_quaternion.power, 1e-12)),
     ),
     *DUAL_DERIVATIONS,
 )

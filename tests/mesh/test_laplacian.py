@@ -159,18 +159,18 @@ def test_pymeshlab_on_an_open_range_scan():
     # fans meet): K with our rule "pymeshlab", |H| with ours, each to float32 rounding (VCG computes in float32)
     pytest.importorskip("pymeshlab")
     from fgraphics.mesh import io
-    from fgraphics.oracles import mesh_oracles
+    from fgraphics.oracles import pymeshlab
 
     V, F = io.load_mesh(io.sample_mesh_path("rangemaps/face000.ply"))
     used, F = np.unique(F, return_inverse=True)  # the scan has vertices in no face: drop them
     V, F = V[used], F.reshape(-1, 3)
     K = curvature.gaussian_curvature(V, F, boundary="pymeshlab")
-    theirs = mesh_oracles._pymeshlab_curvature(V, F, "Gaussian Curvature")
+    theirs = pymeshlab._curvature(V, F, "Gaussian Curvature")
     # float32 angles summed to 2π − Σθ − φ, over areas down to 1e-2 of the mean: measured 2.4e-6 (K), 2.8e-6 (|H|)
     assert np.max(np.abs(theirs - K) / np.maximum(1, np.abs(K))) < 2e-5
     assert np.max(np.abs(theirs - curvature.gaussian_curvature(V, F, boundary="interior"))) > 1  # the rule matters
     H = curvature.mean_curvature(V, F, signed=False)
-    assert np.max(np.abs(np.abs(mesh_oracles.mean_curvature_pymeshlab(V, F)) - H) / np.maximum(1, H)) < 2e-5
+    assert np.max(np.abs(np.abs(pymeshlab.mean_curvature(V, F)) - H) / np.maximum(1, H)) < 2e-5
 
 
 @pytest.mark.notes("sec-1.6.1-cotangent-laplacian")

@@ -40,7 +40,7 @@ def test_fg_lobe_evaluates_the_notes_lobe(mi):
 
 
 def _compare(mi, scene_dict, ours: dict, theirs: dict, spp=128, mitsuba_spp=2048, same_estimator=False):
-    from fgraphics.oracles import mitsuba_render as mr
+    from fgraphics.oracles.mitsuba import render as mr
 
     image = ig.render(sc.scene_from_mitsuba(scene_dict), spp=spp, color="xyz", **ours)
     fast = mr.render_moments(scene_dict, theirs, mitsuba_spp, seed=3)
@@ -51,7 +51,7 @@ def _compare(mi, scene_dict, ours: dict, theirs: dict, spp=128, mitsuba_spp=2048
 @pytest.mark.notes("sec-4.2.2-path-tracing")
 @pytest.mark.parametrize("strategy", ["emitter", "mis"])
 def test_fg_path_matches_the_reference(mi, strategy):
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     result = _compare(mi, ms.cornell_box(12), dict(integrator="path", max_depth=4, strategy=strategy),
                       {"type": "fg_path", "max_depth": 4, "strategy": strategy})
@@ -60,7 +60,7 @@ def test_fg_path_matches_the_reference(mi, strategy):
 
 @pytest.mark.notes("def-4.2.1")
 def test_fg_direct_matches_the_reference_on_the_lobe(mi):
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     result = _compare(mi, ms.lobe_box(12), dict(integrator="direct"), {"type": "fg_direct"})
     assert result.passed, result.summary()
@@ -68,15 +68,15 @@ def test_fg_direct_matches_the_reference_on_the_lobe(mi):
 
 @pytest.mark.notes("def-4.2.3")
 def test_fg_ao_matches_the_reference(mi):
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     result = _compare(mi, ms.cornell_box(16), dict(integrator="ao"), {"type": "fg_ao"})
     assert result.passed, result.summary()
 
 
 def test_fg_path_in_the_glowing_box_is_exact(mi):
-    from fgraphics.oracles import mitsuba_render as mr
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import render as mr
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     image = mr.render_moments(ms.glowing_box(4, 0.6, 0.5), {"type": "fg_path", "max_depth": 4, "strategy": "bsdf",
                                                             "rr_depth": -1}, 16)
@@ -88,8 +88,8 @@ def test_fg_path_in_the_glowing_box_is_exact(mi):
 @pytest.mark.parametrize("N,max_depth", [(3, 3), (2, 4)])
 def test_fg_recursive_in_the_glowing_box_is_exact(mi, N, max_depth):
     # every branch of the tree gathers L_e ρ^k at depth k: the average of the N^(M−1) leaves is the closed form
-    from fgraphics.oracles import mitsuba_render as mr
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import render as mr
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     image = mr.render_moments(ms.glowing_box(4, 0.6, 0.5), {"type": "fg_recursive", "max_depth": max_depth, "N": N,
                                                             "strategy": "bsdf"}, 16)
@@ -100,7 +100,7 @@ def test_fg_recursive_in_the_glowing_box_is_exact(mi, N, max_depth):
 @pytest.mark.notes("sec-4.2.2-recursive-ray-tracing")
 @pytest.mark.parametrize("strategy", ["bsdf", "emitter"])
 def test_fg_recursive_matches_the_reference(mi, strategy):
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     # the same estimator on both sides: without a light-sampling strategy most samples of a dim pixel miss the
     # light, and 64 samples estimate its variance far too low; fg_recursive's 1024 samples give the floor

@@ -18,7 +18,7 @@ RHO, LE = 0.6, 0.5
 
 def _scenes():
     mitsuba()
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     return ms
 
@@ -112,7 +112,7 @@ def test_bad_arguments_raise():
 
 
 def _against_mitsuba(scene_dict, ours: dict, theirs: dict, spp=256, mitsuba_spp=2048, seed=0, floor=False):
-    from fgraphics.oracles import mitsuba_render as mr
+    from fgraphics.oracles.mitsuba import render as mr
 
     image = ig.render(sc.scene_from_mitsuba(scene_dict), spp=spp, color="xyz", seed=seed, **ours)
     reference = mr.render_moments(scene_dict, theirs, mitsuba_spp, seed=seed + 1)
@@ -155,8 +155,8 @@ def test_the_comparison_has_power():
     # a 5% brighter red wall must be detected: Mitsuba against itself at high spp (JIT: fast), then ours
     mi = mitsuba(jit_only=True)
     del mi
-    from fgraphics.oracles import mitsuba_render as mr
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import render as mr
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     base = mr.render_moments(ms.cornell_box(8), {"type": "direct"}, 16384, seed=1)
     same = mr.render_moments(ms.cornell_box(8), {"type": "direct"}, 16384, seed=2)
@@ -202,7 +202,7 @@ def _more_scenes():
 @pytest.mark.parametrize("name,ours,theirs,size,spp,mitsuba_spp", list(_more_scenes()))
 def test_more_scenes_match_mitsuba(name, ours, theirs, size, spp, mitsuba_spp):
     mitsuba(jit_only=name == "lobe")
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     d = ms.lobe_box(size, bsdf="oracle_lobe") if name == "lobe" else ms.SCENES[name](size)
     result = _against_mitsuba(d, ours, theirs, spp=spp, mitsuba_spp=mitsuba_spp)
@@ -212,8 +212,8 @@ def test_more_scenes_match_mitsuba(name, ours, theirs, size, spp, mitsuba_spp):
 @pytest.mark.slow
 def test_ours_detects_a_brighter_wall():
     mitsuba(jit_only=True)
-    from fgraphics.oracles import mitsuba_render as mr
-    from fgraphics.oracles import mitsuba_scenes as ms
+    from fgraphics.oracles.mitsuba import render as mr
+    from fgraphics.oracles.mitsuba import scenes as ms
 
     image = ig.render(sc.scene_from_mitsuba(ms.cornell_box(8, red_wall_scale=1.05)), "direct", 8192, color="xyz")
     reference = mr.render_moments(ms.cornell_box(8), {"type": "direct"}, 16384)

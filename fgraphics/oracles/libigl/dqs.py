@@ -17,7 +17,9 @@ from pathlib import Path
 import numpy as np
 
 WORKER = Path(__file__).with_name("igl251_worker.py")
-DEFAULT = Path(__file__).resolve().parents[2] / "build" / "igl251" / "bin" / "python"
+
+
+DEFAULT = Path(__file__).resolve().parents[3] / "build" / "igl251" / "bin" / "python"
 
 
 def interpreter() -> Path:

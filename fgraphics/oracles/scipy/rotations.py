@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._conventions import sign_as_half_angle
+from ..conventions import sign_as_half_angle
 
 
 def _rotation(q):
@@ -63,7 +63,7 @@ def power(case):
     return (_rotation(case.inputs["q"]) ** float(case.inputs["rho"])).as_quat(scalar_first=True)
 
 
-def _left_matrix(p: np.ndarray) -> np.ndarray:
+def left_matrix(p: np.ndarray) -> np.ndarray:
     p0, p1, p2, p3 = p
     return np.array([[p0, -p1, -p2, -p3], [p1, p0, -p3, p2], [p2, p3, p0, -p1], [p3, -p2, p1, p0]])
 
@@ -71,7 +71,7 @@ def _left_matrix(p: np.ndarray) -> np.ndarray:
 def _matrix_function(case, function):
     q = np.asarray(case.inputs["q"], dtype=np.float64)
     flat = q.reshape(-1, 4)
-    out = np.array([np.real(function(_left_matrix(x)))[:, 0] for x in flat])
+    out = np.array([np.real(function(left_matrix(x)))[:, 0] for x in flat])
     return out.reshape(q.shape)
 
 

@@ -13,9 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..rendering.integrators import Image
-
-__all__ = ["render_moments"]
+from ...rendering.integrators import Image
 
 
 def render_moments(scene_dict: dict, integrator: dict, spp: int, seed: int = 0) -> Image:

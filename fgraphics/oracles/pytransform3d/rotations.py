@@ -1,10 +1,11 @@
-"""pytransform3d oracles for §3.3 (``pytransform3d.rotations``): scalar-first (w, x, y, z), as we are."""
+"""pytransform3d oracles for §3.3 and slerp (§3.5) (``pytransform3d.rotations``): scalar-first (w, x, y, z), as we
+are. ``quaternion_slerp(..., shortest_path=True)`` takes the shortest path itself (the default does not)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from ._conventions import sign_as_half_angle
+from ..conventions import sign_as_half_angle
 
 
 def _each(function, *arrays):
@@ -47,3 +48,12 @@ def matrix_from_quaternion(case):
     from pytransform3d.rotations import matrix_from_quaternion as mfq
 
     return _each(mfq, case.inputs["q"])
+
+
+def slerp(case):
+    from pytransform3d.rotations import quaternion_slerp
+
+    r1, r2, tau = case.inputs["r1"], case.inputs["r2"], case.inputs["tau"]
+    taus = np.atleast_1d(tau)
+    out = np.array([quaternion_slerp(r1, r2, float(t), shortest_path=True) for t in taus])
+    return out.reshape(np.shape(tau) + (4,))

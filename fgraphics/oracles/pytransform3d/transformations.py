@@ -1,15 +1,21 @@
-"""pytransform3d oracles for §3.4 (``pytransform3d.transformations``).
+"""pytransform3d oracles for §3.4, §3.5, Def 3.1.1 and Def 3.2.2 (``pytransform3d.transformations`` and
+``pytransform3d.transform_manager``): dual quaternions and screws, ScLERP, DLB, DQS, rigid transforms, and the world
+transforms of a joint hierarchy (``TransformManager.get_transform(i, "world")``).
 
 Conventions at the boundary: the layout (pw, px, py, pz, qw, qx, qy, qz) is ours; ``concatenate_dual_quaternions
 (a, b)`` is the product ab; ``dq_conj`` is the *composite* conjugate σ° and ``dq_q_conj`` the quaternion
 conjugate σ*; screw parameters are (q, s, h, θ) with a point q on the axis, direction s, pitch **h = d/θ** and
 angle θ — for a pure translation pytransform3d returns h = ∞ and puts the distance ‖t‖ in θ, which maps to our
-θ = 0, d = ‖t‖.
+θ = 0, d = ‖t‖. ``dual_quaternion_sclerp`` interpolates the keys as given, so the adapters align the second key
+first; ``norm_dual_quaternion`` normalises the real part and projects the dual part orthogonal to it, which is the
+dual-number normalisation written differently.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from ..conventions import same_hemisphere_as
 
 
 def _each(function, *arrays):
@@ -103,3 +109,57 @@ def power(case):
     from pytransform3d.transformations import dual_quaternion_power
 
     return _each(lambda s: dual_quaternion_power(s, float(case.inputs["rho"])), case.inputs["sigma"])
+
+
+def sclerp(case):
+    from pytransform3d.transformations import dual_quaternion_sclerp
+
+    s1, tau = np.asarray(case.inputs["sigma1"], dtype=np.float64), case.inputs["tau"]
+    s2 = same_hemisphere_as(s1, case.inputs["sigma2"])
+    taus = np.atleast_1d(tau)
+    out = np.array([dual_quaternion_sclerp(s1, s2, float(t)) for t in taus])
+    return out.reshape(np.shape(tau) + (8,))
+
+
+def dlb(case):
+    from pytransform3d.transformations import norm_dual_quaternion
+
+    s1, tau = np.asarray(case.inputs["sigma1"], dtype=np.float64), case.inputs["tau"]
+    s2 = same_hemisphere_as(s1, case.inputs["sigma2"])
+    taus = np.atleast_1d(tau)
+    out = np.array([norm_dual_quaternion((1 - t) * s1 + t * s2) for t in taus])
+    return out.reshape(np.shape(tau) + (8,))
+
+
+def dqs(case):
+    """Per vertex: Σ wⱼσⱼ (aligned to the heaviest bone), pytransform3d's normalisation, then dq_prod_vector."""
+    from pytransform3d.transformations import dq_prod_vector, norm_dual_quaternion
+
+    V = np.asarray(case.inputs["vertices"], dtype=np.float64)
+    W = np.asarray(case.inputs["weights"], dtype=np.float64)
+    S = np.asarray(case.inputs["sigmas"], dtype=np.float64)
+    out = []
+    for x, w in zip(V, W):
+        pivot = S[np.argmax(w)]
+        aligned = np.where((S[:, :4] @ pivot[:4] < 0)[:, None], -S, S)
+        out.append(dq_prod_vector(norm_dual_quaternion(w @ aligned), x))
+    return np.array(out)
+
+
+def apply(case):
+    from pytransform3d.transformations import transform, transform_from
+
+    T = transform_from(case.inputs["R"], case.inputs["t"])
+    points = np.atleast_2d(case.inputs["points"])
+    out = transform(T, np.c_[points, np.ones(len(points))])[:, :3]
+    return out.reshape(np.shape(case.inputs["points"]))
+
+
+def world(case):
+    from pytransform3d.transform_manager import TransformManager
+
+    parents, local = np.asarray(case.inputs["parents"]), np.asarray(case.inputs["local"], dtype=np.float64)
+    tm = TransformManager(check=False)
+    for i, p in enumerate(parents):
+        tm.add_transform(i, "world" if p < 0 else int(p), local[i])  # joint i's frame in its parent's
+    return np.stack([tm.get_transform(i, "world") for i in range(len(parents))])

@@ -49,6 +49,7 @@ def _compiled(symbols, expr):
 def _evaluate(symbols, expr, points) -> np.ndarray:
     """A scalar or Matrix expression at each point (tuples of floats), at 30 digits, as float64."""
     import mpmath
+
     import sympy as sp
 
     f = _compiled(tuple(symbols), sp.ImmutableMatrix(expr) if isinstance(expr, sp.MatrixBase) else expr)

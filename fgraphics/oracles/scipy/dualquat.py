@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .scipy_rotations import _left_matrix
+from .rotations import left_matrix
 
 
 def _block(sigma: np.ndarray) -> np.ndarray:
-    P, Q = _left_matrix(sigma[:4]), _left_matrix(sigma[4:])
+    P, Q = left_matrix(sigma[:4]), left_matrix(sigma[4:])
     return np.block([[P, np.zeros((4, 4))], [Q, P]])
 
 

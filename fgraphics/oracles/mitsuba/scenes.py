@@ -11,9 +11,6 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["mitsuba_mesh", "triangle_scene", "cornell_box", "furnace", "ao_box", "mirror_box", "lobe_box", "glowing_box", "glowing_box_radiance",
-           "SCENES"]
-
 
 def _mi():
     import mitsuba as mi
@@ -51,12 +48,12 @@ def mirror_box(resolution: int = 32) -> dict:
 def lobe_box(resolution: int = 32, rho: float = 1.5, exponent: float = 12.0, *, bsdf: str = "fg_lobe") -> dict:
     """The Cornell box with the notes' specular lobe on the small box; ρ ≤ (n + 2)/(2π). ``bsdf``: the fast
     path's ``fg_lobe`` (registered by ``fgraphics.fast.integrators.register()``), or ``oracle_lobe``, the oracle
-    side's own (:mod:`fgraphics.oracles.mitsuba_lobe`, registered here)."""
+    side's own (:mod:`fgraphics.oracles.mitsuba.lobe`, registered here)."""
     if bsdf == "oracle_lobe":
-        from . import mitsuba_lobe
+        from . import lobe
 
         _mi()
-        mitsuba_lobe.register()
+        lobe.register()
     elif bsdf != "fg_lobe":
         raise ValueError(f"bsdf: expected 'fg_lobe' or 'oracle_lobe', got {bsdf!r}")
     d = cornell_box(resolution)
@@ -80,7 +77,7 @@ def furnace(resolution: int = 32, albedo=(0.3, 0.5, 0.7)) -> dict:
     """A diffuse sphere (a triangulated ``mi.Mesh``) of albedo ρ inside a constant environment of radiance 1:
     convex, so every scattered ray escapes and the image is ρ wherever the sphere is seen, 1 elsewhere."""
     mi = _mi()
-    from ..mesh import generate
+    from ...mesh import generate
 
     V, F = generate.uv_sphere(1.0, 24, 48)
     mesh = mitsuba_mesh(mi, "sphere", V, F, {"type": "diffuse", "reflectance": {"type": "rgb", "value": list(albedo)}})
@@ -111,6 +108,8 @@ def mitsuba_mesh(mi, name, V, F, bsdf: dict, emitter: dict | None = None):
 #: The cube [−1, 1]³ as 12 triangles whose normals (counter-clockwise corners) face inward, written here so the
 #: oracle's scene does not come from fgraphics's mesh generator.
 _CUBE_CORNERS = np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0) for z in (-1.0, 1.0)])
+
+
 _CUBE_INWARD_FACES = np.array([
     [0, 2, 3], [0, 3, 1],  # x = −1, normal +x
     [4, 5, 7], [4, 7, 6],  # x = +1, normal −x

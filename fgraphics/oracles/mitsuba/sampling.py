@@ -31,7 +31,11 @@ def _warp(name):
 
 
 uniform_hemisphere = _warp("square_to_uniform_hemisphere")
+
+
 cosine_hemisphere = _warp("square_to_cosine_hemisphere")
+
+
 uniform_sphere = _warp("square_to_uniform_sphere")
 
 

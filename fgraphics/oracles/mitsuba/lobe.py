@@ -15,8 +15,6 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["register"]
-
 _REGISTERED: set[str] = set()
 
 

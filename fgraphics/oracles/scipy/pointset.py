@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["closest_point", "surface_point"]
-
 
 def surface_point(data: dict, u, v) -> np.ndarray:
     """ψ(u, v): the ellipsoid (a cos u sin v, b sin u sin v, c cos v) or the torus ((R + r cos v) cos u,

@@ -22,7 +22,11 @@ import functools
 import numpy as np
 
 DIGITS = 30
+
+
 ZERO_RTOL = 1e-20
+
+
 #: compiled derivatives kept per curve: the registry's items share their random curves
 _CACHE = 512
 

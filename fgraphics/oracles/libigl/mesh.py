@@ -1,0 +1,75 @@
+"""libigl oracles for §1.6.1 and Def 2.1.3: cotmatrix, massmatrix, gaussian_curvature, adjacency,
+is_edge_manifold, is_vertex_manifold, euler_characteristic and per_vertex_normals.
+
+Conventions at the boundary: libigl's ``cotmatrix`` is our stiffness C (negative semi-definite, ½ cot); its
+``gaussian_curvature`` is the angle deficit 2π − Σθ at every vertex (our ``boundary="interior"``);
+``is_edge_manifold``'s last output BE is True on *manifold* edges; ``is_vertex_manifold`` is True on manifold
+vertices and also on vertices in no face."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..conventions import mesh_arrays
+
+
+def cotmatrix(case):
+    import igl
+
+    return igl.cotmatrix(*mesh_arrays(case)).toarray()
+
+
+def massmatrix(case):
+    import igl
+
+    kind = {"voronoi": igl.MASSMATRIX_TYPE_VORONOI, "barycentric": igl.MASSMATRIX_TYPE_BARYCENTRIC}
+    return igl.massmatrix(*mesh_arrays(case), kind[case.inputs.get("kind", "voronoi")]).toarray()
+
+
+def uniform_laplacian(case):
+    """D⁻¹A − I from libigl's ``adjacency_matrix``."""
+    import igl
+
+    V, F = mesh_arrays(case)
+    A = igl.adjacency_matrix(F).toarray().astype(np.float64)
+    A = np.pad(A, ((0, len(V) - len(A)), (0, len(V) - len(A))))
+    return A / A.sum(axis=1, keepdims=True) - np.eye(len(V))
+
+
+def angle_defect(case):
+    import igl
+
+    return igl.gaussian_curvature(*mesh_arrays(case))
+
+
+def mean_curvature_normal(case):
+    """M⁻¹ C x with libigl's cotmatrix and Voronoi massmatrix."""
+    import igl
+
+    V, F = mesh_arrays(case)
+    C = igl.cotmatrix(V, F)
+    M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI)
+    return (C @ V) / M.diagonal()[:, None]
+
+
+def topology(case):
+    """(non-manifold edges, non-manifold vertices, χ) from libigl."""
+    import igl
+
+    V, F = mesh_arrays(case)
+    BE = igl.is_edge_manifold(F)[4]
+    vertex_ok = np.asarray(igl.is_vertex_manifold(F), dtype=bool)
+    referenced = np.zeros(len(vertex_ok), dtype=bool)
+    referenced[F.reshape(-1)] = True
+    return np.array([np.count_nonzero(~BE), np.count_nonzero(~vertex_ok & referenced), igl.euler_characteristic(F)])
+
+
+def vertex_normals(case):
+    import igl
+
+    kinds = {"area": igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_AREA,
+             "angle": igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_ANGLE,
+             "uniform": igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_UNIFORM}
+    V = np.asarray(case.inputs["V"], dtype=np.float64)
+    F = np.asarray(case.inputs["F"], dtype=np.int64)
+    return igl.per_vertex_normals(V, F, kinds[case.inputs["weighting"]])
