@@ -8,7 +8,7 @@ import numpy as np
 
 from fgraphics import curves, fast
 from fgraphics.fast import curves as fast_curves
-from fgraphics.registry.curves import helix
+from fgraphics.registry.cases.curves import helix
 
 from . import Benchmark, Implementation
 

@@ -4,7 +4,7 @@ import numpy as np
 from hypothesis import assume
 from hypothesis import strategies as st
 
-from fgraphics.registry.curves import TrigPolyCurve
+from fgraphics.registry.cases.curves import TrigPolyCurve
 
 coefficient = st.floats(-2.0, 2.0, allow_nan=False, allow_infinity=False)
 

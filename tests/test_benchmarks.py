@@ -3,9 +3,8 @@
 import numpy as np
 import pytest
 
-from benchmarks import Benchmark
+from benchmarks import Benchmark, curve_frames
 from benchmarks import __main__ as harness
-from benchmarks import curve_frames
 
 KEYS = ["benchmark", "size", "implementation", "role", "median_s", "runs"]
 
@@ -113,8 +112,7 @@ def test_sweep_fits_the_exponents_and_the_largest_size_that_fits():
 
 
 def test_sweep_measures_every_size_and_writes_the_contract(tmp_path):
-    from benchmarks import Implementation
-    from benchmarks import sweep
+    from benchmarks import Implementation, sweep
 
     s = sweep.Sweep("ones", "entries", (1_000, 100_000), lambda n: ((n,), (
         Implementation("numpy", "anchor", np.ones), Implementation("fgraphics", "ours", np.arange),

@@ -5,12 +5,12 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import rigid_motions as rigid
+from strategies import unit_quaternions as unit_q
 
 from fgraphics import blending as B
 from fgraphics import dualquat as DQ
 from fgraphics import quaternion as Q
-from strategies import rigid_motions as rigid
-from strategies import unit_quaternions as unit_q
 
 TAUS = np.linspace(0, 1, 11)
 

@@ -7,10 +7,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from subjects import aborting_oracle, raising_oracle, right_curvature, wrong_curvature
 
 from fgraphics import conformance, registry
 from fgraphics.registry import Derivation, Oracle, Tolerance
-from subjects import aborting_oracle, raising_oracle, right_curvature, wrong_curvature
 
 TESTS = Path(__file__).parent
 CURVATURE = registry.get("sec-1.1.3-curvature")

@@ -5,11 +5,11 @@ import pytest
 from hypothesis import assume, example, given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
-
-from fgraphics import curves
-from fgraphics.registry.curves import TrigPolyCurve, circle, helix
 from strategies import curves as curve_strategy
 from strategies import jet, parameters, rotations, well_conditioned
+
+from fgraphics import curves
+from fgraphics.registry.cases.curves import TrigPolyCurve, circle, helix
 
 # Property tests compare quantities recomputed from transformed derivative arrays. Conditioning: κ loses
 # ~eps/sin∠(γ', γ''), τ ~eps/sin²; with sin ≥ 1e-3 (strategies.well_conditioned) 1e-7 relative is ample.

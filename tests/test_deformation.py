@@ -5,9 +5,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import rotations
 
 from fgraphics import deformation as D
-from strategies import rotations
 
 BOX = {"origin": np.array([0.0, 0, 0]), "S": np.array([2.0, 0, 0]), "T": np.array([0.0, 1, 0]),
        "U": np.array([0.0, 0, 3])}
@@ -388,7 +388,7 @@ def _convex_cage(rng, n=12):
 @pytest.mark.notes("sec-3.1-cage-deformation-3d")
 def test_3d_coordinates_closed_forms():
     from fgraphics.mesh import generate
-    from fgraphics.registry.deformation import octahedron
+    from fgraphics.registry.cases.deformation import octahedron
 
     V, F = octahedron()
     assert_allclose(D.mean_value_coordinates_3d(V, F, np.zeros(3)), np.full(6, 1 / 6), atol=1e-15)  # symmetry

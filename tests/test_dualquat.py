@@ -5,11 +5,11 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import rigid_motions as rigid
+from strategies import unit_quaternions as rotations
 
 from fgraphics import dualquat as DQ
 from fgraphics import quaternion as Q
-from strategies import rigid_motions as rigid
-from strategies import unit_quaternions as rotations
 
 finite = st.floats(-3, 3, allow_nan=False)
 vec3 = st.tuples(finite, finite, finite).map(np.array)

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
+from strategies import jet
 
 from fgraphics import curves
-from fgraphics.registry.curves import circle, helix
-from strategies import jet
+from fgraphics.registry.cases.curves import circle, helix
 
 R = 2.0
 T_VALUES = np.linspace(0.0, 2 * np.pi, 13)
@@ -121,7 +121,8 @@ def test_erratum_dual_taylor_expansion_uses_the_first_derivative():
 def test_erratum_screw_moment_sign():
     # Thm 3.4.2 states m = ½(t × l̂ − l̂ × (l̂ × t) cot θ/2); its proof's last line (and Thm 3.4.3's first line)
     # print "+". Only the statement's m is the moment of the axis: points l̂ × m on it satisfy R p + t = p + d l̂.
-    from fgraphics import dualquat, quaternion as Q
+    from fgraphics import dualquat
+    from fgraphics import quaternion as Q
 
     r = Q.quaternion_from_axis_angle([1.0, 2.0, 2.0], 1.1)
     t = np.array([0.5, -1.0, 2.0])
@@ -150,7 +151,8 @@ def test_erratum_unit_dual_quaternion_is_a_product_condition():
 @pytest.mark.notes("sec-3.5.2-qlb")
 def test_erratum_qlb_needs_normalising():
     # notes: QLB(w, r) = Σ wᵢrᵢ. Unnormalised, L_q scales vectors by |Σ wᵢrᵢ|² (here cos²(π/8) ≈ 0.85)
-    from fgraphics import blending, quaternion as Q
+    from fgraphics import blending
+    from fgraphics import quaternion as Q
 
     keys = np.stack([[1.0, 0, 0, 0], Q.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 2)])
     w = np.array([0.5, 0.5])
@@ -166,7 +168,8 @@ def test_erratum_qlb_needs_normalising():
 def test_erratum_dlb_needs_the_dual_number_norm():
     # notes: DLB divides by |(1 − τ)σ₁ + τσ₂|. Dividing by the real part's norm leaves p·q ≠ 0: not a unit dual
     # quaternion, so L_σ is not rigid; the dual-number norm √(σσ*) gives σσ* = 1.
-    from fgraphics import blending, dualquat, quaternion as Q
+    from fgraphics import blending, dualquat
+    from fgraphics import quaternion as Q
 
     s1 = dualquat.dualquat_from_rotation_translation([1.0, 0, 0, 0], [0.0, 0, 0])
     s2 = dualquat.dualquat_from_rotation_translation(Q.quaternion_from_axis_angle([0, 0, 1.0], 2.0), [3.0, 0, 1.5])

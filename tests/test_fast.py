@@ -11,11 +11,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import curves as curve_strategy
+from strategies import jet
 
 from fgraphics import curves, fast
 from fgraphics.fast import curves as fast_curves
-from strategies import curves as curve_strategy
-from strategies import jet
 
 needs_backend = pytest.mark.skipif(not fast.available()[0], reason=f"no drjit backend: {fast.available()[1]}")
 
@@ -34,7 +34,7 @@ def test_available_gives_a_reason():
 
 def test_switched_off_falls_back_with_a_warning(monkeypatch, fresh_backend):
     monkeypatch.setenv("FGRAPHICS_FAST", "0")
-    d = jet(__import__("fgraphics.registry.curves", fromlist=["helix"]).helix(2.0, 1.0), np.linspace(0, 1, 5))
+    d = jet(__import__("fgraphics.registry.cases.curves", fromlist=["helix"]).helix(2.0, 1.0), np.linspace(0, 1, 5))
     with pytest.warns(fast.FastPathUnavailable, match="FGRAPHICS_FAST=0"):
         f = fast_curves.frenet_frame(*d)
     assert_allclose(f.kappa, 0.4)

@@ -5,9 +5,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+import gallery
 import pytest
 
-import gallery
 from fgraphics import conformance, registry
 
 TESTS = Path(__file__).parent

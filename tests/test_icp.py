@@ -8,15 +8,15 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import unit_quaternions, vec3
 
 from fgraphics import icp, quaternion
 from fgraphics.fast import icp as fast_icp
-from fgraphics.oracles.closed_form import registration as closed_form_registration
-from fgraphics.registry.core import Case
 from fgraphics.mesh.generate import bumpy_torus as blob
-from fgraphics.registry.registration import random_motion
+from fgraphics.oracles.closed_form import registration as closed_form_registration
+from fgraphics.registry.cases.registration import random_motion
+from fgraphics.registry.core import Case
 from fgraphics.rigid import RigidTransform
-from strategies import unit_quaternions, vec3
 
 clouds = st.integers(3, 40).flatmap(
     lambda n: st.lists(st.floats(-3, 3, allow_nan=False), min_size=3 * n, max_size=3 * n)

@@ -6,10 +6,10 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import rotations
 
 from fgraphics import implicit, surfaces
-from fgraphics.registry.surfaces import _numeric
-from strategies import rotations
+from fgraphics.registry.cases.surfaces import numeric
 
 
 def sphere(x, r=2.0):
@@ -64,7 +64,7 @@ def test_circle_curvature():
 def test_implicit_curvature_equals_the_parametric_one(name, f, chart):
     rng = np.random.default_rng(0)
     for u, v in rng.uniform([0.3, -3], [2.8, 3], (20, 2)):
-        jet = _numeric(chart).jet(u, v)
+        jet = numeric(chart).jet(u, v)
         value, g, H = f(jet.psi)
         assert abs(value) < 1e-12
         side = np.sign(surfaces.gauss_map(jet.psi_u, jet.psi_v) @ g)  # orient the chart's normal like ∇f

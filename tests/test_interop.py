@@ -5,11 +5,11 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import unit_quaternions as unit_q
 
 from fgraphics import dualquat as DQ
 from fgraphics import interop
 from fgraphics import quaternion as Q
-from strategies import unit_quaternions as unit_q
 
 finite = st.floats(-3, 3, allow_nan=False)
 

@@ -5,9 +5,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import unit_quaternions
 
 from fgraphics import blending, kinematics, quaternion
-from strategies import unit_quaternions
 
 Z90 = quaternion.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 2)
 IDENTITY = np.array([1.0, 0, 0, 0])

@@ -5,9 +5,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import rotations
 
 from fgraphics import pointset
-from strategies import rotations
 
 
 def fibonacci_sphere(n):
@@ -67,10 +67,10 @@ def test_pymeshlab_apss_runs_only_in_isolation():
     pytest.importorskip("pymeshlab")
     from fgraphics.conformance.runner import _run_isolated
     from fgraphics.oracles import pymeshlab
-    from fgraphics.registry.mesh import _mls_cases
+    from fgraphics.registry.cases.point_sets import mls_cases
 
     reason = pymeshlab.unavailable()
-    cases = [c for c in _mls_cases(2) if not c.undefined][:1]
+    cases = [c for c in mls_cases(2) if not c.undefined][:1]
     got = _run_isolated(pymeshlab.mls_apss, cases)
     if reason is not None:
         assert "SIG" in reason or "probe" in reason

@@ -5,9 +5,9 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import unit_quaternions
 
 from fgraphics import quaternion as Q
-from strategies import unit_quaternions
 
 finite = st.floats(-3, 3, allow_nan=False)
 quaternions = st.tuples(finite, finite, finite, finite).map(np.array)

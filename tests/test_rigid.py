@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 from hypothesis import given
 from numpy.testing import assert_allclose
+from strategies import rotations, vec3
 
 from fgraphics import rigid
 from fgraphics.rigid import RigidTransform
-from strategies import rotations, vec3
 
 QUARTER_TURN_Z = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
 
@@ -49,7 +49,7 @@ def test_group_laws_and_distances(R1, t1, R2, t2, x):
 @pytest.mark.notes("def-3.1.1")
 def test_batches_broadcast():
     rng = np.random.default_rng(0)
-    from fgraphics.registry.registration import random_motion
+    from fgraphics.registry.cases.registration import random_motion
 
     Ts = [random_motion(rng, np.pi, 1.0) for _ in range(4)]
     R, t = np.stack([T.R for T in Ts]), np.stack([T.t for T in Ts])

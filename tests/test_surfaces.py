@@ -6,10 +6,10 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import rotations
 
 from fgraphics import curves, surfaces
-from fgraphics.registry.surfaces import FAMILY, _numeric
-from strategies import rotations
+from fgraphics.registry.cases.surfaces import FAMILY, numeric
 
 sp = pytest.importorskip("sympy")
 from fgraphics.symbolic import SymbolicSurface  # noqa: E402
@@ -18,7 +18,7 @@ U, V = sp.symbols("u v", real=True)
 
 
 def jet(name, u, v):
-    return _numeric(name).jet(u, v).second
+    return numeric(name).jet(u, v).second
 
 
 def graph(c):
@@ -97,7 +97,7 @@ def test_paraboloid_forms_at_the_vertex():
 
 @pytest.mark.notes("sec-1.3-area-element", "sec-1.4.3-brioschi")
 def test_areas_and_gauss_bonnet():
-    sphere, torus = _numeric("sphere r = 2"), _numeric("torus R = 2, r = 1")
+    sphere, torus = numeric("sphere r = 2"), numeric("torus R = 2, r = 1")
     assert_allclose(surfaces.surface_area(sphere, (0, np.pi), (0, 2 * np.pi)), 16 * np.pi, rtol=1e-13)
     assert_allclose(surfaces.surface_area(torus, (0, 2 * np.pi), (0, 2 * np.pi)), 8 * np.pi**2, rtol=1e-13)
     # Gauss–Bonnet: ∫∫ K dA = 2πχ — 4π on the sphere, 0 on the torus
@@ -109,7 +109,7 @@ def test_areas_and_gauss_bonnet():
 def test_lengths_through_the_first_fundamental_form():
     # a latitude circle u = u0 on the sphere r = 2 is 2π r sin u0 long; a helix (t, t/2) on the unit cylinder
     # has ds/dt = √(1 + ¼); on the torus the outer equator (t, 0) is 2π(R + r)
-    sphere, cylinder, torus = (_numeric(k) for k in ("sphere r = 2", "cylinder r = 1", "torus R = 2, r = 1"))
+    sphere, cylinder, torus = (numeric(k) for k in ("sphere r = 2", "cylinder r = 1", "torus R = 2, r = 1"))
     lat = surfaces.length_on_surface(sphere, lambda t: (1.0 + 0 * t, t), lambda t: (0 * t, 1 + 0 * t), (0, 2 * np.pi))
     assert_allclose(lat, 2 * np.pi * 2 * np.sin(1.0), rtol=1e-14)
     helix = surfaces.length_on_surface(cylinder, lambda t: (t, t / 2), lambda t: (1 + 0 * t, 0.5 + 0 * t), (0, 3.0))
@@ -123,7 +123,7 @@ def test_lengths_through_the_first_fundamental_form():
 
 @pytest.mark.notes("def-1.5.2", "def-1.5.4")
 def test_great_and_latitude_circles():
-    sphere = _numeric("sphere r = 2")
+    sphere = numeric("sphere r = 2")
     t = np.linspace(0, 2 * np.pi, 7)
     for u0, kappa_g in ((np.pi / 2, 0.0), (1.0, np.cos(1.0) / np.sin(1.0) / 2)):  # |κ_g| = cot(u0)/r
         c = surfaces.curve_on_surface(*sphere.jet(np.full_like(t, u0), t).second, 0 * t, 1 + 0 * t, 0 * t, 0 * t)
@@ -136,7 +136,7 @@ def test_great_and_latitude_circles():
 
 @pytest.mark.notes("thm-1.5.1", "def-1.5.4")
 def test_geodesic_equation_on_the_torus_has_zero_geodesic_curvature():
-    torus = _numeric("torus R = 2, r = 1")
+    torus = numeric("torus R = 2, r = 1")
     g = surfaces.geodesic(torus, 0.2, 0.4, 0.3, 0.9, 6.0, n=25)
     jets = torus.jet(g.u, g.v)
     # u'' from the equation itself: −Γ(u', u')
@@ -221,9 +221,9 @@ def test_laplace_beltrami_of_the_position_is_twice_h_times_n(c, p):
 @given(coefficients, points)
 def test_christoffel_symbols_extrinsic_equals_intrinsic(c, p):
     j = graph_jet(graph(c), *p)
-    from fgraphics.registry.surfaces import _christoffel_metric_adapter
+    from fgraphics.oracles.in_house import christoffel_from_metric
 
-    assert_allclose(surfaces.christoffel_symbols(*j), _christoffel_metric_adapter(*j), atol=1e-10)
+    assert_allclose(surfaces.christoffel_symbols(*j), christoffel_from_metric(*j), atol=1e-10)
 
 
 @pytest.mark.notes("def-1.5.1", "def-1.5.2", "def-1.5.3")
@@ -268,7 +268,7 @@ def test_chain_rule_and_chart_independence():
 @pytest.mark.notes("def-1.6.1")
 def test_laplace_beltrami_of_coordinate_functions_on_the_sphere():
     # on a sphere of radius r, Δ x_i = −2 x_i / r² (the coordinates are eigenfunctions with eigenvalue −2/r²)
-    j = _numeric("sphere r = 2").jet(0.9, 0.4)
+    j = numeric("sphere r = 2").jet(0.9, 0.4)
     assert_allclose(surfaces.laplace_beltrami_of_position(*j.second), -2 * j.psi / 4, atol=1e-14)
 
 
@@ -332,7 +332,7 @@ def test_singular_points_and_bad_input():
     with pytest.raises(ValueError, match="umbilic"):
         surfaces.principal_curvatures(*j, umbilic="ignore")
     with pytest.raises(ValueError, match="initial velocity"):
-        surfaces.geodesic(_numeric("torus R = 2, r = 1"), 0, 0, 0, 0, 1.0)
+        surfaces.geodesic(numeric("torus R = 2, r = 1"), 0, 0, 0, 0, 1.0)
 
 
 @pytest.mark.notes("def-1.3.1")
@@ -402,7 +402,7 @@ def test_erratum_laplace_beltrami_sign():
 def test_erratum_geodesics_are_only_locally_shortest():
     # notes: "γ minimises the arc length if and only if γ is geodesic". A great circle followed past the antipode
     # is a geodesic (κ_g = 0) from a to b, of length 1.5 π r; the other arc of the same circle is 0.5 π r.
-    sphere = _numeric("sphere r = 2")
+    sphere = numeric("sphere r = 2")
     g = surfaces.geodesic(sphere, np.pi / 2, 0.0, 0.0, 1.0, 1.5 * np.pi, n=7)  # along the equator, speed r = 2
     a, b = g.x[0], g.x[-1]
     length = 2 * 1.5 * np.pi
@@ -427,9 +427,9 @@ def test_erratum_differential_map_diagram():
     # notes' diagram: the top arrow T_pM → T_f(p)N is labelled d₀f' and the bottom ℝᵏ → ℝ^ℓ. But d₀f' maps
     # coordinates ℝⁿ → ℝᵐ (here 2 × 2) and d_pf maps tangent planes in ℝ³ (3 × 3 on T_pM): the labels are swapped
     # and the bottom spaces are ℝⁿ, ℝᵐ.
-    from fgraphics.registry.surfaces import _differential_map_cases
+    from fgraphics.registry.cases.surfaces import differential_map_cases
 
-    case = _differential_map_cases(3, 0)[0]
+    case = differential_map_cases(3, 0)[0]
     assert case.inputs["df_coordinates"].shape == (2, 2)
     dpf = surfaces.differential_map(**case.inputs)
     assert dpf.shape == (3, 3)

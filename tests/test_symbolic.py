@@ -6,11 +6,11 @@ import sympy as sp
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
+from strategies import well_conditioned
 
 from fgraphics import curves
+from fgraphics.registry.cases.curves import TrigPolyCurve
 from fgraphics.symbolic import SymbolicCurve
-from fgraphics.registry.curves import TrigPolyCurve
-from strategies import well_conditioned
 
 t = sp.Symbol("t", real=True)
 

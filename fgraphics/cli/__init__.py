@@ -15,7 +15,18 @@ import traceback
 from typing import Sequence
 
 from .. import __version__
-from . import animate, catalogue, conformance, geometry, meshes, motion, parsers, quaternions, render, sampling
+from . import (
+    animate,
+    catalogue,
+    conformance,
+    geometry,
+    meshes,
+    motion,
+    parsers,
+    quaternions,
+    render,
+    sampling,
+)
 from .budget import BudgetExceeded, InternalError, MissingExtra
 
 __all__ = ["main", "parser", "HOMEWORK_COMMANDS", "EXTRAS"]

@@ -16,7 +16,6 @@ from pathlib import Path
 
 import numpy as np
 
-
 __all__ = ["SCENES", "tube", "demo", "render_frames", "animate_command", "add_parser"]
 
 SCENES = ("twist", "bend", "cage")
@@ -32,7 +31,10 @@ def tube(length: float = 2.0, radius: float = 0.25, nu: int = 40, nv: int = 24):
 
 def demo(name: str, n_frames: int, *, skinning: str = "dqs"):
     """(frames (n_frames, n, 3), faces) of a demo scene: the keyframed state driving its model over t ∈ [0, 1]."""
-    from .. import animation, quaternion  # here, not at import: `fgraphics --help` need not load the animation stack
+    from .. import (  # here, not at import: `fgraphics --help` need not load the animation stack
+        animation,
+        quaternion,
+    )
     from ..mesh import generate
 
     if name not in SCENES:

@@ -42,7 +42,8 @@ def _numbers(text: str, name: str, kinds: list[type], least: int) -> list:
 
 def mesh(source: str):
     """(V, F) of a mesh file or a built-in solid (see the module's description)."""
-    from ..mesh import generate, io as mesh_io
+    from ..mesh import generate
+    from ..mesh import io as mesh_io
 
     name, _, parameters = source.partition(":")
     if name in generate.PLATONIC and not parameters:

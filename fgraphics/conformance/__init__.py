@@ -2,8 +2,25 @@
 subjects and the standard mutants."""
 
 from .mutants import MUTANTS
-from .report import as_json, markdown, mutation_scores, print_table, summary, write_json, write_markdown
-from .runner import FAST, MUTANT, SUBJECT, Result, load_subject, run, run_derivation, select
+from .report import (
+           as_json,
+           markdown,
+           mutation_scores,
+           print_table,
+           summary,
+           write_json,
+           write_markdown,
+)
+from .runner import (
+           FAST,
+           MUTANT,
+           SUBJECT,
+           Result,
+           load_subject,
+           run,
+           run_derivation,
+           select,
+)
 from .subject import signature
 
 __all__ = ["FAST", "MUTANT", "MUTANTS", "SUBJECT", "Result", "as_json", "load_subject", "markdown",

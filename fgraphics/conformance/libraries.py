@@ -36,9 +36,9 @@ DEVIATIONS = (
     ("pytransform3d", "screw parameters (q, s, h, θ) use the pitch h = d/θ, undefined at θ = 0",
      "tests/test_interop.py"),
     ("drjit", "the quaternion log loses its vector part near the identity: θ = 1e-12 comes back as 0 (the oracle is "
-     "compared absolutely below |ln q| = 1)", "fgraphics/registry/rotations.py (sec-3.3.3-logarithm)"),
+     "compared absolutely below |ln q| = 1)", "fgraphics/registry/quaternions.py (sec-3.3.3-logarithm)"),
     ("scipy", "the quaternion log through the rotation vector is absolute near θ = 0 (7.5e-4 relative at "
-     "θ = 1e-12)", "fgraphics/registry/rotations.py (sec-3.3.3-logarithm)"),
+     "θ = 1e-12)", "fgraphics/registry/quaternions.py (sec-3.3.3-logarithm)"),
 )
 
 

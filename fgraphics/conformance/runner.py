@@ -18,7 +18,13 @@ import numpy as np
 
 from ..registry import Case, Derivation, Oracle, Tolerance
 from . import mutants as mutants_module
-from .compare import UNDEFINED_EXCEPTIONS, describe, reports_undefined, scaled_error, shape_mismatch
+from .compare import (
+    UNDEFINED_EXCEPTIONS,
+    describe,
+    reports_undefined,
+    scaled_error,
+    shape_mismatch,
+)
 from .subject import Outcome, call, call_subject, load_subject
 
 FAST = "fgraphics.fast"

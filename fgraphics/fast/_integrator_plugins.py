@@ -11,6 +11,7 @@ import mitsuba as mi
 
 from .integrators import STRATEGIES
 
+
 def power(a, b):
     a2, b2 = a * a, b * b
     return dr.select(a2 + b2 > 0, a2 / (a2 + b2), 0.0)

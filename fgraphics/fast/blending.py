@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import numpy as np
 
-
 from .. import blending as reference
 from .. import dualquat
 from .. import quaternion as quat

@@ -23,10 +23,21 @@ import numpy as np
 
 from .. import _validate as v
 from .._linalg import unit_size
-from .laplacian import _face_geometry, _mesh, _mixed_corner_areas, corner_sum, cotangent_laplace_beltrami
+from .laplacian import (
+    _face_geometry,
+    _mesh,
+    _mixed_corner_areas,
+    corner_sum,
+    cotangent_laplace_beltrami,
+)
 from .normals import vertex_normals
-from .topology import (boundary_turns, boundary_vertices, euler_characteristic, non_manifold_edges,
-                       non_manifold_vertices)
+from .topology import (
+    boundary_turns,
+    boundary_vertices,
+    euler_characteristic,
+    non_manifold_edges,
+    non_manifold_vertices,
+)
 
 __all__ = ["mean_curvature_normal", "mean_curvature", "angle_defect", "gaussian_curvature",
            "principal_curvatures", "gauss_bonnet_defect"]

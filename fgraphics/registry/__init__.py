@@ -1,20 +1,30 @@
 """The registry (layer 3): every item of the notes, tied to code, cases, oracles and fast paths.
 
-One module per chapter; :func:`derivations` lists them all in the notes' order and :func:`get` finds one by id.
+One module per chapter of the notes, each a table of Derivations, named for what it holds; their case families are
+in :mod:`.cases`, their oracles in :mod:`fgraphics.oracles`. :func:`derivations` lists them all in the notes' order
+and :func:`get` finds one by id.
 """
 
 from __future__ import annotations
 
 import difflib
-
 import functools
 import re
 
-from .core import Case, Derivation, MonteCarlo, Oracle, Tolerance, not_computational, planned
+from .core import (
+    Case,
+    Derivation,
+    MonteCarlo,
+    Oracle,
+    Tolerance,
+    not_computational,
+    planned,
+)
 
 __all__ = ["Case", "Derivation", "MonteCarlo", "Oracle", "Tolerance", "derivations", "get", "not_computational", "planned"]
 
-_CHAPTERS = ("curves", "surfaces", "mesh", "registration", "deformation", "rotations", "blending", "rendering")
+_CHAPTERS = ("curves", "surfaces", "implicit", "mesh", "point_sets", "registration", "deformation", "quaternions",
+             "dual_quaternions", "blending", "rendering")
 
 
 def _sort_key(d: Derivation):

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from hypothesis import given
 from numpy.testing import assert_allclose
+from strategies import rotations
 
 from fgraphics.mesh import generate, normals
-from strategies import rotations
 
 TETRA = (np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]),
          np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]))

@@ -1,6 +1,13 @@
 """The peers' vectors as a whole: at least 100 of them from at least 6 projects, each naming where it comes from."""
 
-from peers import test_libigl, test_mitsuba, test_numpy_quaternion, test_opencv, test_pytransform3d, test_scipy
+from peers import (
+    test_libigl,
+    test_mitsuba,
+    test_numpy_quaternion,
+    test_opencv,
+    test_pytransform3d,
+    test_scipy,
+)
 
 MODULES = (test_scipy, test_pytransform3d, test_opencv, test_numpy_quaternion, test_mitsuba, test_libigl)
 

@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from fgraphics.rendering import brdf, integrators as ig
+from fgraphics.rendering import brdf
+from fgraphics.rendering import integrators as ig
 from fgraphics.rendering import scene as sc
 from fgraphics.rendering import validation as V
 

@@ -32,3 +32,27 @@ def render_moments(scene_dict: dict, integrator: dict, spp: int, seed: int = 0) 
     # it a pixel the sphere's silhouette barely touches reports variance 0 and a 1e-5 difference fails the z-test)
     variance = np.maximum(m2 - m1 * m1, 4 * np.finfo(np.float32).eps * m2) / (spp - 1)
     return Image(m1, variance, int(spp))
+
+
+def integrator_for(inputs: dict) -> dict:
+    """Mitsuba's own integrator for a renderer case: ``direct`` (one emitter and one BSDF sample, MIS) or ``path``
+    (next-event estimation with MIS) to the case's ``max_depth``."""
+    if inputs["integrator"] == "direct":
+        return {"type": "direct"}
+    return {"type": "path", "max_depth": inputs["max_depth"]}
+
+
+def scene_from_arrays(arrays: dict) -> dict:
+    """The Mitsuba scene dict of a renderer case's plain arrays (``triangle_scene``; the ``name`` key is a label)."""
+    from . import scenes
+
+    return scenes.triangle_scene(**{k: v for k, v in arrays.items() if k != "name"})
+
+
+def render_case(case) -> Image:
+    """Mitsuba's own ``direct`` or ``path`` (NEE + MIS) at 1024 spp (XYZ moments), on its own scene built from the
+    case's arrays (``case.data``), in the ``scalar_rgb`` variant."""
+    import mitsuba as mi
+
+    mi.set_variant("scalar_rgb")
+    return render_moments(scene_from_arrays(case.data), integrator_for(case.inputs), 1024, case.inputs["seed"] + 1)

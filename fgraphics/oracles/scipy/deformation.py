@@ -14,13 +14,12 @@ def animation(case):
     ``Rotation`` objects — joint j moves x to R_j (x − b_j) + p_j, b_j its rest position — then the vertices
     blended by their weights: LBS as Σ wⱼ (R_j (x − b_j) + p_j); DQS with pytransform3d's dual quaternions of
     the joints' motions, aligned to the heaviest joint's hemisphere, summed, normalised and applied."""
-    from scipy.spatial.transform import Rotation, Slerp
-
     from pytransform3d.transformations import (
         dq_prod_vector,
         dual_quaternion_from_transform,
         norm_dual_quaternion,
     )
+    from scipy.spatial.transform import Rotation, Slerp
 
     i = case.inputs
     parents = np.asarray(i["parents"])

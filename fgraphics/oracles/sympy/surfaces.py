@@ -49,7 +49,6 @@ def _compiled(symbols, expr):
 def _evaluate(symbols, expr, points) -> np.ndarray:
     """A scalar or Matrix expression at each point (tuples of floats), at 30 digits, as float64."""
     import mpmath
-
     import sympy as sp
 
     f = _compiled(tuple(symbols), sp.ImmutableMatrix(expr) if isinstance(expr, sp.MatrixBase) else expr)
@@ -308,3 +307,13 @@ def implicit_curvatures_parametric(case):
     N = gauss_map(other)
     side = np.sign(np.sum(N * np.asarray(case.inputs["gradient"], dtype=np.float64), -1))
     return k1 * k2, side * 0.5 * (k1 + k2)
+
+
+def jacobian(case) -> np.ndarray:
+    """The Jacobian of the case's map (``case.data`` = (f in sympy, x)) by exact differentiation, at 30 digits."""
+    import sympy as sp
+
+    f_sympy, x = case.data
+    symbols = sp.symbols(f"x0:{len(x)}", real=True)
+    J = sp.Matrix(f_sympy(sp, symbols)).jacobian(sp.Matrix(symbols))
+    return np.array(J.subs(dict(zip(symbols, (float(c) for c in x)))).evalf(30), dtype=np.float64)

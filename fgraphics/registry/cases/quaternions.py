@@ -1,0 +1,120 @@
+"""Case families for §3.3 quaternions: random and named unit quaternions at the limits (the identity, θ = π, θ near 0
+and near π, both signs), general and zero quaternions, and the cases of each quaternion item."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ... import quaternion
+from ..core import Case
+
+
+def random_quaternions(rng: np.random.Generator, n: int, unit: bool) -> np.ndarray:
+    """n quaternions from a 4-D normal (uniform on S³ when normalised), both hemispheres (q0 < 0 included)."""
+    q = rng.normal(size=(n, 4))
+    return q / np.linalg.norm(q, axis=-1, keepdims=True) if unit else q
+
+
+def special_unit_quaternions() -> dict[str, np.ndarray]:
+    """Named unit quaternions at the limits: the identity, θ = π, θ near 0 and near π, both signs."""
+    c, s = np.cos, np.sin
+    u = np.array([1.0, 2.0, 2.0]) / 3.0
+    return {
+        "identity": np.array([1.0, 0.0, 0.0, 0.0]),
+        "minus identity": np.array([-1.0, 0.0, 0.0, 0.0]),
+        "half turn about z (q0 = 0)": np.array([0.0, 0.0, 0.0, 1.0]),
+        "θ = 1e-12 about (1, 2, 2)/3": np.r_[c(5e-13), s(5e-13) * u],
+        "θ = π − 1e-9": np.r_[c(0.5 * (np.pi - 1e-9)), s(0.5 * (np.pi - 1e-9)) * u],
+        "90° about x": np.array([c(np.pi / 4), s(np.pi / 4), 0.0, 0.0]),
+        "antipodal 90° about x (q0 < 0)": -np.array([c(np.pi / 4), s(np.pi / 4), 0.0, 0.0]),
+    }
+
+
+def unit_cases(make, n: int, seed: int, *, batch: int = 8) -> list[Case]:
+    """``make(name, q, rng)`` → Case for each named limit, one batch, and ``n`` random unit quaternions."""
+    rng = np.random.default_rng(seed)
+    out = [make(name, q, rng) for name, q in special_unit_quaternions().items()]
+    out.append(make(f"batch of {batch} random unit quaternions", random_quaternions(rng, batch, True), rng))
+    out += [make(f"random unit quaternion #{i}", q, rng) for i, q in enumerate(random_quaternions(rng, n, True))]
+    return out
+
+
+def general_cases(make, n: int, seed: int, *, zero_undefined: bool) -> list[Case]:
+    """Unit limits plus general (non-unit) quaternions, and the zero quaternion."""
+    rng = np.random.default_rng(seed + 1000)
+    out = unit_cases(make, n, seed)
+    out += [make(f"random quaternion #{i}", q, rng) for i, q in enumerate(random_quaternions(rng, n, False))]
+    zero = make("zero quaternion", np.zeros(4), rng)
+    out.append(Case(zero.name, zero.inputs, zero.data, undefined=zero_undefined))
+    return out
+
+
+def unit_product_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Products pq of unit quaternions: the named limits for q, and random unit p."""
+    make = lambda label, q, rng: Case(label, {"p": random_quaternions(rng, 1, True)[0] if q.ndim == 1  # noqa: E731
+                                              else random_quaternions(rng, len(q), True), "q": q})
+    return unit_cases(make, n, seed)
+
+
+def product_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Products pq of general quaternions (the zero quaternion included: its products are defined)."""
+    make = lambda label, q, rng: Case(label, {"p": random_quaternions(rng, 1, False)[0] if q.ndim == 1  # noqa: E731
+                                              else random_quaternions(rng, len(q), False), "q": q})
+    return general_cases(make, n, seed, zero_undefined=False)
+
+
+def _single_q(label, q, rng) -> Case:
+    return Case(label, {"q": q})
+
+
+def unit_quaternion_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """One unit quaternion per case: the named limits, a batch and ``n`` random ones."""
+    return unit_cases(_single_q, n, seed)
+
+
+def quaternion_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """General quaternions (unit limits, random non-unit ones) and the zero quaternion, where the quantity is
+    defined (its conjugate, norm, exp)."""
+    return general_cases(_single_q, n, seed, zero_undefined=False)
+
+
+def invertible_quaternion_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """General quaternions, the zero quaternion labelled undefined (it has no inverse)."""
+    return general_cases(_single_q, n, seed, zero_undefined=True)
+
+
+def rotate_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    make = lambda label, q, rng: Case(label, {"q": q, "vector": rng.normal(size=np.shape(q)[:-1] + (3,))})  # noqa
+    return unit_cases(make, n, seed)
+
+
+def axis_angle_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    named = [("0 about x", [1.0, 0, 0], 0.0), ("π about (1, 1, 0)", [1.0, 1, 0], np.pi),
+             ("1e-12 about z", [0, 0, 1.0], 1e-12), ("3π/2 about y (q0 < 0)", [0, 2.0, 0], 1.5 * np.pi),
+             ("−π/3 about (1, 2, 3)", [1.0, 2, 3], -np.pi / 3)]
+    out = [Case(name, {"axis": np.array(a), "angle": t}) for name, a, t in named]
+    out.append(Case("batch of 8", {"axis": rng.normal(size=(8, 3)), "angle": rng.uniform(-2 * np.pi, 2 * np.pi, 8)}))
+    # (a zero axis raises here; pytransform3d returns the identity: tested in tests/test_quaternion.py)
+    out += [Case(f"random #{i}", {"axis": rng.normal(size=3), "angle": float(rng.uniform(-2 * np.pi, 2 * np.pi))})
+            for i in range(n)]
+    return out
+
+
+def matrix_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    make = lambda label, q, rng: Case(label, {"R": quaternion.matrix_from_quaternion(q)})  # noqa: E731
+    return unit_cases(make, n, seed)
+
+
+def power_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Canonical (q0 ≥ 0) unit quaternions and |ρ| ≤ 1, where R^ρ (scipy) and q^ρ agree; plus general q."""
+    make = lambda label, q, rng: Case(label, {"q": quaternion.canonical(q), "rho": float(rng.uniform(-1, 1))})  # noqa
+    return unit_cases(make, n, seed)
+
+
+def log_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Log of general quaternions away from 0 and the negative reals, where ln has no principal value: we raise,
+    numpy-quaternion answers πi and scipy's logm is singular (both limits are tested in tests/test_quaternion.py)."""
+    make = lambda label, q, rng: Case(label, {"q": q})  # noqa: E731
+    return [c for c in general_cases(make, n, seed, zero_undefined=True)
+            if c.name not in ("minus identity", "zero quaternion")]

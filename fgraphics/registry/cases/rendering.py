@@ -1,0 +1,306 @@
+"""Case families for chapter 4: points and directions for the warps and BRDFs, radiometric configurations (spectra,
+photons, cones, spheres, polygons, point sources, radiosity), estimator scenes (the white furnace, a sky, the lobe
+under a sky, square and triangle lights), and the scenes the renderer items draw: the glowing box (a closed form at
+every depth) and a Cornell-like room as plain arrays."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...mesh import generate
+from ...rendering import brdf, radiometry, sampling, scene
+from ..core import Case
+
+
+def square_cases(n: int = 20, seed: int = 0, **extra) -> list[Case]:
+    """Uniform [0, 1]² samples: the corners, the centre, the diagonals (where the concentric map switches), random."""
+    rng = np.random.default_rng(seed)
+    fixed = np.array([[0.5, 0.5], [0.0, 0.0], [1.0, 1.0], [0.3, 0.7], [0.7, 0.3], [0.25, 0.25], [0.9, 0.1]])
+    out = [Case(f"u = {tuple(u)}", {"u": u, **extra}) for u in fixed]
+    out.append(Case(f"batch of {max(n, 2)} random u", {"u": rng.uniform(size=(max(n, 2), 2)), **extra}))
+    out.append(Case("u outside [0, 1]²", {"u": np.array([1.5, 0.2]), **extra}, undefined=True))
+    return out
+
+
+def triangle_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    corners = {"p0": np.array([0.0, 0, 0]), "p1": np.array([2.0, 0, 1]), "p2": np.array([0.0, 1, -1])}
+    out = square_cases(n, seed, **corners)
+    out.append(Case("a degenerate triangle", {"u": rng.uniform(size=2), "p0": np.zeros(3), "p1": np.ones(3),
+                                              "p2": 2 * np.ones(3)}, undefined=True))
+    return out
+
+
+def mirror_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = [Case("normal viewing, ρ = 1", {"rho": 1.0, "wr": np.array([0, 0, 1.0])})]
+    out.append(Case(f"{max(n, 2)} random viewing directions, ρ = 0.6",
+                    {"rho": 0.6, "wr": sampling.sample_cosine_hemisphere(rng.uniform(size=(max(n, 2), 2)))}))
+    out.append(Case("grazing view, ρ = 0.9", {"rho": 0.9, "wr": np.array([np.sqrt(1 - 1e-4), 0.0, 1e-2])}))
+    out.append(Case("a black mirror, ρ = 0", {"rho": 0.0, "wr": np.array([0.6, 0.0, 0.8])}))
+    out.append(Case("viewing from below the mirror", {"rho": 0.5, "wr": np.array([0, 0, -1.0])}, undefined=True))
+    return out
+
+
+def diffuse_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(4, n // 4)):
+        wi = sampling.sample_uniform_sphere(rng.uniform(size=(6, 2)))  # half below the horizon: f_r = 0 there
+        wr = sampling.sample_cosine_hemisphere(rng.uniform(size=(6, 2)))
+        out.append(Case(f"ρ random, 6 direction pairs #{i}", {"rho": float(rng.uniform()), "wi": wi, "wr": wr}))
+    out.append(Case("ρ = 1.2 (not an albedo)", {"rho": 1.2, "wi": np.array([0, 0, 1.0]), "wr": np.array([0, 0, 1.0])},
+                    undefined=True))
+    return out
+
+
+def white_furnace(seed, rho=0.7):
+    return (lambda wi: brdf.diffuse(rho, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            lambda wi: np.ones(wi.shape[:-1]), rho)
+
+
+def sky(seed):
+    """f_r = ρ/π under L_f(ω) = 1 + cos θ: L_r = ρ (1 + 2/3)."""
+    rho = 0.5
+    return (lambda wi: brdf.diffuse(rho, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            lambda wi: 1 + wi[..., 2], rho * (1 + 2 / 3))
+
+
+def estimator_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = []
+    for k in range(max(2, n // 10)):
+        out.append(Case(f"white furnace ρ = 0.7 (L_r = ρ), seed {seed + k}", {"scene": "furnace", "seed": seed + k}))
+        out.append(Case(f"sky L_f = 1 + cos θ, ρ = 0.5 (L_r = 5/6), seed {seed + k}",
+                        {"scene": "sky", "seed": seed + k}))
+    out.append(Case("N = 1 sample (no variance)", {"scene": "furnace", "seed": 0, "n": 1}, undefined=True))
+    return out
+
+
+SCENES = {"furnace": white_furnace, "sky": sky}
+
+
+def ao_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = []
+    for k in range(max(2, n // 10)):
+        for alpha in (0.0, 0.4, 1.0):
+            out.append(Case(f"open only beyond θ > {alpha} (A = cos²{alpha}), cosine, seed {seed + k}",
+                            {"alpha": alpha, "seed": seed + k, "sampling_kind": "cosine"}))
+        out.append(Case(f"half space x < 0 occluded (A = 1/2), uniform, seed {seed + k}",
+                        {"alpha": -1.0, "seed": seed + k, "sampling_kind": "uniform"}))
+    out.append(Case("unknown sampling", {"alpha": 0.0, "seed": 0, "sampling_kind": "stratified"}, undefined=True))
+    return out
+
+
+def lobe_sky(seed, rho=0.4, exponent=10.0):
+    """The notes' lobe seen from the normal (ω_r = n̂, so R(ω_i)·ω_r = cos θ_i) under a unit sky:
+    L_r = ρ ∫ cos^(n+1) θ dω = 2πρ/(n + 2)."""
+    return (lambda wi: brdf.lobe(rho, exponent, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            lambda wi: np.ones(wi.shape[:-1]), 2 * np.pi * rho / (exponent + 2))
+
+
+def lobe_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = [Case(f"lobe ρ = 0.4, n = {e}, seen from n̂, unit sky (L_r = 2πρ/(n + 2)), seed {seed + k}",
+                {"exponent": e, "seed": seed + k}) for k in range(max(2, n // 10)) for e in (0.0, 10.0, 60.0)]
+    out.append(Case("N = 1 sample (no variance)", {"exponent": 10.0, "seed": 0, "n": 1}, undefined=True))
+    return out
+
+
+LIGHTS = {"square overhead": (np.array([-0.5, -0.5, 1.0]), np.array([0.0, 1, 0]), np.array([1.0, 0, 0])),
+           "tilted, off to one side": (np.array([0.5, -0.3, 0.4]), np.array([0.6, 0, 0.5]), np.array([0.0, 0.7, 0]))}
+
+
+def light_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    out = [Case(f"diffuse ρ = 0.6 under a {name} light, L_e = 2, seed {seed + k}", {"light": name, "seed": seed + k})
+           for k in range(max(2, n // 10)) for name in LIGHTS]
+    out.append(Case("N = 1 sample (no variance)", {"light": "square overhead", "seed": 0, "n": 1}, undefined=True))
+    return out
+
+
+def planck(lam, T):
+    """Blackbody spectral radiance B_λ(T) in W m⁻³ sr⁻¹."""
+    h, c, k = radiometry.PLANCK, radiometry.LIGHT_SPEED, 1.380649e-23
+    with np.errstate(over="ignore"):  # e^(hc/λkT) overflows far in the UV: B_λ = 0 there
+        return 2 * h * c**2 / lam**5 / np.expm1(h * c / (lam * k * T))
+
+
+def spectrum_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Planck spectra of a few temperatures on a fine log-spaced grid (10 nm – 1 m), and bad grids."""
+    out = []
+    for T in (300.0, 1000.0, 5778.0, 10_000.0)[: max(1, min(4, n))]:
+        lam = np.geomspace(1e-8, 1.0, 40_000)
+        out.append(Case(f"blackbody T = {T} K", {"wavelengths": lam, "values": planck(lam, T)}, {"T": T}))
+    out.append(Case("decreasing wavelengths", {"wavelengths": np.array([2.0, 1.0]), "values": np.ones(2)},
+                    undefined=True))
+    return out
+
+
+def photon_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = [Case("green, 550 nm", {"wavelength": 550e-9}), Case("visible band", {"wavelength": np.linspace(380e-9,
+                                                                                                        780e-9, 9)})]
+    out.append(Case(f"{n} random wavelengths", {"wavelength": rng.uniform(1e-9, 1e-3, max(n, 1))}))
+    out.append(Case("an X-ray photon, 0.1 nm", {"wavelength": 1e-10}))
+    out.append(Case("a radio photon, 1 km", {"wavelength": 1e3}))
+    out.append(Case("zero wavelength", {"wavelength": 0.0}, undefined=True))
+    return out
+
+
+def radiosity_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    return [Case("L = 1", {"radiance": 1.0}), Case("random radiances", {"radiance": rng.uniform(0, 100, 5)}),
+            Case("L = 0 (black)", {"radiance": 0.0}), Case("L = 1e6 (a lamp filament)", {"radiance": 1e6}),
+            Case("NaN radiance", {"radiance": np.nan}, undefined=True)]
+
+
+def cone_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(4, n // 5)):
+        L, R, d = rng.uniform(0.5, 5), rng.uniform(0.1, 2), rng.uniform(0.2, 3)
+        out.append(Case(f"disk #{i}", {"radiance": L, "radius": R, "distance": d}, "disk"))
+    out.append(Case("disk at distance 0", {"radiance": 1.0, "radius": 1.0, "distance": 0.0}, "disk", undefined=True))
+    return out
+
+
+def sphere_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(4, n // 5)):
+        r = rng.uniform(0.1, 1)
+        out.append(Case(f"sphere #{i}", {"radiance": rng.uniform(0.5, 5), "radius": r,
+                                         "distance": r + rng.uniform(0.05, 3)}, "sphere"))
+    out.append(Case("inside the sphere", {"radiance": 1.0, "radius": 1.0, "distance": 0.5}, "sphere", undefined=True))
+    return out
+
+
+def polygon_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Convex quads and triangles above the point (all vertices at z > 0), seen counter-clockwise."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(max(4, n // 5)):
+        k = 3 + i % 2
+        angles = np.sort(rng.uniform(0, 2 * np.pi, k))
+        a, b = rng.uniform(0.3, 1.5, 2)  # vertices on an ellipse: a convex polygon
+        P = np.stack([np.cos(angles) * a + rng.uniform(-0.5, 0.5), np.sin(angles) * b + rng.uniform(-0.5, 0.5),
+                      np.full(k, 1.0)], -1)
+        tilt = rng.uniform(-0.3, 0.3)
+        P[:, 2] += tilt * P[:, 0]
+        out.append(Case(f"{'triangle' if k == 3 else 'quad'} #{i}", {"radiance": rng.uniform(0.5, 3), "vertices": P,
+                                                                   "x": np.zeros(3), "n": np.array([0, 0, 1.0])}))
+    out.append(Case("a vertex at the receiving point", {"radiance": 1.0, "vertices": np.array(
+        [[0.0, 0, 0], [1, 0, 1], [0, 1, 1]]), "x": np.zeros(3), "n": np.array([0, 0, 1.0])}, undefined=True))
+    return out
+
+
+def point_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    out = [Case(f"I, d, θ random #{i}", {"intensity": rng.uniform(0.1, 10), "distance": rng.uniform(0.1, 5),
+                                         "cos_theta": rng.uniform(0, 1)}) for i in range(max(4, n // 4))]
+    out.append(Case("distance 0", {"intensity": 1.0, "distance": 0.0, "cos_theta": 1.0}, undefined=True))
+    return out
+
+
+def area_form_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    rng = np.random.default_rng(seed)
+    light = {"radiance": 2.0, "corner": np.array([-0.5, -0.5, 2.0]), "e1": np.array([0.0, 1.0, 0.0]),
+             "e2": np.array([1.0, 0.0, 0.0])}  # e1 × e2 = −z: it faces down onto x
+    out = [Case("unit square 2 above x, facing it", {**light, "x": np.zeros(3), "n": np.array([0, 0, 1.0])}),
+           Case("tilted receiver", {**light, "x": np.array([0.3, -0.2, 0.0]),
+                                    "n": np.array([np.sin(0.5), 0.0, np.cos(0.5)])})]
+    for k in range(max(3, n // 10)):
+        x = np.concatenate([rng.uniform(-0.4, 0.4, 2), [rng.uniform(0.2, 1.5)]])
+        tilt = rng.uniform(0, 0.6)
+        out.append(Case(f"random receiver #{k}", {**light, "x": x, "n": np.array([np.sin(tilt), 0, np.cos(tilt)])}))
+    out.append(Case("a degenerate emitter", {**light, "e2": np.array([0.0, 2.0, 0.0]), "x": np.zeros(3),
+                                             "n": np.array([0, 0, 1.0])}, undefined=True))
+    return out
+
+
+#: the glowing box's albedo ρ and emitted radiance L_e (grey): L = L_e Σ ρʲ in every direction
+GLOW_RHO, GLOW_LE = 0.6, 0.5
+#: the room's image size (pixels a side) and field of view (degrees)
+ROOM_PIXELS, ROOM_FOV = 8, 40.0
+
+
+def glowing_box() -> scene.Scene:
+    """The inside of a closed cube whose walls emit L_e and reflect ρ, seen from its centre (numpy only)."""
+    V, F = generate.cube(1.0, inward=True)
+    camera = scene.Camera(np.diag([-1.0, 1.0, -1.0, 1.0]), 60.0, 4, 4)  # at the origin, looking along −z
+    return scene.Scene(V[F], np.zeros(len(F), dtype=int), ("box",), [0], [[GLOW_RHO] * 3], [0.0], [False],
+                       [[GLOW_LE] * 3], [0.0] * 3, camera)
+
+
+def quad(corner, u, v) -> list:
+    """Two triangles of the parallelogram corner + [0, 1]² (u, v), counter-clockwise about u × v (its front)."""
+    c, u, v = (np.asarray(x, dtype=np.float64) for x in (corner, u, v))
+    return [[c, c + u, c + u + v], [c, c + u + v, c + v]]
+
+
+#: A Cornell-like room [−1, 1]³ open at z = +1: white floor, ceiling and back wall, a red left and a green right
+#: wall, a small light under the ceiling, a white block on the floor that casts shadows; (name, albedo, radiance,
+#: quads), every front facing into the room (towards the camera for the block). Its 22 triangles are one BVH leaf
+#: (``raycast.ONE_LEAF``): the traversal is checked against brute force in tests/rendering/test_raycast.py and on
+#: the 2208-triangle furnace against Mitsuba (a 2 × 2 grid per quad, 88 triangles, made each room case 4× slower).
+ROOM = (
+    ("white", (0.7, 0.7, 0.7), 0.0, [((-1, -1, -1), (0, 0, 2), (2, 0, 0)),  # floor, +y
+                                     ((-1, 1, -1), (2, 0, 0), (0, 0, 2)),  # ceiling, −y
+                                     ((-1, -1, -1), (2, 0, 0), (0, 2, 0))]),  # back wall, +z
+    ("red", (0.6, 0.1, 0.1), 0.0, [((-1, -1, -1), (0, 2, 0), (0, 0, 2))]),  # left, +x
+    ("green", (0.1, 0.6, 0.1), 0.0, [((1, -1, -1), (0, 0, 2), (0, 2, 0))]),  # right, −x
+    ("light", (0.0, 0.0, 0.0), 6.0, [((-0.3, 0.98, -0.3), (0.6, 0, 0), (0, 0, 0.6))]),  # −y
+    ("block", (0.7, 0.7, 0.7), 0.0, [((-0.6, -0.1, -0.7), (0, 0, 0.5), (0.5, 0, 0)),  # top, +y
+                                     ((-0.6, -1, -0.2), (0.5, 0, 0), (0, 0.9, 0)),  # front, +z
+                                     ((-0.6, -1, -0.7), (0, 0.9, 0), (0.5, 0, 0)),  # back, −z
+                                     ((-0.6, -1, -0.7), (0, 0, 0.5), (0, 0.9, 0)),  # left, −x
+                                     ((-0.1, -1, -0.7), (0, 0.9, 0), (0, 0, 0.5))]),  # right, +x
+)
+
+
+ROOM_CAMERA = np.array([[-1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 3.4], [0, 0, 0, 1]])  # at z = 3.4, looking −z
+
+
+def room() -> scene.Scene:
+    triangles, shape = [], []
+    for k, (_, _, _, quads) in enumerate(ROOM):
+        for q in quads:
+            triangles += quad(*q)
+            shape += [k, k]
+    S = len(ROOM)
+    camera = scene.Camera(ROOM_CAMERA, ROOM_FOV, ROOM_PIXELS, ROOM_PIXELS)
+    return scene.Scene(np.array(triangles), shape, tuple(name for name, *_ in ROOM), [0] * S,
+                       [rho for _, rho, _, _ in ROOM], [0.0] * S, [False] * S, [[le] * 3 for _, _, le, _ in ROOM],
+                       [0.0] * 3, camera)
+
+
+def arrays(name: str, s: scene.Scene) -> dict:
+    """A diffuse scene as the plain arrays from which the Mitsuba side builds its own (``triangle_scene``)."""
+    c = s.camera
+    return {"name": name, "triangles": s.triangles, "shape": s.shape, "reflectance": s.reflectance,
+            "emission": s.emission, "to_world": c.to_world, "x_fov": c.x_fov, "resolution": c.width}
+
+
+def render_cases(integrator: str, runs, room_runs, N: int = 1):
+    """Cases on the glowing box for (strategy, max_depth) pairs, and on the room for ``room_runs`` (strategy,
+    max_depth, spp) triples. The notes' accurate direct lighting (``emitter``) appears in the glowing box only at
+    max_depth 2: deeper, its shadow rays from points near the box's edges to the adjacent wall (G ∝ 1/r²) give an
+    estimator of unbounded variance — MIS bounds it. BSDF sampling alone is not judged in the room: its pixels
+    that find the small light are heavy-tailed, and a few hundred samples underestimate their variance."""
+
+    def cases(n: int = 20, seed: int = 0) -> list[Case]:
+        glowing, room_scene = glowing_box(), room()
+        glowing_data, room_data = arrays("glowing-box", glowing), arrays("room", room_scene)
+        out = []
+        for k, (strategy, depth) in enumerate(runs):
+            spp = {"bsdf": 16, "mis": 1024}.get(strategy, 4096)  # cosine sampling is exact here: 16 suffice
+            out.append(Case(f"glowing box: {integrator}, {strategy}, max_depth {depth}, {spp} spp, seed {seed + k}",
+                            {"scene": glowing, "integrator": integrator, "spp": spp, "seed": seed + k,
+                             "max_depth": depth, "strategy": strategy, "N": N, "color": "xyz"}, glowing_data))
+        for k, (strategy, depth, spp) in enumerate(room_runs):
+            out.append(Case(f"room: {integrator}, {strategy}, max_depth {depth}, {spp} spp, seed {seed + k}",
+                            {"scene": room_scene, "integrator": integrator, "spp": spp, "seed": seed + k,
+                             "max_depth": depth, "strategy": strategy, "N": N, "color": "xyz"}, room_data))
+        out.append(Case("spp = 0", {"scene": glowing, "integrator": integrator, "spp": 0, "seed": 0, "max_depth": 2,
+                                    "strategy": "bsdf", "N": N, "color": "xyz"}, glowing_data, undefined=True))
+        return out
+
+    return cases

@@ -1,0 +1,48 @@
+"""Registry, §2.1.1–§2.1.2: implicit surfaces (normal, tangent plane, sign tests, curvature from the gradient and
+Hessian) and parameterised curves (sampling and the closest parameter)."""
+
+from __future__ import annotations
+
+from .. import implicit, parametric
+from ..oracles.closed_form import parametric as closed_form_parametric
+from ..oracles.sympy import surfaces as sympy_surfaces
+from .cases import implicit as cases
+from .core import Derivation, Oracle, Tolerance
+
+_CURVATURE = Tolerance(1e-10, "float64 rounding of Goldman's formulas in the gradient and the Hessian (a 3 × 3 adjugate "
+                              "and |∇f|⁴); the curvatures of the cases are O(0.1–1)")
+
+
+def _implicit_adapter(gradient, hessian):
+    return implicit.implicit_gaussian_curvature(gradient, hessian), implicit.implicit_mean_curvature(gradient, hessian)
+
+
+def _closest_adapter(curve, points, domain):
+    """:func:`fgraphics.parametric.closest_parameter` on a named curve of the cases."""
+    return parametric.closest_parameter(*cases.PLANE_CURVES[curve], points, domain)
+
+
+DERIVATIONS = (
+    Derivation("def-2.1.1", "Definition 2.1.1", "Implicit surface: normal, tangent plane, sign test, curvature",
+               "implemented", reference=_implicit_adapter,
+               functions=("fgraphics.implicit.implicit_gaussian_curvature",
+                          "fgraphics.implicit.implicit_mean_curvature",
+                          "fgraphics.implicit.implicit_principal_curvatures", "fgraphics.implicit.implicit_normal",
+                          "fgraphics.implicit.tangent_plane_residual", "fgraphics.implicit.classify",
+                          "fgraphics.implicit.union", "fgraphics.implicit.intersection",
+                          "fgraphics.implicit.difference", "fgraphics.implicit.implicit_curve_curvature"),
+               cases=cases.implicit_cases, tolerance=_CURVATURE,
+               oracles=(Oracle("sympy-parametric-chart", sympy_surfaces.implicit_curvatures_parametric,
+                               Tolerance(1e-9, "the chart's K, H at 30 digits vs Goldman's formulas in float64"),
+                               ("sympy", "mpmath"), domain=lambda c: not c.undefined),)),
+    Derivation("def-2.1.2", "Definition 2.1.2", "Parameterised curve: sampling, and the closest parameter t*",
+               "implemented", reference=_closest_adapter,
+               functions=("fgraphics.parametric.closest_parameter", "fgraphics.parametric.on_curve",
+                          "fgraphics.parametric.sample_curve"),
+               cases=cases.parametric_cases,
+               tolerance=Tolerance(1e-12, "Newton to rounding on the same curve"),
+               oracles=(Oracle("closed-form", closed_form_parametric.closest,
+                               Tolerance(1e-9, "the circle's polar angle; the parabola's cubic by numpy's "
+                                               "companion-matrix roots (≈ 1e-12 relative)"),
+                               domain=lambda c: not c.undefined),)),
+)

@@ -1,0 +1,45 @@
+"""Registry, §2.1.4: point set surfaces — the MLS surface and its projection step, on the unit sphere, an ellipsoid
+and a torus."""
+
+from .. import pointset
+from ..oracles.closed_form import pointset as closed_form_pointset
+from ..oracles.scipy import pointset as scipy_pointset
+from . import answers
+from .cases import point_sets as cases
+from .core import Case, Derivation, Oracle, Tolerance
+
+
+def _on_the_sphere(case: Case) -> bool:
+    return not case.undefined and case.data is None
+
+
+_MLS_CLOSEST = Oracle("scipy-closest-point", scipy_pointset.closest_point,
+                      Tolerance(6e-3, "MLS bias and the irregularity of 8000 random samples with h = 0.08 on an "
+                                      "ellipsoid and a torus: measured ≤ 3.9e-3 over 96 cases of 12 seeds; a "
+                                      "planar (degree 0 or 1) fit is 7.9e-3 off"),
+                      ("scipy",), domain=lambda c: not c.undefined and c.data is not None)
+
+
+def _mls_points(points, r, h):
+    return pointset.mls_project(points, r, h)[0]
+
+
+DERIVATIONS = (
+    Derivation("def-2.1.4", "Definition 2.1.4", "Point set surface S_P (the MLS surface of samples)", "implemented",
+               reference=_mls_points, public=pointset.mls_project, answer=answers.first,
+               functions=("fgraphics.pointset.mls_project",), cases=cases.mls_cases,
+               tolerance=Tolerance(1e-9, "fixed point to 1e-10 h"),
+               oracles=(Oracle("analytic-sphere", closed_form_pointset.mls_sphere,
+                               Tolerance(1e-4, "MLS bias on 6000 lattice samples with h = 0.12 (the lattice's "
+                                               "irregularity tilts the fit): measured 5e-5"),
+                               (),
+                               domain=_on_the_sphere),
+                        _MLS_CLOSEST)),
+    Derivation("sec-2.1.4-mls-projection", "§2.1.4", "Moving least squares projection step", "implemented",
+               reference=pointset.mls_step, cases=cases.mls_cases, tolerance=Tolerance(1e-12, "one weighted fit: rounding"),
+               oracles=(Oracle("analytic-sphere", closed_form_pointset.mls_sphere,
+                               Tolerance(1e-4, "one step from 10% off the sphere already lands within 5e-5 "
+                                               "(measured); the iteration then settles the fixed point"), (),
+                               domain=_on_the_sphere),
+                        _MLS_CLOSEST)),
+)

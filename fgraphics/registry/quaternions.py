@@ -1,0 +1,142 @@
+"""Registry, chapter 3.3: quaternions — the Hamilton product, rotation, composition, axis–angle, matrices, exp, log
+and powers."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import quaternion
+from ..fast import quaternion as fast_quaternion
+from ..oracles import drjit, numpy_quaternion
+from ..oracles.pytransform3d import rotations as pytransform3d_rotations
+from ..oracles.scipy import rotations as scipy_rotations
+from .cases import quaternions as cases
+from .core import Case, Derivation, Oracle, Tolerance
+
+_ROUNDING = Tolerance(1e-12, "float64 rounding of a few products and sums")
+
+
+_SCIPY = "scipy"
+_PT3D = "pytransform3d"
+_NPQ = "numpy-quaternion"
+_DRJIT = "drjit"
+_FAST = Tolerance(1e-12, "drjit float64 kernels of the same formulas: rounding only")
+
+
+def _has_vector_part(case: Case) -> bool:
+    """drjit's exp/log are NaN where **q** = 0 (they divide by ‖**q**‖)."""
+    return bool(np.all(np.linalg.norm(np.asarray(case.inputs["q"])[..., 1:], axis=-1) > 0))
+
+
+def _oracle(name, function, value=1e-12, reason="float64 rounding; same quantity computed independently", domain=None):
+    requires = {_SCIPY: ("scipy.spatial.transform",), _PT3D: ("pytransform3d.rotations",), _NPQ: ("quaternion",),
+                _DRJIT: ("drjit.scalar",)}
+    return Oracle(name, function, Tolerance(value, reason), requires=requires[name], domain=domain)
+
+
+DERIVATIONS = (
+    Derivation(
+        "def-3.3.1", "Definition 3.3.1", "Quaternion and the Hamilton product", "implemented",
+        reference=quaternion.multiply,
+        functions=("fgraphics.quaternion.multiply", "fgraphics.quaternion.pure",
+                   "fgraphics.interop.quaternion_to_scalar_last", "fgraphics.interop.quaternion_from_scalar_last",
+                   "fgraphics.interop.to_numpy_quaternion", "fgraphics.interop.from_numpy_quaternion"),
+        cases=cases.product_cases, tolerance=_ROUNDING, fast=fast_quaternion.multiply, fast_tolerance=_FAST,
+        oracles=(_oracle(_PT3D, pytransform3d_rotations.multiply), _oracle(_NPQ, numpy_quaternion.multiply),
+                 _oracle(_DRJIT, drjit.multiply)),
+    ),
+    Derivation(
+        "sec-3.3.2-composition", "§3.3.2", "Composition of rotations L_q ∘ L_p = L_qp", "implemented",
+        reference=quaternion.multiply, cases=cases.unit_product_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_SCIPY, scipy_rotations.multiply),),
+    ),
+    Derivation(
+        "def-3.3.2", "Definition 3.3.2", "Quaternion conjugate", "implemented",
+        reference=quaternion.conjugate, cases=cases.quaternion_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_PT3D, pytransform3d_rotations.conjugate), _oracle(_NPQ, numpy_quaternion.conjugate)),
+    ),
+    Derivation(
+        "def-3.3.3", "Definition 3.3.3", "Quaternion norm", "implemented",
+        reference=quaternion.norm, functions=("fgraphics.quaternion.norm", "fgraphics.quaternion.normalize"),
+        cases=cases.quaternion_cases, tolerance=_ROUNDING, oracles=(_oracle(_NPQ, numpy_quaternion.norm),),
+    ),
+    Derivation(
+        "def-3.3.4", "Definition 3.3.4", "Quaternion inverse", "implemented",
+        reference=quaternion.inverse, cases=cases.invertible_quaternion_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_NPQ, numpy_quaternion.inverse), ),
+    ),
+    Derivation(
+        "sec-3.3.2-unit-inverse", "§3.3.1", "Inverse of a unit quaternion is its conjugate (rotation inverse)",
+        "implemented", reference=quaternion.inverse, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_SCIPY, scipy_rotations.inverse),),
+    ),
+    Derivation(
+        "def-3.3.5", "Definition 3.3.5", "Quaternion rotation operator L_q(v) = q v q*", "implemented",
+        reference=quaternion.rotate,
+        functions=("fgraphics.quaternion.rotate", "fgraphics.quaternion.rotate_sandwich",
+                   "fgraphics.quaternion.canonical", "fgraphics.quaternion.same_rotation",
+                   "fgraphics.interop.to_scipy_rotation", "fgraphics.interop.from_scipy_rotation"),
+        cases=cases.rotate_cases, tolerance=_ROUNDING, fast=fast_quaternion.rotate, fast_tolerance=_FAST,
+        oracles=(_oracle(_SCIPY, scipy_rotations.rotate), _oracle(_PT3D, pytransform3d_rotations.rotate),
+                 _oracle(_NPQ, numpy_quaternion.rotate)),
+    ),
+    Derivation(
+        "sec-3.3.2-rotation-matrix", "§3.3.2", "Rotation matrix of a unit quaternion", "implemented",
+        reference=quaternion.matrix_from_quaternion, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_SCIPY, scipy_rotations.matrix_from_quaternion),
+                 _oracle(_PT3D, pytransform3d_rotations.matrix_from_quaternion)),
+    ),
+    Derivation(
+        "sec-3.3.2-quaternion-from-matrix", "§3.3.2", "Unit quaternion of a rotation matrix (q0 ≥ 0)",
+        "implemented", reference=quaternion.quaternion_from_matrix, cases=cases.matrix_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_SCIPY, scipy_rotations.quaternion_from_matrix, 1e-9,
+                         "both pick q0 ≥ 0; at θ = π − 1e-9 either branch loses ~1e-9 to conditioning"),),
+    ),
+    Derivation(
+        "thm-3.3.1", "Theorem 3.3.1", "L_q rotates by θ about û for q = cos(θ/2) + û sin(θ/2)", "implemented",
+        reference=quaternion.quaternion_from_axis_angle,
+        functions=("fgraphics.quaternion.quaternion_from_axis_angle",
+                   "fgraphics.quaternion.axis_angle_from_quaternion",
+                   "fgraphics.quaternion.quaternion_from_rotation_vector"),
+        cases=cases.axis_angle_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_SCIPY, scipy_rotations.quaternion_from_axis_angle),
+                 _oracle(_PT3D, pytransform3d_rotations.quaternion_from_axis_angle)),
+    ),
+    Derivation(
+        "sec-3.3.3-rotation-vector", "§3.3.3", "Rotation vector θû = 2 ln q (q0 ≥ 0)", "implemented",
+        reference=quaternion.rotation_vector_from_quaternion, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_SCIPY, scipy_rotations.rotation_vector),),
+    ),
+    Derivation(
+        "def-3.3.6", "Definition 3.3.6", "Quaternion exponential (the series)", "implemented",
+        reference=quaternion.exp, cases=cases.quaternion_cases, tolerance=_ROUNDING,
+        fast=fast_quaternion.exp, fast_tolerance=_FAST,
+        oracles=(_oracle(_SCIPY, scipy_rotations.exp, 1e-12,
+                         "the series summed by scipy.linalg.expm (Padé, scaling and squaring): ~1e-15"),),
+    ),
+    Derivation(
+        "thm-3.3.2", "Theorem 3.3.2", "Closed form e^q = e^{q0}(cos θ + û sin θ)", "implemented",
+        reference=quaternion.exp, cases=cases.quaternion_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_NPQ, numpy_quaternion.exp), _oracle(_DRJIT, drjit.exp, domain=_has_vector_part)),
+    ),
+    Derivation(
+        "sec-3.3.3-logarithm", "§3.3.3", "Quaternion logarithm ln q = ln|q| + ûθ", "implemented",
+        reference=quaternion.log, cases=cases.log_cases, tolerance=_ROUNDING,
+        fast=fast_quaternion.log, fast_tolerance=_FAST,
+        oracles=(Oracle(_SCIPY, scipy_rotations.log,
+                        Tolerance(1e-9, "scipy.linalg.logm (inverse scaling and squaring): ~1e-12 relative, but "
+                                        "absolute at θ → 0 (7.5e-4 relative at θ = 1e-12): compared absolutely below "
+                                        "|ln q| = 1", scale=1.0), requires=("scipy.spatial.transform",)),
+                 _oracle(_NPQ, numpy_quaternion.log),
+                 Oracle(_DRJIT, drjit.log,
+                        Tolerance(1e-12, "drjit's log: float64 rounding, but its vector part is absolute near θ = 0 "
+                                         "(θ = 1e-12 comes back as 0): compared absolutely below |ln q| = 1",
+                                  scale=1.0), requires=("drjit.scalar",), domain=_has_vector_part)),
+    ),
+    Derivation(
+        "def-3.3.7", "Definition 3.3.7", "Quaternion power q^ρ = |q|^ρ(cos ρθ + û sin ρθ)", "implemented",
+        reference=quaternion.power, cases=cases.power_cases, tolerance=_ROUNDING,
+        oracles=(_oracle(_SCIPY, scipy_rotations.power, 1e-10, "scipy goes through the rotation vector: ~1e-15"),
+                 _oracle(_NPQ, numpy_quaternion.power, 1e-12)),
+    ),
+)
