@@ -125,7 +125,7 @@ def check_agreement(name="bunny.obj") -> float:
     return float(np.max(np.abs(ours - np.asarray(_open3d(V, F, Q)))))
 
 
-def _implementations():
+def implementations():
     return (
         Implementation("open3d", "anchor", _open3d, requires("open3d")),
         Implementation("fgraphics", "ours", _ours(icp.icp)),
@@ -136,8 +136,8 @@ def _implementations():
 
 
 BENCHMARKS = (
-    Benchmark("icp_iteration", 28088, _setup("bunny.obj"), _implementations(),
+    Benchmark("icp_iteration", 28088, _setup("bunny.obj"), implementations(),
               f"{ITERATIONS} point-to-point iterations, bunny (28k vertices)", _meshes_available),
-    Benchmark("icp_iteration_scan", 85182, _setup("rangemaps/face000.ply"), _implementations(),
+    Benchmark("icp_iteration_scan", 85182, _setup("rangemaps/face000.ply"), implementations(),
               f"{ITERATIONS} point-to-point iterations, range scan face000 (85k points)", _meshes_available),
 )

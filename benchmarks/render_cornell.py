@@ -12,7 +12,7 @@ from . import Benchmark, Implementation, requires
 SIZE, SPP = 256, 64
 
 
-def _available():
+def available():
     ok, why = requires("mitsuba")()
     return (ok, why) if not ok else fast.available()
 
@@ -21,7 +21,7 @@ def setup():
     return ()
 
 
-def _mitsuba(integrator: dict, size=SIZE, spp=SPP):
+def mitsuba_renderer(integrator: dict, size=SIZE, spp=SPP):
     def run():
         import mitsuba as mi
 
@@ -36,7 +36,7 @@ def _mitsuba(integrator: dict, size=SIZE, spp=SPP):
     return run
 
 
-def _numpy(max_depth: int, size=64, spp=16):
+def numpy_renderer(max_depth: int, size=64, spp=16):
     def run():
         import mitsuba as mi
 
@@ -53,15 +53,15 @@ def _numpy(max_depth: int, size=64, spp=16):
 def _bench(depth):
     samples = SIZE * SIZE * SPP
     return Benchmark(f"render_cornell_depth{depth}", samples, setup, (
-        Implementation("mitsuba", "anchor", _mitsuba({"type": "path", "max_depth": depth}), _available),
-        Implementation("fgraphics.fast", "ours", _mitsuba({"type": "fg_path", "max_depth": depth, "strategy": "mis"}),
-                       _available)), f"Cornell box {SIZE}², {SPP} spp, max_depth {depth}")
+        Implementation("mitsuba", "anchor", mitsuba_renderer({"type": "path", "max_depth": depth}), available),
+        Implementation("fgraphics.fast", "ours", mitsuba_renderer({"type": "fg_path", "max_depth": depth, "strategy": "mis"}),
+                       available)), f"Cornell box {SIZE}², {SPP} spp, max_depth {depth}")
 
 
 def _bench_numpy(depth):
     return Benchmark(f"render_cornell_numpy_depth{depth}", 64 * 64 * 16, setup, (
-        Implementation("mitsuba", "anchor", _mitsuba({"type": "path", "max_depth": depth}, 64, 16), _available),
-        Implementation("fgraphics", "ours", _numpy(depth), requires("mitsuba"))),
+        Implementation("mitsuba", "anchor", mitsuba_renderer({"type": "path", "max_depth": depth}, 64, 16), available),
+        Implementation("fgraphics", "ours", numpy_renderer(depth), requires("mitsuba"))),
         f"Cornell box 64², 16 spp, max_depth {depth}: the numpy reference's samples per second", memory=True)
 
 

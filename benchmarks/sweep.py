@@ -61,7 +61,7 @@ def _icp_case(points: int):
     from . import icp
 
     V, F = _torus(2 * points)
-    keep = tuple(i for i in icp._implementations() if i.name in ("open3d", "fgraphics", "fgraphics.fast"))
+    keep = tuple(i for i in icp.implementations() if i.name in ("open3d", "fgraphics", "fgraphics.fast"))
     return (V, F, icp.moved(V)), keep
 
 
@@ -84,9 +84,9 @@ def _render_case(pixels: int):
     from . import render_cornell
 
     side = int(round(np.sqrt(pixels)))
-    return (), (Implementation("mitsuba", "anchor", render_cornell._mitsuba({"type": "path", "max_depth": 5}, side, 4),
-                               render_cornell._available),
-                Implementation("fgraphics", "ours", render_cornell._numpy(5, side, 4), requires("mitsuba")))
+    return (), (Implementation("mitsuba", "anchor", render_cornell.mitsuba_renderer({"type": "path", "max_depth": 5}, side, 4),
+                               render_cornell.available),
+                Implementation("fgraphics", "ours", render_cornell.numpy_renderer(5, side, 4), requires("mitsuba")))
 
 
 SWEEPS = (

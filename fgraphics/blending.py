@@ -164,7 +164,7 @@ def naive_interpolation(r1, r2, tau, *, extrapolate: bool = False) -> np.ndarray
     u2 = np.where(both_identity[..., None], np.array([1.0, 0, 0]), u2)
     u = _slerp_unit(u1, u2, tau)
     theta = (1 - tau[..., 0]) * t1 + tau[..., 0] * t2
-    return quat._join(np.cos(0.5 * theta)[..., None], np.sin(0.5 * theta)[..., None] * u)
+    return quat.from_parts(np.cos(0.5 * theta)[..., None], np.sin(0.5 * theta)[..., None] * u)
 
 
 def _slerp_unit(a: np.ndarray, b: np.ndarray, tau: np.ndarray, c: np.ndarray | None = None,
@@ -239,8 +239,8 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False, norm
     (..., 4) array
         The unit quaternion Slerp(τ; r₁, r₂).
     """
-    r1, n1 = quat._unit_and_norm(r1, "r1", check=not normalize)
-    r2, n2 = quat._unit_and_norm(r2, "r2", check=not normalize)
+    r1, n1 = quat.checked_with_norm(r1, "r1", check=not normalize)
+    r2, n2 = quat.checked_with_norm(r2, "r2", check=not normalize)
     if normalize:
         r1, r2 = r1 / n1[..., None], r2 / n2[..., None]
         n1, n2 = np.sqrt(dot(r1, r1)), np.sqrt(dot(r2, r2))
@@ -276,8 +276,8 @@ def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False
     (..., 4) array
         r₁ (r₁⁻¹ r₂)^τ.
     """
-    r1 = quat._unit(r1, "r1", normalize)
-    r2 = quat._unit(r2, "r2", normalize)
+    r1 = quat.checked_unit(r1, "r1", normalize)
+    r2 = quat.checked_unit(r2, "r2", normalize)
     tau = _tau(tau, extrapolate)
     if shortest:
         r2 = _align(r2, r1)
@@ -287,7 +287,7 @@ def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False
     return quat.multiply(r1, quat.power(relative, tau))
 
 
-def _pivot_index(w: np.ndarray, pivot) -> np.ndarray:
+def pivot_index(w: np.ndarray, pivot) -> np.ndarray:
     if pivot == "heaviest":
         return np.argmax(w, axis=-1)
     if isinstance(pivot, (int, np.integer)) and 0 <= pivot < w.shape[-1]:
@@ -317,11 +317,11 @@ def qlb(weights, rotations, *, pivot="heaviest", normalize: bool = False) -> np.
     (..., 4) array
         The normalised blend.
     """
-    R = quat._unit(rotations, "rotations", normalize)
+    R = quat.checked_unit(rotations, "rotations", normalize)
     if R.ndim != 2:
         raise ValueError(f"rotations: expected shape (n, 4), got shape {R.shape}")
     w = _weights(weights, R.shape[0])
-    ref = R[_pivot_index(w, pivot)]
+    ref = R[pivot_index(w, pivot)]
     aligned = _align(R, ref[..., None, :])  # (..., n, 4)
     s = np.einsum("...i,...ij->...j", w, aligned)
     n = np.linalg.norm(s, axis=-1)
@@ -332,8 +332,8 @@ def qlb(weights, rotations, *, pivot="heaviest", normalize: bool = False) -> np.
 def _dual_keys(sigma1, sigma2, shortest: bool, normalize: bool):
     """The two checked (or normalised) unit dual quaternion keys, σ₂ flipped to σ₁'s hemisphere when
     ``shortest`` (real parts with a negative 4-D dot product)."""
-    s1 = dq._unit(sigma1, "sigma1", normalize)
-    s2 = dq._unit(sigma2, "sigma2", normalize)
+    s1 = dq.checked_unit(sigma1, "sigma1", normalize)
+    s2 = dq.checked_unit(sigma2, "sigma2", normalize)
     if shortest:
         s2 = np.where((dot(s1[..., :4], s2[..., :4]) < 0)[..., None], -s2, s2)
     return s1, s2
@@ -431,7 +431,7 @@ def dlb_n(weights, sigmas, *, pivot="heaviest", normalize: bool = False) -> np.n
 
 
 def _dlb_inputs(weights, sigmas, normalize: bool) -> tuple[np.ndarray, np.ndarray]:
-    S = dq._unit(sigmas, "sigmas", normalize)
+    S = dq.checked_unit(sigmas, "sigmas", normalize)
     if S.ndim != 2:
         raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
     return _weights(weights, S.shape[0]), S
@@ -441,7 +441,7 @@ def _aligned_weights(w: np.ndarray, S: np.ndarray, pivot) -> np.ndarray:
     """wᵢ · sgn(pᵢ·p_pivot): aligning key i to the pivot's hemisphere negates σᵢ where the real parts' 4-D dot
     product is negative, so Σ wᵢ(±σᵢ) = (w ∘ sign) @ S."""
     real = S[:, :4]
-    side = real[_pivot_index(w, pivot)] @ real.T  # pᵢ·p_pivot per row: (..., n), a matmul, not an (n, n) gather
+    side = real[pivot_index(w, pivot)] @ real.T  # pᵢ·p_pivot per row: (..., n), a matmul, not an (n, n) gather
     return np.where(side < 0, -w, w)
 
 
@@ -535,7 +535,7 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", nor
     (m, 3) skinned vertices; with ``normals``, (vertices, normals).
     """
     x = v.vectors(vertices, "vertices", 3)
-    S = dq._unit(sigmas, "sigmas", normalize)
+    S = dq.checked_unit(sigmas, "sigmas", normalize)
     if S.ndim != 2:
         raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
     w = _weights(weights, S.shape[0], allow_unweighted=unweighted == "identity")

@@ -61,10 +61,10 @@ def _parts(sigma: np.ndarray):
     return sigma[..., :4], sigma[..., 4:]
 
 
-_cat = quat._join  # (..., 1) scalar and (..., 3) vector parts → a quaternion
+_cat = quat.from_parts  # (..., 1) scalar and (..., 3) vector parts → a quaternion
 
 
-def _join(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+def from_parts(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Real and dual parts (..., 4) → (..., 8), broadcast on the leading axes."""
     lead = np.broadcast_shapes(p.shape[:-1], q.shape[:-1])
     return np.concatenate([np.broadcast_to(p, lead + (4,)), np.broadcast_to(q, lead + (4,))], axis=-1)
@@ -93,7 +93,7 @@ def multiply(sigma1, sigma2) -> np.ndarray:
     """
     p1, q1 = _parts(_dq(sigma1, "sigma1"))
     p2, q2 = _parts(_dq(sigma2, "sigma2"))
-    return _join(quat.multiply(p1, p2), quat.multiply(p1, q2) + quat.multiply(q1, p2))
+    return from_parts(quat.multiply(p1, p2), quat.multiply(p1, q2) + quat.multiply(q1, p2))
 
 
 def dual_conjugate(sigma) -> np.ndarray:
@@ -211,7 +211,7 @@ def normalize(sigma) -> np.ndarray:
     p, q = _parts(sigma)
     ab = norm(sigma)
     a, b = ab[..., :1], ab[..., 1:]
-    return _join(p / a, q / a - b * (p / a) / a)
+    return from_parts(p / a, q / a - b * (p / a) / a)
 
 
 def canonical(sigma) -> np.ndarray:
@@ -234,7 +234,7 @@ def canonical(sigma) -> np.ndarray:
     return np.where(first < 0, -sigma, sigma)
 
 
-def _unit(sigma, name="sigma", normalize_input=False) -> np.ndarray:
+def checked_unit(sigma, name="sigma", normalize_input=False) -> np.ndarray:
     sigma = _dq(sigma, name)
     if normalize_input:
         return normalize(sigma)
@@ -263,7 +263,7 @@ def inverse(sigma) -> np.ndarray:
     """
     p, q = _parts(_dq(sigma))
     p_inv = quat.inverse(p)
-    return _join(p_inv, -quat.multiply(quat.multiply(p_inv, q), p_inv))
+    return from_parts(p_inv, -quat.multiply(quat.multiply(p_inv, q), p_inv))
 
 
 def dualquat_from_rotation_translation(r, t, *, normalize: bool = False) -> np.ndarray:
@@ -290,9 +290,9 @@ def dualquat_from_rotation_translation(r, t, *, normalize: bool = False) -> np.n
     (..., 8) array
         The unit dual quaternions r + (ε/2) t r.
     """
-    r = quat._unit(r, "r", normalize)
+    r = quat.checked_unit(r, "r", normalize)
     t = v.vectors(t, "t", 3)
-    return _join(r, 0.5 * quat.multiply(quat.pure(t), r))
+    return from_parts(r, 0.5 * quat.multiply(quat.pure(t), r))
 
 
 def rotation_translation_from_dualquat(sigma, *, normalize: bool = False):
@@ -312,7 +312,7 @@ def rotation_translation_from_dualquat(sigma, *, normalize: bool = False):
     (r, t) : (..., 4) and (..., 3) arrays
         The rotation's unit quaternion and the translation.
     """
-    p, q = _parts(_unit(sigma, normalize_input=normalize))
+    p, q = _parts(checked_unit(sigma, normalize_input=normalize))
     return p, 2.0 * quat.multiply(q, quat.conjugate(p))[..., 1:]
 
 
@@ -418,7 +418,7 @@ def transform_sandwich(sigma, points, *, normalize: bool = False) -> np.ndarray:
     (..., 3) array
         L_σ(v), equal to :func:`transform`.
     """
-    sigma = _unit(sigma, normalize_input=normalize)
+    sigma = checked_unit(sigma, normalize_input=normalize)
     pts = v.vectors(points, "points", 3)
     lead = np.broadcast_shapes(sigma.shape[:-1], pts.shape[:-1])
     d = np.zeros(lead + (8,))
@@ -490,7 +490,7 @@ def screw_from_transform(r, t, *, normalize: bool = False):
     (l_hat, m, theta, d) : (..., 3), (..., 3), (...), (...) arrays
         Axis direction, moment, angle θ and slide d along the axis (the conventions above).
     """
-    r = quat.canonical(quat._unit(r, "r", normalize))
+    r = quat.canonical(quat.checked_unit(r, "r", normalize))
     t = v.vectors(t, "t", 3)
     rotvec = quat.rotation_vector_from_quaternion(r)
     theta = np.linalg.norm(rotvec, axis=-1)
@@ -559,7 +559,7 @@ def dualquat_from_screw(l_hat, m, theta, d) -> np.ndarray:
     s, c = np.sin(0.5 * theta), np.cos(0.5 * theta)
     real = _cat(c, s * l_hat)
     dual = _cat(-0.5 * d * s, s * m + 0.5 * d * c * l_hat)
-    return _join(real, dual)
+    return from_parts(real, dual)
 
 
 def exp(sigma) -> np.ndarray:
@@ -606,7 +606,7 @@ def exp(sigma) -> np.ndarray:
         es = np.exp(s_a)
     v.nonzero_where(np.isfinite(es), "sigma: e^{p0} overflows float64")
     # e^{s̄} = e^{s_a}(1 + ε s_b)
-    return _join(es[..., None] * real, es[..., None] * (dual + s_b[..., None] * real))
+    return from_parts(es[..., None] * real, es[..., None] * (dual + s_b[..., None] * real))
 
 
 def log(sigma, *, normalize: bool = False, unit: bool = True) -> np.ndarray:
@@ -654,7 +654,7 @@ def log(sigma, *, normalize: bool = False, unit: bool = True) -> np.ndarray:
     c = np.where(theta < 0.1, 1 / 24 + t2 / 1440 + t2**2 / 60480 + t2**3 / 2419200,
                  (0.5 - 0.25 * k) / np.where(theta > 0, t2, 1.0))
     w = 0.25 * cross(t, omega) + 0.25 * k[..., None] * t + (c * dot(t, omega))[..., None] * omega
-    return _join(_cat(np.zeros(theta.shape + (1,)), half[..., 1:]), _cat(np.zeros(theta.shape + (1,)), w))
+    return from_parts(_cat(np.zeros(theta.shape + (1,)), half[..., 1:]), _cat(np.zeros(theta.shape + (1,)), w))
 
 
 def power(sigma, rho, *, normalize: bool = False, unit: bool = True) -> np.ndarray:

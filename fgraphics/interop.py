@@ -79,9 +79,9 @@ def to_scipy_rotation(q):
     """
     from scipy.spatial.transform import Rotation
 
-    from .quaternion import _unit
+    from .quaternion import checked_unit
 
-    return Rotation.from_quat(quaternion_to_scalar_last(_unit(q)))
+    return Rotation.from_quat(quaternion_to_scalar_last(checked_unit(q)))
 
 
 def from_scipy_rotation(rotation) -> np.ndarray:

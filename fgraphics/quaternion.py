@@ -62,13 +62,13 @@ def _nonzero(q: np.ndarray, name: str) -> np.ndarray:
     return n
 
 
-def _unit(q, name="q", normalize=False) -> np.ndarray:
+def checked_unit(q, name="q", normalize=False) -> np.ndarray:
     """q checked to be a unit quaternion (or divided by |q| when ``normalize``)."""
-    q, n = _unit_and_norm(q, name, check=not normalize)
+    q, n = checked_with_norm(q, name, check=not normalize)
     return q / n[..., None] if normalize else q
 
 
-def _unit_and_norm(q, name="q", check=True) -> tuple[np.ndarray, np.ndarray]:
+def checked_with_norm(q, name="q", check=True) -> tuple[np.ndarray, np.ndarray]:
     """q checked to be finite and non-zero (and a unit quaternion, when ``check``), with its norm |q|."""
     q = v.vectors(q, name, 4, finite=False)
     with np.errstate(invalid="ignore"):  # inf/inf for a non-finite q, refused just below
@@ -81,7 +81,7 @@ def _unit_and_norm(q, name="q", check=True) -> tuple[np.ndarray, np.ndarray]:
     return q, n
 
 
-def _join(scalar: np.ndarray, vector: np.ndarray) -> np.ndarray:
+def from_parts(scalar: np.ndarray, vector: np.ndarray) -> np.ndarray:
     """(..., 1) scalar parts and (..., 3) vector parts, broadcast on the leading axes, as (..., 4)."""
     lead = np.broadcast_shapes(scalar.shape[:-1], vector.shape[:-1])
     return np.concatenate([np.broadcast_to(scalar, lead + (1,)), np.broadcast_to(vector, lead + (3,))], axis=-1)
@@ -112,7 +112,7 @@ def multiply(p, q) -> np.ndarray:
     q0, qv = q[..., :1], q[..., 1:]
     scalar = p0 * q0 - dot(pv, qv)[..., None]
     vector = p0 * qv + q0 * pv + cross(pv, qv)
-    return _join(scalar, vector)
+    return from_parts(scalar, vector)
 
 
 def conjugate(q) -> np.ndarray:
@@ -290,7 +290,7 @@ def rotate(q, vector, *, normalize: bool = False) -> np.ndarray:
     >>> np.round(rotate(q, [1.0, 0, 0]), 12).tolist()
     [0.0, 1.0, 0.0]
     """
-    q = _unit(q, "q", normalize)
+    q = checked_unit(q, "q", normalize)
     vec = v.vectors(vector, "vector", 3)
     q0, qv = q[..., :1], q[..., 1:]
     # with q0² + ‖q‖² = 1 and q × (q × v) = (q·v)q − ‖q‖²v the notes' expansion is v + 2q0 t + q × t, t = 2 q × v:
@@ -322,7 +322,7 @@ def rotate_sandwich(q, vector, *, normalize: bool = False) -> np.ndarray:
     (..., 3) array
         L_q(v), equal to :func:`rotate`.
     """
-    q = _unit(q, "q", normalize)
+    q = checked_unit(q, "q", normalize)
     return multiply(multiply(q, pure(vector)), conjugate(q))[..., 1:]
 
 
@@ -353,7 +353,7 @@ def quaternion_from_axis_angle(axis, angle) -> np.ndarray:
     v.nonzero_where((n > 0) | (angle == 0), "axis: a rotation by a non-zero angle needs a non-zero axis")
     u = axis / np.where(n > 0, n, 1.0)[..., None]
     half = 0.5 * angle[..., None]
-    return _join(np.cos(half), np.sin(half) * u)
+    return from_parts(np.cos(half), np.sin(half) * u)
 
 
 def quaternion_from_rotation_vector(rotation_vector) -> np.ndarray:
@@ -378,7 +378,7 @@ def quaternion_from_rotation_vector(rotation_vector) -> np.ndarray:
     """
     r = v.vectors(rotation_vector, "rotation_vector", 3)
     theta = scaled_norm(r)[..., None]
-    return _join(np.cos(0.5 * theta), 0.5 * r * _sinc(0.5 * theta))
+    return from_parts(np.cos(0.5 * theta), 0.5 * r * _sinc(0.5 * theta))
 
 
 def rotation_vector_from_quaternion(q, *, normalize: bool = False) -> np.ndarray:
@@ -398,7 +398,7 @@ def rotation_vector_from_quaternion(q, *, normalize: bool = False) -> np.ndarray
     (..., 3) array
         θû with θ ∈ [0, π] (0 at the identity).
     """
-    q = canonical(_unit(q, "q", normalize))
+    q = canonical(checked_unit(q, "q", normalize))
     return 2.0 * _log_vector(q, np.ones(q.shape[:-1]))
 
 
@@ -425,7 +425,7 @@ def axis_angle_from_quaternion(q, *, normalize: bool = False, undefined: str = "
     """
     if undefined not in ("raise", "nan"):
         raise ValueError(f"undefined: expected 'raise' or 'nan', got {undefined!r}")
-    q = canonical(_unit(q, "q", normalize))
+    q = canonical(checked_unit(q, "q", normalize))
     n = scaled_norm(q[..., 1:])
     theta = 2.0 * np.arctan2(n, q[..., 0])
     if undefined == "raise":
@@ -452,7 +452,7 @@ def matrix_from_quaternion(q, *, normalize: bool = False) -> np.ndarray:
     (..., 3, 3) array
         Rotation matrices acting on column vectors.
     """
-    q = _unit(q, "q", normalize)
+    q = checked_unit(q, "q", normalize)
     w, x, y, z = np.moveaxis(q, -1, 0)
     return np.stack(
         [

@@ -111,7 +111,7 @@ def _unit_jet(psi_u, psi_v, *second):
     return (a / m[..., None], b / m[..., None], *scaled), m
 
 
-def _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
+def checked_second_order(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
     a, b, N = _first(psi_u, psi_v)
     second = [v.vectors(x, name, 3) for x, name in ((psi_uu, "psi_uu"), (psi_uv, "psi_uv"), (psi_vv, "psi_vv"))]
     v.same_leading_shape(psi_u=a, psi_uu=second[0], psi_uv=second[1], psi_vv=second[2])
@@ -372,7 +372,7 @@ def second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     (..., 2, 2) array
         L, in units of length.
     """
-    _, _, N, (uu, uv, vv) = _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    _, _, N, (uu, uv, vv) = checked_second_order(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     f = _dot(N, uv)
     return _matrix(_dot(N, uu), f, f, _dot(N, vv))
 
@@ -777,7 +777,7 @@ def curve_on_surface(psi_u, psi_v, psi_uu, psi_uv, psi_vv, du, dv, ddu, ddv) -> 
     SurfaceCurveJet
         gamma_1, gamma_2, normal, normal_1, each (..., 3).
     """
-    a, b, N, (uu, uv, vv) = _second(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    a, b, N, (uu, uv, vv) = checked_second_order(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     lead = a.shape[:-1]
     du, dv, ddu, ddv = (np.broadcast_to(v.finite_array(x, name), lead) for x, name in
                         ((du, "du"), (dv, "dv"), (ddu, "ddu"), (ddv, "ddv")))

@@ -287,7 +287,7 @@ def test_fast_search_finds_the_exact_neighbours_at_every_iteration(seed, steps, 
     Q = (np.stack(np.meshgrid(*[np.arange(8.0)] * 3), -1).reshape(-1, 3) / 8 if grid
          else rng.uniform(size=(400, 3)))
     X = rng.uniform(-0.1, 1.1, size=(300, 3))
-    search, tree = fast_icp._CertifiedSearch(Q), cKDTree(Q)
+    search, tree = fast_icp.CertifiedSearch(Q), cKDTree(Q)
     max_distance = np.inf if bound is None else bound
     for k in range(steps):
         d, j = search(X, np.full(len(X), -1), max_distance, -1)
@@ -460,7 +460,7 @@ def test_fast_jacobi_eigen_solve_matches_lapack(fast_backend):
     rng = np.random.default_rng(8)
     M = rng.normal(size=(500, 4, 4))
     M = M + np.swapaxes(M, -1, -2)
-    lam, V = fast_icp._symmetric_eigen4(M, "float64")
+    lam, V = fast_icp.symmetric_eigen4(M, "float64")
     assert_allclose(np.sort(lam, axis=-1), np.linalg.eigvalsh(M), atol=1e-12)
     assert_allclose(np.einsum("nij,njk->nik", M, V), V * lam[:, None, :], atol=1e-12)  # M V = V Λ
     assert_allclose(np.swapaxes(V, -1, -2) @ V, np.broadcast_to(np.eye(4), M.shape), atol=1e-12)  # orthonormal

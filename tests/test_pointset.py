@@ -65,13 +65,13 @@ def test_pymeshlab_apss_runs_only_in_isolation():
     # pymeshlab's MLS filters segfault (2025.7): the probe reports it instead of crashing us, and the isolated
     # oracle either dies in its child (reported as text) or, once fixed upstream, agrees on the sphere cases
     pytest.importorskip("pymeshlab")
-    from fgraphics.conformance.runner import _run_isolated
+    from fgraphics.conformance.runner import run_isolated
     from fgraphics.oracles import pymeshlab
     from fgraphics.registry.cases.point_sets import mls_cases
 
     reason = pymeshlab.unavailable()
     cases = [c for c in mls_cases(2) if not c.undefined][:1]
-    got = _run_isolated(pymeshlab.mls_apss, cases)
+    got = run_isolated(pymeshlab.mls_apss, cases)
     if reason is not None:
         assert "SIG" in reason or "probe" in reason
         assert isinstance(got, str) and "isolated process" in got

@@ -29,7 +29,7 @@ def main():
     light = E.AreaLight(np.array([-0.2, -0.2, 1.0]), np.array([0, 0.4, 0]), np.array([0.4, 0, 0.0]), 10.0)
     V = np.array([light.corner, light.corner + light.e1, light.corner + light.e1 + light.e2, light.corner + light.e2])
     light_truth = 0.5 / np.pi * R.polygon_irradiance(light.radiance, V, np.zeros(3), [0, 0, 1.0])
-    lit = lambda wi: E._light_pdf_and_radiance(light, wi)[1]  # noqa: E731
+    lit = lambda wi: E.light_pdf_and_radiance(light, wi)[1]  # noqa: E731
     runs = {
         "sky: uniform": (lambda n, g: E.estimate_uniform(f, sky, n, g), 1.0),
         "sky: stratified": (lambda n, g: E.estimate_stratified(f, sky, int(np.sqrt(n)), int(np.sqrt(n)), g), 1.0),

@@ -68,7 +68,7 @@ def _isolated_child(function: Callable, cases: Sequence[Case], conn) -> None:
     conn.close()
 
 
-def _run_isolated(function: Callable, cases: Sequence[Case]) -> list[Outcome] | str:
+def run_isolated(function: Callable, cases: Sequence[Case]) -> list[Outcome] | str:
     """Run ``function(case)`` for every case in a child process; the outcomes, or why the child died."""
     ctx = multiprocessing.get_context("spawn")
     parent, child = ctx.Pipe(duplex=False)
@@ -225,7 +225,7 @@ def _run_oracle(d: Derivation, oracle: Oracle, cases, expected) -> Result:
         cases, expected = [cases[i] for i in kept], [expected[i] for i in kept]
     start = time.perf_counter()
     if oracle.isolate:
-        got = _run_isolated(oracle.function, cases)
+        got = run_isolated(oracle.function, cases)
         if isinstance(got, str):
             return Result(d.id, d.notes, d.title, oracle.name, "error", len(cases), None, oracle.tolerance.value,
                           round(time.perf_counter() - start, 6), got, kind=oracle.kind)

@@ -65,14 +65,14 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", pre
     import drjit as dr
 
     x = reference.v.vectors(vertices, "vertices", 3, finite=False)
-    S = dualquat._unit(sigmas, "sigmas")
+    S = dualquat.checked_unit(sigmas, "sigmas")
     if S.ndim != 2:
         raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
     w = reference.v.vectors(weights, "weights", None, finite=False)
     if w.shape[-1] != S.shape[0] or w.shape[:-1] != x.shape[:-1]:
         return reference.dual_quaternion_skinning(x, w, S, pivot=pivot)  # the reference's shape messages
     if pivot != "heaviest":
-        reference._pivot_index(w[..., :1, :], pivot)  # validates a fixed pivot index
+        reference.pivot_index(w[..., :1, :], pivot)  # validates a fixed pivot index
     batch = Batch(precision, x, w)
     px = batch.columns(x, "vertices", 3)
     wc = batch.columns(w, "weights", w.shape[-1])

@@ -26,7 +26,7 @@ def transform(sigma, points, *, normalize: bool = False, precision: str = "float
     w, x, y, z, qw, qx, qy, qz = batch.columns(sigma, "sigma", 8)
     a, b, c = batch.columns(points, "points", 3)
     if precision == "float32":
-        reference._unit(sigma)  # the 1e-9 unit test needs the float64 input
+        reference.checked_unit(sigma)  # the 1e-9 unit test needs the float64 input
         v.vectors(points, "points", 3)
     n2 = w * w + x * x + y * y + z * z
     ok = dr.isfinite(n2 + qw + qx + qy + qz + a + b + c)
@@ -75,7 +75,7 @@ def log(sigma, *, precision: str = "float64") -> np.ndarray:
     import drjit as dr
 
     if precision == "float32":
-        reference._unit(sigma)  # the 1e-9 unit test needs the float64 input
+        reference.checked_unit(sigma)  # the 1e-9 unit test needs the float64 input
     batch = Batch(precision, np.asarray(sigma))
     w, x, y, z, qw, qx, qy, qz = batch.columns(sigma, "sigma", 8)
     n2 = w * w + x * x + y * y + z * z

@@ -73,7 +73,7 @@ def horn_matrix(p, q, w=None, *, precision: str = "float64") -> np.ndarray:
 JACOBI_SWEEPS = 8
 
 
-def _symmetric_eigen4(Lam, precision):
+def symmetric_eigen4(Lam, precision):
     """Eigenvalues and eigenvectors (columns) of a batch of symmetric 4 × 4 matrices by cyclic Jacobi rotations:
     for each pair (p, q), t = sign(θ)/(|θ| + √(θ² + 1)) with θ = (a_qq − a_pp)/(2 a_pq), c = 1/√(t² + 1), s = tc,
     A ← Jᵀ A J and V ← V J."""
@@ -113,7 +113,7 @@ def _batched_horn(p, q, w, precision):
         r, _ = reference.optimal_quaternion(Lam, scale=float(scale))
         R = quaternion.matrix_from_quaternion(r, normalize=True)
         return R, q_bar - R @ p_bar
-    lam, V = _symmetric_eigen4(Lam, precision)
+    lam, V = symmetric_eigen4(Lam, precision)
     order = np.argsort(lam, axis=-1)
     lam = np.take_along_axis(lam, order, -1)
     V = np.take_along_axis(V, order[..., None, :], -1)
@@ -132,7 +132,7 @@ def horn(p, q, w=None, *, precision: str = "float64"):
     return RigidTransform(R, t) if R.ndim == 2 else (R, t)
 
 
-class _CertifiedSearch:
+class CertifiedSearch:
     """Exact nearest neighbours in Q by ``pykdtree`` (k-d tree queries in parallel with OpenMP), re-using the last
     iteration's match wherever a bound proves it unchanged.
 
@@ -178,7 +178,7 @@ class _CertifiedSearch:
 
 def icp(source, target, **options) -> reference.ICPResult:
     """Fast :func:`fgraphics.icp.icp` (Notes: §2.2.1): the reference loop, its correspondences found by
-    ``pykdtree`` and kept where a bound proves them unchanged (:class:`_CertifiedSearch`: the same exact nearest
+    ``pykdtree`` and kept where a bound proves them unchanged (:class:`CertifiedSearch`: the same exact nearest
     neighbours as ``cKDTree``), its Horn step the reference's numpy one — measured faster for one problem than the drjit Horn (bunny, 28k pairs: 3.8 ms against
     5.3 ms), and it leaves no drjit thread pool to contend with OpenMP's. Without pykdtree (the ``fast`` extra)
     it warns (:class:`~fgraphics.fast.FastPathUnavailable`) and runs the reference."""
@@ -188,4 +188,4 @@ def icp(source, target, **options) -> reference.ICPResult:
         warnings.warn("pykdtree is not installed (pip install 'fgraphics[fast]'): the fast ICP runs the reference",
                       FastPathUnavailable, stacklevel=2)
         return reference.icp(source, target, **options)
-    return reference.iterate(reference.horn, source, target, nearest=_CertifiedSearch, **options)
+    return reference.iterate(reference.horn, source, target, nearest=CertifiedSearch, **options)

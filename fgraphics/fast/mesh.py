@@ -25,7 +25,7 @@ def _faces_kernel(V, F, *, check: bool = True):
     """drjit arrays per face: corners x0, x1, x2, opposite edges d0, d1, d2, 2A and the three cotangents."""
     import drjit as dr
 
-    V, F = reference._mesh(V, F)
+    V, F = v.mesh(V, F)
     m = importlib.import_module(f"drjit.{backend().name}")
     buffer = m.Float64(np.ascontiguousarray(V).reshape(-1))
     index = [m.UInt32(np.ascontiguousarray(F[:, k], dtype=np.uint32)) for k in range(3)]

@@ -46,7 +46,7 @@ def rotate(q, vector, *, normalize: bool = False, precision: str = "float64") ->
     a, b, c = batch.columns(vector, "vector", 3)
     if precision == "float32":
         # |q| − 1 within 1e-9 cannot be judged in float32: validate the float64 input as the reference does
-        reference._unit(q, "q", normalize)
+        reference.checked_unit(q, "q", normalize)
         v.vectors(vector, "vector", 3)
     n = dr.sqrt(w * w + x * x + y * y + z * z)
     ok = dr.isfinite(n + a + b + c) & (n > 0)

@@ -18,7 +18,7 @@ def _disk(batch, u):
     """The concentric map in drjit: (px, py)."""
     import drjit as dr
 
-    reference._unit_square(u)
+    reference.checked_unit_square(u)
     ux, uy = batch.columns(u, "u", 2)
     x, y = 2 * ux - 1, 2 * uy - 1
     steep = dr.abs(x) < dr.abs(y)
@@ -58,7 +58,7 @@ def sample_uniform_sphere(u, *, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.rendering.sampling.sample_uniform_sphere` (Notes: §4.2.1)."""
     import drjit as dr
 
-    reference._unit_square(u)
+    reference.checked_unit_square(u)
     batch = Batch(precision, np.asarray(u))
     ux, uy = batch.columns(u, "u", 2)
     z = 1 - 2 * uy
@@ -73,9 +73,9 @@ def sample_lobe(u, axis, n, *, precision: str = "float64") -> np.ndarray:
     frame (Duff et al. 2017, as :func:`fgraphics.rendering.sampling.frame`) in one kernel."""
     import drjit as dr
 
-    reference._unit_square(u)
-    n = reference._lobe_exponent(n)
-    axis = reference._directions(axis)
+    reference.checked_unit_square(u)
+    n = reference.checked_lobe_exponent(n)
+    axis = reference.checked_directions(axis)
     batch = Batch(precision, np.asarray(u), axis)
     ux, uy = batch.columns(u, "u", 2)
     ax, ay, az = batch.columns(axis, "axis", 3)
@@ -95,7 +95,7 @@ def sample_lobe(u, axis, n, *, precision: str = "float64") -> np.ndarray:
 @falls_back_to(reference.sample_parallelogram)
 def sample_parallelogram(u, corner, e1, e2, *, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.rendering.sampling.sample_parallelogram` (Notes: §4.1.3)."""
-    reference._unit_square(u)
+    reference.checked_unit_square(u)
     c, a, b = (reference.v.vectors(x, name, 3) for x, name in ((corner, "corner"), (e1, "e1"), (e2, "e2")))
     batch = Batch(precision, np.asarray(u), c, a, b)
     ux, uy = batch.columns(u, "u", 2)
@@ -109,8 +109,8 @@ def sample_uniform_triangle(u, p0, p1, p2, *, precision: str = "float64") -> np.
     barycentrics (1 − t, t u_y) on (p1, p2)."""
     import drjit as dr
 
-    reference._unit_square(u)
-    (a, b, c), _ = reference._triangle(p0, p1, p2)  # the reference's degenerate-triangle check
+    reference.checked_unit_square(u)
+    (a, b, c), _ = reference.checked_triangle(p0, p1, p2)  # the reference's degenerate-triangle check
     batch = Batch(precision, np.asarray(u), a, b, c)
     ux, uy = batch.columns(u, "u", 2)
     A, B, C = (batch.columns(x, name, 3) for x, name in ((a, "p0"), (b, "p1"), (c, "p2")))

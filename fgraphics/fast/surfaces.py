@@ -27,7 +27,7 @@ def principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv, *, umbilic="raise
 
     if umbilic not in ("raise", "nan"):
         raise ValueError(f"umbilic: expected 'raise' or 'nan', got {umbilic!r}")
-    a, b, _, (uu, uv, vv) = reference._second(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    a, b, _, (uu, uv, vv) = reference.checked_second_order(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     Vector = importlib.import_module(f"drjit.{backend().name}").Array3f64 if precision == "float64" else \
         importlib.import_module(f"drjit.{backend().name}").Array3f
     batch = Batch(precision, a, b, uu, uv, vv)

@@ -24,11 +24,10 @@ import numpy as np
 from .. import _validate as v
 from .._linalg import unit_size
 from .laplacian import (
-    _face_geometry,
-    _mesh,
-    _mixed_corner_areas,
     corner_sum,
     cotangent_laplace_beltrami,
+    face_geometry,
+    mixed_corner_areas,
 )
 from .normals import vertex_normals
 from .topology import (
@@ -122,10 +121,10 @@ def angle_defect(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     (n,) array
         Θ(v) in radians (the integrated Gaussian curvature); 0 at a vertex in no face.
     """
-    V, F = _mesh(V, F)
+    V, F = v.mesh(V, F)
     check_boundary_rule(boundary)
     U, _ = unit_size(V)  # angles do not depend on the size
-    return defect_from_angle_sums(U, F, _angle_sums(F, len(V), _face_geometry(U, F, lengths=False)[2]), boundary)
+    return defect_from_angle_sums(U, F, _angle_sums(F, len(V), face_geometry(U, F, lengths=False)[2]), boundary)
 
 
 BOUNDARY_RULES = ("gauss-bonnet", "interior", "pymeshlab")
@@ -176,11 +175,11 @@ def gaussian_curvature(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     (n,) array
         K(v) = Θ(v)/A(v), in units of 1/length².
     """
-    V, F = _mesh(V, F)
+    V, F = v.mesh(V, F)
     check_boundary_rule(boundary)
     U, size = unit_size(V)  # at size 1, then K(V) = K(U)/s²
-    geometry = _face_geometry(U, F)  # once, for the angles and the areas
-    A = corner_sum(F, _mixed_corner_areas(*geometry), len(V))
+    geometry = face_geometry(U, F)  # once, for the angles and the areas
+    A = corner_sum(F, mixed_corner_areas(*geometry), len(V))
     v.nonzero_where(A > 0, "V: a vertex with zero area (in no face) has no pointwise curvature: vertex")
     return defect_from_angle_sums(U, F, _angle_sums(F, len(V), geometry[2]), boundary) / A / size / size
 
@@ -203,7 +202,7 @@ def principal_curvatures(V, F) -> tuple[np.ndarray, np.ndarray]:
     (kappa1, kappa2) : two (n,) arrays
         κ1 ≥ κ2 per vertex, in units of 1/length.
     """
-    V, F = _mesh(V, F)
+    V, F = v.mesh(V, F)
     U, size = unit_size(V)  # H² and K at size 1 (at 1e-200 both are 1e400 and H² − K would be inf − inf)
     H = mean_curvature(U, F)
     K = gaussian_curvature(U, F)
@@ -231,7 +230,7 @@ def gauss_bonnet_defect(V, F) -> float:
     float
         Σ Θ(v) − 2πχ in radians: 0 to rounding on a manifold mesh.
     """
-    V, F = _mesh(V, F)
+    V, F = v.mesh(V, F)
     edges_, vertices = non_manifold_edges(F), non_manifold_vertices(F, len(V))
     if len(edges_) or len(vertices):
         where = (f"edge {edges_[0].tolist()} is in more than two faces" if len(edges_) else

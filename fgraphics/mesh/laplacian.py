@@ -48,11 +48,11 @@ def check_faces(V, doubled_area) -> None:
 
 
 FACE_BLOCK = 16384
-"""Faces per block in :func:`_face_geometry`: the block's temporaries stay in the CPU cache (the measurement is on
+"""Faces per block in :func:`face_geometry`: the block's temporaries stay in the CPU cache (the measurement is on
 docs/benchmarks.md, "Design measurements")."""
 
 
-def _face_geometry(V, F, *, lengths: bool = True):
+def face_geometry(V, F, *, lengths: bool = True):
     """Per face, coordinates-first ("planar") so that every operation runs on contiguous rows: the squared
     lengths sₖ = ‖dₖ‖² of the edges opposite corner k (d₀ = x₂ − x₁, d₁ = x₀ − x₂, d₂ = x₁ − x₀), ``(3, n_faces)``
     (``None`` unless ``lengths``); twice the area 2A = ‖d₁ × d₂‖, ``(n_faces,)``; the corner cotangents,
@@ -154,7 +154,7 @@ def cotangent_laplacian(V, F):
     """
     V, F = _mesh(V, F)
     U, _ = unit_size(V)  # cotangents do not depend on the size; computed at size 1 they cannot under/overflow
-    return assemble_stiffness(F, len(V), 0.5 * _face_geometry(U, F, lengths=False)[2])
+    return assemble_stiffness(F, len(V), 0.5 * face_geometry(U, F, lengths=False)[2])
 
 
 def assemble_stiffness(F, n: int, half_cot) -> "scipy.sparse.csr_matrix":  # noqa: F821
@@ -211,7 +211,7 @@ def vertex_areas(V, F, kind: str = "voronoi") -> np.ndarray:
         normal = cross(x2 - x0, x1 - x0)
         corner = np.repeat(np.sqrt(dot(normal, normal))[None] / 6, 3, axis=0)
     else:
-        corner = _mixed_corner_areas(*_face_geometry(V, F))
+        corner = mixed_corner_areas(*face_geometry(V, F))
     return corner_sum(F, corner, len(V))
 
 
@@ -221,7 +221,7 @@ def corner_sum(F, values, n: int) -> np.ndarray:
     return sum(np.bincount(F[:, k], weights=values[k], minlength=n) for k in range(3))
 
 
-def _mixed_corner_areas(squared, doubled_area, cot) -> np.ndarray:
+def mixed_corner_areas(squared, doubled_area, cot) -> np.ndarray:
     """Meyer's mixed area of each corner, ``(3, n_faces)``: the Voronoi part ⅛(sₖ₊₁ cot θₖ₊₁ + sₖ₊₂ cot θₖ₊₂)
     (each of the corner's two edges, times the cotangent of the angle opposite it) in a non-obtuse face; A/2 at an
     obtuse corner and A/4 at the others of an obtuse face."""
@@ -262,8 +262,8 @@ def cotangent_laplace_beltrami(V, F, f=None) -> np.ndarray:
     if f.shape[0] != len(V):
         raise ValueError(f"f: expected one value per vertex ({len(V)}), got shape {f.shape}")
     n = len(V)
-    squared, doubled_area, cot = _face_geometry(U, F)
-    A = corner_sum(F, _mixed_corner_areas(squared, doubled_area, cot), n)
+    squared, doubled_area, cot = face_geometry(U, F)
+    A = corner_sum(F, mixed_corner_areas(squared, doubled_area, cot), n)
     v.nonzero_where(A > 0, "V: a vertex with zero area (in no face) has no Laplacian: vertex")
     del squared, doubled_area
     Ft = np.ascontiguousarray(F.T)

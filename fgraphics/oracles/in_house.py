@@ -35,6 +35,11 @@ def christoffel_from_metric(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     return surfaces.christoffel_symbols_from_metric(g, dg[0], dg[1])
 
 
+def intrinsic_christoffel(case) -> np.ndarray:
+    """:func:`christoffel_from_metric` at the case's jet (ψ_u, ψ_v, ψ_uu, ψ_uv, ψ_vv)."""
+    return christoffel_from_metric(**case.inputs)
+
+
 def mean_over_directions(case) -> np.ndarray:
     """In-house (uses ``surfaces.mean_of_normal_curvatures``, the reference's second fundamental form): H as the
     mean of κ_n over the directions of the tangent plane."""

@@ -16,7 +16,8 @@ import numpy as np
 from .conventions import mesh_arrays
 
 
-def _curvature(V, F, kind: str) -> np.ndarray:
+def curvature(V, F, kind: str) -> np.ndarray:
+    """pymeshlab's per-vertex discrete curvature ``kind`` ("Gaussian Curvature", "Mean Curvature"; VCG, float32)."""
     import pymeshlab
 
     ms = pymeshlab.MeshSet()
@@ -33,14 +34,14 @@ def angle_defect(case):
 
     V, F = mesh_arrays(case)
     area = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal()
-    return _curvature(V, F, "Gaussian Curvature") * area
+    return curvature(V, F, "Gaussian Curvature") * area
 
 
 def mean_curvature(V, F):
     """pymeshlab's discrete mean curvature, negated: VCG takes ‖Δx‖/2 with the sign + where Δx points along its
     vertex normal, the opposite of our H = ½ Δx · n̂; float32 inside. (Not a registry oracle: the registry
     item is the vector Δx; tests compare the magnitudes.)"""
-    return -_curvature(np.asarray(V, dtype=np.float64), np.asarray(F), "Mean Curvature")
+    return -curvature(np.asarray(V, dtype=np.float64), np.asarray(F), "Mean Curvature")
 
 
 def topology(case):

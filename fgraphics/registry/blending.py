@@ -36,8 +36,8 @@ DERIVATIONS = (
     Derivation(
         "def-3.1.1", "Definition 3.1.1", "Rigid-body transformation T(x) = R x + t (proper: det R = +1)",
         "implemented", reference=rigid.apply,
-        functions=("fgraphics.rigid.apply", "fgraphics.rigid.check_rigid", "fgraphics.rigid.compose",
-                   "fgraphics.rigid.inverse", "fgraphics.rigid.homogeneous", "fgraphics.rigid.from_homogeneous"),
+        functions=(rigid.apply, rigid.check_rigid, rigid.compose,
+                   rigid.inverse, rigid.homogeneous, rigid.from_homogeneous),
         cases=cases.rigid_cases, tolerance=_ROUNDING,
         oracles=(_oracle("scipy", scipy_registration.apply, ("scipy",), 1e-13, "RigidTransform.apply: rounding", _proper_3d),
                  _oracle("pytransform3d", pytransform3d_transformations.apply, ("pytransform3d",), 1e-13,
@@ -46,7 +46,7 @@ DERIVATIONS = (
     Derivation(
         "sec-3.5.1-matrix-blending", "§3.5.1", "Homogeneous matrix blending Σ wᵢTᵢ", "implemented",
         reference=blending.matrix_blend,
-        functions=("fgraphics.blending.matrix_blend", "fgraphics.blending.rigidity_defect"),
+        functions=(blending.matrix_blend, blending.rigidity_defect),
         cases=cases.matrix_cases, tolerance=_ROUNDING,
         oracles=(_oracle("sympy", sympy_blending.matrix_blend, ("sympy",), 1e-14, "exact rational arithmetic"),),
     ),
@@ -64,7 +64,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-3.5.2-slerp", "§3.5.2", "Slerp (sin form and power form, shortest path)", "implemented",
-        reference=blending.slerp, functions=("fgraphics.blending.slerp", "fgraphics.blending.slerp_power"),
+        reference=blending.slerp, functions=(blending.slerp, blending.slerp_power),
         cases=cases.slerp_cases, tolerance=_ROUNDING, fast=fast_blending.slerp, fast_tolerance=_FAST,
         oracles=(_oracle("scipy", scipy_blending.slerp, _SCIPY),
                  _oracle("pytransform3d", pytransform3d_rotations.slerp, ("pytransform3d.rotations",)),
@@ -84,7 +84,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-3.5.3-dlb", "§3.5.3", "Dual quaternion linear blending (dual-number norm)", "implemented",
-        reference=blending.dlb, functions=("fgraphics.blending.dlb", "fgraphics.blending.dlb_n"),
+        reference=blending.dlb, functions=(blending.dlb, blending.dlb_n),
         cases=cases.dq_pair_cases, tolerance=_ROUNDING,
         oracles=(_oracle("pytransform3d", pytransform3d_transformations.dlb, _PT3D),),
     ),

@@ -152,7 +152,8 @@ class Derivation:
     title : short title.
     status : ``implemented``, ``planned`` or ``not computational``.
     reference : the reference function, called as ``reference(**case.inputs)``.
-    functions : dotted names of every public function implementing the item (the reference first).
+    functions : every public function (or class) implementing the item, the reference first; the catalogue names
+        them by :attr:`function_names`.
     cases : ``cases(seed) -> list[Case]``, deterministic, edge cases included.
     tolerance : comparison of the fast path and of a subject with the reference.
     fast : the drjit fast path, same signature as the reference.
@@ -173,7 +174,7 @@ class Derivation:
     title: str
     status: Status = "planned"
     reference: Callable | None = None
-    functions: tuple[str, ...] = ()
+    functions: tuple[Callable, ...] = ()
     cases: Callable[[int], Sequence[Case]] | None = None
     tolerance: Tolerance | None = None
     fast: Callable | None = None
@@ -230,11 +231,8 @@ class Derivation:
 
     @property
     def function_names(self) -> tuple[str, ...]:
-        if self.functions:
-            return self.functions
-        if self.reference is not None:
-            return (f"{self.reference.__module__}.{self.reference.__qualname__}",)
-        return ()
+        """The dotted names of ``functions`` (or of the reference, when ``functions`` is empty)."""
+        return tuple(f"{f.__module__}.{f.__qualname__}" for f in (self.functions or (self.reference,)) if f is not None)
 
 
 def planned(id: str, notes: str, title: str, reason: str) -> Derivation:

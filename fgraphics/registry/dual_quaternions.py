@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import dual, dualquat
+from .. import dual, dualquat, interop
 from ..fast import dualquat as fast_dualquat
 from ..oracles.pytransform3d import transformations as pytransform3d_transformations
 from ..oracles.scipy import dualquat as scipy_dualquat
@@ -34,7 +34,7 @@ _SYMPY = lambda f, value=1e-13: Oracle("sympy", f, Tolerance(value, "exact arith
 DERIVATIONS = (
     Derivation(
         "def-3.4.1", "Definition 3.4.1", "Dual number and its product (ε² = 0)", "implemented",
-        reference=dual.multiply, functions=("fgraphics.dual.multiply", "fgraphics.dual.Dual"),
+        reference=dual.multiply, functions=(dual.multiply, dual.Dual),
         cases=cases.dual_cases, tolerance=_ROUNDING, oracles=(_SYMPY(sympy_dual.multiply),),
     ),
     Derivation(
@@ -45,8 +45,8 @@ DERIVATIONS = (
     Derivation(
         "sec-3.4.1-dual-functions", "§3.4.1", "f(a + εb) = f(a) + ε b f'(a): forward-mode derivatives",
         "implemented", reference=dual.derivative,
-        functions=("fgraphics.dual.derivative", "fgraphics.dual.sin", "fgraphics.dual.cos", "fgraphics.dual.tan",
-                   "fgraphics.dual.exp", "fgraphics.dual.log", "fgraphics.dual.sqrt", "fgraphics.dual.power"),
+        functions=(dual.derivative, dual.sin, dual.cos, dual.tan,
+                   dual.exp, dual.log, dual.sqrt, dual.power),
         cases=cases.dual_function_cases, tolerance=_ROUNDING,
         oracles=(_SYMPY(sympy_dual.derivative, 1e-12),),
     ),
@@ -74,7 +74,7 @@ DERIVATIONS = (
     Derivation(
         "def-3.4.7", "Definition 3.4.7", "Unit dual quaternion and the dual-number norm", "implemented",
         reference=dualquat.norm,
-        functions=("fgraphics.dualquat.norm", "fgraphics.dualquat.is_unit", "fgraphics.dualquat.normalize"),
+        functions=(dualquat.norm, dualquat.is_unit, dualquat.normalize),
         cases=cases.general_dq_cases(("sigma",)), tolerance=_ROUNDING,
         oracles=(Oracle("matrix-form", scipy_dualquat.norm,
                         Tolerance(1e-12, "√ of the dual number σσ* from the 8 × 8 product matrix (numpy)")),),
@@ -88,22 +88,22 @@ DERIVATIONS = (
     Derivation(
         "def-3.4.8", "Definition 3.4.8", "Dual quaternion operator L_σ(v) = 𝔇⁻¹(σ 𝔇(v) σ°)", "implemented",
         reference=dualquat.transform,
-        functions=("fgraphics.dualquat.transform", "fgraphics.dualquat.transform_sandwich",
-                   "fgraphics.dualquat.canonical"),
+        functions=(dualquat.transform, dualquat.transform_sandwich,
+                   dualquat.canonical),
         cases=cases.dq_unit_cases(cases.rotate_points), tolerance=_ROUNDING, fast=fast_dualquat.transform,
         fast_tolerance=_FAST, oracles=(_dq_oracle(pytransform3d_transformations.transform),),
     ),
     Derivation(
         "thm-3.4.1", "Theorem 3.4.1", "σ = r + (ε/2) t r is the rigid motion L_r(x) + t", "implemented",
         reference=dualquat.dualquat_from_rotation_translation,
-        functions=("fgraphics.dualquat.dualquat_from_rotation_translation",
-                   "fgraphics.dualquat.rotation_translation_from_dualquat"),
+        functions=(dualquat.dualquat_from_rotation_translation,
+                   dualquat.rotation_translation_from_dualquat),
         cases=cases.rt_cases, tolerance=_ROUNDING, oracles=(_dq_oracle(pytransform3d_transformations.from_rotation_translation),),
     ),
     Derivation(
         "sec-3.4.3-homogeneous-matrix", "§3.4.3", "Homogeneous matrix of a unit dual quaternion", "implemented",
         reference=dualquat.matrix_from_dualquat,
-        functions=("fgraphics.dualquat.matrix_from_dualquat", "fgraphics.dualquat.dualquat_from_matrix"),
+        functions=(dualquat.matrix_from_dualquat, dualquat.dualquat_from_matrix),
         cases=cases.dq_unit_cases(), tolerance=_ROUNDING, oracles=(_dq_oracle(pytransform3d_transformations.matrix),),
     ),
     Derivation(
@@ -114,8 +114,8 @@ DERIVATIONS = (
     Derivation(
         "thm-3.4.2", "Theorem 3.4.2", "Screw axis (l̂, m), angle θ and translation d of a rigid motion",
         "implemented", reference=dualquat.screw_from_dualquat,
-        functions=("fgraphics.dualquat.screw_from_dualquat", "fgraphics.dualquat.screw_from_transform",
-                   "fgraphics.interop.screw_to_pytransform3d", "fgraphics.interop.screw_from_pytransform3d"),
+        functions=(dualquat.screw_from_dualquat, dualquat.screw_from_transform,
+                   interop.screw_to_pytransform3d, interop.screw_from_pytransform3d),
         cases=cases.screw_cases, tolerance=Tolerance(1e-9, "cot(θ/2) amplifies rounding near θ = 0"),
         # pytransform3d gives the identity the axis (1, 0, 0) by convention; we raise: not asked of it
         oracles=(_dq_oracle(pytransform3d_transformations.screw_from_dualquat, 1e-9,

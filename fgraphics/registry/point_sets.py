@@ -27,7 +27,7 @@ def _mls_points(points, r, h):
 DERIVATIONS = (
     Derivation("def-2.1.4", "Definition 2.1.4", "Point set surface S_P (the MLS surface of samples)", "implemented",
                reference=_mls_points, public=pointset.mls_project, answer=answers.first,
-               functions=("fgraphics.pointset.mls_project",), cases=cases.mls_cases,
+               functions=(pointset.mls_project,), cases=cases.mls_cases,
                tolerance=Tolerance(1e-9, "fixed point to 1e-10 h"),
                oracles=(Oracle("analytic-sphere", closed_form_pointset.mls_sphere,
                                Tolerance(1e-4, "MLS bias on 6000 lattice samples with h = 0.12 (the lattice's "

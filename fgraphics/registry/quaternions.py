@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import quaternion
+from .. import interop, quaternion
 from ..fast import quaternion as fast_quaternion
 from ..oracles import drjit, numpy_quaternion
 from ..oracles.pytransform3d import rotations as pytransform3d_rotations
@@ -38,9 +38,9 @@ DERIVATIONS = (
     Derivation(
         "def-3.3.1", "Definition 3.3.1", "Quaternion and the Hamilton product", "implemented",
         reference=quaternion.multiply,
-        functions=("fgraphics.quaternion.multiply", "fgraphics.quaternion.pure",
-                   "fgraphics.interop.quaternion_to_scalar_last", "fgraphics.interop.quaternion_from_scalar_last",
-                   "fgraphics.interop.to_numpy_quaternion", "fgraphics.interop.from_numpy_quaternion"),
+        functions=(quaternion.multiply, quaternion.pure,
+                   interop.quaternion_to_scalar_last, interop.quaternion_from_scalar_last,
+                   interop.to_numpy_quaternion, interop.from_numpy_quaternion),
         cases=cases.product_cases, tolerance=_ROUNDING, fast=fast_quaternion.multiply, fast_tolerance=_FAST,
         oracles=(_oracle(_PT3D, pytransform3d_rotations.multiply), _oracle(_NPQ, numpy_quaternion.multiply),
                  _oracle(_DRJIT, drjit.multiply)),
@@ -57,7 +57,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "def-3.3.3", "Definition 3.3.3", "Quaternion norm", "implemented",
-        reference=quaternion.norm, functions=("fgraphics.quaternion.norm", "fgraphics.quaternion.normalize"),
+        reference=quaternion.norm, functions=(quaternion.norm, quaternion.normalize),
         cases=cases.quaternion_cases, tolerance=_ROUNDING, oracles=(_oracle(_NPQ, numpy_quaternion.norm),),
     ),
     Derivation(
@@ -73,9 +73,9 @@ DERIVATIONS = (
     Derivation(
         "def-3.3.5", "Definition 3.3.5", "Quaternion rotation operator L_q(v) = q v q*", "implemented",
         reference=quaternion.rotate,
-        functions=("fgraphics.quaternion.rotate", "fgraphics.quaternion.rotate_sandwich",
-                   "fgraphics.quaternion.canonical", "fgraphics.quaternion.same_rotation",
-                   "fgraphics.interop.to_scipy_rotation", "fgraphics.interop.from_scipy_rotation"),
+        functions=(quaternion.rotate, quaternion.rotate_sandwich,
+                   quaternion.canonical, quaternion.same_rotation,
+                   interop.to_scipy_rotation, interop.from_scipy_rotation),
         cases=cases.rotate_cases, tolerance=_ROUNDING, fast=fast_quaternion.rotate, fast_tolerance=_FAST,
         oracles=(_oracle(_SCIPY, scipy_rotations.rotate), _oracle(_PT3D, pytransform3d_rotations.rotate),
                  _oracle(_NPQ, numpy_quaternion.rotate)),
@@ -95,9 +95,9 @@ DERIVATIONS = (
     Derivation(
         "thm-3.3.1", "Theorem 3.3.1", "L_q rotates by θ about û for q = cos(θ/2) + û sin(θ/2)", "implemented",
         reference=quaternion.quaternion_from_axis_angle,
-        functions=("fgraphics.quaternion.quaternion_from_axis_angle",
-                   "fgraphics.quaternion.axis_angle_from_quaternion",
-                   "fgraphics.quaternion.quaternion_from_rotation_vector"),
+        functions=(quaternion.quaternion_from_axis_angle,
+                   quaternion.axis_angle_from_quaternion,
+                   quaternion.quaternion_from_rotation_vector),
         cases=cases.axis_angle_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_rotations.quaternion_from_axis_angle),
                  _oracle(_PT3D, pytransform3d_rotations.quaternion_from_axis_angle)),

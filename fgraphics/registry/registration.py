@@ -52,16 +52,16 @@ DERIVATIONS = (
     Derivation(
         "def-2.2.1", "Definition 2.2.1", "Registration error E(T) = Σ wᵢ ‖T pᵢ − qᵢ‖² over correspondences",
         "implemented", reference=icp.registration_error,
-        functions=("fgraphics.icp.registration_error", "fgraphics.icp.centroid"),
+        functions=(icp.registration_error, icp.centroid),
         cases=cases.error_cases, tolerance=_ROUNDING,
         oracles=(Oracle("scipy", scipy_registration.registration_error, _ROUNDING, ("scipy",)),),
     ),
     Derivation(
         "thm-2.2.1", "Theorem 2.2.1", "Horn's closed-form absolute orientation", "implemented",
         reference=_horn_motion, public=icp.horn, answer=answers.rigid_parts,
-        functions=("fgraphics.icp.horn", "fgraphics.icp.horn_matrix", "fgraphics.icp.correspondence_matrices",
-                   "fgraphics.icp.optimal_quaternion", "fgraphics.icp.lambda_from_cross_covariance",
-                   "fgraphics.fast.icp.horn", "fgraphics.fast.icp.horn_matrix"),
+        functions=(icp.horn, icp.horn_matrix, icp.correspondence_matrices,
+                   icp.optimal_quaternion, icp.lambda_from_cross_covariance,
+                   fast_icp.horn, fast_icp.horn_matrix),
         cases=cases.horn_cases, tolerance=Tolerance(1e-10, "rounding of Λ and of its top eigenvector, amplified by "
                                                       "1/(λ1 − λ2) ≥ 1e-2 relative on these cases"),
         fast=_fast_horn_motion,
@@ -74,7 +74,7 @@ DERIVATIONS = (
     Derivation(
         "sec-2.2.1-icp", "§2.2.1", "Iterative closest point loop", "implemented",
         reference=_icp_motion, public=icp.icp, answer=answers.rigid_parts,
-        functions=("fgraphics.icp.icp", "fgraphics.icp.correspondence_weights", "fgraphics.fast.icp.icp"),
+        functions=(icp.icp, icp.correspondence_weights, fast_icp.icp),
         cases=cases.icp_cases, tolerance=Tolerance(1e-9, "the same iterations from the same start: rounding, amplified "
                                                     "over up to 500 iterations"),
         fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "the drjit Horn step differs by rounding per "

@@ -5,13 +5,24 @@ from __future__ import annotations
 import numpy as np
 
 from ..fast import estimators as fast_estimators
-from ..fast import falls_back_to
+from ..fast import falls_back_to, lobe_bsdf
+from ..fast import integrators as fast_integrators
 from ..fast import sampling as fast_sampling
 from ..oracles.closed_form import radiometry as closed_form_radiometry
+from ..oracles.closed_form import rendering as closed_form_rendering
 from ..oracles.mitsuba import render as mitsuba_render
 from ..oracles.mitsuba import sampling as mitsuba_sampling
 from ..oracles.scipy import radiometry as scipy_radiometry
-from ..rendering import brdf, estimators, integrators, radiometry, sampling
+from ..rendering import (
+    brdf,
+    estimators,
+    integrators,
+    radiometry,
+    raycast,
+    sampling,
+    scene,
+    validation,
+)
 from .cases import rendering as cases
 from .core import Case, Derivation, MonteCarlo, Oracle, Tolerance
 
@@ -31,7 +42,7 @@ def _estimator(function):
     """The estimate of ``function(brdf, radiance, n, rng)`` on a named scene, from the case's seed."""
 
     def estimate(scene, seed, n=1_000_000):
-        f, L, _ = cases.SCENES[scene](seed)
+        f, L = cases.diffuse_under_sky(scene)
         return function(f, L, n, np.random.default_rng(seed)).value
 
     return estimate
@@ -52,10 +63,6 @@ _fast_stratified = _estimator(lambda f, L, n, rng: fast_estimators.estimate_stra
 _SAME_SAMPLES = Tolerance(1e-12, "the same samples, drjit warps: rounding")
 
 
-def _closed_form(case):
-    return cases.SCENES[case.inputs["scene"]](case.inputs["seed"])[2]
-
-
 def _ao_with(function):
     def ao(alpha, seed, sampling_kind, n=1_000_000):
         def visible(wi):
@@ -74,33 +81,19 @@ _fast_ao = _ao_with(fast_estimators.ambient_occlusion)
 
 def _lobe_estimate(function):
     def estimate(exponent, seed, n=1_000_000):
-        f, L, _ = cases.lobe_sky(seed, exponent=exponent)
+        f, L = cases.lobe_under_unit_sky(exponent)
         return function(f, L, np.array([0.0, 0, 1]), exponent, n, np.random.default_rng(seed)).value
 
     return estimate
 
 
-def _lobe_closed_form(case):
-    return cases.lobe_sky(case.inputs["seed"], exponent=case.inputs["exponent"])[2]
-
-
 def _light_estimate(function):
     def estimate(light, seed, n=1_000_000):
         c, a, b = cases.LIGHTS[light]
-        f = lambda wi: brdf.diffuse(0.6, wi, np.broadcast_to([0.0, 0, 1], wi.shape))  # noqa: E731
-        return function(f, estimators.AreaLight(c, a, b, 2.0), n, np.random.default_rng(seed)).value
+        f = lambda wi: brdf.diffuse(cases.LIGHT_RHO, wi, np.broadcast_to([0.0, 0, 1], wi.shape))  # noqa: E731
+        return function(f, estimators.AreaLight(c, a, b, cases.LIGHT_LE), n, np.random.default_rng(seed)).value
 
     return estimate
-
-
-def _light_closed_form(case):
-    """(ρ/π) × Lambert's polygon irradiance of the parallelogram (its vertices counter-clockwise from the point)."""
-    c, a, b = cases.LIGHTS[case.inputs["light"]]
-    corners = np.array([c, c + b, c + a + b, c + a])
-    normal = np.cross(a, b)
-    if normal @ (c - 0.0) < 0:  # seen from the origin, order the corners counter-clockwise
-        corners = corners[::-1]
-    return 0.6 / np.pi * closed_form_radiometry.lambert_polygon_irradiance(2.0, corners, np.zeros(3), np.array([0.0, 0, 1]))
 
 
 
@@ -122,8 +115,6 @@ def _closed(function, name="closed-form"):
 
 # ------------------------------- images: the glowing box (a closed form at every depth) and a room (against Mitsuba)
 
-#: Linear sRGB → CIE XYZ row sums (Mitsuba's srgb_to_xyz): the XYZ of a grey radiance L is L times these.
-_GREY_XYZ = np.array([0.950456, 1.0, 1.088754])
 _WELCH = Tolerance(0.0025, "Monte Carlo: the per-pixel Welch test (family-wise α = 0.01, Šidák-corrected over the "
                            "pixels); at most 0.25% of the pixels may fail (Mitsuba's render-test bar)", measure="welch")
 
@@ -155,28 +146,21 @@ def _fast_render_image(scene, integrator, spp, *, seed, max_depth, strategy, N=1
                                          _fast_integrator(inputs), spp, seed + 1)
 
 
-def _glow_closed_form(case):
-    """L_e Σ_{j < M} ρʲ at every pixel (grey, in XYZ), known exactly: variance 0."""
-    i = case.inputs
-    L = cases.GLOW_LE * sum(cases.GLOW_RHO**j for j in range(i["max_depth"] if i["integrator"] != "direct" else 2))
-    return integrators.Image(np.broadcast_to(L * _GREY_XYZ, (4, 4, 3)).copy(), np.zeros((4, 4, 3)), 0)
-
-
 def _render_oracles():
-    return (Oracle("closed-form", _glow_closed_form, _WELCH, (),
+    return (Oracle("closed-form", closed_form_rendering.glowing_box, _WELCH, (),
                    domain=lambda c: not c.undefined and c.data["name"] == "glowing-box"),
             Oracle("mitsuba", mitsuba_render.render_case, _WELCH, ("mitsuba",), domain=lambda c: not c.undefined))
 
 
-_RENDER_FUNCTIONS = ("fgraphics.rendering.integrators.render", "fgraphics.rendering.scene.scene_from_mitsuba",
-                     "fgraphics.rendering.scene.camera_rays", "fgraphics.rendering.raycast.build_bvh",
-                     "fgraphics.rendering.raycast.intersect", "fgraphics.rendering.raycast.occluded",
-                     "fgraphics.rendering.validation.welch_test", "fgraphics.rendering.validation.xyz_from_rgb",
-                     "fgraphics.fast.integrators.register", "fgraphics.fast.integrators.variant",
-                     "fgraphics.fast.lobe_bsdf.register")
+_RENDER_FUNCTIONS = (integrators.render, scene.scene_from_mitsuba,
+                     scene.camera_rays, raycast.build_bvh,
+                     raycast.intersect, raycast.occluded,
+                     validation.welch_test, validation.xyz_from_rgb,
+                     fast_integrators.register, fast_integrators.variant,
+                     lobe_bsdf.register)
 
 
-def _render_item(id, notes, title, cases, functions=("fgraphics.rendering.integrators.render",)) -> Derivation:
+def _render_item(id, notes, title, cases, functions=(integrators.render,)) -> Derivation:
     """A rendering item: images of the glowing box (against its closed form and Mitsuba) and of the room (against
     Mitsuba), each judged pixel by pixel by the Welch test; the fg_* integrators as the fast path."""
     return Derivation(id, notes, title, "implemented", reference=integrators.render, functions=functions, cases=cases,
@@ -192,7 +176,7 @@ _SUBJECT_N = 20_000
 
 def _scene_arguments(case: Case) -> dict:
     """brdf(ωᵢ), radiance(ωᵢ) and n of the case's named scene (n = 1 on the case that must be refused)."""
-    f, L, _ = cases.SCENES[case.inputs["scene"]](case.inputs["seed"])
+    f, L = cases.diffuse_under_sky(case.inputs["scene"])
     return {"brdf": f, "radiance": L, "n": case.inputs.get("n", _SUBJECT_N)}
 
 
@@ -203,15 +187,15 @@ def _grid_arguments(case: Case) -> dict:
 
 
 def _lobe_arguments(case: Case) -> dict:
-    f, L, _ = cases.lobe_sky(case.inputs["seed"], exponent=case.inputs["exponent"])
+    f, L = cases.lobe_under_unit_sky(case.inputs["exponent"])
     return {"brdf": f, "radiance": L, "wr": np.array([0.0, 0, 1]), "n_lobe": case.inputs["exponent"],
             "n": case.inputs.get("n", _SUBJECT_N)}
 
 
 def _light_arguments(case: Case) -> dict:
     c, a, b = cases.LIGHTS[case.inputs["light"]]
-    return {"brdf": lambda wi: brdf.diffuse(0.6, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
-            "light": estimators.AreaLight(c, a, b, 2.0), "n": case.inputs.get("n", _SUBJECT_N)}
+    return {"brdf": lambda wi: brdf.diffuse(cases.LIGHT_RHO, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            "light": estimators.AreaLight(c, a, b, cases.LIGHT_LE), "n": case.inputs.get("n", _SUBJECT_N)}
 
 
 def _ao_arguments(case: Case) -> dict:
@@ -236,7 +220,7 @@ DERIVATIONS = (
                                ("scipy",), domain=lambda c: not c.undefined),)),
     Derivation("def-4.1.2", "Definition 4.1.2", "Radiant power Φ = ∫ Φ_λ dλ (the Stefan–Boltzmann check)",
                "implemented", reference=radiometry.integrate_spectrum,
-               functions=("fgraphics.rendering.radiometry.integrate_spectrum",), cases=cases.spectrum_cases,
+               functions=(radiometry.integrate_spectrum,), cases=cases.spectrum_cases,
                tolerance=Tolerance(1e-12, "rounding"),
                oracles=(Oracle("stefan-boltzmann", scipy_radiometry.stefan_boltzmann_radiance,
                                Tolerance(1e-6, "trapezoid on 40 000 log-spaced samples from 10 nm to 1 m: "
@@ -250,9 +234,9 @@ DERIVATIONS = (
                                domain=lambda c: not c.undefined),)),
     Derivation("def-4.1.4", "Definition 4.1.4", "Radiance: irradiance from a disk (∫ L cos θ dω)",
                "implemented", reference=radiometry.disk_irradiance,
-               functions=("fgraphics.rendering.radiometry.disk_irradiance",
-                          "fgraphics.rendering.radiometry.sphere_irradiance",
-                          "fgraphics.rendering.radiometry.polygon_irradiance"),
+               functions=(radiometry.disk_irradiance,
+                          radiometry.sphere_irradiance,
+                          radiometry.polygon_irradiance),
                cases=cases.cone_cases, tolerance=Tolerance(1e-14, "a few operations"),
                oracles=(Oracle("scipy-quadrature", scipy_radiometry.cone_irradiance, Tolerance(1e-10, "dblquad at 1e-13"),
                                ("scipy",), domain=lambda c: not c.undefined),)),
@@ -274,13 +258,13 @@ DERIVATIONS = (
                                ("scipy",), domain=lambda c: not c.undefined),)),
     Derivation("def-4.1.6", "Definition 4.1.6", "BRDF: diffuse ρ/π, the notes' lobe, the perfect mirror",
                "implemented", reference=brdf.diffuse,
-               functions=("fgraphics.rendering.brdf.diffuse", "fgraphics.rendering.brdf.lobe",
-                          "fgraphics.rendering.brdf.lobe_albedo_bound", "fgraphics.rendering.brdf.reflect"),
+               functions=(brdf.diffuse, brdf.lobe,
+                          brdf.lobe_albedo_bound, brdf.reflect),
                cases=cases.diffuse_cases, tolerance=Tolerance(1e-15, "ρ/π: one division"),
                oracles=(Oracle("mitsuba", mitsuba_sampling.diffuse_bsdf, _FLOAT32, ("mitsuba",), domain=lambda c: not c.undefined),)),
     Derivation("sec-4.1.2-mirror-brdf", "§4.1.2", "Perfect mirror ρ δ(ω_r − R(ω_i))/cos θ_i as a sampled event",
                "implemented", reference=_mirror, public=brdf.sample_mirror,
-               functions=("fgraphics.rendering.brdf.sample_mirror",),
+               functions=(brdf.sample_mirror,),
                cases=cases.mirror_cases, tolerance=Tolerance(1e-15, "a sign flip"),
                oracles=(Oracle("mitsuba", mitsuba_sampling.mirror_conductor,
                                Tolerance(1e-6, "Mitsuba's conductor in float32: rounding of the reflected direction"),
@@ -289,55 +273,55 @@ DERIVATIONS = (
     Derivation("sec-4.2.1-hemisphere-sampling", "§4.2.1", "Uniform and cosine-weighted hemisphere warps and pdfs",
                "implemented", reference=sampling.sample_cosine_hemisphere, fast=fast_sampling.sample_cosine_hemisphere,
                fast_tolerance=_FAST,
-               functions=("fgraphics.rendering.sampling.sample_cosine_hemisphere",
-                          "fgraphics.fast.sampling.sample_cosine_hemisphere",
-                          "fgraphics.rendering.sampling.cosine_hemisphere_pdf",
-                          "fgraphics.rendering.sampling.invert_cosine_hemisphere",
-                          "fgraphics.rendering.sampling.square_to_disk_concentric",
-                          "fgraphics.rendering.sampling.disk_concentric_to_square",
-                          "fgraphics.rendering.sampling.stratified_samples", "fgraphics.rendering.sampling.frame",
-                          "fgraphics.rendering.sampling.sample_lobe", "fgraphics.rendering.sampling.lobe_pdf",
-                          "fgraphics.rendering.sampling.invert_lobe"),
+               functions=(sampling.sample_cosine_hemisphere,
+                          fast_sampling.sample_cosine_hemisphere,
+                          sampling.cosine_hemisphere_pdf,
+                          sampling.invert_cosine_hemisphere,
+                          sampling.square_to_disk_concentric,
+                          sampling.disk_concentric_to_square,
+                          sampling.stratified_samples, sampling.frame,
+                          sampling.sample_lobe, sampling.lobe_pdf,
+                          sampling.invert_lobe),
                cases=cases.square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
                oracles=(Oracle("mitsuba", mitsuba_sampling.cosine_hemisphere, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.2.1-uniform-hemisphere-sampling", "§4.2.1", "Uniform hemisphere warp and pdf 1/2π",
                "implemented", reference=sampling.sample_uniform_hemisphere, fast=fast_sampling.sample_uniform_hemisphere,
                fast_tolerance=_FAST,
-               functions=("fgraphics.rendering.sampling.sample_uniform_hemisphere",
-                          "fgraphics.fast.sampling.sample_uniform_hemisphere",
-                          "fgraphics.rendering.sampling.uniform_hemisphere_pdf",
-                          "fgraphics.rendering.sampling.invert_uniform_hemisphere"),
+               functions=(sampling.sample_uniform_hemisphere,
+                          fast_sampling.sample_uniform_hemisphere,
+                          sampling.uniform_hemisphere_pdf,
+                          sampling.invert_uniform_hemisphere),
                cases=cases.square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
                oracles=(Oracle("mitsuba", mitsuba_sampling.uniform_hemisphere, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.2.1-sphere-sampling", "§4.2.1", "Uniform sphere warp and pdf 1/4π", "implemented",
                reference=sampling.sample_uniform_sphere, fast=fast_sampling.sample_uniform_sphere,
                fast_tolerance=_FAST,
-               functions=("fgraphics.rendering.sampling.sample_uniform_sphere",
-                          "fgraphics.fast.sampling.sample_uniform_sphere",
-                          "fgraphics.rendering.sampling.uniform_sphere_pdf",
-                          "fgraphics.rendering.sampling.invert_uniform_sphere"),
+               functions=(sampling.sample_uniform_sphere,
+                          fast_sampling.sample_uniform_sphere,
+                          sampling.uniform_sphere_pdf,
+                          sampling.invert_uniform_sphere),
                cases=cases.square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
                oracles=(Oracle("mitsuba", mitsuba_sampling.uniform_sphere, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.1.3-area-sampling", "§4.1.3", "Area sampling of emitters (triangle, parallelogram), dω ↔ dA",
                "implemented", reference=sampling.sample_uniform_triangle,
                fast=fast_sampling.sample_uniform_triangle, fast_tolerance=_FAST,
-               functions=("fgraphics.rendering.sampling.sample_uniform_triangle",
-                          "fgraphics.fast.sampling.sample_uniform_triangle",
-                          "fgraphics.rendering.sampling.uniform_triangle_pdf",
-                          "fgraphics.rendering.sampling.invert_uniform_triangle",
-                          "fgraphics.rendering.sampling.sample_parallelogram",
-                          "fgraphics.rendering.sampling.parallelogram_pdf",
-                          "fgraphics.rendering.sampling.solid_angle_pdf"),
+               functions=(sampling.sample_uniform_triangle,
+                          fast_sampling.sample_uniform_triangle,
+                          sampling.uniform_triangle_pdf,
+                          sampling.invert_uniform_triangle,
+                          sampling.sample_parallelogram,
+                          sampling.parallelogram_pdf,
+                          sampling.solid_angle_pdf),
                cases=cases.triangle_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
                oracles=(Oracle("mitsuba", mitsuba_sampling.uniform_triangle, _FLOAT32, ("mitsuba",),
                                domain=lambda c: not c.undefined),)),
     Derivation("sec-4.1.3-rendering-equation", "§4.1.3", "Reflection equation in area form: dω = cos θ_s dA/r², G",
                "implemented", reference=integrators.irradiance_area_form,
-               functions=("fgraphics.rendering.integrators.irradiance_area_form",
-                          "fgraphics.rendering.integrators.geometry_term"),
+               functions=(integrators.irradiance_area_form,
+                          integrators.geometry_term),
                cases=cases.area_form_cases, tolerance=Tolerance(1e-9, "adaptive quadrature, epsrel 1e-11"),
                oracles=(Oracle("closed-form", closed_form_radiometry.area_form_parallelogram, Tolerance(1e-9, "dblquad of the area form, epsrel 1e-11"), (),
                                domain=lambda c: not c.undefined),)),
@@ -347,57 +331,57 @@ DERIVATIONS = (
     _render_item("def-4.2.2", "Definition 4.2.2", "Global illumination: paths to depth M, next-event estimation",
                  cases.render_cases("path", (("mis", 3), ("mis", 5), ("bsdf", 3)), room_runs=(("mis", 4, 512), ("mis", 3, 512)))),
     Derivation("def-4.2.3", "Definition 4.2.3", "Ambient occlusion A = (1/π) ∫ V cos θ dω", "implemented",
-               reference=_ao, functions=("fgraphics.rendering.estimators.ambient_occlusion",
-                                         "fgraphics.fast.estimators.ambient_occlusion"), cases=cases.ao_cases,
+               reference=_ao, functions=(estimators.ambient_occlusion,
+                                         fast_estimators.ambient_occlusion), cases=cases.ao_cases,
                fast=_fast_ao, fast_tolerance=_SAME_SAMPLES,
                tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(closed_form_radiometry.ambient_occlusion),
                monte_carlo=MonteCarlo(estimators.ambient_occlusion, _ao_arguments, closed_form_radiometry.ambient_occlusion)),
     Derivation("sec-4.2.1-uniform-estimator", "§4.2.1", "Uniform hemisphere estimator (2π/N) Σ f L cos θ",
                "implemented", reference=_uniform,
-               functions=("fgraphics.rendering.estimators.estimate_uniform",
-                          "fgraphics.fast.estimators.estimate_uniform"),
+               functions=(estimators.estimate_uniform,
+                          fast_estimators.estimate_uniform),
                fast=_fast_uniform, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_closed_form),
-               monte_carlo=MonteCarlo(estimators.estimate_uniform, _scene_arguments, _closed_form)),
+               oracles=_closed(closed_form_rendering.diffuse_under_sky),
+               monte_carlo=MonteCarlo(estimators.estimate_uniform, _scene_arguments, closed_form_rendering.diffuse_under_sky)),
     Derivation("sec-4.2.1-stratified-estimator", "§4.2.1", "Stratified (jittered) estimator", "implemented",
-               reference=_stratified, functions=("fgraphics.rendering.estimators.estimate_stratified",
-                                                 "fgraphics.fast.estimators.estimate_stratified"),
+               reference=_stratified, functions=(estimators.estimate_stratified,
+                                                 fast_estimators.estimate_stratified),
                fast=_fast_stratified, fast_tolerance=_SAME_SAMPLES,
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_closed_form),
-               monte_carlo=MonteCarlo(estimators.estimate_stratified, _grid_arguments, _closed_form)),
+               oracles=_closed(closed_form_rendering.diffuse_under_sky),
+               monte_carlo=MonteCarlo(estimators.estimate_stratified, _grid_arguments, closed_form_rendering.diffuse_under_sky)),
     Derivation("sec-4.2.1-importance-estimator", "§4.2.1", "Importance-sampled estimators (cosine, BRDF lobe)",
                "implemented", reference=_cosine,
                fast=_fast_cosine, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
-               functions=("fgraphics.rendering.estimators.estimate_cosine",
-                          "fgraphics.fast.estimators.estimate_cosine"),
+               functions=(estimators.estimate_cosine,
+                          fast_estimators.estimate_cosine),
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_closed_form),
-               monte_carlo=MonteCarlo(estimators.estimate_cosine, _scene_arguments, _closed_form)),
+               oracles=_closed(closed_form_rendering.diffuse_under_sky),
+               monte_carlo=MonteCarlo(estimators.estimate_cosine, _scene_arguments, closed_form_rendering.diffuse_under_sky)),
     Derivation("sec-4.2.1-lobe-estimator", "§4.2.1", "BRDF importance sampling of the notes' lobe",
                "implemented", reference=_lobe_estimate(estimators.estimate_lobe),
-               functions=("fgraphics.rendering.estimators.estimate_lobe", "fgraphics.fast.estimators.estimate_lobe",
-                          "fgraphics.fast.sampling.sample_lobe"),
+               functions=(estimators.estimate_lobe, fast_estimators.estimate_lobe,
+                          fast_sampling.sample_lobe),
                fast=_lobe_estimate(fast_estimators.estimate_lobe), fast_tolerance=_SAME_SAMPLES,
                cases=cases.lobe_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_lobe_closed_form),
-               monte_carlo=MonteCarlo(estimators.estimate_lobe, _lobe_arguments, _lobe_closed_form)),
+               oracles=_closed(closed_form_rendering.lobe_from_the_normal),
+               monte_carlo=MonteCarlo(estimators.estimate_lobe, _lobe_arguments, closed_form_rendering.lobe_from_the_normal)),
     Derivation("sec-4.2.1-emitter-estimator", "§4.2.1", "Emitter sampling of an area light (p_ω = p_A r²/|cos θ_s|)",
                "implemented", reference=_light_estimate(estimators.estimate_emitter),
-               functions=("fgraphics.rendering.estimators.estimate_emitter",
-                          "fgraphics.fast.estimators.estimate_emitter", "fgraphics.fast.sampling.sample_parallelogram"),
+               functions=(estimators.estimate_emitter,
+                          fast_estimators.estimate_emitter, fast_sampling.sample_parallelogram),
                fast=_light_estimate(fast_estimators.estimate_emitter), fast_tolerance=_SAME_SAMPLES,
                cases=cases.light_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_light_closed_form),
-               monte_carlo=MonteCarlo(estimators.estimate_emitter, _light_arguments, _light_closed_form)),
+               oracles=_closed(closed_form_rendering.diffuse_under_parallelogram),
+               monte_carlo=MonteCarlo(estimators.estimate_emitter, _light_arguments, closed_form_rendering.diffuse_under_parallelogram)),
     Derivation("sec-4.2.1-mis-estimator", "§4.2.1", "Multiple importance sampling of direct light (balance heuristic)",
                "implemented", reference=_light_estimate(estimators.estimate_mis),
-               functions=("fgraphics.rendering.estimators.estimate_mis", "fgraphics.fast.estimators.estimate_mis"),
+               functions=(estimators.estimate_mis, fast_estimators.estimate_mis),
                fast=_light_estimate(fast_estimators.estimate_mis), fast_tolerance=_SAME_SAMPLES,
                cases=cases.light_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
-               oracles=_closed(_light_closed_form),
-               monte_carlo=MonteCarlo(estimators.estimate_mis, _light_arguments, _light_closed_form)),
+               oracles=_closed(closed_form_rendering.diffuse_under_parallelogram),
+               monte_carlo=MonteCarlo(estimators.estimate_mis, _light_arguments, closed_form_rendering.diffuse_under_parallelogram)),
     _render_item("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing: N scatter rays, depth M",
                  cases.render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2)), room_runs=(("emitter", 3, 512),),
                                N=3)),

@@ -271,7 +271,7 @@ def _light(light: AreaLight):
     return c, a, b, L, normal / np.linalg.norm(normal)
 
 
-def _light_pdf_and_radiance(light: AreaLight, wi):
+def light_pdf_and_radiance(light: AreaLight, wi):
     """For directions ω_i from the origin: the solid-angle pdf of emitter sampling and L_e where the ray hits the
     light's emitting side (0 elsewhere), by solving t ω = c + a e1 + b e2."""
     c, a, b, L, normal = _light(light)
@@ -378,7 +378,7 @@ def mis_with(cosine_warp, parallelogram_warp, brdf, light, n, rng, *, heuristic:
     total, variance = 0.0, 0.0
     w_b = cosine_warp(rng.uniform(size=(n, 2)))
     p_b = sampling.cosine_hemisphere_pdf(w_b)
-    p_l, Le = _light_pdf_and_radiance(light, w_b)
+    p_l, Le = light_pdf_and_radiance(light, w_b)
     w_l, q_l, Le_l = _sample_light(light, n, rng, parallelogram_warp)
     q_b = sampling.cosine_hemisphere_pdf(w_l)
     for wi, p_own, p_other, radiance in ((w_b, p_b, p_l, Le), (w_l, q_l, q_b, Le_l)):

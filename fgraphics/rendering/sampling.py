@@ -35,14 +35,14 @@ __all__ = [
 ]
 
 
-def _unit_square(u):
+def checked_unit_square(u):
     u = v.vectors(u, "u", 2)
     if np.any((u < 0) | (u > 1)):
         raise ValueError("u: expected samples in [0, 1]²")
     return u
 
 
-def _directions(w, name: str = "w"):
+def checked_directions(w, name: str = "w"):
     return v.unit_vectors(w, name, 3, atol=1e-6)
 
 
@@ -62,7 +62,7 @@ def square_to_disk_concentric(u) -> np.ndarray:
     (..., 2) array
         Points of the unit disk.
     """
-    u = _unit_square(u)
+    u = checked_unit_square(u)
     x, y = 2 * u[..., 0] - 1, 2 * u[..., 1] - 1
     steep = np.abs(x) < np.abs(y)
     r = np.where(steep, y, x)
@@ -136,7 +136,7 @@ def uniform_hemisphere_pdf(w) -> np.ndarray:
     (...) array
         The density per steradian.
     """
-    w = _directions(w)
+    w = checked_directions(w)
     return np.where(w[..., 2] > 0, 0.5 / np.pi, 0.0)
 
 
@@ -155,7 +155,7 @@ def invert_uniform_hemisphere(w) -> np.ndarray:
     (..., 2) array
         u ∈ [0, 1]².
     """
-    w = _directions(w)
+    w = checked_directions(w)
     scale = np.sqrt(1 + w[..., 2])
     return disk_concentric_to_square(w[..., :2] / scale[..., None])
 
@@ -195,7 +195,7 @@ def cosine_hemisphere_pdf(w) -> np.ndarray:
     (...) array
         The density per steradian.
     """
-    w = _directions(w)
+    w = checked_directions(w)
     return np.where(w[..., 2] > 0, w[..., 2] / np.pi, 0.0)
 
 
@@ -214,7 +214,7 @@ def invert_cosine_hemisphere(w) -> np.ndarray:
     (..., 2) array
         u ∈ [0, 1]².
     """
-    return disk_concentric_to_square(_directions(w)[..., :2])
+    return disk_concentric_to_square(checked_directions(w)[..., :2])
 
 
 def sample_uniform_sphere(u) -> np.ndarray:
@@ -232,7 +232,7 @@ def sample_uniform_sphere(u) -> np.ndarray:
     (..., 3) array
         Unit directions.
     """
-    u = _unit_square(u)
+    u = checked_unit_square(u)
     z = 1 - 2 * u[..., 1]
     r = np.sqrt(np.maximum(0.0, 1 - z * z))
     phi = 2 * np.pi * u[..., 0]
@@ -254,7 +254,7 @@ def uniform_sphere_pdf(w) -> np.ndarray:
     (...) array
         1/4π everywhere.
     """
-    return np.full(_directions(w).shape[:-1], 0.25 / np.pi)
+    return np.full(checked_directions(w).shape[:-1], 0.25 / np.pi)
 
 
 def invert_uniform_sphere(w) -> np.ndarray:
@@ -272,7 +272,7 @@ def invert_uniform_sphere(w) -> np.ndarray:
     (..., 2) array
         u ∈ [0, 1]².
     """
-    w = _directions(w)
+    w = checked_directions(w)
     phi = np.mod(np.arctan2(w[..., 1], w[..., 0]), 2 * np.pi)
     return np.stack([phi / (2 * np.pi), (1 - w[..., 2]) / 2], -1)
 
@@ -318,7 +318,7 @@ def frame(n) -> np.ndarray:
     (..., 3, 3) array
         Rows s, t, n̂ (right-handed, orthonormal).
     """
-    n = _directions(n, "n")
+    n = checked_directions(n, "n")
     sign = np.where(n[..., 2] >= 0, 1.0, -1.0)
     a = -1 / (sign + n[..., 2])
     b = n[..., 0] * n[..., 1] * a
@@ -327,7 +327,7 @@ def frame(n) -> np.ndarray:
     return np.stack([s, t, n], -2)
 
 
-def _lobe_exponent(n):
+def checked_lobe_exponent(n):
     n = v.finite_scalar(n, "n")
     if n < 0:
         raise ValueError(f"n: expected a lobe exponent ≥ 0, got {n}")
@@ -354,9 +354,9 @@ def sample_lobe(u, axis, n) -> np.ndarray:
     (..., 3) array
         Unit directions with axis·ω ≥ 0.
     """
-    u = _unit_square(u)
-    n = _lobe_exponent(n)
-    axis = _directions(axis, "axis")
+    u = checked_unit_square(u)
+    n = checked_lobe_exponent(n)
+    axis = checked_directions(axis, "axis")
     cos_a = u[..., 0] ** (1 / (n + 1))
     sin_a = np.sqrt(np.maximum(0.0, 1 - cos_a * cos_a))
     phi = 2 * np.pi * u[..., 1]
@@ -383,9 +383,9 @@ def lobe_pdf(w, axis, n) -> np.ndarray:
     (...) array
         The density per steradian.
     """
-    w = _directions(w)
-    axis = _directions(axis, "axis")
-    n = _lobe_exponent(n)
+    w = checked_directions(w)
+    axis = checked_directions(axis, "axis")
+    n = checked_lobe_exponent(n)
     c = np.sum(w * axis, -1)
     return np.where(c > 0, (n + 1) / (2 * np.pi) * np.maximum(c, 0.0) ** n, 0.0)
 
@@ -409,14 +409,14 @@ def invert_lobe(w, axis, n) -> np.ndarray:
     (..., 2) array
         u ∈ [0, 1]².
     """
-    w = _directions(w)
-    n = _lobe_exponent(n)
-    local = np.einsum("...ij,...j->...i", frame(_directions(axis, "axis")), w)
+    w = checked_directions(w)
+    n = checked_lobe_exponent(n)
+    local = np.einsum("...ij,...j->...i", frame(checked_directions(axis, "axis")), w)
     phi = np.mod(np.arctan2(local[..., 1], local[..., 0]), 2 * np.pi)
     return np.stack([np.clip(local[..., 2], 0, 1) ** (n + 1), phi / (2 * np.pi)], -1)
 
 
-def _triangle(p0, p1, p2):
+def checked_triangle(p0, p1, p2):
     p = [v.vectors(x, name, 3) for x, name in ((p0, "p0"), (p1, "p1"), (p2, "p2"))]
     area = 0.5 * scaled_norm(np.cross(p[1] - p[0], p[2] - p[0]))  # no underflow of its square
     v.nonzero_where(area > 0, "p0, p1, p2: a degenerate triangle has no area to sample")
@@ -440,8 +440,8 @@ def sample_uniform_triangle(u, p0, p1, p2) -> np.ndarray:
     (..., 3) array
         Points of the triangle.
     """
-    u = _unit_square(u)
-    (a, b, c), _ = _triangle(p0, p1, p2)
+    u = checked_unit_square(u)
+    (a, b, c), _ = checked_triangle(p0, p1, p2)
     t = np.sqrt(1 - u[..., 0])
     b1, b2 = (1 - t)[..., None], (t * u[..., 1])[..., None]
     return a * (1 - b1 - b2) + b * b1 + c * b2
@@ -469,7 +469,7 @@ def invert_uniform_triangle(x, p0, p1, p2, *, atol: float = 1e-9) -> np.ndarray:
         u ∈ [0, 1]².
     """
     x = v.vectors(x, "x", 3)
-    (a, b, c), _ = _triangle(p0, p1, p2)
+    (a, b, c), _ = checked_triangle(p0, p1, p2)
     e1, e2, d = b - a, c - a, x - a
     g11, g12, g22 = np.sum(e1 * e1, -1), np.sum(e1 * e2, -1), np.sum(e2 * e2, -1)
     r1, r2 = np.sum(e1 * d, -1), np.sum(e2 * d, -1)
@@ -502,7 +502,7 @@ def uniform_triangle_pdf(p0, p1, p2) -> np.ndarray:
     (...) array
         1/A per unit area.
     """
-    return 1 / _triangle(p0, p1, p2)[1]
+    return 1 / checked_triangle(p0, p1, p2)[1]
 
 
 def sample_parallelogram(u, corner, e1, e2) -> np.ndarray:
@@ -524,7 +524,7 @@ def sample_parallelogram(u, corner, e1, e2) -> np.ndarray:
     (..., 3) array
         Points of the parallelogram.
     """
-    u = _unit_square(u)
+    u = checked_unit_square(u)
     c, a, b = (v.vectors(x, name, 3) for x, name in ((corner, "corner"), (e1, "e1"), (e2, "e2")))
     return c + u[..., :1] * a + u[..., 1:] * b
 
@@ -573,7 +573,7 @@ def solid_angle_pdf(pdf_area, x, y, n_y) -> np.ndarray:
     """
     p = v.finite_array(pdf_area, "pdf_area")
     x, y = v.vectors(x, "x", 3), v.vectors(y, "y", 3)
-    n = _directions(n_y, "n_y")
+    n = checked_directions(n_y, "n_y")
     d = x - y
     r2 = np.sum(d * d, -1)
     v.nonzero_where(r2 > 0, "x, y: the sampled point coincides with x")

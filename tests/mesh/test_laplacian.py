@@ -165,7 +165,7 @@ def test_pymeshlab_on_an_open_range_scan():
     used, F = np.unique(F, return_inverse=True)  # the scan has vertices in no face: drop them
     V, F = V[used], F.reshape(-1, 3)
     K = curvature.gaussian_curvature(V, F, boundary="pymeshlab")
-    theirs = pymeshlab._curvature(V, F, "Gaussian Curvature")
+    theirs = pymeshlab.curvature(V, F, "Gaussian Curvature")
     # float32 angles summed to 2π − Σθ − φ, over areas down to 1e-2 of the mean: measured 2.4e-6 (K), 2.8e-6 (|H|)
     assert np.max(np.abs(theirs - K) / np.maximum(1, np.abs(K))) < 2e-5
     assert np.max(np.abs(theirs - curvature.gaussian_curvature(V, F, boundary="interior"))) > 1  # the rule matters

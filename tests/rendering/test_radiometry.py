@@ -65,7 +65,7 @@ def test_emitter_sampling_and_mis_against_lamberts_formula(seed):
                  E.estimate_mis(f, light, 50_000, rng, heuristic="power")]
     for est in estimates:
         assert abs(est.value - truth) < 4 * np.sqrt(est.variance), est  # z-test at 4σ
-    cosine = E.estimate_cosine(f, lambda wi: E._light_pdf_and_radiance(light, wi)[1], 50_000, rng)
+    cosine = E.estimate_cosine(f, lambda wi: E.light_pdf_and_radiance(light, wi)[1], 50_000, rng)
     assert abs(cosine.value - truth) < 4 * np.sqrt(cosine.variance)
     assert estimates[0].variance < cosine.variance / 10  # emitter sampling wins for a small light
     # a light facing away contributes nothing

@@ -54,29 +54,28 @@ def diffuse_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
-def white_furnace(seed, rho=0.7):
-    return (lambda wi: brdf.diffuse(rho, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
-            lambda wi: np.ones(wi.shape[:-1]), rho)
+#: The estimator scenes: a diffuse f_r = ρ/π at the origin (n̂ = z) under a sky L_f(ω); ``case.data`` carries these
+#: parameters, from which the closed form (:mod:`fgraphics.oracles.closed_form.rendering`) computes L_r.
+SKIES = {"furnace": {"rho": 0.7, "sky": "constant"}, "sky": {"rho": 0.5, "sky": "1 + cos θ"}}
+_SKY_RADIANCE = {"constant": lambda wi: np.ones(wi.shape[:-1]), "1 + cos θ": lambda wi: 1 + wi[..., 2]}
 
 
-def sky(seed):
-    """f_r = ρ/π under L_f(ω) = 1 + cos θ: L_r = ρ (1 + 2/3)."""
-    rho = 0.5
-    return (lambda wi: brdf.diffuse(rho, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
-            lambda wi: 1 + wi[..., 2], rho * (1 + 2 / 3))
+def diffuse_under_sky(scene: str):
+    """(f_r(ω_i), L_f(ω_i)) of the named scene of :data:`SKIES`."""
+    rho, sky = SKIES[scene]["rho"], SKIES[scene]["sky"]
+    return (lambda wi: brdf.diffuse(rho, wi, np.broadcast_to([0.0, 0, 1], wi.shape)), _SKY_RADIANCE[sky])
 
 
 def estimator_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out = []
     for k in range(max(2, n // 10)):
-        out.append(Case(f"white furnace ρ = 0.7 (L_r = ρ), seed {seed + k}", {"scene": "furnace", "seed": seed + k}))
+        out.append(Case(f"white furnace ρ = 0.7 (L_r = ρ), seed {seed + k}", {"scene": "furnace", "seed": seed + k},
+                        data=SKIES["furnace"]))
         out.append(Case(f"sky L_f = 1 + cos θ, ρ = 0.5 (L_r = 5/6), seed {seed + k}",
-                        {"scene": "sky", "seed": seed + k}))
-    out.append(Case("N = 1 sample (no variance)", {"scene": "furnace", "seed": 0, "n": 1}, undefined=True))
+                        {"scene": "sky", "seed": seed + k}, data=SKIES["sky"]))
+    out.append(Case("N = 1 sample (no variance)", {"scene": "furnace", "seed": 0, "n": 1}, data=SKIES["furnace"],
+                    undefined=True))
     return out
-
-
-SCENES = {"furnace": white_furnace, "sky": sky}
 
 
 def ao_cases(n: int = 20, seed: int = 0) -> list[Case]:
@@ -91,28 +90,41 @@ def ao_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
-def lobe_sky(seed, rho=0.4, exponent=10.0):
-    """The notes' lobe seen from the normal (ω_r = n̂, so R(ω_i)·ω_r = cos θ_i) under a unit sky:
-    L_r = ρ ∫ cos^(n+1) θ dω = 2πρ/(n + 2)."""
-    return (lambda wi: brdf.lobe(rho, exponent, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
-            lambda wi: np.ones(wi.shape[:-1]), 2 * np.pi * rho / (exponent + 2))
+#: the lobe's albedo ρ in the lobe cases
+LOBE_RHO = 0.4
+
+
+def lobe_under_unit_sky(exponent: float):
+    """(f_r(ω_i), L_f(ω_i)): the notes' lobe with ρ = :data:`LOBE_RHO` seen from the normal (ω_r = n̂, so
+    R(ω_i)·ω_r = cos θ_i) under a unit sky."""
+    return (lambda wi: brdf.lobe(LOBE_RHO, exponent, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            lambda wi: np.ones(wi.shape[:-1]))
 
 
 def lobe_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out = [Case(f"lobe ρ = 0.4, n = {e}, seen from n̂, unit sky (L_r = 2πρ/(n + 2)), seed {seed + k}",
-                {"exponent": e, "seed": seed + k}) for k in range(max(2, n // 10)) for e in (0.0, 10.0, 60.0)]
-    out.append(Case("N = 1 sample (no variance)", {"exponent": 10.0, "seed": 0, "n": 1}, undefined=True))
+                {"exponent": e, "seed": seed + k}, data={"rho": LOBE_RHO})
+           for k in range(max(2, n // 10)) for e in (0.0, 10.0, 60.0)]
+    out.append(Case("N = 1 sample (no variance)", {"exponent": 10.0, "seed": 0, "n": 1}, data={"rho": LOBE_RHO},
+                    undefined=True))
     return out
 
 
+#: parallelogram lights (corner c, edges e1, e2) over a diffuse ρ at the origin, n̂ = z, with their emitted L_e
 LIGHTS = {"square overhead": (np.array([-0.5, -0.5, 1.0]), np.array([0.0, 1, 0]), np.array([1.0, 0, 0])),
-           "tilted, off to one side": (np.array([0.5, -0.3, 0.4]), np.array([0.6, 0, 0.5]), np.array([0.0, 0.7, 0]))}
+          "tilted, off to one side": (np.array([0.5, -0.3, 0.4]), np.array([0.6, 0, 0.5]), np.array([0.0, 0.7, 0]))}
+LIGHT_RHO, LIGHT_LE = 0.6, 2.0
 
 
 def light_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    out = [Case(f"diffuse ρ = 0.6 under a {name} light, L_e = 2, seed {seed + k}", {"light": name, "seed": seed + k})
-           for k in range(max(2, n // 10)) for name in LIGHTS]
-    out.append(Case("N = 1 sample (no variance)", {"light": "square overhead", "seed": 0, "n": 1}, undefined=True))
+    def data(name):
+        c, e1, e2 = LIGHTS[name]
+        return {"corner": c, "e1": e1, "e2": e2, "rho": LIGHT_RHO, "L_e": LIGHT_LE}
+
+    out = [Case(f"diffuse ρ = 0.6 under a {name} light, L_e = 2, seed {seed + k}", {"light": name, "seed": seed + k},
+                data=data(name)) for k in range(max(2, n // 10)) for name in LIGHTS]
+    out.append(Case("N = 1 sample (no variance)", {"light": "square overhead", "seed": 0, "n": 1},
+                    data=data("square overhead"), undefined=True))
     return out
 
 
