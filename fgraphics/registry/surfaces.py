@@ -100,10 +100,10 @@ DERIVATIONS = (
                oracles=(Oracle("sympy", sympy_surfaces.jacobian, Tolerance(1e-9, "finite differences vs the exact "
                                                                          "Jacobian: truncation h⁴ and ε/h"),
                                ("sympy",), domain=lambda c: not c.undefined),)),
-    Derivation("def-1.2.5", "Definition 1.2.5", "Tangent space T_pM = d₀ψ(ℝ²) and its basis", "implemented",
-               reference=surfaces.tangent_basis, functions=(surfaces.tangent_basis,),
+    Derivation("def-1.2.5", "Definition 1.2.5", "Tangent space T_pM = d₀ψ(ℝ²), as its orthogonal projector",
+               "implemented", reference=surfaces.tangent_projector, functions=(surfaces.tangent_projector,),
                cases=cases.surface_cases(first_order=True), tolerance=_ROUNDING,
-               oracles=_sympy(sympy_surfaces.tangent_basis, domain=_defined_scalar_points)),
+               oracles=_sympy(sympy_surfaces.tangent_space_projector, domain=_defined_scalar_points)),
     Derivation("def-1.2.6", "Definition 1.2.6", "Differential map between manifolds", "implemented",
                reference=surfaces.differential_map, cases=cases.differential_map_cases, tolerance=_ROUNDING,
                oracles=(Oracle("ambient-restriction", closed_form_surfaces.restricted_rotation_differential,

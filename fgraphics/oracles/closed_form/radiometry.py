@@ -1,6 +1,7 @@
 """Closed forms for §4.1–§4.2: Lambert's (1760) irradiance from a uniformly bright planar polygon, written here edge
 by edge for the checks of §4.1.3 and the emitter/MIS estimators of §4.2.1 (the reference's ``polygon_irradiance``
-is not used); a point source seen through a small patch; ambient occlusion of a cap."""
+is not used); a point source seen through a small patch; ambient occlusion of a cap; the band integral of a
+linear spectral density."""
 
 from __future__ import annotations
 
@@ -57,3 +58,10 @@ def ambient_occlusion(case) -> float:
     space occluded (α < 0 in the cases)."""
     alpha = case.inputs["alpha"]
     return 0.5 if alpha < 0 else np.cos(alpha) ** 2
+
+
+def linear_spectrum_band(case) -> float:
+    """Q[λ₀, λ₁] = ∫ (a + bλ) dλ = a(λ₁ − λ₀) + b(λ₁² − λ₀²)/2 over the case's sampled band (a, b in ``case.data``)."""
+    lam = np.asarray(case.inputs["wavelengths"], dtype=np.float64)
+    lo, hi = lam[0], lam[-1]
+    return case.data["a"] * (hi - lo) + case.data["b"] * (hi * hi - lo * lo) / 2

@@ -122,6 +122,14 @@ def tangent_basis(case):
     return np.array(out).reshape(shape + (2, 3))
 
 
+def tangent_space_projector(case):
+    """The orthogonal projector onto the image d₀ψ(ℝ²) of the chart's differential J = [ψ_u ψ_v]:
+    J (JᵀJ)⁻¹ Jᵀ (no normal vector involved), with J differentiated exactly and the product in float64."""
+    sp, u, v, psi, pu, pv, N = _geometry(case.data)
+    J = _at(case.data, pu.row_join(pv))
+    return J @ np.linalg.solve(np.swapaxes(J, -1, -2) @ J, np.swapaxes(J, -1, -2))
+
+
 def tangent_projector_other_chart(case):
     """I − N̂N̂ᵀ from the case's second chart ``extra["chart"]`` at its parameters ``extra["uv"]`` of the point."""
     chart, (u2, v2) = case.data.extra["chart"], case.data.extra["uv"]

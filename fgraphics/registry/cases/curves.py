@@ -7,8 +7,8 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.integrate import quad
 
-from ... import curves
 from ..core import Case
 
 
@@ -182,8 +182,9 @@ def _intervals(n: int, seed: int, *, with_s: bool) -> list[Case]:
             continue
         a, b = sorted((float(sample.t), float(sample.t) + float(np.round(rng.uniform(0.5, 2.0), 3))))
         inputs = {"gamma_prime": functools.partial(sample.curve.derivative, order=1), "a": a, "b": b}
-        if with_s:
-            length = curves.arc_length(inputs["gamma_prime"], a, b)
+        if with_s:  # s(b) by scipy's adaptive quadrature of ‖γ'‖, not by the arc length under test
+            length = quad(lambda t: float(np.linalg.norm(sample.curve.derivative(t, 1))), a, b, epsabs=0,
+                          epsrel=1e-13, limit=200)[0]
             inputs["s"] = np.array([0.0, 0.3, 0.7, 1.0]) * length
         out.append(Case(f"{sample.curve.name} on [{a}, {b}]", inputs, data=sample))
     return out

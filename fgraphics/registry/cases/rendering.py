@@ -146,6 +146,26 @@ def spectrum_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
+def band_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Spectral densities Q_λ over a band [λ₀, λ₁] of the visible (380–780 nm) on non-uniform grids: linear ones
+    Q_λ = a + bλ (``case.data`` holds a, b: Q[λ₀, λ₁] = a(λ₁ − λ₀) + b(λ₁² − λ₀²)/2, which the trapezoid rule
+    gives exactly), measured-like positive samples, and bad grids."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(max(2, n // 4)):
+        lo, hi = np.sort(rng.uniform(380e-9, 780e-9, 2))
+        lam = np.sort(np.r_[lo, hi, rng.uniform(lo, hi, 30)])
+        a, b = float(rng.uniform(0, 2)), float(rng.uniform(-1, 1) / (hi - lo))
+        out.append(Case(f"linear Q_λ = a + bλ on [{lo * 1e9:.0f}, {hi * 1e9:.0f}] nm, 32 uneven samples #{k}",
+                        {"wavelengths": lam, "values": a + b * lam}, {"a": a, "b": b}))
+        out.append(Case(f"measured-like Q_λ on [{lo * 1e9:.0f}, {hi * 1e9:.0f}] nm, 32 uneven samples #{k}",
+                        {"wavelengths": lam, "values": rng.uniform(0.1, 3.0, len(lam))}))
+    out.append(Case("a repeated wavelength", {"wavelengths": np.array([4e-7, 5e-7, 5e-7]), "values": np.ones(3)},
+                    undefined=True))
+    out.append(Case("one sample", {"wavelengths": np.array([5e-7]), "values": np.ones(1)}, undefined=True))
+    return out
+
+
 def photon_cases(n: int = 20, seed: int = 0) -> list[Case]:
     rng = np.random.default_rng(seed)
     out = [Case("green, 550 nm", {"wavelength": 550e-9}), Case("visible band", {"wavelength": np.linspace(380e-9,

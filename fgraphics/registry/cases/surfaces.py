@@ -60,11 +60,19 @@ def jet_inputs(name, u, v):
     return dict(zip(("psi_u", "psi_v", "psi_uu", "psi_uv", "psi_vv"), jet.second))
 
 
-def umbilic(inputs) -> bool:
-    """H² − K ≈ 0: κ1 = κ2, so the principal directions are undefined (the sphere, the paraboloid's vertex)."""
-    jet = [inputs[k] for k in ("psi_u", "psi_v", "psi_uu", "psi_uv", "psi_vv")]
-    H, K = surfaces.mean_curvature(*jet), surfaces.gaussian_curvature(*jet)
-    return bool(np.any(H * H - K <= 1e-10 * np.maximum(1.0, H * H)))
+#: The umbilics of the family (κ1 = κ2: the principal directions are undefined), from the closed forms: the sphere
+#: everywhere; the paraboloid's vertex (κ1 = 2/√(1 + 4r²), κ2 = 2/(1 + 4r²)^{3/2} meet only at r = 0); the monkey
+#: saddle's flat point at 0 (κ1 = κ2 = 0). The torus (1/r ≠ cos v/(R + r cos v)), cylinder, cone, saddle and the
+#: minimal surfaces with K < 0 have none.
+UMBILICS = {"sphere r = 2": None, "paraboloid z = u² + v²": (0.0, 0.0), "monkey saddle": (0.0, 0.0)}
+
+
+def umbilic(name: str, u, v) -> bool:
+    """Whether (u, v) of the named surface is an umbilic (:data:`UMBILICS`)."""
+    if name not in UMBILICS:
+        return False
+    return UMBILICS[name] is None or bool(np.any((np.asarray(u) == UMBILICS[name][0])
+                                                 & (np.asarray(v) == UMBILICS[name][1])))
 
 
 def random_points(rng, name, n):
@@ -88,7 +96,7 @@ def surface_cases(extra=lambda rng, name, u, v: {}, *, exclude=(), first_order=F
                 if first_order:
                     inputs = {k: inputs[k] for k in ("psi_u", "psi_v")}
                 inputs.update(more.get("inputs", {}))
-                undefined = umbilic_undefined and umbilic(inputs)
+                undefined = umbilic_undefined and umbilic(name, u, v)
                 out.append(Case(f"{name} at (u, v) = ({u:.3g}, {v:.3g})", inputs,
                                 SurfaceData(name, FAMILY[name][0], u, v, more.get("extra", {})), undefined=undefined))
         name = "torus R = 2, r = 1"
@@ -269,7 +277,10 @@ def differential_map_cases(n: int = 20, seed: int = 0) -> list[Case]:
                              [np.cos(t) * np.sin(f), np.sin(t) * np.cos(f)], [-np.sin(t), 0.0]])
 
         A, C = dpsi(th, ph), dpsi(th2, ph2)
-        B = np.linalg.pinv(C) @ R @ A  # d₀f' = (d₀ψ̃)⁻¹ R d₀ψ: the map in coordinates
+        # d₀f' of f' = φ̃ ∘ R ∘ ψ by the chain rule through the inverse chart φ̃(q) = (arccos q_z, atan2(q_y, q_x)):
+        # dq = R A, dθ̃ = −dq_z/√(1 − q_z²), dφ̃ = (q_x dq_y − q_y dq_x)/(q_x² + q_y²) — not the item's formula inverted
+        dq = R @ A
+        B = np.stack([-dq[2] / np.sqrt(1 - q[2] ** 2), (q[0] * dq[1] - q[1] * dq[0]) / (q[0] ** 2 + q[1] ** 2)])
         out.append(Case(f"rotation of S² #{i}", {"dpsi": A, "df_coordinates": B, "dpsi_tilde": C}, (R, p)))
     return out
 
