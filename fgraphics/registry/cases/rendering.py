@@ -255,10 +255,17 @@ ROOM_PIXELS, ROOM_FOV = 8, 40.0
 
 
 def glowing_box() -> scene.Scene:
-    """The inside of a closed cube whose walls emit L_e and reflect ρ, seen from its centre (numpy only)."""
+    """The inside of a closed cube whose walls emit L_e and reflect ρ, seen from its centre (numpy only). Each of
+    its 12 triangles is split in four twice (192 coplanar triangles, more than ``ONE_LEAF``), so that the BVH has
+    many leaves and a ray its traversal loses escapes and darkens a pixel."""
     V, F = generate.cube(1.0, inward=True)
+    triangles = V[F]
+    for _ in range(2):  # midpoint subdivision; (a + b)/2 is the same number from either side of an edge
+        a, b, c = triangles[:, 0], triangles[:, 1], triangles[:, 2]
+        ab, bc, ca = (a + b) / 2, (b + c) / 2, (c + a) / 2
+        triangles = np.concatenate([np.stack(t, 1) for t in ((a, ab, ca), (ab, b, bc), (ca, bc, c), (ab, bc, ca))])
     camera = scene.Camera(np.diag([-1.0, 1.0, -1.0, 1.0]), 60.0, 4, 4)  # at the origin, looking along −z
-    return scene.Scene(V[F], np.zeros(len(F), dtype=int), ("box",), [0], [[GLOW_RHO] * 3], [0.0], [False],
+    return scene.Scene(triangles, np.zeros(len(triangles), dtype=int), ("box",), [0], [[GLOW_RHO] * 3], [0.0], [False],
                        [[GLOW_LE] * 3], [0.0] * 3, camera)
 
 
