@@ -175,3 +175,37 @@ def test_worker_processes_give_the_rows_of_a_run_in_this_process():
     for jobs in (-1, 1.5, True):
         with pytest.raises(ValueError, match="jobs"):
             conformance.run(items, jobs=jobs)
+
+
+@pytest.mark.notes("thm-2.2.1")
+def test_a_problem_with_many_answers_is_judged_by_its_defining_property():
+    # collinear, coincident and two points: the rotation is not unique, the reference refuses, and a subject's
+    # answer is judged by E(T) at its minimum (0 here: exact rigid copies) — with or without --strict
+    from fgraphics import icp
+    from gallery import horn_by_svd_right
+
+    d = registry.get("thm-2.2.1")
+    for strict in (False, True):
+        (r,) = conformance.run_derivation(d, n_cases=2, seed=0, subject=horn_by_svd_right, strict=strict)
+        assert r.status == "pass" and "3 case(s) with many right answers" in r.detail, r.detail
+
+    def identity_where_degenerate(p, q, w=None):  # right wherever the answer is unique
+        try:
+            T = icp.horn(p, q, w)
+            return T.R, T.t
+        except ValueError:
+            return np.eye(3), np.mean(q, 0) - np.mean(p, 0)
+
+    def improper_on_a_line(p, q, w=None):  # R H with H a mirror containing the line: it fits, but det = −1
+        R, t = horn_by_svd_right(p, q, w)
+        spread = np.asarray(p) - np.mean(p, 0)
+        if np.linalg.matrix_rank(spread) == 1:
+            n = np.cross(spread[np.argmax(np.linalg.norm(spread, axis=1))], [0.3, 0.1, 1.0])
+            n /= np.linalg.norm(n)
+            R = R @ (np.eye(3) - 2 * np.outer(n, n))
+        return R, t
+
+    for wrong in (identity_where_degenerate, improper_on_a_line):  # wrong on the line and on the two points
+        (r,) = conformance.run_derivation(d, n_cases=2, seed=0, subject=wrong, strict=False)
+        assert r.status == "fail" and r.detail.startswith("2 of"), (wrong.__name__, r.detail)
+        assert r.counterexample["case"] == "two points" and "defining property" in r.counterexample["why"]

@@ -142,18 +142,29 @@ def _judge(
     A subject or mutant (``kind`` ``subject``/``mutant``) is blamed for what it raises; an oracle's or fast
     path's exception is an *error* of the check. On a case where the quantity is undefined, an oracle or fast path
     must refuse as the reference does; a subject that answers there is counted apart (``undefined_answered``) and
-    fails only when ``strict``."""
+    fails only when ``strict`` — except on a case with many right answers, where its answer is judged by the
+    derivation's defining property (with or without ``strict``)."""
     blame = kind in (SUBJECT, MUTANT)
     worst = 0.0
     failures: list[tuple[Case, str, str, str, float]] = []  # case, why, expected text, got text, error
     errors: list[str] = []
     answered_undefined: list[str] = []
+    by_property: list[str] = []
     for case, exp, out in zip(cases, expected, got):
         if case.undefined:
             if not isinstance(exp.error, ValueError):
                 errors.append(f"{case.name}: the reference should raise ValueError here, returned {describe(exp.value)}")
                 continue
-            if out.error is None and not _reports_undefined(out.value):
+            answered = out.error is None and not _reports_undefined(out.value)
+            if answered and blame and case.many_answers and d.defining_property is not None:
+                err = _property_error(d, out.value, case)
+                by_property.append(case.name)
+                worst = max(worst, err)
+                if not err <= tolerance.value:
+                    failures.append((case, f"not one of the right answers: its defining property is off by {err:.3g}",
+                                     "any answer with the defining property", describe(out.value), err))
+                continue
+            if answered:
                 if kind == SUBJECT and not strict:
                     answered_undefined.append(case.name)
                     continue
@@ -183,6 +194,9 @@ def _judge(
                 undefined_answered=len(answered_undefined))
     extra = (f"; answers where the reference refuses: {len(answered_undefined)} case(s) "
              f"({', '.join(answered_undefined[:3])}) — not judged without --strict" if answered_undefined else "")
+    if by_property:
+        extra += (f"; {len(by_property)} case(s) with many right answers judged by the defining property "
+                  f"({', '.join(by_property[:3])})")
     note = f"; {note}" if note else ""
     if errors:
         return Result(status="error", detail=f"{len(errors)} case(s) errored; first: {errors[0]}{note}", **base)
@@ -197,6 +211,15 @@ def _judge(
                   f"input: {counter['input']}; expected: {exp_text}; got: {got_text}{extra}{note}")
         return Result(status="fail", detail=detail, counterexample=counter, **base)
     return Result(status="pass", detail=tolerance.reason + extra + note, **base)
+
+
+def _property_error(d: Derivation, value: Any, case: Case) -> float:
+    """The defining property's error of an answer (inf where the property cannot read it)."""
+    try:
+        err = float(d.defining_property(value, case))
+    except (ValueError, TypeError, ArithmeticError, IndexError):
+        return np.inf
+    return err if np.isfinite(err) else np.inf
 
 
 def _reports_undefined(value: Any) -> bool:

@@ -66,13 +66,17 @@ class Case:
     ``inputs`` are the keyword arguments of the reference function. ``data`` is whatever an oracle needs to
     recompute the answer independently (e.g. the curve as coefficients it can turn into sympy). ``undefined`` marks
     an edge case where the quantity does not exist: the reference must raise ``ValueError`` and an implementation
-    under test passes by raising ``ValueError`` or returning non-finite values.
+    under test passes by raising ``ValueError`` or returning non-finite values. ``many_answers`` marks an undefined
+    case whose quantity has many right values (the rotation about the line through collinear points): the
+    reference refuses to choose one, and a subject's answer there is judged by the derivation's
+    ``defining_property`` instead.
     """
 
     name: str
     inputs: dict[str, Any]
     data: Any = None
     undefined: bool = False
+    many_answers: bool = False
 
 
 @dataclass(frozen=True)
@@ -164,6 +168,9 @@ class Derivation:
     equivalent_mutants : mutant name → why that wrong version of the reference cannot be told apart from it on
         this item (a sign flip of a quantity defined up to sign, say); every other standard mutant must fail.
     monte_carlo : for an estimator: how a subject with the public estimator's signature is judged statistically.
+    defining_property : for items with ``many_answers`` cases: ``defining_property(answer, case) -> error``, how far a
+        subject's answer is from satisfying the property that defines the right answers (E(T) at its minimum, for
+        Horn's problem), compared with ``tolerance``; a right answer there passes with or without ``--strict``.
     public : where ``reference`` is a registry adapter, the public function a ``--subject`` imitates (called with
         the same inputs); its answer is read by ``answer(value, inputs)`` into the compared quantity, so that
         ``answer(public(**inputs), inputs)`` is ``reference(**inputs)`` (tests/test_registry.py checks it).
@@ -186,6 +193,7 @@ class Derivation:
     monte_carlo: MonteCarlo | None = None
     public: Callable | None = None
     answer: Callable[[Any, dict], Any] | None = None
+    defining_property: Callable[[Any, Case], float] | None = None
 
     def __post_init__(self):
         if not _ID.match(self.id):

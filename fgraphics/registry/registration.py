@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from .. import icp
 from ..fast import icp as fast_icp
 from ..oracles.closed_form import registration as closed_form_registration
@@ -40,6 +42,21 @@ def _fast_icp_motion(source, target, **options):
     return T.R, T.t
 
 
+def _horn_optimality(value, case: Case) -> float:
+    """How far (R, t) is from minimising E(T) = Σ wᵢ ‖R pᵢ + t − qᵢ‖² over rigid motions (the case's ``data["E_min"]``,
+    a closed form): the largest of ‖RᵀR − I‖, |det R − 1| and √((E − E_min)/Σ wᵢ(‖pᵢ‖² + ‖qᵢ‖²)), the residual's
+    root mean square relative to the points' size."""
+    R, t = value
+    R, t = np.asarray(R, dtype=np.float64), np.asarray(t, dtype=np.float64)
+    p, q = (np.asarray(case.inputs[k], dtype=np.float64) for k in ("p", "q"))
+    w = np.ones(len(p)) if case.inputs.get("w") is None else np.asarray(case.inputs["w"], dtype=np.float64)
+    residual = p @ R.T + t - q
+    E = float(w @ np.einsum("ij,ij->i", residual, residual))
+    size = float(w @ (np.einsum("ij,ij->i", p, p) + np.einsum("ij,ij->i", q, q)))
+    return max(float(np.abs(R.T @ R - np.eye(3)).max()), abs(float(np.linalg.det(R)) - 1.0),
+               np.sqrt(max(E - case.data["E_min"], 0.0) / size))
+
+
 def _meshes(case: Case) -> bool:
     return not case.undefined
 
@@ -64,6 +81,7 @@ DERIVATIONS = (
                    fast_icp.horn, fast_icp.horn_matrix),
         cases=cases.horn_cases, tolerance=Tolerance(1e-10, "rounding of Λ and of its top eigenvector, amplified by "
                                                       "1/(λ1 − λ2) ≥ 1e-2 relative on these cases"),
+        defining_property=_horn_optimality,
         fast=_fast_horn_motion,
         fast_tolerance=Tolerance(1e-10, "Λ from the 3 × 3 cross-covariance instead of Σ Pᵢᵀ Qᵢ: rounding only"),
         oracles=(Oracle("scipy", scipy_registration.horn, Tolerance(1e-10, "Rotation.align_vectors (SVD): rounding"),

@@ -51,10 +51,19 @@ def horn_cases(n: int = 20, seed: int = 0) -> list[Case]:
         q = random_motion(rng, np.pi, 3.0)(p) + rng.normal(scale=rng.choice([0.0, 0.05, 0.5]), size=p.shape)
         w = rng.uniform(0, 1, m) if i % 2 else None
         out.append(Case(f"random pairs #{i}" + (", weighted" if w is not None else ""), {"p": p, "q": q, "w": w}))
+    # Horn's problem without a unique answer: the reference refuses; every minimiser of E(T) is right. Each target
+    # is an exact rigid motion of its source (a quarter turn about z and a shift, so the identity is not among the
+    # answers), so min E = 0 (``data``): points on a line, the rotation about it free; five coincident points (any
+    # R, with t = q̄ − R p̄); two points (the rotation about the line through them free).
+    quarter = lambda x: x @ np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]]).T + [1.0, -2.0, 0.5]  # noqa: E731
     line = np.outer(np.linspace(-1, 1, 7), [1.0, 2.0, 0.5])
-    out += [Case("collinear points (rotation about the line is free)", {"p": line, "q": line + 1.0}, undefined=True),
-            Case("coincident points", {"p": np.ones((5, 3)), "q": np.zeros((5, 3))}, undefined=True),
-            Case("two points", {"p": np.eye(3)[:2], "q": np.eye(3)[:2]}, undefined=True)]
+    minimum = {"E_min": 0.0}
+    out += [Case("collinear points (rotation about the line is free)", {"p": line, "q": quarter(line)}, minimum,
+                 undefined=True, many_answers=True),
+            Case("coincident points", {"p": np.ones((5, 3)), "q": np.zeros((5, 3))}, minimum, undefined=True,
+                 many_answers=True),
+            Case("two points", {"p": np.eye(3)[:2], "q": quarter(np.eye(3)[:2])}, minimum, undefined=True,
+                 many_answers=True)]
     return out
 
 
