@@ -34,12 +34,21 @@ DERIVATIONS = (
                                                "irregularity tilts the fit): measured 5e-5"),
                                (),
                                domain=_on_the_sphere),
-                        _MLS_CLOSEST)),
+                        _MLS_CLOSEST,
+                        Oracle("notes-procedure", closed_form_pointset.mls_fixed_point,
+                               Tolerance(1e-9, "both stop within 1e-10 h of the fixed point (measured ≤ 5e-16 apart; "
+                                               "one step is 3e-7 to 2e-5 away)"), (),
+                               domain=lambda c: not c.undefined))),
     Derivation("sec-2.1.4-mls-projection", "§2.1.4", "Moving least squares projection step", "implemented",
                reference=pointset.mls_step, cases=cases.mls_cases, tolerance=Tolerance(1e-12, "one weighted fit: rounding"),
                oracles=(Oracle("analytic-sphere", closed_form_pointset.mls_sphere,
                                Tolerance(1e-4, "one step from 10% off the sphere already lands within 5e-5 "
                                                "(measured); the iteration then settles the fixed point"), (),
                                domain=_on_the_sphere),
-                        _MLS_CLOSEST)),
+                        _MLS_CLOSEST,
+                        Oracle("notes-procedure", closed_form_pointset.mls_step,
+                               Tolerance(1e-12, "the same fit computed another way (brute-force neighbours, an SVD "
+                                               "plane, a QR solve): rounding, measured ≤ 6e-16; the fixed point is "
+                                               "3e-7 to 2e-5 away"), (),
+                               domain=lambda c: not c.undefined))),
 )
