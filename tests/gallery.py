@@ -108,6 +108,25 @@ def registration_error_transposed(R, t, p, q, w=None):
     return registration_error_right(np.asarray(R).T, t, p, q, w)
 
 
+def brioschi_right(E, F, G, E_u, E_v, F_u, F_v, G_u, G_v, E_vv, F_uv, G_uu):
+    """Brioschi's formula written out with numpy determinants, from the notes' §1.4.3."""
+    A = np.array([[-E_vv / 2 + F_uv - G_uu / 2, E_u / 2, F_u - E_v / 2], [F_v - G_u / 2, E, F], [G_v / 2, F, G]])
+    B = np.array([[0.0, E_v / 2, G_u / 2], [E_v / 2, E, F], [G_u / 2, F, G]])
+    return (np.linalg.det(A) - np.linalg.det(B)) / (E * G - F * F) ** 2
+
+
+def brioschi_determinants_added(E, F, G, E_u, E_v, F_u, F_v, G_u, G_v, E_vv, F_uv, G_uu):
+    """det A + det B: the second determinant's sign lost."""
+    A = np.array([[-E_vv / 2 + F_uv - G_uu / 2, E_u / 2, F_u - E_v / 2], [F_v - G_u / 2, E, F], [G_v / 2, F, G]])
+    B = np.array([[0.0, E_v / 2, G_u / 2], [E_v / 2, E, F], [G_u / 2, F, G]])
+    return (np.linalg.det(A) + np.linalg.det(B)) / (E * G - F * F) ** 2
+
+
+def brioschi_not_squared(E, F, G, E_u, E_v, F_u, F_v, G_u, G_v, E_vv, F_uv, G_uu):
+    """Divided by EG − F² once: right only where the metric's determinant is 1."""
+    return brioschi_right(E, F, G, E_u, E_v, F_u, F_v, G_u, G_v, E_vv, F_uv, G_uu) * (E * G - F * F)
+
+
 def horn_by_svd_right(p, q, w=None):
     """Kabsch: centre both sets (weighted), SVD of the cross-covariance, the determinant fixed; returns (R, t)
     with q ≈ R p + t. It answers on 2 points too (the reference refuses there): counted apart."""
@@ -384,6 +403,9 @@ GALLERY = (
     ("thm-2.2.1", horn_by_svd_right, True),
     ("thm-2.2.1", horn_without_centring, False),
     ("thm-2.2.1", horn_no_reflection_fix, False),
+    ("sec-1.4.3-brioschi", brioschi_right, True),
+    ("sec-1.4.3-brioschi", brioschi_determinants_added, False),
+    ("sec-1.4.3-brioschi", brioschi_not_squared, False),
     ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_right, True),
     ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_without_half, False),
     ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_no_diagonal, False),

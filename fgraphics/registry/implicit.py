@@ -17,11 +17,6 @@ def _implicit_adapter(gradient, hessian):
     return implicit.implicit_gaussian_curvature(gradient, hessian), implicit.implicit_mean_curvature(gradient, hessian)
 
 
-def _closest_adapter(curve, points, domain):
-    """:func:`fgraphics.parametric.closest_parameter` on a named curve of the cases."""
-    return parametric.closest_parameter(*cases.PLANE_CURVES[curve], points, domain)
-
-
 DERIVATIONS = (
     Derivation("def-2.1.1", "Definition 2.1.1", "Implicit surface: normal, tangent plane, sign test, curvature",
                "implemented", reference=_implicit_adapter,
@@ -36,7 +31,7 @@ DERIVATIONS = (
                                Tolerance(1e-9, "the chart's K, H at 30 digits vs Goldman's formulas in float64"),
                                ("sympy", "mpmath"), domain=lambda c: not c.undefined),)),
     Derivation("def-2.1.2", "Definition 2.1.2", "Parameterised curve: sampling, and the closest parameter t*",
-               "implemented", reference=_closest_adapter,
+               "implemented", reference=parametric.closest_parameter,
                functions=(parametric.closest_parameter, parametric.on_curve,
                           parametric.sample_curve),
                cases=cases.parametric_cases,

@@ -7,6 +7,7 @@ from ..fast import mesh as fast_mesh
 from ..mesh import curvature, laplacian, normals, topology
 from ..oracles import pymeshlab, trimesh
 from ..oracles.libigl import mesh as libigl_mesh
+from . import answers
 from .cases import mesh as cases
 from .core import Case, Derivation, Oracle, Tolerance
 
@@ -20,7 +21,7 @@ _FLAGS = Tolerance(0.5, "0/1 flags: any difference is 1", measure="absolute")
 _FAST = Tolerance(1e-10, "drjit float64 per-face kernels and scatter-adds: the same sums in another order")
 
 
-def _self_intersecting_faces(V, F, point_contact=False):
+def _self_intersecting_faces(V, F):
     """A 0/1 flag per face: in some pair of :func:`topology.self_intersections`."""
     flag = np.zeros(len(F))
     flag[topology.self_intersections(V, F).ravel()] = 1.0
@@ -122,11 +123,11 @@ DERIVATIONS = (
                         Oracle("pymeshlab", pymeshlab.topology, _COUNTS, ("pymeshlab",),
                                domain=lambda c: "fin" not in c.name))),
     Derivation("sec-2.1.3-self-intersections", "§2.1.3 (Definition 2.1.3)", "Self-intersecting faces of a mesh",
-               "implemented", reference=_self_intersecting_faces,
-               functions=(topology.self_intersections,), cases=cases.self_intersection_cases,
+               "implemented", reference=_self_intersecting_faces, public=topology.self_intersections,
+               answer=answers.face_flags, functions=(topology.self_intersections,), cases=cases.self_intersection_cases,
                tolerance=_FLAGS,
                oracles=(Oracle("pymeshlab", pymeshlab.self_intersecting_faces, _FLAGS,
-                               ("pymeshlab",), domain=lambda c: not c.inputs.get("point_contact")),)),
+                               ("pymeshlab",), domain=lambda c: not (c.data or {}).get("point_contact")),)),
     Derivation(
         "sec-1.6.1-vertex-normals", "§1.6.1", "Face and vertex normals (area, angle, uniform weights)",
         "implemented", reference=normals.vertex_normals,

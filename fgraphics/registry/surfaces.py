@@ -30,10 +30,6 @@ def _euler_adapter(psi_u, psi_v, psi_uu, psi_uv, psi_vv, theta):
     return surfaces.euler_formula(p.kappa1, p.kappa2, theta)
 
 
-def _brioschi_adapter(psi_u, psi_v, psi_uu, psi_uv, psi_vv, metric_derivatives):
-    return surfaces.brioschi_gaussian_curvature(*metric_derivatives)
-
-
 
 
 # ------------------------------------------------------------------------------------- curves on surfaces
@@ -167,7 +163,7 @@ DERIVATIONS = (
                          _CURVATURE, (), domain=lambda c: not c.undefined, kind="in-house",
                          uses="surfaces.mean_of_normal_curvatures (the reference's second fundamental form)"),)),
     Derivation("sec-1.4.3-brioschi", "§1.4.3", "K from the first fundamental form alone (Brioschi)", "implemented",
-               reference=_brioschi_adapter, functions=(surfaces.brioschi_gaussian_curvature,),
+               reference=surfaces.brioschi_gaussian_curvature, functions=(surfaces.brioschi_gaussian_curvature,),
                cases=cases.brioschi_cases, tolerance=_CURVATURE, oracles=_sympy(sympy_surfaces.brioschi, _CURVATURE)),
     Derivation("def-1.5.1", "Definition 1.5.1", "Darboux frame {T̂, Û = N̂ × T̂, N̂}", "implemented",
                reference=_darboux_adapter, public=surfaces.darboux_frame,

@@ -33,7 +33,7 @@ def closest(case):
     """(t*, distance) per point of a registry case, by the closed forms above."""
     i = case.inputs
     X = np.atleast_2d(np.asarray(i["points"], dtype=np.float64))
-    if i["curve"] == "circle":
+    if case.data["curve"] == "circle":
         rows = [closest_circle(x, 2.0, i["domain"]) for x in X]
     else:
         rows = [closest_parabola(x, i["domain"]) for x in X]

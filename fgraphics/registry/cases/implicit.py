@@ -51,21 +51,26 @@ PLANE_CURVES = {
 }
 
 
+def _closest(label: str, curve: str, domain, points, undefined: bool = False) -> Case:
+    """A closest-parameter case: γ, γ', γ'' of the named plane curve as ``closest_parameter`` takes them, the
+    domain and the points; ``data`` names the curve for the closed form."""
+    functions = dict(zip(("gamma", "gamma_prime", "gamma_second"), PLANE_CURVES[curve]))
+    return Case(label, {**functions, "points": points, "domain": domain}, {"curve": curve}, undefined=undefined)
+
+
 def parametric_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """The circle of radius 2 on [0, 2π) and on a quarter arc (end points closest for most points), the parabola
     (t, t²) on [−1.5, 1.5]: random points, points on the curve; an empty domain (undefined)."""
     rng = np.random.default_rng(seed)
-    out = [Case("circle R = 2, [0, 6], points on it", {"curve": "circle", "domain": (0.0, 6.0),
-                                                       "points": 2.0 * np.stack([np.cos([0.5, 3.0]),
-                                                                                 np.sin([0.5, 3.0])], -1)})]
+    out = [_closest("circle R = 2, [0, 6], points on it", "circle", (0.0, 6.0),
+                    2.0 * np.stack([np.cos([0.5, 3.0]), np.sin([0.5, 3.0])], -1))]
     for k in range(max(1, n // 5)):
-        out.append(Case(f"circle R = 2, [0, 6], random points #{k}",
-                        {"curve": "circle", "domain": (0.0, 6.0), "points": rng.normal(size=(8, 2)) * 3}))
-        out.append(Case(f"circle R = 2, a quarter arc [0, π/2], random points #{k}",
-                        {"curve": "circle", "domain": (0.0, np.pi / 2), "points": rng.normal(size=(8, 2)) * 3}))
-        out.append(Case(f"parabola (t, t²), [−1.5, 1.5], random points #{k}",
-                        {"curve": "parabola", "domain": (-1.5, 1.5), "points": rng.uniform(-2, 2, size=(8, 2))}))
-    out.append(Case("an empty domain [1, 1]", {"curve": "parabola", "domain": (1.0, 1.0),
-                                               "points": np.zeros((1, 2))}, undefined=True))
+        out.append(_closest(f"circle R = 2, [0, 6], random points #{k}", "circle", (0.0, 6.0),
+                            rng.normal(size=(8, 2)) * 3))
+        out.append(_closest(f"circle R = 2, a quarter arc [0, π/2], random points #{k}", "circle", (0.0, np.pi / 2),
+                            rng.normal(size=(8, 2)) * 3))
+        out.append(_closest(f"parabola (t, t²), [−1.5, 1.5], random points #{k}", "parabola", (-1.5, 1.5),
+                            rng.uniform(-2, 2, size=(8, 2))))
+    out.append(_closest("an empty domain [1, 1]", "parabola", (1.0, 1.0), np.zeros((1, 2)), undefined=True))
     return out
 

@@ -76,7 +76,7 @@ def self_intersection_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out.append(Case("bumpy torus (faces sharing a corner cross)", dict(zip("VF", generate.bumpy_torus(14, 8)))))
     V, F = generate.uv_sphere(1.0, 8, 12)
     out.append(Case("two UV spheres touching at coincident vertices",
-                    {"V": np.r_[V, V + [1.0, 0, 0]], "F": np.r_[F, F + len(V)], "point_contact": True}))
+                    {"V": np.r_[V, V + [1.0, 0, 0]], "F": np.r_[F, F + len(V)]}, {"point_contact": True}))
     return out
 
 

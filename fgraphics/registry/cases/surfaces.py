@@ -135,6 +135,10 @@ def scalar_field(rng, name, u, v):
     return {"inputs": inputs, "extra": {"f": f}}
 
 
+#: the arguments of Brioschi's formula, in the order of ``surfaces.brioschi_gaussian_curvature``
+METRIC_DERIVATIVES = ("E", "F", "G", "E_u", "E_v", "F_u", "F_v", "G_u", "G_v", "E_vv", "F_uv", "G_uu")
+
+
 def brioschi_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """The metric and its derivatives to second order, exactly (sympy), at each family point."""
     import sympy as sp
@@ -149,8 +153,8 @@ def brioschi_cases(n: int = 20, seed: int = 0) -> list[Case]:
         E, F, G = pu.dot(pu), pu.dot(pv), pv.dot(pv)
         terms = (E, F, G, E.diff(u), E.diff(v), F.diff(u), F.diff(v), G.diff(u), G.diff(v), E.diff(v, 2),
                  F.diff(u, v), G.diff(u, 2))
-        values = tuple(float(x.subs({u: c.data.u, v: c.data.v}).evalf(30)) for x in terms)
-        out.append(Case(c.name, {**c.inputs, "metric_derivatives": values}, c.data))
+        values = (float(x.subs({u: c.data.u, v: c.data.v}).evalf(30)) for x in terms)
+        out.append(Case(c.name, dict(zip(METRIC_DERIVATIVES, values)), c.data))
     return out
 
 
