@@ -1,5 +1,6 @@
 """``fgraphics render``: render a Mitsuba scene (a test scene's name or an XML file) with the numpy reference and,
-with ``--compare``, Mitsuba's own integrator under the per-pixel Welch test; PNG images and an NPZ of the numbers.
+with ``--compare``, Mitsuba's own integrator under Welch tests of the pixels and of tile means (the image mean alone
+for estimators other than Mitsuba's); PNG images and an NPZ of the numbers.
 """
 
 from __future__ import annotations
@@ -29,6 +30,21 @@ def _scene_dict(source: str, resolution: int):
     if not path.exists():
         raise ValueError(f"scene: expected one of {sorted(mitsuba_scenes.SCENES)} or an XML file, got {source!r}")
     return str(path)
+
+
+def _tile_side(H: int, W: int) -> int:
+    """The largest tile side ≤ 8 that divides both image sides."""
+    return max(k for k in range(1, 9) if H % k == 0 and W % k == 0)
+
+
+def _tile_test(image, reference, n_a: int, n_b: int, *, side: int | None):
+    """The Welch test on the means of side × side tiles (``None``: the whole image as one tile)."""
+    from ..rendering import validation
+
+    k = image.mean.shape[:2] if side is None else (side, side)
+    a = validation.tile_means(image.mean, image.variance, k)
+    b = validation.tile_means(reference.mean, reference.variance, k)
+    return validation.welch_test(*a, *b, n_a=n_a * k[0] * k[1], n_b=n_b * k[0] * k[1])
 
 
 def render_command(source: str, integrator: str, spp: int, out: str | None, *, resolution: int = 64,
@@ -75,8 +91,20 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
         same = integrator in ("direct", "path") and strategy in (None, "mis")
         result = validation.welch_test(image.mean, image.variance, reference.mean, reference.variance, n_a=spp,
                                        n_b=n_mitsuba, same_estimator=same)
-        summary.update({"mitsuba": nested, "passed": result.passed, "pass_fraction": result.pass_fraction,
-                        "max_abs_z": float(np.max(np.abs(result.z))), "verdict": result.summary()})
+        tiles = _tile_test(image, reference, spp, n_mitsuba, side=_tile_side(H, W) if same else None)
+        # The verdict. Where both run the same estimator: every pixel (with Mitsuba's per-sample variance as a floor)
+        # and every 8 × 8 tile, whose means have the power to see a 5% change of albedo that 16 spp pixels cannot.
+        # Otherwise (BSDF or emitter sampling alone, the recursive tracer, AO): the pixels' few samples do not
+        # estimate their own heavy-tailed variance, so the verdict is the whole image's mean; the per-pixel test
+        # is reported, not judged (docs/cli.md has the measured false-failure and detection rates).
+        passed = (result.passed and tiles.passed) if same else tiles.passed
+        judged = "every pixel and every tile" if same else "the image mean (the per-pixel test is not a verdict here)"
+        summary.update({"mitsuba": nested, "passed": passed, "pass_fraction": result.pass_fraction,
+                        "max_abs_z": float(np.max(np.abs(result.z))), "per_pixel_passed": result.passed,
+                        "tiles": list(tiles.z.shape[:2]), "tiles_passed": tiles.passed, "judged": judged,
+                        "verdict": f"{'PASS' if passed else 'FAIL'} ({judged}); pixels: {result.summary()}; "
+                                   f"{tiles.z.shape[0]} × {tiles.z.shape[1]} tile(s): max |z| = "
+                                   f"{np.max(np.abs(tiles.z)):.2f}"})
         panels.append(reference.mean @ np.linalg.inv(validation.SRGB_TO_XYZ).T)
         arrays.update({"mitsuba_mean": reference.mean, "mitsuba_variance": reference.variance, "z": result.z})
         z = np.max(np.abs(result.z), axis=-1) / 5.0  # |z| = 5 is white

@@ -17,7 +17,7 @@ from scipy import special, stats
 
 from .. import _validate as v
 
-__all__ = ["Comparison", "welch_test", "SRGB_TO_XYZ", "xyz_from_rgb", "RESOLUTION"]
+__all__ = ["Comparison", "welch_test", "tile_means", "SRGB_TO_XYZ", "xyz_from_rgb", "RESOLUTION"]
 
 #: Relative resolution of a pixel value (float32 films round to ~6e-8; Mitsuba's moments to a little more).
 RESOLUTION = 1e-6
@@ -60,6 +60,37 @@ class Comparison(NamedTuple):
     def summary(self) -> str:
         return (f"{'PASS' if self.passed else 'FAIL'}: {100 * self.pass_fraction:.2f}% of pixels pass "
                 f"(per-pixel α = {self.alpha_pixel:.2e}; max |z| = {np.max(np.abs(self.z)):.2f})")
+
+
+def tile_means(mean, variance, k) -> tuple[np.ndarray, np.ndarray]:
+    """The means of k × k tiles of an image (or k_y × k_x tiles) and the variance of each tile's mean:
+    m̄ = (1/n) Σ mᵢ and σ̄² = (1/n²) Σ σᵢ² over its n pixels (the pixels' estimates are independent). A tile's mean
+    averages n × spp samples, so its sample variance is trustworthy where a pixel's few samples are not (a rare
+    bright path, a small light).
+
+    Notes: §4.2.1 (the variance of a mean of independent estimates), §4.2.2 (validating the renderers).
+
+    Parameters
+    ----------
+    mean, variance : (H, W, C) arrays
+        A render's mean image and per-pixel variance of the mean; H and W multiples of the tile's sides.
+    k : int or (int, int)
+        The tile's side in pixels (or its height and width), ≥ 1; ``(H, W)`` is the whole image.
+
+    Returns
+    -------
+    (mean, variance) : two (H/k_y, W/k_x, C) arrays
+    """
+    m, var = v.finite_array(mean, "mean"), v.as_array(variance, "variance")
+    if m.ndim != 3 or var.shape != m.shape:
+        raise ValueError(f"mean, variance: expected two (H, W, C) arrays of one shape, got {m.shape}, {var.shape}")
+    ky, kx = (k, k) if np.ndim(k) == 0 else tuple(k)
+    if any(isinstance(x, bool) or not isinstance(x, (int, np.integer)) or x < 1 for x in (ky, kx)) or (
+            m.shape[0] % ky or m.shape[1] % kx):
+        raise ValueError(f"k: expected tile sides ≥ 1 dividing the image's {m.shape[0]} × {m.shape[1]}, got {k!r}")
+    H, W, C = m.shape
+    return (m.reshape(H // ky, ky, W // kx, kx, C).mean(axis=(1, 3)),
+            var.reshape(H // ky, ky, W // kx, kx, C).sum(axis=(1, 3)) / (ky * kx) ** 2)
 
 
 def welch_test(mean_a, variance_a, mean_b, variance_b, *, alpha: float = 0.01,

@@ -107,3 +107,36 @@ def test_a_pixel_with_zero_sample_variance_borrows_the_other_sides():
     # without sample counts nothing is borrowed (and a real difference still fails with the borrowed variance)
     assert not V.welch_test(a, np.zeros_like(a), b, vb, alpha=0.2).passed
     assert not V.welch_test(a, np.zeros_like(a), np.full((1, 1, 3), 0.5), vb, n_a=16, n_b=64).passed
+
+
+
+def test_tile_means_average_the_pixels_and_their_variances():
+    # a 4 × 4 image in 2 × 2 tiles: each tile's mean is the average of its 4 pixels, the variance of that mean is
+    # the sum of their variances over 4² (independent pixels); (H, W) is the whole image as one tile
+    mean = np.arange(16.0).reshape(4, 4, 1)
+    variance = np.full((4, 4, 1), 2.0)
+    m, v = V.tile_means(mean, variance, 2)
+    np.testing.assert_allclose(m[..., 0], [[2.5, 4.5], [10.5, 12.5]])
+    np.testing.assert_allclose(v, 0.5)
+    m, v = V.tile_means(mean, variance, (4, 4))
+    np.testing.assert_allclose(m, 7.5)
+    np.testing.assert_allclose(v, 2.0 / 16)
+    for bad in (3, 0, True, (2, 3)):
+        with pytest.raises(ValueError, match="k:"):
+            V.tile_means(mean, variance, bad)
+
+
+def test_tiles_see_a_five_percent_change_that_sixteen_sample_pixels_cannot():
+    # per-sample σ = 0.4 at 16 spp: a pixel's mean has σ = 0.1, so a 5% darker image is 0.5σ off in each pixel
+    # and passes the per-pixel test; an 8 × 8 tile's mean has σ = 0.1/8 and the same 5% is 4σ there: it fails.
+    # The unshifted image passes both.
+    rng = np.random.default_rng(4)
+    shape = (32, 32, 3)
+    b = 1.0 + rng.normal(0, 0.1 / 4, shape)  # a 256-spp reference
+    vb = np.full(shape, (0.1 / 4) ** 2)
+    va = np.full(shape, 0.1**2)
+    for shift, tiles_pass in ((0.0, True), (-0.05, False)):
+        a = 1.0 + shift + rng.normal(0, 0.1, shape)
+        assert V.welch_test(a, va, b, vb, n_a=16, n_b=256).passed
+        tiled = V.welch_test(*V.tile_means(a, va, 8), *V.tile_means(b, vb, 8), n_a=16 * 64, n_b=256 * 64)
+        assert tiled.passed == tiles_pass, (shift, tiled.summary())
