@@ -155,7 +155,7 @@ def _render_oracles():
 _RENDER_FUNCTIONS = (integrators.render, scene.scene_from_mitsuba,
                      scene.camera_rays, raycast.build_bvh,
                      raycast.intersect, raycast.occluded,
-                     validation.welch_test, validation.xyz_from_rgb,
+                     validation.welch_test, validation.tile_means, validation.xyz_from_rgb,
                      fast_integrators.register, fast_integrators.variant,
                      lobe_bsdf.register)
 
