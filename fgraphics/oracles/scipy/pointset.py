@@ -1,6 +1,6 @@
 """scipy oracle for §2.1.4 (point set surfaces): the point of the analytic surface nearest each query point, by
-minimising ‖ψ(u, v) − r‖² over the surface's own parameters (``scipy.optimize.minimize``, Nelder–Mead) from the
-parameters the query was made at. The samples' MLS surface approximates the analytic one to its bias, O(h²) in the
+minimising ‖ψ(u, v) − r‖² over the surface's own parameters (``scipy.optimize.least_squares``, Levenberg–Marquardt
+on the residual ψ(u, v) − r) from the parameters the query was made at. The samples' MLS surface approximates the analytic one to its bias, O(h²) in the
 curvature, plus the sampling's irregularity; the tolerance says how much.
 
 A case's ``data``: ``{"surface": "ellipsoid", "axes": (a, b, c)}`` or ``{"surface": "torus", "R": R, "r": r}``,
@@ -25,12 +25,12 @@ def surface_point(data: dict, u, v) -> np.ndarray:
 
 def closest_point(case) -> np.ndarray:
     """The nearest point of the analytic surface to each query point ``r`` (K, 3)."""
-    from scipy.optimize import minimize
+    from scipy.optimize import least_squares
 
     data = case.data
     out = []
     for x, start in zip(np.asarray(case.inputs["r"], dtype=np.float64), np.asarray(data["uv"], dtype=np.float64)):
-        result = minimize(lambda p: float(np.sum((surface_point(data, p[0], p[1]) - x) ** 2)), start,
-                          method="Nelder-Mead", options={"xatol": 1e-12, "fatol": 1e-26, "maxiter": 4000})
+        result = least_squares(lambda p: surface_point(data, p[0], p[1]) - x, start, method="lm", xtol=1e-15,
+                               ftol=1e-15, gtol=1e-15)
         out.append(surface_point(data, *result.x))
     return np.array(out)
