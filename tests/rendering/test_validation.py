@@ -140,3 +140,15 @@ def test_tiles_see_a_five_percent_change_that_sixteen_sample_pixels_cannot():
         assert V.welch_test(a, va, b, vb, n_a=16, n_b=256).passed
         tiled = V.welch_test(*V.tile_means(a, va, 8), *V.tile_means(b, vb, 8), n_a=16 * 64, n_b=256 * 64)
         assert tiled.passed == tiles_pass, (shift, tiled.summary())
+
+
+@given(st.integers(0, 2**31), st.sampled_from([1, 2, 4, 8]), st.sampled_from([1, 2, 4]))
+def test_tile_means_keep_the_image_mean_and_shrink_the_variance_as_one_over_n(seed, ky, kx):
+    # the tiles' means average to the image's mean, and the variance of the mean of all tile means is the same
+    # Σσ²/P² as the image's: tiling moves no sample and loses none
+    rng = np.random.default_rng(seed)
+    mean, variance = rng.normal(size=(8, 8, 3)), rng.uniform(0, 1, (8, 8, 3))
+    m, v = V.tile_means(mean, variance, (ky, kx))
+    assert m.shape == (8 // ky, 8 // kx, 3)
+    np.testing.assert_allclose(m.mean(axis=(0, 1)), mean.mean(axis=(0, 1)), atol=1e-14)
+    np.testing.assert_allclose(v.sum(axis=(0, 1)) / m[..., 0].size ** 2, variance.sum(axis=(0, 1)) / 64**2, rtol=1e-12)
