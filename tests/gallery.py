@@ -1,5 +1,6 @@
-"""A gallery of student implementations, written from the notes without fgraphics code: for each chapter, right
-ones and wrong ones of the kinds students (and the notes' own misprints) produce. ``tests/test_gallery.py``
+"""A gallery of student implementations, written from the notes without fgraphics code (the renderers excepted:
+they wrap the reference's tracer, changing what a student's own would change): for each chapter, right ones and
+wrong ones of the kinds students (and the notes' own misprints) produce. ``tests/test_gallery.py``
 checks each through the conformance runner exactly as ``fgraphics conformance --subject`` calls it.
 
 Each entry: ``(item id, function, right?)``. Scalar (one-point) functions are allowed: the runner calls them
@@ -9,6 +10,8 @@ element by element on a batch.
 import math
 
 import numpy as np
+
+from fgraphics.rendering import integrators
 
 # ------------------------------------------------------------------------------------ chapter 1: curves, surfaces
 
@@ -386,6 +389,30 @@ def cosine_estimator_radius_not_square_rooted(brdf, radiance, n, rng):
     return float(g.mean()), float(g.var(ddof=1) / n)
 
 
+
+# ------------------------------------------------------------ chapter 4: renderers (§4.2.2), judged by their images
+# A renderer is a large program; these wrap the reference's tracer the way a student's own would differ from it.
+
+
+def render_own_stream(scene, integrator="path", spp=16, *, seed=0, **options):
+    """A right renderer with its own random stream: the reference's estimator driven by other seeds."""
+    return integrators.render(scene, integrator, spp, seed=10_007 * seed + 3, **options)
+
+
+def render_one_bounce_more(scene, integrator="path", spp=16, *, seed=0, max_depth=5, **options):
+    """The notes' M (bounces) taken for Mitsuba's max_depth (path vertices): one bounce too many."""
+    return integrators.render(scene, integrator, spp, seed=10_007 * seed + 3, max_depth=max_depth + 1, **options)
+
+
+def render_rgb_always(scene, integrator="path", spp=16, *, seed=0, color="rgb", **options):
+    """The colour space argument ignored: RGB returned where XYZ was asked for."""
+    return integrators.render(scene, integrator, spp, seed=10_007 * seed + 3, color="rgb", **options)
+
+
+def render_fixed_seed(scene, integrator="path", spp=16, *, seed=0, **options):
+    """The seed argument ignored (a generator seeded once with 0): every run is the same image."""
+    return integrators.render(scene, integrator, spp, seed=0, **options)
+
 GALLERY = (
     ("sec-1.1.3-curvature", curvature_right, True),
     ("sec-1.1.3-curvature", curvature_no_cross_product, False),
@@ -434,4 +461,8 @@ GALLERY = (
     ("sec-4.2.1-importance-estimator", cosine_estimator_right, True),
     ("sec-4.2.1-importance-estimator", cosine_estimator_pdf_forgotten, False),
     ("sec-4.2.1-importance-estimator", cosine_estimator_radius_not_square_rooted, False),
+    ("sec-4.2.2-path-tracing", render_own_stream, True),
+    ("sec-4.2.2-path-tracing", render_one_bounce_more, False),
+    ("sec-4.2.2-path-tracing", render_rgb_always, False),
+    ("sec-4.2.2-path-tracing", render_fixed_seed, False),
 )

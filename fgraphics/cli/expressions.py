@@ -254,7 +254,6 @@ class _Builder:
     def _power(self, base, exponent_node: ast.AST, depth: int):
         """x**p: a constant base takes any exponent, with its size bounded before it is computed; a symbolic base
         takes only a small constant exponent (|p| ≤ MAX_EXPONENT)."""
-        sp = self.sp
         exponent = self.build(exponent_node, depth + 1)
         if not base.free_symbols:
             if not exponent.free_symbols and base.is_number and exponent.is_number and base != 0:

@@ -275,6 +275,10 @@ def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, s
         from . import statistics
 
         return statistics.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
+    if d.images is not None:  # a renderer: judged by its images' statistics, called like the reference
+        from . import images
+
+        return images.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
     start = time.perf_counter()
     got, elementwise = [], 0
     for case, exp in zip(cases, expected):
@@ -336,24 +340,28 @@ def _run_mutants(d: Derivation, cases, expected, seed: int) -> list[Result]:
         rows.append(Result(d.id, d.notes, d.title, judged.against, status, len(cases), judged.max_error,
                            d.tolerance.value, judged.seconds, detail, kind=MUTANT))
     if d.monte_carlo is not None:
-        rows += _run_statistical_mutants(d, cases, seed)
+        from . import statistics
+
+        mc = d.monte_carlo
+        rows += _run_judged_mutants(d, cases, seed, statistics.judge, {
+            "biased": (statistics.biased(mc.public, lambda e: 6.0 * (e.variance / mc.runs) ** 0.5),
+                       "the estimate + 6 standard errors of the runs' mean"),
+            "understated-variance": (statistics.understated(mc.public, 0.25), "the variance reported 4× too small"),
+        })
+    if d.images is not None:
+        from . import images
+
+        rows += _run_judged_mutants(d, cases, seed, images.judge, images.mutants(d))
     return rows
 
 
-def _run_statistical_mutants(d: Derivation, cases, seed: int) -> list[Result]:
-    """An estimator's own wrong versions, judged as a subject is: its estimate moved by 6 of its standard errors
-    over the runs (a bias a t-test must see), and its variance reported 4× too small."""
-    from . import statistics
-
-    mc = d.monte_carlo
-    wrong = {
-        "biased": (statistics.biased(mc.public, lambda e: 6.0 * (e.variance / mc.runs) ** 0.5),
-                   "the estimate + 6 standard errors of the runs' mean"),
-        "understated-variance": (statistics.understated(mc.public, 0.25), "the variance reported 4× too small"),
-    }
+def _run_judged_mutants(d: Derivation, cases, seed: int, judge: Callable, wrong: dict) -> list[Result]:
+    """Wrong versions of a Monte Carlo item's estimator or renderer (name → (function, description)), judged as a
+    subject is (by ``judge``, the item's statistics): an estimate moved by 6 of its standard errors, a variance
+    reported 4× too small, an image 3% darker or mirrored."""
     rows = []
     for name, (function, description) in wrong.items():
-        judged = statistics.judge(d, f"{MUTANT}:{name}", function, cases, kind=MUTANT, strict=True, seed=seed)
+        judged = judge(d, f"{MUTANT}:{name}", function, cases, kind=MUTANT, strict=True, seed=seed)
         killed = judged.status == "fail"
         detail = (f"killed ({description}): {judged.counterexample['why']}" if killed
                   else f"SURVIVED ({description}): {judged.detail}")

@@ -138,6 +138,21 @@ def signature(d) -> str:
         lines += [f"  example ({case.name}): arguments {describe(mc.arguments(case), 300)}, exact {mc.exact(case):.10g}",
                   f"  fgraphics conformance --id {d.id} --subject mymodule:{ref.__name__}"]
         return "\n".join(lines)
+    if d.images is not None:
+        im = d.images
+        lines += [f"  a renderer: called with the case's keyword arguments {im.runs} times per case, each with its own "
+                  f"seed= and spp/{im.runs} samples per pixel;",
+                  "  return the (H, W, 3) mean image (or an object with .mean); judged by t-tests of the runs' channel "
+                  "means over the image",
+                  f"  and its quadrants against the closed form or against reference renders (α = {im.alpha:g} per "
+                  "item); raise ValueError for spp = 0."]
+        case = next(c for c in d.cases(1, 0) if not c.undefined)
+        rest = {k: v for k, v in case.inputs.items() if k != "scene"}
+        scene = case.inputs["scene"]
+        lines += [f"  example ({case.name}): scene=<a fgraphics.rendering.scene.Scene: {len(scene.triangles)} "
+                  f"triangles, {scene.camera.width} × {scene.camera.height} pixels>, {describe(rest, 300)}",
+                  f"  fgraphics conformance --id {d.id} --subject mymodule:{ref.__name__}"]
+        return "\n".join(lines)
     lines += [f"  tolerance: {d.tolerance.value:g} ({d.tolerance.measure}) — {d.tolerance.reason}",
               "  called with keyword arguments, or positionally in this order; a function of one point is called",
               "  element by element on a batch; raise ValueError (or return NaN) where the quantity is undefined."]

@@ -14,6 +14,7 @@ import re
 from .core import (
     Case,
     Derivation,
+    Images,
     MonteCarlo,
     Oracle,
     Tolerance,
@@ -21,7 +22,7 @@ from .core import (
     planned,
 )
 
-__all__ = ["Case", "Derivation", "MonteCarlo", "Oracle", "Tolerance", "derivations", "get", "not_computational", "planned"]
+__all__ = ["Case", "Derivation", "Images", "MonteCarlo", "Oracle", "Tolerance", "derivations", "get", "not_computational", "planned"]
 
 _CHAPTERS = ("curves", "surfaces", "implicit", "mesh", "point_sets", "registration", "deformation", "quaternions",
              "dual_quaternions", "blending", "rendering")

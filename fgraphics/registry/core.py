@@ -146,6 +146,23 @@ class MonteCarlo:
 
 
 @dataclass(frozen=True)
+class Images:
+    """How a rendering item judges a renderer written by someone else (``fgraphics.conformance.images``).
+
+    The subject is called like the reference renderer, ``runs`` times per case with independent seeds at
+    spp/``runs`` samples per pixel; ``exact(case)`` is the exact (H, W, 3) mean image where a closed form exists
+    (written without fgraphics code), or None, where ``runs`` renders of the reference at fresh seeds stand in for
+    it. ``alpha`` is the false-failure rate per item; ``exact_tolerance`` the relative error allowed where no run
+    varies (an exact estimator).
+    """
+
+    exact: Callable[[Case], Any]
+    runs: int = 16
+    alpha: float = 1e-3
+    exact_tolerance: float = 1e-12
+
+
+@dataclass(frozen=True)
 class Derivation:
     """One item of the notes (a numbered Definition or Theorem, or an unnumbered derivation of a section).
 
@@ -168,6 +185,7 @@ class Derivation:
     equivalent_mutants : mutant name → why that wrong version of the reference cannot be told apart from it on
         this item (a sign flip of a quantity defined up to sign, say); every other standard mutant must fail.
     monte_carlo : for an estimator: how a subject with the public estimator's signature is judged statistically.
+    images : for a renderer: how a subject with the reference's signature is judged by its images' statistics.
     defining_property : for items with ``many_answers`` cases: ``defining_property(answer, case) -> error``, how far a
         subject's answer is from satisfying the property that defines the right answers (E(T) at its minimum, for
         Horn's problem), compared with ``tolerance``; a right answer there passes with or without ``--strict``.
@@ -191,6 +209,7 @@ class Derivation:
     no_oracle_reason: str = ""
     equivalent_mutants: dict[str, str] = field(default_factory=dict)
     monte_carlo: MonteCarlo | None = None
+    images: Images | None = None
     public: Callable | None = None
     answer: Callable[[Any, dict], Any] | None = None
     defining_property: Callable[[Any, Case], float] | None = None

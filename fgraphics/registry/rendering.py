@@ -24,7 +24,7 @@ from ..rendering import (
     validation,
 )
 from .cases import rendering as cases
-from .core import Case, Derivation, MonteCarlo, Oracle, Tolerance
+from .core import Case, Derivation, Images, MonteCarlo, Oracle, Tolerance
 
 _FAST = Tolerance(1e-12, "drjit float64: √(1 − ‖p‖²) near the horizon amplifies the rounding of ‖p‖²")
 _FLOAT32 = Tolerance(1e-5, "Mitsuba's warps run in float32 (scalar_rgb): ~1e-7 relative, amplified near the "
@@ -160,12 +160,19 @@ _RENDER_FUNCTIONS = (integrators.render, scene.scene_from_mitsuba,
                      lobe_bsdf.register)
 
 
+def _exact_image(case: Case):
+    """The glowing box's closed-form mean image (a subject's renders are t-tested against it), None in the room
+    (where renders of the reference stand in for it)."""
+    return closed_form_rendering.glowing_box(case).mean if case.data["name"] == "glowing-box" else None
+
+
 def _render_item(id, notes, title, cases, functions=(integrators.render,)) -> Derivation:
     """A rendering item: images of the glowing box (against its closed form and Mitsuba) and of the room (against
-    Mitsuba), each judged pixel by pixel by the Welch test; the fg_* integrators as the fast path."""
+    Mitsuba), each judged pixel by pixel by the Welch test; the fg_* integrators as the fast path; a subject's
+    renderer by its images' statistics over independent seeds (``fgraphics.conformance.images``)."""
     return Derivation(id, notes, title, "implemented", reference=integrators.render, functions=functions, cases=cases,
                       tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
-                      fast=_fast_render_image, fast_tolerance=_WELCH)
+                      fast=_fast_render_image, fast_tolerance=_WELCH, images=Images(_exact_image))
 
 
 # ------------------------------------------------ Monte Carlo items: how an estimator written by someone else is judged
