@@ -85,6 +85,28 @@ def gaussian_curvature_plus_f(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
     return (e * g + f * f) / (E * G - F * F)
 
 
+def euler_formula_right(kappa1, kappa2, theta):
+    """κ_n(θ) = κ1 cos²θ + κ2 sin²θ, θ from the first principal direction."""
+    if not np.all(np.isfinite([kappa1, kappa2, theta])):
+        raise ValueError("κ1, κ2 and θ must be finite")
+    return kappa1 * np.cos(theta) ** 2 + kappa2 * np.sin(theta) ** 2
+
+
+def euler_formula_swapped(kappa1, kappa2, theta):
+    """κ1 sin²θ + κ2 cos²θ: θ measured from the second principal direction."""
+    return kappa1 * np.sin(theta) ** 2 + kappa2 * np.cos(theta) ** 2
+
+
+def euler_formula_unsquared(kappa1, kappa2, theta):
+    """κ1 cos θ + κ2 sin θ: the squares forgotten."""
+    return kappa1 * np.cos(theta) + kappa2 * np.sin(theta)
+
+
+def euler_formula_double_angle(kappa1, kappa2, theta):
+    """H + ((κ1 − κ2)/2) cos θ: the double-angle form with θ where 2θ belongs."""
+    return (kappa1 + kappa2) / 2 + (kappa1 - kappa2) / 2 * np.cos(theta)
+
+
 # ------------------------------------------------------------------------- chapter 2: registration (Def 2.2.1)
 
 
@@ -420,6 +442,10 @@ GALLERY = (
     ("def-1.1.8", torsion_right, True),
     ("def-1.1.8", torsion_wrong_order, False),
     ("def-1.1.8", torsion_norm_not_squared, False),
+    ("thm-1.4.2", euler_formula_right, True),
+    ("thm-1.4.2", euler_formula_swapped, False),
+    ("thm-1.4.2", euler_formula_unsquared, False),
+    ("thm-1.4.2", euler_formula_double_angle, False),
     ("def-1.4.3", gaussian_curvature_right, True),
     ("def-1.4.3", gaussian_curvature_no_metric, False),
     ("def-1.4.3", gaussian_curvature_plus_f, False),

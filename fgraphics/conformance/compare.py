@@ -70,8 +70,15 @@ def scaled_error(got: Any, expected: Any, measure: str = "relative", floor: floa
     return max(float(np.max(np.abs(a - b))) / max(m, least) for (a, b), m in zip(pairs, magnitudes))
 
 
+#: the family-wise level of one case's per-pixel Welch test in a registry row. A full run makes about 60 such tests
+#: (12 rows of the four rendering items × 5 cases); at α = 0.01 each, 3 of 120 rows failed a correct renderer over
+#: seeds 1–10 (one pixel of 16 each time), as often as 60 tests at that level predict. At 10⁻⁴ a run of all of
+#: them false-fails with probability ≤ 0.6%.
+WELCH_ALPHA = 1e-4
+
+
 def welch_fraction(got: Any, expected: Any) -> float:
-    """1 − the fraction of pixels that pass the per-pixel Welch test (family-wise α = 0.01, Šidák-corrected) of two
+    """1 − the fraction of pixels that pass the per-pixel Welch test (family-wise ``WELCH_ALPHA``, Šidák-corrected) of two
     Monte Carlo images ``(mean (H, W, C), variance of the mean, spp)``; Student's t with both sample counts where
     both are ≥ 2, the normal where one side is exact (spp 0: a closed form, variance 0). ``inf`` where the
     structures or shapes differ."""
@@ -85,7 +92,7 @@ def welch_fraction(got: Any, expected: Any) -> float:
     if not (a.shape == va.shape == b.shape == vb.shape) or a.ndim != 3:
         return np.inf
     counts = dict(n_a=int(n_a), n_b=int(n_b)) if min(n_a, n_b) >= 2 else {}
-    return 1.0 - welch_test(a, va, b, vb, **counts).pass_fraction
+    return 1.0 - welch_test(a, va, b, vb, alpha=WELCH_ALPHA, **counts).pass_fraction
 
 
 def reports_undefined(value: Any) -> bool:

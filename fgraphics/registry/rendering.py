@@ -115,8 +115,9 @@ def _closed(function, name="closed-form"):
 
 # ------------------------------- images: the glowing box (a closed form at every depth) and a room (against Mitsuba)
 
-_WELCH = Tolerance(0.0025, "Monte Carlo: the per-pixel Welch test (family-wise α = 0.01, Šidák-corrected over the "
-                           "pixels); at most 0.25% of the pixels may fail (Mitsuba's render-test bar)", measure="welch")
+_WELCH = Tolerance(0.0025, "Monte Carlo: the per-pixel Welch test (family-wise α = 1e-4 per case, Šidák-corrected over "
+                           "the pixels: about 60 such tests in a run); at most 0.25% of the pixels may fail "
+                           "(Mitsuba's render-test bar)", measure="welch")
 
 
 def _fast_integrator(inputs) -> dict:

@@ -25,11 +25,6 @@ def _fast_principal_adapter(psi_u, psi_v, psi_uu, psi_uv, psi_vv):
     return tuple(fast_surfaces.principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv))
 
 
-def _euler_adapter(psi_u, psi_v, psi_uu, psi_uv, psi_vv, theta):
-    p = surfaces.principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
-    return surfaces.euler_formula(p.kappa1, p.kappa2, theta)
-
-
 
 
 # ------------------------------------------------------------------------------------- curves on surfaces
@@ -148,8 +143,8 @@ DERIVATIONS = (
                                               "1/(κ1 − κ2) in the directions"),
                oracles=_sympy(sympy_surfaces.principal_curvatures, _CURVATURE)),
     Derivation("thm-1.4.2", "Theorem 1.4.2", "Euler's formula κ_n = κ1 cos²θ + κ2 sin²θ", "implemented",
-               reference=_euler_adapter, functions=(surfaces.euler_formula,),
-               cases=cases.surface_cases(cases.theta, umbilic_undefined=True), tolerance=_CURVATURE,
+               reference=surfaces.euler_formula, functions=(surfaces.euler_formula,),
+               cases=cases.euler_cases, tolerance=_CURVATURE,
                oracles=_sympy(sympy_surfaces.euler_normal_curvature, _CURVATURE, _defined_scalar_points)),
     Derivation("def-1.4.3", "Definition 1.4.3", "Gaussian and mean curvature K = κ1κ2, H = (κ1 + κ2)/2",
                "implemented", reference=surfaces.gaussian_curvature,

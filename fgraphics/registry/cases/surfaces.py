@@ -127,6 +127,26 @@ def theta(rng, name, u, v):
     return {"inputs": {"theta": float(rng.uniform(0, 2 * np.pi))}}
 
 
+def euler_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """The inputs of Euler's formula κ_n(θ) = κ1 cos²θ + κ2 sin²θ as its public function takes them — κ1, κ2 and
+    θ — at the family's points (θ from e1): κ1, κ2 from :func:`fgraphics.surfaces.principal_curvatures`, while the
+    oracle measures κ_n along the direction θ from the surface itself (``case.data``), so a wrong κ1 or κ2 is
+    caught here too. Umbilics (no principal directions: θ measures from nothing) are left out; the sphere's pole,
+    where the chart is singular, gives κ1 = κ2 = NaN, which must be refused."""
+    out = []
+    for c in surface_cases(theta, umbilic_undefined=True)(n, seed):
+        jet = {k: w for k, w in c.inputs.items() if k != "theta"}
+        if c.undefined and umbilic(c.data.name, c.data.u, c.data.v):
+            continue
+        if c.undefined:
+            out.append(Case(c.name + ": κ1 = κ2 = NaN", {"kappa1": np.nan, "kappa2": np.nan,
+                                                          "theta": c.inputs["theta"]}, c.data, undefined=True))
+            continue
+        p = surfaces.principal_curvatures(**jet)
+        out.append(Case(c.name, {"kappa1": p.kappa1, "kappa2": p.kappa2, "theta": c.inputs["theta"]}, c.data))
+    return out
+
+
 def scalar_field(rng, name, u, v):
     """f(u, v) = u² v + sin v on the surface: its derivatives as inputs, the formula for the oracle."""
     f = lambda sp, a, b: a**2 * b + sp.sin(b)  # noqa: E731
