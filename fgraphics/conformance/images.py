@@ -29,7 +29,7 @@ import numpy as np
 
 from ..registry import Case, Derivation
 from .compare import describe
-from .statistics import sidak
+from .statistics import row, sidak
 from .subject import Outcome, call
 
 #: per-run summaries of an (H, W, 3) image with even sides: 3 channel means of the image and of each quadrant
@@ -108,8 +108,6 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
     """The result row of renderer ``function`` (called like ``d.reference``) on ``d``'s cases, judged by the
     statistics above; cases marked undefined must be refused (ValueError) — answers there are counted apart for a
     subject unless ``strict``."""
-    from .runner import Result
-
     spec = d.images
     start = time.perf_counter()
     defined = [c for c in cases if not c.undefined]
@@ -129,22 +127,12 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
             failures.append((case, why))
             if kind != "subject":  # a mutant is killed by its first failing case
                 break
-    base = dict(id=d.id, notes=d.notes, title=d.title, against=name, cases=len(cases), max_error=worst,
-                tolerance=alpha, seconds=round(time.perf_counter() - start, 6), kind=kind,
-                undefined_answered=len(answered_undefined))
-    extra = (f"; answers where the reference refuses: {len(answered_undefined)} case(s) — not judged without "
-             f"--strict" if answered_undefined else "")
     method = (f"{spec.runs} runs per case at spp/{spec.runs}, independent seeds: the channel means of the image "
               f"and of its quadrants, t-tested against the closed form or Welch-tested against {spec.runs} "
               f"reference runs, each at p ≥ {alpha:.2g} (α = {spec.alpha:g} per item, Šidák over "
               f"{SUMMARIES * len(defined)} tests); max_error is the largest |t|")
-    if failures:
-        case, why = failures[0]
-        counter = {"case": case.name, "input": describe(case.inputs, 300), "expected": "see why", "got": why,
-                   "why": why, "error": "–", "tolerance": f"p ≥ {alpha:.2g}"}
-        return Result(status="fail", detail=f"{len(failures)} of {len(cases)} case(s) failed; first: {case.name} — "
-                      f"{why}{extra}; {method}", counterexample=counter, **base)
-    return Result(status="pass", detail=method + extra, **base)
+    return row(d, name, kind, cases, failures, answered_undefined, worst, alpha, start, method,
+               lambda case: describe(case.inputs, 300), lambda case: "see why")
 
 
 def _verdict(d: Derivation, function: Callable, case: Case, index: int, seed: int, alpha: float):

@@ -103,8 +103,6 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
     """The result row of ``function`` (called like ``d.monte_carlo.public``) on ``d``'s cases, judged by the
     statistics above; cases marked undefined must be refused (ValueError) — answers there are counted apart for
     a subject unless ``strict``."""
-    from .runner import Result
-
     mc = d.monte_carlo
     start = time.perf_counter()
     defined = [c for c in cases if not c.undefined]
@@ -124,19 +122,32 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
         worst = max(worst, abs(stats.get("t", 0.0)))
         if why:
             failures.append((case, why))
+    method = (f"{mc.runs} independent runs per case: t-test of the mean against the exact value, one-sided χ² of "
+              f"the reported variance, each at p ≥ {alpha:.2g} (α = {mc.alpha:g} per item, Šidák over "
+              f"{len(defined)} cases); max_error is the largest |t|")
+
+    def expected(case):
+        return f"{mc.exact(case):.10g}" if not case.undefined else "ValueError (undefined)"
+
+    return row(d, name, kind, cases, failures, answered_undefined, worst, alpha, start, method,
+               lambda case: describe(mc.arguments(case)), expected)
+
+
+def row(d: Derivation, name: str, kind: str, cases, failures, answered_undefined, worst: float, alpha: float,
+        start: float, method: str, inputs: Callable, expected: Callable):
+    """The result row of a statistical judgement: *fail* with the first failing case (its ``inputs(case)`` and
+    ``expected(case)`` described), else *pass*; answers where the reference refuses are reported apart."""
+    from .runner import Result
+
     base = dict(id=d.id, notes=d.notes, title=d.title, against=name, cases=len(cases), max_error=worst,
                 tolerance=alpha, seconds=round(time.perf_counter() - start, 6), kind=kind,
                 undefined_answered=len(answered_undefined))
     extra = (f"; answers where the reference refuses: {len(answered_undefined)} case(s) — not judged without "
              f"--strict" if answered_undefined else "")
-    method = (f"{mc.runs} independent runs per case: t-test of the mean against the exact value, one-sided χ² of "
-              f"the reported variance, each at p ≥ {alpha:.2g} (α = {mc.alpha:g} per item, Šidák over "
-              f"{len(defined)} cases); max_error is the largest |t|")
     if failures:
         case, why = failures[0]
-        counter = {"case": case.name, "input": describe(mc.arguments(case)), "expected": f"{mc.exact(case):.10g}"
-                   if not case.undefined else "ValueError (undefined)", "got": why, "why": why, "error": "–",
-                   "tolerance": f"p ≥ {alpha:.2g}"}
+        counter = {"case": case.name, "input": inputs(case), "expected": expected(case), "got": why, "why": why,
+                   "error": "–", "tolerance": f"p ≥ {alpha:.2g}"}
         return Result(status="fail", detail=f"{len(failures)} of {len(cases)} case(s) failed; first: {case.name} — "
                       f"{why}{extra}; {method}", counterexample=counter, **base)
     return Result(status="pass", detail=method + extra, **base)
