@@ -139,6 +139,9 @@ class SkinnedMesh:
         rest = np.tile([1.0, 0, 0, 0], (n, 1))
         self.bind = kinematics.world_transforms(self.parents, kinematics.local_transforms(self.offsets, rest))
 
+    def __repr__(self) -> str:
+        return f"SkinnedMesh({len(self.vertices)} vertices, {len(self.offsets)} joints, {self.method!r})"
+
     def __call__(self, rotations) -> np.ndarray:
         world = kinematics.world_transforms(self.parents, kinematics.local_transforms(self.offsets, rotations))
         S = kinematics.skinning_transforms(world, self.bind)
@@ -158,6 +161,9 @@ class CageMesh:
     def __init__(self, vertices, cage_vertices, cage_faces, *, coordinates=deformation.mean_value_coordinates_3d):
         self.vertices = v.vectors(vertices, "vertices", 3)
         self.weights = coordinates(cage_vertices, cage_faces, self.vertices)  # it checks the cage
+
+    def __repr__(self) -> str:
+        return f"CageMesh({len(self.vertices)} vertices, {self.weights.shape[1]} cage vertices)"
 
     def __call__(self, cage_points) -> np.ndarray:
         return deformation.cage_deform(self.weights, cage_points)

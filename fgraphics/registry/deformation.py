@@ -16,12 +16,6 @@ from .core import Case, Derivation, Oracle, Tolerance
 _ROUNDING = Tolerance(1e-12, "float64 rounding; the same curve evaluated in another basis")
 
 
-def _animate_skinned(times, keys, vertices, weights, parents, offsets, frame_times, method="dqs"):
-    """The loop of Def 3.0.1 on a skinned mesh: keyframed joint rotations → SkinnedMesh → frames."""
-    model = animation.SkinnedMesh(vertices, weights, parents, offsets, method=method)
-    return animation.animate(animation.keyframed_joint_rotations(times, keys), model, frame_times)
-
-
 def _simulate(x, velocity, masses, springs, stiffness, rest, dt, steps, damping=0.0, method="symplectic"):
     return deformation.mass_spring_simulate(x, velocity, masses, springs, stiffness, rest, dt, steps,
                                             damping=damping, method=method)[0][-1]
@@ -42,7 +36,7 @@ def _scipy(function, value=1e-12, reason="float64 rounding; scipy's own construc
 
 DERIVATIONS = (
     Derivation("def-3.0.1", "Definition 3.0.1", "Animation: a keyframed state q(t) driving a model p = f(q)",
-               "implemented", reference=_animate_skinned,
+               "implemented", reference=animation.animate,
                functions=(animation.animate, animation.keyframed_joint_rotations,
                           animation.keyframed_positions, animation.SkinnedMesh,
                           animation.CageMesh),

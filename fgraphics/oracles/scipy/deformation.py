@@ -21,7 +21,7 @@ def animation(case):
     )
     from scipy.spatial.transform import Rotation, Slerp
 
-    i = case.inputs
+    i = case.data  # the rig and the keys behind the case's state and model
     parents = np.asarray(i["parents"])
     offsets, X = (np.asarray(i[k], dtype=np.float64) for k in ("offsets", "vertices"))
     W = np.asarray(i["weights"], dtype=np.float64)

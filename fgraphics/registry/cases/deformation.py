@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import deformation, kinematics
+from ... import animation, deformation, kinematics
 from ..core import Case
 from .quaternions import random_quaternions
 
@@ -61,9 +61,11 @@ def skeleton_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 
 def animation_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    """Chains of 2 and 3 joints with random key rotations (both hemispheres) at 3–4 key times, vertices blended over
-    the joints with random convex weights (a few rigidly on one joint), frames at and between the keys, DQS and
-    LBS — which differ wherever a vertex has several joints; a cyclic skeleton (undefined)."""
+    """The loop of Def 3.0.1 as :func:`animation.animate` takes it — a state t ↦ q(t) and a model q ↦ p — for chains
+    of 2 and 3 joints with random key rotations (both hemispheres) at 3–4 key times, vertices blended over the
+    joints with random convex weights (a few rigidly on one joint), frames at and between the keys, DQS and LBS —
+    which differ wherever a vertex has several joints. ``data`` holds the rig and the keys, for the oracle. No frame
+    times, and a model whose vertex count changes between frames, are undefined."""
     rng = np.random.default_rng(seed)
     out = []
     for i in range(max(4, n // 4)):
@@ -75,12 +77,17 @@ def animation_cases(n: int = 20, seed: int = 0) -> list[Case]:
         X = rng.normal(size=(12, 3))
         weights = rng.dirichlet(np.ones(k), len(X))
         weights[:3] = np.eye(k)[rng.integers(0, k, 3)]  # some vertices on one joint only
-        out.append(Case(f"a chain of {k}, {n_keys} keys, {'dqs' if i % 4 < 2 else 'lbs'} #{i}", {
-            "times": times, "keys": keys, "vertices": X, "weights": weights, "parents": np.array(parents),
-            "offsets": rng.normal(size=(k, 3)), "frame_times": np.r_[times, rng.uniform(0, 2, 5)],
-            "method": "dqs" if i % 4 < 2 else "lbs"}))
-    bad = dict(out[0].inputs, parents=np.array([1, 0]))
-    out.append(Case("a cyclic skeleton", bad, undefined=True))
+        rig = {"times": times, "keys": keys, "vertices": X, "weights": weights, "parents": np.array(parents),
+               "offsets": rng.normal(size=(k, 3)), "frame_times": np.r_[times, rng.uniform(0, 2, 5)],
+               "method": "dqs" if i % 4 < 2 else "lbs"}
+        state = animation.keyframed_joint_rotations(rig["times"], rig["keys"])
+        model = animation.SkinnedMesh(X, weights, rig["parents"], rig["offsets"], method=rig["method"])
+        out.append(Case(f"a chain of {k}, {n_keys} keys, {rig['method']} #{i}",
+                        {"state": state, "model": model, "times": rig["frame_times"]}, rig))
+    first = out[0].inputs
+    out.append(Case("no frame times", {**first, "times": np.zeros(0)}, undefined=True))
+    out.append(Case("a model whose vertex count changes between frames",
+                    {**first, "model": lambda q: np.zeros((3 + int(10 * abs(q[0, 1])), 3))}, undefined=True))
     return out
 
 
