@@ -1,8 +1,8 @@
 """pymeshlab oracles for §1.6, Def 2.1.3 and §2.1.4: topological measures, discrete curvature, self-intersecting
 faces and the MLS projection ``compute_mls_projection_apss``.
 
-Conventions at the boundary: pymeshlab's ``get_topological_measures()`` counts non-manifold edges and vertices its
-own way (a vertex joining two fans counts once)."""
+Conventions at the boundary: pymeshlab's ``get_topological_measures()`` counts the edges of a non-manifold edge
+its own way (the fin's χ is not its domain)."""
 
 from __future__ import annotations
 
@@ -44,15 +44,27 @@ def mean_curvature(V, F):
     return -curvature(np.asarray(V, dtype=np.float64), np.asarray(F), "Mean Curvature")
 
 
-def topology(case):
+def _mesh_set(case):
+    """A MeshSet holding the case's mesh: ``F`` from the inputs, the positions from ``data["V"]``."""
     import pymeshlab
 
-    V, F = mesh_arrays(case)
     ms = pymeshlab.MeshSet()
-    ms.add_mesh(pymeshlab.Mesh(V, F.astype(np.int32)))
-    m = ms.get_topological_measures()
-    chi = m["vertices_number"] - m["unreferenced_vertices"] - m["edges_number"] + m["faces_number"]
-    return np.array([m["non_two_manifold_edges"], m["non_two_manifold_vertices"], chi])
+    V = np.asarray(case.data["V"], dtype=np.float64)
+    ms.add_mesh(pymeshlab.Mesh(V, np.asarray(case.inputs["F"], dtype=np.int32)))
+    return ms
+
+
+def non_manifold_vertices(case):
+    """The vertices ``compute_selection_by_non_manifold_per_vertex`` selects."""
+    ms = _mesh_set(case)
+    ms.compute_selection_by_non_manifold_per_vertex()
+    return np.flatnonzero(ms.current_mesh().vertex_selection_array())
+
+
+def euler_characteristic(case):
+    """χ = V − E + F from ``get_topological_measures()``, the unreferenced vertices left out."""
+    m = _mesh_set(case).get_topological_measures()
+    return m["vertices_number"] - m["unreferenced_vertices"] - m["edges_number"] + m["faces_number"]
 
 
 def self_intersecting_faces(case):

@@ -180,9 +180,14 @@ EQUATIONS: dict[str, Equation] = {
     "def-2.1.1": Equation(r"S = \{\mathbf{x} : f(\mathbf{x}) = 0\},\quad \mathbf{n} = \nabla f(\mathbf{p}),\quad"
                           r" K = \frac{\nabla f^T \operatorname{adj}(\nabla^2 f)\nabla f}{\|\nabla f\|^4}",
                           errata=("E2.1-1",)),
+    "sec-2.1.1-implicit-mean-curvature": Equation(r"H = \frac{\nabla f \, \nabla^2 f \, \nabla f^T - \|\nabla f\|^2"
+                                                  r" \operatorname{tr} \nabla^2 f}{2\|\nabla f\|^3}"),
     "def-2.1.2": Equation(r"C = \{\gamma(t) : t \in \mathcal{D}\},\quad t^* = \operatorname{argmin}_{t \in \mathcal{D}}"
                           r" \|\gamma(t) - \mathbf{x}\|"),
-    "def-2.1.3": Equation(r"\chi = |V| - |E| + |\mathcal{F}| = 2 - 2g"),
+    "def-2.1.3": Equation(r"e \in E \text{ non-manifold} \iff |\{f \in \mathcal{F} : e \subset f\}| > 2"),
+    "sec-2.1.3-non-manifold-vertices": Equation(r"v \text{ non-manifold} \iff \text{the faces at } v"
+                                                r" \text{ form more than one fan}"),
+    "sec-2.1.3-euler-characteristic": Equation(r"\chi = |V| - |E| + |\mathcal{F}| = 2 - 2g"),
     "sec-2.1.3-self-intersections": Equation(r"f_a \cap f_b \neq \emptyset,\quad f_a, f_b \in \mathcal{F}"
                                              r" \text{ sharing no vertex}"),
     "def-2.1.4": Equation(r"S_P = \{\mathbf{x} : F(\mathbf{x}) = \mathbf{x}\},\quad F(\mathbf{r}) ="

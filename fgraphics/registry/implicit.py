@@ -13,23 +13,27 @@ _CURVATURE = Tolerance(1e-10, "float64 rounding of Goldman's formulas in the gra
                               "and |∇f|⁴); the curvatures of the cases are O(0.1–1)")
 
 
-def _implicit_adapter(gradient, hessian):
-    return implicit.implicit_gaussian_curvature(gradient, hessian), implicit.implicit_mean_curvature(gradient, hessian)
+def _chart(oracle):
+    return (Oracle("sympy-parametric-chart", oracle,
+                   Tolerance(1e-9, "the chart's principal curvatures at 30 digits vs Goldman's formula in float64"),
+                   ("sympy", "mpmath"), domain=lambda c: not c.undefined),)
 
 
 DERIVATIONS = (
-    Derivation("def-2.1.1", "Definition 2.1.1", "Implicit surface: normal, tangent plane, sign test, curvature",
-               "implemented", reference=_implicit_adapter,
+    Derivation("def-2.1.1", "Definition 2.1.1", "Implicit surface: normal, tangent plane, sign test; Gaussian curvature",
+               "implemented", reference=implicit.implicit_gaussian_curvature,
                functions=(implicit.implicit_gaussian_curvature,
-                          implicit.implicit_mean_curvature,
                           implicit.implicit_principal_curvatures, implicit.implicit_normal,
                           implicit.tangent_plane_residual, implicit.classify,
                           implicit.union, implicit.intersection,
                           implicit.difference, implicit.implicit_curve_curvature),
                cases=cases.implicit_cases, tolerance=_CURVATURE,
-               oracles=(Oracle("sympy-parametric-chart", sympy_surfaces.implicit_curvatures_parametric,
-                               Tolerance(1e-9, "the chart's K, H at 30 digits vs Goldman's formulas in float64"),
-                               ("sympy", "mpmath"), domain=lambda c: not c.undefined),)),
+               oracles=_chart(sympy_surfaces.implicit_gaussian_curvature_parametric)),
+    Derivation("sec-2.1.1-implicit-mean-curvature", "§2.1.1 (Definition 2.1.1)",
+               "Mean curvature of an implicit surface, H = −½ div(∇f/‖∇f‖)", "implemented",
+               reference=implicit.implicit_mean_curvature, functions=(implicit.implicit_mean_curvature,),
+               cases=cases.implicit_cases, tolerance=_CURVATURE,
+               oracles=_chart(sympy_surfaces.implicit_mean_curvature_parametric)),
     Derivation("def-2.1.2", "Definition 2.1.2", "Parameterised curve: sampling, and the closest parameter t*",
                "implemented", reference=parametric.closest_parameter,
                functions=(parametric.closest_parameter, parametric.on_curve,

@@ -18,6 +18,7 @@ def _defined(case: Case) -> bool:
 
 _COUNTS = Tolerance(0.5, "integer counts: any difference is at least 1", measure="absolute")
 _FLAGS = Tolerance(0.5, "0/1 flags: any difference is 1", measure="absolute")
+_INDICES = Tolerance(0.5, "vertex indices (sorted, unique): any difference is at least 1", measure="absolute")
 _FAST = Tolerance(1e-10, "drjit float64 per-face kernels and scatter-adds: the same sums in another order")
 
 
@@ -26,12 +27,6 @@ def _self_intersecting_faces(V, F):
     flag = np.zeros(len(F))
     flag[topology.self_intersections(V, F).ravel()] = 1.0
     return flag
-
-
-def _topology(V, F):
-    """(non-manifold edges, non-manifold vertices, χ) as counts."""
-    return np.array([len(topology.non_manifold_edges(F)), len(topology.non_manifold_vertices(F, len(V))),
-                     topology.euler_characteristic(F)])
 
 
 def _dense(function):
@@ -110,18 +105,29 @@ DERIVATIONS = (
                fast=fast_mesh.mean_curvature_normal, fast_tolerance=_FAST,
                oracles=(Oracle("libigl", libigl_mesh.mean_curvature_normal,
                                Tolerance(1e-10, "cotmatrix and massmatrix: rounding"), ("igl",), domain=_defined),)),
-    Derivation("def-2.1.3", "Definition 2.1.3", "Triangle mesh: edges, boundary, manifoldness, χ, genus",
-               "implemented", reference=_topology,
-               functions=(topology.edges, topology.edge_faces,
-                          topology.boundary_vertices, topology.boundary_loops,
-                          topology.non_manifold_edges,
-                          topology.non_manifold_vertices, topology.self_intersections,
-                          topology.euler_characteristic, topology.genus,
-                          topology.is_manifold),
-               cases=cases.topology_cases, tolerance=_COUNTS,
-               oracles=(Oracle("libigl", libigl_mesh.topology, _COUNTS, ("igl",)),
-                        Oracle("pymeshlab", pymeshlab.topology, _COUNTS, ("pymeshlab",),
-                               domain=lambda c: "fin" not in c.name))),
+    Derivation("def-2.1.3", "Definition 2.1.3", "Triangle mesh: edges, boundary; non-manifold edges (> 2 faces)",
+               "implemented", reference=topology.non_manifold_edges, public=topology.non_manifold_edges,
+               answer=answers.edge_set,
+               functions=(topology.non_manifold_edges, topology.edges, topology.edge_faces,
+                          topology.boundary_vertices, topology.boundary_loops, topology.is_manifold),
+               cases=cases.face_cases, tolerance=_INDICES,
+               oracles=(Oracle("libigl", libigl_mesh.non_manifold_edges, _INDICES, ("igl",), domain=_defined),)),
+    Derivation("sec-2.1.3-non-manifold-vertices", "§2.1.3 (Definition 2.1.3)",
+               "Non-manifold vertices (incident to two or more fans of faces)", "implemented",
+               reference=topology.non_manifold_vertices, public=topology.non_manifold_vertices,
+               answer=answers.index_set, functions=(topology.non_manifold_vertices,),
+               cases=cases.vertex_count_cases, tolerance=_INDICES,
+               oracles=(Oracle("libigl", libigl_mesh.non_manifold_vertices, _INDICES, ("igl",), domain=_defined),
+                        Oracle("pymeshlab", pymeshlab.non_manifold_vertices, _INDICES, ("pymeshlab",),
+                               domain=_defined))),
+    Derivation("sec-2.1.3-euler-characteristic", "§2.1.3 (Definition 2.1.3)",
+               "Euler characteristic χ = |V| − |E| + |F| and genus", "implemented",
+               reference=topology.euler_characteristic,
+               functions=(topology.euler_characteristic, topology.genus),
+               cases=cases.face_cases, tolerance=_COUNTS,
+               oracles=(Oracle("libigl", libigl_mesh.euler_characteristic, _COUNTS, ("igl",), domain=_defined),
+                        Oracle("pymeshlab", pymeshlab.euler_characteristic, _COUNTS, ("pymeshlab",),
+                               domain=lambda c: not c.undefined and "fin" not in c.name))),  # see its docstring
     Derivation("sec-2.1.3-self-intersections", "§2.1.3 (Definition 2.1.3)", "Self-intersecting faces of a mesh",
                "implemented", reference=_self_intersecting_faces, public=topology.self_intersections,
                answer=answers.face_flags, functions=(topology.self_intersections,), cases=cases.self_intersection_cases,

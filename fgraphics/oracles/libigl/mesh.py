@@ -52,16 +52,30 @@ def mean_curvature_normal(case):
     return (C @ V) / M.diagonal()[:, None]
 
 
-def topology(case):
-    """(non-manifold edges, non-manifold vertices, χ) from libigl."""
+def non_manifold_edges(case):
+    """The edges {i, j}, i < j, in lexicographic order, that ``is_edge_manifold`` flags non-manifold."""
     import igl
 
-    V, F = mesh_arrays(case)
-    BE = igl.is_edge_manifold(F)[4]
+    F = np.asarray(case.inputs["F"], dtype=np.int64)
+    E, BE = (np.asarray(a) for a in igl.is_edge_manifold(F)[2::2])
+    return np.unique(np.sort(E[~BE.astype(bool)], axis=1), axis=0).reshape(-1, 2)
+
+
+def non_manifold_vertices(case):
+    """The vertices, in order, that ``is_vertex_manifold`` flags non-manifold, among those the faces use."""
+    import igl
+
+    F = np.asarray(case.inputs["F"], dtype=np.int64)
     vertex_ok = np.asarray(igl.is_vertex_manifold(F), dtype=bool)
     referenced = np.zeros(len(vertex_ok), dtype=bool)
     referenced[F.reshape(-1)] = True
-    return np.array([np.count_nonzero(~BE), np.count_nonzero(~vertex_ok & referenced), igl.euler_characteristic(F)])
+    return np.flatnonzero(~vertex_ok & referenced)
+
+
+def euler_characteristic(case):
+    import igl
+
+    return igl.euler_characteristic(np.asarray(case.inputs["F"], dtype=np.int64))
 
 
 def vertex_normals(case):

@@ -306,7 +306,7 @@ def is_geodesic(case):
     return np.abs(geodesic_curvature(case)) <= 1e-9 * np.maximum(1.0, np.abs(curve_normal_curvature(case)))
 
 
-def implicit_curvatures_parametric(case):
+def _implicit_curvatures_parametric(case):
     """K and H of the implicit surface from a parametric chart of it, ``extra["chart"]`` at ``extra["uv"]``,
     with the chart's normal turned to ∇f's side."""
     chart, (u2, v2) = case.data.extra["chart"], case.data.extra["uv"]
@@ -315,6 +315,16 @@ def implicit_curvatures_parametric(case):
     N = gauss_map(other)
     side = np.sign(np.sum(N * np.asarray(case.inputs["gradient"], dtype=np.float64), -1))
     return k1 * k2, side * 0.5 * (k1 + k2)
+
+
+def implicit_gaussian_curvature_parametric(case):
+    """K = κ1κ2 of the implicit surface from a parametric chart of it (the chart's principal curvatures)."""
+    return _implicit_curvatures_parametric(case)[0]
+
+
+def implicit_mean_curvature_parametric(case):
+    """H = (κ1 + κ2)/2 of the implicit surface from a parametric chart of it, the chart's normal turned to ∇f."""
+    return _implicit_curvatures_parametric(case)[1]
 
 
 def jacobian(case) -> np.ndarray:

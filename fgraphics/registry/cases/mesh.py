@@ -53,14 +53,45 @@ def combinatorial_mesh_cases(n: int = 20, seed: int = 0) -> list[Case]:
             for c in mesh_cases(n, seed)]
 
 
-def topology_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    out = [c for c in mesh_cases(n, seed) if not c.undefined]
+def _topology_meshes(n: int, seed: int) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """The defined meshes of :func:`mesh_cases` (closed, open, noisy); meshes with fins (an edge in three or four
+    faces, names saying "fin"); meshes where two fans of faces meet at a vertex."""
+    out = [(c.name, c.inputs["V"], c.inputs["F"]) for c in mesh_cases(n, seed) if not c.undefined]
     V, F = generate.torus(2.0, 0.6, 8, 6)
-    out.append(Case("torus with a fin (an edge in three faces)", {"V": np.r_[V, [[0.0, 0.0, 3.0]]],
-                                                                  "F": np.r_[F, [[F[0, 0], F[0, 1], len(V)]]]}))
+    for k in (0, 17):
+        out.append((f"torus with a fin on face {k} (an edge in three faces)", np.r_[V, [[0.0, 0.0, 3.0]]],
+                    np.r_[F, [[F[k, 0], F[k, 1], len(V)]]]))
+    V, F = generate.uv_sphere(1.0, 5, 8)
+    apex = len(V)
+    out.append(("UV sphere with two fins, one edge in four faces", np.r_[V, [[0, 0, 3.0], [3.0, 0, 0], [0, 3.0, 0]]],
+                np.r_[F, [[F[7, 1], F[7, 2], apex], [F[7, 1], F[7, 2], apex + 1], [F[3, 0], F[3, 2], apex + 2]]]))
     bowtie = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0]])
-    out.append(Case("bowtie (two fans at one vertex)", {"V": bowtie, "F": np.array([[0, 1, 2], [0, 3, 4]])}))
+    out.append(("bowtie (two fans at one vertex)", bowtie, np.array([[0, 1, 2], [0, 3, 4]])))
+    T = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    tetra = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    out.append(("two tetrahedra sharing vertex 3", np.r_[T, T[:3] + [0.0, 0.0, 2.0]],
+                np.r_[tetra, np.where(tetra == 3, 3, tetra + 4)]))
     return out
+
+
+_REPEATED = np.array([[0, 1, 2], [2, 2, 3]])  # a face that repeats a vertex: not a triangle
+
+
+def face_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """The topology meshes as ``F`` alone (the positions in ``data["V"]``, for the oracles that need a mesh), and
+    a face that repeats a vertex (undefined)."""
+    out = [Case(name, {"F": F}, {"V": V}) for name, V, F in _topology_meshes(n, seed)]
+    return out + [Case("a face that repeats a vertex", {"F": _REPEATED}, {"V": np.eye(4)}, undefined=True)]
+
+
+def vertex_count_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """The topology meshes as ``F`` and ``n_vertices`` (the positions in ``data["V"]``); undefined: a face that
+    repeats a vertex, and a face index beyond ``n_vertices``."""
+    out = [Case(name, {"F": F, "n_vertices": len(V)}, {"V": V}) for name, V, F in _topology_meshes(n, seed)]
+    return out + [Case("a face that repeats a vertex", {"F": _REPEATED, "n_vertices": 4}, {"V": np.eye(4)},
+                       undefined=True),
+                  Case("a face index beyond n_vertices", {"F": np.array([[0, 1, 4]]), "n_vertices": 4},
+                       {"V": np.eye(5)}, undefined=True)]
 
 
 def self_intersection_cases(n: int = 20, seed: int = 0) -> list[Case]:
