@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+__all__ = ["SymbolicCurve", "CurveAnswer", "curve_derivatives", "SymbolicSurface", "SurfaceAnswer"]
 
 def _sympy():
     try:

@@ -229,6 +229,65 @@ def cotangent_laplacian_tangent(V, F):
     return C.tocsr()
 
 
+# ------------------------------------------------- chapter 2: implicit surfaces (§2.1.1) and triangle meshes (§2.1.3)
+
+
+def implicit_mean_curvature_right(gradient, hessian):
+    """H = (∇f H_f ∇fᵀ − ‖∇f‖² tr H_f) / (2‖∇f‖³), one point at a time (N̂ = ∇f/‖∇f‖)."""
+    g, Hf = np.asarray(gradient, float), np.asarray(hessian, float)
+    n = math.sqrt(g @ g)
+    if n == 0:
+        raise ValueError("∇f = 0: no tangent plane")
+    return (g @ Hf @ g - n * n * np.trace(Hf)) / (2 * n**3)
+
+
+def implicit_mean_curvature_trace_only(gradient, hessian):
+    """−tr H_f / (2‖∇f‖): the Laplacian of f alone, the curvature of f along ∇f itself not taken off."""
+    g, Hf = np.asarray(gradient, float), np.asarray(hessian, float)
+    return -np.trace(Hf) / (2 * math.sqrt(g @ g))
+
+
+def implicit_mean_curvature_plus(gradient, hessian):
+    """(∇f H_f ∇fᵀ + ‖∇f‖² tr H_f) / (2‖∇f‖³): a sign slipped inside the divergence."""
+    g, Hf = np.asarray(gradient, float), np.asarray(hessian, float)
+    n = math.sqrt(g @ g)
+    return (g @ Hf @ g + n * n * np.trace(Hf)) / (2 * n**3)
+
+
+def _edge_counts(F):
+    counts = {}
+    for face in np.asarray(F).tolist():
+        for a, b in ((face[0], face[1]), (face[1], face[2]), (face[2], face[0])):
+            counts[(min(a, b), max(a, b))] = counts.get((min(a, b), max(a, b)), 0) + 1
+    return counts
+
+
+def non_manifold_edges_right(F):
+    """The edges in more than two faces, counted in a dictionary; a face with a repeated vertex refused."""
+    if any(len(set(face)) < 3 for face in np.asarray(F).tolist()):
+        raise ValueError("a face repeats a vertex")
+    return np.array([e for e, k in _edge_counts(F).items() if k > 2], dtype=np.int64).reshape(-1, 2)
+
+
+def non_manifold_edges_two_or_more(F):
+    """Edges in two or more faces: every interior edge of a closed mesh reported."""
+    return np.array([e for e, k in _edge_counts(F).items() if k >= 2], dtype=np.int64).reshape(-1, 2)
+
+
+def non_manifold_edges_directed(F):
+    """Directed edges (a, b) counted apart from (b, a): an edge in three faces is seen at most twice one way."""
+    counts = {}
+    for face in np.asarray(F).tolist():
+        for e in ((face[0], face[1]), (face[1], face[2]), (face[2], face[0])):
+            counts[e] = counts.get(e, 0) + 1
+    return np.array([e for e, k in counts.items() if k > 2], dtype=np.int64).reshape(-1, 2)
+
+
+def non_manifold_edges_boundary(F):
+    """Edges in one face (the boundary) taken for the non-manifold ones."""
+    return np.array([e for e, k in _edge_counts(F).items() if k == 1], dtype=np.int64).reshape(-1, 2)
+
+
 # ----------------------------------------------------------------------------- chapter 3: quaternions (§3.3)
 
 
@@ -278,6 +337,27 @@ def rotate_half_angle_twice(q, vector):
     axis = q[1:] / np.linalg.norm(q[1:]) if np.linalg.norm(q[1:]) > 0 else np.array([1.0, 0, 0])
     v = np.asarray(vector, float)
     return v * math.cos(half) + np.cross(axis, v) * math.sin(half) + axis * (axis @ v) * (1 - math.cos(half))
+
+
+# ---------------------------------------------------------------------------- chapter 3: the animation loop (Def 3.0.1)
+
+
+def animate_right(state, model, times):
+    """for t in times: render(S, q(t)) — here the model's vertices p = f(q(t)), stacked."""
+    if len(times) == 0:
+        raise ValueError("no frames")
+    return np.stack([np.asarray(model(state(t)), float) for t in times])
+
+
+def animate_first_state(state, model, times):
+    """q evaluated once, before the loop: every frame is the first one."""
+    q = state(times[0])
+    return np.stack([np.asarray(model(q), float) for _ in times])
+
+
+def animate_frame_numbers(state, model, times):
+    """The notes' loop variable t = 0, 1, 2, … taken for the time: q(frame number), not q(t)."""
+    return np.stack([np.asarray(model(state(min(float(k), float(times[-1])))), float) for k in range(len(times))])
 
 
 # ------------------------------------------------------------------------------ chapter 4: radiometry (§4.1)
@@ -463,6 +543,16 @@ GALLERY = (
     ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_without_half, False),
     ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_no_diagonal, False),
     ("sec-1.6.1-cotangent-laplacian", cotangent_laplacian_tangent, False),
+    ("sec-2.1.1-implicit-mean-curvature", implicit_mean_curvature_right, True),
+    ("sec-2.1.1-implicit-mean-curvature", implicit_mean_curvature_trace_only, False),
+    ("sec-2.1.1-implicit-mean-curvature", implicit_mean_curvature_plus, False),
+    ("def-2.1.3", non_manifold_edges_right, True),
+    ("def-2.1.3", non_manifold_edges_two_or_more, False),
+    ("def-2.1.3", non_manifold_edges_directed, False),
+    ("def-2.1.3", non_manifold_edges_boundary, False),
+    ("def-3.0.1", animate_right, True),
+    ("def-3.0.1", animate_first_state, False),
+    ("def-3.0.1", animate_frame_numbers, False),
     ("def-3.3.1", multiply_right, True),
     ("def-3.3.1", multiply_cross_reversed, False),
     ("def-3.3.1", multiply_plus_dot, False),

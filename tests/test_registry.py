@@ -141,3 +141,15 @@ def test_a_subject_called_like_the_public_function_reads_as_the_reference(d):
         assert scaled_error(read(d.public(**case.inputs), case.inputs), d.reference(**case.inputs)) == 0, case.name
     (r,) = conformance.run_derivation(d, n_cases=1, seed=0, subject=d.public)
     assert r.status == "pass", r.detail
+
+
+@pytest.mark.parametrize("d", IMPLEMENTED, ids=lambda d: d.id)
+def test_a_subject_is_called_like_a_public_function_of_fgraphics(d):
+    # a student can only write what is documented: the signature a --subject shares is a public function (or
+    # class) of an fgraphics module, listed in its __all__, never a registry adapter
+    import importlib
+
+    f = d.subject_signature
+    module = importlib.import_module(f.__module__)
+    assert not f.__module__.startswith("fgraphics.registry"), f"{d.id}: the subject imitates {f.__qualname__}"
+    assert f.__name__ in getattr(module, "__all__", ()), f"{d.id}: {f.__module__}.{f.__name__} is not public"
