@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["render_command", "MITSUBA_INTEGRATORS", "add_parser"]
+__all__ = ["render_command", "judge", "MITSUBA_INTEGRATORS", "add_parser"]
 
 #: The Mitsuba integrator each reference integrator is compared with (AO: ``direct`` in a white world).
 MITSUBA_INTEGRATORS = {"ao": "direct", "direct": "direct", "path": "path", "recursive": "path"}
@@ -37,14 +37,43 @@ def _tile_side(H: int, W: int) -> int:
     return max(k for k in range(1, 9) if H % k == 0 and W % k == 0)
 
 
-def _tile_test(image, reference, n_a: int, n_b: int, *, side: int | None):
-    """The Welch test on the means of side × side tiles (``None``: the whole image as one tile)."""
+def _tile_test(image, reference, n_a: int, n_b: int, *, side: int | None, same_estimator: bool = False):
+    """The Welch test on the means of side × side tiles (``None``: the whole image as one tile); with
+    ``same_estimator`` the reference's per-sample variance is a floor of ours, tile by tile, as for the pixels."""
     from ..rendering import validation
 
     k = image.mean.shape[:2] if side is None else (side, side)
     a = validation.tile_means(image.mean, image.variance, k)
     b = validation.tile_means(reference.mean, reference.variance, k)
-    return validation.welch_test(*a, *b, n_a=n_a * k[0] * k[1], n_b=n_b * k[0] * k[1])
+    return validation.welch_test(*a, *b, n_a=n_a * k[0] * k[1], n_b=n_b * k[0] * k[1], same_estimator=same_estimator)
+
+
+def judge(image, reference, *, integrator: str, strategy: str | None, spp: int, n_reference: int) -> dict:
+    """The verdict of ``--compare`` on our XYZ render ``image`` against Mitsuba's ``reference`` (both with
+    ``.mean`` and ``.variance`` (H, W, 3)): the summary's keys, and ``"pixels"``, the per-pixel comparison.
+
+    Where both run the same estimator (direct and path with MIS, Mitsuba's own), every pixel and every 8 × 8 tile
+    must pass, each with Mitsuba's per-sample variance as a floor of ours: a tile's mean has the power to see a 5%
+    change of albedo that 16-sample pixels cannot, and the floor keeps a tile whose few samples missed the rare
+    bright paths (caustics through the mirror) from reporting too small a variance. Otherwise (BSDF or emitter sampling alone, the recursive
+    tracer, AO) a pixel's few samples do not estimate its own heavy-tailed variance, so the verdict is the whole
+    image's mean; the per-pixel test is reported, not judged (docs/cli.md has the measured rates)."""
+    from ..rendering import validation
+
+    H, W = image.mean.shape[:2]
+    same = integrator in ("direct", "path") and strategy in (None, "mis")
+    result = validation.welch_test(image.mean, image.variance, reference.mean, reference.variance, n_a=spp,
+                                   n_b=n_reference, same_estimator=same)
+    tiles = _tile_test(image, reference, spp, n_reference, side=_tile_side(H, W) if same else None,
+                       same_estimator=same)
+    passed = (result.passed and tiles.passed) if same else tiles.passed
+    judged = "every pixel and every tile" if same else "the image mean (the per-pixel test is not a verdict here)"
+    return {"passed": passed, "pass_fraction": result.pass_fraction,
+            "max_abs_z": float(np.max(np.abs(result.z))), "per_pixel_passed": result.passed,
+            "tiles": list(tiles.z.shape[:2]), "tiles_passed": tiles.passed, "judged": judged,
+            "verdict": f"{'PASS' if passed else 'FAIL'} ({judged}); pixels: {result.summary()}; "
+                       f"{tiles.z.shape[0]} × {tiles.z.shape[1]} tile(s): max |z| = {np.max(np.abs(tiles.z)):.2f}",
+            "pixels": result}
 
 
 def render_command(source: str, integrator: str, spp: int, out: str | None, *, resolution: int = 64,
@@ -86,25 +115,9 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
             nested["max_depth"] = max_depth
         n_mitsuba = mitsuba_spp or 4 * spp
         reference = mitsuba_render.render_moments(d, nested, n_mitsuba, seed + 1)
-        # Mitsuba's direct and path (NEE + MIS) are our direct and our path with strategy "mis": the same
-        # estimators, so Mitsuba's per-sample variance is a floor of ours (skewed pixels at low spp)
-        same = integrator in ("direct", "path") and strategy in (None, "mis")
-        result = validation.welch_test(image.mean, image.variance, reference.mean, reference.variance, n_a=spp,
-                                       n_b=n_mitsuba, same_estimator=same)
-        tiles = _tile_test(image, reference, spp, n_mitsuba, side=_tile_side(H, W) if same else None)
-        # The verdict. Where both run the same estimator: every pixel (with Mitsuba's per-sample variance as a floor)
-        # and every 8 × 8 tile, whose means have the power to see a 5% change of albedo that 16 spp pixels cannot.
-        # Otherwise (BSDF or emitter sampling alone, the recursive tracer, AO): the pixels' few samples do not
-        # estimate their own heavy-tailed variance, so the verdict is the whole image's mean; the per-pixel test
-        # is reported, not judged (docs/cli.md has the measured false-failure and detection rates).
-        passed = (result.passed and tiles.passed) if same else tiles.passed
-        judged = "every pixel and every tile" if same else "the image mean (the per-pixel test is not a verdict here)"
-        summary.update({"mitsuba": nested, "passed": passed, "pass_fraction": result.pass_fraction,
-                        "max_abs_z": float(np.max(np.abs(result.z))), "per_pixel_passed": result.passed,
-                        "tiles": list(tiles.z.shape[:2]), "tiles_passed": tiles.passed, "judged": judged,
-                        "verdict": f"{'PASS' if passed else 'FAIL'} ({judged}); pixels: {result.summary()}; "
-                                   f"{tiles.z.shape[0]} × {tiles.z.shape[1]} tile(s): max |z| = "
-                                   f"{np.max(np.abs(tiles.z)):.2f}"})
+        verdict = judge(image, reference, integrator=integrator, strategy=strategy, spp=spp, n_reference=n_mitsuba)
+        result = verdict.pop("pixels")
+        summary.update({"mitsuba": nested, **verdict})
         panels.append(reference.mean @ np.linalg.inv(validation.SRGB_TO_XYZ).T)
         arrays.update({"mitsuba_mean": reference.mean, "mitsuba_variance": reference.variance, "z": result.z})
         z = np.max(np.abs(result.z), axis=-1) / 5.0  # |z| = 5 is white

@@ -43,3 +43,24 @@ def test_compare_judges_each_estimator_by_a_test_it_can_pass(capsys):
         assert code == 0 and summary["passed"] and summary["judged"].startswith(judged), summary
         assert summary["tiles"] == ([1, 1] if strategy == "bsdf" else [2, 2])
         assert summary["per_pixel_passed"] == (strategy == "mis")
+
+
+@pytest.mark.notes("sec-4.2.2-path-tracing")
+def test_a_tile_whose_samples_missed_the_rare_paths_borrows_the_references_variance():
+    # at 64², 16 spp, our MIS path tracer in the mirror box failed 19 of 20 seeds against a 256-spp Mitsuba render:
+    # most 8 × 8 tiles missed the rare bright paths through the mirror, so their own variance was too small. The
+    # same estimator's per-sample variance from the reference is the floor, for tiles as for pixels
+    from types import SimpleNamespace
+
+    from fgraphics.cli.render import judge
+
+    rng = np.random.default_rng(0)
+    truth = np.full((16, 16, 3), 0.5)
+    ours = SimpleNamespace(mean=truth - 0.0015 + rng.normal(scale=1e-4, size=truth.shape),
+                           variance=np.full(truth.shape, 1e-8))  # 16 samples that all missed the bright paths
+    reference = SimpleNamespace(mean=truth + rng.normal(scale=3e-3, size=truth.shape),
+                                variance=np.full(truth.shape, 9e-6))  # 64 samples per pixel: σ² per sample 5.8e-4
+    same = judge(ours, reference, integrator="path", strategy="mis", spp=16, n_reference=64)
+    assert same["tiles_passed"] and same["passed"], same["verdict"]
+    farther = SimpleNamespace(mean=ours.mean - 0.006, variance=ours.variance)  # 7 more of its standard errors
+    assert not judge(farther, reference, integrator="path", strategy="mis", spp=16, n_reference=64)["tiles_passed"]
