@@ -54,16 +54,18 @@ def face_flags(value: Any, inputs: dict) -> np.ndarray:
 
 
 def edge_set(value: Any, inputs: dict | None = None) -> np.ndarray:
-    """Edges answered as index pairs in any order and orientation, as the sorted unique rows {i, j}, i < j."""
-    a = np.asarray(value)
+    """Edges answered as index pairs in any order and orientation (an array, a list or a set of pairs), as the
+    sorted unique rows {i, j}, i < j."""
+    a = np.asarray([tuple(e) for e in value] if isinstance(value, (set, frozenset)) else value)
     if a.size and (a.ndim != 2 or a.shape[-1] != 2 or not np.issubdtype(a.dtype, np.integer)):
         raise ValueError(f"expected edges as a (k, 2) int array, got {a.dtype} of shape {a.shape}")
     return np.unique(np.sort(a.reshape(-1, 2).astype(np.int64), axis=1), axis=0).reshape(-1, 2)
 
 
 def index_set(value: Any, inputs: dict | None = None) -> np.ndarray:
-    """Indices answered in any order (or as a boolean mask), as the sorted unique indices."""
-    a = np.asarray(value)
+    """Indices answered in any order (an array, a list or a set), or as a boolean mask, as the sorted unique
+    indices."""
+    a = np.asarray(sorted(value) if isinstance(value, (set, frozenset)) else value)
     if a.dtype == bool:
         return np.flatnonzero(a)
     if a.size and (a.ndim != 1 or not np.issubdtype(a.dtype, np.integer)):
