@@ -209,3 +209,14 @@ def test_a_problem_with_many_answers_is_judged_by_its_defining_property():
         (r,) = conformance.run_derivation(d, n_cases=2, seed=0, subject=wrong, strict=False)
         assert r.status == "fail" and r.detail.startswith("2 of"), (wrong.__name__, r.detail)
         assert r.counterexample["case"] == "two points" and "defining property" in r.counterexample["why"]
+
+
+def test_the_signature_shows_an_example_whose_answer_is_not_empty():
+    # --signature prints the call and an example; for a set (the non-manifold edges) the first mesh's answer is
+    # empty, which shows nothing of the answer's form: the first case with a non-empty answer is shown
+    from fgraphics.conformance import subject
+
+    text = subject.signature(registry.get("def-2.1.3"))
+    assert "def non_manifold_edges(F)" in text and "example (torus with a fin" in text, text
+    assert "answer: [[0, 6]]" in text and "--subject mymodule:non_manifold_edges" in text
+    assert "example (" in subject.signature(registry.get("sec-1.1.3-curvature"))

@@ -156,15 +156,19 @@ def signature(d) -> str:
     lines += [f"  tolerance: {d.tolerance.value:g} ({d.tolerance.measure}) — {d.tolerance.reason}",
               "  called with keyword arguments, or positionally in this order; a function of one point is called",
               "  element by element on a batch; raise ValueError (or return NaN) where the quantity is undefined."]
+    example = None  # the first defined case, or better the first whose answer is not empty (a set of edges)
     for case in d.cases(1, 0):
-        if case.undefined:
-            continue
-        answer = call(ref, **case.inputs)
-        if answer.error is None:
-            shapes = [np.shape(leaf) for leaf in leaves(answer.value)]
-            lines += [f"  example ({case.name}):",
-                      f"    input:  {describe(case.inputs, 300)}",
-                      f"    answer: {describe(answer.value, 300)}  (shapes {shapes})"]
-            break
+        answer = None if case.undefined else call(ref, **case.inputs)
+        if answer is not None and answer.error is None:
+            example = example or (case, answer)
+            if all(np.size(leaf) for leaf in leaves(answer.value)):
+                example = (case, answer)
+                break
+    if example is not None:
+        case, answer = example
+        shapes = [np.shape(leaf) for leaf in leaves(answer.value)]
+        lines += [f"  example ({case.name}):",
+                  f"    input:  {describe(case.inputs, 300)}",
+                  f"    answer: {describe(answer.value, 300)}  (shapes {shapes})"]
     lines.append(f"  fgraphics conformance --id {d.id} --subject mymodule:{ref.__name__}")
     return "\n".join(lines)
