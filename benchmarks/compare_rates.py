@@ -33,13 +33,13 @@ def rates(scene_name: str, integrator: str, strategy: str, *, resolution: int, s
           factor: int = 4) -> dict:
     """Over ``seeds`` seeds: the false failures of correct renders and the detections of every reflectance × 0.95
     (none for AO, which does not depend on the albedo)."""
+    import mitsuba as mi
+
     from fgraphics import fast
     from fgraphics.cli import render as render_cli
     from fgraphics.oracles.mitsuba import render as mitsuba_render
     from fgraphics.oracles.mitsuba import scenes
     from fgraphics.rendering import integrators, scene
-
-    import mitsuba as mi
 
     ok, _ = fast.available()
     mi.set_variant("llvm_ad_rgb" if ok else "scalar_rgb")
