@@ -57,8 +57,9 @@ def non_manifold_edges(case):
     import igl
 
     F = np.asarray(case.inputs["F"], dtype=np.int64)
-    E, BE = (np.asarray(a) for a in igl.is_edge_manifold(F)[2::2])
-    return np.unique(np.sort(E[~BE.astype(bool)], axis=1), axis=0).reshape(-1, 2)
+    _, _, E, _, BE = igl.is_edge_manifold(F)  # E the unique edges, BE True on the manifold ones
+    E, BE = np.asarray(E), np.asarray(BE, dtype=bool)
+    return np.unique(np.sort(E[~BE], axis=1), axis=0).reshape(-1, 2)
 
 
 def non_manifold_vertices(case):
