@@ -350,7 +350,8 @@ def _point_to_plane_step(x, q, n, w):
 
 class _PrunedSearch:
     """Exact nearest neighbours in Q of the rows of X within ``max_distance`` (inf and len(Q) beyond it), by
-    ``scipy.spatial.cKDTree`` (built once, without compact nodes: faster queries from far-off starts, measured 2×).
+    ``scipy.spatial.cKDTree`` (built once, without compact nodes: faster queries from far-off starts, measured 2×;
+    32 points per leaf: ten ICP iterations 6% faster than scipy's 16, bunny 387 → 364 ms, range scan 1589 → 1496 ms).
 
     Pruned by the last iteration's matches (−1: none): uᵢ = ‖Xᵢ − Q[previousᵢ]‖ bounds the nearest distance from
     above, so a first query bounded by the 90th percentile of u answers most points and the rest are asked again with
@@ -361,7 +362,7 @@ class _PrunedSearch:
         from scipy.spatial import cKDTree
 
         self.Q = Q
-        self.tree = cKDTree(Q, compact_nodes=False)
+        self.tree = cKDTree(Q, leafsize=32, compact_nodes=False)
 
     def __call__(self, X, previous, max_distance, workers):
         if np.all(previous < 0):
