@@ -49,15 +49,34 @@ def _tile_test(image, reference, n_a: int, n_b: int, *, side: int | None, same_e
 
 
 def judge(image, reference, *, integrator: str, strategy: str | None, spp: int, n_reference: int) -> dict:
-    """The verdict of ``--compare`` on our XYZ render ``image`` against Mitsuba's ``reference`` (both with
-    ``.mean`` and ``.variance`` (H, W, 3)): the summary's keys, and ``"pixels"``, the per-pixel comparison.
+    """The verdict of ``--compare`` on our XYZ render against Mitsuba's.
 
     Where both run the same estimator (direct and path with MIS, Mitsuba's own), every pixel and every 8 × 8 tile
     must pass, each with Mitsuba's per-sample variance as a floor of ours: a tile's mean has the power to see a 5%
     change of albedo that 16-sample pixels cannot, and the floor keeps a tile whose few samples missed the rare
-    bright paths (caustics through the mirror) from reporting too small a variance. Otherwise (BSDF or emitter sampling alone, the recursive
-    tracer, AO) a pixel's few samples do not estimate its own heavy-tailed variance, so the verdict is the whole
-    image's mean; the per-pixel test is reported, not judged (docs/cli.md has the measured rates)."""
+    bright paths (caustics through the mirror) from reporting too small a variance. Otherwise (BSDF or emitter
+    sampling alone, the recursive tracer, AO) a pixel's few samples do not estimate its own heavy-tailed variance,
+    so the verdict is the whole image's mean; the per-pixel test is reported, not judged (docs/cli.md has the
+    measured rates).
+
+    Notes: §4.2.1 (Monte Carlo estimates and their variance), §4.2.2 (validating the renderers).
+
+    Parameters
+    ----------
+    image, reference : objects with ``.mean`` and ``.variance``, (H, W, 3) arrays
+        Our render and Mitsuba's: the XYZ mean and the variance of that mean per pixel.
+    integrator : str
+        Our integrator (``ao``, ``direct``, ``path``, ``recursive``).
+    strategy : str or None
+        Its light-sampling strategy (None: the integrator's default).
+    spp, n_reference : int
+        Samples per pixel of ours and of Mitsuba's.
+
+    Returns
+    -------
+    dict
+        The summary's keys (``passed``, ``judged``, ``verdict``, ...), and ``"pixels"``, the per-pixel comparison.
+    """
     from ..rendering import validation
 
     H, W = image.mean.shape[:2]
