@@ -33,26 +33,16 @@ def rates(scene_name: str, integrator: str, strategy: str, *, resolution: int, s
           factor: int = 4) -> dict:
     """Over ``seeds`` seeds: the false failures of correct renders and the detections of every reflectance × 0.95
     (none for AO, which does not depend on the albedo)."""
-    import mitsuba as mi
-
-    from fgraphics import fast
     from fgraphics.cli import render as render_cli
     from fgraphics.oracles.mitsuba import render as mitsuba_render
     from fgraphics.oracles.mitsuba import scenes
     from fgraphics.rendering import integrators, scene
 
-    ok, _ = fast.available()
-    mi.set_variant("llvm_ad_rgb" if ok else "scalar_rgb")
-    if ok:  # the lobe BSDF as a Mitsuba plugin, as ``fgraphics render`` registers it
-        from fgraphics.fast import integrators as fast_integrators
-
-        fast_integrators.register()
+    render_cli.set_up_mitsuba()
     d = scenes.SCENES[scene_name](resolution)
     s = scene.scene_from_mitsuba(d)
     changed = dataclasses.replace(s, reflectance=ALBEDO_CHANGE * s.reflectance)
-    nested = {"type": render_cli.MITSUBA_INTEGRATORS[integrator]}
-    if nested["type"] == "path":
-        nested["max_depth"] = 5
+    nested = render_cli.mitsuba_integrator(integrator)
     strategy_option = None if integrator in ("ao", "recursive") else strategy
     false_failures, detections = 0, 0
     for seed in range(seeds):

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["render_command", "judge", "MITSUBA_INTEGRATORS", "add_parser"]
+__all__ = ["render_command", "judge", "mitsuba_integrator", "set_up_mitsuba", "MITSUBA_INTEGRATORS", "add_parser"]
 
 #: The Mitsuba integrator each reference integrator is compared with (AO: ``direct`` in a white world).
 MITSUBA_INTEGRATORS = {"ao": "direct", "direct": "direct", "path": "path", "recursive": "path"}
@@ -46,6 +46,28 @@ def _tile_test(image, reference, n_a: int, n_b: int, *, side: int | None, same_e
     a = validation.tile_means(image.mean, image.variance, k)
     b = validation.tile_means(reference.mean, reference.variance, k)
     return validation.welch_test(*a, *b, n_a=n_a * k[0] * k[1], n_b=n_b * k[0] * k[1], same_estimator=same_estimator)
+
+
+def set_up_mitsuba() -> None:
+    """Mitsuba's LLVM variant and our lobe BSDF plugin where drjit's LLVM backend works, else ``scalar_rgb``."""
+    import mitsuba as mi
+
+    from .. import fast
+
+    ok, _ = fast.available()
+    mi.set_variant("llvm_ad_rgb" if ok else "scalar_rgb")
+    if ok:
+        from ..fast import integrators as fast_integrators
+
+        fast_integrators.register()
+
+
+def mitsuba_integrator(integrator: str, max_depth: int = 5) -> dict:
+    """The Mitsuba integrator dict ``--compare`` renders against ours (:data:`MITSUBA_INTEGRATORS`)."""
+    nested = {"type": MITSUBA_INTEGRATORS[integrator]}
+    if nested["type"] == "path":
+        nested["max_depth"] = max_depth
+    return nested
 
 
 def judge(image, reference, *, integrator: str, strategy: str | None, spp: int, n_reference: int) -> dict:
@@ -102,17 +124,9 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
     return a summary dict (timings, the comparison's verdict)."""
     import time
 
-    import mitsuba as mi
-
-    from .. import fast
     from ..rendering import integrators, scene, validation
 
-    ok, _ = fast.available()
-    mi.set_variant("llvm_ad_rgb" if ok else "scalar_rgb")
-    if ok:
-        from ..fast import integrators as fast_integrators
-
-        fast_integrators.register()
+    set_up_mitsuba()
     d = _scene_dict(source, resolution)
     s = scene.scene_from_mitsuba(d)
     start = time.perf_counter()
@@ -129,9 +143,7 @@ def render_command(source: str, integrator: str, spp: int, out: str | None, *, r
 
         if isinstance(d, str):
             raise ValueError("--compare needs a named test scene (an XML file is rendered as given)")
-        nested = {"type": MITSUBA_INTEGRATORS[integrator]}
-        if nested["type"] == "path":
-            nested["max_depth"] = max_depth
+        nested = mitsuba_integrator(integrator, max_depth)
         n_mitsuba = mitsuba_spp or 4 * spp
         reference = mitsuba_render.render_moments(d, nested, n_mitsuba, seed + 1)
         verdict = judge(image, reference, integrator=integrator, strategy=strategy, spp=spp, n_reference=n_mitsuba)
