@@ -6,7 +6,9 @@ import numpy as np
 
 
 def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a · b over the last axis, broadcast on the leading axes."""
+    """a · b over the last axis, broadcast on the leading axes (also Σ wᵢ xᵢ of two vectors: einsum, where
+    ``w @ x`` would call OpenBLAS's threaded ddot, whose threads then spin and halve the speed of the next
+    OpenMP or kd-tree work on two cores — a pykdtree query of the bunny 15 → 32 ms, measured)."""
     return np.einsum("...i,...i->...", a, b)
 
 

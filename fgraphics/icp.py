@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import _linalg
 from . import _validate as v
 from . import quaternion
 from .rigid import RigidTransform
@@ -236,7 +237,7 @@ def horn(p, q, w=None, *, centre: bool = True) -> RigidTransform:
     size = max(float(np.abs(p_c).max()), float(np.abs(q_c).max()))
     if size > 0:  # R does not depend on the size: Λ at size 1 (its entries are products of coordinates)
         p_c, q_c = p_c / size, q_c / size
-    scale = 0.5 * float(w @ (np.einsum("ij,ij->i", p_c, p_c) + np.einsum("ij,ij->i", q_c, q_c)))
+    scale = 0.5 * float(_linalg.dot(w, _linalg.dot(p_c, p_c) + _linalg.dot(q_c, q_c)))
     r, _ = optimal_quaternion(lambda_from_cross_covariance((w[:, None] * p_c).T @ q_c), scale=scale)
     R = quaternion.matrix_from_quaternion(r, normalize=True)
     return RigidTransform(R, q_bar - R @ p_bar)
@@ -274,7 +275,7 @@ def registration_error(R, t, p, q, w=None) -> float:
     w = np.ones(len(p)) if w is None else v.finite_array(w, "w")
     if w.shape != (len(p),):
         raise ValueError(f"w: expected shape ({len(p)},), got shape {w.shape}")
-    return float(w @ np.sum((T(p) - q) ** 2, -1))
+    return float(_linalg.dot(w, np.sum((T(p) - q) ** 2, -1)))
 
 
 def correspondence_weights(d) -> np.ndarray:
@@ -487,11 +488,11 @@ def iterate(solve, source, target, *, weights="notes", max_iterations=100, thres
         if method == "point-to-point":
             step = solve(x, y, w)
             residual = x @ step.R.T + step.t - y
-            error = float(w @ np.einsum("ij,ij->i", residual, residual))  # E(T), as registration_error
+            error = float(_linalg.dot(w, _linalg.dot(residual, residual)))  # E(T), as registration_error
         else:
             n = N[j[keep]]
             step = _point_to_plane_step(x, y, n, w)
-            error = float(w @ np.einsum("ij,ij->i", x @ step.R.T + step.t - y, n) ** 2)
+            error = float(_linalg.dot(w, _linalg.dot(x @ step.R.T + step.t - y, n) ** 2))
         T = step @ T
         index = np.where(keep, j, -1)
         matched = np.where(np.isfinite(d), j, -1)
