@@ -487,12 +487,12 @@ def iterate(solve, source, target, *, weights="notes", max_iterations=100, thres
         w = correspondence_weights(d[keep]) if weights == "notes" else np.ones(len(x))
         if method == "point-to-point":
             step = solve(x, y, w)
-            residual = x @ step.R.T + step.t - y
+            residual = step(x) - y
             error = float(_linalg.dot(w, _linalg.dot(residual, residual)))  # E(T), as registration_error
         else:
             n = N[j[keep]]
             step = _point_to_plane_step(x, y, n, w)
-            error = float(_linalg.dot(w, _linalg.dot(x @ step.R.T + step.t - y, n) ** 2))
+            error = float(_linalg.dot(w, _linalg.dot(step(x) - y, n) ** 2))
         T = step @ T
         index = np.where(keep, j, -1)
         matched = np.where(np.isfinite(d), j, -1)
