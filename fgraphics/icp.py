@@ -329,7 +329,7 @@ def _points(x, name: str) -> np.ndarray:
     return a
 
 
-def _point_to_plane_step(x, q, n, w):
+def point_to_plane_step(x, q, n, w) -> RigidTransform:
     """Linearised point-to-plane update (Chen–Medioni; Low 2004) about the centroid c of the xᵢ: minimise
     Σ wᵢ ((R (xᵢ − c) + c + t' − qᵢ)·nᵢ)² with R ≈ I + [α]×, the 6 × 6 weighted least squares
     [(xᵢ − c) × nᵢ, nᵢ] (α, t') = (qᵢ − xᵢ)·nᵢ; R is then the exact rotation by the vector α and
@@ -376,6 +376,113 @@ class _PrunedSearch:
         if np.any(miss) and second > first:
             d[miss], j[miss] = self.tree.query(X[miss], workers=workers, distance_upper_bound=second)
         return d, j
+
+
+@dataclass(frozen=True)
+class ICPProblem:
+    """A validated :func:`icp` call (:func:`icp_problem`), and the rules every ICP loop shares — this module's and
+    the fast path's (:mod:`fgraphics.fast.icp`): which pairs count and with what weight (:meth:`pairs`), when to
+    stop (:meth:`stop`), and the result in the caller's units (:meth:`result`).
+
+    Every length is divided by ``scale``, the power of two nearest the target's extent: the division is exact, so
+    the loops see the same neighbours and round the same way as on the caller's points, while distances and sums
+    of squares neither overflow nor underflow for coordinates from 1e-300 to 1e300 (``scipy``'s k-d tree squares
+    coordinates: unscaled, its distances are 0 below ~1e-160 and inf above ~1e150). ``max_distance`` is inf where
+    none was given; ``threshold`` stays in the caller's units."""
+
+    P: np.ndarray
+    Q: np.ndarray
+    N: np.ndarray | None
+    weights: str
+    max_iterations: int
+    threshold: float | None
+    relative_tolerance: float
+    max_distance: float
+    trim: float | None
+    initial: RigidTransform
+    method: str
+    rms_floor: float  # 1e-12 · D, D the diagonal of the target's bounding box: an RMS residual at rounding level
+    scale: float
+
+    def pairs(self, d) -> tuple[np.ndarray, np.ndarray]:
+        """(keep, w) for the nearest distances ``d`` ``(n,)`` (inf beyond ``max_distance``): the pairs kept (within
+        the ``trim`` quantile) and their weights ``(k,)``; ``ValueError`` when fewer than three are left."""
+        keep = np.isfinite(d)
+        if self.trim is not None:
+            keep &= d <= np.quantile(d[keep], self.trim) if np.any(keep) else keep
+        k = np.count_nonzero(keep)
+        if k < 3:
+            raise ValueError(f"icp: only {k} correspondences left (max_distance {self.max_distance}, trim "
+                             f"{self.trim}): the point sets do not overlap")
+        return keep, correspondence_weights(d[keep]) if self.weights == "notes" else np.ones(k)
+
+    def stop(self, errors: list[float], n_pairs: int) -> str | None:
+        """Why to stop after the (scaled) errors so far, the last from ``n_pairs`` pairs: ``"threshold"`` (E ≤ threshold;
+        by default n · (1e-12 · D)², D the target's bounding-box diagonal), ``"relative change"``, ``"max
+        iterations"``, or None to go on."""
+        if self.threshold is None:
+            reached = errors[-1] <= n_pairs * self.rms_floor**2
+        else:
+            with np.errstate(over="ignore", under="ignore"):  # E s² saturates: inf above any threshold, 0 below
+                reached = bool(np.float64(errors[-1]) * self.scale * self.scale <= self.threshold)
+        if reached:
+            return "threshold"
+        if len(errors) > 1 and abs(errors[-2] - errors[-1]) <= self.relative_tolerance * errors[-2]:
+            return "relative change"
+        return "max iterations" if len(errors) >= self.max_iterations else None
+
+    def result(self, T: RigidTransform, errors: list[float], reason: str, index: np.ndarray) -> ICPResult:
+        """The :class:`ICPResult` in the caller's units: T's translation times ``scale``, E times scale² (inf or
+        0 where E itself is beyond float64, for coordinates near 1e±300)."""
+        with np.errstate(over="ignore", under="ignore"):
+            E = np.array(errors) * self.scale * self.scale
+        return ICPResult(RigidTransform(T.R, T.t * self.scale), E, len(errors), reason != "max iterations",
+                         reason, index)
+
+
+def icp_problem(source, target, *, weights="notes", max_iterations=100, threshold=None, relative_tolerance=1e-10,
+                max_distance=None, trim=None, initial=None, method="point-to-point",
+                target_normals=None) -> ICPProblem:
+    """The arguments of :func:`icp` (same names, same meaning) validated into an :class:`ICPProblem`: P and Q as
+    ``(n, 3)`` and ``(m, 3)`` float64 arrays (mesh vertices taken out), the target's unit normals ``(m, 3)`` for
+    point-to-plane (or None), the initial motion (identity when None); ``ValueError`` for anything else.
+
+    Notes: §2.2.1 (the loop's inputs and its stopping rule)."""
+    P = _points(source, "source")
+    Q = _points(target, "target")
+    if weights not in ("notes", "uniform"):
+        raise ValueError(f"weights: expected 'notes' or 'uniform', got {weights!r}")
+    if method not in ("point-to-point", "point-to-plane"):
+        raise ValueError(f"method: expected 'point-to-point' or 'point-to-plane', got {method!r}")
+    if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) or max_iterations < 1:
+        raise ValueError(f"max_iterations: expected a positive integer, got {max_iterations!r}")
+    s = _exact_scale(Q)
+    threshold = None if threshold is None else v.finite_scalar(threshold, "threshold")
+    relative_tolerance = v.finite_scalar(relative_tolerance, "relative_tolerance")
+    max_distance = np.inf if max_distance is None else v.positive_scalar(max_distance, "max_distance") / s
+    if trim is not None and not (v.finite_scalar(trim, "trim") > 0 and trim <= 1):
+        raise ValueError(f"trim: expected a fraction in (0, 1], got {trim}")
+    N = None
+    if method == "point-to-plane":
+        if target_normals is None and hasattr(target, "vertex_normals"):
+            target_normals = target.vertex_normals
+        if target_normals is None:
+            raise ValueError("target_normals: point-to-plane needs one normal per target point")
+        N = v.unit_vectors(target_normals, "target_normals", 3, atol=1e-6)
+        if N.shape != Q.shape:
+            raise ValueError(f"target_normals: expected shape {Q.shape}, got shape {N.shape}")
+    T = RigidTransform.identity() if initial is None else initial
+    if not isinstance(T, RigidTransform):
+        raise ValueError(f"initial: expected a RigidTransform, got {type(T).__name__}")
+    Q = Q / s
+    return ICPProblem(P / s, Q, N, weights, int(max_iterations), threshold, relative_tolerance, max_distance, trim,
+                      RigidTransform(T.R, T.t / s), method, 1e-12 * float(np.linalg.norm(np.ptp(Q, axis=0))), s)
+
+
+def _exact_scale(Q) -> float:
+    """2ᵏ nearest the largest extent of the points Q (1 where they have none)."""
+    _, s = _linalg.bounding_box(Q)
+    return float(2.0 ** np.round(np.log2(s)))
 
 
 def icp(source, target, *, weights: str = "notes", max_iterations: int = 100, threshold: float | None = None,
@@ -430,77 +537,29 @@ def icp(source, target, *, weights: str = "notes", max_iterations: int = 100, th
     ICPResult
         transform (RigidTransform), errors per iteration, iterations, converged, reason, correspondences.
     """
-    return iterate(horn, source, target, weights=weights, max_iterations=max_iterations, threshold=threshold,
-                   relative_tolerance=relative_tolerance, max_distance=max_distance, trim=trim, initial=initial,
-                   method=method, target_normals=target_normals, workers=workers)
-
-
-def iterate(solve, source, target, *, weights="notes", max_iterations=100, threshold=None, relative_tolerance=1e-10,
-            max_distance=None, trim=None, initial=None, method="point-to-point", target_normals=None,
-            workers=-1, nearest=None) -> ICPResult:
-    """The loop of :func:`icp` with the point-to-point step ``solve(p, q, w) -> RigidTransform`` and the
-    correspondence search as parameters (the fast path passes its own): ``nearest(Q)`` returns ``search(X,
-    previous, max_distance, workers) -> (d, j)``, the exact nearest neighbours in Q of the rows of X (inf and len(Q)
-    beyond ``max_distance``; ``previous``, the last matches or −1, may prune the search); same arguments and
-    result as :func:`icp`."""
-    P = _points(source, "source")
-    Q = _points(target, "target")
-    if weights not in ("notes", "uniform"):
-        raise ValueError(f"weights: expected 'notes' or 'uniform', got {weights!r}")
-    if method not in ("point-to-point", "point-to-plane"):
-        raise ValueError(f"method: expected 'point-to-point' or 'point-to-plane', got {method!r}")
-    if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) or max_iterations < 1:
-        raise ValueError(f"max_iterations: expected a positive integer, got {max_iterations!r}")
-    rms_floor = 1e-12 * float(np.linalg.norm(np.ptp(Q, axis=0)))
-    threshold = None if threshold is None else v.finite_scalar(threshold, "threshold")
-    relative_tolerance = v.finite_scalar(relative_tolerance, "relative_tolerance")
-    if max_distance is not None:
-        max_distance = v.positive_scalar(max_distance, "max_distance")
-    if trim is not None and not (v.finite_scalar(trim, "trim") > 0 and trim <= 1):
-        raise ValueError(f"trim: expected a fraction in (0, 1], got {trim}")
-    if method == "point-to-plane":
-        if target_normals is None and hasattr(target, "vertex_normals"):
-            target_normals = target.vertex_normals
-        if target_normals is None:
-            raise ValueError("target_normals: point-to-plane needs one normal per target point")
-        N = v.unit_vectors(target_normals, "target_normals", 3, atol=1e-6)
-        if N.shape != Q.shape:
-            raise ValueError(f"target_normals: expected shape {Q.shape}, got shape {N.shape}")
-    T = RigidTransform.identity() if initial is None else initial
-    if not isinstance(T, RigidTransform):
-        raise ValueError(f"initial: expected a RigidTransform, got {type(T).__name__}")
-
-    search = (_PrunedSearch if nearest is None else nearest)(Q)
+    problem = icp_problem(source, target, weights=weights, max_iterations=max_iterations, threshold=threshold,
+                          relative_tolerance=relative_tolerance, max_distance=max_distance, trim=trim,
+                          initial=initial, method=method, target_normals=target_normals)
+    P, Q, T = problem.P, problem.Q, problem.initial
+    search = _PrunedSearch(Q)
     errors: list[float] = []
-    reason = "max iterations"
-    index = matched = np.full(len(P), -1)
-    for _ in range(max_iterations):
+    matched = np.full(len(P), -1)
+    while True:
         X = T(P)
-        d, j = search(X, matched, np.inf if max_distance is None else max_distance, workers)
-        keep = np.isfinite(d)
-        if trim is not None:
-            keep &= d <= np.quantile(d[keep], trim) if np.any(keep) else keep
-        if np.count_nonzero(keep) < 3:
-            raise ValueError(f"icp: only {np.count_nonzero(keep)} correspondences left (max_distance "
-                             f"{max_distance}, trim {trim}): the point sets do not overlap")
+        d, j = search(X, matched, problem.max_distance, workers)
+        keep, w = problem.pairs(d)
         x, y = X[keep], Q[j[keep]]
-        w = correspondence_weights(d[keep]) if weights == "notes" else np.ones(len(x))
-        if method == "point-to-point":
-            step = solve(x, y, w)
+        if problem.method == "point-to-point":
+            step = horn(x, y, w)
             residual = step(x) - y
             error = float(_linalg.dot(w, _linalg.dot(residual, residual)))  # E(T), as registration_error
         else:
-            n = N[j[keep]]
-            step = _point_to_plane_step(x, y, n, w)
+            n = problem.N[j[keep]]
+            step = point_to_plane_step(x, y, n, w)
             error = float(_linalg.dot(w, _linalg.dot(step(x) - y, n) ** 2))
         T = step @ T
-        index = np.where(keep, j, -1)
         matched = np.where(np.isfinite(d), j, -1)
         errors.append(error)
-        if error <= (len(x) * rms_floor**2 if threshold is None else threshold):
-            reason = "threshold"
-            break
-        if len(errors) > 1 and abs(errors[-2] - error) <= relative_tolerance * errors[-2]:
-            reason = "relative change"
-            break
-    return ICPResult(T, np.array(errors), len(errors), reason != "max iterations", reason, index)
+        reason = problem.stop(errors, len(x))
+        if reason is not None:
+            return problem.result(T, errors, reason, np.where(keep, j, -1))

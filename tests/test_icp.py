@@ -202,6 +202,27 @@ def test_stopping_rules():
 
 
 @pytest.mark.notes("sec-2.2.1-icp")
+@given(seed=st.integers(0, 2**16), e=st.integers(-300, 300), method=st.sampled_from(["point-to-point",
+                                                                                    "point-to-plane"]))
+def test_icp_holds_from_1e_minus_300_to_1e300(seed, e, method):
+    # the same motion at every scale (before: scipy's tree squares coordinates, and beyond ~1e±155 every distance
+    # was 0 or inf — "only 0 correspondences left"); E scales by 10^2e and saturates to 0 or inf beyond float64
+    rng = np.random.default_rng(seed)
+    Q = rng.uniform(size=(200, 3))
+    N = rng.normal(size=(200, 3))
+    N /= np.linalg.norm(N, axis=1, keepdims=True)
+    P = random_motion(rng, 0.2, 0.05)(Q[:150]) + rng.normal(scale=0.01, size=(150, 3))  # E stays above rounding
+    options = dict(weights="uniform", max_iterations=4, threshold=-1.0, relative_tolerance=-1.0, method=method,
+                   target_normals=N if method == "point-to-plane" else None)
+    unit, scaled = icp.icp(P, Q, **options), icp.icp(P * 10.0**e, Q * 10.0**e, **options)
+    assert np.array_equal(unit.correspondences, scaled.correspondences)
+    assert_allclose(scaled.transform.R, unit.transform.R, atol=1e-12)  # the inputs' rounding, 1e-16, amplified
+    assert_allclose(scaled.transform.t, unit.transform.t * 10.0**e, rtol=1e-10, atol=1e-12 * 10.0**e)
+    with np.errstate(over="ignore", under="ignore"):
+        assert_allclose(scaled.errors, unit.errors * 10.0**e * 10.0**e, rtol=1e-9, atol=1e-300)
+
+
+@pytest.mark.notes("sec-2.2.1-icp")
 def test_meshes_as_input():
     V, F = blob()
     Q = random_motion(np.random.default_rng(6), np.radians(3), 0.1)(V)
@@ -274,29 +295,23 @@ def test_fast_batch_equals_the_reference_problem_by_problem(fast_backend):
 
 
 @pytest.mark.notes("sec-2.2.1-icp")
-@given(seed=st.integers(0, 2**16), steps=st.integers(2, 6), grid=st.booleans(),
-       bound=st.sampled_from([None, 0.05, 0.3]))
-def test_fast_search_finds_the_exact_neighbours_at_every_iteration(seed, steps, grid, bound):
-    # the fast ICP keeps a match where the second-nearest bound proves it unchanged: along a sequence of shrinking
-    # motions (an ICP's), every answer must be cKDTree's exact one — the same distance, and the same point wherever
-    # the nearest is unique (a grid target holds many ties, which are asked again)
-    from scipy.spatial import cKDTree
-
+@given(seed=st.integers(0, 2**16), weights=st.sampled_from(["notes", "uniform"]), bound=st.sampled_from([None, 0.3]),
+       trim=st.sampled_from([None, 0.8]), exponent=st.sampled_from([-300, -20, 0, 20, 300]))
+def test_fast_icp_takes_the_reference_steps(seed, weights, bound, trim, exponent):
+    # every option of the loop, at every scale: the fast ICP (pykdtree, its Horn step on columns, coordinates
+    # divided by a power of two) must find the reference's exact neighbours and take its steps, to rounding
     pytest.importorskip("pykdtree")
     rng = np.random.default_rng(seed)
-    Q = (np.stack(np.meshgrid(*[np.arange(8.0)] * 3), -1).reshape(-1, 3) / 8 if grid
-         else rng.uniform(size=(400, 3)))
-    X = rng.uniform(-0.1, 1.1, size=(300, 3))
-    search, tree = fast_icp.CertifiedSearch(Q), cKDTree(Q)
-    max_distance = np.inf if bound is None else bound
-    for k in range(steps):
-        d, j = search(X, np.full(len(X), -1), max_distance, -1)
-        d_ref, j_ref = tree.query(X, k=2)
-        assert_allclose(np.where(d_ref[:, 0] <= max_distance, d_ref[:, 0], np.inf), d, rtol=1e-15, atol=0)
-        unique = (d_ref[:, 1] - d_ref[:, 0] > 1e-12) & (d_ref[:, 0] <= max_distance)
-        assert np.array_equal(j[unique], j_ref[unique, 0])
-        assert np.all(j[~np.isfinite(d)] == len(Q))
-        X = random_motion(rng, 0.2 / 2**k, 0.05 / 2**k)(X)
+    Q = rng.uniform(size=(300, 3))
+    P = random_motion(rng, 0.3, 0.1)(Q[rng.permutation(300)[:200]]) + rng.normal(scale=0.01, size=(200, 3))
+    scale = 10.0**exponent
+    options = dict(weights=weights, max_iterations=6, threshold=-1.0, relative_tolerance=-1.0, trim=trim,
+                   max_distance=None if bound is None else bound * scale)  # six steps: no stop on a rounded ΔE
+    fast, ref = fast_icp.icp(P * scale, Q * scale, **options), icp.icp(P * scale, Q * scale, **options)
+    assert np.array_equal(fast.correspondences, ref.correspondences)
+    assert_allclose(fast.transform.R, ref.transform.R, rtol=0, atol=1e-12)  # sums of 200 rounded products
+    assert_allclose(fast.transform.t, ref.transform.t, rtol=0, atol=1e-12 * scale)
+    assert_allclose(fast.errors, ref.errors, rtol=1e-9)
 
 
 @pytest.mark.notes("sec-2.2.1-icp")

@@ -14,6 +14,7 @@ import warnings
 
 import numpy as np
 
+from .. import _linalg
 from .. import _validate as v
 from .. import icp as reference
 from .. import quaternion
@@ -132,60 +133,105 @@ def horn(p, q, w=None, *, precision: str = "float64"):
     return RigidTransform(R, t) if R.ndim == 2 else (R, t)
 
 
-class CertifiedSearch:
-    """Exact nearest neighbours in Q by ``pykdtree`` (k-d tree queries in parallel with OpenMP), re-using the last
-    iteration's match wherever a bound proves it unchanged.
+#: Points per pykdtree leaf: ten bunny iterations 138 ms with 8, 126 with 16, 124 with 24; the range scan is
+#: fastest with 16 (452 ms against 487 with 12 and 494 with 24).
+LEAF_SIZE = 16
 
-    A query asks for the two nearest points: the match jᵢ at dᵢ and Lᵢ, the distance to the second (or
-    ``max_distance`` where that lies beyond it). When Xᵢ then moves by δᵢ = ‖Xᵢ' − Xᵢ‖, every point of Q but jᵢ
-    stays at least Lᵢ − δᵢ away, so ‖Xᵢ' − Q_jᵢ‖ < Lᵢ − δᵢ proves that jᵢ is still the nearest (Lᵢ ← Lᵢ − δᵢ);
-    only the other points are asked again. The answer is that of a full query — the same neighbours as
-    ``cKDTree`` (a tie is always asked again) — with the search shrinking as ICP converges. ``previous`` and
-    ``workers`` are not needed (OpenMP takes the cores: ``OMP_NUM_THREADS``).
+
+class _Columns:
+    """One ICP run's (3, n) coordinate rows and the buffers it writes in place every iteration: a fresh numpy
+    array of this size is new pages from the system each time (measured 0.2–0.5 ms per operation on the bunny's
+    28k points, against 0.03 ms in place), and the (3, n) layout makes each sum one contiguous pass."""
+
+    def __init__(self, P, Q):
+        n = len(P)
+        self.P, self.Q = np.ascontiguousarray(P.T), np.ascontiguousarray(Q.T)
+        self.X, self.Y, self.x_c, self.y_c, self.E = (np.empty((3, n)) for _ in range(5))
+        self.rows = np.empty((n, 3))
+
+    def moved(self, R, t) -> np.ndarray:
+        """X = R P + t, and its rows (the kd-tree's queries) — einsum, not a BLAS product: see _linalg.dot."""
+        np.einsum("ij,jn->in", R, self.P, out=self.X)
+        self.X += t[:, None]
+        self.rows[...] = self.X.T
+        return self.X
+
+    def matched(self, j) -> np.ndarray:
+        """Y = the target points Q[j] as columns (an index beyond Q, no match, gives the last point: unused)."""
+        return np.take(self.Q, j, axis=1, out=self.Y, mode="clip")
+
+
+def _horn_step(x, y, w, buffers):
+    """Thm 2.2.1 on columns: the (R, t) minimising Σ wᵢ ‖R xᵢ + t − yᵢ‖² for x, y ``(3, k)`` and w ``(k,)``, and
+    that minimum E. Weighted centroids x̄, ȳ; S = Σ wᵢ x'ᵢ y'ᵢᵀ; Λ(S) and its top eigenvector (the reference's
+    :func:`~fgraphics.icp.lambda_from_cross_covariance` and :func:`~fgraphics.icp.optimal_quaternion`, with its
+    eigen-gap test at s = ½ Σ wᵢ (‖x'ᵢ‖² + ‖y'ᵢ‖²)); t = ȳ − R x̄; E = Σ wᵢ ‖R x'ᵢ − y'ᵢ‖²."""
+    k = x.shape[1]
+    x_c, y_c, E = (b[:, :k] if b.shape[1] != k else b for b in buffers)
+    W = float(np.sum(w))
+    x_bar, y_bar = x @ w / W, y @ w / W
+    np.subtract(x, x_bar[:, None], out=x_c)
+    np.subtract(y, y_bar[:, None], out=y_c)
+    wx = x_c * w
+    S = np.einsum("in,jn->ij", wx, y_c)
+    scale = 0.5 * (float(np.einsum("in,in->", wx, x_c)) + float(np.einsum("n,in,in->", w, y_c, y_c)))
+    r, _ = reference.optimal_quaternion(reference.lambda_from_cross_covariance(S), scale=scale)
+    R = quaternion.matrix_from_quaternion(r, normalize=True)
+    np.einsum("ij,jn->in", R, x_c, out=E)
+    E -= y_c
+    return R, y_bar - R @ x_bar, float(np.einsum("n,in,in->", w, E, E))
+
+
+def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
+    """Fast :func:`fgraphics.icp.icp` (Notes: §2.2.1): the same arguments, rules and result (:func:`~fgraphics.icp.
+    icp_problem`), its nearest neighbours found by ``pykdtree`` (exact k-d tree queries, in parallel with
+    OpenMP: ``OMP_NUM_THREADS``; ``workers`` is not used) and its Horn step computed on (3, n) columns in place
+    (:func:`_horn_step`). Point-to-plane takes the reference's step (:func:`~fgraphics.icp.
+    point_to_plane_step`) on the pairs this search finds. Without pykdtree (the ``fast`` extra) it warns
+    (:class:`~fgraphics.fast.FastPathUnavailable`) and runs the reference.
+
+    Parameters
+    ----------
+    source, target : (n, 3) arrays, (V, F) pairs or mesh objects
+        P, moved onto Q.
+    workers : int
+        Accepted for the reference's signature; OpenMP sets the threads.
+    **options
+        The keyword arguments of :func:`fgraphics.icp.icp`.
+
+    Returns
+    -------
+    ICPResult
+        As :func:`fgraphics.icp.icp`'s: the same transforms to rounding of the sums, the same correspondences.
     """
-
-    MARGIN = 1e-12  # relative slack on both sides of the bound: rounding of the float64 distances
-
-    def __init__(self, Q):
-        from pykdtree.kdtree import KDTree
-
-        self.Q = np.ascontiguousarray(Q, dtype=np.float64)
-        self.tree = KDTree(self.Q)
-        self.X = None
-
-    def _ask(self, X, max_distance):
-        bound = float(max_distance) if np.isfinite(max_distance) else None
-        d, j = self.tree.query(np.ascontiguousarray(X), k=2, distance_upper_bound=bound)
-        return d[:, 0], j[:, 0].astype(np.intp), np.minimum(d[:, 1], max_distance)
-
-    def __call__(self, X, previous, max_distance, workers):
-        n = len(self.Q)
-        if self.X is None:
-            self.d, self.j, self.L = self._ask(X, max_distance)
-        else:
-            delta = np.linalg.norm(X - self.X, axis=1)
-            matched = self.j < n
-            d_match = np.linalg.norm(X - self.Q[np.where(matched, self.j, 0)], axis=1)
-            L = self.L - delta * (1 + self.MARGIN)
-            kept = matched & (d_match * (1 + self.MARGIN) < L * (1 - self.MARGIN))
-            self.d[kept], self.L[kept] = d_match[kept], L[kept]
-            ask = ~kept
-            if np.any(ask):
-                self.d[ask], self.j[ask], self.L[ask] = self._ask(X[ask], max_distance)
-        self.X = X.copy()
-        return self.d.copy(), self.j.copy()  # a kept match is nearer than L ≤ max_distance: never beyond the bound
-
-
-def icp(source, target, **options) -> reference.ICPResult:
-    """Fast :func:`fgraphics.icp.icp` (Notes: §2.2.1): the reference loop, its correspondences found by
-    ``pykdtree`` and kept where a bound proves them unchanged (:class:`CertifiedSearch`: the same exact nearest
-    neighbours as ``cKDTree``), its Horn step the reference's numpy one — measured faster for one problem than the drjit Horn (bunny, 28k pairs: 3.8 ms against
-    5.3 ms), and it leaves no drjit thread pool to contend with OpenMP's. Without pykdtree (the ``fast`` extra)
-    it warns (:class:`~fgraphics.fast.FastPathUnavailable`) and runs the reference."""
+    problem = reference.icp_problem(source, target, **options)
     try:
-        import pykdtree.kdtree  # noqa: F401
+        from pykdtree.kdtree import KDTree
     except ImportError:
         warnings.warn("pykdtree is not installed (pip install 'fgraphics[fast]'): the fast ICP runs the reference",
                       FastPathUnavailable, stacklevel=2)
-        return reference.icp(source, target, **options)
-    return reference.iterate(reference.horn, source, target, nearest=CertifiedSearch, **options)
+        return reference.icp(source, target, workers=workers, **options)
+    columns = _Columns(problem.P, problem.Q)
+    tree = KDTree(problem.Q, leafsize=LEAF_SIZE)
+    bound = problem.max_distance if np.isfinite(problem.max_distance) else None
+    buffers = (columns.x_c, columns.y_c, columns.E)
+    R, t = problem.initial.R, problem.initial.t
+    errors: list[float] = []
+    while True:
+        X = columns.moved(R, t)
+        d2, j = tree.query(columns.rows, sqr_dists=True, distance_upper_bound=bound)
+        keep, w = problem.pairs(np.sqrt(d2))
+        Y = columns.matched(j)
+        x, y = (X, Y) if len(w) == X.shape[1] else (X[:, keep], Y[:, keep])
+        if problem.method == "point-to-point":
+            R_step, t_step, error = _horn_step(x, y, w, buffers)
+        else:
+            n = problem.N[j[keep]]
+            step = reference.point_to_plane_step(x.T, y.T, n, w)
+            R_step, t_step = step.R, step.t
+            error = float(_linalg.dot(w, _linalg.dot(step(x.T) - y.T, n) ** 2))
+        R, t = R_step @ R, R_step @ t + t_step
+        errors.append(error)
+        reason = problem.stop(errors, len(w))
+        if reason is not None:
+            return problem.result(RigidTransform(R, t), errors, reason, np.where(keep, j.astype(np.intp), -1))
