@@ -19,9 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _linalg
+from . import _linalg, quaternion
 from . import _validate as v
-from . import quaternion
 from .rigid import RigidTransform
 
 __all__ = [

@@ -14,10 +14,9 @@ import warnings
 
 import numpy as np
 
-from .. import _linalg
+from .. import _linalg, quaternion
 from .. import _validate as v
 from .. import icp as reference
-from .. import quaternion
 from ..rigid import RigidTransform
 from . import Batch, FastPathUnavailable, falls_back_to
 
