@@ -94,7 +94,7 @@ def provenance() -> dict:
     from importlib.metadata import PackageNotFoundError, version
 
     versions = {"python": platform.python_version()}
-    for package in ("fgraphics", "numpy", "scipy", "drjit", "mitsuba", "libigl", "pymeshlab", "open3d", "pykdtree",
+    for package in ("fgraphics", "numpy", "scipy", "drjit", "mitsuba", "libigl", "pymeshlab", "open3d", "pynanoflann",
                     "numpy-quaternion", "pytransform3d", "opencv-python-headless"):
         try:
             versions[package] = version(package)

@@ -455,7 +455,8 @@ def icp_problem(source, target, *, weights="notes", max_iterations=100, threshol
         raise ValueError(f"method: expected 'point-to-point' or 'point-to-plane', got {method!r}")
     if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) or max_iterations < 1:
         raise ValueError(f"max_iterations: expected a positive integer, got {max_iterations!r}")
-    s = _exact_scale(Q)
+    lo, hi = _linalg.extents(Q)
+    s = _exact_scale(float(np.max(hi - lo)))
     threshold = None if threshold is None else v.finite_scalar(threshold, "threshold")
     relative_tolerance = v.finite_scalar(relative_tolerance, "relative_tolerance")
     max_distance = np.inf if max_distance is None else v.positive_scalar(max_distance, "max_distance") / s
@@ -475,13 +476,12 @@ def icp_problem(source, target, *, weights="notes", max_iterations=100, threshol
         raise ValueError(f"initial: expected a RigidTransform, got {type(T).__name__}")
     Q = Q / s
     return ICPProblem(P / s, Q, N, weights, int(max_iterations), threshold, relative_tolerance, max_distance, trim,
-                      RigidTransform(T.R, T.t / s), method, 1e-12 * float(np.linalg.norm(np.ptp(Q, axis=0))), s)
+                      RigidTransform(T.R, T.t / s), method, 1e-12 * float(np.linalg.norm((hi - lo) / s)), s)
 
 
-def _exact_scale(Q) -> float:
-    """2ᵏ nearest the largest extent of the points Q (1 where they have none)."""
-    _, s = _linalg.bounding_box(Q)
-    return float(2.0 ** np.round(np.log2(s)))
+def _exact_scale(extent: float) -> float:
+    """2ᵏ nearest a largest extent (1 where it is 0 or not finite)."""
+    return float(2.0 ** np.round(np.log2(extent))) if 0 < extent < np.inf else 1.0
 
 
 def icp(source, target, *, weights: str = "notes", max_iterations: int = 100, threshold: float | None = None,

@@ -198,6 +198,9 @@ def test_stopping_rules():
     assert icp.icp(V, Q).reason == "threshold"  # every vertex finds its own copy: exact in one or two steps
     big = icp.icp(V, Q, threshold=1e6)
     assert (big.reason, big.iterations) == ("threshold", 1)
+    first = icp.icp(V * 1e8, Q * 1e8, max_iterations=1).errors[0]  # the threshold is in the caller's units
+    assert icp.icp(V * 1e8, Q * 1e8, threshold=1.01 * first).iterations == 1
+    assert icp.icp(V * 1e8, Q * 1e8, threshold=0.99 * first, max_iterations=2).iterations == 2
     assert icp.icp(V, Q, weights="uniform", max_iterations=1000).reason in ("relative change", "threshold")
 
 
@@ -220,6 +223,18 @@ def test_icp_holds_from_1e_minus_300_to_1e300(seed, e, method):
     assert_allclose(scaled.transform.t, unit.transform.t * 10.0**e, rtol=1e-10, atol=1e-12 * 10.0**e)
     with np.errstate(over="ignore", under="ignore"):
         assert_allclose(scaled.errors, unit.errors * 10.0**e * 10.0**e, rtol=1e-9, atol=1e-300)
+
+
+@pytest.mark.notes("sec-2.2.1-icp")
+@given(k=st.integers(-1000, 1000))
+def test_icp_scaled_by_a_power_of_two_is_the_same_to_the_last_bit(k):
+    # the loop divides by a power of two, which is exact: scaling the input by 2^k changes no bit of R
+    V, _ = blob()
+    Q = random_motion(np.random.default_rng(8), np.radians(20), 0.1)(V)
+    options = dict(max_iterations=3, threshold=-1.0, relative_tolerance=-1.0)
+    unit, scaled = icp.icp(V, Q, **options), icp.icp(V * 2.0**k, Q * 2.0**k, **options)
+    assert np.array_equal(unit.transform.R, scaled.transform.R)
+    assert np.array_equal(unit.transform.t * 2.0**k, scaled.transform.t)
 
 
 @pytest.mark.notes("sec-2.2.1-icp")
@@ -298,9 +313,9 @@ def test_fast_batch_equals_the_reference_problem_by_problem(fast_backend):
 @given(seed=st.integers(0, 2**16), weights=st.sampled_from(["notes", "uniform"]), bound=st.sampled_from([None, 0.3]),
        trim=st.sampled_from([None, 0.8]), exponent=st.sampled_from([-300, -20, 0, 20, 300]))
 def test_fast_icp_takes_the_reference_steps(seed, weights, bound, trim, exponent):
-    # every option of the loop, at every scale: the fast ICP (pykdtree, its Horn step on columns, coordinates
+    # every option of the loop, at every scale: the fast ICP (nanoflann, its Horn step on columns, coordinates
     # divided by a power of two) must find the reference's exact neighbours and take its steps, to rounding
-    pytest.importorskip("pykdtree")
+    pytest.importorskip("pynanoflann")
     rng = np.random.default_rng(seed)
     Q = rng.uniform(size=(300, 3))
     P = random_motion(rng, 0.3, 0.1)(Q[rng.permutation(300)[:200]]) + rng.normal(scale=0.01, size=(200, 3))
@@ -317,7 +332,7 @@ def test_fast_icp_takes_the_reference_steps(seed, weights, bound, trim, exponent
 @pytest.mark.notes("sec-2.2.1-icp")
 def test_fast_icp_takes_the_reference_steps_on_the_bunny():
     # the same exact neighbours and the same Horn step: the same ten transforms (to rounding of the sums)
-    pytest.importorskip("pykdtree")
+    pytest.importorskip("pynanoflann")
     V, _ = _sample("bunny.obj")
     c = V.mean(0)
     R = quaternion.matrix_from_quaternion(quaternion.quaternion_from_axis_angle([1.0, 2.0, 0.5], np.radians(10)))
@@ -329,15 +344,15 @@ def test_fast_icp_takes_the_reference_steps_on_the_bunny():
     assert np.array_equal(fast.correspondences, ref.correspondences)
 
 
-def test_fast_icp_without_pykdtree_warns_and_runs_the_reference(monkeypatch):
+def test_fast_icp_without_pynanoflann_warns_and_runs_the_reference(monkeypatch):
     import sys
 
     from fgraphics.fast import FastPathUnavailable
 
-    monkeypatch.setitem(sys.modules, "pykdtree.kdtree", None)  # import fails
+    monkeypatch.setitem(sys.modules, "pynanoflann", None)  # import fails
     p = blob(24, 12)[0]
     q = random_motion(np.random.default_rng(3), 0.3, 0.1)(p)
-    with pytest.warns(FastPathUnavailable, match="pykdtree"):
+    with pytest.warns(FastPathUnavailable, match="pynanoflann"):
         result = fast_icp.icp(p, q, weights="uniform")
     assert_allclose(result.transform.matrix(), icp.icp(p, q, weights="uniform").transform.matrix(), atol=1e-12)
 

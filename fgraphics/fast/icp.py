@@ -5,11 +5,16 @@ batch of equal-size problems, then the symmetric eigen-solve (in drjit for a bat
 then S about them, so no large-offset cancellation) and assembled in closed form (Horn 1987's N matrix,
 identical to the notes' Σ wᵢ Pᵢᵀ Qᵢ — 9 sums per point instead of 64 products). The 4 × 4 symmetric eigen-solve
 is a cyclic Jacobi iteration in drjit, vectorised over the batch (8 sweeps: it converges quadratically and reaches
-rounding after 5, measured 1.2e-14 against LAPACK). The fast ICP finds its correspondences with ``pykdtree``.
+rounding after 5, measured 1.2e-14 against LAPACK).
+
+The fast ICP is a loop of its own on the reference's validated problem and rules (:class:`fgraphics.icp.
+ICPProblem`): nanoflann's exact k-d tree for the correspondences and Horn's step on (3, n) columns written in
+place, no BLAS call on the long axis (OpenBLAS's spinning threads slow the next query: see ``_linalg.dot``).
 """
 
 from __future__ import annotations
 
+import os
 import warnings
 
 import numpy as np
@@ -132,9 +137,34 @@ def horn(p, q, w=None, *, precision: str = "float64"):
     return RigidTransform(R, t) if R.ndim == 2 else (R, t)
 
 
-#: Points per pykdtree leaf: ten bunny iterations 138 ms with 8, 126 with 16, 124 with 24; the range scan is
-#: fastest with 16 (452 ms against 487 with 12 and 494 with 24).
+#: Points per nanoflann leaf: one bunny query (28k points) 14.5 ms with 8, 13.9 with 10, 13.1 with 16, 13.2 with
+#: 24, 13.6 with 32.
 LEAF_SIZE = 16
+
+
+class _Nearest:
+    """Exact nearest neighbours in Q by nanoflann's k-d tree (``pynanoflann``, the engine of Open3D's KDTreeFlann;
+    queries on ``workers`` threads): ten bunny ICP query sets 83 ms against pykdtree's 103 ms and scipy's cKDTree's
+    ~250 ms, the range scan's 327 ms against 429 ms — the same neighbours (measured: every index equal to
+    cKDTree's)."""
+
+    def __init__(self, Q, workers: int):
+        from pynanoflann import KDTree
+
+        self.m = len(Q)
+        self.tree = KDTree(n_neighbors=1, metric="L2", leaf_size=LEAF_SIZE)
+        self.tree.fit(Q)
+        self.jobs = (os.cpu_count() or 1) if workers == -1 else max(int(workers), 1)
+
+    def __call__(self, X, max_distance):
+        """(d, j) ``(n,)``: the distance to the nearest point of Q and its index; inf and m where it is not nearer
+        than ``max_distance`` (as scipy's bounded query)."""
+        d, j = self.tree.kneighbors(X, n_jobs=self.jobs)
+        d, j = d[:, 0], j[:, 0].astype(np.intp)
+        far = ~(d < max_distance)
+        if np.any(far):
+            d[far], j[far] = np.inf, self.m
+        return d, j
 
 
 class _Columns:
@@ -161,32 +191,36 @@ class _Columns:
 
 
 def _horn_step(x, y, w, buffers):
-    """Thm 2.2.1 on columns: the (R, t) minimising Σ wᵢ ‖R xᵢ + t − yᵢ‖² for x, y ``(3, k)`` and w ``(k,)``, and
-    that minimum E. Weighted centroids x̄, ȳ; S = Σ wᵢ x'ᵢ y'ᵢᵀ; Λ(S) and its top eigenvector (the reference's
-    :func:`~fgraphics.icp.lambda_from_cross_covariance` and :func:`~fgraphics.icp.optimal_quaternion`, with its
-    eigen-gap test at s = ½ Σ wᵢ (‖x'ᵢ‖² + ‖y'ᵢ‖²)); t = ȳ − R x̄; E = Σ wᵢ ‖R x'ᵢ − y'ᵢ‖²."""
+    """Thm 2.2.1 on columns: the (R, t) minimising Σ wᵢ ‖R xᵢ + t − yᵢ‖² for x, y ``(3, k)`` and w ``(k,)`` (None:
+    all 1), and that minimum E. Weighted centroids x̄, ȳ; S = Σ wᵢ x'ᵢ y'ᵢᵀ; Λ(S) and its top eigenvector (the
+    reference's :func:`~fgraphics.icp.lambda_from_cross_covariance` and :func:`~fgraphics.icp.optimal_quaternion`,
+    with its eigen-gap test at s = ½ Σ wᵢ (‖x'ᵢ‖² + ‖y'ᵢ‖²)); t = ȳ − R x̄; E = Σ wᵢ ‖R x'ᵢ − y'ᵢ‖². ``buffers``:
+    three (3, ≥ k) arrays it overwrites."""
     k = x.shape[1]
-    x_c, y_c, E = (b[:, :k] if b.shape[1] != k else b for b in buffers)
-    W = float(np.sum(w))
-    x_bar, y_bar = x @ w / W, y @ w / W
+    x_c, y_c, E = (b if b.shape[1] == k else b[:, :k] for b in buffers)
+    W = k if w is None else float(np.sum(w))
+    x_bar, y_bar = (x.sum(1) / W, y.sum(1) / W) if w is None else (x @ w / W, y @ w / W)
     np.subtract(x, x_bar[:, None], out=x_c)
     np.subtract(y, y_bar[:, None], out=y_c)
-    wx = x_c * w
+    wx = x_c if w is None else np.multiply(x_c, w, out=E)  # E's buffer until E is computed
+
+    def weighted(a):  # Σ wᵢ ‖aᵢ‖² over the columns of a
+        return float(np.einsum("in,in->", a, a)) if w is None else float(_linalg.dot(w, np.einsum("in,in->n", a, a)))
+
     S = np.einsum("in,jn->ij", wx, y_c)
-    scale = 0.5 * (float(np.einsum("in,in->", wx, x_c)) + float(np.einsum("n,in,in->", w, y_c, y_c)))
+    scale = 0.5 * (float(np.einsum("in,in->", wx, x_c)) + weighted(y_c))
     r, _ = reference.optimal_quaternion(reference.lambda_from_cross_covariance(S), scale=scale)
     R = quaternion.matrix_from_quaternion(r, normalize=True)
     np.einsum("ij,jn->in", R, x_c, out=E)
     E -= y_c
-    return R, y_bar - R @ x_bar, float(np.einsum("n,in,in->", w, E, E))
+    return R, y_bar - R @ x_bar, weighted(E)
 
 
 def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
     """Fast :func:`fgraphics.icp.icp` (Notes: §2.2.1): the same arguments, rules and result (:func:`~fgraphics.icp.
-    icp_problem`), its nearest neighbours found by ``pykdtree`` (exact k-d tree queries, in parallel with
-    OpenMP: ``OMP_NUM_THREADS``; ``workers`` is not used) and its Horn step computed on (3, n) columns in place
-    (:func:`_horn_step`). Point-to-plane takes the reference's step (:func:`~fgraphics.icp.
-    point_to_plane_step`) on the pairs this search finds. Without pykdtree (the ``fast`` extra) it warns
+    icp_problem`), its nearest neighbours found by nanoflann (:class:`_Nearest`) and its Horn step computed on
+    (3, n) columns in place (:func:`_horn_step`). Point-to-plane takes the reference's step (:func:`~fgraphics.icp.
+    point_to_plane_step`) on the pairs this search finds. Without pynanoflann (the ``fast`` extra) it warns
     (:class:`~fgraphics.fast.FastPathUnavailable`) and runs the reference.
 
     Parameters
@@ -194,7 +228,7 @@ def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
     source, target : (n, 3) arrays, (V, F) pairs or mesh objects
         P, moved onto Q.
     workers : int
-        Accepted for the reference's signature; OpenMP sets the threads.
+        Threads of the nearest-neighbour queries (−1: one per core).
     **options
         The keyword arguments of :func:`fgraphics.icp.icp`.
 
@@ -205,25 +239,23 @@ def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
     """
     problem = reference.icp_problem(source, target, **options)
     try:
-        from pykdtree.kdtree import KDTree
+        nearest = _Nearest(problem.Q, workers)
     except ImportError:
-        warnings.warn("pykdtree is not installed (pip install 'fgraphics[fast]'): the fast ICP runs the reference",
-                      FastPathUnavailable, stacklevel=2)
+        warnings.warn("pynanoflann is not installed (pip install 'fgraphics[fast]'): the fast ICP runs the "
+                      "reference", FastPathUnavailable, stacklevel=2)
         return reference.icp(source, target, workers=workers, **options)
     columns = _Columns(problem.P, problem.Q)
-    tree = KDTree(problem.Q, leafsize=LEAF_SIZE)
-    bound = problem.max_distance if np.isfinite(problem.max_distance) else None
     buffers = (columns.x_c, columns.y_c, columns.E)
     R, t = problem.initial.R, problem.initial.t
     errors: list[float] = []
     while True:
         X = columns.moved(R, t)
-        d2, j = tree.query(columns.rows, sqr_dists=True, distance_upper_bound=bound)
-        keep, w = problem.pairs(np.sqrt(d2))
+        d, j = nearest(columns.rows, problem.max_distance)
+        keep, w = problem.pairs(d)
         Y = columns.matched(j)
         x, y = (X, Y) if len(w) == X.shape[1] else (X[:, keep], Y[:, keep])
         if problem.method == "point-to-point":
-            R_step, t_step, error = _horn_step(x, y, w, buffers)
+            R_step, t_step, error = _horn_step(x, y, None if problem.weights == "uniform" else w, buffers)
         else:
             n = problem.N[j[keep]]
             step = reference.point_to_plane_step(x.T, y.T, n, w)
@@ -233,4 +265,4 @@ def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
         errors.append(error)
         reason = problem.stop(errors, len(w))
         if reason is not None:
-            return problem.result(RigidTransform(R, t), errors, reason, np.where(keep, j.astype(np.intp), -1))
+            return problem.result(RigidTransform(R, t), errors, reason, np.where(keep, j, -1))

@@ -95,7 +95,7 @@ DERIVATIONS = (
         functions=(icp.icp, icp.correspondence_weights, fast_icp.icp),
         cases=cases.icp_cases, tolerance=Tolerance(1e-9, "the same iterations from the same start: rounding, amplified "
                                                     "over up to 500 iterations"),
-        fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "the drjit Horn step differs by rounding per "
+        fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "Horn's step on columns sums in another order: rounding per "
                                                               "iteration; both converge to the exact registration"),
         oracles=(Oracle("libigl", libigl_registration.icp, _ICP_ORACLE, ("igl",), domain=_meshes),),
     ),
