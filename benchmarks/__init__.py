@@ -4,7 +4,9 @@ Each benchmark times our implementations and its anchor in one process: one warm
 rounds in which the implementations alternate (each round starting with the next one), so drift of the machine
 affects all alike — in each round an implementation first runs once untimed, so that none is timed in what its
 predecessor left behind, then ``repeats`` times back to back (default 1; the round's time is their median); the
-median over the rounds is quoted and ratios are taken against the anchor measured in the same run.
+median over the rounds is quoted and ratios are taken against the anchor measured in the same run. A benchmark
+with an ``agreement`` compares each of our warm-up outputs with the anchor's and records the difference
+(``agreement``); one beyond its tolerance makes ``python -m benchmarks`` exit with status 1.
 Performance is shown here, never asserted in tests. A benchmark with ``memory=True`` also records, per implementation, the peak resident memory one call adds
 (``peak_memory_bytes``; see :func:`benchmarks._memory.peak_bytes`).
 """
@@ -37,6 +39,10 @@ class Benchmark:
     memory: bool = False  # also record each implementation's peak memory (``peak_memory_bytes``)
     # back-to-back calls per round; more than 1 where the anchor is timed that way inside its own process
     repeats: int = 1
+    # where ours and the anchor compute the same thing: (our output, the anchor's output, setup's args) → their
+    # difference, which must stay within ``agreement_tolerance`` (a faster answer that differs is not a win)
+    agreement: Callable[[Any, Any, tuple], float] | None = None
+    agreement_tolerance: float = 0.0
 
 
 def requires(module: str) -> Callable[[], tuple[bool, str]]:

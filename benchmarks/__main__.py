@@ -52,8 +52,7 @@ def measure(bench: Benchmark, runs: int) -> list[dict]:
             usable.append(impl)
         else:
             print(f"  {bench.name}: {impl.name} skipped ({why})", file=sys.stderr)
-    for impl in usable:  # warm-up: imports, JIT compilation, caches
-        impl.run(*args)
+    outputs = {impl.name: impl.run(*args) for impl in usable}  # warm-up: imports, JIT compilation, caches
     times = {impl.name: [] for impl in usable}
     for round_ in range(runs):
         # alternate, so slow drift of the machine hits every implementation alike, and rotate who goes first.
@@ -78,6 +77,13 @@ def measure(bench: Benchmark, runs: int) -> list[dict]:
          "median_s": statistics.median(times[impl.name]), "runs": runs}
         for impl in usable
     ]
+    if bench.agreement is not None and anchor in usable:
+        for row, impl in zip(rows, usable):
+            if impl.role == "ours":
+                error = float(bench.agreement(outputs[impl.name], outputs[anchor.name], args))
+                row["agreement"] = {"anchor": anchor.name, "difference": error,
+                                    "tolerance": bench.agreement_tolerance,
+                                    "agrees": bool(error <= bench.agreement_tolerance)}
     if bench.memory:
         for row, impl in zip(rows, usable):
             peak = None if impl.timed is not None else peak_bytes(impl.run, *args)  # not another process's
@@ -144,12 +150,21 @@ def main(argv=None) -> int:
                 memory = f"  peak {r['peak_memory_bytes'] / 2**20:7.1f} MiB"
                 if anchor and r is not anchor and anchor.get("peak_memory_bytes"):
                     memory += f" ({r['peak_memory_bytes'] / anchor['peak_memory_bytes']:.2f}x)"
+            agreement = ""
+            if "agreement" in r:
+                a = r["agreement"]
+                agreement = (f"  {'agrees with' if a['agrees'] else 'DISAGREES with'} {a['anchor']}: "
+                             f"{a['difference']:.1e} (≤ {a['tolerance']:.0e})")
             print(f"{r['benchmark']:16} n={r['size']:<9} {r['implementation']:16} {r['role']:6} "
-                  f"median {r['median_s'] * 1e3:9.2f} ms over {r['runs']} runs{ratio}{memory}")
+                  f"median {r['median_s'] * 1e3:9.2f} ms over {r['runs']} runs{ratio}{memory}{agreement}")
     out = Path(args.json)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"results": results, "skipped": skipped, **provenance()}, indent=2) + "\n")
     print(f"wrote {out}")
+    disagree = [f"{r['benchmark']}/{r['implementation']}" for r in results if not r.get("agreement", {"agrees": 1})["agrees"]]
+    if disagree:
+        print(f"these differ from their anchor beyond tolerance: {', '.join(disagree)}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -7,7 +7,8 @@ warm-up call (conversions timed on neither side); pymeshlab's timing includes bu
 Every implementation runs exactly ten iterations: uniform weights, no early stop (ours: ``threshold=-1``,
 ``relative_tolerance=0``; Open3D: relative criteria 0). libigl and pymeshlab sample the source (all its points
 here) and match against the target *mesh*, so they do different work per iteration; Open3D and ours find the
-same nearest vertices and return the same transform (checked in ``check_agreement``).
+same nearest vertices and return the same transform: every run checks it (``transform_difference`` ≤ 1e-12, the
+rounding of sums taken in another order).
 """
 
 import contextlib
@@ -118,11 +119,14 @@ def _pymeshlab(V, F, Q):
     return ms.mesh(1).transform_matrix()
 
 
-def check_agreement(name="bunny.obj") -> float:
-    """max |T_ours − T_open3d| over the 4 × 4 entries after the same ten iterations."""
-    V, F, Q = _setup(name)()
-    ours = _ours(icp.icp)(V, F, Q).transform.matrix()
-    return float(np.max(np.abs(ours - np.asarray(_open3d(V, F, Q)))))
+def transform_difference(ours, open3d, args) -> float:
+    """max |R − R_open3d| and max |t − t_open3d| / D (D the target's bounding-box diagonal) after the same ten
+    iterations: both find the same nearest vertices each iteration, so only the rounding of the sums differs."""
+    Q = args[2]
+    T, T_o3d = ours.transform.matrix(), np.asarray(open3d)
+    diagonal = float(np.linalg.norm(np.ptp(Q, axis=0)))
+    return max(float(np.max(np.abs(T[:3, :3] - T_o3d[:3, :3]))),
+               float(np.max(np.abs(T[:3, 3] - T_o3d[:3, 3]))) / diagonal)
 
 
 def implementations():
@@ -137,7 +141,9 @@ def implementations():
 
 BENCHMARKS = (
     Benchmark("icp_iteration", 28088, _setup("bunny.obj"), implementations(),
-              f"{ITERATIONS} point-to-point iterations, bunny (28k vertices)", _meshes_available),
+              f"{ITERATIONS} point-to-point iterations, bunny (28k vertices)", _meshes_available,
+              agreement=transform_difference, agreement_tolerance=1e-12),
     Benchmark("icp_iteration_scan", 85182, _setup("rangemaps/face000.ply"), implementations(),
-              f"{ITERATIONS} point-to-point iterations, range scan face000 (85k points)", _meshes_available),
+              f"{ITERATIONS} point-to-point iterations, range scan face000 (85k points)", _meshes_available,
+              agreement=transform_difference, agreement_tolerance=1e-12),
 )

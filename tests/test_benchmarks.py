@@ -61,6 +61,24 @@ def test_the_results_file_says_where_it_comes_from(tmp_path, monkeypatch):
     assert data["versions"]["numpy"] == np.__version__ and data["results"]
 
 
+def test_an_answer_that_differs_from_the_anchor_is_recorded_and_fails_the_run(tmp_path, monkeypatch):
+    from benchmarks import Implementation
+
+    def difference(ours, anchor, args):
+        return float(np.max(np.abs(ours - anchor)))
+
+    anchor_ = Implementation("numpy", "anchor", np.ones)
+    same, off = Implementation("fgraphics", "ours", np.ones), Implementation("fgraphics.fast", "ours", np.zeros)
+    bench = Benchmark("agree", 10, lambda: (10,), (anchor_, same, off), agreement=difference,
+                      agreement_tolerance=1e-12)
+    rows = harness.measure(bench, runs=5)
+    assert "agreement" not in rows[0]  # the anchor is not compared with itself
+    assert rows[1]["agreement"] == {"anchor": "numpy", "difference": 0.0, "tolerance": 1e-12, "agrees": True}
+    assert rows[2]["agreement"]["agrees"] is False and rows[2]["agreement"]["difference"] == 1.0
+    monkeypatch.setattr(harness, "discover", lambda: [bench])
+    assert harness.main(["--only", "agree", "--json", str(tmp_path / "r.json"), "--runs", "5"]) == 1
+
+
 def test_peak_memory_is_measured_where_asked():
     from benchmarks import Implementation
     from benchmarks._memory import peak_bytes
