@@ -9,6 +9,11 @@ Every implementation runs exactly ten iterations: uniform weights, no early stop
 here) and match against the target *mesh*, so they do different work per iteration; Open3D and ours find the
 same nearest vertices and return the same transform: every run checks it (``transform_difference`` ≤ 1e-12, the
 rounding of sums taken in another order).
+
+icp_point_to_plane: ten point-to-plane iterations on the same starts, the target's area-weighted vertex normals
+given to both, against Open3D's ``TransformationEstimationPointToPlane``. Its step linearises about the origin and
+composes Euler angles, ours about the centroid with the exact rotation, so the iterations differ; both reach the
+exact registration within ten, and the final transforms are checked to agree to 1e-12 (measured ~1e-16).
 """
 
 import contextlib
@@ -69,6 +74,27 @@ def moved(V):
     return RigidTransform(R, c - R @ c + 0.05 * np.ptp(V, axis=0))(V)
 
 
+def _with_normals(setup):
+    """The setup and the target's unit vertex normals (area-weighted, :func:`fgraphics.mesh.normals.
+    vertex_normals`), which both point-to-plane implementations are given."""
+
+    def with_normals():
+        from fgraphics.mesh import normals
+
+        V, F, Q = setup()
+        return V, F, Q, normals.vertex_normals(Q, F)
+
+    return with_normals
+
+
+def _ours_point_to_plane(solver):
+    def run(V, F, Q, N):
+        return solver(V, Q, method="point-to-plane", target_normals=N, weights="uniform",
+                      max_iterations=ITERATIONS, threshold=-1.0, relative_tolerance=0.0)
+
+    return run
+
+
 def _ours(solver):
     def run(V, F, Q):
         return solver(V, Q, weights="uniform", max_iterations=ITERATIONS, threshold=-1.0, relative_tolerance=0.0)
@@ -97,6 +123,19 @@ def _open3d(V, F, Q):
     criteria = reg.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0, max_iteration=ITERATIONS)
     diagonal = float(np.linalg.norm(np.ptp(Q, axis=0)))
     return reg.registration_icp(source, target, diagonal, np.eye(4), reg.TransformationEstimationPointToPoint(),
+                                criteria).transformation
+
+
+def _open3d_point_to_plane(V, F, Q, N):
+    import open3d as o3d
+
+    reg = o3d.pipelines.registration
+    source, target = _cloud(V), _cloud(Q)
+    if not target.has_normals():
+        target.normals = o3d.utility.Vector3dVector(N)
+    criteria = reg.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0, max_iteration=ITERATIONS)
+    diagonal = float(np.linalg.norm(np.ptp(Q, axis=0)))
+    return reg.registration_icp(source, target, diagonal, np.eye(4), reg.TransformationEstimationPointToPlane(),
                                 criteria).transformation
 
 
@@ -139,11 +178,29 @@ def implementations():
     )
 
 
+def point_to_plane_implementations():
+    return (
+        Implementation("open3d", "anchor", _open3d_point_to_plane, requires("open3d")),
+        Implementation("fgraphics", "ours", _ours_point_to_plane(icp.icp)),
+        Implementation("fgraphics.fast", "ours", _ours_point_to_plane(fast_icp.icp), fast.available),
+    )
+
+
 BENCHMARKS = (
     Benchmark("icp_iteration", 28088, _setup("bunny.obj"), implementations(),
               f"{ITERATIONS} point-to-point iterations, bunny (28k vertices)", _meshes_available,
               agreement=transform_difference, agreement_tolerance=1e-12),
     Benchmark("icp_iteration_scan", 85182, _setup("rangemaps/face000.ply"), implementations(),
               f"{ITERATIONS} point-to-point iterations, range scan face000 (85k points)", _meshes_available,
+              agreement=transform_difference, agreement_tolerance=1e-12),
+    # Open3D linearises about the origin and composes its Euler angles, we about the centroid with the exact
+    # rotation: the steps differ, but from this start both reach the exact registration (measured 1e-16) within
+    # ten iterations, so the final transforms must agree to rounding
+    Benchmark("icp_point_to_plane", 28088, _with_normals(_setup("bunny.obj")), point_to_plane_implementations(),
+              f"{ITERATIONS} point-to-plane iterations, bunny (28k vertices)", _meshes_available,
+              agreement=transform_difference, agreement_tolerance=1e-12),
+    Benchmark("icp_point_to_plane_scan", 85182, _with_normals(_setup("rangemaps/face000.ply")),
+              point_to_plane_implementations(),
+              f"{ITERATIONS} point-to-plane iterations, range scan face000 (85k points)", _meshes_available,
               agreement=transform_difference, agreement_tolerance=1e-12),
 )

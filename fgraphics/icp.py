@@ -331,17 +331,25 @@ def _points(x, name: str) -> np.ndarray:
 def point_to_plane_step(x, q, n, w) -> RigidTransform:
     """Linearised point-to-plane update (Chen–Medioni; Low 2004) about the centroid c of the xᵢ: minimise
     Σ wᵢ ((R (xᵢ − c) + c + t' − qᵢ)·nᵢ)² with R ≈ I + [α]×, the 6 × 6 weighted least squares
-    [(xᵢ − c) × nᵢ, nᵢ] (α, t') = (qᵢ − xᵢ)·nᵢ; R is then the exact rotation by the vector α and
-    t = c + t' − R c."""
+    [(xᵢ − c) × nᵢ, nᵢ] (α, t') = (qᵢ − xᵢ)·nᵢ (:func:`plane_increment`); x, q, n ``(k, 3)``, w ``(k,)``."""
     c = centroid(x, w)
     sw = np.sqrt(w)[:, None]
     A = np.concatenate([np.cross(x - c, n), n], axis=1) * sw
     b = np.sum((q - x) * n, axis=1) * sw[:, 0]
-    sv = np.linalg.svd(A, compute_uv=False)
+    return plane_increment(A, b, c)
+
+
+def plane_increment(A, b, c) -> RigidTransform:
+    """The least-squares ξ = (α, t') of A ξ = b, A ``(k, 6)``, b ``(k,)`` (one SVD-based solve, LAPACK's gelss,
+    which also gives A's singular values), and its motion x ↦ R (x − c) + c + t', R the exact rotation by the
+    vector α (not I + [α]×). ``ValueError`` when the smallest singular value is ≤ ``GAP_RTOL`` times the largest:
+    a plane, a sphere or a surface of revolution slides on itself and ξ is not determined."""
+    from scipy.linalg import lstsq
+
+    xi, _, _, sv = lstsq(A, b, lapack_driver="gelss", check_finite=False)
     if not sv[-1] > GAP_RTOL * sv[0]:
         raise ValueError("point-to-plane: the correspondences do not constrain all six degrees of freedom "
                          "(a plane, a sphere or a surface of revolution slides on itself)")
-    xi = np.linalg.lstsq(A, b, rcond=None)[0]
     angle = float(np.linalg.norm(xi[:3]))
     axis = xi[:3] if angle > 0 else np.array([1.0, 0.0, 0.0])
     R = quaternion.matrix_from_quaternion(quaternion.quaternion_from_axis_angle(axis, angle))

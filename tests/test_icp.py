@@ -238,6 +238,18 @@ def test_icp_scaled_by_a_power_of_two_is_the_same_to_the_last_bit(k):
 
 
 @pytest.mark.notes("sec-2.2.1-icp")
+@pytest.mark.parametrize("solver", [icp.icp, fast_icp.icp], ids=["reference", "fast"])
+def test_point_to_plane_on_a_plane_is_refused(solver):
+    # a plane slides on itself: the in-plane shift and the turn about the normal are not determined (A has three
+    # zero singular values), and a step through them would be arbitrary
+    g = np.stack(np.meshgrid(np.arange(10.0), np.arange(10.0)), -1).reshape(-1, 2)
+    Q = np.column_stack([g, np.zeros(len(g))])
+    N = np.tile([0.0, 0.0, 1.0], (len(Q), 1))
+    with pytest.raises(ValueError, match="six degrees of freedom"):
+        solver(Q + [0.3, 0.2, 0.5], Q, method="point-to-plane", target_normals=N, weights="uniform")
+
+
+@pytest.mark.notes("sec-2.2.1-icp")
 def test_meshes_as_input():
     V, F = blob()
     Q = random_motion(np.random.default_rng(6), np.radians(3), 0.1)(V)
@@ -311,8 +323,9 @@ def test_fast_batch_equals_the_reference_problem_by_problem(fast_backend):
 
 @pytest.mark.notes("sec-2.2.1-icp")
 @given(seed=st.integers(0, 2**16), weights=st.sampled_from(["notes", "uniform"]), bound=st.sampled_from([None, 0.3]),
-       trim=st.sampled_from([None, 0.8]), exponent=st.sampled_from([-300, -20, 0, 20, 300]))
-def test_fast_icp_takes_the_reference_steps(seed, weights, bound, trim, exponent):
+       trim=st.sampled_from([None, 0.8]), exponent=st.sampled_from([-300, -20, 0, 20, 300]),
+       method=st.sampled_from(["point-to-point", "point-to-plane"]))
+def test_fast_icp_takes_the_reference_steps(seed, weights, bound, trim, exponent, method):
     # every option of the loop, at every scale: the fast ICP (nanoflann, its Horn step on columns, coordinates
     # divided by a power of two) must find the reference's exact neighbours and take its steps, to rounding
     pytest.importorskip("pynanoflann")
@@ -320,8 +333,11 @@ def test_fast_icp_takes_the_reference_steps(seed, weights, bound, trim, exponent
     Q = rng.uniform(size=(300, 3))
     P = random_motion(rng, 0.3, 0.1)(Q[rng.permutation(300)[:200]]) + rng.normal(scale=0.01, size=(200, 3))
     scale = 10.0**exponent
+    N = rng.normal(size=(300, 3))
     options = dict(weights=weights, max_iterations=6, threshold=-1.0, relative_tolerance=-1.0, trim=trim,
-                   max_distance=None if bound is None else bound * scale)  # six steps: no stop on a rounded ΔE
+                   max_distance=None if bound is None else bound * scale, method=method,
+                   target_normals=N / np.linalg.norm(N, axis=1, keepdims=True) if method == "point-to-plane"
+                   else None)  # six steps: no stop on a rounded ΔE
     fast, ref = fast_icp.icp(P * scale, Q * scale, **options), icp.icp(P * scale, Q * scale, **options)
     assert np.array_equal(fast.correspondences, ref.correspondences)
     assert_allclose(fast.transform.R, ref.transform.R, rtol=0, atol=1e-12)  # sums of 200 rounded products

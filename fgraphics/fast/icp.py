@@ -172,11 +172,13 @@ class _Columns:
     array of this size is new pages from the system each time (measured 0.2–0.5 ms per operation on the bunny's
     28k points, against 0.03 ms in place), and the (3, n) layout makes each sum one contiguous pass."""
 
-    def __init__(self, P, Q):
+    def __init__(self, P, Q, N=None):
         n = len(P)
         self.P, self.Q = np.ascontiguousarray(P.T), np.ascontiguousarray(Q.T)
         self.X, self.Y, self.x_c, self.y_c, self.E = (np.empty((3, n)) for _ in range(5))
         self.rows = np.empty((n, 3))
+        if N is not None:  # point-to-plane: the target's normals, those of the matches, and Aᵀ
+            self.N, self.n, self.A = np.ascontiguousarray(N.T), np.empty((3, n)), np.empty((6, n))
 
     def moved(self, R, t) -> np.ndarray:
         """X = R P + t, and its rows (the kd-tree's queries) — einsum, not a BLAS product: see _linalg.dot."""
@@ -188,6 +190,10 @@ class _Columns:
     def matched(self, j) -> np.ndarray:
         """Y = the target points Q[j] as columns (an index beyond Q, no match, gives the last point: unused)."""
         return np.take(self.Q, j, axis=1, out=self.Y, mode="clip")
+
+    def normals(self, j) -> np.ndarray:
+        """The target's normals N[j] as columns (as :meth:`matched`)."""
+        return np.take(self.N, j, axis=1, out=self.n, mode="clip")
 
 
 def _horn_step(x, y, w, buffers):
@@ -214,6 +220,33 @@ def _horn_step(x, y, w, buffers):
     np.einsum("ij,jn->in", R, x_c, out=E)
     E -= y_c
     return R, y_bar - R @ x_bar, weighted(E)
+
+
+def _plane_step(x, y, n, w, columns):
+    """The reference's point-to-plane step (:func:`~fgraphics.icp.point_to_plane_step`) on columns: x, y and the
+    unit normals n ``(3, k)``, w ``(k,)`` (None: all 1). c the weighted centroid of x, Aᵀ = [(x − c) × n; n] √w
+    ``(6, k)`` and b = ((y − x)·n) √w, solved by :func:`~fgraphics.icp.plane_increment`; returns (R, t) and
+    E = Σ wᵢ ((R xᵢ + t − yᵢ)·nᵢ)²."""
+    k = x.shape[1]
+    x_c, A, E = columns.x_c[:, :k], columns.A[:, :k], columns.E[:, :k]
+    c = x.sum(1) / k if w is None else x @ w / float(np.sum(w))
+    np.subtract(x, c[:, None], out=x_c)
+    for i in range(3):  # (x − c) × n, a row at a time
+        a, b_ = (i + 1) % 3, (i + 2) % 3
+        np.subtract(x_c[a] * n[b_], x_c[b_] * n[a], out=A[i])
+    A[3:] = n
+    np.subtract(y, x, out=E)
+    b = np.einsum("in,in->n", E, n)
+    if w is not None:
+        sw = np.sqrt(w)
+        A *= sw
+        b *= sw
+    step = reference.plane_increment(A.T, b, c)
+    np.einsum("ij,jn->in", step.R, x, out=E)
+    E += step.t[:, None]
+    E -= y
+    r = np.einsum("in,in->n", E, n)
+    return step.R, step.t, float(_linalg.dot(r, r) if w is None else _linalg.dot(w, r * r))
 
 
 def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
@@ -244,7 +277,7 @@ def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
         warnings.warn("pynanoflann is not installed (pip install 'fgraphics[fast]'): the fast ICP runs the "
                       "reference", FastPathUnavailable, stacklevel=2)
         return reference.icp(source, target, workers=workers, **options)
-    columns = _Columns(problem.P, problem.Q)
+    columns = _Columns(problem.P, problem.Q, problem.N)
     buffers = (columns.x_c, columns.y_c, columns.E)
     R, t = problem.initial.R, problem.initial.t
     errors: list[float] = []
@@ -254,13 +287,12 @@ def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
         keep, w = problem.pairs(d)
         Y = columns.matched(j)
         x, y = (X, Y) if len(w) == X.shape[1] else (X[:, keep], Y[:, keep])
+        w_step = None if problem.weights == "uniform" else w
         if problem.method == "point-to-point":
-            R_step, t_step, error = _horn_step(x, y, None if problem.weights == "uniform" else w, buffers)
+            R_step, t_step, error = _horn_step(x, y, w_step, buffers)
         else:
-            n = problem.N[j[keep]]
-            step = reference.point_to_plane_step(x.T, y.T, n, w)
-            R_step, t_step = step.R, step.t
-            error = float(_linalg.dot(w, _linalg.dot(step(x.T) - y.T, n) ** 2))
+            n = columns.normals(j) if len(w) == X.shape[1] else columns.normals(j)[:, keep]
+            R_step, t_step, error = _plane_step(x, y, n, w_step, columns)
         R, t = R_step @ R, R_step @ t + t_step
         errors.append(error)
         reason = problem.stop(errors, len(w))
