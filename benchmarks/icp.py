@@ -172,7 +172,7 @@ def implementations():
     return (
         Implementation("open3d", "anchor", _open3d, requires("open3d")),
         Implementation("fgraphics", "ours", _ours(icp.icp)),
-        Implementation("fgraphics.fast", "ours", _ours(fast_icp.icp), fast.available),
+        Implementation("fgraphics.fast", "ours", _ours(fast_icp.icp), requires("pynanoflann")),
         Implementation("libigl", "anchor", _libigl, requires("igl")),
         Implementation("pymeshlab", "anchor", _pymeshlab, requires("pymeshlab")),
     )
@@ -182,7 +182,7 @@ def point_to_plane_implementations():
     return (
         Implementation("open3d", "anchor", _open3d_point_to_plane, requires("open3d")),
         Implementation("fgraphics", "ours", _ours_point_to_plane(icp.icp)),
-        Implementation("fgraphics.fast", "ours", _ours_point_to_plane(fast_icp.icp), fast.available),
+        Implementation("fgraphics.fast", "ours", _ours_point_to_plane(fast_icp.icp), requires("pynanoflann")),
     )
 
 

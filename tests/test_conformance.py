@@ -45,6 +45,14 @@ def test_a_missing_oracle_is_skipped_never_passed():
     assert r.status == "skipped" and "a_module_that_is_not_installed" in r.detail
 
 
+def test_a_fast_path_that_ran_the_reference_is_skipped_never_passed(monkeypatch):
+    # without pynanoflann the fast ICP warns and runs the reference: comparing that with the reference is no
+    # evidence about the fast path
+    monkeypatch.setitem(sys.modules, "pynanoflann", None)
+    (r,) = conformance.run_derivation(registry.get("sec-2.2.1-icp"), against=["fgraphics.fast"], n_cases=1)
+    assert r.status == "skipped" and "pynanoflann" in r.detail
+
+
 def test_a_wrong_subject_fails_with_its_smallest_failing_case():
     (r,) = conformance.run_derivation(CURVATURE, n_cases=5, subject=wrong_curvature)
     assert r.status == "fail" and r.counterexample is not None

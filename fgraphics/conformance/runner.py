@@ -11,6 +11,7 @@ import os
 import signal
 import time
 import traceback
+import warnings
 from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, Sequence
 
@@ -266,7 +267,16 @@ def _run_fast(d: Derivation, cases, expected) -> Result:
     if not ok:
         return _skipped(d, FAST, f"no usable drjit backend: {why}", d.fast_tolerance, "fast")
     start = time.perf_counter()
-    got = [call(d.fast, **case.inputs) for case in cases]
+    with warnings.catch_warnings(record=True) as fell_back:  # a fast path that ran the reference is no evidence
+        warnings.simplefilter("always", fast.FastPathUnavailable)
+        got = [call(d.fast, **case.inputs) for case in cases]
+    reasons = {str(w.message) for w in fell_back if issubclass(w.category, fast.FastPathUnavailable)}
+    for w in fell_back:
+        if not issubclass(w.category, fast.FastPathUnavailable):
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    if reasons:
+        return _skipped(d, FAST, f"the fast path ran the reference: {'; '.join(sorted(reasons))}", d.fast_tolerance,
+                        "fast")
     return _judge(d, FAST, cases, expected, got, d.fast_tolerance, time.perf_counter() - start, kind="fast")
 
 
