@@ -22,7 +22,7 @@ import sys
 
 import numpy as np
 
-from fgraphics import fast, icp, quaternion
+from fgraphics import icp, quaternion
 from fgraphics.fast import icp as fast_icp
 from fgraphics.rigid import RigidTransform
 

@@ -11,6 +11,9 @@ Conventions
 * Degeneracy: when the top two eigenvalues of Λ are closer than ``GAP_RTOL`` times the scale
   s = ½ Σ wᵢ (‖p'ᵢ‖² + ‖q'ᵢ‖²) — collinear or coincident points, fewer than three points with weight — the rotation
   is not determined and a ``ValueError`` says so; no arbitrary rotation is returned as "the optimum".
+* Scale: :func:`icp` divides every length by the power of two nearest the target's extent before it searches
+  (exact: the same neighbours and the same rounding), so it holds from 1e-300 to 1e300; the errors E are given in
+  the caller's units, 0 or inf where E itself lies beyond float64.
 """
 
 from __future__ import annotations
