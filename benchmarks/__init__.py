@@ -7,8 +7,9 @@ predecessor left behind, then ``repeats`` times back to back (default 1; the rou
 median over the rounds is quoted and ratios are taken against the anchor measured in the same run. A benchmark
 with an ``agreement`` compares each of our warm-up outputs with the anchor's and records the difference
 (``agreement``); one beyond its tolerance makes ``python -m benchmarks`` exit with status 1.
-Performance is shown here, never asserted in tests. A benchmark with ``memory=True`` also records, per implementation, the peak resident memory one call adds
-(``peak_memory_bytes``; see :func:`benchmarks._memory.peak_bytes`).
+Performance is shown here, never asserted in tests. A benchmark with ``memory=True`` also records, per
+implementation, the peak resident memory one call adds (``peak_memory_bytes``; see
+:func:`benchmarks._memory.peak_bytes`).
 """
 
 from __future__ import annotations

@@ -161,7 +161,8 @@ def main(argv=None) -> int:
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"results": results, "skipped": skipped, **provenance()}, indent=2) + "\n")
     print(f"wrote {out}")
-    disagree = [f"{r['benchmark']}/{r['implementation']}" for r in results if not r.get("agreement", {"agrees": 1})["agrees"]]
+    disagree = [f"{r['benchmark']}/{r['implementation']}" for r in results
+                if "agreement" in r and not r["agreement"]["agrees"]]
     if disagree:
         print(f"these differ from their anchor beyond tolerance: {', '.join(disagree)}", file=sys.stderr)
         return 1

@@ -427,9 +427,9 @@ class ICPProblem:
         return keep, correspondence_weights(d[keep]) if self.weights == "notes" else np.ones(k)
 
     def stop(self, errors: list[float], n_pairs: int) -> str | None:
-        """Why to stop after the (scaled) errors so far, the last from ``n_pairs`` pairs: ``"threshold"`` (E ≤ threshold;
-        by default n · (1e-12 · D)², D the target's bounding-box diagonal), ``"relative change"``, ``"max
-        iterations"``, or None to go on."""
+        """Why to stop after the (scaled) errors so far, the last from ``n_pairs`` pairs: ``"threshold"`` (E ≤
+        threshold; by default n · (1e-12 · D)², D the target's bounding-box diagonal), ``"relative change"``,
+        ``"max iterations"``, or None to go on."""
         if self.threshold is None:
             reached = errors[-1] <= n_pairs * self.rms_floor**2
         else:

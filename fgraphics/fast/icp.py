@@ -144,9 +144,9 @@ LEAF_SIZE = 16
 
 class _Nearest:
     """Exact nearest neighbours in Q by nanoflann's k-d tree (``pynanoflann``, the engine of Open3D's KDTreeFlann;
-    queries on ``workers`` threads): ten bunny ICP query sets 83 ms against pykdtree's 103 ms and scipy's cKDTree's
-    ~250 ms, the range scan's 327 ms against 429 ms — the same neighbours (measured: every index equal to
-    cKDTree's)."""
+    queries on ``workers`` threads): ten bunny ICP query sets 83 ms against pykdtree's 103 ms (the first alone 13 ms
+    against scipy's cKDTree's 26 ms), the range scan's 327 ms against 429 ms — the same neighbours (measured:
+    every index equal to cKDTree's)."""
 
     def __init__(self, Q, workers: int):
         from pynanoflann import KDTree
