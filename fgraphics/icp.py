@@ -22,8 +22,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _linalg, quaternion
 from . import _validate as v
+from . import quaternion
+from ._linalg import dot, extents
 from .rigid import RigidTransform
 
 __all__ = [
@@ -239,7 +240,7 @@ def horn(p, q, w=None, *, centre: bool = True) -> RigidTransform:
     size = max(float(np.abs(p_c).max()), float(np.abs(q_c).max()))
     if size > 0:  # R does not depend on the size: Λ at size 1 (its entries are products of coordinates)
         p_c, q_c = p_c / size, q_c / size
-    scale = 0.5 * float(_linalg.dot(w, _linalg.dot(p_c, p_c) + _linalg.dot(q_c, q_c)))
+    scale = 0.5 * float(dot(w, dot(p_c, p_c) + dot(q_c, q_c)))
     r, _ = optimal_quaternion(lambda_from_cross_covariance((w[:, None] * p_c).T @ q_c), scale=scale)
     R = quaternion.matrix_from_quaternion(r, normalize=True)
     return RigidTransform(R, q_bar - R @ p_bar)
@@ -277,7 +278,7 @@ def registration_error(R, t, p, q, w=None) -> float:
     w = np.ones(len(p)) if w is None else v.finite_array(w, "w")
     if w.shape != (len(p),):
         raise ValueError(f"w: expected shape ({len(p)},), got shape {w.shape}")
-    return float(_linalg.dot(w, np.sum((T(p) - q) ** 2, -1)))
+    return float(dot(w, np.sum((T(p) - q) ** 2, -1)))
 
 
 def correspondence_weights(d) -> np.ndarray:
@@ -466,7 +467,7 @@ def icp_problem(source, target, *, weights="notes", max_iterations=100, threshol
         raise ValueError(f"method: expected 'point-to-point' or 'point-to-plane', got {method!r}")
     if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) or max_iterations < 1:
         raise ValueError(f"max_iterations: expected a positive integer, got {max_iterations!r}")
-    lo, hi = _linalg.extents(Q)
+    lo, hi = extents(Q)
     s = _exact_scale(float(np.max(hi - lo)))
     threshold = None if threshold is None else v.finite_scalar(threshold, "threshold")
     relative_tolerance = v.finite_scalar(relative_tolerance, "relative_tolerance")
@@ -562,11 +563,11 @@ def icp(source, target, *, weights: str = "notes", max_iterations: int = 100, th
         if problem.method == "point-to-point":
             step = horn(x, y, w)
             residual = step(x) - y
-            error = float(_linalg.dot(w, _linalg.dot(residual, residual)))  # E(T), as registration_error
+            error = float(dot(w, dot(residual, residual)))  # E(T), as registration_error
         else:
             n = problem.N[j[keep]]
             step = point_to_plane_step(x, y, n, w)
-            error = float(_linalg.dot(w, _linalg.dot(step(x) - y, n) ** 2))
+            error = float(dot(w, dot(step(x) - y, n) ** 2))
         T = step @ T
         matched = np.where(np.isfinite(d), j, -1)
         errors.append(error)

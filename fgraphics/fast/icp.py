@@ -19,9 +19,10 @@ import warnings
 
 import numpy as np
 
-from .. import _linalg, quaternion
 from .. import _validate as v
 from .. import icp as reference
+from .. import quaternion
+from .._linalg import dot
 from ..rigid import RigidTransform
 from . import Batch, FastPathUnavailable, falls_back_to
 
@@ -211,7 +212,7 @@ def _horn_step(x, y, w, buffers):
     wx = x_c if w is None else np.multiply(x_c, w, out=E)  # E's buffer until E is computed
 
     def weighted(a):  # Σ wᵢ ‖aᵢ‖² over the columns of a
-        return float(np.einsum("in,in->", a, a)) if w is None else float(_linalg.dot(w, np.einsum("in,in->n", a, a)))
+        return float(np.einsum("in,in->", a, a)) if w is None else float(dot(w, np.einsum("in,in->n", a, a)))
 
     S = np.einsum("in,jn->ij", wx, y_c)
     scale = 0.5 * (float(np.einsum("in,in->", wx, x_c)) + weighted(y_c))
@@ -246,7 +247,7 @@ def _plane_step(x, y, n, w, columns):
     E += step.t[:, None]
     E -= y
     r = np.einsum("in,in->n", E, n)
-    return step.R, step.t, float(_linalg.dot(r, r) if w is None else _linalg.dot(w, r * r))
+    return step.R, step.t, float(dot(r, r) if w is None else dot(w, r * r))
 
 
 def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
