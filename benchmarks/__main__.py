@@ -111,8 +111,12 @@ def provenance() -> dict:
                                 capture_output=True, timeout=10).stdout.strip() or None
     except (OSError, subprocess.SubprocessError):
         commit = None
+    from fgraphics import fast
+
+    b = fast.backend()
     return {"machine": f"{platform.system()} {platform.machine()}, {os.cpu_count()} cores",
-            "date": datetime.date.today().isoformat(), "commit": commit, "versions": versions}
+            "date": datetime.date.today().isoformat(), "commit": commit, "versions": versions,
+            "fast_backend": {"name": b.name, "reason": b.reason}}
 
 
 def main(argv=None) -> int:
@@ -126,9 +130,17 @@ def main(argv=None) -> int:
     p.add_argument("--json", default=str(RESULTS), metavar="FILE", help=f"where to write results ({RESULTS})")
     p.add_argument("--runs", type=int, default=7, help="timed runs per implementation (at least 5; default 7)")
     p.add_argument("--sweep", action="store_true", help="run the growth curves instead (see --sweep --help)")
+    p.add_argument("--backend", choices=("auto", "llvm", "cuda"), default=None,
+                   help="the drjit backend of the fast paths (default: FGRAPHICS_BACKEND, else auto: CUDA where a "
+                        "device is present); where it is unusable the drjit fast paths are skipped, with why")
     args = p.parse_args(argv)
     if args.runs < 5:
         p.error("--runs: at least 5 timed runs are needed for a median worth quoting")
+    if args.backend is not None:
+        from fgraphics import fast
+
+        os.environ["FGRAPHICS_BACKEND"] = args.backend
+        fast.backend.cache_clear()
     benches = discover()
     if args.only:
         unknown = set(args.only) - {b.name for b in benches}

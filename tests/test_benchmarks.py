@@ -79,6 +79,27 @@ def test_an_answer_that_differs_from_the_anchor_is_recorded_and_fails_the_run(tm
     assert harness.main(["--only", "agree", "--json", str(tmp_path / "r.json"), "--runs", "5"]) == 1
 
 
+def test_the_backend_asked_for_is_the_one_the_fast_paths_use_and_the_record_names(tmp_path, monkeypatch):
+    from benchmarks import Implementation
+    from fgraphics import fast
+
+    monkeypatch.setenv("FGRAPHICS_BACKEND", "auto")  # restored after the test; main sets it from --backend
+    fast_row = Implementation("fgraphics.fast", "ours", np.arange, fast.available)
+    tiny = Benchmark("tiny", 10, lambda: (10,), (Implementation("numpy", "anchor", np.ones), fast_row))
+    monkeypatch.setattr(harness, "discover", lambda: [tiny])
+    out = tmp_path / "r.json"
+    try:
+        assert harness.main(["--only", "tiny", "--json", str(out), "--runs", "5", "--backend", "llvm"]) == 0
+        record = __import__("json").loads(out.read_text())
+        assert record["fast_backend"] == {"name": fast.backend().name, "reason": fast.backend().reason}
+        if not fast.available()[0]:
+            pytest.skip(f"no usable LLVM backend here: {fast.available()[1]}")
+        assert record["fast_backend"]["name"] == "llvm"
+        assert [r["implementation"] for r in record["results"]] == ["numpy", "fgraphics.fast"]
+    finally:
+        fast.backend.cache_clear()
+
+
 def test_peak_memory_is_measured_where_asked():
     from benchmarks import Implementation
     from benchmarks._memory import peak_bytes

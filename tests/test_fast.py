@@ -40,6 +40,24 @@ def test_switched_off_falls_back_with_a_warning(monkeypatch, fresh_backend):
     assert_allclose(f.kappa, 0.4)
 
 
+@pytest.mark.parametrize("wanted, cuda_present, expected", [
+    ("auto", True, "cuda"), ("auto", False, "llvm"), ("llvm", True, "llvm"), ("cuda", True, "cuda"),
+    ("cuda", False, None), ("metal", True, None)])
+def test_the_backend_is_cuda_where_a_device_is_present_unless_another_is_asked_for(monkeypatch, fresh_backend,
+                                                                                     wanted, cuda_present, expected):
+    drjit = pytest.importorskip("drjit")
+    if not fast.available()[0]:
+        pytest.skip("no usable LLVM backend to fall back on")
+    fast.backend.cache_clear()
+    real = drjit.has_backend
+    monkeypatch.setattr(drjit, "has_backend", lambda b: cuda_present if b == drjit.JitBackend.CUDA else real(b))
+    monkeypatch.setenv("FGRAPHICS_BACKEND", wanted)
+    b = fast.backend()
+    assert b.name == expected
+    if expected is None:
+        assert ("no CUDA device" if wanted == "cuda" else "expected one of") in b.reason
+
+
 def test_llvm_15_is_refused_before_any_kernel(monkeypatch, fresh_backend):
     # libLLVM 15 passes drjit's own initialisation and aborts at the first kernel: the guard reads the version
     drjit_detail = pytest.importorskip("drjit.detail")

@@ -42,18 +42,28 @@ class Backend:
         return self.name is not None
 
 
+#: Which backend ``FGRAPHICS_BACKEND`` may ask for: ``auto`` (CUDA where a device is present, else LLVM), or one.
+BACKEND_CHOICES = ("auto", "llvm", "cuda")
+
+
 @functools.lru_cache(maxsize=1)
 def backend() -> Backend:
-    """Probe drjit once per process, without compiling any kernel."""
+    """Probe drjit once per process, without compiling any kernel: CUDA where a device is present, else LLVM on
+    the CPU — or the one ``FGRAPHICS_BACKEND`` names (``llvm`` or ``cuda``; unusable: no backend, with why)."""
     if os.environ.get("FGRAPHICS_FAST", "1").strip().lower() in ("0", "false", "no", "off"):
         return Backend(None, "switched off by FGRAPHICS_FAST=0")
+    wanted = os.environ.get("FGRAPHICS_BACKEND", "auto").strip().lower() or "auto"
+    if wanted not in BACKEND_CHOICES:
+        return Backend(None, f"FGRAPHICS_BACKEND={wanted!r}: expected one of {', '.join(BACKEND_CHOICES)}")
     try:
         import drjit as dr
         import drjit.detail
     except ImportError as exc:
         return Backend(None, f"drjit is not installed ({exc}); pip install 'fgraphics[fast]'")
-    if dr.has_backend(dr.JitBackend.CUDA):
+    if wanted != "llvm" and dr.has_backend(dr.JitBackend.CUDA):
         return Backend("cuda", "CUDA device present")
+    if wanted == "cuda":
+        return Backend(None, "FGRAPHICS_BACKEND=cuda, but drjit finds no CUDA device")
     major, minor, patch = drjit.detail.llvm_version()
     if major < 0:
         return Backend(None, "drjit found no libLLVM (install Debian's libllvm19, or set DRJIT_LIBLLVM_PATH)")
