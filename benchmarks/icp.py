@@ -115,28 +115,28 @@ def _cloud(X):
     return _CLOUDS[id(X)][1]
 
 
-def _open3d(V, F, Q):
+def _open3d_icp(V, Q, estimation):
     import open3d as o3d
 
     reg = o3d.pipelines.registration
-    source, target = _cloud(V), _cloud(Q)
     criteria = reg.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0, max_iteration=ITERATIONS)
     diagonal = float(np.linalg.norm(np.ptp(Q, axis=0)))
-    return reg.registration_icp(source, target, diagonal, np.eye(4), reg.TransformationEstimationPointToPoint(),
-                                criteria).transformation
+    return reg.registration_icp(_cloud(V), _cloud(Q), diagonal, np.eye(4), estimation, criteria).transformation
+
+
+def _open3d(V, F, Q):
+    import open3d as o3d
+
+    return _open3d_icp(V, Q, o3d.pipelines.registration.TransformationEstimationPointToPoint())
 
 
 def _open3d_point_to_plane(V, F, Q, N):
     import open3d as o3d
 
-    reg = o3d.pipelines.registration
-    source, target = _cloud(V), _cloud(Q)
+    target = _cloud(Q)
     if not target.has_normals():
         target.normals = o3d.utility.Vector3dVector(N)
-    criteria = reg.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0, max_iteration=ITERATIONS)
-    diagonal = float(np.linalg.norm(np.ptp(Q, axis=0)))
-    return reg.registration_icp(source, target, diagonal, np.eye(4), reg.TransformationEstimationPointToPlane(),
-                                criteria).transformation
+    return _open3d_icp(V, Q, o3d.pipelines.registration.TransformationEstimationPointToPlane())
 
 
 def _libigl(V, F, Q):

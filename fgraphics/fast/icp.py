@@ -197,16 +197,21 @@ class _Columns:
         return np.take(self.N, j, axis=1, out=self.n, mode="clip")
 
 
-def _horn_step(x, y, w, buffers):
+def _centroid(x, w):
+    """Σ wᵢ xᵢ / Σ wᵢ of the columns of x ``(3, k)`` (w None: the plain mean) — ``x @ w`` is a BLAS gemv, which
+    leaves no threads spinning (measured)."""
+    return x.sum(1) / x.shape[1] if w is None else x @ w / float(np.sum(w))
+
+
+def _horn_step(x, y, w, columns):
     """Thm 2.2.1 on columns: the (R, t) minimising Σ wᵢ ‖R xᵢ + t − yᵢ‖² for x, y ``(3, k)`` and w ``(k,)`` (None:
     all 1), and that minimum E. Weighted centroids x̄, ȳ; S = Σ wᵢ x'ᵢ y'ᵢᵀ; Λ(S) and its top eigenvector (the
     reference's :func:`~fgraphics.icp.lambda_from_cross_covariance` and :func:`~fgraphics.icp.optimal_quaternion`,
-    with its eigen-gap test at s = ½ Σ wᵢ (‖x'ᵢ‖² + ‖y'ᵢ‖²)); t = ȳ − R x̄; E = Σ wᵢ ‖R x'ᵢ − y'ᵢ‖². ``buffers``:
-    three (3, ≥ k) arrays it overwrites."""
+    with its eigen-gap test at s = ½ Σ wᵢ (‖x'ᵢ‖² + ‖y'ᵢ‖²)); t = ȳ − R x̄; E = Σ wᵢ ‖R x'ᵢ − y'ᵢ‖². It
+    overwrites the buffers of ``columns``."""
     k = x.shape[1]
-    x_c, y_c, E = (b if b.shape[1] == k else b[:, :k] for b in buffers)
-    W = k if w is None else float(np.sum(w))
-    x_bar, y_bar = (x.sum(1) / W, y.sum(1) / W) if w is None else (x @ w / W, y @ w / W)
+    x_c, y_c, E = columns.x_c[:, :k], columns.y_c[:, :k], columns.E[:, :k]
+    x_bar, y_bar = _centroid(x, w), _centroid(y, w)
     np.subtract(x, x_bar[:, None], out=x_c)
     np.subtract(y, y_bar[:, None], out=y_c)
     wx = x_c if w is None else np.multiply(x_c, w, out=E)  # E's buffer until E is computed
@@ -230,7 +235,7 @@ def _plane_step(x, y, n, w, columns):
     E = Σ wᵢ ((R xᵢ + t − yᵢ)·nᵢ)²."""
     k = x.shape[1]
     x_c, A, E = columns.x_c[:, :k], columns.A[:, :k], columns.E[:, :k]
-    c = x.sum(1) / k if w is None else x @ w / float(np.sum(w))
+    c = _centroid(x, w)
     np.subtract(x, c[:, None], out=x_c)
     for i in range(3):  # (x − c) × n, a row at a time
         a, b_ = (i + 1) % 3, (i + 2) % 3
@@ -253,8 +258,8 @@ def _plane_step(x, y, n, w, columns):
 def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
     """Fast :func:`fgraphics.icp.icp` (Notes: §2.2.1): the same arguments, rules and result (:func:`~fgraphics.icp.
     icp_problem`), its nearest neighbours found by nanoflann (:class:`_Nearest`) and its Horn step computed on
-    (3, n) columns in place (:func:`_horn_step`). Point-to-plane takes the reference's step (:func:`~fgraphics.icp.
-    point_to_plane_step`) on the pairs this search finds. Without pynanoflann (the ``fast`` extra) it warns
+    (3, n) columns in place (:func:`_horn_step`), or the point-to-plane step on columns (:func:`_plane_step`).
+    Without pynanoflann (the ``fast`` extra) it warns
     (:class:`~fgraphics.fast.FastPathUnavailable`) and runs the reference.
 
     Parameters
@@ -279,7 +284,6 @@ def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
                       "reference", FastPathUnavailable, stacklevel=2)
         return reference.icp(source, target, workers=workers, **options)
     columns = _Columns(problem.P, problem.Q, problem.N)
-    buffers = (columns.x_c, columns.y_c, columns.E)
     R, t = problem.initial.R, problem.initial.t
     errors: list[float] = []
     while True:
@@ -290,7 +294,7 @@ def icp(source, target, *, workers: int = -1, **options) -> reference.ICPResult:
         x, y = (X, Y) if len(w) == X.shape[1] else (X[:, keep], Y[:, keep])
         w_step = None if problem.weights == "uniform" else w
         if problem.method == "point-to-point":
-            R_step, t_step, error = _horn_step(x, y, w_step, buffers)
+            R_step, t_step, error = _horn_step(x, y, w_step, columns)
         else:
             n = columns.normals(j) if len(w) == X.shape[1] else columns.normals(j)[:, keep]
             R_step, t_step, error = _plane_step(x, y, n, w_step, columns)
