@@ -21,6 +21,7 @@ from pathlib import Path
 
 from . import Benchmark
 from ._memory import peak_bytes
+from .provenance import provenance
 
 RESULTS = Path(__file__).parent / "results" / "latest.json"
 
@@ -90,33 +91,6 @@ def measure(bench: Benchmark, runs: int) -> list[dict]:
             if peak is not None:
                 row["peak_memory_bytes"] = peak
     return rows
-
-
-def provenance() -> dict:
-    """Where the results come from: ``machine``, ``date``, ``commit`` and the ``versions`` of what was timed."""
-    import datetime
-    import platform
-    import subprocess
-    from importlib.metadata import PackageNotFoundError, version
-
-    versions = {"python": platform.python_version()}
-    for package in ("fgraphics", "numpy", "scipy", "drjit", "mitsuba", "libigl", "pymeshlab", "open3d", "pynanoflann",
-                    "numpy-quaternion", "pytransform3d", "opencv-python-headless"):
-        try:
-            versions[package] = version(package)
-        except PackageNotFoundError:
-            pass
-    try:
-        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=Path(__file__).parent, text=True,
-                                capture_output=True, timeout=10).stdout.strip() or None
-    except (OSError, subprocess.SubprocessError):
-        commit = None
-    from fgraphics import fast
-
-    b = fast.backend()
-    return {"machine": f"{platform.system()} {platform.machine()}, {os.cpu_count()} cores",
-            "date": datetime.date.today().isoformat(), "commit": commit, "versions": versions,
-            "fast_backend": {"name": b.name, "reason": b.reason}}
 
 
 def main(argv=None) -> int:

@@ -27,7 +27,7 @@ def mitsuba_renderer(integrator: dict, size=SIZE, spp=SPP):
 
         mi.set_variant("llvm_ad_rgb")
         from fgraphics.fast import integrators
-        from fgraphics.oracles.mitsuba import scenes as mitsuba_scenes
+        from fgraphics.rendering import scenes as mitsuba_scenes
 
         integrators.register()
         scene = mi.load_dict({**mitsuba_scenes.cornell_box(size), "integrator": integrator}, optimize=False)
@@ -41,7 +41,7 @@ def numpy_renderer(max_depth: int, size=64, spp=16):
         import mitsuba as mi
 
         mi.set_variant("scalar_rgb")
-        from fgraphics.oracles.mitsuba import scenes as mitsuba_scenes
+        from fgraphics.rendering import scenes as mitsuba_scenes
         from fgraphics.rendering import integrators, scene
 
         s = scene.scene_from_mitsuba(mitsuba_scenes.cornell_box(size))

@@ -27,6 +27,7 @@ import numpy as np
 
 from . import Implementation, requires
 from ._memory import peak_bytes
+from .provenance import provenance
 
 RESULTS = Path(__file__).parent / "results" / "sweep.json"
 MEMORY_LIMIT = 24 * 2**30
@@ -188,8 +189,6 @@ def plot(rows: list[dict], fitted: list[dict], path: str | Path) -> None:
 
 
 def main(argv=None) -> int:
-    from .__main__ import provenance
-
     p = argparse.ArgumentParser(prog="python -m benchmarks --sweep", description=__doc__)
     p.add_argument("--json", default=str(RESULTS), metavar="FILE", help=f"where to write the results ({RESULTS})")
     p.add_argument("--plot", metavar="FILE", help="also draw the log–log figure (matplotlib)")

@@ -3,7 +3,7 @@
 - ``<!-- fgraphics:items 1.1 -->`` in a page becomes the table of the registry's items of §1.1 (notes item linked
   to its page, the title, the equation fgraphics computes as MathML, the functions that implement it, the status),
   so that the chapter pages pair every equation with its function without a hand-kept list that could drift.
-- ``items/index.md`` and one page per item, ``items/<anchor>.md`` (:mod:`fgraphics.pages`): the equation, the
+- ``items/index.md`` and one page per item, ``items/<anchor>.md`` (:mod:`fgraphics.conformance.pages`): the equation, the
   functions, the evidence from the committed ``docs/conformance.json``, the errata, how to check and cite it.
 """
 
@@ -13,8 +13,8 @@ import re
 
 from mkdocs.structure.files import File
 
-from fgraphics.catalogue import anchor
-from fgraphics.pages import mathml, pages
+from fgraphics.conformance.catalogue import anchor
+from fgraphics.conformance.pages import mathml, pages
 from fgraphics.registry import derivations
 
 _MARKER = re.compile(r"<!-- fgraphics:items (\d+)\.(\d+) -->")

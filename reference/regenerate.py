@@ -93,13 +93,15 @@ def mitsuba_renders() -> dict:
     import mitsuba as mi
 
     from fgraphics import fast
+    from fgraphics.oracles.mitsuba import lobe
     from fgraphics.oracles.mitsuba import render as mitsuba_render
-    from fgraphics.oracles.mitsuba import scenes as mitsuba_scenes
     from fgraphics.rendering import scene
+    from fgraphics.rendering import scenes as mitsuba_scenes
 
     if not fast.available()[0]:
         raise RuntimeError("the golden renders need a JIT variant (the lobe box's oracle_lobe plugin): no drjit LLVM")
     mi.set_variant("llvm_ad_rgb")
+    lobe.register()
     scenes = {**mitsuba_scenes.SCENES, "lobe": lambda r: mitsuba_scenes.lobe_box(r, bsdf="oracle_lobe")}
     arrays = {}
     for key, (name, resolution, _ours, theirs) in RENDERS.items():

@@ -5,7 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from fgraphics import catalogue
+from fgraphics.conformance import catalogue
 
 ROOT = Path(__file__).parent.parent
 

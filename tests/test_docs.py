@@ -170,7 +170,7 @@ def test_shell_examples_run(argv, workdir):
 
 
 def test_every_catalogue_item_has_its_anchor():
-    from fgraphics.catalogue import anchor
+    from fgraphics.conformance.catalogue import anchor
     from fgraphics.registry import derivations
 
     text = (ROOT / "docs" / "catalogue.md").read_text(encoding="utf-8")
@@ -195,8 +195,8 @@ def test_the_site_builds_offline(tmp_path):
     assert "<math" in page  # the chapter tables show each item's equation as MathML
     # issue 24: a page per item with its equation as MathML, its evidence table, its anchor; the figures exist
     # (the strict build with validation.anchors also fails on any broken link, image or #anchor)
-    from fgraphics.catalogue import anchor
-    from fgraphics.pages import FIGURES
+    from fgraphics.conformance.catalogue import anchor
+    from fgraphics.conformance.pages import FIGURES
     from fgraphics.registry import derivations
 
     for d in derivations():

@@ -81,3 +81,132 @@ def test_oracles_live_in_the_module_of_their_library():
             if not module.startswith(home):
                 misplaced.append((d.id, o.name, o.kind, module))
     assert not misplaced, misplaced
+
+
+# --- the floors of DESIGN.md, as data: a module may import its own floor or one below, never one above, and the
+# import graph (imports inside functions included) has no circle.
+#: (floor, module prefixes) from the bottom up; the longest matching prefix decides a module's floor
+FLOORS: tuple[tuple[int, tuple[str, ...]], ...] = (
+    (0, ("fgraphics", "fgraphics._validate", "fgraphics._linalg")),
+    (1, ("fgraphics.*",)),  # the reference mathematics: every module not in a named package below
+    (2, ("fgraphics.fast", "fgraphics.oracles")),
+    (3, ("fgraphics.registry",)),
+    (4, ("fgraphics.conformance",)),
+    (5, ("fgraphics.grading",)),
+    (6, ("fgraphics.cli", "fgraphics.__main__")),
+    (7, ("benchmarks", "docs", "golden")),  # tools on top: benchmarks, the site's hooks, the golden-data script
+)
+#: two packages on one floor that must not import each other: fast paths are no oracles, oracles are independent
+APART = (("fgraphics.fast", "fgraphics.oracles"), ("fgraphics.oracles", "fgraphics.fast"))
+
+
+def module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def floor(module: str) -> int:
+    """The floor of the longest prefix of FLOORS that holds ``module`` (``fgraphics.*``: any module of the package,
+    the shortest match; ``fgraphics``: its ``__init__`` alone)."""
+    def length(prefix):
+        if prefix == "fgraphics.*":
+            return 0 if module.startswith("fgraphics.") else -1
+        if prefix == "fgraphics":
+            return len(prefix) if module == prefix else -1
+        return len(prefix) if module == prefix or module.startswith(prefix + ".") else -1
+
+    best = max(((length(prefix), level) for level, prefixes in FLOORS for prefix in prefixes), default=(-1, None))
+    assert best[0] >= 0, f"{module} stands on no floor of DESIGN.md"
+    return best[1]
+
+
+def imports_of(source: str, module: str, known: set[str], is_package: bool = False) -> set[str]:
+    """The modules of ``known`` that ``module`` (whose text is ``source``) imports, wherever the import stands (module
+    level, inside a function, under ``if TYPE_CHECKING``); ``from package import submodule`` counts as the
+    submodule."""
+    package = module if is_package else module.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")[: len(package.split(".")) - node.level + 1]
+                source = ".".join(base + ([node.module] if node.module else []))
+            else:
+                source = node.module or ""
+            submodules = {f"{source}.{a.name}" for a in node.names} & known
+            found.update(submodules)
+            if len(submodules) < len(node.names):
+                found.add(source)
+    return (found & known) - {module}
+
+
+def import_graph() -> dict[str, set[str]]:
+    paths = {module_name(p): p for folder in ("fgraphics", "benchmarks", "golden") for p in (ROOT / folder).rglob("*.py")}
+    paths["docs.hooks"] = ROOT / "docs" / "hooks.py"
+    known = set(paths)
+    return {m: imports_of(p.read_text(encoding="utf-8"), m, known, p.name == "__init__.py") for m, p in paths.items()}
+
+
+def upward_imports(graph: dict[str, set[str]]) -> list[str]:
+    return sorted(f"{m} (floor {floor(m)}) imports {i} (floor {floor(i)})" for m, targets in graph.items()
+                  for i in targets if floor(i) > floor(m)
+                  or any(m.startswith(a) and (i == b or i.startswith(b + ".")) for a, b in APART))
+
+
+def circles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan)."""
+    index, low, stack, on_stack, found = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(graph.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return found
+
+
+def test_the_layer_check_sees_imports_inside_functions_and_finds_circles():
+    graph = {"fgraphics.curves": {"fgraphics.registry.core"}, "fgraphics.registry.core": set(),
+             "fgraphics.conformance.a": {"fgraphics.conformance.b"}, "fgraphics.conformance.b": {"fgraphics.conformance.a"},
+             "fgraphics.fast.x": {"fgraphics.oracles.scipy"}, "fgraphics.oracles.scipy": set()}
+    assert upward_imports(graph) == [
+        "fgraphics.curves (floor 1) imports fgraphics.registry.core (floor 3)",
+        "fgraphics.fast.x (floor 2) imports fgraphics.oracles.scipy (floor 2)"]
+    assert circles(graph) == [["fgraphics.conformance.a", "fgraphics.conformance.b"]]
+    source = "def f():\n    from ..registry import core\n    from . import runner\n"
+    known = {"fgraphics.registry.core", "fgraphics.conformance.runner"}
+    assert imports_of(source, "fgraphics.conformance.statistics", known) == known
+    assert floor("fgraphics.mesh.laplacian") == 1 and floor("fgraphics._validate") == 0
+    assert floor("fgraphics.cli.render") == 6 and floor("benchmarks.sweep") == 7
+
+
+GRAPH = import_graph()
+
+
+def test_no_module_imports_a_floor_above_its_own():
+    assert not (found := upward_imports(GRAPH)), "\n".join(found)
+
+
+def test_the_import_graph_has_no_circle():
+    assert not (found := circles(GRAPH)), found

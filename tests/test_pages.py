@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from fgraphics import pages
-from fgraphics.catalogue import anchor
+from fgraphics.conformance import pages
+from fgraphics.conformance.catalogue import anchor
 from fgraphics.registry import derivations, get
 from fgraphics.registry.equations import EQUATIONS, Equation
 

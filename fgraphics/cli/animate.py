@@ -81,7 +81,7 @@ def render_frames(frames: np.ndarray, F: np.ndarray, *, resolution: int = 96, sp
     """Render each frame's mesh with Mitsuba (path tracer, depth 3, two-sided diffuse under a white sky and a
     key light), one camera for the whole animation; returns (uint8 sRGB images (frames, H, W, 3), variant)."""
     mi, variant = _variant()
-    from ..oracles.mitsuba.scenes import mitsuba_mesh
+    from ..rendering.scenes import mitsuba_mesh
 
     lo, hi = frames.reshape(-1, 3).min(axis=0), frames.reshape(-1, 3).max(axis=0)
     centre, size = (lo + hi) / 2, float(np.linalg.norm(hi - lo))

@@ -1,5 +1,5 @@
 """``fgraphics catalogue``: every item of the notes with its functions, tests, oracles and status
-(:mod:`fgraphics.catalogue`), printed, filtered, or written as JSON and markdown."""
+(:mod:`fgraphics.conformance.catalogue`), printed, filtered, or written as JSON and markdown."""
 
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ def add_parser(sub) -> None:
 
 
 def _catalogue(args) -> int:
-    from .. import catalogue
+    from ..conformance import catalogue
     from ..registry import derivations
 
     if args.chapter or args.search:  # a filtered view: printed (or as JSON), the files are always the whole

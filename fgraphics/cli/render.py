@@ -22,7 +22,7 @@ def _srgb(linear: np.ndarray) -> np.ndarray:
 
 
 def _scene_dict(source: str, resolution: int):
-    from ..oracles.mitsuba import scenes as mitsuba_scenes
+    from ..rendering import scenes as mitsuba_scenes
 
     if source in mitsuba_scenes.SCENES:
         return mitsuba_scenes.SCENES[source](resolution)

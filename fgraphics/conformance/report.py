@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Sequence
 
 from .. import __version__
-from .runner import Result
+from .results import KINDS, Result
 
 STATUS_STYLE = {"pass": "green", "fail": "bold red", "error": "bold magenta", "skipped": "yellow"}
 
@@ -28,9 +28,7 @@ def summary(results: Sequence[Result]) -> str:
     text = ", ".join(f"{counts.get(s, 0)} {s}" for s in ("pass", "fail", "error", "skipped"))
     by_kind = Counter(r.kind for r in results)
     passed = Counter(r.kind for r in results if r.status == "pass")
-    parts = [f"{passed[k]}/{by_kind[k]} {label}" for k, label in
-             (("oracle", "independent oracle"), ("in-house", "in-house"), ("fast", "fast path"),
-              ("subject", "subject")) if by_kind[k]]
+    parts = [f"{passed[k]}/{by_kind[k]} {label}" for k, label in KINDS.items() if k != "mutant" and by_kind[k]]
     if by_kind["mutant"]:
         scores = mutation_scores(results)
         parts.append(f"mutants killed {scores['killed']}/{scores['applicable'] - scores['equivalent']}"

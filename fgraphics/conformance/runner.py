@@ -12,12 +12,12 @@ import signal
 import time
 import traceback
 import warnings
-from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 
 from ..registry import Case, Derivation, Oracle, Tolerance
+from . import images, statistics
 from . import mutants as mutants_module
 from .compare import (
     UNDEFINED_EXCEPTIONS,
@@ -26,42 +26,11 @@ from .compare import (
     scaled_error,
     shape_mismatch,
 )
+from .results import FAST, MUTANT, SUBJECT, Result
 from .subject import Outcome, call, call_subject, load_subject
 
-FAST = "fgraphics.fast"
-SUBJECT = "subject"
-MUTANT = "mutant"
 __all__ = ["FAST", "MUTANT", "SUBJECT", "Result", "load_subject", "run", "run_derivation", "select", "targets"]
 ISOLATED_TIMEOUT_S = 600
-
-
-@dataclass
-class Result:
-    """One row of the conformance report (the JSON contract's fields, in order)."""
-
-    id: str
-    notes: str
-    title: str
-    against: str
-    status: str  # pass | fail | skipped | error
-    cases: int
-    max_error: float | None
-    tolerance: float | None
-    seconds: float
-    detail: str = ""
-    counterexample: dict[str, str] | None = field(default=None, repr=False)
-    kind: str = "oracle"  # oracle | in-house | fast | subject | mutant (registry.core.KINDS)
-    undefined_answered: int = 0  # a subject's answers on cases where the quantity is undefined
-
-    def as_json(self) -> dict[str, Any]:
-        keys = ("id", "notes", "title", "against", "status", "cases", "max_error", "tolerance", "seconds", "detail",
-                "kind")
-        row = {k: getattr(self, k) for k in keys}
-        if self.kind == SUBJECT:
-            row["undefined_answered"] = self.undefined_answered
-        if row["max_error"] is not None and not np.isfinite(row["max_error"]):
-            row["max_error"] = None  # JSON has no infinity: a shape mismatch; the detail says which
-        return row
 
 
 def _isolated_child(function: Callable, cases: Sequence[Case], conn) -> None:
@@ -282,12 +251,8 @@ def _run_fast(d: Derivation, cases, expected) -> Result:
 
 def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, strict: bool, seed: int) -> Result:
     if d.monte_carlo is not None:  # an estimator: judged by its statistics, called like the public estimator
-        from . import statistics
-
         return statistics.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
     if d.images is not None:  # a renderer: judged by its images' statistics, called like the reference
-        from . import images
-
         return images.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
     start = time.perf_counter()
     got, elementwise = [], 0
@@ -350,8 +315,6 @@ def _run_mutants(d: Derivation, cases, expected, seed: int) -> list[Result]:
         rows.append(Result(d.id, d.notes, d.title, judged.against, status, len(cases), judged.max_error,
                            d.tolerance.value, judged.seconds, detail, kind=MUTANT))
     if d.monte_carlo is not None:
-        from . import statistics
-
         mc = d.monte_carlo
         rows += _run_judged_mutants(d, cases, seed, statistics.judge, {
             "biased": (statistics.biased(mc.public, lambda e: 6.0 * (e.variance / mc.runs) ** 0.5),
@@ -359,8 +322,6 @@ def _run_mutants(d: Derivation, cases, expected, seed: int) -> list[Result]:
             "understated-variance": (statistics.understated(mc.public, 0.25), "the variance reported 4× too small"),
         })
     if d.images is not None:
-        from . import images
-
         rows += _run_judged_mutants(d, cases, seed, images.judge, images.mutants(d))
     return rows
 

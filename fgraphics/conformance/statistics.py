@@ -28,6 +28,7 @@ import numpy as np
 
 from ..registry import Case, Derivation, MonteCarlo
 from .compare import describe
+from .results import row
 from .subject import Outcome, call
 
 
@@ -131,26 +132,6 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
 
     return row(d, name, kind, cases, failures, answered_undefined, worst, alpha, start, method,
                lambda case: describe(mc.arguments(case)), expected)
-
-
-def row(d: Derivation, name: str, kind: str, cases, failures, answered_undefined, worst: float, alpha: float,
-        start: float, method: str, inputs: Callable, expected: Callable):
-    """The result row of a statistical judgement: *fail* with the first failing case (its ``inputs(case)`` and
-    ``expected(case)`` described), else *pass*; answers where the reference refuses are reported apart."""
-    from .runner import Result
-
-    base = dict(id=d.id, notes=d.notes, title=d.title, against=name, cases=len(cases), max_error=worst,
-                tolerance=alpha, seconds=round(time.perf_counter() - start, 6), kind=kind,
-                undefined_answered=len(answered_undefined))
-    extra = (f"; answers where the reference refuses: {len(answered_undefined)} case(s) — not judged without "
-             f"--strict" if answered_undefined else "")
-    if failures:
-        case, why = failures[0]
-        counter = {"case": case.name, "input": inputs(case), "expected": expected(case), "got": why, "why": why,
-                   "error": "–", "tolerance": f"p ≥ {alpha:.2g}"}
-        return Result(status="fail", detail=f"{len(failures)} of {len(cases)} case(s) failed; first: {case.name} — "
-                      f"{why}{extra}; {method}", counterexample=counter, **base)
-    return Result(status="pass", detail=method + extra, **base)
 
 
 def biased(public: Callable, bias: Callable[[Any], float]) -> Callable:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import drjit as dr
 import mitsuba as mi
 
-from .integrators import STRATEGIES
+from ..rendering.integrators import STRATEGIES
 
 
 def power(a, b):

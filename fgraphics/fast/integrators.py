@@ -20,9 +20,8 @@ from __future__ import annotations
 
 from . import lobe_bsdf
 
-__all__ = ["register", "variant", "STRATEGIES"]
+__all__ = ["register", "variant"]
 
-STRATEGIES = ("bsdf", "emitter", "mis")
 _REGISTERED: set[str] = set()
 
 

@@ -10,12 +10,6 @@ from typing import Any, Callable, Literal, Sequence
 Status = Literal["implemented", "planned", "not computational"]
 STATUSES: tuple[str, ...] = ("implemented", "planned", "not computational")
 
-#: What a conformance row compares the reference with: ``oracle`` (an independent implementation — another
-#: library, or a closed form or quadrature written without fgraphics code), ``in-house`` (a second route that
-#: runs some fgraphics code), ``fast`` (our drjit path), ``subject`` (a user's function), ``mutant`` (a wrong
-#: version of the reference, which must fail).
-KINDS: tuple[str, ...] = ("oracle", "in-house", "fast", "subject", "mutant")
-
 _ID = re.compile(r"^(def|thm)-\d+\.\d+\.\d+$|^sec-\d+(\.\d+)+(-[a-z0-9]+)+$")
 
 

@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import numpy as np
 
 from ..fast import estimators as fast_estimators
-from ..fast import falls_back_to, lobe_bsdf
+from ..fast import lobe_bsdf
 from ..fast import integrators as fast_integrators
 from ..fast import sampling as fast_sampling
 from ..oracles.closed_form import radiometry as closed_form_radiometry
@@ -35,71 +34,7 @@ def _mirror(rho, wr):
     return tuple(brdf.sample_mirror(rho, wr))
 
 
-# estimators against closed forms: N = 10⁶ samples keep every standard error below 5e-4
-
-
-def _estimator(function):
-    """The estimate of ``function(brdf, radiance, n, rng)`` on a named scene, from the case's seed."""
-
-    def estimate(scene, seed, n=1_000_000):
-        f, L = cases.diffuse_under_sky(scene)
-        return function(f, L, n, np.random.default_rng(seed)).value
-
-    return estimate
-
-
-def _stratified_square(f, L, n, rng):
-    side = int(np.sqrt(n))
-    return estimators.estimate_stratified(f, L, side, side, rng)
-
-
-_uniform = _estimator(estimators.estimate_uniform)
-_fast_uniform = _estimator(fast_estimators.estimate_uniform)
-_cosine = _estimator(estimators.estimate_cosine)
-_fast_cosine = _estimator(fast_estimators.estimate_cosine)
-_stratified = _estimator(_stratified_square)
-_fast_stratified = _estimator(lambda f, L, n, rng: fast_estimators.estimate_stratified(f, L, int(np.sqrt(n)),
-                                                                                       int(np.sqrt(n)), rng))
 _SAME_SAMPLES = Tolerance(1e-12, "the same samples, drjit warps: rounding")
-
-
-def _ao_with(function):
-    def ao(alpha, seed, sampling_kind, n=1_000_000):
-        def visible(wi):
-            if alpha < 0:
-                return wi[..., 0] >= 0
-            return np.arccos(np.clip(wi[..., 2], -1, 1)) > alpha
-
-        return function(visible, n, np.random.default_rng(seed), sampling_kind=sampling_kind).value
-
-    return ao
-
-
-_ao = _ao_with(estimators.ambient_occlusion)
-_fast_ao = _ao_with(fast_estimators.ambient_occlusion)
-
-
-def _lobe_estimate(function):
-    def estimate(exponent, seed, n=1_000_000):
-        f, L = cases.lobe_under_unit_sky(exponent)
-        return function(f, L, np.array([0.0, 0, 1]), exponent, n, np.random.default_rng(seed)).value
-
-    return estimate
-
-
-def _light_estimate(function):
-    def estimate(light, seed, n=1_000_000):
-        c, a, b = cases.LIGHTS[light]
-        f = lambda wi: brdf.diffuse(cases.LIGHT_RHO, wi, np.broadcast_to([0.0, 0, 1], wi.shape))  # noqa: E731
-        return function(f, estimators.AreaLight(c, a, b, cases.LIGHT_LE), n, np.random.default_rng(seed)).value
-
-    return estimate
-
-
-
-
-
-
 _MC = Tolerance(3e-3, "N = 10⁶ samples: standard errors ≤ 7.3e-4 here (AO: √(p(1 − p)/N); furnace: 2ρ√(1/12N); "
                       "the lobe with n = 0: 2πρ√(1/12N)); 3e-3 is at least 4 of them")
 
@@ -108,43 +43,11 @@ def _closed(function, name="closed-form"):
     return (Oracle(name, function, _MC, (), domain=lambda c: not c.undefined),)
 
 
-# ------------------------------------------------------------------------------ the area form (§4.1.3)
-
-
-
-
 # ------------------------------- images: the glowing box (a closed form at every depth) and a room (against Mitsuba)
 
 _WELCH = Tolerance(0.0025, "Monte Carlo: the per-pixel Welch test (family-wise α = 1e-4 per case, Šidák-corrected over "
                            "the pixels: about 60 such tests in a run); at most 0.25% of the pixels may fail "
                            "(Mitsuba's render-test bar)", measure="welch")
-
-
-def _fast_integrator(inputs) -> dict:
-    """Our fg_* Mitsuba integrator with the case's estimator (the fast path's side of the comparison)."""
-    if inputs["integrator"] == "direct":
-        return {"type": "fg_direct", "strategy": inputs["strategy"]}
-    if inputs["integrator"] == "recursive":
-        return {"type": "fg_recursive", "max_depth": inputs["max_depth"], "N": inputs.get("N", 1),
-                "strategy": inputs["strategy"]}
-    return {"type": "fg_path", "max_depth": inputs["max_depth"], "strategy": inputs["strategy"]}
-
-
-@falls_back_to(integrators.render)
-def _fast_render_image(scene, integrator, spp, *, seed, max_depth, strategy, N=1, color="xyz"):
-    """The same estimator as a Mitsuba integrator (fg_path / fg_direct / fg_recursive) on the same diffuse scene,
-    in XYZ."""
-    import mitsuba as mi
-
-    from ..fast import integrators as fast_integrators
-
-    if color != "xyz":
-        raise ValueError("the fg_* integrators are compared in XYZ (Mitsuba's moments): color='xyz'")
-    mi.set_variant(fast_integrators.variant())
-    fast_integrators.register()
-    inputs = dict(integrator=integrator, max_depth=max_depth, strategy=strategy, seed=seed, N=N)
-    return mitsuba_render.render_moments(mitsuba_render.scene_from_arrays(cases.arrays("", scene)),
-                                         _fast_integrator(inputs), spp, seed + 1)
 
 
 def _render_oracles():
@@ -167,52 +70,13 @@ def _exact_image(case: Case):
     return closed_form_rendering.glowing_box(case).mean if case.data["name"] == "glowing-box" else None
 
 
-def _render_item(id, notes, title, cases, functions=(integrators.render,)) -> Derivation:
+def _render_item(id, notes, title, family, functions=(integrators.render,)) -> Derivation:
     """A rendering item: images of the glowing box (against its closed form and Mitsuba) and of the room (against
     Mitsuba), each judged pixel by pixel by the Welch test; the fg_* integrators as the fast path; a subject's
     renderer by its images' statistics over independent seeds (``fgraphics.conformance.images``)."""
-    return Derivation(id, notes, title, "implemented", reference=integrators.render, functions=functions, cases=cases,
+    return Derivation(id, notes, title, "implemented", reference=integrators.render, functions=functions, cases=family,
                       tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
-                      fast=_fast_render_image, fast_tolerance=_WELCH, images=Images(_exact_image))
-
-
-# ------------------------------------------------ Monte Carlo items: how an estimator written by someone else is judged
-
-#: samples per run when a subject's estimator is judged (32 runs per case: 6.4·10⁵ samples, standard errors ~5e-4)
-_SUBJECT_N = 20_000
-
-
-def _scene_arguments(case: Case) -> dict:
-    """brdf(ωᵢ), radiance(ωᵢ) and n of the case's named scene (n = 1 on the case that must be refused)."""
-    f, L = cases.diffuse_under_sky(case.inputs["scene"])
-    return {"brdf": f, "radiance": L, "n": case.inputs.get("n", _SUBJECT_N)}
-
-
-def _grid_arguments(case: Case) -> dict:
-    args = _scene_arguments(case)
-    side = int(np.sqrt(args.pop("n")))
-    return {**args, "n_u": side, "n_v": side}
-
-
-def _lobe_arguments(case: Case) -> dict:
-    f, L = cases.lobe_under_unit_sky(case.inputs["exponent"])
-    return {"brdf": f, "radiance": L, "wr": np.array([0.0, 0, 1]), "n_lobe": case.inputs["exponent"],
-            "n": case.inputs.get("n", _SUBJECT_N)}
-
-
-def _light_arguments(case: Case) -> dict:
-    c, a, b = cases.LIGHTS[case.inputs["light"]]
-    return {"brdf": lambda wi: brdf.diffuse(cases.LIGHT_RHO, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
-            "light": estimators.AreaLight(c, a, b, cases.LIGHT_LE), "n": case.inputs.get("n", _SUBJECT_N)}
-
-
-def _ao_arguments(case: Case) -> dict:
-    alpha = case.inputs["alpha"]
-
-    def visible(wi):
-        return wi[..., 0] >= 0 if alpha < 0 else np.arccos(np.clip(wi[..., 2], -1, 1)) > alpha
-
-    return {"visible": visible, "n": case.inputs.get("n", _SUBJECT_N), "sampling_kind": case.inputs["sampling_kind"]}
+                      fast=cases.fast_render_image, fast_tolerance=_WELCH, images=Images(_exact_image))
 
 
 DERIVATIONS = (
@@ -342,57 +206,57 @@ DERIVATIONS = (
     _render_item("def-4.2.2", "Definition 4.2.2", "Global illumination: paths to depth M, next-event estimation",
                  cases.render_cases("path", (("mis", 3), ("mis", 5), ("bsdf", 3)), room_runs=(("mis", 4, 512), ("mis", 3, 512)))),
     Derivation("def-4.2.3", "Definition 4.2.3", "Ambient occlusion A = (1/π) ∫ V cos θ dω", "implemented",
-               reference=_ao, functions=(estimators.ambient_occlusion,
+               reference=cases.ao_on_cone, functions=(estimators.ambient_occlusion,
                                          fast_estimators.ambient_occlusion), cases=cases.ao_cases,
-               fast=_fast_ao, fast_tolerance=_SAME_SAMPLES,
+               fast=cases.fast_ao_on_cone, fast_tolerance=_SAME_SAMPLES,
                tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(closed_form_radiometry.ambient_occlusion),
-               monte_carlo=MonteCarlo(estimators.ambient_occlusion, _ao_arguments, closed_form_radiometry.ambient_occlusion)),
+               monte_carlo=MonteCarlo(estimators.ambient_occlusion, cases.ao_arguments, closed_form_radiometry.ambient_occlusion)),
     Derivation("sec-4.2.1-uniform-estimator", "§4.2.1", "Uniform hemisphere estimator (2π/N) Σ f L cos θ",
-               "implemented", reference=_uniform,
+               "implemented", reference=cases.uniform_on_sky,
                functions=(estimators.estimate_uniform,
                           fast_estimators.estimate_uniform),
-               fast=_fast_uniform, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
+               fast=cases.fast_uniform_on_sky, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(closed_form_rendering.diffuse_under_sky),
-               monte_carlo=MonteCarlo(estimators.estimate_uniform, _scene_arguments, closed_form_rendering.diffuse_under_sky)),
+               monte_carlo=MonteCarlo(estimators.estimate_uniform, cases.scene_arguments, closed_form_rendering.diffuse_under_sky)),
     Derivation("sec-4.2.1-stratified-estimator", "§4.2.1", "Stratified (jittered) estimator", "implemented",
-               reference=_stratified, functions=(estimators.estimate_stratified,
+               reference=cases.stratified_on_sky, functions=(estimators.estimate_stratified,
                                                  fast_estimators.estimate_stratified),
-               fast=_fast_stratified, fast_tolerance=_SAME_SAMPLES,
+               fast=cases.fast_stratified_on_sky, fast_tolerance=_SAME_SAMPLES,
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(closed_form_rendering.diffuse_under_sky),
-               monte_carlo=MonteCarlo(estimators.estimate_stratified, _grid_arguments, closed_form_rendering.diffuse_under_sky)),
+               monte_carlo=MonteCarlo(estimators.estimate_stratified, cases.grid_arguments, closed_form_rendering.diffuse_under_sky)),
     Derivation("sec-4.2.1-importance-estimator", "§4.2.1", "Importance-sampled estimators (cosine, BRDF lobe)",
-               "implemented", reference=_cosine,
-               fast=_fast_cosine, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
+               "implemented", reference=cases.cosine_on_sky,
+               fast=cases.fast_cosine_on_sky, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
                functions=(estimators.estimate_cosine,
                           fast_estimators.estimate_cosine),
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(closed_form_rendering.diffuse_under_sky),
-               monte_carlo=MonteCarlo(estimators.estimate_cosine, _scene_arguments, closed_form_rendering.diffuse_under_sky)),
+               monte_carlo=MonteCarlo(estimators.estimate_cosine, cases.scene_arguments, closed_form_rendering.diffuse_under_sky)),
     Derivation("sec-4.2.1-lobe-estimator", "§4.2.1", "BRDF importance sampling of the notes' lobe",
-               "implemented", reference=_lobe_estimate(estimators.estimate_lobe),
+               "implemented", reference=cases.on_lobe_sky(estimators.estimate_lobe),
                functions=(estimators.estimate_lobe, fast_estimators.estimate_lobe,
                           fast_sampling.sample_lobe),
-               fast=_lobe_estimate(fast_estimators.estimate_lobe), fast_tolerance=_SAME_SAMPLES,
+               fast=cases.on_lobe_sky(fast_estimators.estimate_lobe), fast_tolerance=_SAME_SAMPLES,
                cases=cases.lobe_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(closed_form_rendering.lobe_from_the_normal),
-               monte_carlo=MonteCarlo(estimators.estimate_lobe, _lobe_arguments, closed_form_rendering.lobe_from_the_normal)),
+               monte_carlo=MonteCarlo(estimators.estimate_lobe, cases.lobe_arguments, closed_form_rendering.lobe_from_the_normal)),
     Derivation("sec-4.2.1-emitter-estimator", "§4.2.1", "Emitter sampling of an area light (p_ω = p_A r²/|cos θ_s|)",
-               "implemented", reference=_light_estimate(estimators.estimate_emitter),
+               "implemented", reference=cases.on_light(estimators.estimate_emitter),
                functions=(estimators.estimate_emitter,
                           fast_estimators.estimate_emitter, fast_sampling.sample_parallelogram),
-               fast=_light_estimate(fast_estimators.estimate_emitter), fast_tolerance=_SAME_SAMPLES,
+               fast=cases.on_light(fast_estimators.estimate_emitter), fast_tolerance=_SAME_SAMPLES,
                cases=cases.light_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(closed_form_rendering.diffuse_under_parallelogram),
-               monte_carlo=MonteCarlo(estimators.estimate_emitter, _light_arguments, closed_form_rendering.diffuse_under_parallelogram)),
+               monte_carlo=MonteCarlo(estimators.estimate_emitter, cases.light_arguments, closed_form_rendering.diffuse_under_parallelogram)),
     Derivation("sec-4.2.1-mis-estimator", "§4.2.1", "Multiple importance sampling of direct light (balance heuristic)",
-               "implemented", reference=_light_estimate(estimators.estimate_mis),
+               "implemented", reference=cases.on_light(estimators.estimate_mis),
                functions=(estimators.estimate_mis, fast_estimators.estimate_mis),
-               fast=_light_estimate(fast_estimators.estimate_mis), fast_tolerance=_SAME_SAMPLES,
+               fast=cases.on_light(fast_estimators.estimate_mis), fast_tolerance=_SAME_SAMPLES,
                cases=cases.light_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                oracles=_closed(closed_form_rendering.diffuse_under_parallelogram),
-               monte_carlo=MonteCarlo(estimators.estimate_mis, _light_arguments, closed_form_rendering.diffuse_under_parallelogram)),
+               monte_carlo=MonteCarlo(estimators.estimate_mis, cases.light_arguments, closed_form_rendering.diffuse_under_parallelogram)),
     _render_item("sec-4.2.2-recursive-ray-tracing", "§4.2.2", "Recursive ray tracing: N scatter rays, depth M",
                  cases.render_cases("recursive", (("bsdf", 2), ("bsdf", 3), ("emitter", 2)), room_runs=(("emitter", 3, 512),),
                                N=3)),

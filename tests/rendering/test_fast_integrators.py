@@ -52,7 +52,7 @@ def _compare(mi, scene_dict, ours: dict, theirs: dict, spp=128, mitsuba_spp=2048
 @pytest.mark.notes("sec-4.2.2-path-tracing")
 @pytest.mark.parametrize("strategy", ["emitter", "mis"])
 def test_fg_path_matches_the_reference(mi, strategy):
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     result = _compare(mi, ms.cornell_box(12), dict(integrator="path", max_depth=4, strategy=strategy),
                       {"type": "fg_path", "max_depth": 4, "strategy": strategy})
@@ -61,7 +61,7 @@ def test_fg_path_matches_the_reference(mi, strategy):
 
 @pytest.mark.notes("def-4.2.1")
 def test_fg_direct_matches_the_reference_on_the_lobe(mi):
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     result = _compare(mi, ms.lobe_box(12), dict(integrator="direct"), {"type": "fg_direct"})
     assert result.passed, result.summary()
@@ -69,7 +69,7 @@ def test_fg_direct_matches_the_reference_on_the_lobe(mi):
 
 @pytest.mark.notes("def-4.2.3")
 def test_fg_ao_matches_the_reference(mi):
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     result = _compare(mi, ms.cornell_box(16), dict(integrator="ao"), {"type": "fg_ao"})
     assert result.passed, result.summary()
@@ -77,7 +77,7 @@ def test_fg_ao_matches_the_reference(mi):
 
 def test_fg_path_in_the_glowing_box_is_exact(mi):
     from fgraphics.oracles.mitsuba import render as mr
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     image = mr.render_moments(ms.glowing_box(4, 0.6, 0.5), {"type": "fg_path", "max_depth": 4, "strategy": "bsdf",
                                                             "rr_depth": -1}, 16)
@@ -90,7 +90,7 @@ def test_fg_path_in_the_glowing_box_is_exact(mi):
 def test_fg_recursive_in_the_glowing_box_is_exact(mi, N, max_depth):
     # every branch of the tree gathers L_e ρ^k at depth k: the average of the N^(M−1) leaves is the closed form
     from fgraphics.oracles.mitsuba import render as mr
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     image = mr.render_moments(ms.glowing_box(4, 0.6, 0.5), {"type": "fg_recursive", "max_depth": max_depth, "N": N,
                                                             "strategy": "bsdf"}, 16)
@@ -101,7 +101,7 @@ def test_fg_recursive_in_the_glowing_box_is_exact(mi, N, max_depth):
 @pytest.mark.notes("sec-4.2.2-recursive-ray-tracing")
 @pytest.mark.parametrize("strategy", ["bsdf", "emitter"])
 def test_fg_recursive_matches_the_reference(mi, strategy):
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     # the same estimator on both sides: without a light-sampling strategy most samples of a dim pixel miss the
     # light, and 64 samples estimate its variance far too low; fg_recursive's 1024 samples give the floor

@@ -18,7 +18,7 @@ RHO, LE = 0.6, 0.5
 
 def _scenes():
     mitsuba()
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     return ms
 
@@ -156,7 +156,7 @@ def test_the_comparison_has_power():
     mi = mitsuba(jit_only=True)
     del mi
     from fgraphics.oracles.mitsuba import render as mr
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     base = mr.render_moments(ms.cornell_box(8), {"type": "direct"}, 16384, seed=1)
     same = mr.render_moments(ms.cornell_box(8), {"type": "direct"}, 16384, seed=2)
@@ -202,8 +202,11 @@ def _more_scenes():
 @pytest.mark.parametrize("name,ours,theirs,size,spp,mitsuba_spp", list(_more_scenes()))
 def test_more_scenes_match_mitsuba(name, ours, theirs, size, spp, mitsuba_spp):
     mitsuba(jit_only=name == "lobe")
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.oracles.mitsuba import lobe
+    from fgraphics.rendering import scenes as ms
 
+    if name == "lobe":
+        lobe.register()
     d = ms.lobe_box(size, bsdf="oracle_lobe") if name == "lobe" else ms.SCENES[name](size)
     result = _against_mitsuba(d, ours, theirs, spp=spp, mitsuba_spp=mitsuba_spp)
     assert result.passed, result.summary()
@@ -213,7 +216,7 @@ def test_more_scenes_match_mitsuba(name, ours, theirs, size, spp, mitsuba_spp):
 def test_ours_detects_a_brighter_wall():
     mitsuba(jit_only=True)
     from fgraphics.oracles.mitsuba import render as mr
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     image = ig.render(sc.scene_from_mitsuba(ms.cornell_box(8, red_wall_scale=1.05)), "direct", 8192, color="xyz")
     reference = mr.render_moments(ms.cornell_box(8), {"type": "direct"}, 16384)

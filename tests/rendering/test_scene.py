@@ -29,7 +29,7 @@ def test_camera_rays_closed_form():
 @pytest.mark.parametrize("width,height", [(32, 32), (48, 20)])
 def test_camera_rays_match_mitsuba_sample_ray(width, height):
     mi = mitsuba()
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     d = ms.cornell_box(8)
     d["sensor"]["film"]["width"], d["sensor"]["film"]["height"] = width, height
@@ -53,7 +53,7 @@ def test_camera_rays_match_mitsuba_sample_ray(width, height):
 
 def test_cornell_box_extraction():
     mitsuba()
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     s = sc.scene_from_mitsuba(ms.cornell_box(8))
     assert s.shape_ids == ("light", "floor", "ceiling", "back", "green-wall", "red-wall", "small-box", "large-box")
@@ -68,7 +68,7 @@ def test_cornell_box_extraction():
 
 def test_materials_and_environment():
     mitsuba(jit_only=True)  # fg_lobe is registered with the JIT variant
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     s = sc.scene_from_mitsuba(ms.lobe_box(8, rho=1.2, exponent=7.0))
     k = s.shape_ids.index("small-box")
@@ -83,7 +83,7 @@ def test_materials_and_environment():
 
 def test_unsupported_plugins_are_named():
     mitsuba()
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     d = ms.cornell_box(8)
     d["ball"] = {"type": "sphere", "radius": 0.2}
@@ -107,7 +107,7 @@ def test_smooth_vertex_normals_are_refused_and_flat_ones_pass():
     # the same sphere loaded with face normals (no vertex normals) passes
     mi = mitsuba()
     from fgraphics.mesh import generate
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     V, F = generate.uv_sphere(0.3, 8, 16)
 
@@ -135,7 +135,7 @@ def test_smooth_vertex_normals_are_refused_and_flat_ones_pass():
 
 def test_bad_scenes_raise():
     mi = mitsuba()
-    from fgraphics.oracles.mitsuba import scenes as ms
+    from fgraphics.rendering import scenes as ms
 
     d = ms.cornell_box(8)
     d["light"]["emitter"]["radiance"]["value"] = [float("nan"), 1.0, 1.0]

@@ -44,9 +44,48 @@ def integrator_for(inputs: dict) -> dict:
 
 def scene_from_arrays(arrays: dict) -> dict:
     """The Mitsuba scene dict of a renderer case's plain arrays (``triangle_scene``; the ``name`` key is a label)."""
-    from . import scenes
+    return triangle_scene(**{k: v for k, v in arrays.items() if k != "name"})
 
-    return scenes.triangle_scene(**{k: v for k, v in arrays.items() if k != "name"})
+
+def _mesh(mi, name, corners, faces, bsdf: dict, emitter: dict | None):
+    """A ``mi.Mesh`` of the given corners and faces, built by Mitsuba's API alone (the oracle's copy of
+    :func:`fgraphics.rendering.scenes.mitsuba_mesh`, so that its scenes run no fgraphics code)."""
+    props = mi.Properties()
+    props["bsdf"] = mi.load_dict(bsdf)
+    if emitter is not None:
+        props["emitter"] = mi.load_dict(emitter)
+    mesh = mi.Mesh(name, len(corners), len(faces), props)
+    params = mi.traverse(mesh)
+    params["vertex_positions"] = np.asarray(corners, dtype=np.float32).ravel()
+    params["faces"] = np.asarray(faces, dtype=np.uint32).ravel()
+    params.update()
+    return mesh
+
+
+def triangle_scene(triangles, shape, reflectance, emission, to_world, x_fov: float, resolution: int) -> dict:
+    """A scene of one-sided diffuse triangles given as arrays: ``triangles`` (T, 3, 3) corners (counter-clockwise
+    about the front normal), ``shape`` (T,) an index into the per-shape ``reflectance`` (S, 3) albedo and
+    ``emission`` (S, 3) area-light radiance (0: none), seen by a pinhole camera ``to_world`` (4 × 4, looking along
+    its +z column, Mitsuba's convention) with horizontal field of view ``x_fov`` at ``resolution``² pixels."""
+    import mitsuba as mi
+
+    if mi.variant() is None:
+        mi.set_variant("scalar_rgb")
+    triangles = np.asarray(triangles, dtype=np.float64)
+    shape = np.asarray(shape)
+    d = {"type": "scene"}
+    for k in range(len(reflectance)):
+        corners = triangles[shape == k].reshape(-1, 3)
+        faces = np.arange(len(corners)).reshape(-1, 3)
+        bsdf = {"type": "diffuse", "reflectance": {"type": "rgb", "value": [float(x) for x in reflectance[k]]}}
+        light = ({"type": "area", "radiance": {"type": "rgb", "value": [float(x) for x in emission[k]]}}
+                 if np.any(np.asarray(emission[k]) > 0) else None)
+        d[f"shape-{k}"] = _mesh(mi, f"shape-{k}", corners, faces, bsdf, light)
+    d["sensor"] = {"type": "perspective", "fov": float(x_fov), "fov_axis": "x",
+                   "to_world": mi.ScalarTransform4f(np.asarray(to_world, dtype=np.float64)),
+                   "film": {"type": "hdrfilm", "width": int(resolution), "height": int(resolution),
+                            "rfilter": {"type": "box"}}}
+    return d
 
 
 def render_case(case) -> Image:

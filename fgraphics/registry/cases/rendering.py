@@ -7,8 +7,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...fast import estimators as fast_estimators
+from ...fast import falls_back_to
+from ...fast import integrators as fast_integrators
 from ...mesh import generate
-from ...rendering import brdf, radiometry, sampling, scene
+from ...oracles.mitsuba import render as mitsuba_render
+from ...rendering import brdf, estimators, integrators, radiometry, sampling, scene
 from ..core import Case
 
 
@@ -343,3 +347,145 @@ def render_cases(integrator: str, runs, room_runs, N: int = 1):
         return out
 
     return cases
+
+
+# ------------------------------------------- how a case is evaluated: the estimators on the scenes above
+# estimators against closed forms: N = 10⁶ samples keep every standard error below 5e-4
+
+
+def on_sky(function):
+    """The estimate of ``function(brdf, radiance, n, rng)`` on a named scene, from the case's seed."""
+
+    def estimate(scene, seed, n=1_000_000):
+        f, L = diffuse_under_sky(scene)
+        return function(f, L, n, np.random.default_rng(seed)).value
+
+    return estimate
+
+
+def on_square_grid(estimate_stratified):
+    """``estimate_stratified(f, L, n_u, n_v, rng)`` called with n samples as a √n × √n grid."""
+
+    def estimate(f, L, n, rng):
+        side = int(np.sqrt(n))
+        return estimate_stratified(f, L, side, side, rng)
+
+    return estimate
+
+
+uniform_on_sky = on_sky(estimators.estimate_uniform)
+fast_uniform_on_sky = on_sky(fast_estimators.estimate_uniform)
+cosine_on_sky = on_sky(estimators.estimate_cosine)
+fast_cosine_on_sky = on_sky(fast_estimators.estimate_cosine)
+stratified_on_sky = on_sky(on_square_grid(estimators.estimate_stratified))
+fast_stratified_on_sky = on_sky(on_square_grid(fast_estimators.estimate_stratified))
+
+
+def visible_outside_cone(alpha: float):
+    """V(ωᵢ) of an AO case: open outside the cone of half-angle α about the normal (α < 0: the half-space x ≥ 0)."""
+
+    def visible(wi):
+        if alpha < 0:
+            return wi[..., 0] >= 0
+        return np.arccos(np.clip(wi[..., 2], -1, 1)) > alpha
+
+    return visible
+
+
+def ao_with(function):
+    """The AO estimate of ``function(visible, n, rng, sampling_kind=…)`` on a case's cone, from its seed."""
+
+    def ao(alpha, seed, sampling_kind, n=1_000_000):
+        return function(visible_outside_cone(alpha), n, np.random.default_rng(seed), sampling_kind=sampling_kind).value
+
+    return ao
+
+
+ao_on_cone = ao_with(estimators.ambient_occlusion)
+fast_ao_on_cone = ao_with(fast_estimators.ambient_occlusion)
+
+
+def on_lobe_sky(function):
+    """The estimate of ``function(brdf, radiance, wr, n_lobe, n, rng)`` for the lobe under a unit sky."""
+
+    def estimate(exponent, seed, n=1_000_000):
+        f, L = lobe_under_unit_sky(exponent)
+        return function(f, L, np.array([0.0, 0, 1]), exponent, n, np.random.default_rng(seed)).value
+
+    return estimate
+
+
+def diffuse_under_light(light: str):
+    """(f_r(ωᵢ), the :class:`~fgraphics.rendering.estimators.AreaLight`) of a diffuse receiver at the origin facing
+    +z under the named light of :data:`LIGHTS`."""
+    c, a, b = LIGHTS[light]
+    return (lambda wi: brdf.diffuse(LIGHT_RHO, wi, np.broadcast_to([0.0, 0, 1], wi.shape)),
+            estimators.AreaLight(c, a, b, LIGHT_LE))
+
+
+def on_light(function):
+    """The estimate of ``function(brdf, light, n, rng)`` for a diffuse receiver under a named area light."""
+
+    def estimate(light, seed, n=1_000_000):
+        f, emitter = diffuse_under_light(light)
+        return function(f, emitter, n, np.random.default_rng(seed)).value
+
+    return estimate
+
+
+def fast_integrator(inputs) -> dict:
+    """Our fg_* Mitsuba integrator with the case's estimator (the fast path's side of the comparison)."""
+    if inputs["integrator"] == "direct":
+        return {"type": "fg_direct", "strategy": inputs["strategy"]}
+    if inputs["integrator"] == "recursive":
+        return {"type": "fg_recursive", "max_depth": inputs["max_depth"], "N": inputs.get("N", 1),
+                "strategy": inputs["strategy"]}
+    return {"type": "fg_path", "max_depth": inputs["max_depth"], "strategy": inputs["strategy"]}
+
+
+@falls_back_to(integrators.render)
+def fast_render_image(scene, integrator, spp, *, seed, max_depth, strategy, N=1, color="xyz"):
+    """The same estimator as a Mitsuba integrator (fg_path / fg_direct / fg_recursive) on the same diffuse scene,
+    in XYZ."""
+    import mitsuba as mi
+
+    if color != "xyz":
+        raise ValueError("the fg_* integrators are compared in XYZ (Mitsuba's moments): color='xyz'")
+    mi.set_variant(fast_integrators.variant())
+    fast_integrators.register()
+    inputs = dict(integrator=integrator, max_depth=max_depth, strategy=strategy, seed=seed, N=N)
+    return mitsuba_render.render_moments(mitsuba_render.scene_from_arrays(arrays("", scene)),
+                                         fast_integrator(inputs), spp, seed + 1)
+
+
+# ------------------------------------- Monte Carlo items: the arguments an estimator written by someone else gets
+
+#: samples per run when a subject's estimator is judged (32 runs per case: 6.4·10⁵ samples, standard errors ~5e-4)
+SUBJECT_N = 20_000
+
+
+def scene_arguments(case: Case) -> dict:
+    """brdf(ωᵢ), radiance(ωᵢ) and n of the case's named scene (n = 1 on the case that must be refused)."""
+    f, L = diffuse_under_sky(case.inputs["scene"])
+    return {"brdf": f, "radiance": L, "n": case.inputs.get("n", SUBJECT_N)}
+
+
+def grid_arguments(case: Case) -> dict:
+    args = scene_arguments(case)
+    side = int(np.sqrt(args.pop("n")))
+    return {**args, "n_u": side, "n_v": side}
+
+
+def lobe_arguments(case: Case) -> dict:
+    f, L = lobe_under_unit_sky(case.inputs["exponent"])
+    return {"brdf": f, "radiance": L, "wr": np.array([0.0, 0, 1]), "n_lobe": case.inputs["exponent"],
+            "n": case.inputs.get("n", SUBJECT_N)}
+
+
+def light_arguments(case: Case) -> dict:
+    f, emitter = diffuse_under_light(case.inputs["light"])
+    return {"brdf": f, "light": emitter, "n": case.inputs.get("n", SUBJECT_N)}
+
+
+def ao_arguments(case: Case) -> dict:
+    return {"visible": visible_outside_cone(case.inputs["alpha"]), "n": case.inputs.get("n", SUBJECT_N), "sampling_kind": case.inputs["sampling_kind"]}

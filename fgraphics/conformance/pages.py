@@ -16,8 +16,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Iterable
 
+from ..registry import Derivation, derivations
 from .catalogue import anchor
-from .registry import Derivation, derivations
 
 __all__ = ["FIGURES", "errata_headings", "index_page", "item_page", "mathml", "pages"]
 

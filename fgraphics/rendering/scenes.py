@@ -1,10 +1,12 @@
-"""Test scenes as Mitsuba 3 scene dicts (§4.2): the Cornell box and its variants, a white furnace and an ambient-
-occlusion scene. Each renders the same in Mitsuba and, through :func:`fgraphics.rendering.scene.scene_from_mitsuba`,
-in the numpy reference. The film uses a ``box`` reconstruction filter (Mitsuba's default gaussian splats a sample
+"""The stock test scenes as Mitsuba 3 scene dicts (§4.2): the Cornell box and its variants, a white furnace, an
+ambient-occlusion scene and a glowing box. Each renders the same in Mitsuba and, through
+:func:`fgraphics.rendering.scene.scene_from_mitsuba`, in the numpy reference; Mitsuba is imported only when a scene
+is built (extra ``render``). The film uses a ``box`` reconstruction filter (Mitsuba's default gaussian splats a sample
 into neighbouring pixels, the reference does not) and no integrator is set (the caller picks one).
 
-Build the dicts after ``mi.set_variant``: they hold the variant's transforms (and ``lobe_box`` needs ``fg_lobe``:
-``fgraphics.fast.integrators.register()``).
+Build the dicts after ``mi.set_variant``: they hold the variant's transforms (and ``lobe_box`` needs its BSDF
+registered: ``fg_lobe`` by ``fgraphics.fast.integrators.register()``, ``oracle_lobe`` by
+``fgraphics.oracles.mitsuba.lobe.register()``).
 """
 
 from __future__ import annotations
@@ -47,14 +49,8 @@ def mirror_box(resolution: int = 32) -> dict:
 
 def lobe_box(resolution: int = 32, rho: float = 1.5, exponent: float = 12.0, *, bsdf: str = "fg_lobe") -> dict:
     """The Cornell box with the notes' specular lobe on the small box; ρ ≤ (n + 2)/(2π). ``bsdf``: the fast
-    path's ``fg_lobe`` (registered by ``fgraphics.fast.integrators.register()``), or ``oracle_lobe``, the oracle
-    side's own (:mod:`fgraphics.oracles.mitsuba.lobe`, registered here)."""
-    if bsdf == "oracle_lobe":
-        from . import lobe
-
-        _mi()
-        lobe.register()
-    elif bsdf != "fg_lobe":
+    path's ``fg_lobe`` or the oracle side's ``oracle_lobe`` (each registered by its own module first)."""
+    if bsdf not in ("fg_lobe", "oracle_lobe"):
         raise ValueError(f"bsdf: expected 'fg_lobe' or 'oracle_lobe', got {bsdf!r}")
     d = cornell_box(resolution)
     d["small-box"]["bsdf"] = {"type": bsdf, "rho": rho, "exponent": exponent}
@@ -77,7 +73,7 @@ def furnace(resolution: int = 32, albedo=(0.3, 0.5, 0.7)) -> dict:
     """A diffuse sphere (a triangulated ``mi.Mesh``) of albedo ρ inside a constant environment of radiance 1:
     convex, so every scattered ray escapes and the image is ρ wherever the sphere is seen, 1 elsewhere."""
     mi = _mi()
-    from ...mesh import generate
+    from ..mesh import generate
 
     V, F = generate.uv_sphere(1.0, 24, 48)
     mesh = mitsuba_mesh(mi, "sphere", V, F, {"type": "diffuse", "reflectance": {"type": "rgb", "value": list(albedo)}})
@@ -93,6 +89,8 @@ def furnace(resolution: int = 32, albedo=(0.3, 0.5, 0.7)) -> dict:
 
 
 def mitsuba_mesh(mi, name, V, F, bsdf: dict, emitter: dict | None = None):
+    """A ``mi.Mesh`` called ``name`` of vertices ``V`` (n, 3) and triangles ``F`` (m, 3), with the ``bsdf`` dict
+    and, if given, an area ``emitter`` dict."""
     props = mi.Properties()
     props["bsdf"] = mi.load_dict(bsdf)
     if emitter is not None:
@@ -105,11 +103,8 @@ def mitsuba_mesh(mi, name, V, F, bsdf: dict, emitter: dict | None = None):
     return mesh
 
 
-#: The cube [−1, 1]³ as 12 triangles whose normals (counter-clockwise corners) face inward, written here so the
-#: oracle's scene does not come from fgraphics's mesh generator.
+#: The cube [−1, 1]³ as 12 triangles whose normals (counter-clockwise corners) face inward.
 _CUBE_CORNERS = np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0) for z in (-1.0, 1.0)])
-
-
 _CUBE_INWARD_FACES = np.array([
     [0, 2, 3], [0, 3, 1],  # x = −1, normal +x
     [4, 5, 7], [4, 7, 6],  # x = +1, normal −x
@@ -136,29 +131,6 @@ def glowing_box(resolution: int = 8, albedo: float = 0.6, radiance: float = 0.5)
                    "film": {"type": "hdrfilm", "width": int(resolution), "height": int(resolution),
                             "rfilter": {"type": "box"}}},
     }
-
-
-def triangle_scene(triangles, shape, reflectance, emission, to_world, x_fov: float, resolution: int) -> dict:
-    """A scene of one-sided diffuse triangles given as arrays: ``triangles`` (T, 3, 3) corners (counter-clockwise
-    about the front normal), ``shape`` (T,) an index into the per-shape ``reflectance`` (S, 3) albedo and
-    ``emission`` (S, 3) area-light radiance (0: none), seen by a pinhole camera ``to_world`` (4 × 4, looking along
-    its +z column, Mitsuba's convention) with horizontal field of view ``x_fov`` at ``resolution``² pixels."""
-    mi = _mi()
-    triangles = np.asarray(triangles, dtype=np.float64)
-    shape = np.asarray(shape)
-    d = {"type": "scene"}
-    for k in range(len(reflectance)):
-        corners = triangles[shape == k].reshape(-1, 3)
-        faces = np.arange(len(corners)).reshape(-1, 3)
-        bsdf = {"type": "diffuse", "reflectance": {"type": "rgb", "value": [float(x) for x in reflectance[k]]}}
-        light = ({"type": "area", "radiance": {"type": "rgb", "value": [float(x) for x in emission[k]]}}
-                 if np.any(np.asarray(emission[k]) > 0) else None)
-        d[f"shape-{k}"] = mitsuba_mesh(mi, f"shape-{k}", corners, faces, bsdf, light)
-    d["sensor"] = {"type": "perspective", "fov": float(x_fov), "fov_axis": "x",
-                   "to_world": mi.ScalarTransform4f(np.asarray(to_world, dtype=np.float64)),
-                   "film": {"type": "hdrfilm", "width": int(resolution), "height": int(resolution),
-                            "rfilter": {"type": "box"}}}
-    return d
 
 
 def glowing_box_radiance(albedo: float, radiance: float, max_depth: int) -> float:

@@ -8,7 +8,7 @@ from collections import Counter, defaultdict
 from pathlib import Path
 from typing import Sequence
 
-from .registry import Derivation, derivations
+from ..registry import Derivation, derivations
 
 _MARK = re.compile(r"""notes\(\s*((?:["'][a-z0-9.\-]+["']\s*,?\s*)+)\)""")
 
