@@ -145,7 +145,7 @@ def workdir(tmp_path_factory):
     """A folder with the files the examples name: scans, a model, and a student's ``mymodule.curvature``."""
     pytest.importorskip("trimesh")
     from fgraphics.mesh import generate, io
-    from fgraphics.registry.cases.registration import random_motion
+    from fgraphics.registry.cases.icp import random_motion
 
     d = tmp_path_factory.mktemp("examples")
     V, F = generate.bumpy_torus()

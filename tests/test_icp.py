@@ -13,8 +13,8 @@ from strategies import unit_quaternions, vec3
 from fgraphics import icp, quaternion
 from fgraphics.fast import icp as fast_icp
 from fgraphics.mesh.generate import bumpy_torus as blob
-from fgraphics.oracles.closed_form import registration as closed_form_registration
-from fgraphics.registry.cases.registration import random_motion
+from fgraphics.oracles.closed_form import icp as closed_form_icp
+from fgraphics.registry.cases.icp import random_motion
 from fgraphics.registry.core import Case
 from fgraphics.rigid import RigidTransform
 
@@ -136,7 +136,7 @@ def test_horn_is_the_minimum_and_equals_kabsch(p, r, step):
     nudge = motion(quaternion.quaternion_from_axis_angle(rng.normal(size=3), step), rng.normal(size=3) * step)
     U = nudge @ T
     assert E <= icp.registration_error(U.R, U.t, p, q) + 1e-9
-    R_svd, t_svd = closed_form_registration.horn_kabsch(Case("h", {"p": p, "q": q}))
+    R_svd, t_svd = closed_form_icp.horn_kabsch(Case("h", {"p": p, "q": q}))
     assert_allclose(T.R, R_svd, atol=1e-7)
     assert_allclose(T.t, t_svd, atol=1e-6)
 

@@ -43,7 +43,7 @@ def test_the_private_name_check_finds_both_forms():
     assert private_names_borrowed("from fgraphics import _validate as v\nimport numpy as np\nnp._x\n") == []
 
 
-@pytest.mark.parametrize("folder", ["fgraphics", "tests", "benchmarks", "docs", "reference"])
+@pytest.mark.parametrize("folder", ["fgraphics", "tests", "benchmarks", "docs", "golden"])
 def test_no_module_borrows_another_modules_private_names(folder):
     borrowed = {str(p.relative_to(ROOT)): found for p in sorted((ROOT / folder).rglob("*.py"))
                 if (found := private_names_borrowed(p.read_text(encoding="utf-8")))}

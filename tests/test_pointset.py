@@ -67,7 +67,7 @@ def test_pymeshlab_apss_runs_only_in_isolation():
     pytest.importorskip("pymeshlab")
     from fgraphics.conformance.runner import run_isolated
     from fgraphics.oracles import pymeshlab
-    from fgraphics.registry.cases.point_sets import mls_cases
+    from fgraphics.registry.cases.pointset import mls_cases
 
     reason = pymeshlab.unavailable()
     cases = [c for c in mls_cases(2) if not c.undefined][:1]

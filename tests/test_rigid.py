@@ -49,7 +49,7 @@ def test_group_laws_and_distances(R1, t1, R2, t2, x):
 @pytest.mark.notes("def-3.1.1")
 def test_batches_broadcast():
     rng = np.random.default_rng(0)
-    from fgraphics.registry.cases.registration import random_motion
+    from fgraphics.registry.cases.icp import random_motion
 
     Ts = [random_motion(rng, np.pi, 1.0) for _ in range(4)]
     R, t = np.stack([T.R for T in Ts]), np.stack([T.t for T in Ts])

@@ -26,7 +26,7 @@ DEVIATIONS = (
     ("pymeshlab", "compute_mls_projection_apss/_rimls kill the interpreter (SIGSEGV) in 2025.7 on every input: not an "
      "oracle here", "tests/test_pointset.py::test_pymeshlab_apss_runs_only_in_isolation"),
     ("pymeshlab", "its ICP samples the meshes unseeded: not reproducible, not an oracle",
-     "fgraphics/oracles/scipy/registration.py"),
+     "fgraphics/oracles/scipy/icp.py"),
     ("libigl", "gaussian_curvature takes 2π − Σθ at boundary vertices too (we offer that rule as boundary='interior')",
      "fgraphics/registry/mesh.py (domain of the libigl angle-defect oracle)"),
     ("libigl", "igl.dqs (2.5.1 only; dropped in 2.6) takes scalar-last quaternions and does no hemisphere alignment",
@@ -36,9 +36,9 @@ DEVIATIONS = (
     ("pytransform3d", "screw parameters (q, s, h, θ) use the pitch h = d/θ, undefined at θ = 0",
      "tests/test_interop.py"),
     ("drjit", "the quaternion log loses its vector part near the identity: θ = 1e-12 comes back as 0 (the oracle is "
-     "compared absolutely below |ln q| = 1)", "fgraphics/registry/quaternions.py (sec-3.3.3-logarithm)"),
+     "compared absolutely below |ln q| = 1)", "fgraphics/registry/quaternion.py (sec-3.3.3-logarithm)"),
     ("scipy", "the quaternion log through the rotation vector is absolute near θ = 0 (7.5e-4 relative at "
-     "θ = 1e-12)", "fgraphics/registry/quaternions.py (sec-3.3.3-logarithm)"),
+     "θ = 1e-12)", "fgraphics/registry/quaternion.py (sec-3.3.3-logarithm)"),
 )
 
 

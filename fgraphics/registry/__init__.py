@@ -24,8 +24,8 @@ from .core import (
 
 __all__ = ["Case", "Derivation", "Images", "MonteCarlo", "Oracle", "Tolerance", "derivations", "get", "not_computational", "planned"]
 
-_CHAPTERS = ("curves", "surfaces", "implicit", "mesh", "point_sets", "registration", "deformation", "quaternions",
-             "dual_quaternions", "blending", "rendering")
+_CHAPTERS = ("curves", "surfaces", "implicit", "mesh", "pointset", "icp", "deformation", "quaternion",
+             "dualquat", "blending", "rendering")
 
 
 def _sort_key(d: Derivation):

@@ -8,11 +8,11 @@ from .. import blending, rigid
 from ..fast import blending as fast_blending
 from ..oracles import numpy_quaternion
 from ..oracles.libigl import dqs as libigl_dqs
-from ..oracles.libigl import skinning as libigl_skinning
+from ..oracles.libigl import blending as libigl_blending
 from ..oracles.pytransform3d import rotations as pytransform3d_rotations
 from ..oracles.pytransform3d import transformations as pytransform3d_transformations
 from ..oracles.scipy import blending as scipy_blending
-from ..oracles.scipy import registration as scipy_registration
+from ..oracles.scipy import icp as scipy_icp
 from ..oracles.sympy import blending as sympy_blending
 from .cases import blending as cases
 from .core import Case, Derivation, Oracle, Tolerance
@@ -39,7 +39,7 @@ DERIVATIONS = (
         functions=(rigid.apply, rigid.check_rigid, rigid.compose,
                    rigid.inverse, rigid.homogeneous, rigid.from_homogeneous),
         cases=cases.rigid_cases, tolerance=_ROUNDING,
-        oracles=(_oracle("scipy", scipy_registration.apply, ("scipy",), 1e-13, "RigidTransform.apply: rounding", _proper_3d),
+        oracles=(_oracle("scipy", scipy_icp.apply, ("scipy",), 1e-13, "RigidTransform.apply: rounding", _proper_3d),
                  _oracle("pytransform3d", pytransform3d_transformations.apply, ("pytransform3d",), 1e-13,
                          "homogeneous 4 × 4 product: rounding", _proper_3d)),
     ),
@@ -53,7 +53,7 @@ DERIVATIONS = (
     Derivation(
         "sec-3.5.1-linear-blend-skinning", "§3.5.1", "Linear blend skinning", "implemented",
         reference=blending.linear_blend_skinning, cases=cases.linear_blend_skinning_cases, tolerance=_ROUNDING,
-        oracles=(_oracle("libigl", libigl_skinning.lbs, ("igl",)),),
+        oracles=(_oracle("libigl", libigl_blending.lbs, ("igl",)),),
     ),
     Derivation(
         "sec-3.5.2-naive-interpolation", "§3.5.2", "Naive axis–angle interpolation", "implemented",

@@ -9,7 +9,7 @@ from ..oracles.closed_form import deformation as closed_form_deformation
 from ..oracles.pytransform3d import transformations as pytransform3d_transformations
 from ..oracles.scipy import deformation as scipy_deformation
 from ..oracles.scipy import splines as scipy_splines
-from . import answers
+from . import readers
 from .cases import deformation as cases
 from .core import Case, Derivation, Oracle, Tolerance
 
@@ -103,7 +103,7 @@ DERIVATIONS = (
                                domain=_off_cage),)),
     Derivation("sec-3.1-mass-spring", "§3.1", "Elastic deformation: a mass–spring system (Hooke's law, damping)",
                "implemented", reference=_simulate, public=deformation.mass_spring_simulate,
-               answer=answers.last_positions,
+               answer=readers.last_positions,
                functions=(deformation.mass_spring_step, deformation.spring_forces,
                           deformation.spring_energy, deformation.spring_jacobians,
                           deformation.mass_spring_simulate, deformation.stability_limit),

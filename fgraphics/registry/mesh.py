@@ -7,7 +7,7 @@ from ..fast import mesh as fast_mesh
 from ..mesh import curvature, laplacian, normals, topology
 from ..oracles import pymeshlab, trimesh
 from ..oracles.libigl import mesh as libigl_mesh
-from . import answers
+from . import readers
 from .cases import mesh as cases
 from .core import Case, Derivation, Oracle, Tolerance
 
@@ -107,7 +107,7 @@ DERIVATIONS = (
                                Tolerance(1e-10, "cotmatrix and massmatrix: rounding"), ("igl",), domain=_defined),)),
     Derivation("def-2.1.3", "Definition 2.1.3", "Triangle mesh: edges, boundary; non-manifold edges (> 2 faces)",
                "implemented", reference=topology.non_manifold_edges, public=topology.non_manifold_edges,
-               answer=answers.edge_set,
+               answer=readers.edge_set,
                functions=(topology.non_manifold_edges, topology.edges, topology.edge_faces,
                           topology.boundary_vertices, topology.boundary_loops, topology.is_manifold),
                cases=cases.face_cases, tolerance=_INDICES,
@@ -115,7 +115,7 @@ DERIVATIONS = (
     Derivation("sec-2.1.3-non-manifold-vertices", "§2.1.3 (Definition 2.1.3)",
                "Non-manifold vertices (incident to two or more fans of faces)", "implemented",
                reference=topology.non_manifold_vertices, public=topology.non_manifold_vertices,
-               answer=answers.index_set, functions=(topology.non_manifold_vertices,),
+               answer=readers.index_set, functions=(topology.non_manifold_vertices,),
                cases=cases.vertex_count_cases, tolerance=_INDICES,
                oracles=(Oracle("libigl", libigl_mesh.non_manifold_vertices, _INDICES, ("igl",), domain=_defined),
                         Oracle("pymeshlab", pymeshlab.non_manifold_vertices, _INDICES, ("pymeshlab",),
@@ -130,7 +130,7 @@ DERIVATIONS = (
                                domain=lambda c: not c.undefined and "fin" not in c.name))),  # see its docstring
     Derivation("sec-2.1.3-self-intersections", "§2.1.3 (Definition 2.1.3)", "Self-intersecting faces of a mesh",
                "implemented", reference=_self_intersecting_faces, public=topology.self_intersections,
-               answer=answers.face_flags, functions=(topology.self_intersections,), cases=cases.self_intersection_cases,
+               answer=readers.face_flags, functions=(topology.self_intersections,), cases=cases.self_intersection_cases,
                tolerance=_FLAGS,
                oracles=(Oracle("pymeshlab", pymeshlab.self_intersecting_faces, _FLAGS,
                                ("pymeshlab",), domain=lambda c: not (c.data or {}).get("point_contact")),)),

@@ -10,7 +10,7 @@ from ..fast import surfaces as fast_surfaces
 from ..oracles import in_house
 from ..oracles.closed_form import surfaces as closed_form_surfaces
 from ..oracles.sympy import surfaces as sympy_surfaces
-from . import answers
+from . import readers
 from .cases import surfaces as cases
 from .core import Derivation, Oracle, Tolerance, not_computational
 
@@ -187,7 +187,7 @@ DERIVATIONS = (
                          domain=lambda c: not c.undefined, kind="in-house",
                          uses="surfaces.christoffel_symbols_from_metric (Γ from E, F, G and their derivatives)"),)),
     Derivation("thm-1.5.1", "Theorem 1.5.1", "Geodesics by the geodesic equation (locally shortest)", "implemented",
-               reference=_geodesic_points, public=surfaces.geodesic, answer=answers.path_points,
+               reference=_geodesic_points, public=surfaces.geodesic, answer=readers.path_points,
                functions=(surfaces.geodesic,), cases=cases.geodesic_cases,
                tolerance=Tolerance(1e-9, "DOP853 at rtol = atol = 1e-12 over t ≤ 3"),
                oracles=(Oracle("closed-form", closed_form_surfaces.geodesic,

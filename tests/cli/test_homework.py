@@ -63,7 +63,7 @@ def test_screw_and_slerp():
 def test_mesh_and_icp_on_files(tmp_path):
     pytest.importorskip("trimesh")
     from fgraphics.mesh import generate, io
-    from fgraphics.registry.cases.registration import random_motion
+    from fgraphics.registry.cases.icp import random_motion
 
     r = run("mesh", "torus:2,1,24,12", "--expect", "euler_characteristic=0", "--expect", "genus=1")
     assert r.returncode == 0 and "PASS genus: expected 1, got 1" in r.stdout

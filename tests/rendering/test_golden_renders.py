@@ -1,5 +1,5 @@
-"""The numpy renderer against the golden high-spp Mitsuba renders in reference/mitsuba-renders.npz — without
-Mitsuba: the scenes are stored in fgraphics' numpy form beside the images (``reference/regenerate.py``)."""
+"""The numpy renderer against the golden high-spp Mitsuba renders in golden/mitsuba-renders.npz — without
+Mitsuba: the scenes are stored in fgraphics' numpy form beside the images (``golden/regenerate.py``)."""
 
 import hashlib
 import json
@@ -10,8 +10,8 @@ import pytest
 
 from fgraphics.rendering import integrators, scene, validation
 
-REFERENCE = Path(__file__).resolve().parents[2] / "reference"
-ENTRY = json.loads((REFERENCE / "manifest.json").read_text())["files"]["mitsuba-renders.npz"]
+FOLDER = Path(__file__).resolve().parents[2] / "golden"
+ENTRY = json.loads((FOLDER / "manifest.json").read_text())["files"]["mitsuba-renders.npz"]
 RENDERS = ENTRY["parameters"]["renders"]
 # ours; Mitsuba's golden renders have 8192. Both sides run the same estimators (direct: one emitter and one BSDF
 # sample with MIS; path: NEE + MIS; AO: ours cosine-weighted, Mitsuba's direct — there the floor is only
@@ -22,14 +22,14 @@ SPP = 256
 
 @pytest.fixture(scope="module")
 def golden():
-    path = REFERENCE / "mitsuba-renders.npz"
-    assert hashlib.sha256(path.read_bytes()).hexdigest() == ENTRY["sha256"], "run reference/regenerate.py"
+    path = FOLDER / "mitsuba-renders.npz"
+    assert hashlib.sha256(path.read_bytes()).hexdigest() == ENTRY["sha256"], "run golden/regenerate.py"
     with np.load(path) as data:
         return {k: data[k] for k in data.files}
 
 
 def _scene(golden, key) -> scene.Scene:
-    """The numpy Scene written by reference/regenerate.py (scene_from_mitsuba of the Mitsuba test scene)."""
+    """The numpy Scene written by golden/regenerate.py (scene_from_mitsuba of the Mitsuba test scene)."""
     c = golden[f"{key}/camera"]
     camera = scene.Camera(c[:16].reshape(4, 4), float(c[16]), int(c[17]), int(c[18]), float(c[19]), float(c[20]))
     fields = {f: golden[f"{key}/{f}"] for f in ("triangles", "shape", "kind", "reflectance", "exponent",

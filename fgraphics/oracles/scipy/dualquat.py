@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .rotations import left_matrix
+from .quaternion import left_matrix
 
 
 def _block(sigma: np.ndarray) -> np.ndarray:

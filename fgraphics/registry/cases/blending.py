@@ -7,8 +7,8 @@ import numpy as np
 
 from ... import dualquat, quaternion
 from ..core import Case
-from .dual_quaternions import random_rigid
-from .quaternions import random_quaternions
+from .dualquat import random_rigid
+from .quaternion import random_quaternions
 
 TAUS = (0.0, 0.25, 0.5, 1.0)
 

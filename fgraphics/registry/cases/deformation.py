@@ -7,7 +7,7 @@ import numpy as np
 
 from ... import animation, deformation, kinematics
 from ..core import Case
-from .quaternions import random_quaternions
+from .quaternion import random_quaternions
 
 
 def keys_cases(n: int = 20, seed: int = 0) -> list[Case]:

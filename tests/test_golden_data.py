@@ -1,4 +1,4 @@
-"""The float reference against the golden data in reference/ (works without the oracles installed)."""
+"""The float reference against the golden data in golden/ (works without the oracles installed)."""
 
 import hashlib
 import json
@@ -10,9 +10,9 @@ import pytest
 from fgraphics import registry
 from fgraphics.conformance.compare import scaled_error
 
-REFERENCE = Path(__file__).parent.parent / "reference"
-MANIFEST = json.loads((REFERENCE / "manifest.json").read_text())
-GOLDEN = json.loads((REFERENCE / "curves-sympy.json").read_text())
+FOLDER = Path(__file__).parent.parent / "golden"
+MANIFEST = json.loads((FOLDER / "manifest.json").read_text())
+GOLDEN = json.loads((FOLDER / "curves-sympy.json").read_text())
 
 
 def _decode(value):
@@ -23,8 +23,8 @@ def _decode(value):
 
 def test_manifest_matches_the_files():
     for name, entry in MANIFEST["files"].items():
-        digest = hashlib.sha256((REFERENCE / name).read_bytes()).hexdigest()
-        assert digest == entry["sha256"], f"reference/{name} changed without reference/regenerate.py"
+        digest = hashlib.sha256((FOLDER / name).read_bytes()).hexdigest()
+        assert digest == entry["sha256"], f"golden/{name} changed without golden/regenerate.py"
 
 
 @pytest.mark.parametrize("item", sorted(GOLDEN["items"]))

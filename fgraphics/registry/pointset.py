@@ -4,8 +4,8 @@ and a torus."""
 from .. import pointset
 from ..oracles.closed_form import pointset as closed_form_pointset
 from ..oracles.scipy import pointset as scipy_pointset
-from . import answers
-from .cases import point_sets as cases
+from . import readers
+from .cases import pointset as cases
 from .core import Case, Derivation, Oracle, Tolerance
 
 
@@ -26,7 +26,7 @@ def _mls_points(points, r, h):
 
 DERIVATIONS = (
     Derivation("def-2.1.4", "Definition 2.1.4", "Point set surface S_P (the MLS surface of samples)", "implemented",
-               reference=_mls_points, public=pointset.mls_project, answer=answers.first,
+               reference=_mls_points, public=pointset.mls_project, answer=readers.first,
                functions=(pointset.mls_project,), cases=cases.mls_cases,
                tolerance=Tolerance(1e-9, "fixed point to 1e-10 h"),
                oracles=(Oracle("analytic-sphere", closed_form_pointset.mls_sphere,

@@ -6,11 +6,11 @@ import numpy as np
 
 from .. import icp
 from ..fast import icp as fast_icp
-from ..oracles.closed_form import registration as closed_form_registration
-from ..oracles.libigl import registration as libigl_registration
-from ..oracles.scipy import registration as scipy_registration
-from . import answers
-from .cases import registration as cases
+from ..oracles.closed_form import icp as closed_form_icp
+from ..oracles.libigl import icp as libigl_icp
+from ..oracles.scipy import icp as scipy_icp
+from . import readers
+from .cases import icp as cases
 from .core import Case, Derivation, Oracle, Tolerance
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of sums over the points and of a 4 × 4 eigen-solve")
@@ -71,11 +71,11 @@ DERIVATIONS = (
         "implemented", reference=icp.registration_error,
         functions=(icp.registration_error, icp.centroid),
         cases=cases.error_cases, tolerance=_ROUNDING,
-        oracles=(Oracle("scipy", scipy_registration.registration_error, _ROUNDING, ("scipy",)),),
+        oracles=(Oracle("scipy", scipy_icp.registration_error, _ROUNDING, ("scipy",)),),
     ),
     Derivation(
         "thm-2.2.1", "Theorem 2.2.1", "Horn's closed-form absolute orientation", "implemented",
-        reference=_horn_motion, public=icp.horn, answer=answers.rigid_parts,
+        reference=_horn_motion, public=icp.horn, answer=readers.rigid_parts,
         functions=(icp.horn, icp.horn_matrix, icp.correspondence_matrices,
                    icp.optimal_quaternion, icp.lambda_from_cross_covariance,
                    fast_icp.horn, fast_icp.horn_matrix),
@@ -84,19 +84,19 @@ DERIVATIONS = (
         defining_property=_horn_optimality,
         fast=_fast_horn_motion,
         fast_tolerance=Tolerance(1e-10, "Λ from the 3 × 3 cross-covariance instead of Σ Pᵢᵀ Qᵢ: rounding only"),
-        oracles=(Oracle("scipy", scipy_registration.horn, Tolerance(1e-10, "Rotation.align_vectors (SVD): rounding"),
+        oracles=(Oracle("scipy", scipy_icp.horn, Tolerance(1e-10, "Rotation.align_vectors (SVD): rounding"),
                         ("scipy",), domain=_meshes),
-                 Oracle("kabsch-svd", closed_form_registration.horn_kabsch, Tolerance(1e-10, "SVD with the determinant fix: rounding"),
+                 Oracle("kabsch-svd", closed_form_icp.horn_kabsch, Tolerance(1e-10, "SVD with the determinant fix: rounding"),
                         domain=_meshes)),
     ),
     Derivation(
         "sec-2.2.1-icp", "§2.2.1", "Iterative closest point loop", "implemented",
-        reference=_icp_motion, public=icp.icp, answer=answers.rigid_parts,
+        reference=_icp_motion, public=icp.icp, answer=readers.rigid_parts,
         functions=(icp.icp, icp.correspondence_weights, fast_icp.icp),
         cases=cases.icp_cases, tolerance=Tolerance(1e-9, "the same iterations from the same start: rounding, amplified "
                                                     "over up to 500 iterations"),
         fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "Horn's step on columns sums in another order: rounding per "
                                                               "iteration; both converge to the exact registration"),
-        oracles=(Oracle("libigl", libigl_registration.icp, _ICP_ORACLE, ("igl",), domain=_meshes),),
+        oracles=(Oracle("libigl", libigl_icp.icp, _ICP_ORACLE, ("igl",), domain=_meshes),),
     ),
 )

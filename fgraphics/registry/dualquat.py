@@ -10,7 +10,7 @@ from ..fast import dualquat as fast_dualquat
 from ..oracles.pytransform3d import transformations as pytransform3d_transformations
 from ..oracles.scipy import dualquat as scipy_dualquat
 from ..oracles.sympy import dual as sympy_dual
-from .cases import dual_quaternions as cases
+from .cases import dualquat as cases
 from .core import Case, Derivation, Oracle, Tolerance
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of a few products and sums")

@@ -9,8 +9,8 @@ from .. import interop, quaternion
 from ..fast import quaternion as fast_quaternion
 from ..oracles import drjit, numpy_quaternion
 from ..oracles.pytransform3d import rotations as pytransform3d_rotations
-from ..oracles.scipy import rotations as scipy_rotations
-from .cases import quaternions as cases
+from ..oracles.scipy import quaternion as scipy_quaternion
+from .cases import quaternion as cases
 from .core import Case, Derivation, Oracle, Tolerance
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of a few products and sums")
@@ -48,7 +48,7 @@ DERIVATIONS = (
     Derivation(
         "sec-3.3.2-composition", "§3.3.2", "Composition of rotations L_q ∘ L_p = L_qp", "implemented",
         reference=quaternion.multiply, cases=cases.unit_product_cases, tolerance=_ROUNDING,
-        oracles=(_oracle(_SCIPY, scipy_rotations.multiply),),
+        oracles=(_oracle(_SCIPY, scipy_quaternion.multiply),),
     ),
     Derivation(
         "def-3.3.2", "Definition 3.3.2", "Quaternion conjugate", "implemented",
@@ -68,7 +68,7 @@ DERIVATIONS = (
     Derivation(
         "sec-3.3.2-unit-inverse", "§3.3.1", "Inverse of a unit quaternion is its conjugate (rotation inverse)",
         "implemented", reference=quaternion.inverse, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
-        oracles=(_oracle(_SCIPY, scipy_rotations.inverse),),
+        oracles=(_oracle(_SCIPY, scipy_quaternion.inverse),),
     ),
     Derivation(
         "def-3.3.5", "Definition 3.3.5", "Quaternion rotation operator L_q(v) = q v q*", "implemented",
@@ -77,19 +77,19 @@ DERIVATIONS = (
                    quaternion.canonical, quaternion.same_rotation,
                    interop.to_scipy_rotation, interop.from_scipy_rotation),
         cases=cases.rotate_cases, tolerance=_ROUNDING, fast=fast_quaternion.rotate, fast_tolerance=_FAST,
-        oracles=(_oracle(_SCIPY, scipy_rotations.rotate), _oracle(_PT3D, pytransform3d_rotations.rotate),
+        oracles=(_oracle(_SCIPY, scipy_quaternion.rotate), _oracle(_PT3D, pytransform3d_rotations.rotate),
                  _oracle(_NPQ, numpy_quaternion.rotate)),
     ),
     Derivation(
         "sec-3.3.2-rotation-matrix", "§3.3.2", "Rotation matrix of a unit quaternion", "implemented",
         reference=quaternion.matrix_from_quaternion, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
-        oracles=(_oracle(_SCIPY, scipy_rotations.matrix_from_quaternion),
+        oracles=(_oracle(_SCIPY, scipy_quaternion.matrix_from_quaternion),
                  _oracle(_PT3D, pytransform3d_rotations.matrix_from_quaternion)),
     ),
     Derivation(
         "sec-3.3.2-quaternion-from-matrix", "§3.3.2", "Unit quaternion of a rotation matrix (q0 ≥ 0)",
         "implemented", reference=quaternion.quaternion_from_matrix, cases=cases.matrix_cases, tolerance=_ROUNDING,
-        oracles=(_oracle(_SCIPY, scipy_rotations.quaternion_from_matrix, 1e-9,
+        oracles=(_oracle(_SCIPY, scipy_quaternion.quaternion_from_matrix, 1e-9,
                          "both pick q0 ≥ 0; at θ = π − 1e-9 either branch loses ~1e-9 to conditioning"),),
     ),
     Derivation(
@@ -99,19 +99,19 @@ DERIVATIONS = (
                    quaternion.axis_angle_from_quaternion,
                    quaternion.quaternion_from_rotation_vector),
         cases=cases.axis_angle_cases, tolerance=_ROUNDING,
-        oracles=(_oracle(_SCIPY, scipy_rotations.quaternion_from_axis_angle),
+        oracles=(_oracle(_SCIPY, scipy_quaternion.quaternion_from_axis_angle),
                  _oracle(_PT3D, pytransform3d_rotations.quaternion_from_axis_angle)),
     ),
     Derivation(
         "sec-3.3.3-rotation-vector", "§3.3.3", "Rotation vector θû = 2 ln q (q0 ≥ 0)", "implemented",
         reference=quaternion.rotation_vector_from_quaternion, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
-        oracles=(_oracle(_SCIPY, scipy_rotations.rotation_vector),),
+        oracles=(_oracle(_SCIPY, scipy_quaternion.rotation_vector),),
     ),
     Derivation(
         "def-3.3.6", "Definition 3.3.6", "Quaternion exponential (the series)", "implemented",
         reference=quaternion.exp, cases=cases.quaternion_cases, tolerance=_ROUNDING,
         fast=fast_quaternion.exp, fast_tolerance=_FAST,
-        oracles=(_oracle(_SCIPY, scipy_rotations.exp, 1e-12,
+        oracles=(_oracle(_SCIPY, scipy_quaternion.exp, 1e-12,
                          "the series summed by scipy.linalg.expm (Padé, scaling and squaring): ~1e-15"),),
     ),
     Derivation(
@@ -123,7 +123,7 @@ DERIVATIONS = (
         "sec-3.3.3-logarithm", "§3.3.3", "Quaternion logarithm ln q = ln|q| + ûθ", "implemented",
         reference=quaternion.log, cases=cases.log_cases, tolerance=_ROUNDING,
         fast=fast_quaternion.log, fast_tolerance=_FAST,
-        oracles=(Oracle(_SCIPY, scipy_rotations.log,
+        oracles=(Oracle(_SCIPY, scipy_quaternion.log,
                         Tolerance(1e-9, "scipy.linalg.logm (inverse scaling and squaring): ~1e-12 relative, but "
                                         "absolute at θ → 0 (7.5e-4 relative at θ = 1e-12): compared absolutely below "
                                         "|ln q| = 1", scale=1.0), requires=("scipy.spatial.transform",)),
@@ -136,7 +136,7 @@ DERIVATIONS = (
     Derivation(
         "def-3.3.7", "Definition 3.3.7", "Quaternion power q^ρ = |q|^ρ(cos ρθ + û sin ρθ)", "implemented",
         reference=quaternion.power, cases=cases.power_cases, tolerance=_ROUNDING,
-        oracles=(_oracle(_SCIPY, scipy_rotations.power, 1e-10, "scipy goes through the rotation vector: ~1e-15"),
+        oracles=(_oracle(_SCIPY, scipy_quaternion.power, 1e-10, "scipy goes through the rotation vector: ~1e-15"),
                  _oracle(_NPQ, numpy_quaternion.power, 1e-12)),
     ),
 )

@@ -8,7 +8,7 @@ import numpy as np
 
 from ... import dual, dualquat
 from ..core import Case
-from .quaternions import random_quaternions, special_unit_quaternions
+from .quaternion import random_quaternions, special_unit_quaternions
 
 
 def dual_cases(n: int = 20, seed: int = 0) -> list[Case]:

@@ -1,5 +1,5 @@
-"""Regenerate every golden data file under reference/ and its manifest entry: ``python reference/regenerate.py``
-(or name the files to regenerate: ``python reference/regenerate.py mitsuba-renders.npz``).
+"""Regenerate every golden data file under golden/ and its manifest entry: ``python golden/regenerate.py``
+(or name the files to regenerate: ``python golden/regenerate.py mitsuba-renders.npz``).
 
 Golden data are the oracles' answers on the registry's fixed cases (no random cases), so the tests can compare
 the reference with them when an oracle is not installed, and notice when an oracle's answer changes.
@@ -135,7 +135,7 @@ def main(only: list[str] | None = None) -> None:
         (HERE / name).write_bytes(payload)
         manifest["files"][name] = {"tool": data["tool"], "version": data["version"],
                                    "parameters": data["parameters"], "sha256": hashlib.sha256(payload).hexdigest()}
-        print(f"wrote reference/{name}")
+        print(f"wrote golden/{name}")
     MANIFEST.write_text(json.dumps(manifest, indent=2) + "\n")
 
 
