@@ -58,6 +58,7 @@ nav:
   - Catalogue: catalogue.md
   - Libraries: libraries.md
   - "Adding a notes item": adding-an-item.md
+  - "Adding a command": adding-a-command.md
   - Errata: errata.md
   - Conventions: conventions.md
   - "How to cite": cite.md

@@ -35,8 +35,7 @@ def rates(scene_name: str, integrator: str, strategy: str, *, resolution: int, s
     (none for AO, which does not depend on the albedo)."""
     from fgraphics.cli import render as render_cli
     from fgraphics.oracles.mitsuba import render as mitsuba_render
-    from fgraphics.rendering import scenes
-    from fgraphics.rendering import integrators, scene
+    from fgraphics.rendering import integrators, scene, scenes
 
     render_cli.set_up_mitsuba()
     d = scenes.SCENES[scene_name](resolution)

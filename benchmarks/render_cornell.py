@@ -41,8 +41,8 @@ def numpy_renderer(max_depth: int, size=64, spp=16):
         import mitsuba as mi
 
         mi.set_variant("scalar_rgb")
-        from fgraphics.rendering import scenes as mitsuba_scenes
         from fgraphics.rendering import integrators, scene
+        from fgraphics.rendering import scenes as mitsuba_scenes
 
         s = scene.scene_from_mitsuba(mitsuba_scenes.cornell_box(size))
         return integrators.render(s, "path", spp, max_depth=max_depth, strategy="mis", rr_depth=5).mean

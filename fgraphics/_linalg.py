@@ -8,7 +8,7 @@ import numpy as np
 def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """a · b over the last axis, broadcast on the leading axes (also Σ wᵢ xᵢ of two vectors: einsum, where
     ``w @ x`` would call OpenBLAS's threaded ddot, whose threads then spin and halve the speed of the next
-    OpenMP or kd-tree work on two cores — a pykdtree query of the bunny 15 → 32 ms, measured)."""
+    OpenMP or kd-tree work on two cores: docs/fast-paths.md)."""
     return np.einsum("...i,...i->...", a, b)
 
 
@@ -30,8 +30,8 @@ def scaled_norm(a: np.ndarray) -> np.ndarray:
 
 def extents(V: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(lo, hi): the smallest and largest value of each coordinate of points ``(n, d)``, one column at a time
-    (``V.min(axis=0)`` on an ``(n, 3)`` array reduces three values per step: 0.94 ms for 28k points, against
-    0.05 ms by columns)."""
+    (``V.min(axis=0)`` on an ``(n, 3)`` array reduces three values per step, many times slower than a column at a
+    time: docs/fast-paths.md)."""
     columns = V.T
     return np.array([c.min() for c in columns]), np.array([c.max() for c in columns])
 

@@ -362,8 +362,8 @@ def plane_increment(A, b, c) -> RigidTransform:
 
 class _PrunedSearch:
     """Exact nearest neighbours in Q of the rows of X within ``max_distance`` (inf and len(Q) beyond it), by
-    ``scipy.spatial.cKDTree`` (built once, without compact nodes: faster queries from far-off starts, measured 2×;
-    32 points per leaf: ten ICP iterations 6% faster than scipy's 16, bunny 387 → 364 ms, range scan 1589 → 1496 ms).
+    ``scipy.spatial.cKDTree`` (built once, without compact nodes, which answer the far-off queries of early
+    iterations faster, and with 32 points per leaf; the measurements are in docs/fast-paths.md).
 
     Pruned by the last iteration's matches (−1: none): uᵢ = ‖Xᵢ − Q[previousᵢ]‖ bounds the nearest distance from
     above, so a first query bounded by the 90th percentile of u answers most points and the rest are asked again with

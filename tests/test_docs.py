@@ -65,10 +65,11 @@ def test_console_examples_print_what_the_docs_show(argv, shown, status):
 
 
 def test_the_docs_have_examples_for_every_homework_command():
-    from fgraphics.cli import HOMEWORK_COMMANDS
+    from fgraphics.cli import homework_commands
 
     documented = {p.values[0][1] for p in console_examples()}
-    assert set(HOMEWORK_COMMANDS) - {"icp", "horn"} <= documented  # they need files: their examples are in the help
+    assert "curve" in homework_commands() and "render" not in homework_commands()
+    assert set(homework_commands()) - {"icp", "horn"} <= documented  # they need files: their examples are in the help
 
 
 def _commands():
@@ -196,7 +197,6 @@ def test_the_site_builds_offline(tmp_path):
     # issue 24: a page per item with its equation as MathML, its evidence table, its anchor; the figures exist
     # (the strict build with validation.anchors also fails on any broken link, image or #anchor)
     from fgraphics.conformance.catalogue import anchor
-    from fgraphics.conformance.pages import FIGURES
     from fgraphics.registry import derivations
 
     for d in derivations():
@@ -204,8 +204,8 @@ def test_the_site_builds_offline(tmp_path):
         assert f'id="{anchor(d.id)}"' in html and "<math" in html and "How to cite this item" in html, d.id
         if d.status == "implemented":
             assert "<th>max error</th>" in html and "<td>pass</td>" in html, d.id
-    for figures in FIGURES.values():
-        for path, _ in figures:
+    for d in derivations():
+        for path, _ in d.figures:
             assert (tmp_path / "site" / path).stat().st_size > 10_000, path
 
 

@@ -13,21 +13,20 @@ import pytest
 from fgraphics.conformance import pages
 from fgraphics.conformance.catalogue import anchor
 from fgraphics.registry import derivations, get
-from fgraphics.registry.equations import EQUATIONS, Equation
+from fgraphics.registry.equations import Equation
 
 ROOT = Path(__file__).parent.parent
 RECORD = json.loads((ROOT / "docs" / "conformance.json").read_text(encoding="utf-8"))
+ITEMS = derivations()
 
 
-def test_every_item_has_its_equation_and_no_equation_is_orphaned():
-    ids = [d.id for d in derivations()]
-    assert sorted(EQUATIONS) == sorted(ids)
-    assert all(isinstance(get(i).equation, Equation) for i in ids)
+def test_every_item_carries_its_equation():
+    assert not [d.id for d in ITEMS if not isinstance(d.equation, Equation)]
 
 
-@pytest.mark.parametrize("item_id", sorted(EQUATIONS))
+@pytest.mark.parametrize("item_id", [d.id for d in ITEMS])
 def test_the_equation_converts_to_mathml_without_a_leftover_command(item_id):
-    equation = EQUATIONS[item_id]
+    equation = get(item_id).equation
     for form in filter(None, (equation.notes, equation.corrected)):
         out = pages.mathml(form, "block")
         assert out.startswith("<math") and out.endswith("</math>") and 'display="block"' in out
@@ -44,7 +43,7 @@ def test_mathml_refuses_a_command_it_cannot_convert():
 
 def test_errata_are_tied_to_the_items_they_touch_and_every_erratum_to_one():
     headings = pages.errata_headings(ROOT / "docs" / "errata.md")
-    used = {e for q in EQUATIONS.values() for e in q.errata}
+    used = {e for d in ITEMS for e in d.equation.errata}
     assert used <= set(headings), f"unknown errata: {sorted(used - set(headings))}"
     assert set(headings) <= used, f"errata tied to no item: {sorted(set(headings) - used)}"
     heading, slug = headings["E3.4-2"]
@@ -82,10 +81,9 @@ def test_every_page_is_generated_and_the_index_links_them():
         assert "<math" in page and "## How to cite this item" in page
         if d.status == "implemented":
             assert "## Evidence" in page and "| check | kind | cases | max error | tolerance |" in page
-    for item_id, figures in pages.FIGURES.items():
-        get(item_id)
-        for path, _ in figures:
-            assert f"](../{path})" in out[f"items/{anchor(item_id)}.md"]
+    for d in ITEMS:
+        for path, _ in d.figures:
+            assert f"](../{path})" in out[f"items/{anchor(d.id)}.md"]
 
 
 def test_the_figures_are_made_by_their_script(tmp_path):
@@ -96,6 +94,6 @@ def test_the_figures_are_made_by_their_script(tmp_path):
     made = sorted(p.name for p in tmp_path.iterdir())
     assert made == ["candy-wrapper.png", "frenet-helix.png", "torus-principal.png"]
     assert all(p.stat().st_size > 10_000 for p in tmp_path.iterdir())
-    for figures in pages.FIGURES.values():  # every figure a page shows is committed (make docs regenerates them)
-        for path, _ in figures:
+    for d in ITEMS:  # every figure a page shows is committed (make docs regenerates them)
+        for path, _ in d.figures:
             assert (ROOT / "docs" / path).is_file(), path

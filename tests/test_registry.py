@@ -153,3 +153,15 @@ def test_a_subject_is_called_like_a_public_function_of_fgraphics(d):
     module = importlib.import_module(f.__module__)
     assert not f.__module__.startswith("fgraphics.registry"), f"{d.id}: the subject imitates {f.__qualname__}"
     assert f.__name__ in getattr(module, "__all__", ()), f"{d.id}: {f.__module__}.{f.__name__} is not public"
+
+
+def test_an_oracle_answers_the_defined_cases_unless_told_otherwise():
+    from fgraphics.registry.core import Case, Oracle, Tolerance, every_case
+
+    oracle = Oracle("x", lambda case: 0, Tolerance(1e-12, "rounding"))
+    defined, undefined = Case("a", {}), Case("b", {}, undefined=True)
+    assert oracle.domain(defined) and not oracle.domain(undefined)
+    assert Oracle("x", lambda case: 0, Tolerance(1e-12, "rounding"), domain=every_case).domain(undefined)
+    # the oracles that answer the undefined cases too (and must refuse them as the reference does) say so
+    wide = sorted(f"{d.id}/{o.name}" for d in IMPLEMENTED for o in d.oracles if o.domain is every_case)
+    assert "def-1.1.8/sympy" in wide and "def-3.4.9/pytransform3d" in wide

@@ -29,12 +29,10 @@ from . import (
 )
 from .budget import BudgetExceeded, InternalError, MissingExtra
 
-__all__ = ["main", "parser", "HOMEWORK_COMMANDS", "EXTRAS"]
+__all__ = ["main", "parser", "homework_commands", "EXTRAS"]
 
 #: the command groups, in the order of ``fgraphics --help``
 GROUPS = (conformance, geometry, quaternions, motion, meshes, sampling, render, animate, catalogue)
-HOMEWORK_COMMANDS = ("curve", "surface", "implicit", "quat", "dualquat", "screw", "slerp", "sclerp", "qlb", "dlb",
-                     "mesh", "icp", "horn", "mls", "estimate")
 #: module → the extra that installs it, for the one-line message when it is missing
 EXTRAS = {"sympy": "exact", "trimesh": "mesh", "mitsuba": "oracles", "drjit": "fast", "matplotlib": "plots",
           "imageio": "animate", "rich": "cli", "igl": "oracles", "pymeshlab": "oracles", "pytransform3d": "oracles",
@@ -54,6 +52,16 @@ def parser() -> parsers.Parser:
     for group in GROUPS:
         group.add_parser(sub)
     return p
+
+
+def _subcommands(p) -> dict:
+    """name → subparser of the command line ``p``."""
+    return next(action.choices for action in p._actions if isinstance(action.choices, dict))
+
+
+def homework_commands() -> tuple[str, ...]:
+    """The homework commands (made by ``parsers.command(..., homework=True)``), in the order of ``--help``."""
+    return tuple(name for name, child in _subcommands(parser()).items() if getattr(child, "homework", False))
 
 
 def _option_strings(p) -> set[str]:

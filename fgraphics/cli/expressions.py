@@ -72,7 +72,7 @@ def require_sympy():
     """sympy, or :class:`MissingExtra` naming the extra that installs it.
 
     What sympy's first ``simplify`` imports lazily (units, combinatorics, tensors) is left to the budgeted child
-    that simplifies: importing it here cost every command 0.07–0.15 s and saved none (one child per command).
+    that simplifies: importing it here would slow every command and save nothing (one child per command).
     """
     try:
         import sympy

@@ -24,9 +24,6 @@ __all__ = ["add_parser", "dualquat_answer", "screw_answer", "slerp_answer", "scl
 DUALQUAT_OPERATIONS = ("mul", "conj", "norm", "inv", "matrix", "apply", "screw", "from-rt", "from-matrix")
 
 
-DUALQUAT_OPERATIONS = ("mul", "conj", "norm", "inv", "matrix", "apply", "screw", "from-rt", "from-matrix")
-
-
 def _split(c):
     from sympy.algebras.quaternion import Quaternion
 

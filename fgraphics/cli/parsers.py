@@ -28,7 +28,10 @@ a point where the quantity is infinite, complex or undefined, a missing extra, n
 
 
 class Parser(argparse.ArgumentParser):
-    """argparse with "did you mean" for a mistyped choice, and exit status 2 with one line of advice."""
+    """argparse with "did you mean" for a mistyped choice, and exit status 2 with one line of advice; ``homework``
+    marks a homework command (set by :func:`command`)."""
+
+    homework: bool = False
 
     def error(self, message: str):
         match = re.search(r"invalid choice: '([^']*)' \(choose from (.*)\)", message)
@@ -42,5 +45,7 @@ class Parser(argparse.ArgumentParser):
 def command(sub, name: str, help_text: str, examples: str, *, homework: bool = True) -> argparse.ArgumentParser:
     """A subcommand with its own examples (and, for homework commands, the notation and exit status footer)."""
     epilog = examples + ("\n" + FORMULAS + "\n" + EXIT_STATUS if homework else "")
-    return sub.add_parser(name, help=help_text, description=help_text[:1].upper() + help_text[1:] + ".",
-                          epilog=epilog, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = sub.add_parser(name, help=help_text, description=help_text[:1].upper() + help_text[1:] + ".",
+                       epilog=epilog, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.homework = homework
+    return p

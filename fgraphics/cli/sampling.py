@@ -48,7 +48,7 @@ def _brdf(text: str, wr: np.ndarray):
 def _environment(formula: str):
     """L(ω_i) from a formula in x, y, z, theta, phi, as a vectorised function of (N, 3) directions.
 
-    The formula is read by :mod:`fgraphics.expressions` (a whitelist parser); sympy's ``lambdify`` then prints that
+    The formula is read by :mod:`fgraphics.cli.expressions` (a whitelist parser); sympy's ``lambdify`` then prints that
     checked sympy expression as numpy code — the user's text itself is never evaluated."""
     import sympy as sp
 
@@ -93,8 +93,8 @@ def _quadrature(integrand, lower, upper) -> float:
     """∫ over the rectangle ``lower``–``upper`` to :data:`QUADRATURE_RTOL`; ``integrand`` maps (N, 2) points to (N,)
     values.
 
-    First scipy's adaptive ``cubature`` (a Gauss–Kronrod product rule, vectorised over its nodes: 0.05 s for a lobe
-    of exponent 20, where nested ``dblquad`` calling the integrand once per point took 3.8 s). Its product rule
+    First scipy's adaptive ``cubature`` (a Gauss–Kronrod product rule, vectorised over its nodes, where nested
+    ``dblquad`` calls the integrand once per point: far slower on a sharp lobe). Its product rule
     splits every axis, so an endpoint singularity (a radiance like 1/√z at the horizon) does not converge in
     :data:`CUBATURE_SUBDIVISIONS`; then QUADPACK's ``dblquad``, whose extrapolation handles it, refusing an
     integral that does not converge either (a pole, a non-integrable radiance) instead of returning its last guess.

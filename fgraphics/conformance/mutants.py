@@ -147,7 +147,6 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant("permuted", "components rotated, matrices transposed, outputs swapped", _permuted),
     Mutant("neighbour", "the next case's answer (right formula, wrong input)"),
 )
-NAMES: tuple[str, ...] = tuple(m.name for m in MUTANTS)
 
 
 #: A mutant whose answers are within this relative distance of the reference's on every case (64 ulps) gives the

@@ -2,7 +2,7 @@
 the evidence from a committed conformance result, the errata that touch it, how to check it and how to cite it.
 
 The pages are generated at ``make docs`` (``docs/hooks.py`` adds them to the site as ``items/<anchor>.md``), so
-nothing here is kept by hand. The equations come from :mod:`fgraphics.registry.equations` and are converted to
+nothing here is kept by hand. The equations and figures come from each item's Derivation and are converted to
 MathML with ``latex2mathml`` (the ``docs`` extra): offline, no JavaScript, no CDN.
 """
 
@@ -19,36 +19,7 @@ from typing import Iterable
 from ..registry import Derivation, derivations
 from .catalogue import anchor
 
-__all__ = ["FIGURES", "errata_headings", "index_page", "item_page", "mathml", "pages"]
-
-# figures made at build time (docs/plots/*.py, `fgraphics render`), by item: path under docs/, caption
-FIGURES: dict[str, tuple[tuple[str, str], ...]] = {
-    "sec-1.1.3-frenet-serret": (("plots/frenet-helix.png", "The Frenet frame {T̂, N̂, B̂} along the helix "
-                                 "(2 cos t, 2 sin t, t): N̂ points to the axis, B̂ leans by atan(a/b)."),),
-    "def-1.4.2": (("plots/torus-principal.png", "Principal directions on a torus (R = 2, r = 0.7): e₁ (black, "
-                   "κ₁ ≥ κ₂) and e₂ (orange) follow its parallels and meridians; colour is K = κ₁κ₂."),),
-    "def-1.4.3": (("plots/torus-principal.png", "K = κ₁κ₂ on a torus: positive outside, negative inside, 0 on "
-                   "the top and bottom circles."),),
-    "sec-1.6.1-mean-curvature-normal": (("plots/curvature.png", "Discrete H and K on pymeshlab's bunny, colours "
-                                         "clipped at the 2nd and 98th percentiles."),),
-    "sec-1.6.1-discrete-curvature": (("plots/curvature.png", "Discrete H and K on pymeshlab's bunny, colours "
-                                      "clipped at the 2nd and 98th percentiles."),),
-    "sec-3.5.1-linear-blend-skinning": (("plots/candy-wrapper.png", "A cylinder twisted by π at one joint: LBS "
-                                         "collapses the middle (the candy wrapper), DQS keeps its radius."),),
-    "sec-3.5.3-dual-quaternion-skinning": (("plots/candy-wrapper.png", "A cylinder twisted by π at one joint: "
-                                            "LBS collapses the middle, DQS keeps its radius."),),
-    "sec-4.2.1-uniform-estimator": (("plots/estimators.png", "RMSE against N of the §4.2.1 estimators on "
-                                     "scenes with closed forms (200 seeds per N)."),),
-    "sec-4.2.1-stratified-estimator": (("plots/estimators.png", "RMSE against N: the stratified estimator "
-                                        "converges faster than N^-½."),),
-    "sec-4.2.1-importance-estimator": (("plots/estimators.png", "RMSE against N of the §4.2.1 estimators."),),
-    "sec-4.2.1-emitter-estimator": (("plots/estimators.png", "RMSE against N of the §4.2.1 estimators."),),
-    "sec-4.2.1-mis-estimator": (("plots/estimators.png", "RMSE against N of the §4.2.1 estimators."),),
-    "sec-4.2.2-path-tracing": (("images/cornell-path.png", "The Cornell box by our path tracer beside Mitsuba "
-                                "3's, and the per-pixel Welch test between them."),),
-    "def-4.2.2": (("images/cornell-path.png", "Global illumination of the Cornell box: ours beside Mitsuba 3's."),),
-    "def-4.2.3": (("images/ao.png", "Ambient occlusion, ours beside Mitsuba 3's aov integrator."),),
-}
+__all__ = ["errata_headings", "index_page", "item_page", "mathml", "pages"]
 
 _ERRATUM = re.compile(r'^### (E\d+\.\d+-\d+|Naming — "(\w+)")(.*)$', re.M)
 
@@ -149,11 +120,11 @@ def item_page(d: Derivation, record: dict | None = None, errata: dict[str, tuple
         if equation.corrected:
             out += ["As corrected, and as fgraphics computes it:", "",
                     f'<div class="fg-equation">{mathml(equation.corrected, "block")}</div>', ""]
-        out += ["LaTeX (from `fgraphics.registry.equations`):", "", "```latex", equation.corrected or
+        out += ["LaTeX (the Derivation's `equation`):", "", "```latex", equation.corrected or
                 equation.notes, "```", ""]
     if d.status != "implemented":
         out += ["## Why there is no function", "", d.reason, ""]
-    for path, caption in FIGURES.get(d.id, ()):
+    for path, caption in d.figures:
         out += [f"![{caption}](../{path})", "", f"*{caption}*", ""]
     if d.function_names:
         out += ["## Implemented by", ""]

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _validate as v
 from .. import blending as reference
 from .. import dualquat
 from .. import quaternion as quat
@@ -22,8 +23,8 @@ def slerp(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False, prec
     """Fast :func:`fgraphics.blending.slerp` (Notes: §3.5.2)."""
     import drjit as dr
 
-    r1 = reference.v.vectors(r1, "r1", 4, finite=False)
-    r2 = reference.v.vectors(r2, "r2", 4, finite=False)
+    r1 = v.vectors(r1, "r1", 4, finite=False)
+    r2 = v.vectors(r2, "r2", 4, finite=False)
     tau = np.asarray(tau, dtype=np.float64)
     if not shortest:  # the antipodal refusal is the reference's
         return reference.slerp(r1, r2, tau, shortest=False, extrapolate=extrapolate)
@@ -64,11 +65,11 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", pre
     reference, which raises its own message (or handles the vanishing blend)."""
     import drjit as dr
 
-    x = reference.v.vectors(vertices, "vertices", 3, finite=False)
+    x = v.vectors(vertices, "vertices", 3, finite=False)
     S = dualquat.checked_unit(sigmas, "sigmas")
     if S.ndim != 2:
         raise ValueError(f"sigmas: expected shape (n, 8), got shape {S.shape}")
-    w = reference.v.vectors(weights, "weights", None, finite=False)
+    w = v.vectors(weights, "weights", None, finite=False)
     if w.shape[-1] != S.shape[0] or w.shape[:-1] != x.shape[:-1]:
         return reference.dual_quaternion_skinning(x, w, S, pivot=pivot)  # the reference's shape messages
     if pivot != "heaviest":

@@ -138,16 +138,14 @@ def horn(p, q, w=None, *, precision: str = "float64"):
     return RigidTransform(R, t) if R.ndim == 2 else (R, t)
 
 
-#: Points per nanoflann leaf: one bunny query (28k points) 14.5 ms with 8, 13.9 with 10, 13.1 with 16, 13.2 with
-#: 24, 13.6 with 32.
+#: Points per nanoflann leaf (the fastest of 8–32 on the bunny's queries: docs/fast-paths.md).
 LEAF_SIZE = 16
 
 
 class _Nearest:
     """Exact nearest neighbours in Q by nanoflann's k-d tree (``pynanoflann``, the engine of Open3D's KDTreeFlann;
-    queries on ``workers`` threads): ten bunny ICP query sets 83 ms against pykdtree's 103 ms (the first alone 13 ms
-    against scipy's cKDTree's 26 ms), the range scan's 327 ms against 429 ms — the same neighbours (measured:
-    every index equal to cKDTree's)."""
+    queries on ``workers`` threads): the same neighbours as scipy's cKDTree (every index equal, tested), found
+    faster than by pykdtree or cKDTree (docs/fast-paths.md)."""
 
     def __init__(self, Q, workers: int):
         from pynanoflann import KDTree
@@ -170,8 +168,8 @@ class _Nearest:
 
 class _Columns:
     """One ICP run's (3, n) coordinate rows and the buffers it writes in place every iteration: a fresh numpy
-    array of this size is new pages from the system each time (measured 0.2–0.5 ms per operation on the bunny's
-    28k points, against 0.03 ms in place), and the (3, n) layout makes each sum one contiguous pass."""
+    array of this size is new pages from the system each time (an order of magnitude slower than writing in place:
+    docs/fast-paths.md), and the (3, n) layout makes each sum one contiguous pass."""
 
     def __init__(self, P, Q, N=None):
         n = len(P)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _validate as v
 from ..rendering import sampling as reference
 from . import Batch, falls_back_to
 
@@ -96,7 +97,7 @@ def sample_lobe(u, axis, n, *, precision: str = "float64") -> np.ndarray:
 def sample_parallelogram(u, corner, e1, e2, *, precision: str = "float64") -> np.ndarray:
     """Fast :func:`fgraphics.rendering.sampling.sample_parallelogram` (Notes: §4.1.3)."""
     reference.checked_unit_square(u)
-    c, a, b = (reference.v.vectors(x, name, 3) for x, name in ((corner, "corner"), (e1, "e1"), (e2, "e2")))
+    c, a, b = (v.vectors(x, name, 3) for x, name in ((corner, "corner"), (e1, "e1"), (e2, "e2")))
     batch = Batch(precision, np.asarray(u), c, a, b)
     ux, uy = batch.columns(u, "u", 2)
     C, A, B = (batch.columns(x, name, 3) for x, name in ((c, "corner"), (a, "e1"), (b, "e2")))

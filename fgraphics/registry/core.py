@@ -7,6 +7,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Callable, Literal, Sequence
 
+from .equations import Equation
+
 Status = Literal["implemented", "planned", "not computational"]
 STATUSES: tuple[str, ...] = ("implemented", "planned", "not computational")
 
@@ -73,14 +75,26 @@ class Case:
     many_answers: bool = False
 
 
+def defined(case: Case) -> bool:
+    """The default domain of an oracle: the cases where the quantity exists (the reference refuses the others)."""
+    return not case.undefined
+
+
+def every_case(case: Case) -> bool:
+    """The domain of an oracle that answers the undefined cases too (it must refuse them as the reference does)."""
+    return True
+
+
 @dataclass(frozen=True)
 class Oracle:
     """An independent implementation: ``function(case)`` returns the reference's output shape and conventions.
 
     ``requires`` are the importable modules it needs (missing → the run is *skipped*, never passed); ``needs``,
     when given, reports anything else it needs that is absent (an isolated environment). ``isolate``
-    runs it in a child process, for native libraries known to abort or segfault the interpreter. ``domain``, when
-    given, says which cases the oracle can answer (a library's documented limits); the others are not run for it.
+    runs it in a child process, for native libraries known to abort or segfault the interpreter. ``domain`` says
+    which cases the oracle answers: by default :func:`defined` (every case but the undefined ones); a library's
+    documented limits narrow it, and :func:`every_case` widens it to the undefined cases, which the oracle must then
+    refuse too.
 
     ``kind`` is ``"oracle"`` for an independent implementation, which never runs fgraphics code outside
     ``fgraphics.oracles`` and the registry's case data (``tests/test_oracle_independence.py`` traces every call to
@@ -92,7 +106,7 @@ class Oracle:
     tolerance: Tolerance
     requires: tuple[str, ...] = ()
     isolate: bool = False
-    domain: Callable[[Case], bool] | None = None
+    domain: Callable[[Case], bool] = defined
     needs: Callable[[], str | None] | None = None
     kind: Literal["oracle", "in-house"] = "oracle"
     uses: str = ""
@@ -186,6 +200,10 @@ class Derivation:
     public : where ``reference`` is a registry adapter, the public function a ``--subject`` imitates (called with
         the same inputs); its answer is read by ``answer(value, inputs)`` into the compared quantity, so that
         ``answer(public(**inputs), inputs)`` is ``reference(**inputs)`` (tests/test_registry.py checks it).
+    equation : the item's :class:`~fgraphics.registry.equations.Equation` (LaTeX: the notes' form, the corrected
+        form where an erratum applies, the errata), which the catalogue and the item's page show.
+    figures : ``(path under docs/, caption)`` of each figure the item's page shows (made at build time by
+        ``docs/plots/*.py`` or ``fgraphics render``).
     """
 
     id: str
@@ -207,6 +225,8 @@ class Derivation:
     public: Callable | None = None
     answer: Callable[[Any, dict], Any] | None = None
     defining_property: Callable[[Any, Case], float] | None = None
+    equation: Equation | None = None
+    figures: tuple[tuple[str, str], ...] = ()
 
     def __post_init__(self):
         if not _ID.match(self.id):
@@ -243,24 +263,16 @@ class Derivation:
         return tuple(o for o in self.oracles if o.kind == "in-house")
 
     @property
-    def equation(self):
-        """The item's :class:`~fgraphics.registry.equations.Equation` (LaTeX: the notes' form, the corrected form
-        where an erratum applies, the errata), or ``None``."""
-        from .equations import EQUATIONS
-
-        return EQUATIONS.get(self.id)
-
-    @property
     def function_names(self) -> tuple[str, ...]:
         """The dotted names of ``functions`` (or of the reference, when ``functions`` is empty)."""
         return tuple(f"{f.__module__}.{f.__qualname__}" for f in (self.functions or (self.reference,)) if f is not None)
 
 
-def planned(id: str, notes: str, title: str, reason: str) -> Derivation:
+def planned(id: str, notes: str, title: str, reason: str, equation: Equation | None = None) -> Derivation:
     """An item not built yet; ``reason`` names where it will be built."""
-    return Derivation(id=id, notes=notes, title=title, status="planned", reason=reason)
+    return Derivation(id=id, notes=notes, title=title, status="planned", reason=reason, equation=equation)
 
 
-def not_computational(id: str, notes: str, title: str, reason: str) -> Derivation:
+def not_computational(id: str, notes: str, title: str, reason: str, equation: Equation | None = None) -> Derivation:
     """A pure definition with nothing to compute; ``reason`` says why."""
-    return Derivation(id=id, notes=notes, title=title, status="not computational", reason=reason)
+    return Derivation(id=id, notes=notes, title=title, status="not computational", reason=reason, equation=equation)

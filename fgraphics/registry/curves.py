@@ -7,7 +7,8 @@ from ..fast import curves as fast_curves
 from ..oracles.scipy import curves as scipy_curves
 from ..oracles.sympy import curves as sympy_curves
 from .cases import curves as cases
-from .core import Derivation, Oracle, Tolerance
+from .core import Derivation, Oracle, Tolerance, every_case
+from .equations import B_HAT, N_HAT, T_HAT, Equation
 
 
 def _sympy(function, value: float = 1e-10) -> Oracle:
@@ -16,6 +17,7 @@ def _sympy(function, value: float = 1e-10) -> Oracle:
         function,
         Tolerance(value, "float64 closed forms vs exact differentiation evaluated at 30 digits: rounding only"),
         requires=("sympy", "mpmath"),
+        domain=every_case,  # it refuses the curves where the quantity is undefined, as the reference does
     )
 
 
@@ -34,27 +36,33 @@ DERIVATIONS = (
         oracles=(Oracle("scipy", scipy_curves.curve_derivatives,
                         Tolerance(1e-9, "adaptive finite differences asked for 1e-11 relative accuracy"),
                         requires=("scipy.differentiate", "sympy")),),
+        equation=Equation(r"C = \{\gamma(t) : t \in \mathcal{D}\},\quad \gamma : \mathcal{D} \subseteq \mathbb{R}"
+                          r" \rightarrow \mathbb{R}^n"),
     ),
     Derivation(
         "def-1.1.2", "Definition 1.1.2", "Velocity vector and speed", "implemented",
         reference=curves.speed, cases=cases.pointwise_cases(D1, "nothing"), tolerance=_FLOAT64,
         fast=fast_curves.speed, fast_tolerance=_FAST, oracles=(_sympy(sympy_curves.speed),),
+        equation=Equation(r"\mathbf{v}(t) = \gamma'(t),\quad \text{speed } s'(t) = \|\gamma'(t)\|"),
     ),
     Derivation(
         "sec-1.1.1-arc-length", "§1.1.1", "Arc length s(t) = ∫ ‖γ'‖ dt", "implemented",
         reference=curves.arc_length, cases=cases.arc_length_cases,
         tolerance=Tolerance(1e-10, "adaptive quadrature asked for 1e-12 relative accuracy"),
         oracles=(_sympy(sympy_curves.arc_length, 1e-10),),
+        equation=Equation(r"s(t) = \int_a^t \|\gamma'(u)\|\, du,\quad s'(t) = \|\gamma'(t)\|"),
     ),
     Derivation(
         "def-1.1.3", "Definition 1.1.3", "Unit tangent vector", "implemented",
         reference=curves.unit_tangent, cases=cases.pointwise_cases(D1, "speed"), tolerance=_FLOAT64,
         fast=fast_curves.unit_tangent, fast_tolerance=_FAST, oracles=(_sympy(sympy_curves.unit_tangent),),
+        equation=Equation(T_HAT + r"(t) = \frac{\gamma'(t)}{\|\gamma'(t)\|}"),
     ),
     Derivation(
         "def-1.1.4", "Definition 1.1.4", "Unit normal vector", "implemented",
         reference=curves.unit_normal, cases=cases.pointwise_cases(D12, "turning"), tolerance=_FLOAT64,
         oracles=(_sympy(sympy_curves.unit_normal),),
+        equation=Equation(N_HAT + r"(t) = \frac{" + T_HAT + r"'(t)}{\|" + T_HAT + r"'(t)\|}", errata=("E1.1-5",)),
     ),
     Derivation(
         "def-1.1.5", "Definition 1.1.5", "Reparameterisation to unit speed (inverse of the arc length)",
@@ -65,6 +73,8 @@ DERIVATIONS = (
         cases=cases.arc_length_inversion_cases,
         tolerance=Tolerance(1e-10, "Gauss–Legendre panels and Newton solve to 1e-13: quadrature error only"),
         oracles=(_sympy(sympy_curves.parameter_at_arc_length, 1e-10),),
+        equation=Equation(r"\tilde{\gamma}(s) = \gamma(\varphi(s)),\quad \varphi = s^{-1},\quad"
+                          r" \|\tilde{\gamma}'(s)\| = 1"),
     ),
     Derivation(
         "def-1.1.6", "Definition 1.1.6", "Signed curvature of a plane curve", "implemented",
@@ -72,21 +82,36 @@ DERIVATIONS = (
         functions=(curves.signed_curvature, curves.signed_unit_normal),
         cases=cases.pointwise_cases(D12, "speed", dim=2), tolerance=_FLOAT64,
         oracles=(_sympy(sympy_curves.signed_curvature),),
+        equation=Equation(T_HAT + r"'(t) = s'(t)\,\kappa_s(t)\," + N_HAT + r"(t)",
+                          corrected=T_HAT + r"'(t) = s'(t)\,\kappa_s(t)\,\hat{\mathbf{N}}_s(t),\quad"
+                          r" \hat{\mathbf{N}}_s = (-\hat{T}_y, \hat{T}_x),\quad"
+                          r" \kappa_s = \frac{x'y'' - y'x''}{s'^3} = \frac{\phi'(t)}{s'(t)}",
+                          errata=("E1.1-1", "E1.1-2", "E1.1-3", "E1.1-4")),
     ),
     Derivation(
         "def-1.1.7", "Definition 1.1.7", "Unit binormal (bi-tangent) vector", "implemented",
         reference=curves.binormal, cases=cases.pointwise_cases(D12, "turning"), tolerance=_FLOAT64,
         oracles=(_sympy(sympy_curves.binormal),),
+        equation=Equation(B_HAT + r"(t) = " + T_HAT + r"(t) \times " + N_HAT + r"(t)", errata=("E1.1-7",)),
     ),
     Derivation(
         "def-1.1.8", "Definition 1.1.8", "Torsion", "implemented",
         reference=curves.torsion, cases=cases.pointwise_cases(D123, "turning"), tolerance=_FLOAT64,
         fast=fast_curves.torsion, fast_tolerance=_FAST, oracles=(_sympy(sympy_curves.torsion),),
+        equation=Equation(B_HAT + r"'(t) = -s'(t)\,\tau(t)\," + N_HAT + r"(t),\quad"
+                          r" \tau = \frac{(\gamma' \times \gamma'') \cdot \gamma'''}{\|\gamma' \times \gamma''\|^2}",
+                          errata=("E1.1-6", "E1.1-7")),
     ),
     Derivation(
         "sec-1.1.3-curvature", "§1.1.3", "Curvature κ = ‖γ' × γ''‖ / ‖γ'‖³ (any dimension)", "implemented",
         reference=curves.curvature, cases=cases.pointwise_cases(D12, "speed"), tolerance=_FLOAT64,
         fast=fast_curves.curvature, fast_tolerance=_FAST, oracles=(_sympy(sympy_curves.curvature),),
+        equation=Equation(r"\kappa(t) = \frac{\|" + T_HAT + r"'(t)\|}{s'(t)}"
+                          r" = \frac{\|\gamma' \times \gamma''\|}{\|\gamma'\|^3}",
+                          corrected=r"\kappa(t) = \frac{\|" + T_HAT + r"'(t)\|}{s'(t)} = \frac{\sqrt{\|\gamma'\|^2"
+                          r" \|\gamma''\|^2 - (\gamma' \cdot \gamma'')^2}}{\|\gamma'\|^3}\quad"
+                          r"(\text{any } n)",
+                          errata=("E1.1-7",)),
     ),
     Derivation(
         "sec-1.1.3-frenet-serret", "§1.1.3", "Frenet–Serret frame and equations", "implemented",
@@ -95,16 +120,26 @@ DERIVATIONS = (
                    curves.frenet_serret_residual),
         cases=cases.pointwise_cases(D123, "turning"), tolerance=_FLOAT64,
         fast=fast_curves.frenet_frame, fast_tolerance=_FAST, oracles=(_sympy(sympy_curves.frenet_frame),),
+        equation=Equation(r"\frac{d}{dt}\begin{bmatrix}" + T_HAT + r"\\" + N_HAT + r"\\" + B_HAT
+                          + r"\end{bmatrix} = s'\begin{bmatrix} 0 & \kappa & 0 \\ -\kappa & 0 & \tau"
+                          r" \\ 0 & -\tau & 0 \end{bmatrix}\begin{bmatrix}" + T_HAT + r"\\" + N_HAT + r"\\"
+                          + B_HAT + r"\end{bmatrix}", errata=("E1.1-5",)),
+        figures=(("plots/frenet-helix.png", "The Frenet frame {T̂, N̂, B̂} along the helix "
+                  "(2 cos t, 2 sin t, t): N̂ points to the axis, B̂ leans by atan(a/b)."),),
     ),
     Derivation(
         "sec-1.1.3-frenet-serret-matrix", "§1.1.3", "Frenet–Serret matrix s'[[0, κ, 0], [−κ, 0, τ], [0, −τ, 0]]",
         "implemented",
         reference=curves.frenet_serret_matrix, cases=cases.pointwise_cases(D123, "turning"), tolerance=_FLOAT64,
         oracles=(_sympy(sympy_curves.frenet_serret_matrix),),
+        equation=Equation(r"A = s'\begin{bmatrix} 0 & \kappa & 0 \\ -\kappa & 0 & \tau \\ 0 &"
+                          r" -\tau & 0 \end{bmatrix},\quad A^T = -A"),
     ),
     Derivation(
         "sec-1.1.3-osculating-circle", "§1.1.3", "Osculating circle (centre γ + N̂/κ, radius 1/κ)", "implemented",
         reference=curves.osculating_circle, cases=cases.pointwise_cases(("gamma",) + D12, "turning"),
         tolerance=_FLOAT64, oracles=(_sympy(sympy_curves.osculating_circle),),
+        equation=Equation(r"\mathbf{c}(t) = \gamma(t) + \frac{1}{\kappa(t)}" + N_HAT
+                          + r"(t),\quad r(t) = \frac{1}{\kappa(t)}"),
     ),
 )

@@ -12,6 +12,7 @@ from ..oracles.scipy import icp as scipy_icp
 from . import readers
 from .cases import icp as cases
 from .core import Case, Derivation, Oracle, Tolerance
+from .equations import Equation
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of sums over the points and of a 4 × 4 eigen-solve")
 
@@ -72,6 +73,10 @@ DERIVATIONS = (
         functions=(icp.registration_error, icp.centroid),
         cases=cases.error_cases, tolerance=_ROUNDING,
         oracles=(Oracle("scipy", scipy_icp.registration_error, _ROUNDING, ("scipy",)),),
+        equation=Equation(r"d_g(P, Q) = \sum_{\mathbf{p}_i \in P}\sum_{\mathbf{q}_i \in Q} g(\mathbf{p}_i,"
+                          r" \mathbf{q}_i)",
+                          corrected=r"E(\mathbf{T}) = \sum_i w_i \|\mathbf{T}(\mathbf{p}_i) - \mathbf{q}_i\|^2",
+                          errata=("E2.2-4", "E2.2-3")),
     ),
     Derivation(
         "thm-2.2.1", "Theorem 2.2.1", "Horn's closed-form absolute orientation", "implemented",
@@ -88,6 +93,12 @@ DERIVATIONS = (
                         ("scipy",), domain=_meshes),
                  Oracle("kabsch-svd", closed_form_icp.horn_kabsch, Tolerance(1e-10, "SVD with the determinant fix: rounding"),
                         domain=_meshes)),
+        equation=Equation(r"\mathbf{T}(\mathbf{x}) = L_q(\mathbf{x}) + L_q(\bar{\mathbf{p}}) - \bar{\mathbf{q}},"
+                          r"\quad q = \mathbf{v}_1(\Lambda)",
+                          corrected=r"\mathbf{T}(\mathbf{x}) = L_q(\mathbf{x} - \bar{\mathbf{p}}) +"
+                          r" \bar{\mathbf{q}},\quad q = \operatorname{argmax}_{|q| = 1} q^T \Lambda q,\quad \bar{\mathbf{p}} ="
+                          r" \frac{\sum_i w_i \mathbf{p}_i}{\sum_i w_i}",
+                          errata=("E2.2-1", "E2.2-2", "E2.2-3")),
     ),
     Derivation(
         "sec-2.2.1-icp", "§2.2.1", "Iterative closest point loop", "implemented",
@@ -98,5 +109,9 @@ DERIVATIONS = (
         fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "Horn's step on columns sums in another order: rounding per "
                                                               "iteration; both converge to the exact registration"),
         oracles=(Oracle("libigl", libigl_icp.icp, _ICP_ORACLE, ("igl",), domain=_meshes),),
+        equation=Equation(r"\mathbf{T}_{k+1} = \operatorname{argmin}_{\mathbf{T}} \sum_i w_i \|\mathbf{T}(\mathbf{p}_i) -"
+                          r" \mathbf{q}_{c_k(i)}\|^2,\quad c_k(i) = \operatorname{argmin}_j \|\mathbf{T}_k(\mathbf{p}_i) -"
+                          r" \mathbf{q}_j\|",
+                          errata=("E2.2-1", "E2.2-2", "E2.2-3", "E2.2-4")),
     ),
 )

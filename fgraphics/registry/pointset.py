@@ -7,6 +7,7 @@ from ..oracles.scipy import pointset as scipy_pointset
 from . import readers
 from .cases import pointset as cases
 from .core import Case, Derivation, Oracle, Tolerance
+from .equations import Equation
 
 
 def _on_the_sphere(case: Case) -> bool:
@@ -37,8 +38,9 @@ DERIVATIONS = (
                         _MLS_CLOSEST,
                         Oracle("notes-procedure", closed_form_pointset.mls_fixed_point,
                                Tolerance(1e-9, "both stop within 1e-10 h of the fixed point (measured ≤ 5e-16 apart; "
-                                               "one step is 3e-7 to 2e-5 away)"), (),
-                               domain=lambda c: not c.undefined))),
+                                               "one step is 3e-7 to 2e-5 away)"), ())),
+               equation=Equation(r"S_P = \{\mathbf{x} : F(\mathbf{x}) = \mathbf{x}\},\quad F(\mathbf{r}) ="
+                                 r" F(F(\mathbf{r}))")),
     Derivation("sec-2.1.4-mls-projection", "§2.1.4", "Moving least squares projection step", "implemented",
                reference=pointset.mls_step, cases=cases.mls_cases, tolerance=Tolerance(1e-12, "one weighted fit: rounding"),
                oracles=(Oracle("analytic-sphere", closed_form_pointset.mls_sphere,
@@ -49,6 +51,10 @@ DERIVATIONS = (
                         Oracle("notes-procedure", closed_form_pointset.mls_step,
                                Tolerance(1e-12, "the same fit computed another way (brute-force neighbours, an SVD "
                                                "plane, a QR solve): rounding, measured ≤ 6e-16; the fixed point is "
-                                               "3e-7 to 2e-5 away"), (),
-                               domain=lambda c: not c.undefined))),
+                                               "3e-7 to 2e-5 away"), ())),
+               equation=Equation(r"\min_{\mathbf{a}, \hat{\mathbf{n}}} \sum_{i=1}^N ((\mathbf{p}_i -"
+                                 r" \mathbf{a}) \cdot \hat{\mathbf{n}})^2\, \theta(\|\mathbf{p}_i -"
+                                 r" \mathbf{a}\|),\quad \min_g \sum_{i=1}^N (g(x_i, y_i) - z_i)^2\,"
+                                 r" \theta(\|\mathbf{p}_i - \mathbf{a}\|),\quad \mathbf{r}' = \mathbf{a} +"
+                                 r" g(0, 0)\hat{\mathbf{n}}")),
 )

@@ -11,7 +11,8 @@ from ..oracles import drjit, numpy_quaternion
 from ..oracles.pytransform3d import rotations as pytransform3d_rotations
 from ..oracles.scipy import quaternion as scipy_quaternion
 from .cases import quaternion as cases
-from .core import Case, Derivation, Oracle, Tolerance
+from .core import Case, Derivation, Oracle, Tolerance, defined, every_case
+from .equations import Equation
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of a few products and sums")
 
@@ -28,7 +29,7 @@ def _has_vector_part(case: Case) -> bool:
     return bool(np.all(np.linalg.norm(np.asarray(case.inputs["q"])[..., 1:], axis=-1) > 0))
 
 
-def _oracle(name, function, value=1e-12, reason="float64 rounding; same quantity computed independently", domain=None):
+def _oracle(name, function, value=1e-12, reason="float64 rounding; same quantity computed independently", domain=defined):
     requires = {_SCIPY: ("scipy.spatial.transform",), _PT3D: ("pytransform3d.rotations",), _NPQ: ("quaternion",),
                 _DRJIT: ("drjit.scalar",)}
     return Oracle(name, function, Tolerance(value, reason), requires=requires[name], domain=domain)
@@ -44,31 +45,40 @@ DERIVATIONS = (
         cases=cases.product_cases, tolerance=_ROUNDING, fast=fast_quaternion.multiply, fast_tolerance=_FAST,
         oracles=(_oracle(_PT3D, pytransform3d_rotations.multiply), _oracle(_NPQ, numpy_quaternion.multiply),
                  _oracle(_DRJIT, drjit.multiply)),
+        equation=Equation(r"pq = p_0 q_0 - \mathbf{p} \cdot \mathbf{q} + p_0 \mathbf{q} + q_0 \mathbf{p} +"
+                          r" \mathbf{p} \times \mathbf{q},\quad \hat{\mathbf{i}}^2 = \hat{\mathbf{j}}^2 ="
+                          r" \hat{\mathbf{k}}^2 = \hat{\mathbf{i}}\hat{\mathbf{j}}\hat{\mathbf{k}} = -1"),
     ),
     Derivation(
         "sec-3.3.2-composition", "§3.3.2", "Composition of rotations L_q ∘ L_p = L_qp", "implemented",
         reference=quaternion.multiply, cases=cases.unit_product_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_quaternion.multiply),),
+        equation=Equation(r"L_q(L_p(\mathbf{v})) = L_{qp}(\mathbf{v})"),
     ),
     Derivation(
         "def-3.3.2", "Definition 3.3.2", "Quaternion conjugate", "implemented",
         reference=quaternion.conjugate, cases=cases.quaternion_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_PT3D, pytransform3d_rotations.conjugate), _oracle(_NPQ, numpy_quaternion.conjugate)),
+        equation=Equation(r"q^* = q_0 - \mathbf{q}"),
     ),
     Derivation(
         "def-3.3.3", "Definition 3.3.3", "Quaternion norm", "implemented",
         reference=quaternion.norm, functions=(quaternion.norm, quaternion.normalize),
         cases=cases.quaternion_cases, tolerance=_ROUNDING, oracles=(_oracle(_NPQ, numpy_quaternion.norm),),
+        equation=Equation(r"|q| = \sqrt{q^* q} = \sqrt{q_0^2 + q_1^2 + q_2^2 + q_3^2}"),
     ),
     Derivation(
         "def-3.3.4", "Definition 3.3.4", "Quaternion inverse", "implemented",
         reference=quaternion.inverse, cases=cases.invertible_quaternion_cases, tolerance=_ROUNDING,
-        oracles=(_oracle(_NPQ, numpy_quaternion.inverse), ),
+        oracles=(_oracle(_NPQ, numpy_quaternion.inverse, domain=every_case),),
+        equation=Equation(r"q^{-1} = \frac{q^*}{|q|^2}"),
     ),
     Derivation(
         "sec-3.3.2-unit-inverse", "§3.3.1", "Inverse of a unit quaternion is its conjugate (rotation inverse)",
         "implemented", reference=quaternion.inverse, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_quaternion.inverse),),
+        equation=Equation(r"|\hat{q}| = 1 \Rightarrow \hat{q}^{-1} = \hat{q}^*,\quad L_{\hat{q}^*} ="
+                          r" L_{\hat{q}}^{-1}"),
     ),
     Derivation(
         "def-3.3.5", "Definition 3.3.5", "Quaternion rotation operator L_q(v) = q v q*", "implemented",
@@ -79,18 +89,28 @@ DERIVATIONS = (
         cases=cases.rotate_cases, tolerance=_ROUNDING, fast=fast_quaternion.rotate, fast_tolerance=_FAST,
         oracles=(_oracle(_SCIPY, scipy_quaternion.rotate), _oracle(_PT3D, pytransform3d_rotations.rotate),
                  _oracle(_NPQ, numpy_quaternion.rotate)),
+        equation=Equation(r"L_q(\mathbf{v}) = q \mathbf{v} q^* = (q_0^2 - \|\mathbf{q}\|^2)\mathbf{v} +"
+                          r" 2(\mathbf{q} \cdot \mathbf{v})\mathbf{q} + 2q_0(\mathbf{q} \times \mathbf{v})"),
     ),
     Derivation(
         "sec-3.3.2-rotation-matrix", "§3.3.2", "Rotation matrix of a unit quaternion", "implemented",
         reference=quaternion.matrix_from_quaternion, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_quaternion.matrix_from_quaternion),
                  _oracle(_PT3D, pytransform3d_rotations.matrix_from_quaternion)),
+        equation=Equation(r"R(q) = \begin{bmatrix} 1 - 2(q_2^2 + q_3^2) & 2(q_1 q_2 - q_0 q_3) &"
+                          r" 2(q_1 q_3 + q_0 q_2) \\ 2(q_1 q_2 + q_0 q_3) & 1 - 2(q_1^2 + q_3^2) &"
+                          r" 2(q_2 q_3 - q_0 q_1) \\ 2(q_1 q_3 - q_0 q_2) & 2(q_2 q_3 + q_0 q_1) & 1"
+                          r" - 2(q_1^2 + q_2^2) \end{bmatrix}"),
     ),
     Derivation(
         "sec-3.3.2-quaternion-from-matrix", "§3.3.2", "Unit quaternion of a rotation matrix (q0 ≥ 0)",
         "implemented", reference=quaternion.quaternion_from_matrix, cases=cases.matrix_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_quaternion.quaternion_from_matrix, 1e-9,
                          "both pick q0 ≥ 0; at θ = π − 1e-9 either branch loses ~1e-9 to conditioning"),),
+        equation=Equation(r"q_0 = \frac{1}{2}\sqrt{1 + \operatorname{tr} R},\quad"
+                          r" \mathbf{q} = \frac{1}{4q_0}\begin{bmatrix} R_{32} - R_{23} \\"
+                          r" R_{13} - R_{31} \\ R_{21} - R_{12} \end{bmatrix},\quad q_0 \geq"
+                          r" 0"),
     ),
     Derivation(
         "thm-3.3.1", "Theorem 3.3.1", "L_q rotates by θ about û for q = cos(θ/2) + û sin(θ/2)", "implemented",
@@ -101,11 +121,17 @@ DERIVATIONS = (
         cases=cases.axis_angle_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_quaternion.quaternion_from_axis_angle),
                  _oracle(_PT3D, pytransform3d_rotations.quaternion_from_axis_angle)),
+        equation=Equation(r"q = \cos\frac{\theta}{2} + \hat{\mathbf{u}}\sin\frac{\theta}{2}\ \Rightarrow"
+                          r"\  L_q(\mathbf{v}) = \cos\theta\, \mathbf{v} + (1 - \cos\theta)(\hat{\mathbf{u}} \cdot"
+                          r" \mathbf{v})\hat{\mathbf{u}} + \sin\theta\, \hat{\mathbf{u}} \times \mathbf{v}",
+                          errata=("E3.3-1",)),
     ),
     Derivation(
         "sec-3.3.3-rotation-vector", "§3.3.3", "Rotation vector θû = 2 ln q (q0 ≥ 0)", "implemented",
         reference=quaternion.rotation_vector_from_quaternion, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_quaternion.rotation_vector),),
+        equation=Equation(r"\theta\hat{\mathbf{u}} = 2\ln q,\quad \theta = 2\operatorname{atan2}"
+                          r"(\|\mathbf{q}\|, q_0)"),
     ),
     Derivation(
         "def-3.3.6", "Definition 3.3.6", "Quaternion exponential (the series)", "implemented",
@@ -113,11 +139,14 @@ DERIVATIONS = (
         fast=fast_quaternion.exp, fast_tolerance=_FAST,
         oracles=(_oracle(_SCIPY, scipy_quaternion.exp, 1e-12,
                          "the series summed by scipy.linalg.expm (Padé, scaling and squaring): ~1e-15"),),
+        equation=Equation(r"e^q = \sum_{k=0}^{\infty} \frac{q^k}{k!}"),
     ),
     Derivation(
         "thm-3.3.2", "Theorem 3.3.2", "Closed form e^q = e^{q0}(cos θ + û sin θ)", "implemented",
         reference=quaternion.exp, cases=cases.quaternion_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_NPQ, numpy_quaternion.exp), _oracle(_DRJIT, drjit.exp, domain=_has_vector_part)),
+        equation=Equation(r"e^q = e^{q_0}\left(\cos\theta + \hat{\mathbf{u}}\sin\theta\right),\quad \mathbf{q} ="
+                          r" \theta\hat{\mathbf{u}}"),
     ),
     Derivation(
         "sec-3.3.3-logarithm", "§3.3.3", "Quaternion logarithm ln q = ln|q| + ûθ", "implemented",
@@ -132,11 +161,17 @@ DERIVATIONS = (
                         Tolerance(1e-12, "drjit's log: float64 rounding, but its vector part is absolute near θ = 0 "
                                          "(θ = 1e-12 comes back as 0): compared absolutely below |ln q| = 1",
                                   scale=1.0), requires=("drjit.scalar",), domain=_has_vector_part)),
+        equation=Equation(r"\ln q = \ln|q|(\cos\theta + \hat{\mathbf{u}}\sin\theta) = \ln|q| + \ln"
+                          r" e^{\hat{\mathbf{u}}\theta}",
+                          corrected=r"\ln q = \ln|q| + \hat{\mathbf{u}}\theta,\quad \theta ="
+                          r" \operatorname{atan2}(\|\mathbf{q}\|, q_0)",
+                          errata=("E3.3-2",)),
     ),
     Derivation(
         "def-3.3.7", "Definition 3.3.7", "Quaternion power q^ρ = |q|^ρ(cos ρθ + û sin ρθ)", "implemented",
         reference=quaternion.power, cases=cases.power_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_quaternion.power, 1e-10, "scipy goes through the rotation vector: ~1e-15"),
                  _oracle(_NPQ, numpy_quaternion.power, 1e-12)),
+        equation=Equation(r"q^\rho = |q|^\rho\left(\cos\rho\theta + \hat{\mathbf{u}}\sin\rho\theta\right)"),
     ),
 )

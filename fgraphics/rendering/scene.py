@@ -131,11 +131,6 @@ class Scene:
     def has_environment(self) -> bool:
         return bool(np.any(self.environment > 0))
 
-    def triangle_property(self, name: str, triangle: np.ndarray) -> np.ndarray:
-        """A per-shape array (``kind``, ``reflectance``, ...) looked up for each triangle index."""
-        return getattr(self, name)[self.shape[triangle]]
-
-
 def camera_rays(camera: Camera, position) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """World-space rays (origin, unit direction, length) through film positions ``position`` (..., 2) ∈ [0, 1]².
 

@@ -9,8 +9,8 @@ import numpy as np
 
 def icp(case):
     """libigl's ICP (point-to-plane on the target mesh, random samples of the source), 60 iterations (it runs all
-    ``max_iters``: at 60, 100 and 200 the largest error against the reference is 2.03e-10 alike, over the cases in
-    5.8 s, 9.0 s and 17.5 s)."""
+    ``max_iters``: at 60, 100 and 200 the largest error against the reference is 2.03e-10 alike, so more only costs
+    time)."""
     import igl
 
     VX, FX = case.data["source"]

@@ -6,8 +6,8 @@ angle φ = atan2(y', x'), the Frenet–Serret matrix as [F_i'·F_j], arc length 
 curve and its velocity γ' (sympy's exact derivative) are compiled once; T̂' and T̂'' are mpmath's numerical
 derivatives of T̂ = γ'/‖γ'‖ itself (its Taylor coefficients at 30 significant digits: mpmath raises its working
 precision for the difference quotients), N̂' and B̂' follow from them by the quotient and product rules, and φ'
-and γ'' are numerical derivatives too; values are returned as float64. (Differentiating T̂ and B̂ symbolically
-cost 34 s of def-1.1.8's 37 s; nested numerical derivatives of B̂, 6.5 s.)
+and γ'' are numerical derivatives too; values are returned as float64 (differentiating T̂ and B̂ symbolically,
+or nesting numerical derivatives of B̂, was many times slower).
 
 A quantity that divides by ‖T̂'‖ is undefined (``ZeroDivisionError``) where ‖T̂'‖ ≤ :data:`ZERO_RTOL` · ‖γ''‖/s'
 (‖T̂'‖ is at most ‖γ''‖/s'); the numerical derivative of a constant T̂ is zero to ~10⁻³⁰ of that.

@@ -122,7 +122,3 @@ def defect_cases(n: int = 20, seed: int = 0) -> list[Case]:
             for c in mesh_cases(n, seed) for rule in curvature.BOUNDARY_RULES]
 
 
-
-
-
-

@@ -243,8 +243,6 @@ def geodesic_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
-
-
 def chart_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """One point of the sphere seen by two charts: spherical angles and the inverse stereographic projection."""
     rng = np.random.default_rng(seed)
@@ -307,7 +305,5 @@ def differential_map_cases(n: int = 20, seed: int = 0) -> list[Case]:
         B = np.stack([-dq[2] / np.sqrt(1 - q[2] ** 2), (q[0] * dq[1] - q[1] * dq[0]) / (q[0] ** 2 + q[1] ** 2)])
         out.append(Case(f"rotation of S² #{i}", {"dpsi": A, "df_coordinates": B, "dpsi_tilde": C}, (R, p)))
     return out
-
-
 
 
