@@ -12,7 +12,6 @@ os.environ.setdefault("OPENBLAS_THREAD_TIMEOUT", "4")
 
 import argparse  # noqa: E402
 import importlib
-import json
 import pkgutil
 import statistics
 import sys
@@ -21,7 +20,7 @@ from pathlib import Path
 
 from . import Benchmark
 from ._memory import peak_bytes
-from .provenance import provenance
+from .provenance import write_record
 
 RESULTS = Path(__file__).parent / "results" / "latest.json"
 
@@ -143,10 +142,7 @@ def main(argv=None) -> int:
                              f"{a['difference']:.1e} (≤ {a['tolerance']:.0e})")
             print(f"{r['benchmark']:16} n={r['size']:<9} {r['implementation']:16} {r['role']:6} "
                   f"median {r['median_s'] * 1e3:9.2f} ms over {r['runs']} runs{ratio}{memory}{agreement}")
-    out = Path(args.json)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"results": results, "skipped": skipped, **provenance()}, indent=2) + "\n")
-    print(f"wrote {out}")
+    write_record(args.json, {"results": results, "skipped": skipped})
     disagree = [f"{r['benchmark']}/{r['implementation']}" for r in results
                 if "agreement" in r and not r["agreement"]["agrees"]]
     if disagree:

@@ -1,9 +1,10 @@
 """Where a benchmark record comes from: the machine, the date, the commit and the versions of what was timed
-(shared by ``python -m benchmarks`` and its growth curves)."""
+(shared by ``python -m benchmarks`` and its growth curves), and the record written with it."""
 
 from __future__ import annotations
 
 import datetime
+import json
 import os
 import platform
 import subprocess
@@ -31,3 +32,11 @@ def provenance() -> dict:
     return {"machine": f"{platform.system()} {platform.machine()}, {os.cpu_count()} cores",
             "date": datetime.date.today().isoformat(), "commit": commit, "versions": versions,
             "fast_backend": {"name": b.name, "reason": b.reason}}
+
+
+def write_record(path: str | Path, body: dict) -> None:
+    """Write ``body`` and the :func:`provenance` as the JSON record at ``path`` (its folder made), and say so."""
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({**body, **provenance()}, indent=2) + "\n")
+    print(f"wrote {out}")

@@ -16,7 +16,6 @@ cost grows, so the floor of each size is what it compares.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from dataclasses import dataclass
@@ -27,7 +26,7 @@ import numpy as np
 
 from . import Implementation, requires
 from ._memory import peak_bytes
-from .provenance import provenance
+from .provenance import write_record
 
 RESULTS = Path(__file__).parent / "results" / "sweep.json"
 MEMORY_LIMIT = 24 * 2**30
@@ -210,10 +209,7 @@ def main(argv=None) -> int:
         exponent = "–" if f["time_exponent"] is None else f"{f['time_exponent']:.2f}"
         print(f"{f['sweep']:22} {f['implementation']:18} time ∝ n^{exponent}  largest in 24 GiB: "
               f"{f['largest_size_in_24_GiB'] or '–'}")
-    out = Path(args.json)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"sweeps": rows, "fits": fitted, **provenance()}, indent=2) + "\n")
-    print(f"wrote {out}")
+    write_record(args.json, {"sweeps": rows, "fits": fitted})
     if args.plot:
         plot(rows, fitted, args.plot)
         print(f"wrote {args.plot}")

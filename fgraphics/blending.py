@@ -92,6 +92,12 @@ def matrix_blend(weights, matrices) -> np.ndarray:
     -------
     (..., 4, 4) array
         The blended matrices, one per row of weights.
+
+    Examples
+    --------
+    >>> T = np.eye(4); T[:3, 3] = [2.0, 0, 0]
+    >>> matrix_blend([0.5, 0.5], [np.eye(4), T])[:3, 3].tolist()  # Σ wᵢ Tᵢ
+    [1.0, 0.0, 0.0]
     """
     T = v.finite_array(matrices, "matrices")
     if T.ndim != 3 or T.shape[1:] != (4, 4):
@@ -115,6 +121,13 @@ def rigidity_defect(T) -> tuple[np.ndarray, np.ndarray]:
     -------
     (stretch, det) : two (...) arrays
         ‖P − I‖₂ and det P of the polar decomposition's stretch P: (0, 1) for a rotation.
+
+    Examples
+    --------
+    >>> # a blend that stretches x by 2: the stretch P = diag(2, 1, 1), ‖P − I‖₂ = 1 and det P = 2
+    >>> stretch, det = rigidity_defect(np.diag([2.0, 1, 1, 1]))
+    >>> round(float(stretch), 12), round(float(det), 12)
+    (1.0, 2.0)
     """
     T = v.finite_array(T, "T")
     if T.ndim < 2 or T.shape[-2:] not in ((4, 4), (3, 3)):
@@ -153,6 +166,13 @@ def naive_interpolation(r1, r2, tau, *, extrapolate: bool = False) -> np.ndarray
     -------
     (..., 4) array
         The unit quaternion r(τ).
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z
+    >>> q = naive_interpolation([1.0, 0, 0, 0], r, 0.5)  # (1 − τ) r₁ + τ r₂, then normalised
+    >>> (q / [np.cos(np.pi / 8), 1, 1, np.sin(np.pi / 8)]).round(12).tolist()  # the same as slerp at τ = ½
+    [1.0, 0.0, 0.0, 1.0]
     """
     tau = _tau(tau, extrapolate)[..., None]
     (u1, t1), (u2, t2) = (quat.axis_angle_from_quaternion(r, undefined="nan") for r in (r1, r2))
@@ -275,6 +295,13 @@ def slerp_power(r1, r2, tau, *, shortest: bool = True, extrapolate: bool = False
     -------
     (..., 4) array
         r₁ (r₁⁻¹ r₂)^τ.
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z
+    >>> # r₁ (r₁* r₂)^τ: halfway, an eighth of a turn
+    >>> (slerp_power([1.0, 0, 0, 0], r, 0.5) / [np.cos(np.pi / 8), 1, 1, np.sin(np.pi / 8)]).round(12).tolist()
+    [1.0, 0.0, 0.0, 1.0]
     """
     r1 = quat.checked_unit(r1, "r1", normalize)
     r2 = quat.checked_unit(r2, "r2", normalize)
@@ -316,6 +343,12 @@ def qlb(weights, rotations, *, pivot="heaviest", normalize: bool = False) -> np.
     -------
     (..., 4) array
         The normalised blend.
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z
+    >>> (qlb([0.5, 0.5], [[1.0, 0, 0, 0], r]) / [np.cos(np.pi / 8), 1, 1, np.sin(np.pi / 8)]).round(12).tolist()
+    [1.0, 0.0, 0.0, 1.0]
     """
     R = quat.checked_unit(rotations, "rotations", normalize)
     if R.ndim != 2:
@@ -362,6 +395,12 @@ def sclerp(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = Fa
     -------
     (..., 8) array
         The unit dual quaternion σ₁ (σ₁⁻¹ σ₂)^τ.
+
+    Examples
+    --------
+    >>> t1, t2 = [1.0, 0, 0, 0, 0, 0, 0, 0], [1.0, 0, 0, 0, 0, 1, 0, 0]  # no motion; the translation by (2, 0, 0)
+    >>> sclerp(t1, t2, 0.25).tolist()  # a quarter of the way: by (0.5, 0, 0)
+    [1.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0]
     """
     s1, s2 = _dual_keys(sigma1, sigma2, shortest, normalize)
     tau = _tau(tau, extrapolate)
@@ -393,6 +432,12 @@ def dlb(sigma1, sigma2, tau, *, shortest: bool = True, extrapolate: bool = False
     -------
     (..., 8) array
         The unit dual quaternion DLB(τ; σ₁, σ₂).
+
+    Examples
+    --------
+    >>> t1, t2 = [1.0, 0, 0, 0, 0, 0, 0, 0], [1.0, 0, 0, 0, 0, 1, 0, 0]  # no motion; the translation by (2, 0, 0)
+    >>> dlb(t1, t2, 0.25).tolist()
+    [1.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0]
     """
     s1, s2 = _dual_keys(sigma1, sigma2, shortest, normalize)
     tau = _tau(tau, extrapolate)[..., None]
@@ -425,6 +470,12 @@ def dlb_n(weights, sigmas, *, pivot="heaviest", normalize: bool = False) -> np.n
     -------
     (..., 8) array
         The normalised blend.
+
+    Examples
+    --------
+    >>> t = [1.0, 0, 0, 0, 0, 1, 0, 0]  # the translation by (2, 0, 0)
+    >>> dlb_n([0.5, 0.5], [[1.0, 0, 0, 0, 0, 0, 0, 0], t]).tolist()  # halfway: by (1, 0, 0)
+    [1.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0]
     """
     w, S = _dlb_inputs(weights, sigmas, normalize)
     return _normalized(_aligned_weights(w, S, pivot) @ S)
@@ -468,6 +519,12 @@ def linear_blend_skinning(vertices, weights, transforms, *, normals=None, unweig
     Returns
     -------
     (m, 3) skinned vertices; with ``normals``, (vertices, normals).
+
+    Examples
+    --------
+    >>> T = np.eye(4); T[:3, 3] = [2.0, 0, 0]
+    >>> linear_blend_skinning([[0.0, 0, 0]], [[0.5, 0.5]], [np.eye(4), T]).tolist()  # Σ wᵢ Tᵢ x
+    [[1.0, 0.0, 0.0]]
     """
     x = v.vectors(vertices, "vertices", 3)
     Tk = v.finite_array(transforms, "transforms")
@@ -533,6 +590,12 @@ def dual_quaternion_skinning(vertices, weights, sigmas, *, pivot="heaviest", nor
     Returns
     -------
     (m, 3) skinned vertices; with ``normals``, (vertices, normals).
+
+    Examples
+    --------
+    >>> t = [1.0, 0, 0, 0, 0, 1, 0, 0]  # the translation by (2, 0, 0)
+    >>> dual_quaternion_skinning([[0.0, 0, 0]], [[0.5, 0.5]], [[1.0, 0, 0, 0, 0, 0, 0, 0], t]).tolist()  # halfway
+    [[1.0, 0.0, 0.0]]
     """
     x = v.vectors(vertices, "vertices", 3)
     S = dq.checked_unit(sigmas, "sigmas", normalize)

@@ -692,6 +692,14 @@ def frenet_serret_matrix(gamma_prime, gamma_second, gamma_third, *, t=None, unde
     Returns
     -------
     (..., 3, 3) array, skew-symmetric.
+
+    Examples
+    --------
+    >>> # the helix (2 cos t, 2 sin t, t) at t = 0: κ = 2/5, τ = 1/5, s' = √5
+    >>> d1, d2, d3 = np.array([0.0, 2, 1]), np.array([-2.0, 0, 0]), np.array([0.0, -2, 0])
+    >>> # s' [[0, κ, 0], [−κ, 0, τ], [0, −τ, 0]], scaled by 5/√5
+    >>> (frenet_serret_matrix(d1, d2, d3) / np.sqrt(5) * 5).round(12).tolist()
+    [[0.0, 2.0, 0.0], [-2.0, 0.0, 1.0], [0.0, -1.0, 0.0]]
     """
     return _frenet_serret_matrix(frenet_frame(gamma_prime, gamma_second, gamma_third, t=t, undefined=undefined))
 
@@ -722,6 +730,13 @@ def frenet_serret_residual(gamma_prime, gamma_second, gamma_third, *, t=None, un
     Returns
     -------
     (..., 3, 3) array; row i is the residual of the i-th equation.
+
+    Examples
+    --------
+    >>> # the helix (2 cos t, 2 sin t, t) at t = 0: κ = 2/5, τ = 1/5, s' = √5
+    >>> d1, d2, d3 = np.array([0.0, 2, 1]), np.array([-2.0, 0, 0]), np.array([0.0, -2, 0])
+    >>> float(np.abs(frenet_serret_residual(d1, d2, d3)).max()) < 1e-12  # exact input: zero
+    True
     """
     d1, d2, d3 = derivatives(
         t, ("gamma_prime", gamma_prime), ("gamma_second", gamma_second), ("gamma_third", gamma_third), dim=3

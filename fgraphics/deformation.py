@@ -51,6 +51,12 @@ def ffd_coordinates(points, origin, S, T, U, *, atol: float = 1e-12) -> np.ndarr
     -------
     (..., 3) array
         (s, t, u).
+
+    Examples
+    --------
+    >>> # (s, t, u) of a point in the box of edges S = 2x̂, T = ŷ, U = 4ẑ at the origin
+    >>> ffd_coordinates([[0.5, 0.25, 1.0]], [0.0, 0, 0], [2.0, 0, 0], [0.0, 1, 0], [0.0, 0, 4]).tolist()
+    [[0.25, 0.25, 0.25]]
     """
     o, M = _box(origin, S, T, U)
     X = v.vectors(points, "points", 3)
@@ -77,6 +83,12 @@ def ffd_lattice(origin, S, T, U, degrees=(3, 3, 3)) -> np.ndarray:
     Returns
     -------
     (l + 1, m + 1, n + 1, 3) array
+
+    Examples
+    --------
+    >>> P = ffd_lattice([0.0, 0, 0], [1.0, 0, 0], [0.0, 1, 0], [0.0, 0, 1], degrees=(1, 1, 1))
+    >>> P.shape, P[1, 1, 1].tolist()  # the corners of the unit box
+    ((2, 2, 2, 3), [1.0, 1.0, 1.0])
     """
     o, M = _box(origin, S, T, U)
     l, m, n = (int(d) for d in degrees)
@@ -114,6 +126,13 @@ def ffd_deform(points, lattice, origin, S, T, U) -> np.ndarray:
     -------
     (..., 3) array
         X'.
+
+    Examples
+    --------
+    >>> P = ffd_lattice([0.0, 0, 0], [1.0, 0, 0], [0.0, 1, 0], [0.0, 0, 1], degrees=(1, 1, 1))
+    >>> # the lattice doubled doubles every point inside it
+    >>> ffd_deform([[0.5, 0.5, 0.5]], 2 * P, [0.0, 0, 0], [1.0, 0, 0], [0.0, 1, 0], [0.0, 0, 1]).tolist()
+    [[1.0, 1.0, 1.0]]
     """
     P = v.finite_array(lattice, "lattice")
     if P.ndim != 4 or P.shape[-1] != 3 or min(P.shape[:3]) < 2:
@@ -184,6 +203,12 @@ def spring_forces(x, velocity, springs, stiffness, rest, damping=0.0) -> np.ndar
     -------
     (n, 3) array
         F.
+
+    Examples
+    --------
+    >>> # one spring of rest length 1 stretched to 2 with k = 3: f = ±k (L − L₀) along it
+    >>> spring_forces([[0.0, 0, 0], [2, 0, 0]], np.zeros((2, 3)), [[0, 1]], 3.0, 1.0).tolist()
+    [[3.0, 0.0, 0.0], [-3.0, 0.0, 0.0]]
     """
     return _hooke(*_spring_geometry(x, velocity, springs, stiffness, rest, damping))
 
@@ -208,6 +233,12 @@ def spring_energy(x, velocity, masses, springs, stiffness, rest):
     -------
     float or (...) array
         The energy of one state, or of each state of a stack.
+
+    Examples
+    --------
+    >>> # at rest, one spring stretched from L₀ = 1 to 2 with k = 4: ½ k (L − L₀)² = 2
+    >>> float(spring_energy([[0.0, 0, 0], [2, 0, 0]], np.zeros((2, 3)), [1.0, 1.0], [[0, 1]], 4.0, 1.0))
+    2.0
     """
     x = v.vectors(x, "x", 3)
     vel = v.vectors(velocity, "velocity", 3)
@@ -555,6 +586,12 @@ def mean_value_coordinates(cage, points, *, atol: float = 1e-12) -> np.ndarray:
     -------
     (..., n) array
         Coordinates summing to 1.
+
+    Examples
+    --------
+    >>> square = np.array([[0.0, 0], [1, 0], [1, 1], [0, 1]])
+    >>> mean_value_coordinates(square, [[0.5, 0.5]]).round(12).tolist()  # the centre: ¼ each, by symmetry
+    [[0.25, 0.25, 0.25, 0.25]]
     """
     V = check_polygon(cage)
     X = v.vectors(points, "points", 2)
@@ -616,6 +653,14 @@ def check_polygon(cage, *, rtol: float = 1e-12) -> np.ndarray:
     -------
     (n, 2) float64 array
         The checked cage.
+
+    Examples
+    --------
+    >>> # a cage whose last edge runs back over an earlier one is refused
+    >>> check_polygon([[0.0, 0], [1, 0], [1, 1], [1, 0.5]])
+    Traceback (most recent call last):
+        ...
+    ValueError: cage: edges 1–2 and 3–0 cross or touch (the polygon is not simple)
     """
     V = v.vectors(cage, "cage", 2)
     if V.ndim != 2 or len(V) < 3:
@@ -750,6 +795,13 @@ def mean_value_coordinates_3d(V, F, points, *, atol: float = 1e-12) -> np.ndarra
     -------
     (..., n) array
         Coordinates summing to 1.
+
+    Examples
+    --------
+    >>> from fgraphics.mesh import generate
+    >>> V, F = generate.platonic('octahedron')
+    >>> mean_value_coordinates_3d(V, F, [[0.0, 0, 0]]).round(12).tolist()  # the centre: 1/6 each, by symmetry
+    [[0.166666666667, 0.166666666667, 0.166666666667, 0.166666666667, 0.166666666667, 0.166666666667]]
     """
     V, F = check_cage(V, F)
     X = v.vectors(points, "points", 3)
@@ -798,6 +850,12 @@ def cage_deform(weights, cage_points) -> np.ndarray:
     -------
     (..., d) array
         The moved points.
+
+    Examples
+    --------
+    >>> w = [[0.25, 0.25, 0.25, 0.25]]  # the centre of a square cage
+    >>> cage_deform(w, [[0.0, 0], [2, 0], [2, 2], [0, 2]]).tolist()  # x = Σ wᵢ cᵢ: the centre of the moved cage
+    [[1.0, 1.0]]
     """
     W = v.finite_array(weights, "weights")
     P = v.vectors(cage_points, "cage_points", None)

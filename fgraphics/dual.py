@@ -91,6 +91,12 @@ def multiply(d1: Dual, d2: Dual) -> Dual:
     Returns
     -------
     Dual
+
+    Examples
+    --------
+    >>> d = multiply(Dual(2.0, 1.0), Dual(3.0, 4.0))  # (a + εb)(c + εd) = ac + ε(ad + bc)
+    >>> float(d.a), float(d.b)
+    (6.0, 11.0)
     """
     return Dual(d1.a * d2.a, d1.a * d2.b + d1.b * d2.a)
 
@@ -136,6 +142,12 @@ def sin(d) -> Dual:
     Returns
     -------
     Dual
+
+    Examples
+    --------
+    >>> d = sin(Dual(0.0, 1.0))  # sin(0 + ε) = sin 0 + ε cos 0
+    >>> float(d.a), float(d.b)
+    (0.0, 1.0)
     """
     d = Dual.lift(d)
     return Dual(np.sin(d.a), d.b * np.cos(d.a))
@@ -154,6 +166,12 @@ def cos(d) -> Dual:
     Returns
     -------
     Dual
+
+    Examples
+    --------
+    >>> d = cos(Dual(0.0, 1.0))  # cos(0 + ε) = cos 0 − ε sin 0
+    >>> float(d.a), float(d.b) + 0.0
+    (1.0, 0.0)
     """
     d = Dual.lift(d)
     return Dual(np.cos(d.a), -d.b * np.sin(d.a))
@@ -172,6 +190,12 @@ def exp(d) -> Dual:
     Returns
     -------
     Dual
+
+    Examples
+    --------
+    >>> d = exp(Dual(0.0, 2.0))  # e^(0 + 2ε) = 1 + 2ε
+    >>> float(d.a), float(d.b)
+    (1.0, 2.0)
     """
     d = Dual.lift(d)
     with np.errstate(over="ignore"):
@@ -193,6 +217,12 @@ def tan(d) -> Dual:
     Returns
     -------
     Dual
+
+    Examples
+    --------
+    >>> d = tan(Dual(0.0, 1.0))  # tan(0 + ε) = 0 + ε sec² 0
+    >>> float(d.a), float(d.b)
+    (0.0, 1.0)
     """
     d = Dual.lift(d)
     c = np.cos(d.a)
@@ -213,6 +243,12 @@ def log(d) -> Dual:
     Returns
     -------
     Dual
+
+    Examples
+    --------
+    >>> d = log(Dual(1.0, 3.0))  # ln(1 + 3ε) = 0 + 3ε
+    >>> float(d.a), float(d.b)
+    (0.0, 3.0)
     """
     d = Dual.lift(d)
     v.nonzero_where(d.a > 0, "d: log needs a positive real part")
@@ -232,6 +268,12 @@ def sqrt(d) -> Dual:
     Returns
     -------
     Dual
+
+    Examples
+    --------
+    >>> d = sqrt(Dual(4.0, 1.0))  # √(4 + ε) = 2 + ε/4
+    >>> float(d.a), float(d.b)
+    (2.0, 0.25)
     """
     d = Dual.lift(d)
     v.nonzero_where(d.a > 0, "d: sqrt needs a positive real part")
@@ -254,6 +296,12 @@ def power(d, rho) -> Dual:
     Returns
     -------
     Dual
+
+    Examples
+    --------
+    >>> d = power(Dual(2.0, 1.0), 3)  # (2 + ε)³ = 8 + 12ε
+    >>> float(d.a), float(d.b)
+    (8.0, 12.0)
     """
     d = Dual.lift(d)
     rho = v.finite_scalar(rho, "rho")

@@ -110,6 +110,11 @@ def dual_conjugate(sigma) -> np.ndarray:
     -------
     (..., 8) array
         σ•.
+
+    Examples
+    --------
+    >>> dual_conjugate([1.0, 2, 3, 4, 5, 6, 7, 8]).tolist()  # p − εq
+    [1.0, 2.0, 3.0, 4.0, -5.0, -6.0, -7.0, -8.0]
     """
     return _dq(sigma) * np.r_[np.ones(4), -np.ones(4)]
 
@@ -128,6 +133,11 @@ def quaternion_conjugate(sigma) -> np.ndarray:
     -------
     (..., 8) array
         σ* (σ⁻¹ for a unit σ).
+
+    Examples
+    --------
+    >>> quaternion_conjugate([1.0, 2, 3, 4, 5, 6, 7, 8]).tolist()  # p* + εq*
+    [1.0, -2.0, -3.0, -4.0, 5.0, -6.0, -7.0, -8.0]
     """
     return _dq(sigma) * np.r_[1.0, -1, -1, -1, 1, -1, -1, -1]
 
@@ -146,6 +156,11 @@ def composite_conjugate(sigma) -> np.ndarray:
     -------
     (..., 8) array
         σ°.
+
+    Examples
+    --------
+    >>> composite_conjugate([1.0, 2, 3, 4, 5, 6, 7, 8]).tolist()  # p* − εq*
+    [1.0, -2.0, -3.0, -4.0, -5.0, 6.0, 7.0, 8.0]
     """
     return _dq(sigma) * np.r_[1.0, -1, -1, -1, -1, 1, 1, 1]
 
@@ -165,6 +180,11 @@ def norm(sigma) -> np.ndarray:
     -------
     (..., 2) array
         (a, b) with ‖σ‖ = a + εb; (1, 0) for a unit σ.
+
+    Examples
+    --------
+    >>> norm([0.0, 3, 0, 4, 0, 0, 0, 0]).tolist()  # (‖p‖, p·q/‖p‖)
+    [5.0, 0.0]
     """
     p, q = _parts(_dq(sigma))
     n = scaled_norm(p)  # scaled: neither overflows nor underflows from 1e-300 to 1e300
@@ -187,6 +207,13 @@ def is_unit(sigma, atol: float = UNIT_ATOL) -> np.ndarray:
     Returns
     -------
     (...) bool array
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z, then 2 along x
+    >>> sigma = dualquat_from_rotation_translation(r, [2.0, 0, 0])
+    >>> bool(is_unit(sigma)), bool(is_unit(2 * np.asarray(sigma)))
+    (True, False)
     """
     p, q = _parts(_dq(sigma))
     return (np.abs(dot(p, p) - 1) <= 2 * atol) & (np.abs(dot(p, q)) <= atol)
@@ -206,6 +233,11 @@ def normalize(sigma) -> np.ndarray:
     -------
     (..., 8) array
         The unit dual quaternion σ/‖σ‖ (``ValueError`` where p = 0).
+
+    Examples
+    --------
+    >>> normalize([2.0, 0, 0, 0, 0, 2, 0, 0]).tolist()  # σ/‖σ‖: the translation by (2, 0, 0)
+    [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]
     """
     sigma = _dq(sigma)
     p, q = _parts(sigma)
@@ -227,6 +259,11 @@ def canonical(sigma) -> np.ndarray:
     Returns
     -------
     (..., 8) array — σ or −σ, the whole of it negated (both parts) where the real part's sign says so.
+
+    Examples
+    --------
+    >>> (canonical([-1.0, 0, 0, 0, 0, -1, 0, 0]) + 0.0).tolist()  # σ ≡ −σ: the twin with p₀ ≥ 0
+    [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]
     """
     sigma = _dq(sigma)
     p = sigma[..., :4]
@@ -260,6 +297,11 @@ def inverse(sigma) -> np.ndarray:
     -------
     (..., 8) array
         σ⁻¹, with σσ⁻¹ = σ⁻¹σ = 1.
+
+    Examples
+    --------
+    >>> (inverse([1.0, 0, 0, 0, 0, 1, 0, 0]) + 0.0).tolist()  # the translation by (2, 0, 0) undone
+    [1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0]
     """
     p, q = _parts(_dq(sigma))
     p_inv = quat.inverse(p)
@@ -311,6 +353,14 @@ def rotation_translation_from_dualquat(sigma, *, normalize: bool = False):
     -------
     (r, t) : (..., 4) and (..., 3) arrays
         The rotation's unit quaternion and the translation.
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z, then 2 along x
+    >>> sigma = dualquat_from_rotation_translation(r, [2.0, 0, 0])
+    >>> r2, t = rotation_translation_from_dualquat(sigma)
+    >>> (r2 * np.sqrt(2)).round(12).tolist(), t.round(12).tolist()
+    ([1.0, 0.0, 0.0, 1.0], [2.0, 0.0, 0.0])
     """
     p, q = _parts(checked_unit(sigma, normalize_input=normalize))
     return p, 2.0 * quat.multiply(q, quat.conjugate(p))[..., 1:]
@@ -332,6 +382,12 @@ def dualquat_from_matrix(T, *, atol: float = 1e-9) -> np.ndarray:
     -------
     (..., 8) array
         Unit dual quaternions with q0 ≥ 0 in the real part.
+
+    Examples
+    --------
+    >>> T = np.eye(4); T[:3, 3] = [0.0, 0, 4]  # a pure translation by 4 along z
+    >>> dualquat_from_matrix(T).tolist()  # 1 + ε (0, 0, 0, 2)
+    [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0]
     """
     T = v.finite_array(T, "T")
     if T.ndim < 2 or T.shape[-2:] != (4, 4):
@@ -358,6 +414,13 @@ def matrix_from_dualquat(sigma, *, normalize: bool = False) -> np.ndarray:
     -------
     (..., 4, 4) array
         [[R, t], [0, 1]].
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z, then 2 along x
+    >>> sigma = dualquat_from_rotation_translation(r, [2.0, 0, 0])
+    >>> matrix_from_dualquat(sigma).round(12).tolist()
+    [[0.0, -1.0, 0.0, 2.0], [1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
     """
     r, t = rotation_translation_from_dualquat(sigma, normalize=normalize)
     lead = r.shape[:-1]
@@ -417,6 +480,13 @@ def transform_sandwich(sigma, points, *, normalize: bool = False) -> np.ndarray:
     -------
     (..., 3) array
         L_σ(v), equal to :func:`transform`.
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z, then 2 along x
+    >>> sigma = dualquat_from_rotation_translation(r, [2.0, 0, 0])
+    >>> transform_sandwich(sigma, [1.0, 0, 0]).round(12).tolist()  # the same as transform: (2, 1, 0)
+    [2.0, 1.0, 0.0]
     """
     sigma = checked_unit(sigma, normalize_input=normalize)
     pts = v.vectors(points, "points", 3)
@@ -489,6 +559,14 @@ def screw_from_transform(r, t, *, normalize: bool = False):
     -------
     (l_hat, m, theta, d) : (..., 3), (..., 3), (...), (...) arrays
         Axis direction, moment, angle θ and slide d along the axis (the conventions above).
+
+    Examples
+    --------
+    >>> # a quarter turn about z, then 2 along x: the screw axis is the vertical line through (1, 1, 0)
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]
+    >>> l_hat, m, theta, d = screw_from_transform(r, [2.0, 0, 0])
+    >>> (l_hat + 0.0).round(12).tolist(), (m + 0.0).round(12).tolist(), round(float(theta / np.pi), 12)
+    ([0.0, 0.0, 1.0], [1.0, -1.0, 0.0], 0.5)
     """
     r = quat.canonical(quat.checked_unit(r, "r", normalize))
     t = v.vectors(t, "t", 3)
@@ -523,6 +601,17 @@ def screw_from_dualquat(sigma, *, normalize: bool = False):
     -------
     (l_hat, m, theta, d) : (..., 3), (..., 3), (...), (...) arrays
         As :func:`screw_from_transform`.
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z, then 2 along x
+    >>> sigma = dualquat_from_rotation_translation(r, [2.0, 0, 0])
+    >>> l_hat, m, theta, d = screw_from_dualquat(sigma)
+    >>> # a quarter turn about the vertical line through (1, 1, 0): m = (1, 1, 0) × ẑ
+    >>> (l_hat + 0.0).round(12).tolist(), (m + 0.0).round(12).tolist()
+    ([0.0, 0.0, 1.0], [1.0, -1.0, 0.0])
+    >>> round(float(theta / np.pi), 12), round(float(d), 12)  # θ = π/2, no slide
+    (0.5, 0.0)
     """
     r, t = rotation_translation_from_dualquat(sigma, normalize=normalize)
     return screw_from_transform(r, t)
@@ -549,6 +638,12 @@ def dualquat_from_screw(l_hat, m, theta, d) -> np.ndarray:
     -------
     (..., 8) array
         Unit dual quaternions.
+
+    Examples
+    --------
+    >>> sigma = dualquat_from_screw([0.0, 0, 1], [0.0, 0, 0], np.pi, 0.0)  # a half turn about the z axis
+    >>> (sigma + 0.0).round(12).tolist()
+    [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]
     """
     l_hat = v.unit_vectors(l_hat, "l_hat", 3, atol=UNIT_ATOL)
     m = v.vectors(m, "m", 3)
@@ -637,6 +732,11 @@ def log(sigma, *, normalize: bool = False, unit: bool = True) -> np.ndarray:
     -------
     (..., 8) array
         ln σ, with e^{ln σ} = σ.
+
+    Examples
+    --------
+    >>> log([1.0, 0, 0, 0, 0, 1, 0, 0]).tolist()  # the translation by (2, 0, 0): ln σ = ε (0, 1, 0, 0)
+    [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]
     """
     if not unit:
         ab = norm(sigma)
@@ -678,6 +778,11 @@ def power(sigma, rho, *, normalize: bool = False, unit: bool = True) -> np.ndarr
     -------
     (..., 8) array
         σ^ρ.
+
+    Examples
+    --------
+    >>> power([1.0, 0, 0, 0, 0, 1, 0, 0], 0.5).tolist()  # half the translation by (2, 0, 0)
+    [1.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0]
     """
     rho = v.finite_array(rho, "rho")
     return exp(rho[..., None] * log(sigma, normalize=normalize, unit=unit))

@@ -80,6 +80,11 @@ def centroid(x, w=None) -> np.ndarray:
     -------
     (d,) array
         x̄.
+
+    Examples
+    --------
+    >>> centroid([[0.0, 0, 0], [3, 0, 0], [0, 6, 0]]).tolist()
+    [1.0, 2.0, 0.0]
     """
     x = v.vectors(x, "x", None)
     if x.ndim != 2 or len(x) == 0:
@@ -139,6 +144,14 @@ def horn_matrix(p, q, w=None) -> np.ndarray:
     -------
     (4, 4) array
         Λ, symmetric with trace 0.
+
+    Examples
+    --------
+    >>> # identical point sets: Λ's largest eigenvector is the identity quaternion
+    >>> p = np.array([[1.0, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]])
+    >>> Lam = horn_matrix(p, p)
+    >>> np.abs(np.linalg.eigh(Lam)[1][:, -1]).round(12).tolist()
+    [1.0, 0.0, 0.0, 0.0]
     """
     _, _, p_c, q_c, w = _centred(p, q, w)
     return lambda_from_cross_covariance((w[:, None] * p_c).T @ q_c)
@@ -197,6 +210,12 @@ def optimal_quaternion(Lam, *, scale: float | None = None) -> tuple[np.ndarray, 
     -------
     (q, eigenvalues) : (4,) and (4,) arrays
         The unit maximiser with q0 ≥ 0, and λ1 ≥ λ2 ≥ λ3 ≥ λ4.
+
+    Examples
+    --------
+    >>> q, lam = optimal_quaternion(np.diag([4.0, 1.0, 0.0, -1.0]))  # the largest eigenvalue's eigenvector
+    >>> (np.abs(q) + 0.0).tolist(), lam.tolist()
+    ([1.0, 0.0, 0.0, 0.0], [4.0, 1.0, 0.0, -1.0])
     """
     Lam = v.finite_array(Lam, "Lambda")
     if Lam.shape != (4, 4):
@@ -231,6 +250,14 @@ def horn(p, q, w=None, *, centre: bool = True) -> RigidTransform:
     Returns
     -------
     RigidTransform — R ``(3, 3)`` and t ``(3,)``; ``ValueError`` where the optimal rotation is not unique.
+
+    Examples
+    --------
+    >>> p = np.array([[1.0, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]])
+    >>> R = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])  # a quarter turn about z
+    >>> T = horn(p, p @ R.T + [1.0, 2, 3])  # q = R p + t exactly
+    >>> (T.R.round(12) + 0.0).tolist(), T.t.round(12).tolist()
+    ([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]], [1.0, 2.0, 3.0])
     """
     if centre:
         p_bar, q_bar, p_c, q_c, w = _centred(p, q, w)
@@ -268,6 +295,12 @@ def registration_error(R, t, p, q, w=None) -> float:
     -------
     float
         E(T), in units of length².
+
+    Examples
+    --------
+    >>> p = np.array([[0.0, 0, 0], [1, 0, 0]])
+    >>> float(registration_error(np.eye(3), [0.0, 0, 1], p, p))  # each point off by 1: E = 1 + 1
+    2.0
     """
     T = RigidTransform(R, t)
     p = v.vectors(p, "p", 3)
@@ -296,6 +329,11 @@ def correspondence_weights(d) -> np.ndarray:
     -------
     (n,) array
         wᵢ ∈ [0, 1].
+
+    Examples
+    --------
+    >>> correspondence_weights([0.0, 1.0, 3.0]).round(12).tolist()  # 1 − dᵢ²/max dⱼ²: 1, 1 − 1/9, 0
+    [1.0, 0.888888888889, 0.0]
     """
     d = v.finite_array(d, "d")
     if d.ndim != 1 or len(d) == 0 or np.any(d < 0):
@@ -547,6 +585,14 @@ def icp(source, target, *, weights: str = "notes", max_iterations: int = 100, th
     -------
     ICPResult
         transform (RigidTransform), errors per iteration, iterations, converged, reason, correspondences.
+
+    Examples
+    --------
+    >>> from fgraphics.mesh import generate
+    >>> V, _ = generate.platonic('icosahedron')
+    >>> result = icp(V, V + [0.01, 0.0, 0.0])  # a copy moved by 0.01 along x
+    >>> result.transform.t.round(9).tolist(), bool(np.allclose(result.transform.R, np.eye(3)))
+    ([0.01, 0.0, 0.0], True)
     """
     problem = icp_problem(source, target, weights=weights, max_iterations=max_iterations, threshold=threshold,
                           relative_tolerance=relative_tolerance, max_distance=max_distance, trim=trim,

@@ -70,6 +70,12 @@ def implicit_normal(gradient, *, unit: bool = True) -> np.ndarray:
     -------
     array of the gradient's shape
         n.
+
+    Examples
+    --------
+    >>> # the unit sphere f = x² + y² + z² − 1 at (0, 0, 1): ∇f = (0, 0, 2)
+    >>> implicit_normal([0.0, 0, 2]).tolist()
+    [0.0, 0.0, 1.0]
     """
     d, length = _gradient(gradient)
     return d / length[..., None] if unit else d
@@ -92,6 +98,12 @@ def tangent_plane_residual(r, p, gradient) -> np.ndarray:
     Returns
     -------
     (...) array
+
+    Examples
+    --------
+    >>> # the tangent plane of the unit sphere at p = (0, 0, 1): (r − p) · ∇f
+    >>> float(tangent_plane_residual([5.0, -3, 1], [0.0, 0, 1], [0.0, 0, 2]))
+    0.0
     """
     d, _ = _gradient(gradient)
     r = v.vectors(r, "r", d.shape[-1])
@@ -118,6 +130,12 @@ def classify(value, gradient=None, *, atol: float = 1e-12) -> np.ndarray:
     -------
     (...) int array
         −1, 0 or +1.
+
+    Examples
+    --------
+    >>> # f = x² + y² − 1 at the centre, on the circle and outside
+    >>> classify([-1.0, 0.0, 3.0]).tolist()
+    [-1, 0, 1]
     """
     f = v.finite_array(value, "value")
     atol = v.positive_scalar(atol, "atol")
@@ -142,6 +160,11 @@ def union(*values) -> np.ndarray:
     -------
     array
         min_i f_i.
+
+    Examples
+    --------
+    >>> float(union(0.5, -0.25))  # min: inside either
+    -0.25
     """
     if len(values) < 1:
         raise ValueError("union: expected at least one implicit function value")
@@ -162,6 +185,11 @@ def intersection(*values) -> np.ndarray:
     -------
     array
         max_i f_i.
+
+    Examples
+    --------
+    >>> float(intersection(0.5, -0.25))  # max: inside both
+    0.5
     """
     if len(values) < 1:
         raise ValueError("intersection: expected at least one implicit function value")
@@ -182,6 +210,11 @@ def difference(a, b) -> np.ndarray:
     -------
     array
         max(a, −b).
+
+    Examples
+    --------
+    >>> float(difference(-0.5, -0.25))  # max(a, −b): inside a, outside b
+    0.25
     """
     return np.maximum(v.finite_array(a, "a"), -v.finite_array(b, "b"))
 
@@ -202,6 +235,12 @@ def implicit_gaussian_curvature(gradient, hessian) -> np.ndarray:
     -------
     (...) array
         K, in units of 1/length².
+
+    Examples
+    --------
+    >>> # the sphere f = x² + y² + z² − 4 of radius 2 at (0, 0, 2): ∇f = (0, 0, 4), H_f = 2I
+    >>> float(implicit_gaussian_curvature([0.0, 0, 4], 2 * np.eye(3)))  # 1/r²
+    0.25
     """
     d, length, Hf = _hessian(gradient, hessian, 3)
     bordered = np.zeros(d.shape[:-1] + (4, 4))
@@ -227,6 +266,12 @@ def implicit_mean_curvature(gradient, hessian) -> np.ndarray:
     -------
     (...) array
         H, in units of 1/length.
+
+    Examples
+    --------
+    >>> # the sphere f = x² + y² + z² − 4 of radius 2 at (0, 0, 2): ∇f = (0, 0, 4), H_f = 2I
+    >>> float(implicit_mean_curvature([0.0, 0, 4], 2 * np.eye(3)))  # −1/r with ∇f pointing out
+    -0.5
     """
     d, length, Hf = _hessian(gradient, hessian, 3)
     quadratic = np.einsum("...i,...ij,...j->...", d, Hf, d)
@@ -248,6 +293,13 @@ def implicit_principal_curvatures(gradient, hessian) -> tuple[np.ndarray, np.nda
     Returns
     -------
     (kappa1, kappa2) : two (...) arrays
+
+    Examples
+    --------
+    >>> # the sphere f = x² + y² + z² − 4 of radius 2 at (0, 0, 2): both −1/r (∇f outward)
+    >>> k1, k2 = implicit_principal_curvatures([0.0, 0, 4], 2 * np.eye(3))
+    >>> float(k1), float(k2)
+    (-0.5, -0.5)
     """
     K = implicit_gaussian_curvature(gradient, hessian)
     H = implicit_mean_curvature(gradient, hessian)
@@ -272,6 +324,12 @@ def implicit_curve_curvature(gradient, hessian) -> np.ndarray:
     -------
     (...) array
         κ, in units of 1/length.
+
+    Examples
+    --------
+    >>> # the circle f = x² + y² − 4 of radius 2 at (2, 0): ∇f = (4, 0), Hess f = 2I, κ = 1/r
+    >>> float(implicit_curve_curvature([4.0, 0], 2 * np.eye(2)))
+    0.5
     """
     d, length, Hf = _hessian(gradient, hessian, 2)
     fx, fy = d[..., 0], d[..., 1]

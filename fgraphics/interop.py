@@ -39,6 +39,11 @@ def quaternion_to_scalar_last(q) -> np.ndarray:
     -------
     (..., 4) array
         (q1, q2, q3, q0).
+
+    Examples
+    --------
+    >>> quaternion_to_scalar_last([1.0, 2, 3, 4]).tolist()  # (q1, q2, q3, q0): scipy's and Eigen's order
+    [2.0, 3.0, 4.0, 1.0]
     """
     q = v.vectors(q, "q", 4)
     return np.concatenate([q[..., 1:], q[..., :1]], axis=-1)
@@ -58,6 +63,11 @@ def quaternion_from_scalar_last(xyzw) -> np.ndarray:
     -------
     (..., 4) array
         (w, x, y, z).
+
+    Examples
+    --------
+    >>> quaternion_from_scalar_last([2.0, 3, 4, 1]).tolist()
+    [1.0, 2.0, 3.0, 4.0]
     """
     a = v.vectors(xyzw, "xyzw", 4)
     return np.concatenate([a[..., 3:], a[..., :3]], axis=-1)
@@ -76,6 +86,12 @@ def to_scipy_rotation(q):
     Returns
     -------
     scipy.spatial.transform.Rotation
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z
+    >>> to_scipy_rotation(r).apply([1.0, 0, 0]).round(12).tolist()
+    [0.0, 1.0, 0.0]
     """
     from scipy.spatial.transform import Rotation
 
@@ -98,6 +114,12 @@ def from_scipy_rotation(rotation) -> np.ndarray:
     -------
     (4,) or (n, 4) array
         Unit quaternions, q0 ≥ 0.
+
+    Examples
+    --------
+    >>> from scipy.spatial.transform import Rotation
+    >>> (from_scipy_rotation(Rotation.from_rotvec([0.0, 0, np.pi / 2])) * np.sqrt(2)).round(12).tolist()
+    [1.0, 0.0, 0.0, 1.0]
     """
     from .quaternion import canonical
 

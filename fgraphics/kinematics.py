@@ -32,6 +32,11 @@ def joint_order(parents) -> np.ndarray:
     -------
     (n,) int array
         The joints, parents first.
+
+    Examples
+    --------
+    >>> joint_order([-1, 0, 0, 1]).tolist()  # parents before children
+    [0, 1, 2, 3]
     """
     p = np.asarray(parents)
     if p.ndim != 1 or len(p) == 0 or not np.issubdtype(p.dtype, np.integer):
@@ -67,6 +72,14 @@ def world_transforms(parents, local) -> np.ndarray:
     Returns
     -------
     (n, 4, 4) array
+
+    Examples
+    --------
+    >>> # a two-link arm along x, the root turned a quarter turn about z
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]
+    >>> local = local_transforms([[0.0, 0, 0], [1, 0, 0]], [r, [1.0, 0, 0, 0]])
+    >>> world_transforms([-1, 0], local)[1, :3, 3].round(12).tolist()  # the child's joint, turned onto y
+    [0.0, 1.0, 0.0]
     """
     order = joint_order(parents)
     T = v.finite_array(local, "local")
@@ -95,6 +108,13 @@ def skinning_transforms(world, bind) -> np.ndarray:
     Returns
     -------
     (n, 4, 4) array
+
+    Examples
+    --------
+    >>> W = np.eye(4)[None]; W[0, :3, 3] = [0.0, 2, 0]  # a joint bound at (1, 0, 0), now at (0, 2, 0)
+    >>> B = np.eye(4)[None]; B[0, :3, 3] = [1.0, 0, 0]
+    >>> skinning_transforms(W, B)[0, :3, 3].tolist()  # W B⁻¹
+    [-1.0, 2.0, 0.0]
     """
     W = v.finite_array(world, "world")
     B = v.finite_array(bind, "bind")
@@ -121,6 +141,12 @@ def local_transforms(offsets, rotations) -> np.ndarray:
     Returns
     -------
     (n, 4, 4) array
+
+    Examples
+    --------
+    >>> T = local_transforms([[0.0, 0, 0], [1, 0, 0]], [[1.0, 0, 0, 0]] * 2)  # identity rotations
+    >>> T[1, :3, 3].tolist()  # the child's offset
+    [1.0, 0.0, 0.0]
     """
     o = v.vectors(offsets, "offsets", 3)
     R = quaternion.matrix_from_quaternion(rotations)
@@ -146,5 +172,12 @@ def joint_positions(parents, offsets, rotations) -> np.ndarray:
     Returns
     -------
     (n, 3) array
+
+    Examples
+    --------
+    >>> r = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # the root turned a quarter turn about z
+    >>> offsets, identity = [[0.0, 0, 0], [1, 0, 0], [1, 0, 0]], [1.0, 0, 0, 0]
+    >>> joint_positions([-1, 0, 1], offsets, [r, identity, identity]).round(12).tolist()
+    [[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 2.0, 0.0]]
     """
     return world_transforms(parents, local_transforms(offsets, rotations))[:, :3, 3]

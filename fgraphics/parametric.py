@@ -51,6 +51,16 @@ def sample_curve(gamma: Callable, domain, n: int) -> tuple[np.ndarray, np.ndarra
     Returns
     -------
     (t, points) : (n,) and (n, dim) arrays
+
+    Examples
+    --------
+    >>> # the unit circle γ(t) = (cos t, sin t), t ∈ [0, 2π]
+    >>> g = lambda t: np.stack([np.cos(t), np.sin(t)], -1)
+    >>> dg = lambda t: np.stack([-np.sin(t), np.cos(t)], -1)
+    >>> ddg = lambda t: -g(t)
+    >>> t, x = sample_curve(g, (0.0, 2 * np.pi), 5)
+    >>> (t / np.pi).tolist(), (x.round(12) + 0.0).tolist()[:2]
+    ([0.0, 0.5, 1.0, 1.5, 2.0], [[1.0, 0.0], [0.0, 1.0]])
     """
     a, b = _domain(domain)
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2:
@@ -84,6 +94,16 @@ def closest_parameter(gamma: Callable, gamma_prime: Callable, gamma_second: Call
     Returns
     -------
     (t, distance) : two (...) arrays
+
+    Examples
+    --------
+    >>> # the unit circle γ(t) = (cos t, sin t), t ∈ [0, 2π]
+    >>> g = lambda t: np.stack([np.cos(t), np.sin(t)], -1)
+    >>> dg = lambda t: np.stack([-np.sin(t), np.cos(t)], -1)
+    >>> ddg = lambda t: -g(t)
+    >>> t, distance = closest_parameter(g, dg, ddg, [[0.0, 3.0]], (0.0, 2 * np.pi))
+    >>> round(float(t[0] / np.pi), 9), round(float(distance[0]), 9)  # t* = π/2, distance 3 − 1
+    (0.5, 2.0)
     """
     a, b = _domain(domain)
     X = v.finite_array(points, "points")
@@ -143,6 +163,15 @@ def on_curve(gamma: Callable, gamma_prime: Callable, gamma_second: Callable, poi
     Returns
     -------
     (...) bool array
+
+    Examples
+    --------
+    >>> # the unit circle γ(t) = (cos t, sin t), t ∈ [0, 2π]
+    >>> g = lambda t: np.stack([np.cos(t), np.sin(t)], -1)
+    >>> dg = lambda t: np.stack([-np.sin(t), np.cos(t)], -1)
+    >>> ddg = lambda t: -g(t)
+    >>> on_curve(g, dg, ddg, [[0.6, 0.8], [0.6, 0.9]], (0.0, 2 * np.pi)).tolist()
+    [True, False]
     """
     atol = v.positive_scalar(atol, "atol")
     X = v.finite_array(points, "points")

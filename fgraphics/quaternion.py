@@ -201,6 +201,11 @@ def normalize(q) -> np.ndarray:
     -------
     (..., 4) array
         The unit quaternion q/|q|.
+
+    Examples
+    --------
+    >>> normalize([0.0, 3, 0, 4]).tolist()
+    [0.0, 0.6, 0.0, 0.8]
     """
     q = _q(q)
     return q / _nonzero(q, "q")[..., None]
@@ -220,6 +225,11 @@ def pure(vector) -> np.ndarray:
     -------
     (..., 4) array
         (0, v1, v2, v3).
+
+    Examples
+    --------
+    >>> pure([1.0, 2, 3]).tolist()  # 0 + 1i + 2j + 3k
+    [0.0, 1.0, 2.0, 3.0]
     """
     vec = v.vectors(vector, "vector", 3)
     return np.concatenate([np.zeros(vec.shape[:-1] + (1,)), vec], axis=-1)
@@ -239,6 +249,11 @@ def canonical(q) -> np.ndarray:
     -------
     (..., 4) array
         q or −q.
+
+    Examples
+    --------
+    >>> (canonical([-0.6, 0.0, 0.0, 0.8]) + 0.0).tolist()  # q ≡ −q: the twin with q₀ ≥ 0
+    [0.6, 0.0, 0.0, -0.8]
     """
     q = _q(q)
     nz = q != 0
@@ -261,6 +276,11 @@ def same_rotation(p, q, atol: float = 1e-12) -> np.ndarray:
     Returns
     -------
     (...) bool array
+
+    Examples
+    --------
+    >>> bool(same_rotation([0.6, 0, 0, 0.8], [-0.6, 0, 0, -0.8]))
+    True
     """
     p, q = _q(p, "p"), _q(q, "q")
     return np.minimum(np.abs(p - q).max(axis=-1), np.abs(p + q).max(axis=-1)) <= atol
@@ -321,6 +341,12 @@ def rotate_sandwich(q, vector, *, normalize: bool = False) -> np.ndarray:
     -------
     (..., 3) array
         L_q(v), equal to :func:`rotate`.
+
+    Examples
+    --------
+    >>> q = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]  # a quarter turn about z
+    >>> rotate_sandwich(q, [1.0, 0, 0]).round(12).tolist()
+    [0.0, 1.0, 0.0]
     """
     q = checked_unit(q, "q", normalize)
     return multiply(multiply(q, pure(vector)), conjugate(q))[..., 1:]
@@ -397,6 +423,12 @@ def rotation_vector_from_quaternion(q, *, normalize: bool = False) -> np.ndarray
     -------
     (..., 3) array
         θû with θ ∈ [0, π] (0 at the identity).
+
+    Examples
+    --------
+    >>> q = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]
+    >>> (rotation_vector_from_quaternion(q) / np.pi).round(12).tolist()  # θû = (π/2) k
+    [0.0, 0.0, 0.5]
     """
     q = canonical(checked_unit(q, "q", normalize))
     return 2.0 * _log_vector(q, np.ones(q.shape[:-1]))
@@ -422,6 +454,13 @@ def axis_angle_from_quaternion(q, *, normalize: bool = False, undefined: str = "
     Returns
     -------
     (axis (..., 3), angle (...)) — the unit axis and θ ∈ [0, π].
+
+    Examples
+    --------
+    >>> axis, angle = axis_angle_from_quaternion([0.5, 0.5, 0.5, 0.5])
+    >>> # a third of a turn about (1, 1, 1)/√3
+    >>> (axis * np.sqrt(3)).round(12).tolist(), round(float(angle / np.pi), 12)
+    ([1.0, 1.0, 1.0], 0.666666666667)
     """
     if undefined not in ("raise", "nan"):
         raise ValueError(f"undefined: expected 'raise' or 'nan', got {undefined!r}")
@@ -451,6 +490,12 @@ def matrix_from_quaternion(q, *, normalize: bool = False) -> np.ndarray:
     -------
     (..., 3, 3) array
         Rotation matrices acting on column vectors.
+
+    Examples
+    --------
+    >>> q = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]
+    >>> matrix_from_quaternion(q).round(12).tolist()
+    [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
     """
     q = checked_unit(q, "q", normalize)
     w, x, y, z = np.moveaxis(q, -1, 0)
@@ -483,6 +528,12 @@ def quaternion_from_matrix(R, *, atol: float = 1e-9, project: bool = False) -> n
     (..., 4) array — the unit quaternion with q0 ≥ 0.
 
     References: Shepperd, S. W. (1978), doi:10.2514/3.55767b; Higham, N. J. (1986), the polar decomposition.
+
+    Examples
+    --------
+    >>> R = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    >>> (quaternion_from_matrix(R) * np.sqrt(2)).round(12).tolist()  # cos 45° + k sin 45°
+    [1.0, 0.0, 0.0, 1.0]
     """
     R = v.finite_array(R, "R")
     if R.ndim < 2 or R.shape[-2:] != (3, 3):

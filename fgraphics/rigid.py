@@ -44,6 +44,13 @@ def check_rigid(R, t, *, atol: float = ORTHOGONAL_ATOL) -> tuple[np.ndarray, np.
     Returns
     -------
     (R, t) : (..., n, n) and (..., n) float64 arrays
+
+    Examples
+    --------
+    >>> check_rigid(np.diag([1.0, 1, -1]), np.zeros(3))  # a reflection is refused
+    Traceback (most recent call last):
+        ...
+    ValueError: R: det R = −1 is a reflection, not a rigid motion (SE(n) needs det R = +1) at the given point
     """
     R = v.finite_array(R, "R")
     if R.ndim < 2 or R.shape[-1] != R.shape[-2] or R.shape[-1] not in (2, 3):
@@ -77,6 +84,12 @@ def apply(R, t, points) -> np.ndarray:
     -------
     (..., n) array
         R x + t.
+
+    Examples
+    --------
+    >>> R = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])  # a quarter turn about z
+    >>> apply(R, [1.0, 0, 0], [1.0, 0, 0]).tolist()  # R x + t
+    [1.0, 1.0, 0.0]
     """
     R, t = check_rigid(R, t)
     x = v.vectors(points, "points", R.shape[-1])
@@ -99,6 +112,13 @@ def compose(R1, t1, R2, t2) -> tuple[np.ndarray, np.ndarray]:
     -------
     (R, t) : (..., n, n) and (..., n) arrays
         T1 ∘ T2.
+
+    Examples
+    --------
+    >>> R = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    >>> R2, t2 = compose(R, [1.0, 0, 0], R, [0.0, 0, 0])  # T₁ ∘ T₂
+    >>> R2.round(12).tolist(), t2.tolist()
+    ([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]], [1.0, 0.0, 0.0])
     """
     R1, t1 = check_rigid(R1, t1)
     R2, t2 = check_rigid(R2, t2)
@@ -121,6 +141,13 @@ def inverse(R, t) -> tuple[np.ndarray, np.ndarray]:
     -------
     (R, t) : (..., n, n) and (..., n) arrays
         T⁻¹.
+
+    Examples
+    --------
+    >>> R = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    >>> Ri, ti = inverse(R, [1.0, 0, 0])  # (Rᵀ, −Rᵀ t)
+    >>> Ri.tolist(), (ti + 0.0).tolist()
+    ([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]], [0.0, 1.0, 0.0])
     """
     R, t = check_rigid(R, t)
     Rt = np.swapaxes(R, -1, -2)
@@ -142,6 +169,11 @@ def homogeneous(R, t) -> np.ndarray:
     Returns
     -------
     (..., n + 1, n + 1) array
+
+    Examples
+    --------
+    >>> homogeneous(np.eye(3), [1.0, 2, 3])[:, 3].tolist()
+    [1.0, 2.0, 3.0, 1.0]
     """
     R, t = check_rigid(R, t)
     n = R.shape[-1]
@@ -168,6 +200,13 @@ def from_homogeneous(T, *, atol: float = ORTHOGONAL_ATOL) -> tuple[np.ndarray, n
     Returns
     -------
     (R, t) : (..., n, n) and (..., n) arrays
+
+    Examples
+    --------
+    >>> T = np.eye(4); T[:3, 3] = [1.0, 2, 3]
+    >>> R, t = from_homogeneous(T)
+    >>> t.tolist()
+    [1.0, 2.0, 3.0]
     """
     T = v.finite_array(T, "T")
     if T.ndim < 2 or T.shape[-1] != T.shape[-2] or T.shape[-1] not in (3, 4):
@@ -186,6 +225,12 @@ class RigidTransform:
 
     ``T(x)`` applies it, ``T1 @ T2`` is T1 ∘ T2, ``T.inverse()``, ``T.matrix()`` and
     ``RigidTransform.from_matrix(M)`` convert. Fields are float64 arrays, R ``(n, n)``, t ``(n,)``.
+
+    Examples
+    --------
+    >>> T = RigidTransform(np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]]), np.array([1.0, 0, 0]))
+    >>> T([1.0, 0, 0]).tolist(), (T.inverse().t.round(12) + 0.0).tolist()  # R x + t; the inverse's −Rᵀ t
+    ([1.0, 1.0, 0.0], [0.0, 1.0, 0.0])
     """
 
     R: np.ndarray

@@ -80,6 +80,12 @@ def bezier_derivative(control_points, t) -> np.ndarray:
     -------
     (..., n) array
         B'(t).
+
+    Examples
+    --------
+    >>> # a quadratic: B'(t) = 2[(P₁ − P₀)(1 − t) + (P₂ − P₁) t]
+    >>> bezier_derivative([[0.0, 0], [1, 2], [2, 0]], [0.0, 0.5]).tolist()
+    [[2.0, 4.0], [2.0, 0.0]]
     """
     P = _control(control_points)
     if P.shape[0] == 2:  # a line: constant derivative
@@ -172,6 +178,12 @@ def catmull_rom_segments(keys) -> np.ndarray:
     -------
     (K − 1, 4, n) array
         Bézier control points per segment.
+
+    Examples
+    --------
+    >>> segments = catmull_rom_segments([[0.0, 0], [1, 0], [2, 0]])  # keys on a line
+    >>> segments.shape, segments[0, [0, 3]].tolist()  # each segment runs from one key to the next
+    ((2, 4, 2), [[0.0, 0.0], [1.0, 0.0]])
     """
     Q = _control(keys, "keys")
     m = _tangents(Q)
@@ -192,6 +204,12 @@ def c1_jumps(segments) -> tuple[np.ndarray, np.ndarray]:
     Returns
     -------
     (gaps, jumps) : two (S − 1,) arrays
+
+    Examples
+    --------
+    >>> gap, kink = c1_jumps(catmull_rom_segments([[0.0, 0], [1, 1], [2, 0], [3, 1]]))
+    >>> float(gap.max()), float(kink.max()) < 1e-12  # Catmull–Rom is C¹ at its keys
+    (0.0, True)
     """
     S = v.finite_array(segments, "segments")
     if S.ndim != 3 or S.shape[1] != 4 or S.shape[0] < 2:

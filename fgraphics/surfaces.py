@@ -150,6 +150,12 @@ def differential(f: Callable, x, *, step: float | None = None) -> np.ndarray:
     -------
     (m, n) array
         d_x f.
+
+    Examples
+    --------
+    >>> # f(x, y) = (x y, x + y): d f = [[y, x], [1, 1]]
+    >>> differential(lambda x: np.array([x[0] * x[1], x[0] + x[1]]), [2.0, 3.0]).round(6).tolist()
+    [[3.0, 2.0], [1.0, 1.0]]
     """
     x = v.vectors(x, "x", None)
     if x.ndim != 1:
@@ -214,6 +220,13 @@ def tangent_basis(psi_u, psi_v) -> np.ndarray:
     -------
     (..., 2, 3) array
         Rows ψ_u, ψ_v.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> tangent_basis(psi_u, psi_v).tolist()  # the rows ψ_u, ψ_v
+    [[0.0, 2.0, 0.0], [0.0, 0.0, 1.0]]
     """
     a, b, _ = _first(psi_u, psi_v)
     return np.stack([a, b], axis=-2)
@@ -234,6 +247,13 @@ def tangent_projector(psi_u, psi_v) -> np.ndarray:
     -------
     (..., 3, 3) array
         P = I − N̂N̂ᵀ.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> tangent_projector(psi_u, psi_v).tolist()  # I − N̂N̂ᵀ with N̂ = x̂
+    [[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
     """
     _, _, N = _first(psi_u, psi_v)
     return np.eye(3) - N[..., :, None] * N[..., None, :]
@@ -253,6 +273,13 @@ def gauss_map(psi_u, psi_v) -> np.ndarray:
     -------
     (..., 3) array
         N̂.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> gauss_map(psi_u, psi_v).tolist()  # ψ_u × ψ_v / ‖ψ_u × ψ_v‖: outward
+    [1.0, 0.0, 0.0]
     """
     return _first(psi_u, psi_v)[2]
 
@@ -274,6 +301,13 @@ def first_fundamental_form(psi_u, psi_v) -> np.ndarray:
     -------
     (..., 2, 2) array
         g, in units of length².
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> first_fundamental_form(psi_u, psi_v).tolist()  # [[E, F], [F, G]]
+    [[4.0, 0.0], [0.0, 1.0]]
     """
     (a, b), m = _unit_jet(psi_u, psi_v)
     F = _dot(a, b)
@@ -294,6 +328,13 @@ def area_element(psi_u, psi_v) -> np.ndarray:
     -------
     (...) array
         √det g, in units of length².
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> float(area_element(psi_u, psi_v))  # √(EG − F²)
+    2.0
     """
     (a, b), m = _unit_jet(psi_u, psi_v)
     return np.linalg.norm(np.cross(a, b), axis=-1) * m * m
@@ -315,6 +356,13 @@ def first_form_speed(psi_u, psi_v, du, dv) -> np.ndarray:
     -------
     (...) array
         ds/dt.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> float(first_form_speed(psi_u, psi_v, 1.0, 0.0))  # around the circle at u' = 1: √E = r
+    2.0
     """
     g = first_fundamental_form(psi_u, psi_v)
     w = np.stack(np.broadcast_arrays(v.finite_array(du, "du"), v.finite_array(dv, "dv")), -1)
@@ -371,6 +419,14 @@ def second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     -------
     (..., 2, 2) array
         L, in units of length.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> psi_uu, psi_uv, psi_vv = np.array([-2.0, 0, 0]), np.zeros(3), np.zeros(3)
+    >>> second_fundamental_form(psi_u, psi_v, psi_uu, psi_uv, psi_vv).tolist()  # [[L, M], [M, N]], L = ψ_uu · N̂
+    [[-2.0, 0.0], [0.0, 0.0]]
     """
     _, _, N, (uu, uv, vv) = checked_second_order(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     f = _dot(N, uv)
@@ -401,6 +457,14 @@ def shape_operator(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     -------
     (..., 2, 2) array
         The matrix of d_pN̂ in the basis (ψ_u, ψ_v), in units of 1/length.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> psi_uu, psi_uv, psi_vv = np.array([-2.0, 0, 0]), np.zeros(3), np.zeros(3)
+    >>> (shape_operator(psi_u, psi_v, psi_uu, psi_uv, psi_vv) + 0.0).tolist()  # −g⁻¹L = [[2/4, 0], [0, 0]]
+    [[0.5, 0.0], [0.0, 0.0]]
     """
     g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     return -np.linalg.solve(g, L) / m[..., None, None]
@@ -428,6 +492,14 @@ def normal_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv, direction) -> np.ndar
     -------
     (...) array
         κ_n, in units of 1/length.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> psi_uu, psi_uv, psi_vv = np.array([-2.0, 0, 0]), np.zeros(3), np.zeros(3)
+    >>> float(normal_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv, [1.0, 0]))  # along the circle: −1/r
+    -0.5
     """
     g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     x = v.vectors(direction, "direction", 2)
@@ -470,6 +542,15 @@ def principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv, *, umbilic: Umbil
     -------
     PrincipalCurvatures
         kappa1 ≥ kappa2 (...), e1, e2 (..., 3).
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> psi_uu, psi_uv, psi_vv = np.array([-2.0, 0, 0]), np.zeros(3), np.zeros(3)
+    >>> k = principal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
+    >>> float(k.kappa1), float(k.kappa2)  # 0 along the rulings, −1/r about the axis (N̂ outward)
+    (0.0, -0.5)
     """
     if umbilic not in ("raise", "nan"):
         raise ValueError(f"umbilic: expected 'raise' or 'nan', got {umbilic!r}")
@@ -514,6 +595,14 @@ def gaussian_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     -------
     (...) array
         K, in units of 1/length².
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> psi_uu, psi_uv, psi_vv = np.array([-2.0, 0, 0]), np.zeros(3), np.zeros(3)
+    >>> float(gaussian_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv))  # a developable surface
+    0.0
     """
     g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     return np.linalg.det(L) / np.linalg.det(g) / m / m
@@ -535,6 +624,14 @@ def mean_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     -------
     (...) array
         H, in units of 1/length.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> psi_uu, psi_uv, psi_vv = np.array([-2.0, 0, 0]), np.zeros(3), np.zeros(3)
+    >>> float(mean_curvature(psi_u, psi_v, psi_uu, psi_uv, psi_vv))  # (κ₁ + κ₂)/2 = −1/(2r)
+    -0.25
     """
     g, L, m = _forms(psi_u, psi_v, psi_uu, psi_uv, psi_vv)
     return 0.5 * np.trace(np.linalg.solve(g, L), axis1=-2, axis2=-1) / m
@@ -556,6 +653,12 @@ def euler_formula(kappa1, kappa2, theta) -> np.ndarray:
     -------
     (...) array
         κ_n(θ).
+
+    Examples
+    --------
+    >>> # a saddle (κ₁ = 1, κ₂ = −1): κ_n = 0 halfway between its principal directions
+    >>> round(float(euler_formula(1.0, -1.0, np.pi / 4)), 12) + 0.0
+    0.0
     """
     k1 = v.finite_array(kappa1, "kappa1")
     k2 = v.finite_array(kappa2, "kappa2")
@@ -580,6 +683,14 @@ def mean_of_normal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarra
     -------
     (...) array
         (1/2π) ∫ κ_n dθ = H.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> psi_uu, psi_uv, psi_vv = np.array([-2.0, 0, 0]), np.zeros(3), np.zeros(3)
+    >>> float(mean_of_normal_curvatures(psi_u, psi_v, psi_uu, psi_uv, psi_vv))  # H = −1/(2r)
+    -0.25
     """
     (a, b, uu, uv, vv), m = _unit_jet(psi_u, psi_v, psi_uu, psi_uv, psi_vv)  # at size 1, then / m
     N = _first(a, b)[2]
@@ -614,6 +725,14 @@ def christoffel_symbols(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.ndarray:
     -------
     (..., 2, 2, 2) array
         Γ[k, i, j].
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> psi_uu, psi_uv, psi_vv = np.array([-2.0, 0, 0]), np.zeros(3), np.zeros(3)
+    >>> float(np.abs(christoffel_symbols(psi_u, psi_v, psi_uu, psi_uv, psi_vv)).max())  # a cylinder is flat: Γ = 0
+    0.0
     """
     (a, b, uu, uv, vv), _ = _unit_jet(psi_u, psi_v, psi_uu, psi_uv, psi_vv)  # Γ does not depend on the size
     g = first_fundamental_form(a, b)
@@ -640,6 +759,14 @@ def christoffel_symbols_from_metric(g, g_u, g_v) -> np.ndarray:
     -------
     (..., 2, 2, 2) array
         Γ[k, i, j].
+
+    Examples
+    --------
+    >>> # the plane in polar coordinates: E = 1, F = 0, G = r²; at r = 2, Γʳ_θθ = −r, Γ^θ_rθ = 1/r
+    >>> g = np.array([[1.0, 0], [0, 4]]); g_u = np.array([[0.0, 0], [0, 4]]); g_v = np.zeros((2, 2))
+    >>> G = christoffel_symbols_from_metric(g, g_u, g_v)
+    >>> float(G[0, 1, 1]), float(G[1, 0, 1])
+    (-2.0, 0.5)
     """
     g = v.finite_array(g, "g")
     dg = np.stack([v.finite_array(g_u, "g_u"), v.finite_array(g_v, "g_v")], -3)  # (..., m, i, j): ∂_m g_ij
@@ -671,6 +798,12 @@ def brioschi_gaussian_curvature(E, F, G, E_u, E_v, F_u, F_v, G_u, G_v, E_vv, F_u
     -------
     (...) array
         K.
+
+    Examples
+    --------
+    >>> # the plane in polar coordinates (E = 1, F = 0, G = r², at r = 2): K = 0
+    >>> float(brioschi_gaussian_curvature(1.0, 0.0, 4.0, 0.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 2.0))
+    0.0
     """
     names = ("E", "F", "G", "E_u", "E_v", "F_u", "F_v", "G_u", "G_v", "E_vv", "F_uv", "G_uu")
     E, F, G, Eu, Ev, Fu, Fv, Gu, Gv, Evv, Fuv, Guu = np.broadcast_arrays(
@@ -737,6 +870,14 @@ def laplace_beltrami_of_position(psi_u, psi_v, psi_uu, psi_uv, psi_vv) -> np.nda
     -------
     (..., 3) array
         Δ_M x = 2H N̂.
+
+    Examples
+    --------
+    >>> # the cylinder ψ(u, v) = (2 cos u, 2 sin u, v) of radius 2, at u = 0
+    >>> psi_u, psi_v = np.array([0.0, 2, 0]), np.array([0.0, 0, 1])
+    >>> psi_uu, psi_uv, psi_vv = np.array([-2.0, 0, 0]), np.zeros(3), np.zeros(3)
+    >>> laplace_beltrami_of_position(psi_u, psi_v, psi_uu, psi_uv, psi_vv).tolist()  # 2H N̂ = −(1/r) x̂
+    [-0.5, 0.0, 0.0]
     """
     return laplace_beltrami(psi_u, psi_v, psi_uu, psi_uv, psi_vv, psi_u, psi_v, psi_uu, psi_uv, psi_vv)
 
@@ -824,6 +965,14 @@ def darboux_frame(gamma_1, normal) -> DarbouxFrame:
     -------
     DarbouxFrame
         T, U, N, each (..., 3).
+
+    Examples
+    --------
+    >>> # the equator γ(t) = (cos t, sin t, 0) of the unit sphere at t = 0, N̂ = γ
+    >>> gamma_1, gamma_2, normal = np.array([0.0, 1, 0]), np.array([-1.0, 0, 0]), np.array([1.0, 0, 0])
+    >>> frame = darboux_frame(gamma_1, normal)
+    >>> frame.T.tolist(), (frame.U + 0.0).tolist()  # Û = N̂ × T̂ = ẑ
+    ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0])
     """
     _, _, T, N = _tangent_curve(gamma_1, normal)
     return DarbouxFrame(T, np.cross(N, T), N)
@@ -847,6 +996,13 @@ def curve_normal_curvature(gamma_1, gamma_2, normal) -> np.ndarray:
     -------
     (...) array
         κ_n.
+
+    Examples
+    --------
+    >>> # the equator γ(t) = (cos t, sin t, 0) of the unit sphere at t = 0, N̂ = γ
+    >>> gamma_1, gamma_2, normal = np.array([0.0, 1, 0]), np.array([-1.0, 0, 0]), np.array([1.0, 0, 0])
+    >>> float(curve_normal_curvature(gamma_1, gamma_2, normal))  # a great circle: κ_n = −1 (N̂ outward)
+    -1.0
     """
     d1, s, _, N = _tangent_curve(gamma_1, normal)
     d2 = v.vectors(gamma_2, "gamma_2", 3)
@@ -872,6 +1028,13 @@ def geodesic_curvature(gamma_1, gamma_2, normal) -> np.ndarray:
     -------
     (...) array
         κ_g.
+
+    Examples
+    --------
+    >>> # the equator γ(t) = (cos t, sin t, 0) of the unit sphere at t = 0, N̂ = γ
+    >>> gamma_1, gamma_2, normal = np.array([0.0, 1, 0]), np.array([-1.0, 0, 0]), np.array([1.0, 0, 0])
+    >>> float(geodesic_curvature(gamma_1, gamma_2, normal)) + 0.0  # a great circle is a geodesic
+    0.0
     """
     d1, s, T, N = _tangent_curve(gamma_1, normal)
     d2 = v.vectors(gamma_2, "gamma_2", 3)
@@ -897,6 +1060,12 @@ def geodesic_torsion(gamma_1, normal, normal_1) -> np.ndarray:
     -------
     (...) array
         τ_g.
+
+    Examples
+    --------
+    >>> # along the equator N̂ = γ, so N̂' = γ' = T̂ and τ_g = −Û·N̂'/s' = 0
+    >>> float(geodesic_torsion([0.0, 1, 0], [1.0, 0, 0], [0.0, 1, 0])) + 0.0
+    0.0
     """
     d1, s, T, N = _tangent_curve(gamma_1, normal)
     dN = v.vectors(normal_1, "normal_1", 3)
@@ -918,6 +1087,11 @@ def darboux_matrix(kappa_g, kappa_n, tau_g, speed) -> np.ndarray:
     -------
     (..., 3, 3) array
         Skew-symmetric.
+
+    Examples
+    --------
+    >>> (darboux_matrix(0.0, -1.0, 0.0, 1.0) + 0.0).tolist()  # the equator of the unit sphere
+    [[0.0, 0.0, -1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
     """
     kg, kn, tg, s = np.broadcast_arrays(*(v.finite_array(x, name) for x, name in
                                           ((kappa_g, "kappa_g"), (kappa_n, "kappa_n"), (tau_g, "tau_g"),
@@ -946,6 +1120,13 @@ def is_geodesic(gamma_1, gamma_2, normal, *, atol: float = 1e-9) -> np.ndarray:
     Returns
     -------
     (...) bool array
+
+    Examples
+    --------
+    >>> # the equator γ(t) = (cos t, sin t, 0) of the unit sphere at t = 0, N̂ = γ
+    >>> gamma_1, gamma_2, normal = np.array([0.0, 1, 0]), np.array([-1.0, 0, 0]), np.array([1.0, 0, 0])
+    >>> bool(is_geodesic(gamma_1, gamma_2, normal))
+    True
     """
     kg = geodesic_curvature(gamma_1, gamma_2, normal)
     d1 = np.asarray(gamma_1, dtype=np.float64)
@@ -1111,6 +1292,19 @@ def surface_area(surface: ParametricSurface, u_range, v_range, *, n: int = 64) -
     -------
     float
         ∫∫ dA.
+
+    Examples
+    --------
+    >>> # the unit sphere ψ(u, v) = (cos u sin v, sin u sin v, cos v), u ∈ [0, 2π], v ∈ [0, π]
+    >>> c, s = np.cos, np.sin
+    >>> sphere = ParametricSurface(lambda u, v: np.stack([c(u) * s(v), s(u) * s(v), c(v) + 0 * u], -1),
+    ...     lambda u, v: np.stack([-s(u) * s(v), c(u) * s(v), 0 * u], -1),
+    ...     lambda u, v: np.stack([c(u) * c(v), s(u) * c(v), -s(v) + 0 * u], -1),
+    ...     lambda u, v: np.stack([-c(u) * s(v), -s(u) * s(v), 0 * u], -1),
+    ...     lambda u, v: np.stack([-s(u) * c(v), c(u) * c(v), 0 * u], -1),
+    ...     lambda u, v: np.stack([-c(u) * s(v), -s(u) * s(v), -c(v) + 0 * u], -1))
+    >>> round(surface_area(sphere, (0, 2 * np.pi), (0, np.pi)) / np.pi, 10)  # 4π
+    4.0
     """
     return surface_integral(surface, lambda jet: np.ones(jet.psi.shape[:-1]), u_range, v_range, n=n)
 

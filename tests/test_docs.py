@@ -237,3 +237,87 @@ def test_public_functions_document_every_parameter_and_the_return(module_name):
         documented |= {line.strip() for line in section.splitlines() if re.fullmatch(r"\w+", line.strip())}
         for parameter in inspect.signature(obj).parameters:
             assert parameter in documented, f"{module_name}.{name}: parameter {parameter!r} is not documented"
+
+
+#: the public reference definitions without a docstring example, each with why: every other one carries an
+#: ``Examples`` block whose result a reader can check by hand (a right triangle, the unit sphere, a quarter turn),
+#: run by the suite as a doctest (``--doctest-modules``)
+_RESULT = "a result type: the example of the function that returns it shows it"
+_MONTE_CARLO = "its value is random: judged by its standard error in tests/rendering/test_estimators.py"
+_MITSUBA = "needs a Mitsuba scene: checked against Mitsuba in tests/rendering/"
+_FILES = "reads or writes files: tests/mesh/test_io.py"
+_SURFACE = "takes a ParametricSurface, built as in surface_area's example: closed forms in tests/test_surfaces.py"
+_SIMULATION = "a time stepper or its pieces: energy and stability properties in tests/test_deformation.py"
+_LIBRARY = "converts to another library's type: the conventions tests in tests/peers/"
+NO_EXAMPLE = {
+    "animation.animate": "renders an animation loop: tests/test_animation.py", "animation.keyframed_joint_rotations":
+    "builds the state callable of animate: tests/test_animation.py", "animation.keyframed_positions":
+    "builds the state callable of animate: tests/test_animation.py", "animation.SkinnedMesh": _RESULT,
+    "animation.CageMesh": _RESULT, "curves.ArcLengthParameterization": _RESULT, "curves.FrenetFrame": _RESULT,
+    "curves.OsculatingCircle": _RESULT, "deformation.check_cage": "a validator: its refusals in tests/test_deformation.py",
+    "deformation.spring_jacobians": _SIMULATION, "deformation.stability_limit": _SIMULATION,
+    "deformation.mass_spring_step": _SIMULATION, "deformation.mass_spring_simulate": _SIMULATION,
+    "icp.correspondence_matrices": "the 4 × 4 blocks of Horn's Λ, shown summed by horn_matrix's example",
+    "icp.lambda_from_cross_covariance": "Λ from S, shown by horn_matrix's example", "icp.ICPResult": _RESULT,
+    "interop.to_numpy_quaternion": _LIBRARY, "interop.from_numpy_quaternion": _LIBRARY,
+    "interop.screw_to_pytransform3d": _LIBRARY, "interop.screw_from_pytransform3d": _LIBRARY,
+    "mesh.curvature.principal_curvatures": "κ = H ± √(H² − K) of the meshes in mean_ and gaussian_curvature's examples",
+    "mesh.generate.grid_mesh": "takes a parametric surface: tests/mesh/test_generate.py",
+    "mesh.generate.bumpy_torus": "a seeded random test mesh: tests/mesh/test_generate.py",
+    "mesh.io.load_mesh": _FILES, "mesh.io.load_points": _FILES, "mesh.io.save_mesh": _FILES,
+    "mesh.io.sample_mesh_path": _FILES,
+    "mesh.laplacian.cotangent_laplace_beltrami": "cotangent_laplacian's example, divided by the mass matrix",
+    "mesh.topology.self_intersections": "pairs of crossing triangles: tests/mesh/test_topology.py",
+    "mesh.topology.ManifoldReport": _RESULT, "pointset.mls_step": "one step of mls_project: tests/test_pointset.py",
+    "pointset.mls_project": "an MLS projection of a noisy cloud: tests/test_pointset.py",
+    "rendering.brdf.MirrorSample": _RESULT, "rendering.estimators.Estimate": _RESULT,
+    "rendering.estimators.AreaLight": "an emitter description: estimate_emitter's tests",
+    "rendering.estimators.estimate_stratified": _MONTE_CARLO, "rendering.estimators.estimate_lobe": _MONTE_CARLO,
+    "rendering.estimators.estimate_emitter": _MONTE_CARLO, "rendering.estimators.estimate_mis": _MONTE_CARLO,
+    "rendering.integrators.Image": _RESULT, "rendering.integrators.render": _MITSUBA,
+    "rendering.integrators.irradiance_area_form": _MONTE_CARLO, "rendering.integrators.Renderer": _MITSUBA,
+    "rendering.raycast.BVH": _RESULT, "rendering.raycast.Hit": _RESULT, "rendering.scene.Camera": _MITSUBA,
+    "rendering.scene.Scene": _MITSUBA, "rendering.scene.scene_from_mitsuba": _MITSUBA,
+    "rendering.scene.camera_rays": _MITSUBA, "rendering.scene.UnsupportedScene": "an exception type",
+    "rendering.validation.Comparison": _RESULT, "rendering.validation.welch_test": _MONTE_CARLO,
+    "rendering.validation.tile_means": _MONTE_CARLO,
+    "splines.catmull_rom_derivative": "the slope of catmull_rom: tests/test_splines.py",
+    "splines.constant_speed_samples": "arc-length samples of a spline: tests/test_splines.py",
+    "splines.keyframed_rotation": "a squad-style rotation curve: tests/test_splines.py",
+    "surfaces.differential_map": "the chart-to-chart differential: tests/test_surfaces.py",
+    "surfaces.length_on_surface": _SURFACE, "surfaces.laplace_beltrami": "tests/test_surfaces.py (Δ of coordinate "
+    "functions)", "surfaces.curve_on_surface": "the jet of a curve in a chart: tests/test_surfaces.py",
+    "surfaces.geodesic": _SURFACE, "surfaces.surface_integral": _SURFACE, "surfaces.total_gaussian_curvature":
+    _SURFACE, "surfaces.ParametricSurface": "built in surface_area's example", "surfaces.SurfaceJet": _RESULT,
+    "surfaces.PrincipalCurvatures": _RESULT, "surfaces.DarbouxFrame": _RESULT, "surfaces.SurfaceCurveJet": _RESULT,
+    "surfaces.Geodesic": _RESULT, "symbolic.CurveAnswer": _RESULT, "symbolic.SurfaceAnswer": _RESULT,
+}
+
+
+def _reference_definitions():
+    """``module.name`` → object of every public definition on the reference floor of DESIGN.md."""
+    import importlib
+    import inspect
+    import pkgutil
+
+    import fgraphics
+
+    machinery = ("cli", "conformance", "registry", "fast", "oracles", "grading")
+    out = {}
+    for info in pkgutil.walk_packages(fgraphics.__path__, "fgraphics."):
+        if info.name.split(".")[1] in machinery or info.name.split(".")[-1].startswith("_"):
+            continue
+        module = importlib.import_module(info.name)
+        for name in getattr(module, "__all__", ()):
+            obj = getattr(module, name)
+            if (inspect.isfunction(obj) or inspect.isclass(obj)) and obj.__module__ == info.name:
+                out[f"{info.name.removeprefix('fgraphics.')}.{name}"] = obj
+    return out
+
+
+def test_every_public_reference_function_has_an_example_or_says_why_not():
+    definitions = _reference_definitions()
+    without = {name for name, obj in definitions.items() if ">>>" not in (obj.__doc__ or "")}
+    assert not (unexplained := sorted(without - set(NO_EXAMPLE))), f"add an Examples block: {unexplained}"
+    assert not (stale := sorted(set(NO_EXAMPLE) - without)), f"has an example or is gone, remove it: {stale}"
+    assert len(definitions) > 250 and len(without) < len(definitions) / 3

@@ -416,29 +416,25 @@ def _workers(jobs: int) -> int:
 def run(
     items: Sequence[Derivation],
     *,
-    against: Iterable[str] | None = None,
-    n_cases: int = 20,
-    seed: int = 0,
-    subject: Callable | None = None,
-    subject_name: str = SUBJECT,
-    mutants: bool = False,
-    strict: bool = False,
     progress: Callable[[Derivation], None] | None = None,
     jobs: int = 1,
+    **options,
 ) -> list[Result]:
-    """Run every implemented derivation in ``items``; ``progress(d)`` is called after each one. ``jobs`` > 1 (0:
-    one per core) runs the derivations in that many worker processes (spawned: drjit's and Mitsuba's threads do
-    not survive a fork), one derivation at a time each; the rows come back in the order of ``items``, and each
-    row's ``seconds`` is its own. A ``subject`` always runs here, in this process."""
-    against = list(against) if against else None
-    options = dict(against=against, n_cases=n_cases, seed=seed, mutants=mutants, strict=strict)
+    """Run every implemented derivation in ``items`` with the keyword ``options`` of :func:`run_derivation`
+    (``against``, ``n_cases``, ``seed``, ``subject``, ``subject_name``, ``mutants``, ``strict``); ``progress(d)`` is
+    called after each one. ``jobs`` > 1 (0: one per core) runs the derivations in that many worker processes
+    (spawned: drjit's and Mitsuba's threads do not survive a fork), one derivation at a time each; the rows come
+    back in the order of ``items``, and each row's ``seconds`` is its own. A ``subject`` always runs here, in this
+    process."""
+    if options.get("against"):
+        options["against"] = list(options["against"])
     workers = _workers(jobs)
     implemented = [d for d in items if d.status == "implemented"]
-    if subject is not None or workers == 1 or len(implemented) < 2:
+    if options.get("subject") is not None or workers == 1 or len(implemented) < 2:
         results: list[Result] = []
         for d in items:
             if d.status == "implemented":
-                results += run_derivation(d, subject=subject, subject_name=subject_name, **options)
+                results += run_derivation(d, **options)
             if progress:
                 progress(d)
         return results

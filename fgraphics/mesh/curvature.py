@@ -58,6 +58,17 @@ def mean_curvature_normal(V, F) -> np.ndarray:
     -------
     (n, 3) array
         Δx = 2H N̂ per vertex, in units of 1/length.
+
+    Examples
+    --------
+    >>> # four triangles around the centre of a flat square, and the apex of a pyramid
+    >>> V = np.array([[-1.0, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0], [0, 0, 0]])
+    >>> F = np.array([[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]])
+    >>> mean_curvature_normal(V, F)[4].round(12).tolist()  # flat at the centre: zero
+    [0.0, 0.0, 0.0]
+    >>> V[4, 2] = 1.0
+    >>> mean_curvature_normal(V, F)[4].round(12).tolist()[:2]  # the apex: along z alone, by symmetry
+    [0.0, 0.0]
     """
     return cotangent_laplace_beltrami(V, F)
 
@@ -81,6 +92,13 @@ def mean_curvature(V, F, *, signed: bool = True) -> np.ndarray:
     -------
     (n,) array
         H per vertex, in units of 1/length.
+
+    Examples
+    --------
+    >>> from fgraphics.mesh import generate
+    >>> V, F = generate.uv_sphere(1.0, 64, 128)
+    >>> round(float(np.median(mean_curvature(V, F))), 2)  # H = −1/r on the unit sphere (Conventions)
+    -1.0
     """
     return mean_curvature_from_normal(V, F, mean_curvature_normal(V, F), signed)
 
@@ -120,6 +138,15 @@ def angle_defect(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     -------
     (n,) array
         Θ(v) in radians (the integrated Gaussian curvature); 0 at a vertex in no face.
+
+    Examples
+    --------
+    >>> from fgraphics.mesh import generate
+    >>> V, F = generate.platonic('octahedron')
+    >>> (angle_defect(V, F) / np.pi).round(12).tolist()  # 2π − 4 · π/3 = 2π/3 at each of the six corners
+    [0.666666666667, 0.666666666667, 0.666666666667, 0.666666666667, 0.666666666667, 0.666666666667]
+    >>> round(float(angle_defect(V, F).sum() / np.pi), 12)  # Gauss–Bonnet: 2πχ = 4π
+    4.0
     """
     V, F = v.mesh(V, F)
     check_boundary_rule(boundary)
@@ -174,6 +201,13 @@ def gaussian_curvature(V, F, *, boundary: str = "gauss-bonnet") -> np.ndarray:
     -------
     (n,) array
         K(v) = Θ(v)/A(v), in units of 1/length².
+
+    Examples
+    --------
+    >>> from fgraphics.mesh import generate
+    >>> V, F = generate.uv_sphere(2.0, 64, 128)
+    >>> round(float(np.median(gaussian_curvature(V, F))), 2)  # 1/r² on a sphere of radius 2
+    0.25
     """
     V, F = v.mesh(V, F)
     check_boundary_rule(boundary)
@@ -229,6 +263,12 @@ def gauss_bonnet_defect(V, F) -> float:
     -------
     float
         Σ Θ(v) − 2πχ in radians: 0 to rounding on a manifold mesh.
+
+    Examples
+    --------
+    >>> from fgraphics.mesh import generate
+    >>> abs(gauss_bonnet_defect(*generate.torus())) < 1e-9  # Σ K dA = 2πχ = 0 on a torus
+    True
     """
     V, F = v.mesh(V, F)
     edges_, vertices = non_manifold_edges(F), non_manifold_vertices(F, len(V))

@@ -78,6 +78,12 @@ def uv_sphere(radius: float = 1.0, n_latitude: int = 16, n_longitude: int = 32) 
     Returns
     -------
     (V, F) : ((n_latitude − 1) n_longitude + 2, 3) float array and (2 (n_latitude − 1) n_longitude, 3) int array, outward.
+
+    Examples
+    --------
+    >>> V, F = uv_sphere(1.0, 4, 8)
+    >>> np.allclose(np.linalg.norm(V, axis=1), 1)
+    True
     """
     r = v.positive_scalar(radius, "radius")
     nt, nphi = _count(n_latitude, "n_latitude", 2), _count(n_longitude, "n_longitude", 3)
@@ -111,6 +117,12 @@ def cube(half: float = 1.0, *, inward: bool = False) -> tuple[np.ndarray, np.nda
     Returns
     -------
     (V, F) : (8, 3) float array and (12, 3) int array.
+
+    Examples
+    --------
+    >>> V, F = cube()
+    >>> V.shape, F.shape  # 8 corners, 2 triangles on each of 6 sides
+    ((8, 3), (12, 3))
     """
     h = v.positive_scalar(half, "half")
     V = h * np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0) for z in (-1.0, 1.0)])
@@ -151,6 +163,12 @@ def platonic(name: str, radius: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     Returns
     -------
     (V, F) : float and int arrays; every vertex on the sphere, faces outward.
+
+    Examples
+    --------
+    >>> V, F = platonic('icosahedron')
+    >>> V.shape, F.shape, np.allclose(np.linalg.norm(V, axis=1), 1)
+    ((12, 3), (20, 3), True)
     """
     from scipy.spatial import ConvexHull
 
@@ -182,6 +200,12 @@ def torus(R: float = 2.0, r: float = 1.0, nu: int = 32, nv: int = 16) -> tuple[n
     Returns
     -------
     (V, F) : (nu·nv, 3) float array and (2 nu nv, 3) int array, outward.
+
+    Examples
+    --------
+    >>> V, F = torus(2.0, 1.0, 8, 4)
+    >>> V.shape, F.shape  # 8 × 4 vertices, two triangles per quad
+    ((32, 3), (64, 3))
     """
     R, r = v.positive_scalar(R, "R"), v.positive_scalar(r, "r")
     if not R > r:

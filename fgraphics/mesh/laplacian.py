@@ -98,6 +98,13 @@ def uniform_laplacian(V, F):
     -------
     scipy.sparse.csr_matrix (n, n)
         L_u, rows summing to 0 (−1 on the diagonal).
+
+    Examples
+    --------
+    >>> # the unit right triangle
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> uniform_laplacian(V, F).toarray().round(3).tolist()  # L f = mean of the neighbours − f
+    [[-1.0, 0.5, 0.5], [0.5, -1.0, 0.5], [0.5, 0.5, -1.0]]
     """
     from scipy.sparse import coo_matrix, diags
 
@@ -128,6 +135,13 @@ def cotangent_weights(V, F) -> tuple[np.ndarray, np.ndarray]:
         The edges (i < j).
     w : (e,) array
         Their weights ½(cot α + cot β); dimensionless.
+
+    Examples
+    --------
+    >>> # the unit right triangle
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> [w.round(12).tolist() for w in cotangent_weights(V, F)]
+    [[[0, 1], [0, 2], [1, 2]], [0.5, 0.5, 0.0]]
     """
     V, F = _mesh(V, F)
     C = cotangent_laplacian(V, F)
@@ -151,6 +165,13 @@ def cotangent_laplacian(V, F):
     -------
     scipy.sparse.csr_matrix (n, n)
         C: symmetric, negative semi-definite, rows summing to 0; dimensionless.
+
+    Examples
+    --------
+    >>> # the unit right triangle
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> (cotangent_laplacian(V, F) @ np.ones(3)).round(12).tolist()  # L · 1 = 0
+    [0.0, 0.0, 0.0]
     """
     V, F = _mesh(V, F)
     U, _ = unit_size(V)  # cotangents do not depend on the size; computed at size 1 they cannot under/overflow
@@ -194,6 +215,13 @@ def mass_matrix(V, F, kind: str = "voronoi"):
     -------
     scipy.sparse.csr_matrix (n, n)
         diag(A(v)), in units of length²; the diagonal sums to the surface area.
+
+    Examples
+    --------
+    >>> # the unit right triangle
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> mass_matrix(V, F, kind='barycentric').diagonal().round(12).tolist()  # a third of the area each
+    [0.166666666667, 0.166666666667, 0.166666666667]
     """
     from scipy.sparse import diags
 

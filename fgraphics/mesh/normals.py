@@ -43,6 +43,13 @@ def face_areas(V, F) -> np.ndarray:
     -------
     (m,) array
         Aᶠ ≥ 0, in units of length².
+
+    Examples
+    --------
+    >>> # the unit right triangle
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> face_areas(V, F).tolist()  # half of the unit square
+    [0.5]
     """
     V, F = _mesh(V, F)
     U, size = unit_size(V)  # at size 1, then × s²
@@ -65,6 +72,13 @@ def face_normals(V, F) -> np.ndarray:
     -------
     (m, 3) array
         Unit normals, right-handed in the faces' vertex order.
+
+    Examples
+    --------
+    >>> # the unit right triangle
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> face_normals(V, F).tolist()  # counter-clockwise about +z
+    [[0.0, 0.0, 1.0]]
     """
     V, F = _mesh(V, F)
     U, _ = unit_size(V)  # normals do not depend on the size: at size 1 no cross product under/overflows
@@ -96,6 +110,13 @@ def vertex_normals(V, F, weighting: str = "area") -> np.ndarray:
     -------
     (n, 3) array
         Unit vertex normals.
+
+    Examples
+    --------
+    >>> # a unit square in two triangles
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]); F = np.array([[0, 1, 2], [0, 2, 3]])
+    >>> vertex_normals(V, F).tolist()  # flat: +z everywhere
+    [[0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]
     """
     V, F = _mesh(V, F)
     if weighting not in ("area", "angle", "uniform"):

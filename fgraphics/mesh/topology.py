@@ -74,6 +74,13 @@ def edges(F) -> np.ndarray:
     -------
     (e, 2) int array
         The edges {i, j}, i < j, sorted lexicographically (empty for no faces).
+
+    Examples
+    --------
+    >>> # the unit right triangle
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> edges(F).tolist()
+    [[0, 1], [0, 2], [1, 2]]
     """
     F = _faces(F)
     return _decode(np.unique(_half_edges(F)[3]), F)
@@ -98,6 +105,13 @@ def edge_faces(F) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         The number of faces on each edge (1: boundary, 2: interior, more: non-manifold).
     incidence : (m, 3) int array
         For corner-edge (f, k), from corner k to k + 1 of face f, its row in E.
+
+    Examples
+    --------
+    >>> # a unit square in two triangles
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]); F = np.array([[0, 1, 2], [0, 2, 3]])
+    >>> edge_faces(F)[0].tolist()  # the unique edges; the diagonal (0, 2) is shared
+    [[0, 1], [0, 2], [0, 3], [1, 2], [2, 3]]
     """
     F = _faces(F)
     _, _, _, key = _half_edges(F)
@@ -136,6 +150,13 @@ def boundary_vertices(F) -> np.ndarray:
     -------
     (b,) int array
         The sorted indices of the vertices on a boundary edge.
+
+    Examples
+    --------
+    >>> # a unit square in two triangles
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]); F = np.array([[0, 1, 2], [0, 2, 3]])
+    >>> boundary_vertices(F).tolist()
+    [0, 1, 2, 3]
     """
     F = _faces(F)
     k = np.sort(_half_edges(F)[3])
@@ -168,6 +189,13 @@ def boundary_loops(F) -> list[np.ndarray]:
     -------
     list of (k,) int arrays
         Each boundary loop's vertices in order (empty list for a closed mesh).
+
+    Examples
+    --------
+    >>> # a unit square in two triangles
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]); F = np.array([[0, 1, 2], [0, 2, 3]])
+    >>> [loop.tolist() for loop in boundary_loops(F)]
+    [[0, 1, 2, 3]]
     """
     start, end = boundary_half_edges(_faces(F))
     following = dict(zip(start.tolist(), end.tolist()))
@@ -198,6 +226,12 @@ def non_manifold_edges(F) -> np.ndarray:
     -------
     (k, 2) int array
         The edges in three or more faces.
+
+    Examples
+    --------
+    >>> F = np.array([[0, 1, 2], [0, 1, 3], [0, 1, 4]])  # three faces on the edge (0, 1): a fin
+    >>> non_manifold_edges(F).tolist()
+    [[0, 1]]
     """
     E, counts, _ = edge_faces(F)
     return E[counts > 2]
@@ -220,6 +254,12 @@ def non_manifold_vertices(F, n_vertices: int | None = None) -> np.ndarray:
     -------
     (k,) int array
         The sorted indices of the vertices where more than one fan of faces meets.
+
+    Examples
+    --------
+    >>> F = np.array([[0, 1, 2], [0, 3, 4]])  # two triangles touching at vertex 0 only: a bowtie
+    >>> non_manifold_vertices(F).tolist()
+    [0]
     """
     F = _faces(F, n_vertices)
     label = _corner_fans(F)
@@ -450,6 +490,13 @@ def euler_characteristic(F) -> int:
     -------
     int
         χ = V − E + F over the vertices the faces use (``ValueError`` for no faces).
+
+    Examples
+    --------
+    >>> from fgraphics.mesh import generate
+    >>> V, F = generate.cube()
+    >>> euler_characteristic(F)  # V − E + F = 8 − 18 + 12
+    2
     """
     F = _faces(F, nonempty=True)
     return int(len(np.unique(F)) - len(edges(F)) + len(F))
@@ -470,6 +517,12 @@ def genus(F) -> int:
     -------
     int
         g ≥ 0 of an orientable manifold mesh (``ValueError`` for a non-manifold or empty one).
+
+    Examples
+    --------
+    >>> from fgraphics.mesh import generate
+    >>> genus(generate.torus()[1])  # one handle
+    1
     """
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
@@ -523,6 +576,14 @@ def is_manifold(V, F) -> ManifoldReport:
     -------
     ManifoldReport
         ``is_manifold`` and the offending edges ``(k, 2)``, vertices ``(k,)`` and face pairs ``(k, 2)``.
+
+    Examples
+    --------
+    >>> # a fin: three faces on one edge
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1]])
+    >>> report = is_manifold(V, np.array([[0, 1, 2], [1, 0, 3], [0, 1, 4]]))
+    >>> report.is_manifold, report.non_manifold_edges.tolist()
+    (False, [[0, 1]])
     """
     V = v.vectors(V, "V", 3)
     F = _faces(F, len(V))

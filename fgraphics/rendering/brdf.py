@@ -43,6 +43,11 @@ def reflect(w) -> np.ndarray:
     -------
     (..., 3) array
         R(ω).
+
+    Examples
+    --------
+    >>> (reflect([0.6, 0.0, 0.8]) + 0.0).tolist()  # (−x, −y, z) about n̂ = +z
+    [-0.6, 0.0, 0.8]
     """
     w = v.vectors(w, "w", 3)
     return w * np.array([-1.0, -1.0, 1.0])
@@ -64,6 +69,11 @@ def diffuse(rho, wi, wr) -> np.ndarray:
     -------
     (...) array
         f_r per steradian (0 where either direction is below the surface).
+
+    Examples
+    --------
+    >>> float(diffuse(0.5, [0.0, 0, 1], [0.6, 0, 0.8]) * np.pi)  # ρ/π, whatever the directions
+    0.5
     """
     rho = _albedo(rho)
     wi, wr, up = _pair(wi, wr)
@@ -89,6 +99,12 @@ def lobe(rho, n, wi, wr) -> np.ndarray:
     -------
     (...) array
         f_r per steradian.
+
+    Examples
+    --------
+    >>> # ρ cosⁿ α: ρ along the mirror direction, ρ cos² 60° = ρ/4 at 60° from it
+    >>> float(lobe(0.5, 2.0, [0.0, 0, 1], [0.0, 0, 1])), float(lobe(0.5, 2.0, [np.sqrt(3) / 2, 0, 0.5], [0.0, 0, 1]))
+    (0.5, 0.125)
     """
     rho = v.finite_array(rho, "rho")
     n = v.finite_scalar(n, "n")
@@ -114,6 +130,11 @@ def lobe_albedo_bound(n) -> float:
     -------
     float
         (n + 2)/(2π).
+
+    Examples
+    --------
+    >>> float(lobe_albedo_bound(2.0) * np.pi)  # ρ ≤ (n + 2)/(2π) = 2/π
+    2.0
     """
     n = v.finite_scalar(n, "n")
     if n < 0:
@@ -145,6 +166,12 @@ def sample_mirror(rho, wr) -> MirrorSample:
     -------
     MirrorSample
         ``direction`` (..., 3), ω_i = R(ω_r), and ``weight`` (...) = ρ.
+
+    Examples
+    --------
+    >>> s = sample_mirror(0.9, [0.6, 0.0, 0.8])
+    >>> (s.direction + 0.0).tolist(), float(s.weight)  # ω_i = (−x, −y, z), weight ρ
+    ([-0.6, 0.0, 0.8], 0.9)
     """
     rho = _albedo(rho)
     wr = v.unit_vectors(wr, "wr", 3, atol=1e-6)

@@ -75,6 +75,15 @@ def estimate_uniform(brdf: Callable, radiance: Callable, n: int, rng: np.random.
     -------
     Estimate
         (value, variance of the estimate σ²/N, samples N).
+
+    Examples
+    --------
+    >>> # ∫ f_r L cos θ dω with f_r = ρ/π, L = 1 is ρ; uniform samples estimate it with a variance
+    >>> rng = np.random.default_rng(0)
+    >>> brdf, sky = lambda wi: np.full(wi.shape[:-1], 0.5 / np.pi), lambda wi: np.ones(wi.shape[:-1])
+    >>> e = estimate_uniform(brdf, sky, 100_000, rng)
+    >>> bool(abs(e.value - 0.5) < 5 * np.sqrt(e.variance))  # within 5 standard errors
+    True
     """
     return uniform_with(sampling.sample_uniform_hemisphere, brdf, radiance, n, rng)
 
@@ -108,6 +117,15 @@ def estimate_cosine(brdf: Callable, radiance: Callable, n: int, rng: np.random.G
     -------
     Estimate
         (value, variance of the estimate σ²/N, samples N).
+
+    Examples
+    --------
+    >>> # the white furnace, f_r = ρ/π and L = 1: each cosine sample weighs f_r L cos θ / (cos θ/π) = ρ exactly
+    >>> rng = np.random.default_rng(0)
+    >>> brdf, sky = lambda wi: np.full(wi.shape[:-1], 0.5 / np.pi), lambda wi: np.ones(wi.shape[:-1])
+    >>> e = estimate_cosine(brdf, sky, 100, rng)
+    >>> round(float(e.value), 12), round(float(e.variance), 12), e.n
+    (0.5, 0.0, 100)
     """
     return cosine_with(sampling.sample_cosine_hemisphere, brdf, radiance, n, rng)
 
@@ -232,6 +250,13 @@ def ambient_occlusion(visible: Callable, n: int, rng: np.random.Generator, *,
     -------
     Estimate
         (value, variance of the estimate σ²/N, samples N).
+
+    Examples
+    --------
+    >>> # nothing occludes: A = 1 exactly
+    >>> rng = np.random.default_rng(0)
+    >>> float(ambient_occlusion(lambda wi: np.ones(wi.shape[:-1], bool), 1000, rng).value)
+    1.0
     """
     warps = {"cosine": sampling.sample_cosine_hemisphere, "uniform": sampling.sample_uniform_hemisphere}
     return ambient_occlusion_with(warps, visible, n, rng, sampling_kind=sampling_kind)

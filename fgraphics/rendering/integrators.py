@@ -76,6 +76,12 @@ def geometry_term(x, n_x, y, n_y, visible=1.0) -> np.ndarray:
     -------
     (...) array
         G per unit area, in units of 1/length².
+
+    Examples
+    --------
+    >>> # two points 2 apart facing each other: G = cos θ cos θ' / r² = 1/4
+    >>> float(geometry_term([0.0, 0, 0], [0.0, 0, 1], [0.0, 0, 2], [0.0, 0, -1]))
+    0.25
     """
     x, y = v.vectors(x, "x", 3), v.vectors(y, "y", 3)
     n_x, n_y = v.unit_vectors(n_x, "n_x", 3, atol=1e-6), v.unit_vectors(n_y, "n_y", 3, atol=1e-6)

@@ -36,6 +36,12 @@ def photon_energy(wavelength) -> np.ndarray:
     -------
     (...) array
         q in joules.
+
+    Examples
+    --------
+    >>> # q = hc/λ at λ = 500 nm (h, c exact in SI)
+    >>> float(photon_energy(500e-9))
+    3.972891714297857e-19
     """
     lam = v.finite_array(wavelength, "wavelength")
     v.nonzero_where(lam > 0, "wavelength: expected a positive wavelength")
@@ -59,6 +65,12 @@ def integrate_spectrum(wavelengths, values) -> float:
     -------
     float
         The integral (units of the density × wavelength).
+
+    Examples
+    --------
+    >>> # a flat spectrum Q_λ = 2 over [400, 700] nm: 2 × 300
+    >>> float(integrate_spectrum([400.0, 550, 700], [2.0, 2, 2]))
+    600.0
     """
     lam = v.finite_array(wavelengths, "wavelengths")
     q = v.finite_array(values, "values")
@@ -81,6 +93,11 @@ def lambertian_radiosity(radiance) -> np.ndarray:
     -------
     (...) array
         E = πL.
+
+    Examples
+    --------
+    >>> float(lambertian_radiosity(1.0) / np.pi)  # B = πL
+    1.0
     """
     L = v.finite_array(radiance, "radiance")
     return np.pi * L
@@ -104,6 +121,11 @@ def point_source_irradiance(intensity, distance, cos_theta) -> np.ndarray:
     -------
     (...) array
         H.
+
+    Examples
+    --------
+    >>> float(point_source_irradiance(8.0, 2.0, 0.5))  # I cos θ / r² = 8 · ½ / 4
+    1.0
     """
     I = v.finite_array(intensity, "intensity")
     d = v.finite_array(distance, "distance")
@@ -130,6 +152,12 @@ def disk_irradiance(radiance, radius, distance) -> np.ndarray:
     -------
     (...) array
         H.
+
+    Examples
+    --------
+    >>> # a disk of radius r = d seen on axis: E = πL r²/(r² + d²) = πL/2
+    >>> float(disk_irradiance(1.0, 1.0, 1.0) / np.pi)
+    0.5
     """
     L, R, d = (v.finite_array(x, name) for x, name in ((radiance, "radiance"), (radius, "radius"),
                                                        (distance, "distance")))
@@ -155,6 +183,12 @@ def sphere_irradiance(radiance, radius, distance) -> np.ndarray:
     -------
     (...) array
         H.
+
+    Examples
+    --------
+    >>> # a sphere of radius 1 at distance 2, facing it: E = πL (r/d)²
+    >>> float(sphere_irradiance(1.0, 1.0, 2.0) / np.pi)
+    0.25
     """
     L, r, d = (v.finite_array(x, name) for x, name in ((radiance, "radiance"), (radius, "radius"),
                                                        (distance, "distance")))
@@ -184,6 +218,13 @@ def polygon_irradiance(radiance, vertices, x, n) -> float:
     -------
     float
         H ≥ 0.
+
+    Examples
+    --------
+    >>> # a huge square over the receiver fills its hemisphere: E → πL
+    >>> square = 1e6 * np.array([[-1.0, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]) + [0, 0, 1]
+    >>> round(float(polygon_irradiance(1.0, square, [0.0, 0, 0], [0.0, 0, 1]) / np.pi), 6)
+    1.0
     """
     L = v.finite_scalar(radiance, "radiance")
     P = v.vectors(vertices, "vertices", 3)

@@ -88,6 +88,13 @@ def build_bvh(triangles, leaf_size: int | None = None) -> BVH:
     -------
     BVH
         The hierarchy (flat node arrays and the triangles in leaf order).
+
+    Examples
+    --------
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])  # one triangle in the plane z = 0
+    >>> bvh = build_bvh(V[None])
+    >>> bvh.lo.shape, bvh.count.tolist()  # one node, a leaf holding the one triangle
+    ((3, 1), [1])
     """
     tri = v.finite_array(triangles, "triangles")
     if tri.ndim != 3 or tri.shape[1:] != (3, 3) or len(tri) == 0:
@@ -245,6 +252,14 @@ def intersect(bvh: BVH, origins, directions, t_max=np.inf, ignore=None) -> Hit:
     -------
     Hit
         ``t`` (R,) distances (inf for a miss) and ``triangle`` (R,) indices (−1 for a miss).
+
+    Examples
+    --------
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])  # one triangle in the plane z = 0
+    >>> bvh = build_bvh(V[None])
+    >>> hit = intersect(bvh, [[0.25, 0.25, 1.0]], [[0.0, 0, -1]])  # straight down onto it
+    >>> hit.t.tolist(), hit.triangle.tolist()
+    ([1.0], [0])
     """
     o, d, t_max, ignore = _rays(origins, directions, t_max, ignore)
     return _traverse(bvh, o, d, t_max, ignore, any_hit=False)
@@ -271,6 +286,14 @@ def occluded(bvh: BVH, origins, directions, t_max=np.inf, ignore=None) -> np.nda
     -------
     (R,) bool array
         True where something lies on the ray before t_max.
+
+    Examples
+    --------
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])  # one triangle in the plane z = 0
+    >>> bvh = build_bvh(V[None])
+    >>> # the triangle blocks a ray from above; a ray beside it passes
+    >>> occluded(bvh, [[0.25, 0.25, 1.0], [2.0, 2, 1]], [[0.0, 0, -1], [0.0, 0, -1]]).tolist()
+    [True, False]
     """
     o, d, t_max, ignore = _rays(origins, directions, t_max, ignore)
     return _traverse(bvh, o, d, t_max, ignore, any_hit=True).valid

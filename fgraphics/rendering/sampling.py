@@ -61,6 +61,11 @@ def square_to_disk_concentric(u) -> np.ndarray:
     -------
     (..., 2) array
         Points of the unit disk.
+
+    Examples
+    --------
+    >>> square_to_disk_concentric([[0.5, 0.5], [1.0, 0.5]]).tolist()  # the centre and the right edge
+    [[0.0, 0.0], [1.0, 0.0]]
     """
     u = checked_unit_square(u)
     x, y = 2 * u[..., 0] - 1, 2 * u[..., 1] - 1
@@ -86,6 +91,11 @@ def disk_concentric_to_square(p) -> np.ndarray:
     -------
     (..., 2) array
         u ∈ [0, 1]².
+
+    Examples
+    --------
+    >>> disk_concentric_to_square([[0.0, 0.0], [1.0, 0.0]]).tolist()
+    [[0.5, 0.5], [1.0, 0.5]]
     """
     p = v.vectors(p, "p", 2)
     r = np.hypot(p[..., 0], p[..., 1])
@@ -115,6 +125,11 @@ def sample_uniform_hemisphere(u) -> np.ndarray:
     -------
     (..., 3) array
         Unit directions with z ≥ 0.
+
+    Examples
+    --------
+    >>> sample_uniform_hemisphere([0.5, 0.5]).tolist()  # the disk's centre p = 0: the pole z = 1 − ‖p‖²
+    [0.0, 0.0, 1.0]
     """
     p = square_to_disk_concentric(u)
     z = 1 - np.sum(p * p, -1)
@@ -135,6 +150,11 @@ def uniform_hemisphere_pdf(w) -> np.ndarray:
     -------
     (...) array
         The density per steradian.
+
+    Examples
+    --------
+    >>> float(uniform_hemisphere_pdf([0.0, 0, 1]) * 2 * np.pi)  # 1/(2π) per steradian
+    1.0
     """
     w = checked_directions(w)
     return np.where(w[..., 2] > 0, 0.5 / np.pi, 0.0)
@@ -154,6 +174,11 @@ def invert_uniform_hemisphere(w) -> np.ndarray:
     -------
     (..., 2) array
         u ∈ [0, 1]².
+
+    Examples
+    --------
+    >>> invert_uniform_hemisphere([0.0, 0, 1]).tolist()  # the pole comes from the square's centre
+    [0.5, 0.5]
     """
     w = checked_directions(w)
     scale = np.sqrt(1 + w[..., 2])
@@ -174,6 +199,11 @@ def sample_cosine_hemisphere(u) -> np.ndarray:
     -------
     (..., 3) array
         Unit directions with z ≥ 0.
+
+    Examples
+    --------
+    >>> sample_cosine_hemisphere([0.5, 0.5]).tolist()  # the disk's centre lifts to the pole
+    [0.0, 0.0, 1.0]
     """
     p = square_to_disk_concentric(u)
     z = np.sqrt(np.maximum(0.0, 1 - np.sum(p * p, -1)))
@@ -194,6 +224,11 @@ def cosine_hemisphere_pdf(w) -> np.ndarray:
     -------
     (...) array
         The density per steradian.
+
+    Examples
+    --------
+    >>> round(float(cosine_hemisphere_pdf([0.6, 0, 0.8]) * np.pi), 12)  # cos θ/π
+    0.8
     """
     w = checked_directions(w)
     return np.where(w[..., 2] > 0, w[..., 2] / np.pi, 0.0)
@@ -213,6 +248,11 @@ def invert_cosine_hemisphere(w) -> np.ndarray:
     -------
     (..., 2) array
         u ∈ [0, 1]².
+
+    Examples
+    --------
+    >>> invert_cosine_hemisphere([0.0, 0, 1]).tolist()
+    [0.5, 0.5]
     """
     return disk_concentric_to_square(checked_directions(w)[..., :2])
 
@@ -231,6 +271,11 @@ def sample_uniform_sphere(u) -> np.ndarray:
     -------
     (..., 3) array
         Unit directions.
+
+    Examples
+    --------
+    >>> sample_uniform_sphere([0.0, 0.0]).round(12).tolist()  # u₁ = 0: the north pole
+    [0.0, 0.0, 1.0]
     """
     u = checked_unit_square(u)
     z = 1 - 2 * u[..., 1]
@@ -253,6 +298,11 @@ def uniform_sphere_pdf(w) -> np.ndarray:
     -------
     (...) array
         1/4π everywhere.
+
+    Examples
+    --------
+    >>> float(uniform_sphere_pdf([0.0, 0, -1]) * 4 * np.pi)  # 1/(4π)
+    1.0
     """
     return np.full(checked_directions(w).shape[:-1], 0.25 / np.pi)
 
@@ -271,6 +321,11 @@ def invert_uniform_sphere(w) -> np.ndarray:
     -------
     (..., 2) array
         u ∈ [0, 1]².
+
+    Examples
+    --------
+    >>> invert_uniform_sphere([0.0, 0, 1]).tolist()[0]  # u₁ = (1 − z)/2 = 0 at the north pole
+    0.0
     """
     w = checked_directions(w)
     phi = np.mod(np.arctan2(w[..., 1], w[..., 0]), 2 * np.pi)
@@ -293,6 +348,12 @@ def stratified_samples(n_u: int, n_v: int, rng: np.random.Generator) -> np.ndarr
     -------
     (n_u · n_v, 2) array
         One uniform point per cell, cells in row-major order.
+
+    Examples
+    --------
+    >>> u = stratified_samples(2, 2, np.random.default_rng(0))  # one point in each quarter of the square
+    >>> sorted((np.floor(u * 2) / 2).tolist())
+    [[0.0, 0.0], [0.0, 0.5], [0.5, 0.0], [0.5, 0.5]]
     """
     for n, name in ((n_u, "n_u"), (n_v, "n_v")):
         if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
@@ -317,6 +378,12 @@ def frame(n) -> np.ndarray:
     -------
     (..., 3, 3) array
         Rows s, t, n̂ (right-handed, orthonormal).
+
+    Examples
+    --------
+    >>> F = frame([0.0, 0, 1])  # rows s, t, n̂
+    >>> F[2].tolist(), bool(np.allclose(F @ F.T, np.eye(3)))
+    ([0.0, 0.0, 1.0], True)
     """
     n = checked_directions(n, "n")
     sign = np.where(n[..., 2] >= 0, 1.0, -1.0)
@@ -353,6 +420,11 @@ def sample_lobe(u, axis, n) -> np.ndarray:
     -------
     (..., 3) array
         Unit directions with axis·ω ≥ 0.
+
+    Examples
+    --------
+    >>> sample_lobe([1.0, 0.3], [0.0, 0, 1], 10.0).round(12).tolist()  # cos α = u₁^(1/(n+1)) = 1: the axis
+    [0.0, 0.0, 1.0]
     """
     u = checked_unit_square(u)
     n = checked_lobe_exponent(n)
@@ -382,6 +454,11 @@ def lobe_pdf(w, axis, n) -> np.ndarray:
     -------
     (...) array
         The density per steradian.
+
+    Examples
+    --------
+    >>> float(lobe_pdf([0.0, 0, 1], [0.0, 0, 1], 2.0) * 2 * np.pi)  # (n + 1)/(2π) cosⁿ α on the axis
+    3.0
     """
     w = checked_directions(w)
     axis = checked_directions(axis, "axis")
@@ -408,6 +485,11 @@ def invert_lobe(w, axis, n) -> np.ndarray:
     -------
     (..., 2) array
         u ∈ [0, 1]².
+
+    Examples
+    --------
+    >>> invert_lobe([0.0, 0, 1], [0.0, 0, 1], 10.0).tolist()[0]  # the axis: u₁ = cos^(n+1) α = 1
+    1.0
     """
     w = checked_directions(w)
     n = checked_lobe_exponent(n)
@@ -439,6 +521,11 @@ def sample_uniform_triangle(u, p0, p1, p2) -> np.ndarray:
     -------
     (..., 3) array
         Points of the triangle.
+
+    Examples
+    --------
+    >>> sample_uniform_triangle([0.0, 0.0], [0.0, 0, 0], [1.0, 0, 0], [0.0, 1, 0]).tolist()
+    [0.0, 0.0, 0.0]
     """
     u = checked_unit_square(u)
     (a, b, c), _ = checked_triangle(p0, p1, p2)
@@ -467,6 +554,11 @@ def invert_uniform_triangle(x, p0, p1, p2, *, atol: float = 1e-9) -> np.ndarray:
     -------
     (..., 2) array
         u ∈ [0, 1]².
+
+    Examples
+    --------
+    >>> invert_uniform_triangle([0.0, 0, 0], [0.0, 0, 0], [1.0, 0, 0], [0.0, 1, 0]).tolist()  # the first corner
+    [0.0, 0.0]
     """
     x = v.vectors(x, "x", 3)
     (a, b, c), _ = checked_triangle(p0, p1, p2)
@@ -501,6 +593,11 @@ def uniform_triangle_pdf(p0, p1, p2) -> np.ndarray:
     -------
     (...) array
         1/A per unit area.
+
+    Examples
+    --------
+    >>> float(uniform_triangle_pdf([0.0, 0, 0], [2.0, 0, 0], [0.0, 2, 0]))  # 1/A = 1/2
+    0.5
     """
     return 1 / checked_triangle(p0, p1, p2)[1]
 
@@ -523,6 +620,11 @@ def sample_parallelogram(u, corner, e1, e2) -> np.ndarray:
     -------
     (..., 3) array
         Points of the parallelogram.
+
+    Examples
+    --------
+    >>> sample_parallelogram([0.5, 0.5], [0.0, 0, 1], [2.0, 0, 0], [0.0, 2, 0]).tolist()  # c + u₁ e₁ + u₂ e₂
+    [1.0, 1.0, 1.0]
     """
     u = checked_unit_square(u)
     c, a, b = (v.vectors(x, name, 3) for x, name in ((corner, "corner"), (e1, "e1"), (e2, "e2")))
@@ -543,6 +645,11 @@ def parallelogram_pdf(e1, e2) -> np.ndarray:
     -------
     (...) array
         1/A per unit area.
+
+    Examples
+    --------
+    >>> float(parallelogram_pdf([2.0, 0, 0], [0.0, 2, 0]))  # 1/‖e₁ × e₂‖
+    0.25
     """
     area = scaled_norm(np.cross(v.vectors(e1, "e1", 3), v.vectors(e2, "e2", 3)))
     v.nonzero_where(area > 0, "e1, e2: a degenerate parallelogram has no area to sample")
@@ -570,6 +677,12 @@ def solid_angle_pdf(pdf_area, x, y, n_y) -> np.ndarray:
     -------
     (...) array
         p_ω per steradian.
+
+    Examples
+    --------
+    >>> # a light point y = (0, 0, 2) facing down at the origin: p_ω = p_A r²/cos θ_s = 1 · 4 / 1
+    >>> float(solid_angle_pdf(1.0, [0.0, 0, 0], [0.0, 0, 2], [0.0, 0, -1]))
+    4.0
     """
     p = v.finite_array(pdf_area, "pdf_area")
     x, y = v.vectors(x, "x", 3), v.vectors(y, "y", 3)

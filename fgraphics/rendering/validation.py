@@ -43,6 +43,11 @@ def xyz_from_rgb(rgb) -> np.ndarray:
     -------
     (..., 3) array
         CIE XYZ.
+
+    Examples
+    --------
+    >>> xyz_from_rgb([1.0, 1.0, 1.0]).round(4).tolist()  # white: the D65 white point, Y = 1
+    [0.9505, 1.0, 1.0888]
     """
     return v.vectors(rgb, "rgb", 3) @ SRGB_TO_XYZ.T
 
