@@ -603,7 +603,7 @@ def _log_vector(q: np.ndarray, modulus: np.ndarray) -> np.ndarray:
     """ûθ with θ = atan2(‖**q**‖, q0) ∈ [0, π]; atan2(n, q0)/n by its series 1/q0·(1 − (n/q0)²/3) as n → 0
     with q0 > 0 (n = 0 with q0 < 0 is refused by the callers)."""
     q0, qv = q[..., 0], q[..., 1:]
-    n = np.linalg.norm(qv, axis=-1)
+    n = scaled_norm(qv)  # np.linalg.norm squares: ‖**q**‖ = inf beyond 1e154, and ûθ then came out 0
     small = (n <= SERIES_BELOW * modulus) & (q0 > 0)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         ratio = np.where(small, (1.0 - (n / q0) ** 2 / 3.0) / q0, np.arctan2(n, q0) / n)
@@ -638,7 +638,7 @@ def log(q) -> np.ndarray:
     """
     q = _q(q)
     modulus = _nonzero(q, "q")
-    n = np.linalg.norm(q[..., 1:], axis=-1)
+    n = scaled_norm(q[..., 1:])
     v.nonzero_where((n > 0) | (q[..., 0] > 0),
                     "q: a negative real quaternion has no principal logarithm (θ = π, axis undefined)")
     return np.concatenate([np.log(modulus)[..., None], _log_vector(q, modulus)], axis=-1)

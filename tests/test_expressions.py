@@ -113,3 +113,13 @@ def test_nothing_in_the_package_evaluates_user_text():
                  for n, line in enumerate(path.read_text().splitlines(), 1)
                  if pattern.search(line) and not line.lstrip().startswith("#")]
     assert offenders == []
+
+
+def test_a_decimal_is_read_as_written_not_snapped_to_a_nearby_fraction():
+    import sympy as sp
+
+    # sympy's nsimplify(…, rational=True) takes 0.500000003 for 1/2 and 0.33333333333 for 1/3: a wrong input, and an
+    # --expect that passed a value 3e-9 off
+    values = E.parse_numbers("0.500000003, 0.33333333333, -2.5e-3, 0.1")
+    assert values == [sp.Rational(500000003, 10**9), sp.Rational(33333333333, 10**11), sp.Rational(-1, 400),
+                      sp.Rational(1, 10)]

@@ -244,6 +244,11 @@ def test_norms_normalisation_and_inverses_rescale_from_1e_300_to_1e300(q, s):
     assert_allclose(Q.normalize(x), q, rtol=0, atol=1e-15)
     assert_allclose(Q.inverse(x) * s, Q.inverse(q), rtol=0, atol=1e-15)
     assert_allclose(Q.rotate(x, [1.0, 2, 3], normalize=True), Q.rotate(q, [1.0, 2, 3]), rtol=0, atol=1e-14)
+    # ln(s q) = ln s + ln q: the vector part ûθ does not depend on the scale (it came out 0 above ~1e154, where
+    # ‖**q**‖ = inf by np.linalg.norm; found by tests/cli/test_fuzz.py through `fgraphics quat log`)
+    assume(np.linalg.norm(q[1:]) > 1e-6 or q[0] > 0)
+    assert_allclose(Q.log(x)[1:], Q.log(q)[1:], rtol=0, atol=1e-14)
+    assert Q.log(x)[0] == pytest.approx(np.log(s), rel=1e-14, abs=1e-14)
 
 
 # ------------------------------------------------------------------------------ rotation vectors, angles, matrices

@@ -37,7 +37,6 @@ GROUPS = (conformance, geometry, quaternions, motion, meshes, sampling, render, 
 EXTRAS = {"sympy": "exact", "trimesh": "mesh", "mitsuba": "oracles", "drjit": "fast", "matplotlib": "plots",
           "imageio": "animate", "rich": "cli", "igl": "oracles", "pymeshlab": "oracles", "pytransform3d": "oracles",
           "quaternion": "oracles"}
-REPORT = "https://github.com/fgraphics/fgraphics/issues"
 
 
 def parser() -> parsers.Parser:
@@ -89,8 +88,8 @@ def _internal(name: str, exc: BaseException, debug: bool, details: str = "") -> 
     """One line asking for a report (exit 3); the traceback only with ``--debug``."""
     if debug:
         print(details or "".join(traceback.format_exception(exc)), file=sys.stderr)
-    print(f"{name}: internal error ({type(exc).__name__}: {exc}); please report it with the command line at "
-          f"{REPORT} (--debug shows the traceback)", file=sys.stderr)
+    print(f"{name}: internal error ({type(exc).__name__}: {exc}); please report it to fgraphics' maintainers with "
+          f"the command line, `fgraphics --version` and the traceback `--debug` shows", file=sys.stderr)
     return 3
 
 

@@ -29,13 +29,15 @@ FLOAT_MAX = 1.7976931348623157e308
 
 
 def _float64(value) -> complex:
-    """A constant sympy expression evaluated in float64 (numpy's arithmetic: inf and nan instead of errors)."""
+    """A constant sympy expression evaluated in float64 (numpy's arithmetic: inf and nan instead of errors).
+    Integers and fractions too long for int64 enter as floats (numpy has no square root of a Python big int)."""
     import sympy as sp
 
+    long = {r: sp.Float(r, 17) for r in value.atoms(sp.Rational) if max(abs(r.p), r.q) > 2**62}
     with np.errstate(all="ignore"):
         try:
-            return complex(sp.lambdify([], value, modules="numpy")())
-        except (ArithmeticError, ValueError, TypeError):
+            return complex(sp.lambdify([], value.xreplace(long) if long else value, modules="numpy")())
+        except (ArithmeticError, ValueError, TypeError, AttributeError):
             return complex(np.nan)
 
 
@@ -56,6 +58,8 @@ def to_float(value, what: str) -> float:
     classified exactly, so that ``exp(exp(exp(4)))`` is reported as an overflow at once instead of evaluated."""
     import sympy as sp
 
+    if not isinstance(value, sp.Basic):  # a Python number too (an entry of a matrix, a default)
+        value = sp.Integer(value) if isinstance(value, int) else sp.Float(value)
     if value.has(sp.zoo, sp.oo, -sp.oo):
         raise ValueError(f"{what} is infinite")
     if value.has(sp.nan):
@@ -151,7 +155,6 @@ def shown(entry: dict) -> str:
 
 
 _DECIMAL = re.compile(r"^\s*[-+]?(\d*)\.(\d+)(?:[eE]([-+]?\d+))?\s*$|^\s*[-+]?(\d+)[eE]([-+]?\d+)\s*$")
-_LITERAL = re.compile(r"(?<![\w.])(\d*\.\d+|\d+\.)(?:[eE][-+]?\d+)?")
 
 
 def _written_tolerance(text: str) -> float | None:
@@ -163,6 +166,30 @@ def _written_tolerance(text: str) -> float | None:
     if m.group(2) is not None:
         return 0.5 * 10.0 ** (-len(m.group(2)) + int(m.group(3) or 0))
     return 0.5 * 10.0 ** int(m.group(5))
+
+
+_UNITS = {"": 0, "i": 1, "j": 2, "k": 3}
+_TERM = re.compile(r"\s*([-+]?)\s*((?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*\*?\s*([ijk]?)\s*")
+
+
+def _written_terms(text: str, size: int) -> list[float | None]:
+    """The tolerance of each component of a quaternion written as a sum of literal numbers with units
+    (``0.9239 + 0.3827k``): half a unit in each term's last decimal, exact (None) for a component not written.
+    Anything else — a formula (``cos(22.5deg) + sin(22.5deg) k``), a dual quaternion — is exact throughout: the
+    digits inside a formula say nothing about how precisely its value was meant."""
+    written: list[float | None] = [None] * size
+    if size != 4:
+        return written
+    position, terms = 0, []
+    while position < len(text):
+        match = _TERM.match(text, position)
+        if match is None or match.end() == position or (terms and not match.group(1)):
+            return [None] * size  # not a plain sum of literal terms
+        terms.append(match)
+        position = match.end()
+    for match in terms:
+        written[_UNITS[match.group(3)]] = _written_tolerance(match.group(2))
+    return written
 
 
 def _expected(text: str, got) -> tuple[np.ndarray, np.ndarray | None]:
@@ -181,10 +208,8 @@ def _expected(text: str, got) -> tuple[np.ndarray, np.ndarray | None]:
     e = np.array([to_float(x, f"the expected value {text!r}") for x in values], dtype=np.float64)
     if parts is not None and len(parts) == len(e):
         written = [_written_tolerance(p) for p in parts]
-    else:  # a quaternion written with units: the coarsest decimal written sets the tolerance
-        literals = [_written_tolerance(m.group(0)) for m in _LITERAL.finditer(text)]
-        coarsest = max((x for x in literals if x is not None), default=None)
-        written = [coarsest] * len(e)
+    else:
+        written = _written_terms(text, len(e))
     if all(w is None for w in written):
         return e, None
     return e, np.array([np.nan if w is None else w for w in written])
@@ -297,7 +322,16 @@ def homework_options(parser: argparse.ArgumentParser, *, at: str | None, names: 
 
 def answer(args, exact: Callable[[], dict], numeric: Callable[[], dict] | None = None) -> tuple[dict, str]:
     """Run ``exact`` under ``args.budget`` (or ``numeric`` with ``--numeric``); when the exact work takes longer,
-    run ``numeric`` under the same budget. Returns (answers, a note: "" or why the answer is float64)."""
+    run ``numeric`` under the same budget. Returns (answers, a note: "" or why the answer is float64, or the note
+    an exact answer gave with it: ``exact`` may return (answers, note))."""
+    result, note = _answer(args, exact, numeric)
+    if isinstance(result, tuple):
+        result, extra = result
+        note = "; ".join(x for x in (extra, note) if x)
+    return result, note
+
+
+def _answer(args, exact, numeric):
     seconds = args.budget
     if not (seconds > 0 and math.isfinite(seconds)):
         raise ValueError(f"--budget: expected a positive number of seconds, got {seconds}")
@@ -346,14 +380,20 @@ def report(args, answers: dict[str, dict], note: str = "") -> int:
         print(f"{name:{width}}  {text}".rstrip() + (f"  ({why})" if why else ""))
     if note:
         print(f"note: {note}")
+    return print_checks(answers, checks)
+
+
+def print_checks(answers: dict[str, dict], checks: list[dict]) -> int:
+    """One PASS or FAIL line per check (of :func:`check`); the exit status: 0 when all pass, else 1."""
     for c in checks:
         verdict = "PASS" if c["ok"] else "FAIL"
         if c.get("difference") is None:
             print(f"{verdict} {c['name']}: expected {c['expected']}; {c.get('why', '')}")
             continue
-        entry = answers[c["name"]]
+        entry = answers[c["entry"] if "entry" in c else c["name"]]
         got = entry["exact"] if c["got"] is None else shown(
             {"value": c["got"]} | ({"shape": entry["shape"]} if "shape" in entry else {}))
-        print(f"{verdict} {c['name']}: expected {c['expected']}, got {got}, difference {c['difference']:.3g}, "
+        where = f" ({c['where']})" if c.get("where") else ""
+        print(f"{verdict} {c['name']}: expected {c['expected']}{where}, got {got}, difference {c['difference']:.3g}, "
               f"tolerance {c['tolerance_rule']}" + (f" — {c['hint']}" if c.get("hint") else ""))
     return 0 if all(c["ok"] for c in checks) else 1

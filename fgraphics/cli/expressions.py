@@ -198,7 +198,8 @@ class _Builder:
             if isinstance(node.value, float):
                 if not math.isfinite(node.value):
                     raise ValueError("numbers must be finite (at most about 1.8e308)")
-                return sp.nsimplify(repr(node.value), rational=True)
+                # the decimal as written, exactly (not nsimplify: it takes 0.500000003 for 1/2)
+                return sp.Rational(repr(node.value))
             return sp.Integer(node.value)
         if isinstance(node, ast.Name):
             if node.id in self.names:
@@ -369,10 +370,14 @@ def parse_dual_quaternion(text: str) -> list:
 
 def parse_angle(text: str, *, degrees: bool = False):
     """An angle: a formula in radians (``pi/3``, ``1.2``) or in degrees (``90deg``, ``90°``); with ``degrees``
-    a bare number is read in degrees."""
+    a bare number is read in degrees. A formula with π under ``degrees`` is refused: π/2 degrees is almost surely
+    meant as π/2 radians, and read either way it would be a wrong answer for the other reading."""
     sp = require_sympy()
     value = parse_number(text)
     written_in_degrees = re.search(r"(deg|°)", text) is not None
+    if degrees and not written_in_degrees and re.search(r"(?<![a-z])pi(?![a-z])|π", text):
+        raise ValueError(f"--angle {text}: a formula with pi is an angle in radians; drop --degrees, or write the "
+                         "angle in degrees (90deg)")
     return value * sp.pi / 180 if degrees and not written_in_degrees else value
 
 

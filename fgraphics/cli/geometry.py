@@ -57,6 +57,35 @@ def _precheck(vectors: dict, at: dict, where: str) -> None:
             answers.to_float(component.subs(at), f"{label} at {where} (component {c}: {component})")
 
 
+def _kink(formulas, at: dict, where: str) -> None:
+    """Refuse a point where a component is not differentiable: |g| (or sign g, Heaviside g, δ(g) in its
+    derivatives) with g = 0 there, where the one-sided derivatives differ — the derivatives the notes' quantities
+    need do not exist."""
+    import sympy as sp
+
+    for formula in formulas:
+        for atom in formula.atoms(sp.Abs, sp.sign, sp.Heaviside, sp.DiracDelta):
+            if sp.simplify(atom.args[0].subs(at)) == 0:
+                raise ValueError(f"the formula is not differentiable at {where}: {atom} has a kink there "
+                                 f"({atom.args[0]} = 0); the one-sided derivatives differ")
+
+
+def _removable(components, t, t0, where: str):
+    """Components that are 0/0 at t0 but have a limit there (sin(t)/t at 0) replaced by their Taylor polynomial
+    of degree 4 about t0, whose value and first three derivatives at t0 are the limits of γ's; None where a
+    component's series has no such polynomial (a pole, a log, a fractional power)."""
+    import sympy as sp
+
+    out = []
+    for c in components:
+        series = sp.series(c, t, t0, 5).removeO()
+        if not series.is_polynomial(t):
+            return None
+        out.append(sp.expand(series))
+    return out, (f"γ is 0/0 at {where}: answered by its limit there (γ replaced by its Taylor polynomial of "
+                 "degree 4, whose derivatives at the point are the limits of γ's)")
+
+
 #: where a formula answer (for every parameter value) is sampled, so that ``--expect`` can check a formula
 SAMPLES = {1: [(0.3,), (0.7,), (1.3,)], 2: [(0.3, 0.7), (0.7, 1.3), (1.3, 0.3)]}
 
@@ -118,19 +147,33 @@ def curve_answer(formula: str, at: str | None, parameter: str = "t") -> dict[str
     """
     import sympy as sp
 
+    from ..symbolic import SymbolicCurve
+
     at = _strip(at)
     curve, t = _curve(formula, parameter)
     general = _general(at, [parameter])
     t0 = t if general else _point(at, 1, [parameter])[0]
+    note = ""
     if not general:
-        _precheck({_PRIMES[r]: curve.derivative(r) for r in range(4)}, {t: t0}, f"{parameter} = {at}")
+        where = f"{parameter} = {at}"
+        derivatives = {_PRIMES[r]: curve.derivative(r) for r in range(4)}
+        _kink([x for d in derivatives.values() for x in d], {t: t0}, where)
+        try:
+            _precheck(derivatives, {t: t0}, where)
+        except ValueError as exc:
+            limit = _removable(list(curve.derivative(0)), t, t0, where) if "0/0" in str(exc) else None
+            if limit is None:
+                raise
+            curve, note = SymbolicCurve(limit[0], t), limit[1]
+            _precheck({_PRIMES[r]: curve.derivative(r) for r in range(4)}, {t: t0}, where)
     result = curve.at(t0)
     exact = dict(result.exact)
     d1, d2, d3 = (sp.simplify(curve.derivative(r).subs(t, t0)) for r in (1, 2, 3))
     exact.update(gamma_prime=d1, gamma_second=d2, gamma_third=d3)
     if curve.dim == 3:
         exact["prime_x_second"] = sp.simplify(d1.cross(d2))
-    return _entries(exact, result.undefined, CURVE_NAMES, [t] if general else None)
+    entries = _entries(exact, result.undefined, CURVE_NAMES, [t] if general else None)
+    return (entries, note) if note else entries
 
 
 def _lambdified(vectors: list, symbols: list, point: list[float], where: str) -> list[np.ndarray]:
@@ -219,6 +262,7 @@ def surface_answer(formula: str, at: str | None, parameters: tuple[str, str] = (
     at_point = {u: u0, v: v0}
     derivatives = {name: surface.derivative(i, j) for name, (i, j) in _SURFACE_DERIVATIVES.items()}
     if not general:
+        _kink([x for d in derivatives.values() for x in d], at_point, _where(parameters, (u0, v0)))
         _precheck({SURFACE_NAMES[n]: d for n, d in derivatives.items()}, at_point, _where(parameters, (u0, v0)))
     result = surface.at(u0, v0)
     exact = {name: sp.simplify(d.subs(at_point)) for name, d in derivatives.items()} | dict(result.exact)

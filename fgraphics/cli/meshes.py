@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import re
 import sys
 
 import numpy as np
@@ -102,12 +103,15 @@ def mesh_answer(source: str) -> dict[str, dict]:
     return out
 
 
-PER_VERTEX = ("x", "y", "z", "angle_defect", "area", "H", "K")
+PER_VERTEX = ("x", "y", "z", "angle_defect", "area", "H", "K", "boundary")
+#: what the per-vertex table says of its boundary vertices
+BOUNDARY_NOTE = ("{count} boundary vertex(es) (boundary = 1): their angle_defect is π − Σθ, the Gauss–Bonnet "
+                 "boundary rule (docs/conventions.md), and K = angle_defect / area there")
 
 
 def per_vertex(source: str) -> dict[str, list]:
     """Per vertex: position, angle defect Θ (2π − Σ angles; the boundary rule of Gauss–Bonnet), Voronoi area A,
-    the discrete mean curvature H = ‖Δx‖/2 signed and K = Θ/A.
+    the discrete mean curvature H = ‖Δx‖/2 signed, K = Θ/A, and 1 on the boundary (else 0).
 
     Notes: §1.6.1 (discrete Gaussian curvature) and the cotangent Laplacian's H (§1.6).
     """
@@ -118,8 +122,10 @@ def per_vertex(source: str) -> dict[str, list]:
     if len(edges) or len(vertices):  # the quantities are local: self-intersections elsewhere do not matter
         raise ValueError(f"--per-vertex needs manifold edges and vertices: {len(edges)} non-manifold edge(s), "
                          f"{len(vertices)} non-manifold vertex(es)")
+    on_boundary = np.zeros(len(V))
+    on_boundary[topology.boundary_vertices(F)] = 1
     columns = [V[:, 0], V[:, 1], V[:, 2], curvature.angle_defect(V, F), laplacian.vertex_areas(V, F),
-               curvature.mean_curvature(V, F), curvature.gaussian_curvature(V, F)]
+               curvature.mean_curvature(V, F), curvature.gaussian_curvature(V, F), on_boundary]
     return {name: np.asarray(c, dtype=np.float64).tolist() for name, c in zip(PER_VERTEX, columns)}
 
 
@@ -210,12 +216,47 @@ examples:
 }
 
 
+def per_vertex_checks(table: dict[str, list], expectations: list[str], tolerance: float | None) -> tuple[dict, list]:
+    """``--expect`` on the per-vertex table: ``NAME=VALUE`` checks every vertex (and reports the worst),
+    ``NAME[i]=VALUE`` vertex i; the rules of :func:`answers.check`. Returns (the entries checked, the checks)."""
+    entries, out = {}, []
+    for item in expectations:
+        name, _, text = item.partition("=")
+        match = re.fullmatch(r"\s*(\w+)\s*(?:\[\s*(\d+)\s*\])?\s*", name)
+        if not _ or match is None:
+            raise ValueError(f"--expect: expected NAME=VALUE or NAME[i]=VALUE, got {item!r}")
+        column, index = match.group(1), match.group(2)
+        if column not in table:
+            raise ValueError(f"--expect: no per-vertex quantity {column!r}{expressions.suggest(column, table)}; "
+                             f"--per-vertex answers {', '.join(table)} (NAME for every vertex, NAME[i] for vertex i)")
+        values = table[column]
+        if index is not None and int(index) >= len(values):
+            raise ValueError(f"--expect: {column}[{index}]: the mesh has vertices 0 to {len(values) - 1}")
+        vertices = [int(index)] if index is not None else range(len(values))
+        rows = {f"{column}[{i}]": {"exact": "—", "value": values[i]} for i in vertices}
+        checks = answers.check(rows, [f"{label}={text}" for label in rows], tolerance)
+        worst = max(checks, key=lambda c: (not c["ok"], c.get("difference") or 0))
+        failed = sum(not c["ok"] for c in checks)
+        where = (f"at vertex {index}" if index is not None else
+                 f"at every vertex: {failed} of {len(checks)} fail, the worst {worst['name']}" if failed else
+                 f"at every vertex ({len(checks)}), the worst {worst['name']}")
+        entries.update(rows)
+        out.append(worst | {"name": name.strip(), "entry": worst["name"], "where": where, "vertices": len(checks),
+                            "failed": failed, "ok": failed == 0})
+    return entries, out
+
+
 def _per_vertex_report(args) -> int:
     table = answers_run(args, lambda: per_vertex(args.source))
+    entries, checks = per_vertex_checks(table, args.expect, args.tolerance)
     rows = list(zip(*table.values()))
+    count = int(sum(table["boundary"]))
+    note = BOUNDARY_NOTE.format(count=count) if count else ""
     if args.json:
-        json.dump({"command": "mesh", "per_vertex": table}, sys.stdout, indent=2)
+        json.dump({"command": "mesh", "per_vertex": table, "checks": checks} | ({"note": note} if note else {}),
+                  sys.stdout, indent=2)
         print()
+        return 0 if all(c["ok"] for c in checks) else 1
     elif args.csv:
         out = io.StringIO()
         writer = csv.writer(out, lineterminator="\n")
@@ -226,7 +267,9 @@ def _per_vertex_report(args) -> int:
         print("  ".join(f"{name:>12}" for name in ("vertex",) + PER_VERTEX))
         for i, row in enumerate(rows):
             print("  ".join([f"{i:>12}"] + [f"{x:>12.6g}" for x in row]))
-    return 0
+    if note and not args.csv:
+        print(f"note: {note}")
+    return answers.print_checks(entries, checks)
 
 
 def answers_run(args, compute):
@@ -241,9 +284,12 @@ def add_parser(sub) -> None:
     me = parsers.command(sub, "mesh", "topology, manifoldness and discrete curvature of a mesh", EXAMPLES["mesh"])
     me.add_argument("source", help="a mesh file (OBJ, PLY, OFF, STL) or a solid: " + ", ".join(SOLIDS))
     me.add_argument("--per-vertex", action="store_true", help="a table of each vertex: " + ", ".join(PER_VERTEX))
-    me.add_argument("--csv", action="store_true", help="with --per-vertex: CSV instead of a table")
+    me.add_argument("--csv", action="store_true", help="with --per-vertex: CSV instead of a table (the PASS/FAIL "
+                    "lines of --expect follow it)")
     answers.homework_options(me, at=None, names="vertices, faces, edges, euler_characteristic, boundary_loops, "
-                             "manifold, genus, total_gaussian_curvature, H_min_max, K_min_max", numeric=False,
+                             "manifold, genus, total_gaussian_curvature, H_min_max, K_min_max; with --per-vertex "
+                             "NAME (every vertex) or NAME[i] (vertex i), NAME one of " + ", ".join(PER_VERTEX),
+                             numeric=False,
                              latex=False, seconds=300)
     me.set_defaults(run=lambda a: _per_vertex_report(a) if a.per_vertex else answers.report(
         a, answers_run(a, lambda: mesh_answer(a.source))))

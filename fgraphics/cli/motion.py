@@ -503,5 +503,5 @@ def _run(args, compute) -> int:
     """Answer exactly under the budget, and in float64 (``compute`` under :func:`float64_only`) past it or with
     ``--numeric``."""
     expressions.require_sympy()
-    (result, note), why = answers.answer(args, compute, float64_only(compute))
-    return answers.report(args, result, "; ".join(x for x in (note, why) if x))
+    result, note = answers.answer(args, compute, float64_only(compute))
+    return answers.report(args, result, note)

@@ -209,5 +209,5 @@ def _run(args) -> int:
                                  axis=args.axis, angle=args.angle, matrix=args.matrix, normalize=args.normalize,
                                  scalar_last=args.scalar_last, degrees=args.degrees)
 
-    (result, note), why = answers.answer(args, compute, float64_only(compute))
-    return answers.report(args, result, "; ".join(x for x in (note, why) if x))
+    result, note = answers.answer(args, compute, float64_only(compute))
+    return answers.report(args, result, note)

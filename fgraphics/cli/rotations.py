@@ -33,9 +33,10 @@ def quaternion(text: str, *, scalar_last: bool = False, what: str = "q") -> list
 
 
 def _norm_squared(coefficients) -> object:
+    """|q|², exactly (no ``nsimplify``: it would take 2 · 0.707106781² for 1 and pass a rounded quaternion as unit)."""
     import sympy as sp
 
-    return sp.nsimplify(sp.simplify(sum(c**2 for c in coefficients)))
+    return sp.simplify(sum(c**2 for c in coefficients))
 
 
 def unit_quaternion(text: str, *, normalize: bool = False, scalar_last: bool = False,
@@ -51,14 +52,15 @@ def unit_quaternion(text: str, *, normalize: bool = False, scalar_last: bool = F
     size = answers.to_float(sp.sqrt(n2), f"|{what}|")
     if size == 0:
         raise ValueError(f"{what}: the zero quaternion is not a rotation")
-    if not normalize:
-        if abs(size - 1) <= UNIT_ATOL:
-            return q, ""
+    if not normalize and abs(size - 1) > UNIT_ATOL:
         raise ValueError(f"{what}: not a unit quaternion (|{what}| = {answers.format_number(size)}, off by "
                          f"{abs(size - 1):.2g}); --normalize divides by |{what}|")
+    # normalised first, then used: the exact and the float64 answers are then of the same unit quaternion
     root = sp.sqrt(n2)
+    why = "" if normalize else ", within rounding"
+    off = f"{abs(size - 1):.2g}" if size != 1 else "less than float64 resolves"
     return [sp.simplify(c / root) for c in q], (f"{what} normalised: |{what}| was {answers.format_number(size)} "
-                                                  f"(off by {abs(size - 1):.2g})")
+                                                  f"(off by {off}{why})")
 
 
 def _orthonormal(M, what: str) -> None:
@@ -75,17 +77,31 @@ def _orthonormal(M, what: str) -> None:
 
 
 def rotation_from_matrix(text: str, what: str = "R") -> list:
-    """The unit quaternion (q0 ≥ 0) of a 3×3 rotation matrix, exactly (sympy's ``from_rotation_matrix``)."""
+    """The unit quaternion (q0 ≥ 0; for a half turn, its first nonzero component > 0) of a 3×3 rotation matrix,
+    exactly, by Shepperd's rule: of 4q0² = 1 + tr R and 4qᵢ² = 1 + 2Rᵢᵢ − tr R, the largest is found first (it is
+    at least 1, as the four add to 4), the other three from the off-diagonal sums and differences divided by it —
+    so half turns (tr R = −1, where q0 = 0) and near half turns are exact too."""
     import sympy as sp
-    from sympy.algebras.quaternion import Quaternion
 
-    M = sp.Matrix(expressions.parse_matrix(text, shape=(3, 3)))
-    _orthonormal(M, what)
-    q = Quaternion.from_rotation_matrix(M)
-    c = [sp.simplify(x) for x in (q.a, q.b, q.c, q.d)]
-    first = next((x for x in c if x != 0), 1)
-    return [-x for x in c] if (c[0] != 0 and answers.to_float(c[0], what) < 0) or (
-        c[0] == 0 and answers.to_float(first, what) < 0) else c
+    R = sp.Matrix(expressions.parse_matrix(text, shape=(3, 3)))
+    _orthonormal(R, what)
+    trace = R[0, 0] + R[1, 1] + R[2, 2]
+    squares = [1 + trace] + [1 + 2 * R[i, i] - trace for i in range(3)]  # 4q0², 4q1², 4q2², 4q3²
+    k = max(range(4), key=lambda i: answers.to_float(squares[i], what))
+    big = sp.sqrt(squares[k]) / 2  # |q_k|
+    # 4 q0 qᵢ = R_kj − R_jk (the antisymmetric part), 4 qᵢ qⱼ = Rᵢⱼ + Rⱼᵢ (i ≠ j ≥ 1)
+    differences = [R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]
+
+    def four_product(i, j):
+        if i == j:
+            return 4 * big**2
+        if 0 in (i, j):
+            return differences[max(i, j) - 1]
+        return R[i - 1, j - 1] + R[j - 1, i - 1]
+
+    c = [sp.simplify(four_product(k, i) / (4 * big)) for i in range(4)]
+    first = next(x for x in c if x != 0)
+    return [-x for x in c] if answers.to_float(first, what) < 0 else c
 
 
 def motion_from_matrix(text: str, what: str = "T") -> list:
@@ -122,20 +138,19 @@ def unit_dual_quaternion(text: str, *, normalize: bool = False, what: str = "sig
     c = dual_quaternion(text, what)
     p, q = c[:4], c[4:]
     n2 = _norm_squared(p)
-    dot = sp.nsimplify(sp.simplify(sum(a * b for a, b in zip(p, q))))
+    dot = sp.simplify(sum(a * b for a, b in zip(p, q)))
     size = answers.to_float(sp.sqrt(n2), f"|{what} real part|")
     if size == 0:
         raise ValueError(f"{what}: the real part is zero: not a rigid motion")
     off = max(abs(size - 1), abs(answers.to_float(dot, f"{what} p·q")))
     if n2 == 1 and dot == 0:
         return c, ""
-    if not normalize:
-        if off <= UNIT_ATOL:
-            return c, ""
+    if not normalize and off > UNIT_ATOL:
         raise ValueError(f"{what}: not a unit dual quaternion (|p| = {answers.format_number(size)}, p·q = "
                          f"{answers.format_number(answers.to_float(dot, 'p·q'))}; both must be 1 and 0); "
                          "--normalize divides by the dual norm")
     root = sp.sqrt(n2)
     p_unit = [sp.simplify(x / root) for x in p]
     q_unit = [sp.simplify(b / root - a * dot / root**3) for a, b in zip(p, q)]
-    return p_unit + q_unit, f"{what} normalised: it was off unit by {off:.2g}"
+    why = "" if normalize else ", within rounding"
+    return p_unit + q_unit, f"{what} normalised: it was off unit by {off:.2g}{why}"

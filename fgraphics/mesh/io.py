@@ -25,11 +25,82 @@ def _trimesh():
     return trimesh
 
 
+#: the mesh formats read (trimesh's), and the point files of :func:`load_points`
+MESH_SUFFIXES = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
+
+
+def _number(word: str) -> float | None:
+    try:
+        return float(word)
+    except ValueError:
+        return None
+
+
+def _obj_triangles(text: str, name: str) -> int:
+    """Check an OBJ file line by line — each ``v`` three (or four) finite numbers, each ``f`` at least three
+    vertex indices within the file's vertices (1-based, or negative: counted back from the line) — and return the
+    triangles it holds (a polygon of k corners is k − 2 of them); ``ValueError`` naming the line at fault."""
+    total = sum(1 for line in text.splitlines() if line.split()[:1] == ["v"])
+    vertices = triangles = 0
+    for number, line in enumerate(text.splitlines(), 1):
+        words = line.split("#", 1)[0].split()
+        if not words:
+            continue
+        if words[0] == "v":
+            values = [_number(w) for w in words[1:]]
+            if len(values) not in (3, 4, 6, 7) or any(x is None or not np.isfinite(x) for x in values):
+                raise ValueError(f"{name}, line {number}: a vertex needs three finite numbers, got {line.strip()!r}")
+            vertices += 1
+        elif words[0] == "f":
+            corners = [w.split("/")[0] for w in words[1:]]
+            if len(corners) < 3 or not all(c.lstrip("-").isdigit() for c in corners):
+                raise ValueError(f"{name}, line {number}: a face needs three or more vertex indices, got "
+                                 f"{line.strip()!r}")
+            for c in map(int, corners):
+                if c == 0 or c > total or c < -vertices:  # negative: counted back from this line
+                    raise ValueError(f"{name}, line {number}: vertex index {c} does not exist (the file defines "
+                                     f"vertices 1 to {total}; {vertices} before this line)")
+            triangles += len(corners) - 2
+    return triangles
+
+
+def _off_triangles(text: str, name: str) -> int:
+    """Check an OFF file (the header, then the counted vertices and faces) and return its triangles."""
+    lines = [(n, l.split("#", 1)[0].split()) for n, l in enumerate(text.splitlines(), 1)]
+    lines = [(n, w) for n, w in lines if w]
+    if not lines or lines[0][1][0] != "OFF":
+        raise ValueError(f"{name}, line 1: an OFF file starts with 'OFF'")
+    header = lines[0][1][1:] or (lines.pop(1)[1] if len(lines) > 1 else [])
+    counts = [_number(w) for w in header[:2]]
+    if len(counts) < 2 or any(c is None or c < 0 or c != int(c) for c in counts):
+        raise ValueError(f"{name}: the OFF header needs the vertex and face counts, got {' '.join(header)!r}")
+    n_vertices, n_faces = map(int, counts)
+    body = lines[1:]
+    if len(body) < n_vertices + n_faces:
+        raise ValueError(f"{name}: truncated: the header announces {n_vertices} vertices and {n_faces} faces, "
+                         f"the file holds {len(body)} lines of them")
+    for n, words in body[:n_vertices]:
+        values = [_number(w) for w in words[:3]]
+        if len(values) < 3 or any(x is None or not np.isfinite(x) for x in values):
+            raise ValueError(f"{name}, line {n}: a vertex needs three finite numbers")
+    triangles = 0
+    for n, words in body[n_vertices:n_vertices + n_faces]:
+        k = _number(words[0])
+        corners = [_number(w) for w in words[1:1 + int(k or 0)]]
+        if k is None or k < 3 or len(corners) < k or any(c is None or not 0 <= c < n_vertices for c in corners):
+            raise ValueError(f"{name}, line {n}: a face needs a count k ≥ 3 and k vertex indices in [0, "
+                             f"{n_vertices})")
+        triangles += int(k) - 2
+    return triangles
+
+
 def load_mesh(path) -> tuple[np.ndarray, np.ndarray]:
-    """(V, F) of a mesh file (OBJ, PLY, STL, OFF, ... — whatever trimesh reads), as float64 and int64 arrays.
+    """(V, F) of a mesh file (OBJ, PLY, STL, OFF, glTF — whatever trimesh reads), as float64 and int64 arrays.
 
     Notes: Definition 2.1.3 (a triangle mesh as vertices and faces). Several objects in one file are concatenated;
-    polygons are triangulated by trimesh.
+    polygons are triangulated by trimesh. OBJ and OFF files are checked line by line first, so that a damaged file
+    (an index beyond the vertices, a truncated list, a NaN) is refused naming the line at fault, and a file whose
+    faces do not all load is refused rather than read in part.
 
     Parameters
     ----------
@@ -43,9 +114,23 @@ def load_mesh(path) -> tuple[np.ndarray, np.ndarray]:
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"path: no such mesh file {str(path)!r}")
-    geometry = _trimesh().load(path, process=False, force="mesh")
+    suffix = path.suffix.lower()
+    if suffix not in MESH_SUFFIXES:
+        points = f"; {path.name} looks like a point file (read by `fgraphics mls`)" if suffix in POINT_SUFFIXES \
+            else ""
+        raise ValueError(f"{path.name}: not a mesh format read here ({', '.join(MESH_SUFFIXES)}){points}")
+    expected = None
+    if suffix in (".obj", ".off"):
+        text = path.read_text(encoding="utf-8", errors="replace")
+        expected = (_obj_triangles if suffix == ".obj" else _off_triangles)(text, path.name)
+    try:
+        geometry = _trimesh().load(path, process=False, force="mesh")
+    except (ValueError, IndexError, KeyError, TypeError, AttributeError) as exc:  # trimesh's parse errors
+        raise ValueError(f"{path.name}: cannot read it as {suffix[1:].upper()} ({type(exc).__name__}: {exc})") from None
     V = v.finite_array(np.asarray(geometry.vertices, dtype=np.float64).reshape(-1, 3), "vertices")
     F = np.asarray(getattr(geometry, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+    if expected is not None and len(F) != expected:
+        raise ValueError(f"{path.name}: the file holds {expected} triangles but {len(F)} loaded: damaged faces?")
     return V, v.faces(F, "faces", len(V))
 
 

@@ -168,7 +168,7 @@ def test_answers_that_were_missing(tmp_path):
     assert r["results"]["axis_point"]["exact"] == "(1/2, 1/2, 0)" and r["results"]["pitch"]["exact"] == "4/pi"
     r = spawn("mesh", "dodecahedron", "--per-vertex", "--csv")
     rows = r.stdout.splitlines()
-    assert rows[0] == "x,y,z,angle_defect,area,H,K" and len(rows) == 21
+    assert rows[0] == "x,y,z,angle_defect,area,H,K,boundary" and len(rows) == 21
     assert sum(float(row.split(",")[3]) for row in rows[1:]) == pytest.approx(4 * np.pi, rel=1e-12)
     P = np.random.default_rng(0).normal(size=(5, 3))
     R = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
@@ -202,3 +202,79 @@ def test_a_missing_extra_is_named_in_one_line(tmp_path):
                         (["mesh", str(tmp_path / "tri.obj")], "mesh"), (["render", "cornell", "--spp", "1"], "oracles")):
         r = subprocess.run([sys.executable, "-c", block, *argv], capture_output=True, text=True, timeout=120)
         _refused(r, f"fgraphics[{extra}]")
+
+
+# ------------------------------------------------- inputs a homework set contains, which were internal errors (#36)
+
+from cli_run import run  # noqa: E402
+
+HALF_TURNS = ["-1,0,0; 0,-1,0; 0,0,1", "1,0,0; 0,-1,0; 0,0,-1", "-1,0,0; 0,1,0; 0,0,-1", "0,1,0; 1,0,0; 0,0,-1",
+              "-0.5,0,0.8660254037844386; 0,-1,0; 0.8660254037844386,0,0.5",  # a half turn about a tilted axis
+              "cos(pi-1e-8),-sin(pi-1e-8),0; sin(pi-1e-8),cos(pi-1e-8),0; 0,0,1"]  # 1e-8 short of a half turn
+
+
+@pytest.mark.parametrize("R", HALF_TURNS)
+@pytest.mark.parametrize("numeric", [False, True])
+def test_half_turns_in_every_rotation_command(R, numeric):
+    T = "; ".join(f"{row}, {t}" for row, t in zip(R.split(";"), (1, 0, 2))) + "; 0,0,0,1"
+    extra = ["--numeric"] if numeric else []
+    commands = [["quat", "from-matrix", R], ["quat", "axis-angle", R], ["quat", "rotate", R, "--vector", "1,2,3"],
+                ["slerp", "1", R, "--tau", "0.5"], ["screw", "--matrix", T], ["dualquat", "from-matrix", T]]
+    for args in commands:
+        r = run(*args, *(extra if args[0] in ("quat", "screw") else []), "--json")
+        assert r.returncode == 0, (args, r.stderr)
+    # the half turn about z, exactly: q = k, θ = π, and L_q(1, 2, 3) = (−1, −2, 3)
+    if R == HALF_TURNS[0]:
+        assert json.loads(run("quat", "from-matrix", R, "--json").stdout)["results"]["q"]["exact"] == "(0, 0, 0, 1)"
+        got = json.loads(run("quat", "rotate", R, "--vector", "1,2,3", "--json").stdout)["results"]["result"]
+        assert got["value"] == [-1.0, -2.0, 3.0]
+
+
+@pytest.mark.parametrize("digits", [4, 6, 7, 8, 9, 10, 12, 17])
+def test_normalize_takes_a_rounded_unit_quaternion_of_any_length(digits):
+    c = f"{np.cos(np.pi / 4):.{digits}f}"
+    for command in (["quat", "rotate", f"{c} + {c}k", "--vector", "1,0,0"], ["slerp", "1", f"{c} + {c}k", "--tau", "1"],
+                    ["screw", "--dualquat", f"{c} + {c}k"]):
+        r = run(*command, "--normalize", "--json")
+        assert r.returncode == 0, (command, r.stderr)
+        assert "normalised" in json.loads(r.stdout)["note"]
+    r = run("quat", "rotate", f"{c} + {c}k", "--vector", "1,0,0", "--json")  # without --normalize
+    off = abs(2 * float(c) ** 2 - 1) / 2
+    assert r.returncode == (0 if off <= 1e-9 else 2), r.stderr
+    if r.returncode == 0:
+        assert np.allclose(json.loads(r.stdout)["results"]["result"]["value"], [0, 1, 0], atol=1e-15)
+
+
+def test_kinks_limits_files_and_degrees_are_answered_or_refused_in_one_line():
+    r = run("curve", "(t, abs(t))", "--at", "0")
+    assert r.returncode == 2 and "not differentiable at t = 0" in r.stderr
+    assert run("curve", "(t, abs(t))", "--at", "1").returncode == 0  # away from the kink
+    assert run("surface", "(u, v, abs(u - 1))", "--at", "1,0").returncode == 2
+    r = run("curve", "(t, sin(t)/t)", "--at", "0", "--expect", "kappa=1/3", "--json")  # the limit of a 0/0
+    data = json.loads(r.stdout)
+    assert r.returncode == 0 and "answered by its limit" in data["note"] and data["results"]["gamma"]["exact"] == "(0, 1)"
+    assert run("curve", "(t, 1/t)", "--at", "0").returncode == 2  # a pole has no limit
+    r = run("quat", "from-axis-angle", "--axis", "0,0,1", "--angle", "pi/2", "--degrees")
+    assert r.returncode == 2 and "drop --degrees" in r.stderr
+    assert run("quat", "from-axis-angle", "--axis", "0,0,1", "--angle", "90", "--degrees").returncode == 0
+
+
+def test_a_point_file_given_to_mesh_is_refused_naming_the_formats(tmp_path):
+    pytest.importorskip("trimesh")
+    (tmp_path / "P.txt").write_text("0 0 0\n1 0 0\n", encoding="utf-8")
+    r = run("mesh", str(tmp_path / "P.txt"))
+    assert r.returncode == 2 and ".obj" in r.stderr and "point file" in r.stderr
+    (tmp_path / "broken.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n", encoding="utf-8")
+    r = run("mesh", str(tmp_path / "broken.obj"))
+    assert r.returncode == 2 and "line 5" in r.stderr
+
+
+def test_an_internal_error_names_no_address_that_does_not_exist(monkeypatch):
+    from fgraphics.cli import quaternions
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("a bug")
+
+    monkeypatch.setattr(quaternions, "quaternion_answer", broken)
+    r = run("quat", "norm", "1 + i")
+    assert r.returncode == 3 and "http" not in r.stderr and "--debug" in r.stderr and "Traceback" not in r.stderr

@@ -46,3 +46,38 @@ def test_point_files_are_read_as_written(tmp_path):
     (tmp_path / "nan.txt").write_text("1 2 nan\n")
     with pytest.raises(ValueError):
         io.load_points(tmp_path / "nan.txt")
+
+
+@pytest.mark.notes("def-2.1.3")
+@pytest.mark.parametrize("name, text, refusal", [
+    ("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n", "line 5: vertex index 9 does not exist"),
+    ("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "line 4: vertex index 0 does not exist"),
+    ("truncated.obj", "v 0 0 0\nv 1 0 0\nv 0 1\n", "line 3: a vertex needs three finite numbers"),
+    ("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "line 2: a vertex needs three finite numbers"),
+    ("edge.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n", "line 5: a face needs three or more"),
+    ("letters.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 x 3\n", "line 4: a face needs three or more"),
+    ("truncated.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "truncated: the header announces 3 vertices"),
+    ("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n", "line 6: a face needs a count"),
+    ("header.off", "3 1 0\n0 0 0\n", "line 1: an OFF file starts with 'OFF'"),
+    ("points.txt", "0 0 0\n1 0 0\n", "not a mesh format read here .* a point file"),
+])
+def test_a_damaged_mesh_file_is_refused_naming_the_line_at_fault(tmp_path, name, text, refusal):
+    pytest.importorskip("trimesh")
+    from fgraphics.mesh import io
+
+    (tmp_path / name).write_text(text, encoding="utf-8")
+    with pytest.raises(ValueError, match=refusal):
+        io.load_mesh(tmp_path / name)
+
+
+def test_polygons_negative_indices_and_texture_indices_are_read(tmp_path):
+    pytest.importorskip("trimesh")
+    from fgraphics.mesh import io
+
+    # a quad (two triangles) with v/vt/vn corners, and a triangle by negative (relative) indices
+    text = ("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nvt 0 0\nvn 0 0 1\n"
+            "f 1/1/1 2/1/1 3/1/1 4/1/1\nf -5 -4 -1\n")
+    (tmp_path / "mixed.obj").write_text(text, encoding="utf-8")
+    V, F = io.load_mesh(tmp_path / "mixed.obj")
+    assert V.shape == (5, 3) and len(F) == 3
+    assert {tuple(sorted(f)) for f in F.tolist()} >= {(0, 1, 4)}
