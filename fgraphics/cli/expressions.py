@@ -38,7 +38,7 @@ from typing import Sequence
 from .budget import MissingExtra
 
 __all__ = ["parse", "parse_vector", "parse_quaternion", "parse_dual_quaternion", "parse_angle", "parse_number",
-           "parse_numbers", "parse_matrix", "suggest", "require_sympy", "FUNCTIONS", "MAX_LENGTH", "MAX_DEPTH",
+           "parse_numbers", "parse_matrix", "matrix_rows", "is_matrix", "suggest", "require_sympy", "FUNCTIONS", "MAX_LENGTH", "MAX_DEPTH",
            "MAX_EXPONENT",
            "MAX_DIGITS"]
 
@@ -85,6 +85,10 @@ def suggest(name: str, candidates) -> str:
     """ "; did you mean 'x'?" when a candidate is close to ``name`` (else "")."""
     close = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.6)
     return f"; did you mean {close[0]!r}?" if close else ""
+
+
+#: operators whose left-associated chains count as one level of nesting
+_CHAINS = ((ast.Add, ast.Sub), (ast.Mult, ast.Div))
 
 
 def _clean(text: str) -> str:
@@ -220,7 +224,11 @@ class _Builder:
         if isinstance(node, ast.BinOp):
             if type(node.op) in _OPERATORS:
                 raise ValueError(_OPERATORS[type(node.op)])
-            left = self.build(node.left, depth + 1)
+            # a sum or product of many terms (t + t**2 + … + t**24) is a long chain, not deep nesting: the left
+            # operand of the same kind of operator stays at this depth
+            chained = isinstance(node.left, ast.BinOp) and any(
+                isinstance(node.op, kind) and isinstance(node.left.op, kind) for kind in _CHAINS)
+            left = self.build(node.left, depth if chained else depth + 1)
             if isinstance(node.op, ast.Pow):
                 return self._power(left, node.right, depth)
             right = self.build(node.right, depth + 1)
@@ -381,18 +389,62 @@ def parse_angle(text: str, *, degrees: bool = False):
     return value * sp.pi / 180 if degrees and not written_in_degrees else value
 
 
+_FACTOR = re.compile(r"(?s)\s*(?P<factor>[^,;\[\]]+?)\s*\*\s*(?P<body>[\[(].*[\])])\s*")
+
+
+def _enclosed(text: str) -> bool:
+    """Whether the first bracket of ``text`` closes at its last character."""
+    level = 0
+    for i, c in enumerate(text):
+        if c in "([":
+            level += 1
+        elif c in ")]":
+            level -= 1
+        if level == 0:
+            return i == len(text) - 1
+    return False
+
+
+def matrix_rows(text: str) -> tuple[object, list[str]]:
+    """(a scalar factor or None, the rows' texts, entries separated by commas) of a matrix written as people do:
+    rows separated by ``;`` or by new lines, or as ``[[…], […], […]]``; entries by commas, or by spaces in a row
+    without a comma; a scalar factor in front (``(1/25)*(9, 12, -20; …)``, ``1/25 * [[…]]``)."""
+    if not isinstance(text, str):
+        raise ValueError(f"expected a matrix as text, got {type(text).__name__}")
+    factor, body = None, text.strip()
+    match = _FACTOR.fullmatch(body)
+    if match and _enclosed(match.group("body")) and re.search(r"[;\n]|\[\s*\[", match.group("body")):
+        factor, body = parse_number(match.group("factor")), match.group("body").strip()
+    if body[:1] in "([" and _enclosed(body) and re.search(r"[;\n]|^\[\s*\[", body):
+        body = body[1:-1].strip()  # the brackets around the whole matrix
+    if body.startswith("["):  # [a, b, c], [d, e, f], ...: one bracket a row
+        rows = [r.strip().strip("[]") for r in re.split(r"\]\s*,?\s*\[", body)]
+    else:
+        rows = [r for r in re.split(r"[;\n]", body) if r.strip()]
+    return factor, [r if "," in r else ", ".join(r.split()) for r in rows]
+
+
+def is_matrix(text: str) -> bool:
+    """A matrix is written row by row: ';' or new lines between the rows, or ``[[…], …]``."""
+    return ";" in text or "\n" in text.strip() or re.search(r"\[\s*\[|\]\s*,\s*\[", text) is not None
+
+
 def parse_matrix(text: str, *, shape: tuple[int, int] | Sequence[tuple[int, int]] = (4, 4)) -> list:
-    """A matrix written row by row, rows separated by ``;`` and entries by ``,``: ``"0,-1,0,1; 1,0,0,0; 0,0,1,2"``.
-    ``shape`` is one shape or several allowed ones. For a 4×4 homogeneous matrix the last row (0, 0, 0, 1) may be
-    left out. Returns a list of rows of exact numbers."""
+    """A matrix written row by row (:func:`matrix_rows`: ``"0,-1,0,1; 1,0,0,0; 0,0,1,2"``, ``[[0, -1, 0], …]``,
+    rows on lines of their own, a scalar factor in front). ``shape`` is one shape or several allowed ones. For a
+    4×4 homogeneous matrix the last row (0, 0, 0, 1) may be left out. Returns a list of rows of exact numbers."""
     shapes = [tuple(shape)] if isinstance(shape[0], int) else [tuple(x) for x in shape]
-    rows = [parse_numbers(r) for r in _clean(text).split(";")]
+    factor, texts = matrix_rows(text)
+    rows = [parse_numbers(r) for r in texts]
+    if factor is not None:
+        rows = [[factor * x for x in r] for r in rows]
     if len(rows) == 3 and (4, 4) in shapes and (3, 4) not in shapes and all(len(r) == 4 for r in rows):
         rows.append([0, 0, 0, 1])  # the homogeneous row, implied
     got = (len(rows), len(rows[0]))
     if got not in shapes or any(len(r) != got[1] for r in rows):
         described = " or ".join(f"{n}×{m}" for n, m in shapes)
         widths = sorted({len(r) for r in rows})
-        raise ValueError(f"expected a {described} matrix, rows separated by ';' and entries by ','; got {len(rows)} "
+        raise ValueError(f"expected a {described} matrix, rows separated by ';' (or new lines) and entries by ',' "
+                         f"(or spaces); got {len(rows)} "
                          f"row(s) of {' or '.join(map(str, widths))} entries")
     return rows

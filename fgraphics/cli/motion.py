@@ -1,7 +1,7 @@
 """``fgraphics dualquat | screw | slerp | sclerp | qlb | dlb``: rigid motions of §3.4–§3.5.
 
 Dual quaternions are written σ = p + εq with ``eps`` (or ε) for the dual unit, e.g. ``"1 + eps (0.5 i)"`` (the
-translation (1, 0, 0)), or as eight numbers; a rigid 4×4 (or 3×4) matrix row by row, ``"0,-1,0,1; 1,0,0,0;
+translation (1, 0, 0)), or as eight numbers; a rigid 4×4 (or 3×4, or a 3×3 rotation) matrix row by row, ``"0,-1,0,1; 1,0,0,0;
 0,0,1,2"``, is taken wherever a motion is; quaternions as ``q0 + q1 i + q2 j + q3 k`` and 3×3 rotation matrices
 wherever a rotation is (:mod:`fgraphics.cli.rotations`). The algebra of ``dualquat`` and ``screw`` is exact
 (sympy) and checked against the float64 reference of :mod:`fgraphics.dualquat`; the blends are the float64
@@ -145,13 +145,11 @@ def dualquat_answer(operation: str, sigma: str | None = None, *, other: str | No
     if operation == "from-matrix":
         text = matrix or sigma
         if text is None:
-            raise ValueError("from-matrix needs --matrix (a rigid 4×4 or 3×4 matrix, rows separated by ';')")
+            raise ValueError("from-matrix needs --matrix (a rigid 4×4 or 3×4 matrix, or a 3×3 rotation, rows separated by ';')")
         c = rotations.motion_from_matrix(text, "--matrix")
-        T = np.array([[answers.to_float(x, "--matrix") for x in row]
-                      for row in expressions.parse_matrix(text, shape=[(4, 4), (3, 4)])])
-        if T.shape == (3, 4):
-            T = np.vstack([T, [0, 0, 0, 1]])
-        return {"sigma": agree(c, dq.dualquat_from_matrix(T, atol=1e-6), label="σ (real part q0 ≥ 0)")}, ""
+        T = np.array([[answers.to_float(x, "--matrix") for x in row] for row in rotations.motion_matrix(text)])
+        return ({"sigma": agree(c, dq.dualquat_from_matrix(T, atol=1e-6), label="σ (real part q0 ≥ 0)")},
+                rotations.motion_note(text))
     if sigma is None:
         raise ValueError(f"{operation} needs a dual quaternion, e.g. \"1 + eps (0.5 i)\"")
     note = ""
@@ -232,7 +230,7 @@ def _motion(axis, angle, translation, matrix, dualquat, degrees, normalize):
     if matrix is not None or dualquat is not None:
         note = ""
         if matrix is not None:
-            c = rotations.motion_from_matrix(matrix, "--matrix")
+            c, note = rotations.motion_from_matrix(matrix, "--matrix"), rotations.motion_note(matrix)
         else:
             c, note = rotations.unit_dual_quaternion(dualquat, normalize=normalize, what="--dualquat")
         p, q = _split(c)
@@ -427,7 +425,7 @@ def add_parser(sub) -> None:
     dq.add_argument("--point", metavar="X,Y,Z", help="apply: the point to move")
     dq.add_argument("--rotation", metavar="Q", help="from-rt: " + _Q)
     dq.add_argument("--translation", metavar="X,Y,Z", help="from-rt: the translation (after the rotation)")
-    dq.add_argument("--matrix", metavar="ROWS", help='from-matrix: a rigid 4×4 (or 3×4) matrix, "r11,r12,r13,t1; ..."')
+    dq.add_argument("--matrix", metavar="ROWS", help='from-matrix: a rigid 4×4 (or 3×4, or a 3×3 rotation) matrix, "r11,r12,r13,t1; ..."')
     dq.add_argument("--normalize", action="store_true", help="divide a rounded unit σ by its dual norm")
     answers.homework_options(dq, at=None, names="result (mul norm inv), quaternion_conjugate, dual_conjugate, "
                              "composite_conjugate (conj), matrix, point (apply), l_hat, m, theta, d, axis_point, "
@@ -442,7 +440,7 @@ def add_parser(sub) -> None:
     sc.add_argument("--angle", help="rotation angle: 90deg, pi/2, 1.2 (radians unless deg or --degrees)")
     sc.add_argument("--degrees", action="store_true", help="read a bare --angle in degrees")
     sc.add_argument("--translation", default="0,0,0", metavar="X,Y,Z", help="then translate by this")
-    sc.add_argument("--matrix", metavar="ROWS", help="or: the motion as a rigid 4×4 (or 3×4) matrix, rows by ';'")
+    sc.add_argument("--matrix", metavar="ROWS", help="or: the motion as a rigid 4×4 (or 3×4, or a 3×3 rotation) matrix, rows by ';'")
     sc.add_argument("--dualquat", metavar="SIGMA", help="or: the motion as a unit dual quaternion p + eps q")
     sc.add_argument("--point", metavar="X,Y,Z", help="also move this point")
     sc.add_argument("--normalize", action="store_true", help="divide a rounded unit --dualquat by its dual norm")

@@ -17,9 +17,7 @@ __all__ = ["quaternion", "unit_quaternion", "rotation_from_matrix", "dual_quater
 UNIT_ATOL = 1e-9
 
 
-def is_matrix(text: str) -> bool:
-    """A matrix is written row by row with ';' between the rows."""
-    return ";" in text
+is_matrix = expressions.is_matrix
 
 
 def quaternion(text: str, *, scalar_last: bool = False, what: str = "q") -> list:
@@ -104,13 +102,30 @@ def rotation_from_matrix(text: str, what: str = "R") -> list:
     return [-x for x in c] if answers.to_float(first, what) < 0 else c
 
 
+#: the shapes a rigid motion is written in: homogeneous 4×4, 3×4 (the last row implied), 3×3 (a rotation, t = 0)
+MOTION_SHAPES = [(4, 4), (3, 4), (3, 3)]
+
+
+def motion_note(text: str) -> str:
+    """The note for a rigid motion written as a 3×3 rotation matrix ("" otherwise)."""
+    rows = expressions.parse_matrix(text, shape=MOTION_SHAPES)
+    return "a 3×3 matrix: the rotation alone, translation 0" if len(rows[0]) == 3 else ""
+
+
+def motion_matrix(text: str, what: str = "T") -> list:
+    """The rows of a rigid motion's 4×4 matrix as written in any of :data:`MOTION_SHAPES` (exact numbers)."""
+    rows = expressions.parse_matrix(text, shape=MOTION_SHAPES)
+    if len(rows[0]) == 3:
+        rows = [r + [0] for r in rows]
+    return rows if len(rows) == 4 else rows + [[0, 0, 0, 1]]
+
+
 def motion_from_matrix(text: str, what: str = "T") -> list:
-    """The unit dual quaternion σ = r + (ε/2) t r (r0 ≥ 0) of a rigid 4×4 (or 3×4) matrix, exactly."""
+    """The unit dual quaternion σ = r + (ε/2) t r (r0 ≥ 0) of a rigid 4×4, 3×4 or 3×3 matrix, exactly."""
     import sympy as sp
     from sympy.algebras.quaternion import Quaternion
 
-    rows = expressions.parse_matrix(text, shape=[(4, 4), (3, 4)])
-    M = sp.Matrix(rows)
+    M = sp.Matrix(motion_matrix(text, what))
     if M.shape == (4, 4) and list(M[3, :]) != [0, 0, 0, 1]:
         raise ValueError(f"{what}: the last row of a rigid 4×4 matrix is (0, 0, 0, 1)")
     R, t = M[:3, :3], M[:3, 3]

@@ -278,3 +278,28 @@ def test_an_internal_error_names_no_address_that_does_not_exist(monkeypatch):
     monkeypatch.setattr(quaternions, "quaternion_answer", broken)
     r = run("quat", "norm", "1 + i")
     assert r.returncode == 3 and "http" not in r.stderr and "--debug" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("written", [
+    "0,-1,0; 1,0,0; 0,0,1", "[[0,-1,0],[1,0,0],[0,0,1]]", "[0, -1, 0], [1, 0, 0], [0, 0, 1]", "0 -1 0; 1 0 0; 0 0 1",
+    "0 -1 0\n1 0 0\n0 0 1", "2 * (0,-1/2,0; 1/2,0,0; 0,0,1/2)", "1/2 * [[0,-2,0],[2,0,0],[0,0,2]]",
+    "cos(pi/2) -sin(pi/2) 0; sin(pi/2) cos(pi/2) 0; 0 0 1",
+])
+def test_matrices_in_the_notations_people_write(written):
+    # the quarter turn about z however written: q = (√2/2)(1 + k); as a rigid motion, translation 0 with a note
+    r = run("quat", "from-matrix", written, "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["results"]["q"]["exact"] == "(sqrt(2)/2, 0, 0, sqrt(2)/2)"
+    r = run("screw", "--matrix", written, "--json")
+    assert r.returncode == 0 and "translation 0" in json.loads(r.stdout)["note"], r.stderr
+
+
+def test_a_long_sum_is_a_chain_not_a_deep_nesting():
+    terms = " + ".join(f"t**{k}" for k in range(1, 25))  # 142 characters, 24 terms
+    r = run("curve", f"(t, {terms})", "--at", "0", "--expect", "gamma_prime=1, 1")
+    assert r.returncode == 0, r.stderr
+    nested = "(" * 30 + "t" + ")" * 30  # nesting is still bounded
+    assert run("curve", f"(t, sin{nested})", "--at", "0").returncode in (0, 2)
+    deep = "sin(" * 30 + "t" + ")" * 30
+    r = run("curve", f"(t, {deep})", "--at", "0")
+    assert r.returncode == 2 and "nested too deeply" in r.stderr
