@@ -228,3 +228,31 @@ def test_the_signature_shows_an_example_whose_answer_is_not_empty():
     assert "def non_manifold_edges(F)" in text and "example (torus with a fin" in text, text
     assert "answer: [[0, 6]]" in text and "--subject mymodule:non_manifold_edges" in text
     assert "example (" in subject.signature(registry.get("sec-1.1.3-curvature"))
+
+
+def test_a_failure_reads_alike_for_sparse_and_dense_answers_and_quiet_still_prints_it(tmp_path, monkeypatch):
+    from cli_run import run
+
+    # a sign-flipped cotangent Laplacian: its sparse answer is printed as a dense array, like the expected one,
+    # with the largest differences and their indices
+    (tmp_path / "flipped.py").write_text("from fgraphics.mesh import laplacian\n\ndef cot(V, F):\n"
+                                         "    return -laplacian.cotangent_laplacian(V, F)\n", encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    r = run("conformance", "--id", "sec-1.6.1-cotangent-laplacian", "--subject", "flipped:cot", "--quiet")
+    assert r.returncode == 1
+    assert "FAIL flipped:cot fails sec-1.6.1-cotangent-laplacian" in r.stdout
+    assert "Compressed Sparse" not in r.stdout and "largest differences: [" in r.stdout
+
+
+def test_the_signature_says_how_a_callable_argument_is_called():
+    text = conformance.signature(registry.get("sec-4.2.1-uniform-estimator"))
+    assert "brdf: called as brdf(…) — f_r(ω_i) for local incident directions ``(N, 3)``" in text
+    assert "visible: called as visible(…)" in conformance.signature(registry.get("def-4.2.3"))
+
+
+def test_largest_differences_name_the_entries():
+    from fgraphics.conformance.compare import largest_differences
+
+    assert largest_differences([[1.0, 2], [3, 4]], [[1.0, 2], [3, 5]], count=2) == "[1, 1]: expected 5, got 4"
+    assert largest_differences(1.0, 2.0) == "" and largest_differences([1.0, 2], [1.0, 2, 3]) == ""

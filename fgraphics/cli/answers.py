@@ -37,8 +37,8 @@ def _float64(value) -> complex:
     with np.errstate(all="ignore"):
         try:
             return complex(sp.lambdify([], value.xreplace(long) if long else value, modules="numpy")())
-        except (ArithmeticError, ValueError, TypeError, AttributeError):
-            return complex(np.nan)
+        except (ArithmeticError, ValueError, TypeError, AttributeError, NameError):  # NameError: a function
+            return complex(np.nan)  # numpy has no name for (DiracDelta); the exact evaluation then decides
 
 
 def _first_failure(value):

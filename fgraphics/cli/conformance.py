@@ -21,6 +21,11 @@ examples:
       a t-test of 32 runs against the exact value; on failure the smallest failing input is printed once.
   fgraphics conformance --id def-3.3.1 --mutants         wrong versions of the reference: each must fail
 every row has a kind: oracle (independent), in-house, fast, subject or mutant.
+the table's columns: id, against (the oracle, fast path, subject or mutant compared), kind, status, cases, max
+  error (the row's largest error in the tolerance's measure: relative, absolute; for Monte Carlo rows judged
+  statistically, the largest |t| of a case, and for images the fraction of failing pixels), tolerance (what that
+  error is compared with; for the statistical rows the family-wise α of the item, which each case's p-value must
+  reach — so a pass may show a |t| of 1.5 beside an α of 2.5e-4), s (the seconds the row took).
 exit status: 0 nothing failed or errored, 1 a row failed or errored, 2 bad usage or input, 3 an internal error."""
 
 
@@ -49,7 +54,7 @@ def add_parser(sub) -> None:
                    "the items it implements, the adapter, the max error, the deviations we document")
     c.add_argument("--from", dest="from_json", metavar="FILE", help="use this saved --json report instead of running "
                    "(with --libraries: docs/libraries.md from docs/conformance.json)")
-    c.add_argument("--quiet", action="store_true", help="no progress bar and no table")
+    c.add_argument("--quiet", action="store_true", help="no progress bar and no table; failures are still printed")
     c.add_argument("--jobs", type=int, default=1, metavar="N", help="run the items in N worker processes (0: one "
                    "per core; default 1); a --subject always runs in this process")
     c.set_defaults(run=_conformance)
@@ -119,6 +124,7 @@ def _conformance(args) -> int:
         from ..conformance import libraries
 
         Path(args.libraries).write_text(libraries.markdown(items, data), encoding="utf-8")
+    out = sys.stderr if args.json == "-" else sys.stdout
     if not args.quiet:
         console = None
         if args.json == "-":
@@ -126,13 +132,18 @@ def _conformance(args) -> int:
 
             console = Console(stderr=True)
         conformance.print_table(results, console=console)
+    else:  # no table, but every failure still says so
         for r in results:
-            if r.counterexample:
-                out = sys.stderr if args.json == "-" else sys.stdout
-                ce = r.counterexample
-                print(f"\n{r.against} fails {r.id} ({r.notes}): {ce['why']}\n  smallest failing case: {ce['case']}\n"
-                      f"  input:     {ce['input']}\n  expected:  {ce['expected']}\n  got:       {ce['got']}\n"
-                      f"  error:     {ce['error']}\n  tolerance: {ce['tolerance']}", file=out)
+            if r.status in ("fail", "error") and not r.counterexample:
+                print(f"{r.status.upper()} {r.id} against {r.against}: {r.detail}", file=out)
+    for r in results:
+        if r.counterexample:
+            ce = r.counterexample
+            differences = f"\n  largest differences: {ce['differences']}" if ce.get("differences") else ""
+            print(f"\n{'FAIL ' if args.quiet else ''}{r.against} fails {r.id} ({r.notes}): {ce['why']}\n"
+                  f"  smallest failing case: {ce['case']}\n  input:     {ce['input']}\n  expected:  {ce['expected']}\n"
+                  f"  got:       {ce['got']}{differences}\n  error:     {ce['error']}\n  tolerance: {ce['tolerance']}",
+                  file=out)
     if not results:
         print("nothing to run: no implemented item matches", file=sys.stderr)
     return 1 if any(r.status in ("fail", "error") for r in results) else 0

@@ -65,7 +65,7 @@ def _kink(formulas, at: dict, where: str) -> None:
 
     for formula in formulas:
         for atom in formula.atoms(sp.Abs, sp.sign, sp.Heaviside, sp.DiracDelta):
-            if sp.simplify(atom.args[0].subs(at)) == 0:
+            if sp.simplify(atom.args[0].subs(at)).is_zero:  # (a float 0.0 is not == 0 in sympy)
                 raise ValueError(f"the formula is not differentiable at {where}: {atom} has a kink there "
                                  f"({atom.args[0]} = 0); the one-sided derivatives differ")
 
@@ -180,9 +180,14 @@ def _lambdified(vectors: list, symbols: list, point: list[float], where: str) ->
     """Float64 values of sympy vectors at a point (numpy's arithmetic), refused when not finite."""
     import sympy as sp
 
+    at = dict(zip(symbols, point))
+    described = ", ".join(f"{x} = {answers.format_number(p)}" for x, p in zip(symbols, point))
     out = []
     for r, vector in enumerate(vectors):
-        f = sp.lambdify(symbols, list(vector), modules="numpy")
+        _kink(vector, at, described)
+        # δ(g) (the second derivative of |g|) is 0 away from g = 0, the only place the kink check lets through
+        vector = [x.replace(sp.DiracDelta, lambda *args: sp.Integer(0)) for x in vector]
+        f = sp.lambdify(symbols, vector, modules="numpy")
         with np.errstate(all="ignore"):
             value = np.array([complex(x) for x in f(*point)])
         if not np.all(np.isfinite(value)) or np.any(value.imag != 0):
@@ -321,6 +326,7 @@ def implicit_answer(formula: str, at: str) -> dict[str, dict]:
     grad = sp.Matrix([f.diff(c) for c in X])
     H = sp.hessian(f, X)
     where = _where(names, point)
+    _kink([f, *grad, *H], at_point, where)
     _precheck({"f": [f], "∇f": list(grad), "the Hessian of f": list(H)}, at_point, where)
     g0, H0, f0 = grad.subs(at_point), H.subs(at_point), f.subs(at_point)
     norm = sp.sqrt(sp.simplify(g0.dot(g0)))

@@ -122,8 +122,33 @@ def shape_mismatch(got: Any, expected: Any) -> str | None:
     return None
 
 
+def _dense(value: Any) -> Any:
+    """A scipy sparse matrix as its dense array (printed and compared like a dense answer); anything else as is."""
+    return value.toarray() if hasattr(value, "toarray") and hasattr(value, "nnz") else value
+
+
+def largest_differences(got: Any, expected: Any, count: int = 4) -> str:
+    """The ``count`` entries where an array answer is furthest from the expected one, with their indices
+    (``[0, 1]: expected 0.5, got -0.5``); "" where the two are not numeric arrays of one shape."""
+    try:
+        g = np.asarray(_dense(got), dtype=np.float64)
+        e = np.asarray(_dense(expected), dtype=np.float64)
+    except (TypeError, ValueError):
+        return ""
+    if g.shape != e.shape or g.ndim == 0 or g.size < 2:
+        return ""
+    with np.errstate(invalid="ignore"):
+        gap = np.where(np.isnan(g) != np.isnan(e), np.inf, np.nan_to_num(np.abs(g - e), nan=0.0))
+    order = np.argsort(gap, axis=None)[::-1][:count]
+    parts = [f"{[int(x) for x in np.unravel_index(i, g.shape)]}: expected {e.flat[i]:.6g}, got {g.flat[i]:.6g}"
+             for i in order if gap.flat[i] > 0]
+    return "; ".join(parts)
+
+
 def describe(value: Any, limit: int = 400) -> str:
-    """Short printable form of an input or output (callables by name, arrays to 6 digits)."""
+    """Short printable form of an input or output (callables by name, arrays to 6 digits, sparse matrices as
+    their dense arrays)."""
+    value = _dense(value)
     if callable(value) and not isinstance(value, np.ndarray):
         name = getattr(value, "__qualname__", None) or repr(value)
         return f"<callable {name}>"

@@ -22,6 +22,7 @@ from . import mutants as mutants_module
 from .compare import (
     UNDEFINED_EXCEPTIONS,
     describe,
+    largest_differences,
     reports_undefined,
     scaled_error,
     shape_mismatch,
@@ -132,17 +133,17 @@ def _judge(
                 worst = max(worst, err)
                 if not err <= tolerance.value:
                     failures.append((case, f"not one of the right answers: its defining property is off by {err:.3g}",
-                                     "any answer with the defining property", describe(out.value), err))
+                                     "any answer with the defining property", describe(out.value), err, ""))
                 continue
             if answered:
                 if kind == SUBJECT and not strict:
                     answered_undefined.append(case.name)
                     continue
                 failures.append((case, "undefined here, but a finite value was returned", "ValueError (undefined)",
-                                 describe(out.value), np.inf))
+                                 describe(out.value), np.inf, ""))
             elif out.error is not None and not isinstance(out.error, UNDEFINED_EXCEPTIONS):
                 failures.append((case, f"raised {type(out.error).__name__}", "ValueError", _one_line(out.error),
-                                 np.inf))
+                                 np.inf, ""))
             continue
         if exp.error is not None:
             errors.append(f"{case.name}: the reference raised {exp.error!r}")
@@ -150,7 +151,7 @@ def _judge(
         if out.error is not None:
             if blame:
                 failures.append((case, f"raised {type(out.error).__name__}: {_one_line(out.error)}",
-                                 describe(exp.value), _one_line(out.error), np.inf))
+                                 describe(exp.value), _one_line(out.error), np.inf, ""))
             else:
                 errors.append(f"{case.name}: raised {type(out.error).__name__}: {out.error}")
             continue
@@ -158,7 +159,7 @@ def _judge(
         worst = max(worst, err)
         if not err <= tolerance.value:
             failures.append((case, why or f"error {err:.3g} > tolerance {tolerance.value:g}", describe(exp.value),
-                             describe(out.value), err))
+                             describe(out.value), err, largest_differences(out.value, exp.value)))
     base = dict(id=d.id, notes=d.notes, title=d.title, against=against, cases=len(cases), max_error=worst,
                 tolerance=tolerance.value, seconds=round(seconds, 6), kind=kind,
                 undefined_answered=len(answered_undefined))
@@ -172,11 +173,13 @@ def _judge(
         return Result(status="error", detail=f"{len(errors)} case(s) errored; first: {errors[0]}{note}", **base)
     if failures:
         # the smallest failing case, preferring a regular case (finite error on defined input) over an edge case
-        case, why, exp_text, got_text, err = min(
+        case, why, exp_text, got_text, err, differences = min(
             failures, key=lambda f: (f[0].undefined, not np.isfinite(f[4]), _case_size(f[0])))
         counter = {"case": case.name, "input": describe(case.inputs), "expected": exp_text, "got": got_text,
                    "why": why, "error": f"{err:.3g}" if np.isfinite(err) else "–",
                    "tolerance": f"{tolerance.value:g} ({tolerance.measure})"}
+        if differences:
+            counter["differences"] = differences
         detail = (f"{len(failures)} of {len(cases)} case(s) failed; smallest failing case: {case.name} — {why}; "
                   f"input: {counter['input']}; expected: {exp_text}; got: {got_text}{extra}{note}")
         return Result(status="fail", detail=detail, counterexample=counter, **base)

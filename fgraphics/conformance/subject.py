@@ -117,6 +117,22 @@ def call_subject(function: Callable, reference: Callable, inputs: dict, expected
     return outcome, False
 
 
+def callable_parameters(function) -> list[str]:
+    """``name: how it is called`` for each parameter of ``function`` that its numpydoc ``Parameters`` section
+    types as a callable (``brdf : callable``), from that section's text."""
+    doc = inspect.getdoc(function) or ""
+    if "\nParameters\n----------\n" not in doc:
+        return []
+    section = doc.split("\nParameters\n----------\n", 1)[1].split("\n\n")[0].splitlines()
+    out = []
+    for i, line in enumerate(section):
+        name, _, kind = line.partition(" : ")
+        if kind.strip().lower().startswith("callable"):
+            text = " ".join(x.strip() for x in section[i + 1:i + 3] if x.startswith(" "))
+            out.append(f"{name.strip()}: called as {name.strip()}(…) — {text}")
+    return out
+
+
 def signature(d) -> str:
     """What a ``--subject`` for derivation ``d`` must look like: the reference's signature and summary, the
     tolerance, and the first regular case's inputs and answer (shapes), as text."""
@@ -128,6 +144,7 @@ def signature(d) -> str:
     lines = [f"{d.id} ({d.notes}): {d.title}",
              f"  def {ref.__name__}{inspect.signature(ref)}",
              f"  {doc[0] if doc else ''}"]
+    lines += [f"  {x}" for x in callable_parameters(ref)]
     if mc is not None:
         lines += [f"  an estimator: called with keyword arguments and rng= a fresh numpy Generator, {mc.runs} runs per "
                   "case; return the estimate,",

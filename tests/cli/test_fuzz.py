@@ -45,8 +45,10 @@ obj_lines = st.lists(st.one_of(
 
 def commands(tmp_path):
     return st.one_of(
-        st.builds(lambda f, g, at: ["curve", f"({f}, {g})", "--at", at], formulas(["t"]), formulas(["t"]), numbers),
-        st.builds(lambda f, at: ["surface", f"(u, v, {f})", "--at", f"{at}, 0.5"], formulas(["u", "v"]), numbers),
+        st.builds(lambda f, g, at, n: ["curve", f"({f}, {g})", "--at", at] + (["--numeric"] if n else []),
+                  formulas(["t"]), formulas(["t"]), numbers, st.booleans()),
+        st.builds(lambda f, at, n: ["surface", f"(u, v, {f})", "--at", f"{at}, 0.5"] + (["--numeric"] if n else []),
+                  formulas(["u", "v"]), numbers, st.booleans()),
         st.builds(lambda f, at: ["implicit", f, "--at", at], formulas(["x", "y", "z"]), vectors3),
         st.builds(lambda op, q, v: ["quat", op, q, "--vector", v, "--rho", "1/2", "--with", q],
                   st.sampled_from(["mul", "inv", "rotate", "log", "pow", "matrix", "axis-angle"]), quaternions, vectors3),

@@ -303,3 +303,12 @@ def test_a_long_sum_is_a_chain_not_a_deep_nesting():
     deep = "sin(" * 30 + "t" + ")" * 30
     r = run("curve", f"(t, {deep})", "--at", "0")
     assert r.returncode == 2 and "nested too deeply" in r.stderr
+
+
+def test_a_kink_is_refused_in_float64_too_and_its_delta_is_zero_elsewhere():
+    # --numeric lambdifies the derivatives: |t|'' = 2δ(t) has no numpy name (it was a NameError, exit 3)
+    r = run("curve", "(t, abs(t))", "--at", "0", "--numeric")
+    assert r.returncode == 2 and "not differentiable" in r.stderr
+    data = json.loads(run("curve", "(t, abs(t))", "--at", "0.5", "--numeric", "--json").stdout)["results"]
+    assert data["gamma_second"]["value"] == [0.0, 0.0] and data["gamma_prime"]["value"] == [1.0, 1.0]
+    assert run("surface", "(u, v, abs(u))", "--at", "0,1", "--numeric").returncode == 2

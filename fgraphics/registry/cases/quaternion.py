@@ -58,9 +58,14 @@ def unit_product_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 def product_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """Products pq of general quaternions (the zero quaternion included: its products are defined)."""
-    make = lambda label, q, rng: Case(label, {"p": random_quaternions(rng, 1, False)[0] if q.ndim == 1  # noqa: E731
-                                              else random_quaternions(rng, len(q), False), "q": q})
-    return general_cases(make, n, seed, zero_undefined=False)
+    return general_cases(_product, n, seed, zero_undefined=False)
+
+
+def _product(label, q, rng) -> Case:
+    """The case p q for the named q and a random general p, the label describing both."""
+    p = random_quaternions(rng, 1, False)[0] if q.ndim == 1 else random_quaternions(rng, len(q), False)
+    size = f"|p| = {np.linalg.norm(p):.3g}" if p.ndim == 1 else f"{len(p)} general p"
+    return Case(f"p q: q {label}; p general ({size})", {"p": p, "q": q})
 
 
 def _single_q(label, q, rng) -> Case:
