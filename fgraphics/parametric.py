@@ -56,8 +56,6 @@ def sample_curve(gamma: Callable, domain, n: int) -> tuple[np.ndarray, np.ndarra
     --------
     >>> # the unit circle γ(t) = (cos t, sin t), t ∈ [0, 2π]
     >>> g = lambda t: np.stack([np.cos(t), np.sin(t)], -1)
-    >>> dg = lambda t: np.stack([-np.sin(t), np.cos(t)], -1)
-    >>> ddg = lambda t: -g(t)
     >>> t, x = sample_curve(g, (0.0, 2 * np.pi), 5)
     >>> (t / np.pi).tolist(), (x.round(12) + 0.0).tolist()[:2]
     ([0.0, 0.5, 1.0, 1.5, 2.0], [[1.0, 0.0], [0.0, 1.0]])
