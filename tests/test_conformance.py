@@ -256,3 +256,26 @@ def test_largest_differences_name_the_entries():
 
     assert largest_differences([[1.0, 2], [3, 4]], [[1.0, 2], [3, 5]], count=2) == "[1, 1]: expected 5, got 4"
     assert largest_differences(1.0, 2.0) == "" and largest_differences([1.0, 2], [1.0, 2, 3]) == ""
+
+
+def test_an_id_is_exact_and_a_glob_selects_several():
+    items = registry.derivations()
+    assert [d.id for d in conformance.select(items, ["sec-1.1.3-frenet-serret"])] == ["sec-1.1.3-frenet-serret"]
+    several = [d.id for d in conformance.select(items, ["sec-1.1.3*"])]
+    assert "sec-1.1.3-frenet-serret-matrix" in several and len(several) == 4
+    with pytest.raises(ValueError, match=r"no registered item is 'sec-1.1.3'; for the 4 items it begins, write "
+                                         r"--id 'sec-1.1.3\*'"):
+        conformance.select(items, ["sec-1.1.3"])
+    with pytest.raises(ValueError, match="did you mean def-1.1.8"):
+        conformance.select(items, ["def-1.1.88"])
+
+
+@pytest.mark.parametrize("item, right", [("sec-1.1.3-frenet-serret", "fgraphics.curves:frenet_frame"),
+                                         ("sec-1.1.3-curvature", "fgraphics.curves:curvature")])
+def test_the_command_the_signature_prints_passes_for_a_right_implementation(item, right):
+    from cli_run import run
+
+    printed = conformance.signature(registry.get(item)).splitlines()[-1].split()
+    assert printed[:4] == ["fgraphics", "conformance", "--id", item] and printed[4] == "--subject"
+    r = run(*printed[1:5], right, "--cases", "3", "--quiet")  # the printed command, with a right subject
+    assert r.returncode == 0, r.stdout + r.stderr

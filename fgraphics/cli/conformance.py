@@ -13,7 +13,7 @@ __all__ = ["add_parser", "EXAMPLES"]
 EXAMPLES = """\
 examples:
   fgraphics conformance                                  every derivation, every oracle and fast path
-  fgraphics conformance --id def-3.3 --against scipy     one section, one oracle
+  fgraphics conformance --id 'def-3.3*' --against scipy   one section (a glob), one oracle
   fgraphics conformance --signature sec-1.1.3-curvature   how your function is called, with an example
   fgraphics conformance --id sec-1.1.3-curvature --subject mymodule:curvature
       check your own function: it is called like the reference (here curvature(gamma_prime, gamma_second)),
@@ -33,7 +33,7 @@ def add_parser(sub) -> None:
     c = sub.add_parser("conformance", help="run derivations against oracles, fast paths or your own function",
                        epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     c.add_argument("--id", action="append", metavar="ID",
-                   help="an item id or a prefix (def-1.1, sec-1.1.3); repeatable")
+                   help="an item id, exactly (def-1.1.8), or a glob for several ('def-1.1*', 'sec-1.1.3-*'); repeatable")
     c.add_argument("--against", action="append", metavar="NAME",
                    help="only these oracles/fast paths (sympy, fgraphics.fast, libigl, ...); repeatable")
     c.add_argument("--cases", type=int, default=20, metavar="N", help="random cases per derivation, besides the "

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import concurrent.futures
 import difflib
+import fnmatch
 import inspect
 import multiprocessing
 import os
@@ -390,16 +391,21 @@ def run_derivation(
 
 
 def select(all_items: Sequence[Derivation], ids: Sequence[str] | None) -> list[Derivation]:
-    """Implemented derivations whose id equals, or starts with, one of ``ids`` (all when ``ids`` is empty)."""
+    """Implemented derivations whose id is one of ``ids`` exactly, or matches one written as a glob (``def-3.3*``
+    for a section); all when ``ids`` is empty. An id that matches nothing is refused with the near misses: a bare
+    prefix no longer selects the items it begins (``sec-1.1.3-frenet-serret`` is not also ``…-matrix``)."""
 
     def matches(d: Derivation, i: str) -> bool:
-        return d.id == i or d.id.startswith(i)
+        return fnmatch.fnmatchcase(d.id, i) if any(c in i for c in "*?[") else d.id == i
 
     for i in ids or ():
         if not any(matches(d, i) for d in all_items):
-            close = difflib.get_close_matches(i, [d.id for d in all_items], n=3, cutoff=0.6)
-            raise ValueError(f"--id: no registered item matches {i!r}"
-                             + (f"; did you mean {', '.join(close)}?" if close else ""))
+            names = [d.id for d in all_items]
+            begun = [n for n in names if n.startswith(i)]
+            close = difflib.get_close_matches(i, names, n=3, cutoff=0.6)
+            hint = (f"; for the {len(begun)} items it begins, write --id '{i}*'" if begun else
+                    f"; did you mean {', '.join(close)}?" if close else "")
+            raise ValueError(f"--id: no registered item is {i!r}{hint}")
     return [d for d in all_items if d.status == "implemented" and (not ids or any(matches(d, i) for i in ids))]
 
 
