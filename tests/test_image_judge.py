@@ -91,3 +91,30 @@ def test_an_image_where_the_reference_refuses_is_counted_apart_unless_strict():
     r = _judged(lenient)
     assert r.status == "pass" and r.undefined_answered == 1 and "not judged without --strict" in r.detail
     assert _judged(lenient, strict=True).status == "fail"
+
+
+def test_the_spread_test_sees_a_noisier_renderer_and_a_varying_one_where_the_reference_is_exact():
+    rng = np.random.default_rng(2)
+    reference = 1.0 + 0.1 * rng.standard_normal((16, 3))
+    p, F = images.spread(1.0 + 0.1 * rng.standard_normal((16, 3)), reference)
+    assert np.all(p > 1e-3)
+    p, F = images.spread(1.0 + 0.5 * rng.standard_normal((16, 3)), reference)  # 25× the variance
+    assert np.all(p < 1e-4) and np.all(F > 5)
+    assert np.all(images.spread(1.0 + 0.01 * rng.standard_normal((16, 3)), reference)[0] > 0.99)  # less noisy: fine
+    p, F = images.spread(1.0 + 0.1 * rng.standard_normal((16, 3)), np.ones((16, 3)))
+    assert np.all(p == 0) and np.all(np.isinf(F))
+
+
+@pytest.mark.parametrize("seed", [0, *(pytest.param(s, marks=pytest.mark.slow) for s in (1, 2))])
+def test_noise_images_and_too_few_samples_fail_at_every_seed(seed):
+    def noise(scene, integrator="path", spp=16, *, seed=0, **options):  # right mean, huge variance
+        image = integrators.render(scene, integrator, spp, seed=seed + 104_729, **options).mean
+        return image + np.random.default_rng(seed).normal(0, 1e3, image.shape)
+
+    def one_sample(scene, integrator="path", spp=16, *, seed=0, **options):  # ignores spp
+        return integrators.render(scene, integrator, 1, seed=seed + 104_729, **options)
+
+    r = _judged(noise, seed=seed, n_cases=5)
+    assert r.status == "fail" and ("vary" in r.detail or "noisy" in r.detail), r.detail
+    r = _judged(one_sample, seed=seed, n_cases=5)
+    assert r.status == "fail" and "too noisy" in r.detail, r.detail

@@ -53,9 +53,11 @@ def scaled_error(got: Any, expected: Any, measure: str = "relative", floor: floa
     ``relative``: max over leaves of max |got − expected| / max(‖expected‖∞ of the leaf, ``floor`` · S, ``scale``),
     S the largest |expected| of the whole case (absolute where S = 0 and no scale). ``absolute``:
     max |got − expected|. ``inf`` when the structures, shapes or None-ness differ or a non-finite value is not
-    matched. ``welch``: the fraction of pixels that fail :func:`welch_fraction`'s test."""
+    matched. ``welch``: the fraction of pixels that fail :func:`welch_fraction`'s test. ``z``: :func:`z_score`."""
     if measure == "welch":
         return welch_fraction(got, expected)
+    if measure == "z":
+        return z_score(got, expected)
     pairs = _finite_pairs(got, expected)
     if pairs is None:
         return np.inf
@@ -93,6 +95,59 @@ def welch_fraction(got: Any, expected: Any) -> float:
         return np.inf
     counts = dict(n_a=int(n_a), n_b=int(n_b)) if min(n_a, n_b) >= 2 else {}
     return 1.0 - welch_test(a, va, b, vb, alpha=WELCH_ALPHA, **counts).pass_fraction
+
+
+def sign_aligned(got: Any, expected: Any) -> Any:
+    """``got`` with each batch element's outputs negated together where that brings them closer to
+    ``expected``'s: the answer of an item defined up to sign (q ≡ −q; a screw (l̂, m, θ, d) ≡ (−l̂, −m, −θ, −d)),
+    element by element of a batch. The batch is the shape of the outputs of fewest axes where they differ in
+    rank (θ beside l̂), else every axis but the last (a stack of quaternions). ``got`` itself, as a list of leaves,
+    where the structures or shapes differ."""
+    g, e = leaves(got), leaves(expected)
+    try:
+        g = [np.asarray(x, dtype=np.float64) for x in g]
+        e = [np.asarray(x, dtype=np.float64) for x in e]
+    except (TypeError, ValueError):
+        return got
+    if len(g) != len(e) or not e or any(a.shape != b.shape for a, b in zip(g, e)):
+        return got
+    ranks = {b.ndim for b in e}
+    batch = next(b.shape for b in e if b.ndim == min(ranks)) if len(ranks) > 1 else e[0].shape[:-1]
+    size = int(np.prod(batch))
+    if any(b.shape[:len(batch)] != batch for b in e):
+        return got
+    flat_g = [a.reshape(size, -1) for a in g]
+    flat_e = [b.reshape(size, -1) for b in e]
+    with np.errstate(invalid="ignore", over="ignore"):
+        plus = sum(np.nansum((a - b) ** 2, axis=1) for a, b in zip(flat_g, flat_e))
+        minus = sum(np.nansum((a + b) ** 2, axis=1) for a, b in zip(flat_g, flat_e))
+    sign = np.where(minus < plus, -1.0, 1.0)
+    return [(a * sign[:, None]).reshape(x.shape) for a, x in zip(flat_g, g)]
+
+
+def z_score(got: Any, expected: Any) -> float:
+    """|got − expected.value| / √expected.variance: an exact value against a Monte Carlo ``Estimate`` (value,
+    variance of the estimate, ...), in units of the estimate's own standard error; ``inf`` where either cannot be
+    read so, 0 where both are equal (a zero-variance estimate that is exact)."""
+    try:
+        value, variance = float(expected.value), float(expected.variance)
+        exact = float(np.asarray(got, dtype=np.float64).reshape(()))
+    except (AttributeError, TypeError, ValueError):
+        return np.inf
+    if not (np.isfinite(value) and np.isfinite(exact) and np.isfinite(variance) and variance >= 0):
+        return np.inf
+    gap = abs(exact - value)
+    if gap <= 1e-12 * max(abs(exact), abs(value)):
+        return 0.0
+    return gap / np.sqrt(variance) if variance > 0 else np.inf
+
+
+def z_bound(alpha: float, k: int) -> float:
+    """The two-sided normal bound on |z| that keeps the chance of any of ``k`` cases failing at ``alpha``."""
+    from scipy import stats as st
+
+    per_case = 1.0 - (1.0 - alpha) ** (1.0 / max(k, 1))
+    return float(st.norm.isf(per_case / 2))
 
 
 def reports_undefined(value: Any) -> bool:

@@ -12,7 +12,12 @@ shifted image; a 4 × 4 image has quadrants of 2 × 2 pixels). Across the runs, 
 - elsewhere (the room) with R runs of the reference at fresh seeds, by Welch's t (Welch–Satterthwaite degrees of
   freedom);
 - and where the runs do not vary (an exact estimator, the glowing box under cosine sampling), the summaries must
-  equal the expected ones to ``exact_tolerance`` (relative) — a renderer that ignores its ``seed`` is told so.
+  equal the expected ones to ``exact_tolerance`` (relative) — a renderer that ignores its ``seed`` is told so;
+- and their spread with that of R runs of the reference, by a one-sided F-test (R − 1, R − 1 degrees of
+  freedom): a test of the means alone has no power against noise (an image plus N(0, 1e3) passes it), so a
+  renderer noisier than the notes' estimator at the same spp fails — where the reference does not vary at all
+  (cosine sampling in the glowing box is exact), a renderer that does is told that the item's estimator is exact
+  there.
 
 The per-pixel variance a subject reports plays no part, so a renderer cannot pass by overstating its noise. Each
 test is made at level α per item, split over the tests and cases by Šidák's correction, so a right renderer fails
@@ -35,6 +40,8 @@ from .subject import Outcome, call
 
 #: per-run summaries of an (H, W, 3) image with even sides: 3 channel means of the image and of each quadrant
 SUMMARIES = 15
+#: the tests made on each summary (its mean, its spread), over which α is split
+TESTS_PER_SUMMARY = 2
 
 
 def mean_image(answer: Any) -> np.ndarray:
@@ -112,7 +119,7 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
     spec = d.images
     start = time.perf_counter()
     defined = [c for c in cases if not c.undefined]
-    alpha = sidak(spec.alpha, SUMMARIES * len(defined))
+    alpha = sidak(spec.alpha, TESTS_PER_SUMMARY * SUMMARIES * len(defined))
     failures, answered_undefined, worst = [], [], 0.0
     for index, case in enumerate(cases):
         if case.undefined:
@@ -130,8 +137,9 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
                 break
     method = (f"{spec.runs} runs per case at spp/{spec.runs}, independent seeds: the channel means of the image "
               f"and of its quadrants, t-tested against the closed form or Welch-tested against {spec.runs} "
-              f"reference runs, each at p ≥ {alpha:.2g} (α = {spec.alpha:g} per item, Šidák over "
-              f"{SUMMARIES * len(defined)} tests); max_error is the largest |t|")
+              f"reference runs, and their spread F-tested against the reference runs', each at p ≥ {alpha:.2g} "
+              f"(α = {spec.alpha:g} per item, Šidák over {TESTS_PER_SUMMARY * SUMMARIES * len(defined)} tests); "
+              "max_error is the largest |t|")
     return row(d, name, kind, cases, failures, answered_undefined, worst, alpha, start, method,
                lambda case: describe(case.inputs, 300), lambda case: "see why")
 
@@ -145,11 +153,11 @@ def _verdict(d: Derivation, function: Callable, case: Case, index: int, seed: in
             first = str(o.error).splitlines()[0][:200] if str(o.error) else ""
             return f"raised {type(o.error).__name__}: {first}", 0.0
     exact = spec.exact(case)
+    reference = [mean_image(o.value) for o in renders(d.reference, case, seeds(seed, index, 1, spec.runs))]
+    ours = np.array([summaries(x) for x in reference])
     reference_runs = None
     if exact is None:
-        reference = [mean_image(o.value) for o in renders(d.reference, case, seeds(seed, index, 1, spec.runs))]
-        exact = reference[0]
-        reference_runs = np.array([summaries(x) for x in reference])
+        exact, reference_runs = reference[0], ours
     try:
         images = [mean_image(o.value) for o in outcomes]
     except ValueError as exc:
@@ -162,7 +170,7 @@ def _verdict(d: Derivation, function: Callable, case: Case, index: int, seed: in
     k = int(np.argmin(p))
     largest = float(np.max(np.abs(t)))
     if p[k] >= alpha:
-        return None, largest
+        return _spread(runs, ours, alpha), largest
     what = _summary_name(k)
     m = runs[:, k].mean()
     e = summaries(exact)[k] if reference_runs is None else reference_runs[:, k].mean()
@@ -171,6 +179,34 @@ def _verdict(d: Derivation, function: Callable, case: Case, index: int, seed: in
                 f"or a renderer that ignores its seed)"), largest
     return (f"{what}: mean of {len(runs)} runs {m:.6g} vs {e:.6g} expected, t = {t[k]:.2f} (p = {p[k]:.2g} < "
             f"{alpha:.2g})"), largest
+
+
+def spread(runs: np.ndarray, reference_runs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per summary: (one-sided p value, F) of the subject's runs' variance (R, k) exceeding the reference runs'
+    (R', k). Where the reference does not vary (beyond rounding) and the runs do, p = 0 (F = inf)."""
+    from scipy import stats as st
+
+    s2, r2 = runs.var(0, ddof=1), reference_runs.var(0, ddof=1)
+    scale = np.maximum(np.abs(runs.mean(0)), np.abs(reference_runs.mean(0)))
+    floor = (1e-12 * scale) ** 2  # rounding-level spread counts as none
+    with np.errstate(divide="ignore", invalid="ignore"):
+        F = np.where(s2 <= floor, 0.0, s2 / np.maximum(r2, floor))
+        F = np.where((r2 <= floor) & (s2 > floor), np.inf, F)
+    return st.f.sf(F, len(runs) - 1, len(reference_runs) - 1), F
+
+
+def _spread(runs: np.ndarray, reference_runs: np.ndarray, alpha: float) -> str | None:
+    """Why the runs are noisier than the reference's at level ``alpha``, or None."""
+    p, F = spread(runs, reference_runs)
+    k = int(np.argmin(p))
+    if p[k] >= alpha:
+        return None
+    what, s2, r2 = _summary_name(k), runs[:, k].var(ddof=1), reference_runs[:, k].var(ddof=1)
+    if not np.isfinite(F[k]):
+        return (f"{what}: the runs vary (variance {s2:.3g}) where the item's estimator is exact (every reference run "
+                "gives the same value): not the notes' estimator, or noise added")
+    return (f"{what}: too noisy — the runs vary by {s2:.3g}, the reference's by {r2:.3g} at the same spp (F = "
+            f"{F[k]:.3g}, p = {p[k]:.2g} < {alpha:.2g}): fewer samples than spp, or noise added")
 
 
 def _summary_name(k: int) -> str:

@@ -27,9 +27,11 @@ from .compare import (
     reports_undefined,
     scaled_error,
     shape_mismatch,
+    sign_aligned,
+    z_bound,
 )
 from .results import FAST, MUTANT, SUBJECT, Result
-from .subject import Outcome, call, call_subject, load_subject
+from .subject import Outcome, at_defaults, call, call_subject, load_subject, options_lacking
 
 __all__ = ["FAST", "MUTANT", "SUBJECT", "Result", "load_subject", "run", "run_derivation", "select", "targets"]
 ISOLATED_TIMEOUT_S = 600
@@ -88,9 +90,11 @@ def _case_size(case: Case) -> tuple[int, float]:
 def _error(got: Any, expected: Any, tolerance: Tolerance) -> tuple[float, str | None]:
     """(error, why it is infinite) — an output that cannot be read as numbers is a failing case, never a crash."""
     try:
-        mismatch = shape_mismatch(got, expected)
+        mismatch = None if tolerance.measure == "z" else shape_mismatch(got, expected)
         if mismatch:
             return np.inf, mismatch
+        if tolerance.up_to_sign:
+            got = sign_aligned(got, expected)
         return scaled_error(got, expected, tolerance.measure, tolerance.floor, tolerance.scale), None
     except (TypeError, ValueError) as exc:
         return np.inf, f"the answer is not numbers of the reference's shape ({type(got).__name__}: {exc})"
@@ -117,6 +121,7 @@ def _judge(
     fails only when ``strict`` — except on a case with many right answers, where its answer is judged by the
     derivation's defining property (with or without ``strict``)."""
     blame = kind in (SUBJECT, MUTANT)
+    limit, reason = _limit(tolerance, cases)
     worst = 0.0
     failures: list[tuple[Case, str, str, str, float]] = []  # case, why, expected text, got text, error
     errors: list[str] = []
@@ -132,7 +137,7 @@ def _judge(
                 err = _property_error(d, out.value, case)
                 by_property.append(case.name)
                 worst = max(worst, err)
-                if not err <= tolerance.value:
+                if not err <= limit:
                     failures.append((case, f"not one of the right answers: its defining property is off by {err:.3g}",
                                      "any answer with the defining property", describe(out.value), err, ""))
                 continue
@@ -157,12 +162,13 @@ def _judge(
                 errors.append(f"{case.name}: raised {type(out.error).__name__}: {out.error}")
             continue
         err, why = _error(out.value, exp.value, tolerance)
+        bound = limit * _conditioning(tolerance, case)
         worst = max(worst, err)
-        if not err <= tolerance.value:
-            failures.append((case, why or f"error {err:.3g} > tolerance {tolerance.value:g}", describe(exp.value),
+        if not err <= bound:
+            failures.append((case, why or f"error {err:.3g} > tolerance {bound:g}", describe(exp.value),
                              describe(out.value), err, largest_differences(out.value, exp.value)))
     base = dict(id=d.id, notes=d.notes, title=d.title, against=against, cases=len(cases), max_error=worst,
-                tolerance=tolerance.value, seconds=round(seconds, 6), kind=kind,
+                tolerance=limit, seconds=round(seconds, 6), kind=kind,
                 undefined_answered=len(answered_undefined))
     extra = (f"; answers where the reference refuses: {len(answered_undefined)} case(s) "
              f"({', '.join(answered_undefined[:3])}) — not judged without --strict" if answered_undefined else "")
@@ -178,13 +184,21 @@ def _judge(
             failures, key=lambda f: (f[0].undefined, not np.isfinite(f[4]), _case_size(f[0])))
         counter = {"case": case.name, "input": describe(case.inputs), "expected": exp_text, "got": got_text,
                    "why": why, "error": f"{err:.3g}" if np.isfinite(err) else "–",
-                   "tolerance": f"{tolerance.value:g} ({tolerance.measure})"}
+                   "tolerance": f"{limit * _conditioning(tolerance, case):g} ({tolerance.measure})"}
         if differences:
             counter["differences"] = differences
         detail = (f"{len(failures)} of {len(cases)} case(s) failed; smallest failing case: {case.name} — {why}; "
                   f"input: {counter['input']}; expected: {exp_text}; got: {got_text}{extra}{note}")
         return Result(status="fail", detail=detail, counterexample=counter, **base)
-    return Result(status="pass", detail=tolerance.reason + extra + note, **base)
+    return Result(status="pass", detail=reason + extra + note, **base)
+
+
+def _conditioning(tolerance: Tolerance, case: Case) -> float:
+    """max(1, κ) of a case for a tolerance that follows the formula's conditioning, else 1."""
+    if tolerance.conditioning is None:
+        return 1.0
+    kappa = float(tolerance.conditioning(case.inputs))
+    return max(1.0, kappa) if np.isfinite(kappa) else 1.0
 
 
 def _property_error(d: Derivation, value: Any, case: Case) -> float:
@@ -233,6 +247,16 @@ def _run_oracle(d: Derivation, oracle: Oracle, cases, expected) -> Result:
                   kind=oracle.kind, note=note)
 
 
+def _limit(tolerance: Tolerance, cases: Sequence[Case]) -> tuple[float, str]:
+    """The bound on each case's error and what it is: the tolerance's value, or for a ``z`` tolerance (a
+    family-wise α per item) the bound on |z| over these cases' defined ones (Šidák)."""
+    if tolerance.measure != "z":
+        return tolerance.value, tolerance.reason
+    k = sum(not c.undefined for c in cases)
+    bound = z_bound(tolerance.value, k)
+    return bound, f"{tolerance.reason} (|z| ≤ {bound:.2f}: α = {tolerance.value:g} over {k} cases)"
+
+
 def _run_fast(d: Derivation, cases, expected) -> Result:
     from .. import fast
 
@@ -258,6 +282,18 @@ def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, s
         return statistics.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
     if d.images is not None:  # a renderer: judged by its images' statistics, called like the reference
         return images.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
+    lacking = options_lacking(subject, d.subject_signature, {k: v for c in cases for k, v in c.inputs.items()})
+    note = ""
+    if lacking:  # judged on what it implements: the options its signature lacks held at their defaults
+        kept = [i for i, c in enumerate(cases) if at_defaults(c.inputs, {k: v for k, v in lacking.items()
+                                                                          if k in c.inputs})]
+        left = len(cases) - len(kept)
+        note = (f"judged on what it implements: its signature lacks {', '.join(f'{k}=' for k in lacking)} — held at "
+                f"the defaults ({', '.join(f'{k}={v!r}' for k, v in lacking.items())}); {left} case(s) of other "
+                "values not exercised")
+        cases = [Case(cases[i].name, {k: v for k, v in cases[i].inputs.items() if k not in lacking}, cases[i].data,
+                      cases[i].undefined, cases[i].many_answers) for i in kept]
+        expected = [expected[i] for i in kept]
     start = time.perf_counter()
     got, elementwise = [], 0
     for case, exp in zip(cases, expected):
@@ -266,8 +302,9 @@ def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, s
                                       lambda g, e: _error(g, e, d.tolerance)[1] is None)
         got.append(outcome)
         elementwise += split
-    note = (f"called element by element on {elementwise} batched case(s): the function does not take a batch"
-            if elementwise else "")
+    if elementwise:
+        note = "; ".join(filter(None, (note, f"called element by element on {elementwise} batched case(s): the "
+                                             "function does not take a batch")))
     return _judge(d, name, cases, expected, got, d.tolerance, time.perf_counter() - start, kind=SUBJECT,
                   strict=strict, note=note)
 

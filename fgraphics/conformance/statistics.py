@@ -11,11 +11,16 @@ generators, and
 - **reported variance**, when the subject returns one (a ``variance`` field, the estimate's σ²/N): the runs'
   sample variance s² may not exceed the mean reported variance significantly (one-sided χ² test with R − 1
   degrees of freedom) — an estimator that claims more precision than it has fails; a conservative one passes;
+- **spread**: the runs' sample variance s² may not exceed that of ``runs`` runs of the item's own estimator (the
+  public one, at the same arguments and fresh seeds) significantly (one-sided F-test, R − 1 and R − 1 degrees of
+  freedom): a test of the mean alone has no power against noise, so an estimate plus N(0, 1e3), or one that uses
+  2 samples whatever n is, would pass it. A *less* noisy estimator (stratified where the item is uniform) passes;
 - **zero spread**: runs that all return the same number (a zero-variance importance sampler) must equal the exact
   value to ``exact_tolerance``.
 
-Each test is made at level α per item, split over the cases by Šidák's correction (1 − (1 − α)^(1/k)), so a right
-estimator fails an item with probability ≤ α (measured: docs/cli.md).
+Each test is made at level α per item, split over the cases and the three tests by Šidák's correction
+(1 − (1 − α)^(1/k)), so a right estimator fails an item with probability ≤ α (measured over 20 seeds:
+docs/monte-carlo.md).
 """
 
 from __future__ import annotations
@@ -48,15 +53,22 @@ def _value_and_variance(answer: Any) -> tuple[float, float | None]:
     return value, variance
 
 
-def runs_of(function: Callable, mc: MonteCarlo, case: Case, index: int, seed: int) -> list[Outcome]:
-    """``mc.runs`` calls of ``function(**mc.arguments(case), rng=...)`` with independent generators."""
+def runs_of(function: Callable, mc: MonteCarlo, case: Case, index: int, seed: int, side: int = 0) -> list[Outcome]:
+    """``mc.runs`` calls of ``function(**mc.arguments(case), rng=...)`` with independent generators (side 0: the
+    function judged, 1: the item's own estimator, whose streams are independent of the judged one's)."""
     arguments = mc.arguments(case)
-    streams = np.random.SeedSequence([seed, index]).spawn(mc.runs)
+    streams = np.random.SeedSequence([seed, index, side]).spawn(mc.runs)
     return [call(function, **arguments, rng=np.random.default_rng(s)) for s in streams]
 
 
-def verdict(outcomes: Sequence[Outcome], exact: float, mc: MonteCarlo, alpha: float) -> tuple[str | None, dict]:
-    """Why these runs are wrong at level ``alpha`` (None when they pass), and the statistics."""
+#: the tests made on each case (bias, reported variance, spread), over which α is split
+TESTS_PER_CASE = 3
+
+
+def verdict(outcomes: Sequence[Outcome], exact: float, mc: MonteCarlo, alpha: float,
+            reference: Sequence[Outcome] = ()) -> tuple[str | None, dict]:
+    """Why these runs are wrong at level ``alpha`` (None when they pass), and the statistics; ``reference`` are
+    runs of the item's own estimator, whose spread the runs may not exceed significantly."""
     for o in outcomes:
         if o.error is not None:
             return f"raised {type(o.error).__name__}: {str(o.error).splitlines()[0][:200] if str(o.error) else ''}", {}
@@ -91,6 +103,16 @@ def verdict(outcomes: Sequence[Outcome], exact: float, mc: MonteCarlo, alpha: fl
         if p_var < alpha:
             return (f"understates its variance: reports {claimed:.3g}, the runs vary by {s * s:.3g} "
                     f"(χ² = {chi2:.1f} on {len(values) - 1} dof, p = {p_var:.2g} < {alpha:.2g})"), stats
+    ours = [_value_and_variance(o.value)[0] for o in reference if o.error is None]
+    if len(ours) >= 2:
+        r2 = float(np.var(ours, ddof=1))
+        F = s * s / max(r2, 1e-300 * max(1.0, mean * mean))
+        p_spread = float(st.f.sf(F, len(values) - 1, len(ours) - 1))
+        stats.update(reference_run_variance=r2, F=F, p_spread=p_spread)
+        if p_spread < alpha:
+            return (f"too noisy: its runs vary by {s * s:.3g}, the item's estimator's by {r2:.3g} at the same n "
+                    f"(F = {F:.3g} on {len(values) - 1}, {len(ours) - 1} dof, p = {p_spread:.2g} < {alpha:.2g}): "
+                    "fewer samples than n, or noise added"), stats
     return None, stats
 
 
@@ -107,7 +129,7 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
     mc = d.monte_carlo
     start = time.perf_counter()
     defined = [c for c in cases if not c.undefined]
-    alpha = sidak(mc.alpha, len(defined))
+    alpha = sidak(mc.alpha, TESTS_PER_CASE * len(defined))
     failures, answered_undefined = [], []
     worst = 0.0
     for index, case in enumerate(cases):
@@ -119,13 +141,15 @@ def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *
                 else:
                     failures.append((case, "undefined here (too few samples), but an estimate was returned"))
             continue
-        why, stats = verdict(runs_of(function, mc, case, index, seed), mc.exact(case), mc, alpha)
+        why, stats = verdict(runs_of(function, mc, case, index, seed), mc.exact(case), mc, alpha,
+                             runs_of(mc.public, mc, case, index, seed, side=1))
         worst = max(worst, abs(stats.get("t", 0.0)))
         if why:
             failures.append((case, why))
     method = (f"{mc.runs} independent runs per case: t-test of the mean against the exact value, one-sided χ² of "
-              f"the reported variance, each at p ≥ {alpha:.2g} (α = {mc.alpha:g} per item, Šidák over "
-              f"{len(defined)} cases); max_error is the largest |t|")
+              f"the reported variance, one-sided F-test of the runs' spread against {mc.runs} runs of the item's "
+              f"estimator, each at p ≥ {alpha:.2g} (α = {mc.alpha:g} per item, Šidák over "
+              f"{TESTS_PER_CASE * len(defined)} tests); max_error is the largest |t|")
 
     def expected(case):
         return f"{mc.exact(case):.10g}" if not case.undefined else "ValueError (undefined)"

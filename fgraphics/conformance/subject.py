@@ -77,6 +77,46 @@ def _arguments(function: Callable, reference: Callable, inputs: dict) -> tuple[t
     return tuple(inputs[name] for name in order), {}
 
 
+def options_lacking(function: Callable, public: Callable, inputs: dict) -> dict[str, Any]:
+    """The options of ``public`` (parameters with a default) among ``inputs`` that ``function``'s signature cannot
+    take, each with ``public``'s default: a subject written for the notes' rule alone (``angle_defect(V, F)``) is
+    not called with another rule's ``boundary=``. Empty when ``function`` has no readable signature or takes
+    ``**kwargs``."""
+    try:
+        theirs = inspect.signature(function).parameters.values()
+        ours = inspect.signature(public).parameters
+    except (TypeError, ValueError):
+        return {}
+    kinds = {p.kind for p in theirs}
+    if inspect.Parameter.VAR_KEYWORD in kinds:
+        return {}
+    names = {p.name for p in theirs}
+    positional = (np.inf if inspect.Parameter.VAR_POSITIONAL in kinds else
+                  sum(p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD) for p in theirs))
+    order = [name for name in ours if name in inputs]
+    lacking = {}
+    for name in inputs:
+        option = ours.get(name)
+        if option is None or option.default is inspect.Parameter.empty or name in names:
+            continue
+        if names.isdisjoint(inputs) and order.index(name) < positional:  # called positionally, and it has a slot
+            continue
+        lacking[name] = option.default
+    return lacking
+
+
+def at_defaults(inputs: dict, lacking: dict[str, Any]) -> bool:
+    """Whether every option in ``lacking`` has its default value in ``inputs`` (so the case can be judged with
+    those options left out)."""
+    for name, default in lacking.items():
+        try:
+            if not bool(np.all(np.asarray(inputs[name] == default))):
+                return False
+        except (TypeError, ValueError):
+            return False
+    return True
+
+
 def _batch_size(expected: Any) -> int | None:
     """The leading dimension shared by every array output of the reference, or None."""
     sizes = {np.shape(leaf)[0] for leaf in leaves(expected) if leaf is not None and np.ndim(leaf) >= 1}

@@ -59,7 +59,12 @@ def log(case):
 
 
 def power(case):
-    return _f(_h(case.inputs["q"]) ** float(case.inputs["rho"]))
+    """q^ρ in numpy-quaternion (its ``**`` is exp(ρ log q)), element by element where ρ is an array."""
+    q, rho = np.asarray(case.inputs["q"], dtype=np.float64), np.asarray(case.inputs["rho"], dtype=np.float64)
+    if rho.ndim == 0:
+        return _f(_h(q) ** float(rho))
+    q = np.broadcast_to(q, rho.shape + (4,))
+    return np.array([_f(_h(qi) ** float(ri)) for qi, ri in zip(q.reshape(-1, 4), rho.reshape(-1))]).reshape(q.shape)
 
 
 def slerp(case):

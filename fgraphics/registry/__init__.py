@@ -17,12 +17,14 @@ from .core import (
     Images,
     MonteCarlo,
     Oracle,
+    Regime,
     Tolerance,
     not_computational,
     planned,
 )
 
-__all__ = ["Case", "Derivation", "Images", "MonteCarlo", "Oracle", "Tolerance", "derivations", "get", "not_computational", "planned"]
+__all__ = ["Case", "Derivation", "Images", "MonteCarlo", "Oracle", "Regime", "Tolerance", "derivations", "get",
+           "not_computational", "planned"]
 
 _CHAPTERS = ("curves", "surfaces", "implicit", "mesh", "pointset", "icp", "deformation", "quaternion",
              "dualquat", "blending", "rendering")

@@ -19,6 +19,9 @@ from .core import Case, Derivation, Oracle, Tolerance, defined
 from .equations import Equation
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of the same blend computed independently")
+#: a blend of rotations: which key the others are aligned to decides only the sign of the normalised sum
+_UP_TO_SIGN = Tolerance(1e-12, "float64 rounding of the same blend computed independently; ±(the blend) is the "
+                               "same motion, its sign set by the key the others are aligned to", up_to_sign=True)
 _FAST = Tolerance(1e-12, "drjit float64 kernels of the same formulas: rounding only")
 
 
@@ -89,7 +92,8 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-3.5.2-qlb", "§3.5.2", "Quaternion linear blending (normalised)", "implemented",
-        reference=blending.qlb, cases=cases.qlb_cases, tolerance=_ROUNDING,
+        reference=blending.qlb, cases=cases.qlb_cases, tolerance=_UP_TO_SIGN,
+        equivalent_mutants={"sign": "−QLB is the same rotation: judged up to sign"},
         oracles=(_oracle("numpy-quaternion", numpy_quaternion.qlb, _NPQ),),
         equation=Equation(r"\operatorname{QLB}(\mathbf{w}; r_1, \dots, r_n) = \sum_i w_i r_i",
                           corrected=r"\operatorname{QLB}(\mathbf{w}; r_1, \dots, r_n) = \frac{\sum_i w_i r_i}"
@@ -108,7 +112,8 @@ DERIVATIONS = (
     Derivation(
         "sec-3.5.3-dlb", "§3.5.3", "Dual quaternion linear blending (dual-number norm)", "implemented",
         reference=blending.dlb, functions=(blending.dlb, blending.dlb_n),
-        cases=cases.dq_pair_cases, tolerance=_ROUNDING,
+        cases=cases.dq_pair_cases, tolerance=_UP_TO_SIGN,
+        equivalent_mutants={"sign": "−DLB is the same rigid motion: judged up to sign"},
         oracles=(_oracle("pytransform3d", pytransform3d_transformations.dlb, _PT3D),),
         equation=Equation(r"\operatorname{DLB}(\tau; \sigma_1, \sigma_2) = \frac{(1 - \tau)\sigma_1 +"
                           r" \tau\sigma_2}{|(1 - \tau)\sigma_1 + \tau\sigma_2|}",

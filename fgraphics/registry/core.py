@@ -30,7 +30,19 @@ class Tolerance:
     max |got − expected| ≤ ``value`` (integer counts, 0/1 flags). ``measure="welch"`` (Monte Carlo images, each an
     ``integrators.Image`` of mean, variance of the mean and spp): the per-pixel Welch test of
     :func:`fgraphics.rendering.validation.welch_test` at family-wise level 0.01, and pass when the fraction of
-    failing pixels is ≤ ``value`` (Mitsuba's render-test bar is 0.0025).
+    failing pixels is ≤ ``value`` (Mitsuba's render-test bar is 0.0025). ``measure="z"`` (a Monte Carlo
+    estimate of the reference, an ``Estimate`` of value and variance σ²/N, against an exact value): the error of a
+    case is its z = |exact − estimate| / √(σ²/N), its own standard error, and ``value`` is the family-wise α of
+    the item: a case passes when z ≤ Φ⁻¹(1 − α_k/2), α_k = 1 − (1 − α)^(1/k) over the item's k cases (Šidák).
+
+    ``conditioning``, when given, is κ(inputs) ≥ 1, how many times a case amplifies rounding in a right
+    formula (the relative condition number of the cancellation in an equivalent closed form): the case passes
+    within ``value`` · max(1, κ). It comes from the spread of two right formulas (π L (r/d)² against
+    π L (1 − cos²α) near r ≪ d), so a right alternative passes and a wrong one still fails.
+
+    ``up_to_sign``: the answer is defined up to a sign (q ≡ −q; a screw and its negation): each batch element's
+    outputs are negated together where that brings them closer before the comparison
+    (:func:`fgraphics.conformance.compare.sign_aligned`).
 
     ``reason`` says in one line why this much error is expected (float64 rounding, float32 fast path, quadrature
     accuracy, Monte Carlo standard error, ...).
@@ -38,17 +50,22 @@ class Tolerance:
 
     value: float
     reason: str
-    measure: Literal["relative", "absolute", "welch"] = "relative"
+    measure: Literal["relative", "absolute", "welch", "z"] = "relative"
     floor: float = 1e-3
     scale: float | None = None
+    up_to_sign: bool = False
+    conditioning: Callable[[dict], float] | None = None
 
     def __post_init__(self):
         if not self.value > 0:
             raise ValueError(f"Tolerance.value: expected a positive number, got {self.value}")
         if not self.reason.strip():
             raise ValueError("Tolerance.reason: a tolerance needs a one-line justification")
-        if self.measure not in ("relative", "absolute", "welch"):
-            raise ValueError(f"Tolerance.measure: expected 'relative', 'absolute' or 'welch', got {self.measure!r}")
+        if self.measure not in ("relative", "absolute", "welch", "z"):
+            raise ValueError("Tolerance.measure: expected 'relative', 'absolute', 'welch' or 'z', got "
+                             f"{self.measure!r}")
+        if self.measure == "z" and not self.value < 1:
+            raise ValueError(f"Tolerance.value: a z measure's value is a family-wise α in (0, 1), got {self.value}")
         if not 0 < self.floor <= 1:
             raise ValueError(f"Tolerance.floor: expected a number in (0, 1], got {self.floor}")
         if self.scale is not None and not self.scale > 0:
@@ -83,6 +100,24 @@ def defined(case: Case) -> bool:
 def every_case(case: Case) -> bool:
     """The domain of an oracle that answers the undefined cases too (it must refuse them as the reference does)."""
     return True
+
+
+@dataclass(frozen=True)
+class Regime:
+    """A part of an item's domain where a wrong formula can hide behind right answers elsewhere (q₀ < 0, a
+    non-convex cage, ω_r below the horizon, a case on either side of a series switch).
+
+    ``holds(case)`` says, from the case's inputs (never from the code under test), whether a case lies in it;
+    ``why`` names the wrong answer that only this regime shows. Every regime of an item must hold for at least one
+    of its defined cases at any case count (``tests/test_regimes.py``)."""
+
+    name: str
+    holds: Callable[[Case], bool]
+    why: str
+
+    def __post_init__(self):
+        if not self.name.strip() or not self.why.strip():
+            raise ValueError("Regime: a regime needs a name and the wrong answer it exposes (why=...)")
 
 
 @dataclass(frozen=True)
@@ -204,6 +239,7 @@ class Derivation:
         form where an erratum applies, the errata), which the catalogue and the item's page show.
     figures : ``(path under docs/, caption)`` of each figure the item's page shows (made at build time by
         ``docs/plots/*.py`` or ``fgraphics render``).
+    regimes : the :class:`Regime` s of the item's domain that its cases must reach.
     """
 
     id: str
@@ -227,6 +263,7 @@ class Derivation:
     defining_property: Callable[[Any, Case], float] | None = None
     equation: Equation | None = None
     figures: tuple[tuple[str, str], ...] = ()
+    regimes: tuple[Regime, ...] = ()
 
     def __post_init__(self):
         if not _ID.match(self.id):

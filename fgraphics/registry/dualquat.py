@@ -143,7 +143,9 @@ DERIVATIONS = (
         "implemented", reference=dualquat.screw_from_dualquat,
         functions=(dualquat.screw_from_dualquat, dualquat.screw_from_transform,
                    interop.screw_to_pytransform3d, interop.screw_from_pytransform3d),
-        cases=cases.screw_cases, tolerance=Tolerance(1e-9, "cot(θ/2) amplifies rounding near θ = 0"),
+        cases=cases.screw_cases, tolerance=Tolerance(1e-9, "cot(θ/2) amplifies rounding near θ = 0; (l̂, m, θ, d) ≡ "
+                                                     "(−l̂, −m, −θ, −d), the same screw", up_to_sign=True),
+        equivalent_mutants={"sign": "(−l̂, −m, −θ, −d) is the same screw motion: judged up to sign"},
         # pytransform3d gives the identity the axis (1, 0, 0) by convention; we raise: not asked of it
         oracles=(_dq_oracle(pytransform3d_transformations.screw_from_dualquat, 1e-9,
                             "cot(θ/2) and atan2 near θ = 1e-12 amplify rounding in both",

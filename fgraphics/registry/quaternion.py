@@ -11,10 +11,13 @@ from ..oracles import drjit, numpy_quaternion
 from ..oracles.pytransform3d import rotations as pytransform3d_rotations
 from ..oracles.scipy import quaternion as scipy_quaternion
 from .cases import quaternion as cases
-from .core import Case, Derivation, Oracle, Tolerance, defined, every_case
+from .core import Case, Derivation, Oracle, Regime, Tolerance, defined, every_case
 from .equations import Equation
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of a few products and sums")
+#: a quaternion of a rotation: q and −q are the same rotation (L_{−q} = L_q), so either is right
+_UP_TO_SIGN = Tolerance(1e-12, "float64 rounding of a few products and sums; q ≡ −q (the same rotation)",
+                        up_to_sign=True)
 
 
 _SCIPY = "scipy"
@@ -27,6 +30,15 @@ _FAST = Tolerance(1e-12, "drjit float64 kernels of the same formulas: rounding o
 def _has_vector_part(case: Case) -> bool:
     """drjit's exp/log are NaN where **q** = 0 (they divide by ‖**q**‖)."""
     return bool(np.all(np.linalg.norm(np.asarray(case.inputs["q"])[..., 1:], axis=-1) > 0))
+
+
+def _a_rotation(case) -> bool:
+    """A defined case whose quaternion stands for a rotation (unit, q0 ≥ 0), where R^ρ is q^ρ."""
+    return not case.undefined and bool(case.data and case.data.get("rotation"))
+
+
+def _unit(case) -> bool:
+    return bool(np.all(np.abs(np.linalg.norm(case.inputs["q"], axis=-1) - 1) < 1e-12))
 
 
 def _oracle(name, function, value=1e-12, reason="float64 rounding; same quantity computed independently", domain=defined):
@@ -103,8 +115,9 @@ DERIVATIONS = (
                           r" - 2(q_1^2 + q_2^2) \end{bmatrix}"),
     ),
     Derivation(
-        "sec-3.3.2-quaternion-from-matrix", "§3.3.2", "Unit quaternion of a rotation matrix (q0 ≥ 0)",
-        "implemented", reference=quaternion.quaternion_from_matrix, cases=cases.matrix_cases, tolerance=_ROUNDING,
+        "sec-3.3.2-quaternion-from-matrix", "§3.3.2", "Unit quaternion of a rotation matrix (±q; ours has q0 ≥ 0)",
+        "implemented", reference=quaternion.quaternion_from_matrix, cases=cases.matrix_cases, tolerance=_UP_TO_SIGN,
+        equivalent_mutants={"sign": "−q is the same rotation as q: judged up to sign"},
         oracles=(_oracle(_SCIPY, scipy_quaternion.quaternion_from_matrix, 1e-9,
                          "both pick q0 ≥ 0; at θ = π − 1e-9 either branch loses ~1e-9 to conditioning"),),
         equation=Equation(r"q_0 = \frac{1}{2}\sqrt{1 + \operatorname{tr} R},\quad"
@@ -170,8 +183,18 @@ DERIVATIONS = (
     Derivation(
         "def-3.3.7", "Definition 3.3.7", "Quaternion power q^ρ = |q|^ρ(cos ρθ + û sin ρθ)", "implemented",
         reference=quaternion.power, cases=cases.power_cases, tolerance=_ROUNDING,
-        oracles=(_oracle(_SCIPY, scipy_quaternion.power, 1e-10, "scipy goes through the rotation vector: ~1e-15"),
+        oracles=(_oracle(_SCIPY, scipy_quaternion.power, 1e-10, "scipy goes through the rotation vector: ~1e-15",
+                         domain=_a_rotation),
                  _oracle(_NPQ, numpy_quaternion.power, 1e-12)),
+        regimes=(Regime("unit q, q₀ ≥ 0", lambda c: _unit(c) and np.all(c.inputs["q"][..., 0] >= 0),
+                        "the rotation's own power: R^ρ"),
+                 Regime("unit q, q₀ < 0", lambda c: _unit(c) and np.any(c.inputs["q"][..., 0] < 0),
+                        "flipping q to its q₀ ≥ 0 twin first gives (−q)^ρ ≠ q^ρ"),
+                 Regime("|q| ≠ 1", lambda c: not _unit(c), "dropping the factor |q|^ρ"),
+                 Regime("θ near 0", lambda c: np.any(cases.rotation_angle(c.inputs["q"]) < 1e-6),
+                        "û = **q**/‖**q**‖ taken without its limit (0/0)"),
+                 Regime("θ near π", lambda c: np.any(np.abs(cases.rotation_angle(c.inputs["q"]) - np.pi) < 1e-6),
+                        "an angle from acos(q₀), which loses digits there")),
         equation=Equation(r"q^\rho = |q|^\rho\left(\cos\rho\theta + \hat{\mathbf{u}}\sin\rho\theta\right)"),
     ),
 )

@@ -35,8 +35,8 @@ def _mirror(rho, wr):
 
 
 _SAME_SAMPLES = Tolerance(1e-12, "the same samples, drjit warps: rounding")
-_MC = Tolerance(3e-3, "N = 10⁶ samples: standard errors ≤ 7.3e-4 here (AO: √(p(1 − p)/N); furnace: 2ρ√(1/12N); "
-                      "the lobe with n = 0: 2πρ√(1/12N)); 3e-3 is at least 4 of them")
+_MC = Tolerance(1e-4, "Monte Carlo, N = 10⁶: each case's |exact − estimate| in units of the estimate's own standard "
+                      "error √(σ²/N), two-sided at family-wise α = 1e-4 per item (Šidák over its cases)", measure="z")
 
 
 def _closed(function, name="closed-form"):
@@ -130,7 +130,9 @@ DERIVATIONS = (
                                  errata=("E4.1-2",))),
     Derivation("sec-4.1.1-sphere-irradiance", "§4.1.1", "Irradiance facing a spherical source π L (r/d)²",
                "implemented", reference=radiometry.sphere_irradiance, cases=cases.sphere_cases,
-               tolerance=Tolerance(1e-14, "a few operations"),
+               tolerance=Tolerance(1e-14, "a few operations, times the conditioning (d/r)² of the equivalent "
+                                          "π L (1 − cos²α), whose cancellation loses that many digits far away",
+                                   conditioning=cases.sphere_conditioning),
                oracles=(Oracle("scipy-quadrature", scipy_radiometry.cone_irradiance, Tolerance(1e-10, "dblquad at 1e-13"),
                                ("scipy",)),),
                equation=Equation(r"H = \pi L\left(\frac{r}{d}\right)^2")),

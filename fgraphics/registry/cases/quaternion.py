@@ -112,9 +112,31 @@ def matrix_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 
 def power_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    """Canonical (q0 ≥ 0) unit quaternions and |ρ| ≤ 1, where R^ρ (scipy) and q^ρ agree; plus general q."""
-    make = lambda label, q, rng: Case(label, {"q": quaternion.canonical(q), "rho": float(rng.uniform(-1, 1))})  # noqa
-    return unit_cases(make, n, seed)
+    """Canonical (q0 ≥ 0) unit quaternions and |ρ| ≤ 1, where R^ρ (scipy) and q^ρ agree (``data["rotation"]``);
+    their antipodal twins −q (q^ρ is not (−q)^ρ); general quaternions of |q| from 1e-3 to 1e3 and |ρ| ≤ 3 (|q|^ρ
+    matters); the zero quaternion and a negative real, where ln q has no principal value (undefined)."""
+    rng = np.random.default_rng(seed + 7)
+    make = lambda label, q, rng: Case(label, {"q": quaternion.canonical(q), "rho": float(rng.uniform(-1, 1))},  # noqa
+                                      {"rotation": True})
+    out = unit_cases(make, n, seed)
+    out += [Case(f"−q, the antipodal twin of {c.name}", {"q": -c.inputs["q"], "rho": c.inputs["rho"]}, {"rotation": False})
+            for c in out if np.all(np.linalg.norm(c.inputs["q"][..., 1:], axis=-1) > 0)][:6]
+    for i in range(max(3, n // 4)):
+        q = random_quaternions(rng, 1, False)[0] * 10.0 ** rng.uniform(-3, 3)
+        out.append(Case(f"general q, |q| = {np.linalg.norm(q):.3g}, #{i}", {"q": q, "rho": float(rng.uniform(-3, 3))},
+                        {"rotation": False}))
+    out.append(Case("a batch of general q", {"q": random_quaternions(rng, 6, False) * 3.0,
+                                              "rho": rng.uniform(-3, 3, 6)}, {"rotation": False}))
+    out.append(Case("zero quaternion", {"q": np.zeros(4), "rho": 0.5}, {"rotation": False}, undefined=True))
+    out.append(Case("a negative real, −2", {"q": np.array([-2.0, 0, 0, 0]), "rho": 0.5}, {"rotation": False},
+                    undefined=True))
+    return out
+
+
+def rotation_angle(q) -> np.ndarray:
+    """θ = 2 atan2(‖**q**‖, q0) ∈ [0, 2π] of a quaternion as written (no sign chosen), for the regimes."""
+    q = np.asarray(q, dtype=np.float64)
+    return 2 * np.arctan2(np.linalg.norm(q[..., 1:], axis=-1), q[..., 0])
 
 
 def log_cases(n: int = 20, seed: int = 0) -> list[Case]:

@@ -199,14 +199,24 @@ def cone_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 
 def sphere_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """Spheres near and far (r/d from 0.95 to 1e-4, where π L (1 − cos²α) cancels), and one around the point."""
     rng = np.random.default_rng(seed)
     out = []
     for i in range(max(4, n // 5)):
         r = rng.uniform(0.1, 1)
         out.append(Case(f"sphere #{i}", {"radiance": rng.uniform(0.5, 5), "radius": r,
                                          "distance": r + rng.uniform(0.05, 3)}, "sphere"))
+    for ratio in (0.95, 1e-2, 1e-4):
+        out.append(Case(f"a sphere at r/d = {ratio:g}", {"radiance": 2.0, "radius": ratio * 3.0, "distance": 3.0},
+                        "sphere"))
     out.append(Case("inside the sphere", {"radiance": 1.0, "radius": 1.0, "distance": 0.5}, "sphere", undefined=True))
     return out
+
+
+def sphere_conditioning(inputs: dict) -> float:
+    """(d/r)²: how many times π L (1 − cos²α), a right form of π L (r/d)², amplifies rounding (1 − cos²α cancels
+    as cos α → 1)."""
+    return float(np.max((np.asarray(inputs["distance"]) / np.asarray(inputs["radius"])) ** 2))
 
 
 def polygon_cases(n: int = 20, seed: int = 0) -> list[Case]:
@@ -350,15 +360,16 @@ def render_cases(integrator: str, runs, room_runs, N: int = 1):
 
 
 # ------------------------------------------- how a case is evaluated: the estimators on the scenes above
-# estimators against closed forms: N = 10⁶ samples keep every standard error below 5e-4
+# each returns the estimator's Estimate (value, variance σ²/N, N) with N = 10⁶, judged against the closed form by
+# its own z (Tolerance(measure="z")); the fast path's Estimate must agree with it in all three
 
 
 def on_sky(function):
-    """The estimate of ``function(brdf, radiance, n, rng)`` on a named scene, from the case's seed."""
+    """The ``Estimate`` of ``function(brdf, radiance, n, rng)`` on a named scene, from the case's seed."""
 
     def estimate(scene, seed, n=1_000_000):
         f, L = diffuse_under_sky(scene)
-        return function(f, L, n, np.random.default_rng(seed)).value
+        return function(f, L, n, np.random.default_rng(seed))
 
     return estimate
 
@@ -393,10 +404,10 @@ def visible_outside_cone(alpha: float):
 
 
 def ao_with(function):
-    """The AO estimate of ``function(visible, n, rng, sampling_kind=…)`` on a case's cone, from its seed."""
+    """The AO ``Estimate`` of ``function(visible, n, rng, sampling_kind=…)`` on a case's cone, from its seed."""
 
     def ao(alpha, seed, sampling_kind, n=1_000_000):
-        return function(visible_outside_cone(alpha), n, np.random.default_rng(seed), sampling_kind=sampling_kind).value
+        return function(visible_outside_cone(alpha), n, np.random.default_rng(seed), sampling_kind=sampling_kind)
 
     return ao
 
@@ -406,11 +417,11 @@ fast_ao_on_cone = ao_with(fast_estimators.ambient_occlusion)
 
 
 def on_lobe_sky(function):
-    """The estimate of ``function(brdf, radiance, wr, n_lobe, n, rng)`` for the lobe under a unit sky."""
+    """The ``Estimate`` of ``function(brdf, radiance, wr, n_lobe, n, rng)`` for the lobe under a unit sky."""
 
     def estimate(exponent, seed, n=1_000_000):
         f, L = lobe_under_unit_sky(exponent)
-        return function(f, L, np.array([0.0, 0, 1]), exponent, n, np.random.default_rng(seed)).value
+        return function(f, L, np.array([0.0, 0, 1]), exponent, n, np.random.default_rng(seed))
 
     return estimate
 
@@ -424,11 +435,11 @@ def diffuse_under_light(light: str):
 
 
 def on_light(function):
-    """The estimate of ``function(brdf, light, n, rng)`` for a diffuse receiver under a named area light."""
+    """The ``Estimate`` of ``function(brdf, light, n, rng)`` for a diffuse receiver under a named area light."""
 
     def estimate(light, seed, n=1_000_000):
         f, emitter = diffuse_under_light(light)
-        return function(f, emitter, n, np.random.default_rng(seed)).value
+        return function(f, emitter, n, np.random.default_rng(seed))
 
     return estimate
 
