@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import gallery
+import gallery_regimes
 import pytest
 
 from fgraphics import conformance, registry
@@ -23,6 +24,21 @@ def test_a_student_implementation_is_judged_right_or_wrong(item, function, right
         assert r.status == "pass", r.detail
     else:
         assert r.status == "fail", f"{function.__name__} ({function.__doc__.strip()}) was not caught: {r.detail}"
+
+
+@pytest.mark.parametrize("item, function, right, regime", gallery_regimes.REGIME_GALLERY,
+                         ids=[f"{i}-{f.__name__}" for i, f, _, _ in gallery_regimes.REGIME_GALLERY])
+def test_a_mistake_in_one_regime_is_caught_there(item, function, right, regime):
+    d = registry.get(item)
+    (r,) = conformance.run_derivation(d, n_cases=5, seed=3, subject=function, subject_name=function.__name__)
+    if right:
+        assert r.status == "pass", r.detail
+        return
+    assert r.status == "fail", f"{function.__name__} ({function.__doc__.strip()}) was not caught: {r.detail}"
+    if regime is not None:  # the item declares the regime, and the smallest failing case lies in it
+        (declared,) = [g for g in d.regimes if g.name == regime]
+        case = next(c for c in d.cases(5, 3) if c.name == r.counterexample["case"])
+        assert declared.holds(case), (regime, case.name)
 
 
 def test_every_chapter_has_a_right_and_three_wrong_implementations():

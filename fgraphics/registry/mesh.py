@@ -9,7 +9,7 @@ from ..oracles import pymeshlab, trimesh
 from ..oracles.libigl import mesh as libigl_mesh
 from . import readers
 from .cases import mesh as cases
-from .core import Case, Derivation, Oracle, Tolerance
+from .core import Case, Derivation, Oracle, Regime, Tolerance
 from .equations import N_HAT, Equation
 
 _COUNTS = Tolerance(0.5, "integer counts: any difference is at least 1", measure="absolute")
@@ -35,6 +35,17 @@ def _dense(function):
 
 def _interior_rule(case: Case) -> bool:
     return not case.undefined and case.inputs["boundary"] == "interior"
+
+
+def _gauss_bonnet_rule(case: Case) -> bool:
+    return not case.undefined and case.inputs["boundary"] == "gauss-bonnet"
+
+
+def _open(case: Case) -> bool:
+    """Whether the case's mesh has a boundary (an edge in one face), from its faces alone."""
+    F = np.asarray(case.inputs["F"])
+    edges = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    return bool(np.any(np.unique(edges, axis=0, return_counts=True)[1] == 1))
 
 
 def _pymeshlab_rule(case: Case) -> bool:
@@ -92,12 +103,18 @@ DERIVATIONS = (
                           curvature.principal_curvatures,
                           curvature.gauss_bonnet_defect, fast_mesh.angle_defect),
                cases=cases.defect_cases, tolerance=Tolerance(1e-12, "sums of arctangents: rounding"),
+               regimes=(Regime("a closed mesh", lambda c: not _open(c), "a rule right only without a boundary (every rule agrees there)"),
+                        Regime("an open mesh (boundary vertices)", lambda c: _open(c) and
+                               c.inputs["boundary"] == "gauss-bonnet", "2π − Σθ at the boundary too (or π too much)")),
                fast=fast_mesh.angle_defect, fast_tolerance=_FAST,
                oracles=(Oracle("libigl", libigl_mesh.angle_defect, Tolerance(1e-12, "gaussian_curvature (2π − Σθ "
                                                                                  "everywhere): rounding"),
                                ("igl",), domain=_interior_rule),
+                        Oracle("libigl-gauss-bonnet", libigl_mesh.gauss_bonnet_angle_defect,
+                               Tolerance(1e-12, "gaussian_curvature − π at is_border_vertex: rounding"), ("igl",),
+                               domain=_gauss_bonnet_rule),
                         Oracle("pymeshlab", pymeshlab.angle_defect,
-                               Tolerance(2e-6, "VCG's MeanAndGaussian runs in float32 (measured 3.4e-7)"),
+                               Tolerance(2e-6, "VCG's MeanAndGaussian runs in float32 (measured 8.4e-7)"),
                                ("pymeshlab", "igl"), domain=_pymeshlab_rule)),
                equation=Equation(r"K(v_i) = \frac{1}{A(v_i)}\left(2\pi - \sum_j \theta_j\right)",
                                  corrected=r"K(v_i) A(v_i) = \begin{cases} 2\pi - \sum_j \theta_j &"

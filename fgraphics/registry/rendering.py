@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from ..fast import estimators as fast_estimators
 from ..fast import integrators as fast_integrators
 from ..fast import lobe_bsdf
@@ -22,7 +24,7 @@ from ..rendering import (
     validation,
 )
 from .cases import rendering as cases
-from .core import Case, Derivation, Images, MonteCarlo, Oracle, Tolerance
+from .core import Case, Derivation, Images, MonteCarlo, Oracle, Regime, Tolerance
 from .equations import Equation
 
 _FAST = Tolerance(1e-12, "drjit float64: √(1 − ‖p‖²) near the horizon amplifies the rounding of ‖p‖²")
@@ -37,6 +39,23 @@ def _mirror(rho, wr):
 _SAME_SAMPLES = Tolerance(1e-12, "the same samples, drjit warps: rounding")
 _MC = Tolerance(1e-4, "Monte Carlo, N = 10⁶: each case's |exact − estimate| in units of the estimate's own standard "
                       "error √(σ²/N), two-sided at family-wise α = 1e-4 per item (Šidák over its cases)", measure="z")
+
+
+def _below(case: Case, *names: str, above: bool = False) -> np.ndarray | bool:
+    """Per direction pair: whether every named direction of the case is below the horizon (z < 0), or with
+    ``above`` every one above; an array over the pairs, or False where the case has none."""
+    if not all(k in case.inputs for k in names):
+        return False
+    z = [np.asarray(case.inputs[k])[..., 2] for k in names]
+    return np.logical_and.reduce([(x > 0) if above else (x < 0) for x in z])
+
+
+#: the regimes of the estimators under a sky: a φ or θ range sampled only in part shows only under a sky that
+#: is not symmetric about the normal
+_SKY_REGIMES = (Regime("a sky symmetric about n̂", lambda c: c.inputs.get("scene") in ("furnace", "sky"),
+                       "a wrong normalisation (2π/N against 1/(2πN))"),
+                Regime("a sky not symmetric about n̂", lambda c: c.inputs.get("scene") == "tilted sky",
+                       "directions drawn from part of the hemisphere only (φ ∈ [0, π))"))
 
 
 def _closed(function, name="closed-form"):
@@ -138,6 +157,10 @@ DERIVATIONS = (
                equation=Equation(r"H = \pi L\left(\frac{r}{d}\right)^2")),
     Derivation("sec-4.1.3-polygon-irradiance", "§4.1.3", "Irradiance from a polygonal Lambertian emitter (area form)",
                "implemented", reference=radiometry.polygon_irradiance, cases=cases.polygon_cases,
+               regimes=(Regime("receiver at the origin facing +z", lambda c: not np.any(c.inputs["x"]) and
+                               c.inputs["n"][2] == 1, "a formula right only in the receiver's own frame"),
+                        Regime("receiver elsewhere, facing elsewhere", lambda c: np.any(c.inputs["x"]) and
+                               c.inputs["n"][2] < 0.99, "ignoring the receiver's normal (c @ n → c_z) or position")),
                tolerance=Tolerance(1e-13, "a few arctangents"),
                oracles=(Oracle("scipy-quadrature", scipy_radiometry.polygon_irradiance_quadrature,
                                Tolerance(1e-8, "dblquad of cos θ_i cos θ_s / r² dA at 1e-11"), ("scipy",)),),
@@ -155,6 +178,12 @@ DERIVATIONS = (
                functions=(brdf.diffuse, brdf.lobe,
                           brdf.lobe_albedo_bound, brdf.reflect),
                cases=cases.diffuse_cases, tolerance=Tolerance(1e-15, "ρ/π: one division"),
+               regimes=(Regime("both directions above", lambda c: np.any(_below(c, "wi", "wr", above=True)),
+                               "a constant other than ρ/π"),
+                        Regime("ω_i below, ω_r above", lambda c: np.any(_below(c, "wi") & ~_below(c, "wr")),
+                               "f_r = ρ/π whatever ω_i is"),
+                        Regime("ω_r below, ω_i above", lambda c: np.any(_below(c, "wr") & ~_below(c, "wi")),
+                               "testing only ω_i's hemisphere")),
                oracles=(Oracle("mitsuba", mitsuba_sampling.diffuse_bsdf, _FLOAT32, ("mitsuba",)),),
                equation=Equation(r"f_r(\omega_i, \omega_r) = \frac{dL_r(\omega_r)}{L_f(\omega_i)\cos\theta_i\,"
                                  r" d\omega_i},\quad f_r = \frac{\rho}{\pi},\quad f_r = \rho(R(\omega_i) \cdot"
@@ -255,6 +284,11 @@ DERIVATIONS = (
                fast=cases.fast_ao_on_cone, fast_tolerance=_SAME_SAMPLES,
                tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_closed(closed_form_radiometry.ambient_occlusion),
                monte_carlo=MonteCarlo(estimators.ambient_occlusion, cases.ao_arguments, closed_form_radiometry.ambient_occlusion),
+               regimes=(Regime("cosine sampling", lambda c: c.inputs["sampling_kind"] == "cosine",
+                               "a pdf of 1/2π where the samples are cosine-distributed"),
+                        Regime("uniform sampling, V not a half-space",
+                               lambda c: c.inputs["sampling_kind"] == "uniform" and c.inputs["alpha"] >= 0,
+                               "uniform samples without their cos θ weight (the half-space gives ½ either way)")),
                equation=Equation(r"A_{\mathbf{x}} = \frac{1}{\pi}\int_\Omega V(\mathbf{x}, \omega)\cos\theta\, d\omega"),
                figures=(("images/ao.png", "Ambient occlusion, ours beside Mitsuba 3's aov integrator."),)),
     Derivation("sec-4.2.1-uniform-estimator", "§4.2.1", "Uniform hemisphere estimator (2π/N) Σ f L cos θ",
@@ -263,6 +297,7 @@ DERIVATIONS = (
                           fast_estimators.estimate_uniform),
                fast=cases.fast_uniform_on_sky, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
+               regimes=_SKY_REGIMES,
                oracles=_closed(closed_form_rendering.diffuse_under_sky),
                monte_carlo=MonteCarlo(estimators.estimate_uniform, cases.scene_arguments, closed_form_rendering.diffuse_under_sky),
                equation=Equation(r"L_s \approx L_e + \frac{1}{2\pi N}\sum_{j=1}^N f_r L_s\cos\theta_j",
@@ -276,6 +311,7 @@ DERIVATIONS = (
                                                  fast_estimators.estimate_stratified),
                fast=cases.fast_stratified_on_sky, fast_tolerance=_SAME_SAMPLES,
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
+               regimes=_SKY_REGIMES,
                oracles=_closed(closed_form_rendering.diffuse_under_sky),
                monte_carlo=MonteCarlo(estimators.estimate_stratified, cases.grid_arguments, closed_form_rendering.diffuse_under_sky),
                equation=Equation(r"\langle F \rangle = \frac{1}{N}\sum_{j=1}^N \frac{f(\omega_j)}"
@@ -290,6 +326,7 @@ DERIVATIONS = (
                functions=(estimators.estimate_cosine,
                           fast_estimators.estimate_cosine),
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
+               regimes=_SKY_REGIMES,
                oracles=_closed(closed_form_rendering.diffuse_under_sky),
                monte_carlo=MonteCarlo(estimators.estimate_cosine, cases.scene_arguments, closed_form_rendering.diffuse_under_sky),
                equation=Equation(r"\langle L_r \rangle = \frac{1}{N}\sum_{j=1}^N \frac{f_r(\omega_j)"

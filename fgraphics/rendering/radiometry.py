@@ -197,11 +197,12 @@ def sphere_irradiance(radiance, radius, distance) -> np.ndarray:
 
 
 def polygon_irradiance(radiance, vertices, x, n) -> float:
-    """H at x (normal n̂) from a Lambertian planar polygon of radiance L, fully above x's horizon (Lambert 1760):
+    """H at x (normal n̂) from a Lambertian planar polygon of radiance L above x's horizon (Lambert 1760):
     H = (L/2) Σ_k γ_k n̂·(uₖ × uₖ₊₁)/‖uₖ × uₖ₊₁‖, uₖ the unit directions to the vertices, γ_k the angle between them.
 
     Notes: Definition 4.1.4 and §4.1.3 (the area form of the reflection integral for a constant L). The vertices are
-    counter-clockwise seen from x; the result is positive.
+    counter-clockwise seen from x; the result is positive. A polygon reaching below the horizon of x raises
+    ``ValueError``: the formula would count its part below with cos θ < 0.
 
     Parameters
     ----------
@@ -236,6 +237,9 @@ def polygon_irradiance(radiance, vertices, x, n) -> float:
     dist = scaled_norm(u)  # the directions only matter: no under/overflow of ‖v − x‖² from 1e-300 to 1e300
     v.nonzero_where(dist > 0, "vertices: a vertex coincides with x")
     u = u / dist[:, None]
+    if np.any(u @ n < -1e-12):
+        raise ValueError("vertices: the polygon reaches below the receiver's horizon; Lambert's formula holds for a "
+                         "polygon above it (clip it to the horizon first)")
     w = np.roll(u, -1, axis=0)
     c = np.cross(u, w)
     s = np.linalg.norm(c, axis=1)

@@ -96,3 +96,29 @@ def test_polygon_irradiance_does_not_depend_on_the_scale(e):
     s = 10.0**e
     assert_allclose(R.polygon_irradiance(2.0, square * s, np.zeros(3), [0, 0, 1.0]),
                     R.polygon_irradiance(2.0, square, np.zeros(3), [0, 0, 1.0]), rtol=1e-13)
+
+
+@pytest.mark.notes("sec-4.1.3-polygon-irradiance")
+@given(st.floats(0.1, 0.6), st.floats(0.0, 0.8), st.floats(0, 2 * np.pi), st.integers(0, 2**31))
+def test_a_tilted_receiver_anywhere_sees_a_cone_as_pi_L_sin2_alpha_cos_beta(alpha, beta, phi, seed):
+    # A uniform cone of half-angle α seen by a receiver whose normal is β off its axis (cone above the horizon:
+    # α + β < π/2) gets H = π L sin²α cos β, since ∫_cone ω dω = π sin²α (the axis). The cone is a 512-gon disk's;
+    # the whole scene is then moved rigidly (a random rotation and translation): the receiver is anywhere.
+    L, k, d = 1.5, 512, 2.0
+    t = 2 * np.pi * np.arange(k) / k
+    P = np.stack([d * np.tan(alpha) * np.cos(t), d * np.tan(alpha) * np.sin(t), np.full(k, d)], -1)
+    n = np.array([np.sin(beta) * np.cos(phi), np.sin(beta) * np.sin(phi), np.cos(beta)])
+    rng = np.random.default_rng(seed)
+    Q = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+    Q *= np.sign(np.linalg.det(Q))
+    x = rng.uniform(-5, 5, 3)
+    H = R.polygon_irradiance(L, P @ Q.T + x, x, Q @ n)
+    # the inscribed 512-gon misses a sliver of relative solid angle ≈ (2π/k)²/6 = 2.5e-5: slightly less light
+    assert H <= np.pi * L * np.sin(alpha) ** 2 * np.cos(beta) * (1 + 1e-12)
+    assert_allclose(H, np.pi * L * np.sin(alpha) ** 2 * np.cos(beta), rtol=5e-5)
+
+
+@pytest.mark.notes("sec-4.1.3-polygon-irradiance")
+def test_a_polygon_across_the_horizon_is_refused():
+    with pytest.raises(ValueError, match="horizon"):
+        R.polygon_irradiance(1.0, [[0.0, 0, 1], [1, 0, -0.5], [0, 1, 1]], np.zeros(3), [0, 0, 1.0])

@@ -17,11 +17,13 @@ from .radiometry import lambert_polygon_irradiance
 
 #: linear sRGB → CIE XYZ row sums (Mitsuba's srgb_to_xyz): the XYZ of a grey radiance L is L times these
 GREY_XYZ = np.array([0.950456, 1.0, 1.088754])
-_SKY_INTEGRAL = {"constant": 1.0, "1 + cos θ": 1.0 + 2.0 / 3.0}  # (1/π) ∫ L_f cos θ dω
+# (1/π) ∫ L_f cos θ dω over the hemisphere: ∫ cos²θ dω = 2π/3; the odd terms ω_x, ω_y integrate to 0
+_SKY_INTEGRAL = {"constant": 1.0, "1 + cos θ": 1.0 + 2.0 / 3.0, "1 + (ω_x + ω_y)/2": 1.0}
 
 
 def diffuse_under_sky(case) -> float:
-    """L_r = (ρ/π) ∫ L_f(ω) cos θ dω for ``case.data`` = {"rho": ρ, "sky": "constant" or "1 + cos θ"}."""
+    """L_r = (ρ/π) ∫ L_f(ω) cos θ dω for ``case.data`` = {"rho": ρ, "sky": "constant", "1 + cos θ" or
+    "1 + (ω_x + ω_y)/2"}."""
     return case.data["rho"] * _SKY_INTEGRAL[case.data["sky"]]
 
 

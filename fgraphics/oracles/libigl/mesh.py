@@ -42,6 +42,14 @@ def angle_defect(case):
     return igl.gaussian_curvature(*mesh_arrays(case))
 
 
+def gauss_bonnet_angle_defect(case):
+    """libigl's 2π − Σθ less π at its border vertices (``is_border_vertex``): the Gauss–Bonnet rule π − Σθ there."""
+    import igl
+
+    V, F = mesh_arrays(case)
+    return igl.gaussian_curvature(V, F) - np.pi * np.asarray(igl.is_border_vertex(F), dtype=np.float64)
+
+
 def mean_curvature_normal(case):
     """M⁻¹ C x with libigl's cotmatrix and Voronoi massmatrix."""
     import igl

@@ -52,7 +52,10 @@ def diffuse_cases(n: int = 20, seed: int = 0) -> list[Case]:
     for i in range(max(4, n // 4)):
         wi = sampling.sample_uniform_sphere(rng.uniform(size=(6, 2)))  # half below the horizon: f_r = 0 there
         wr = sampling.sample_cosine_hemisphere(rng.uniform(size=(6, 2)))
-        out.append(Case(f"ρ random, 6 direction pairs #{i}", {"rho": float(rng.uniform()), "wi": wi, "wr": wr}))
+        if i % 2:  # ω_r below the horizon too: f_r = 0 there whichever side ω_i is
+            wr = sampling.sample_uniform_sphere(rng.uniform(size=(6, 2)))
+        out.append(Case(f"ρ random, 6 direction pairs #{i}{', ω_r on the whole sphere' if i % 2 else ''}",
+                        {"rho": float(rng.uniform()), "wi": wi, "wr": wr}))
     out.append(Case("ρ = 1.2 (not an albedo)", {"rho": 1.2, "wi": np.array([0, 0, 1.0]), "wr": np.array([0, 0, 1.0])},
                     undefined=True))
     return out
@@ -60,8 +63,10 @@ def diffuse_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 #: The estimator scenes: a diffuse f_r = ρ/π at the origin (n̂ = z) under a sky L_f(ω); ``case.data`` carries these
 #: parameters, from which the closed form (:mod:`fgraphics.oracles.closed_form.rendering`) computes L_r.
-SKIES = {"furnace": {"rho": 0.7, "sky": "constant"}, "sky": {"rho": 0.5, "sky": "1 + cos θ"}}
-_SKY_RADIANCE = {"constant": lambda wi: np.ones(wi.shape[:-1]), "1 + cos θ": lambda wi: 1 + wi[..., 2]}
+SKIES = {"furnace": {"rho": 0.7, "sky": "constant"}, "sky": {"rho": 0.5, "sky": "1 + cos θ"},
+         "tilted sky": {"rho": 0.6, "sky": "1 + (ω_x + ω_y)/2"}}
+_SKY_RADIANCE = {"constant": lambda wi: np.ones(wi.shape[:-1]), "1 + cos θ": lambda wi: 1 + wi[..., 2],
+                 "1 + (ω_x + ω_y)/2": lambda wi: 1 + (wi[..., 0] + wi[..., 1]) / 2}
 
 
 def diffuse_under_sky(scene: str):
@@ -77,6 +82,8 @@ def estimator_cases(n: int = 20, seed: int = 0) -> list[Case]:
                         data=SKIES["furnace"]))
         out.append(Case(f"sky L_f = 1 + cos θ, ρ = 0.5 (L_r = 5/6), seed {seed + k}",
                         {"scene": "sky", "seed": seed + k}, data=SKIES["sky"]))
+        out.append(Case(f"tilted sky L_f = 1 + (ω_x + ω_y)/2, not symmetric about n̂, ρ = 0.6 (L_r = ρ), seed "
+                        f"{seed + k}", {"scene": "tilted sky", "seed": seed + k}, data=SKIES["tilted sky"]))
     out.append(Case("N = 1 sample (no variance)", {"scene": "furnace", "seed": 0, "n": 1}, data=SKIES["furnace"],
                     undefined=True))
     return out
@@ -90,6 +97,8 @@ def ao_cases(n: int = 20, seed: int = 0) -> list[Case]:
                             {"alpha": alpha, "seed": seed + k, "sampling_kind": "cosine"}))
         out.append(Case(f"half space x < 0 occluded (A = 1/2), uniform, seed {seed + k}",
                         {"alpha": -1.0, "seed": seed + k, "sampling_kind": "uniform"}))
+        out.append(Case(f"open only beyond θ > 0.7 (A = cos²0.7), uniform: the cos θ weight matters, seed {seed + k}",
+                        {"alpha": 0.7, "seed": seed + k, "sampling_kind": "uniform"}))
     out.append(Case("unknown sampling", {"alpha": 0.0, "seed": 0, "sampling_kind": "stratified"}, undefined=True))
     return out
 
@@ -233,8 +242,19 @@ def polygon_cases(n: int = 20, seed: int = 0) -> list[Case]:
         P[:, 2] += tilt * P[:, 0]
         out.append(Case(f"{'triangle' if k == 3 else 'quad'} #{i}", {"radiance": rng.uniform(0.5, 3), "vertices": P,
                                                                    "x": np.zeros(3), "n": np.array([0, 0, 1.0])}))
+    for i in range(max(3, n // 5)):  # the same polygons seen from a receiver anywhere, facing anywhere
+        base = out[i % len(out)].inputs
+        R = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+        R *= np.sign(np.linalg.det(R))  # a rotation: the polygon stays counter-clockwise seen from x
+        x = rng.uniform(-3, 3, 3)
+        out.append(Case(f"{base['vertices'].shape[0]}-gon seen from a receiver at {np.round(x, 2)} facing "
+                        f"{np.round(R[:, 2], 2)} #{i}", {"radiance": base["radiance"], "vertices": base["vertices"] @ R.T + x,
+                                                          "x": x, "n": R[:, 2]}))
     out.append(Case("a vertex at the receiving point", {"radiance": 1.0, "vertices": np.array(
         [[0.0, 0, 0], [1, 0, 1], [0, 1, 1]]), "x": np.zeros(3), "n": np.array([0, 0, 1.0])}, undefined=True))
+    out.append(Case("a triangle across the receiver's horizon (Lambert's formula needs it clipped)",
+                    {"radiance": 1.0, "vertices": np.array([[0.0, 0, 1], [1, 0, -0.5], [0, 1, 1]]), "x": np.zeros(3),
+                     "n": np.array([0, 0, 1.0])}, undefined=True))
     return out
 
 

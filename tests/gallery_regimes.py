@@ -1,0 +1,275 @@
+"""The gallery's second room: student implementations that are right everywhere but in one regime of their item's
+domain, beside right ones that differ from the reference in what does not matter (a sign that defines the same
+rotation, another formula that loses digits, options left out, another sampling map), written from the notes
+without fgraphics code (the renderers excepted, as in ``tests/gallery.py``).
+
+Each entry: ``(item id, function, right?, regime)``: for a wrong one, the name of the item's
+:class:`fgraphics.registry.Regime` where it is wrong — ``tests/test_gallery.py`` checks that the item declares
+it and that the smallest failing case lies in it; for a right one, None.
+"""
+
+import math
+
+import numpy as np
+
+from fgraphics.rendering import integrators
+
+# ----------------------------------------------------------------------------- §3.3 quaternions: power, ±q
+
+
+def _log_parts(q):
+    """(|q|, θ, û) of q = |q|(cos θ + û sin θ), θ = atan2(‖**q**‖, q0) ∈ [0, π]; ValueError at 0 and the
+    negative reals (no principal logarithm)."""
+    q = np.asarray(q, dtype=float)
+    norm = np.linalg.norm(q, axis=-1)
+    v = np.linalg.norm(q[..., 1:], axis=-1)
+    if np.any(norm == 0) or np.any((v == 0) & (q[..., 0] < 0)):
+        raise ValueError("no principal logarithm")
+    theta = np.arctan2(v, q[..., 0])
+    u = q[..., 1:] / np.where(v > 0, v, 1.0)[..., None]
+    return norm, theta, u
+
+
+def power_right(q, rho):
+    """q^ρ = |q|^ρ (cos ρθ + û sin ρθ)."""
+    norm, theta, u = _log_parts(q)
+    rho = np.asarray(rho, dtype=float)
+    return np.concatenate([(norm**rho * np.cos(rho * theta))[..., None],
+                           (norm**rho * np.sin(rho * theta))[..., None] * u], -1)
+
+
+def power_without_modulus(q, rho):
+    """cos ρθ + û sin ρθ: the factor |q|^ρ dropped (right for unit q only)."""
+    _, theta, u = _log_parts(q)
+    rho = np.asarray(rho, dtype=float)
+    return np.concatenate([np.cos(rho * theta)[..., None], np.sin(rho * theta)[..., None] * u], -1)
+
+
+def power_of_the_canonical_twin(q, rho):
+    """(±q)^ρ with the sign making q0 ≥ 0 first, as for a rotation: wrong where q0 < 0 (q^ρ ≠ (−q)^ρ)."""
+    q = np.asarray(q, dtype=float)
+    return power_right(np.where(q[..., :1] < 0, -q, q), rho)
+
+
+def quaternion_from_matrix_other_sign(R):
+    """The quaternion of R with q0 ≤ 0 (−q of the usual one, by the trace and the largest pivot): the same
+    rotation."""
+    R = np.asarray(R, dtype=float)
+    flat = R.reshape(-1, 3, 3)
+    out = []
+    for M in flat:
+        trace = np.trace(M)
+        if trace > 0:
+            s = 2 * math.sqrt(1 + trace)
+            q = [s / 4, (M[2, 1] - M[1, 2]) / s, (M[0, 2] - M[2, 0]) / s, (M[1, 0] - M[0, 1]) / s]
+        else:
+            i = int(np.argmax(np.diag(M)))
+            j, k = (i + 1) % 3, (i + 2) % 3
+            s = 2 * math.sqrt(1 + M[i, i] - M[j, j] - M[k, k])
+            q = [0.0] * 4
+            q[0], q[1 + i] = (M[k, j] - M[j, k]) / s, s / 4
+            q[1 + j], q[1 + k] = (M[j, i] + M[i, j]) / s, (M[k, i] + M[i, k]) / s
+        q = np.array(q)
+        out.append(-q if q[0] > 0 else q)
+    return np.array(out).reshape(R.shape[:-2] + (4,))
+
+
+def qlb_aligned_to_the_first_key(weights, rotations):
+    """Σ wᵢ rᵢ / ‖Σ wᵢ rᵢ‖ with every key aligned to the *first* key's hemisphere (the reference picks the
+    heaviest): the same rotation, perhaps the other sign."""
+    R = np.asarray(rotations, dtype=float)
+    R = np.where((R @ R[0] < 0)[:, None], -R, R)
+    s = np.asarray(weights, dtype=float) @ R
+    return s / np.linalg.norm(s, axis=-1, keepdims=True)
+
+
+# ------------------------------------------------------------------------- §1.6 the angle defect's boundary
+
+
+def _angle_sums(V, F):
+    V, F = np.asarray(V, float), np.asarray(F)
+    sums = np.zeros(len(V))
+    for k in range(3):
+        a, b, c = V[F[:, k]], V[F[:, (k + 1) % 3]], V[F[:, (k + 2) % 3]]
+        u, w = b - a, c - a
+        np.add.at(sums, F[:, k], np.arctan2(np.linalg.norm(np.cross(u, w), axis=1), np.sum(u * w, axis=1)))
+    return sums
+
+
+def _boundary(F, n):
+    edges = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    unique, counts = np.unique(edges, axis=0, return_counts=True)
+    on = np.zeros(n, bool)
+    on[unique[counts == 1].ravel()] = True
+    return on
+
+
+def angle_defect_notes_rule(V, F):
+    """Θ = 2π − Σθ inside and π − Σθ on the boundary (Gauss–Bonnet): no boundary= option, the notes' rule only;
+    ValueError on a degenerate face."""
+    V, F = np.asarray(V, float), np.asarray(F)
+    if np.any(np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1) == 0):
+        raise ValueError("degenerate face")
+    return np.where(_boundary(F, len(V)), np.pi, 2 * np.pi) - _angle_sums(V, F)
+
+
+def angle_defect_two_pi_on_the_boundary(V, F):
+    """2π − Σθ everywhere: the interior rule at boundary vertices too (wrong on open meshes only)."""
+    V, F = np.asarray(V, float), np.asarray(F)
+    if np.any(np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1) == 0):
+        raise ValueError("degenerate face")
+    return 2 * np.pi - _angle_sums(V, F)
+
+
+# --------------------------------------------------------------------- §4.1 radiometry and the diffuse BRDF
+
+
+def sphere_irradiance_through_the_cone(radiance, radius, distance):
+    """π L (1 − cos²α), cos α = √(d² − r²)/d: right, and losing (d/r)² × rounding far away."""
+    r, d = np.asarray(radius, float), np.asarray(distance, float)
+    if np.any(d <= r):
+        raise ValueError("inside the sphere")
+    c = np.sqrt(d * d - r * r) / d
+    return np.pi * np.asarray(radiance, float) * (1 - c * c)
+
+
+def sphere_irradiance_to_the_tangent_point(radiance, radius, distance):
+    """π L r²/(d² + r²): the distance to the tangent point where the centre's belongs."""
+    r, d = np.asarray(radius, float), np.asarray(distance, float)
+    if np.any(d <= r):
+        raise ValueError("inside the sphere")
+    return np.pi * np.asarray(radiance, float) * r * r / (d * d + r * r)
+
+
+def _lambert(radiance, vertices, x, normal):
+    u = np.asarray(vertices, float) - x
+    u = u / np.linalg.norm(u, axis=1, keepdims=True)
+    if np.any(np.all(u == 0, axis=1)) or np.any(u @ normal < -1e-12):
+        raise ValueError("a vertex at x, or the polygon below the horizon")
+    w = np.roll(u, -1, axis=0)
+    c = np.cross(u, w)
+    s = np.linalg.norm(c, axis=1)
+    gamma = np.arctan2(s, np.sum(u * w, axis=1))
+    return abs(0.5 * radiance * np.sum(gamma * (c @ normal) / s))
+
+
+def polygon_irradiance_right(radiance, vertices, x, n):
+    """Lambert: H = (L/2) Σ γₖ n̂·(uₖ × uₖ₊₁)/‖uₖ × uₖ₊₁‖."""
+    if np.linalg.norm(np.asarray(vertices, float) - x, axis=1).min() == 0:
+        raise ValueError("a vertex at x")
+    return _lambert(radiance, vertices, np.asarray(x, float), np.asarray(n, float))
+
+
+def polygon_irradiance_receiver_facing_z(radiance, vertices, x, n):
+    """Lambert's sum with n̂ taken as +z: right only for a receiver facing up."""
+    if np.linalg.norm(np.asarray(vertices, float) - x, axis=1).min() == 0:
+        raise ValueError("a vertex at x")
+    return _lambert(radiance, vertices, np.asarray(x, float), np.array([0.0, 0, 1]))
+
+
+def polygon_irradiance_receiver_at_the_origin(radiance, vertices, x, n):
+    """Lambert's sum with the directions taken from the origin: right only for a receiver there."""
+    if np.linalg.norm(np.asarray(vertices, float) - x, axis=1).min() == 0:
+        raise ValueError("a vertex at x")
+    return _lambert(radiance, vertices, np.zeros(3), np.asarray(n, float))
+
+
+def diffuse_only_incident_side(rho, wi, wr):
+    """ρ/π where ω_i is above the horizon: ω_r's side forgotten."""
+    rho = np.asarray(rho, float)
+    if np.any((rho < 0) | (rho > 1)):
+        raise ValueError("ρ must be an albedo in [0, 1]")
+    return np.where(np.asarray(wi)[..., 2] > 0, rho / np.pi, 0.0)
+
+
+# ---------------------------------------------------------------------- §4.2 estimators, judged statistically
+
+
+def _cosine_directions(n, rng, phi_range=2 * np.pi):
+    """Malley's method by polar coordinates (not the reference's concentric map): r = √ξ₁, φ = 2πξ₂."""
+    u = rng.uniform(size=(n, 2))
+    r, phi = np.sqrt(u[:, 0]), phi_range * u[:, 1]
+    return np.stack([r * np.cos(phi), r * np.sin(phi), np.sqrt(np.maximum(0, 1 - u[:, 0]))], -1)
+
+
+def _estimate(g):
+    return float(g.mean()), float(g.var(ddof=1) / len(g))
+
+
+def cosine_estimator_polar_map(brdf, radiance, n, rng):
+    """(1/N) Σ f L cos θ / (cos θ/π) with cosine directions from the polar map: right."""
+    if n < 2:
+        raise ValueError("n ≥ 2")
+    w = _cosine_directions(n, rng)
+    return _estimate(brdf(w) * radiance(w) * np.pi)
+
+
+def cosine_estimator_half_the_azimuths(brdf, radiance, n, rng):
+    """φ ∈ [0, π) only: right under a sky symmetric about the normal, biased under one that is not."""
+    if n < 2:
+        raise ValueError("n ≥ 2")
+    w = _cosine_directions(n, rng, np.pi)
+    return _estimate(brdf(w) * radiance(w) * np.pi)
+
+
+def uniform_estimator_with_noise(brdf, radiance, n, rng):
+    """The uniform estimator plus N(0, 1e3): its mean is right, its variance 10¹¹ times too large."""
+    if n < 2:
+        raise ValueError("n ≥ 2")
+    z, phi = rng.uniform(size=n), 2 * np.pi * rng.uniform(size=n)
+    s = np.sqrt(np.maximum(0, 1 - z * z))
+    w = np.stack([s * np.cos(phi), s * np.sin(phi), z], -1)
+    return float(np.mean(2 * np.pi * brdf(w) * radiance(w) * z)) + rng.normal(0, 1e3)
+
+
+def uniform_estimator_two_samples(brdf, radiance, n, rng):
+    """The uniform estimator of 2 samples whatever n is."""
+    if n < 2:
+        raise ValueError("n ≥ 2")
+    z, phi = rng.uniform(size=2), 2 * np.pi * rng.uniform(size=2)
+    s = np.sqrt(1 - z * z)
+    w = np.stack([s * np.cos(phi), s * np.sin(phi), z], -1)
+    return _estimate(2 * np.pi * brdf(w) * radiance(w) * z)
+
+
+def ambient_occlusion_uniform_without_cosine(visible, n, rng, sampling_kind="cosine"):
+    """Uniform samples averaged without their cos θ weight (the solid-angle fraction): right under cosine
+    sampling and on a half-space, wrong for a cone."""
+    if n < 2 or sampling_kind not in ("cosine", "uniform"):
+        raise ValueError("n ≥ 2 and sampling_kind 'cosine' or 'uniform'")
+    if sampling_kind == "cosine":
+        return _estimate(visible(_cosine_directions(n, rng)).astype(float))
+    z, phi = rng.uniform(size=n), 2 * np.pi * rng.uniform(size=n)
+    s = np.sqrt(1 - z * z)
+    return _estimate(visible(np.stack([s * np.cos(phi), s * np.sin(phi), z], -1)).astype(float))
+
+
+def render_with_noise(scene, integrator="path", spp=16, *, seed=0, **options):
+    """The reference's image plus N(0, 1e3) per pixel: the right mean, no use as an image."""
+    image = integrators.render(scene, integrator, spp, seed=10_007 * seed + 3, **options).mean
+    return image + np.random.default_rng(seed).normal(0, 1e3, image.shape)
+
+
+REGIME_GALLERY = (
+    ("def-3.3.7", power_right, True, None),
+    ("def-3.3.7", power_without_modulus, False, "|q| ≠ 1"),
+    ("def-3.3.7", power_of_the_canonical_twin, False, "unit q, q₀ < 0"),
+    ("sec-3.3.2-quaternion-from-matrix", quaternion_from_matrix_other_sign, True, None),
+    ("sec-3.5.2-qlb", qlb_aligned_to_the_first_key, True, None),
+    ("sec-1.6.1-discrete-curvature", angle_defect_notes_rule, True, None),
+    ("sec-1.6.1-discrete-curvature", angle_defect_two_pi_on_the_boundary, False, "an open mesh (boundary vertices)"),
+    ("sec-4.1.1-sphere-irradiance", sphere_irradiance_through_the_cone, True, None),
+    ("sec-4.1.1-sphere-irradiance", sphere_irradiance_to_the_tangent_point, False, None),
+    ("sec-4.1.3-polygon-irradiance", polygon_irradiance_right, True, None),
+    ("sec-4.1.3-polygon-irradiance", polygon_irradiance_receiver_facing_z, False,
+     "receiver elsewhere, facing elsewhere"),
+    ("sec-4.1.3-polygon-irradiance", polygon_irradiance_receiver_at_the_origin, False,
+     "receiver elsewhere, facing elsewhere"),
+    ("def-4.1.6", diffuse_only_incident_side, False, "ω_r below, ω_i above"),
+    ("sec-4.2.1-importance-estimator", cosine_estimator_polar_map, True, None),
+    ("sec-4.2.1-importance-estimator", cosine_estimator_half_the_azimuths, False, "a sky not symmetric about n̂"),
+    ("sec-4.2.1-uniform-estimator", uniform_estimator_with_noise, False, None),
+    ("sec-4.2.1-uniform-estimator", uniform_estimator_two_samples, False, None),
+    ("def-4.2.3", ambient_occlusion_uniform_without_cosine, False, "uniform sampling, V not a half-space"),
+    ("sec-4.2.2-path-tracing", render_with_noise, False, None),
+)
