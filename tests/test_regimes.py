@@ -15,6 +15,9 @@ REQUIRED = {
     "sec-4.2.1-importance-estimator": {"a sky not symmetric about n̂"},
     "sec-4.1.3-polygon-irradiance": {"receiver elsewhere, facing elsewhere"},
     "sec-1.6.1-discrete-curvature": {"an open mesh (boundary vertices)"},
+    "def-4.2.1": {"an emitter of unequal triangles"},
+    "def-4.2.2": {"an emitter of unequal triangles"},
+    "sec-4.2.2-path-tracing": {"an emitter of unequal triangles"},
     "def-4.2.3": {"uniform sampling, V not a half-space"},
 }
 

@@ -89,6 +89,22 @@ def _exact_image(case: Case):
     return closed_form_rendering.glowing_box(case).mean if case.data["name"] == "glowing-box" else None
 
 
+def _unequal_emitters(case: Case) -> bool:
+    """Whether the case's scene has emitting triangles of different areas (where choosing one uniformly instead
+    of by area is biased)."""
+    s = case.inputs["scene"]
+    emitting = np.any(np.asarray(s.emission)[np.asarray(s.shape)] > 0, axis=-1)
+    t = np.asarray(s.triangles)[emitting]
+    areas = np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=-1)
+    return bool(len(areas) and np.ptp(areas) > 1e-9 * areas.max())
+
+
+_RENDER_REGIMES = (Regime("emitters of equal triangles", lambda c: not _unequal_emitters(c),
+                          "a closed form everywhere (the glowing box): a wrong depth or albedo"),
+                   Regime("an emitter of unequal triangles", _unequal_emitters,
+                          "an emitter triangle chosen uniformly, not by its area"))
+
+
 def _render_item(id, notes, title, family, functions=(integrators.render,), *, equation: Equation | None = None,
                  figures: tuple[tuple[str, str], ...] = ()) -> Derivation:
     """A rendering item: images of the glowing box (against its closed form and Mitsuba) and of the room (against
@@ -97,6 +113,7 @@ def _render_item(id, notes, title, family, functions=(integrators.render,), *, e
     return Derivation(id, notes, title, "implemented", reference=integrators.render, functions=functions, cases=family,
                       tolerance=Tolerance(1e-15, "the same samples from the same seed"), oracles=_render_oracles(),
                       fast=cases.fast_render_image, fast_tolerance=_WELCH, images=Images(_exact_image),
+                      regimes=_RENDER_REGIMES,
                       equation=equation, figures=figures)
 
 

@@ -311,7 +311,9 @@ def quad(corner, u, v) -> list:
 
 #: A Cornell-like room [−1, 1]³ open at z = +1: white floor, ceiling and back wall, a red left and a green right
 #: wall, a small light under the ceiling, a white block on the floor that casts shadows; (name, albedo, radiance,
-#: quads), every front facing into the room (towards the camera for the block). Its 22 triangles are one BVH leaf
+#: quads), every front facing into the room (towards the camera for the block). The light is a trapezoid of two
+#: triangles of areas 0.18 and 0.06 (:data:`ROOM_LIGHT`), so that an emitter triangle chosen uniformly instead of
+#: by area darkens and shifts its light. Its 22 triangles are one BVH leaf
 #: (``raycast.ONE_LEAF``): the traversal is checked against brute force in tests/rendering/test_raycast.py and on
 #: the 2208-triangle furnace against Mitsuba (a 2 × 2 grid per quad, 88 triangles, made each room case 4× slower).
 ROOM = (
@@ -320,7 +322,7 @@ ROOM = (
                                      ((-1, -1, -1), (2, 0, 0), (0, 2, 0))]),  # back wall, +z
     ("red", (0.6, 0.1, 0.1), 0.0, [((-1, -1, -1), (0, 2, 0), (0, 0, 2))]),  # left, +x
     ("green", (0.1, 0.6, 0.1), 0.0, [((1, -1, -1), (0, 0, 2), (0, 2, 0))]),  # right, −x
-    ("light", (0.0, 0.0, 0.0), 6.0, [((-0.3, 0.98, -0.3), (0.6, 0, 0), (0, 0, 0.6))]),  # −y
+    ("light", (0.0, 0.0, 0.0), 6.0, []),  # the trapezoid ROOM_LIGHT, facing −y
     ("block", (0.7, 0.7, 0.7), 0.0, [((-0.6, -0.1, -0.7), (0, 0, 0.5), (0.5, 0, 0)),  # top, +y
                                      ((-0.6, -1, -0.2), (0.5, 0, 0), (0, 0.9, 0)),  # front, +z
                                      ((-0.6, -1, -0.7), (0, 0.9, 0), (0.5, 0, 0)),  # back, −z
@@ -332,12 +334,20 @@ ROOM = (
 ROOM_CAMERA = np.array([[-1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 3.4], [0, 0, 0, 1]])  # at z = 3.4, looking −z
 
 
+#: the room's light: a trapezoid under the ceiling as two triangles of unequal area (0.18 and 0.06), facing −y
+_A, _B, _C, _D = (-0.3, 0.98, -0.3), (0.3, 0.98, -0.3), (0.1, 0.98, 0.3), (-0.1, 0.98, 0.3)
+ROOM_LIGHT = [[_A, _B, _C], [_A, _C, _D]]
+
+
 def room() -> scene.Scene:
     triangles, shape = [], []
-    for k, (_, _, _, quads) in enumerate(ROOM):
+    for k, (name, _, _, quads) in enumerate(ROOM):
         for q in quads:
             triangles += quad(*q)
             shape += [k, k]
+        if name == "light":
+            triangles += ROOM_LIGHT
+            shape += [k] * len(ROOM_LIGHT)
     S = len(ROOM)
     camera = scene.Camera(ROOM_CAMERA, ROOM_FOV, ROOM_PIXELS, ROOM_PIXELS)
     return scene.Scene(np.array(triangles), shape, tuple(name for name, *_ in ROOM), [0] * S,
