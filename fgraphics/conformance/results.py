@@ -40,6 +40,8 @@ class Result:
     counterexample: dict[str, str] | None = field(default=None, repr=False)
     kind: str = "oracle"  # oracle | in-house | fast | subject | mutant (KINDS)
     undefined_answered: int = 0  # a subject's answers on cases where the quantity is undefined
+    #: the source mutants' row: {"total", "killed", "survived": [keys], "equivalent": [keys], "sampled"}
+    source_mutants: dict[str, Any] | None = field(default=None, repr=False)
 
     def as_json(self) -> dict[str, Any]:
         keys = ("id", "notes", "title", "against", "status", "cases", "max_error", "tolerance", "seconds", "detail",
@@ -47,6 +49,8 @@ class Result:
         row = {k: getattr(self, k) for k in keys}
         if self.kind == SUBJECT:
             row["undefined_answered"] = self.undefined_answered
+        if self.source_mutants is not None:
+            row["source_mutants"] = self.source_mutants
         if row["max_error"] is not None and not np.isfinite(row["max_error"]):
             row["max_error"] = None  # JSON has no infinity: a shape mismatch; the detail says which
         return row

@@ -18,7 +18,7 @@ from typing import Any, Callable, Iterable, Sequence
 import numpy as np
 
 from ..registry import Case, Derivation, Oracle, Tolerance
-from . import images, statistics
+from . import images, source_mutants, statistics
 from . import mutants as mutants_module
 from .compare import (
     UNDEFINED_EXCEPTIONS,
@@ -382,12 +382,58 @@ def _run_judged_mutants(d: Derivation, cases, seed: int, judge: Callable, wrong:
     return rows
 
 
-def targets(d: Derivation, subject: Callable | None, mutants: bool = False) -> list[str]:
+#: the row of an item's source mutants
+SOURCE = f"{MUTANT}:source"
+
+
+def _run_source_mutants(d: Derivation, cases, expected, seed: int, sample: int | None) -> Result:
+    """The item's source mutants (:mod:`.source_mutants`) run as subjects on its cases, ``strict``: one row with
+    how many were killed, survived and declared equivalent; *fail* while any survives, or a declared equivalent is
+    killed. ``sample`` runs that many, spread evenly over the list (all when None)."""
+    start = time.perf_counter()
+    public = d.subject_signature
+    every = source_mutants.source_mutants(public)
+    chosen = every if sample is None or sample >= len(every) else [
+        every[int(i * len(every) / sample)] for i in range(sample)]
+    killed, survived, equivalent, wrongly_equivalent = 0, [], [], []
+    for applied in chosen:
+        key = applied.mutant.key
+        with applied.applied(), np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # a mutant's overflow or 0/0 is its answer, not a message
+            judged = _run_subject(d, f"{MUTANT}:source", applied.subject, cases, expected, True, seed)
+        dies = judged.status != "pass"
+        if key in d.equivalent_source_mutants:
+            (wrongly_equivalent if dies else equivalent).append(key)
+        elif dies:
+            killed += 1
+        else:
+            survived.append(key)
+    counts = {"total": len(every), "sampled": len(chosen), "killed": killed, "survived": survived,
+              "equivalent": equivalent, "killed_but_declared_equivalent": wrongly_equivalent}
+    judged_count = killed + len(survived)
+    score = f"{killed}/{judged_count}" if judged_count else "–"
+    detail = (f"source mutants of {public.__module__}.{public.__qualname__} and its helpers: {len(chosen)} of "
+              f"{len(every)} run; killed {killed}, survived {len(survived)}, equivalent {len(equivalent)} "
+              f"(score {score})")
+    if survived:
+        detail += f"; SURVIVED: {'; '.join(survived[:3])}" + (" …" if len(survived) > 3 else "")
+    if wrongly_equivalent:
+        detail += f"; declared equivalent but killed (remove the declaration): {'; '.join(wrongly_equivalent[:3])}"
+    status = "fail" if survived or wrongly_equivalent else "pass"
+    return Result(d.id, d.notes, d.title, SOURCE, status, len(cases), None, None,
+                  round(time.perf_counter() - start, 6), detail, kind=MUTANT, source_mutants=counts)
+
+
+def targets(d: Derivation, subject: Callable | None, mutants: bool | str = False) -> list[str]:
     """The names a derivation is checked against: its oracles and fast path, or only the subject; with
-    ``mutants``, the standard mutants too."""
+    ``mutants`` (True or ``"output"``) the standard output mutants too, ``"source"`` the source mutants, ``"all"``
+    both."""
     if subject is not None:
         return [SUBJECT]
-    return [o.name for o in d.oracles] + ([FAST] if d.fast is not None else []) + ([MUTANT] if mutants else [])
+    wrong = {False: [], None: [], True: [MUTANT], "output": [MUTANT], "source": [SOURCE], "all": [MUTANT, SOURCE]}
+    if mutants not in wrong:
+        raise ValueError(f"mutants: expected 'output', 'source' or 'all', got {mutants!r}")
+    return [o.name for o in d.oracles] + ([FAST] if d.fast is not None else []) + wrong[mutants]
 
 
 def run_derivation(
@@ -398,13 +444,16 @@ def run_derivation(
     seed: int = 0,
     subject: Callable | None = None,
     subject_name: str = SUBJECT,
-    mutants: bool = False,
+    mutants: bool | str = False,
     strict: bool = False,
+    source_sample: int | None = None,
 ) -> list[Result]:
     """All result rows of one implemented derivation. ``against`` keeps only the named oracles (``mutant``
-    names the mutants); ``strict`` fails a subject that answers where the quantity is undefined."""
+    names the mutants); ``strict`` fails a subject that answers where the quantity is undefined; ``mutants`` as
+    :func:`targets`; ``source_sample`` runs that many of the item's source mutants (all when None)."""
     wanted = set(against) if against else None
-    names = [n for n in targets(d, subject, mutants) if wanted is None or n in wanted or n in (SUBJECT, MUTANT)]
+    names = [n for n in targets(d, subject, mutants)
+             if wanted is None or n in wanted or n in (SUBJECT, MUTANT, SOURCE)]
     if not names:
         return []
     try:
@@ -421,6 +470,8 @@ def run_derivation(
             results.append(_run_fast(d, cases, expected))
         elif name == MUTANT:
             results += _run_mutants(d, cases, expected, seed)
+        elif name == SOURCE:
+            results.append(_run_source_mutants(d, cases, expected, seed, source_sample))
         else:
             oracle = next(o for o in d.oracles if o.name == name)
             results.append(_run_oracle(d, oracle, cases, expected))
