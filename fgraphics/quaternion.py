@@ -641,7 +641,18 @@ def log(q) -> np.ndarray:
     n = scaled_norm(q[..., 1:])
     v.nonzero_where((n > 0) | (q[..., 0] > 0),
                     "q: a negative real quaternion has no principal logarithm (θ = π, axis undefined)")
-    return np.concatenate([np.log(modulus)[..., None], _log_vector(q, modulus)], axis=-1)
+    return np.concatenate([_log_modulus(q, modulus)[..., None], _log_vector(q, modulus)], axis=-1)
+
+
+def _log_modulus(q: np.ndarray, modulus: np.ndarray) -> np.ndarray:
+    """ln|q|, accurate near |q| = 1 too: there ½ log1p(|q|² − 1) with |q|² − 1 = (q0 − 1)(q0 + 1) + ‖**q**‖²,
+    whose first product is exact, so a unit quaternion's ln|q| is its rounding-level value, not eps (which beside
+    a vector part of 1e-4 was a relative error of 1e-12)."""
+    near = np.abs(modulus - 1.0) < 0.5
+    q0, qv = q[..., 0], q[..., 1:]
+    with np.errstate(invalid="ignore", over="ignore"):
+        excess = (q0 - 1.0) * (q0 + 1.0) + np.sum(np.where(near[..., None], qv, 0.0) ** 2, axis=-1)
+        return np.where(near, 0.5 * np.log1p(np.where(near, excess, 0.0)), np.log(modulus))
 
 
 def power(q, rho) -> np.ndarray:

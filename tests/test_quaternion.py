@@ -310,3 +310,17 @@ def test_quaternion_from_matrix_projects_near_rotations_as_scipy_does():
     assert_allclose(Q.quaternion_from_matrix(R, project=True), Q.quaternion_from_matrix(R), atol=1e-15)
     with pytest.raises(ValueError, match="reflection"):
         Q.quaternion_from_matrix(np.diag([1.0, 1, -1]), project=True)
+
+
+@pytest.mark.notes("sec-3.3.3-logarithm")
+@pytest.mark.parametrize("t", [1e-2, 1.1e-4, 0.9e-4, 1e-8])
+def test_the_log_of_a_unit_quaternion_near_the_identity_is_accurate_in_every_component(t):
+    # ln|q| of a unit q is rounding-level; taken as log(‖q‖) it was eps, 1e-12 relative beside a vector part of 1e-4
+    mp = pytest.importorskip("mpmath")
+    mp.mp.dps = 40
+    u = np.array([2.0, -1.0, 2.0]) / 3.0
+    q = np.r_[np.cos(t), np.sin(t) * u]
+    x = [mp.mpf(float(c)) for c in q]
+    n = mp.sqrt(x[1] ** 2 + x[2] ** 2 + x[3] ** 2)
+    exact = np.array([float(mp.log(mp.sqrt(sum(c * c for c in x))))] + [float(c * mp.atan2(n, x[0]) / n) for c in x[1:]])
+    assert np.max(np.abs(Q.log(q) - exact)) <= 4e-16 * np.max(np.abs(exact))

@@ -20,6 +20,7 @@ examples:
       by keyword or position, point by point if it takes no batch, on the same cases; estimators are judged by
       a t-test of 32 runs against the exact value; on failure the smallest failing input is printed once.
   fgraphics conformance --id def-3.3.1 --mutants         wrong versions of the reference: each must fail
+  fgraphics conformance --id def-3.3.7 --mutants=source  the reference's source mutated: can the cases tell?
 every row has a kind: oracle (independent), in-house, fast, subject or mutant.
 the table's columns: id, against (the oracle, fast path, subject or mutant compared), kind, status, cases, max
   error (the row's largest error in the tolerance's measure: relative, absolute; for Monte Carlo rows judged
@@ -43,9 +44,14 @@ def add_parser(sub) -> None:
                    "(called like the item's reference function: see --signature; the current folder is importable)")
     c.add_argument("--strict", action="store_true", help="with --subject: also fail answers on cases where the "
                    "quantity is undefined (the reference raises ValueError); without it they are only counted")
-    c.add_argument("--mutants", action="store_true", help="also run the standard wrong versions of the reference "
-                   "(scaled, sign, zeros, constant, component, permuted, neighbour): each must fail; a survivor "
-                   "fails the run")
+    c.add_argument("--mutants", nargs="?", const="output", choices=("output", "source", "all"), default=False,
+                   help="also run wrong versions of the reference, each of which must fail (a survivor fails the "
+                   "run): output (the default) transforms its answers (scaled, sign, zeros, constant, component, "
+                   "permuted, neighbour); source mutates its source (an operator, a comparison, a constant, a "
+                   "dropped term, abs or max(0, ·), arguments swapped) and reports per item killed, survived and "
+                   "declared equivalent; all runs both")
+    c.add_argument("--source-sample", type=int, default=None, metavar="N", help="with --mutants=source: run N "
+                   "source mutants per item, spread over its list (default: all)")
     c.add_argument("--signature", metavar="ID", help="print how a --subject for this item is called, and exit")
     c.add_argument("--json", nargs="?", const="-", metavar="FILE",
                    help="write the JSON report (to stdout with no FILE)")
@@ -108,7 +114,8 @@ def _conformance(args) -> int:
     try:
         results = conformance.run(items, against=args.against, n_cases=args.cases, seed=args.seed,
                                   subject=subject, subject_name=args.subject or conformance.SUBJECT,
-                                  mutants=args.mutants, strict=args.strict, progress=advance, jobs=args.jobs)
+                                  mutants=args.mutants, strict=args.strict, progress=advance, jobs=args.jobs,
+                                  **({"source_sample": args.source_sample} if args.source_sample else {}))
     finally:
         close()
     data = conformance.as_json(results)  # once: the provenance of the JSON and of the pages made from it agree

@@ -384,6 +384,9 @@ def _run_judged_mutants(d: Derivation, cases, seed: int, judge: Callable, wrong:
 
 #: the row of an item's source mutants
 SOURCE = f"{MUTANT}:source"
+#: an item whose own function takes longer than this on its cases (or is judged statistically) runs a spread
+#: sample of SLOW_SAMPLE source mutants unless a sample is asked for
+SLOW_S, SLOW_SAMPLE = 1.0, 8
 
 
 def _run_source_mutants(d: Derivation, cases, expected, seed: int, sample: int | None) -> Result:
@@ -392,16 +395,28 @@ def _run_source_mutants(d: Derivation, cases, expected, seed: int, sample: int |
     killed. ``sample`` runs that many, spread evenly over the list (all when None)."""
     start = time.perf_counter()
     public = d.subject_signature
+    own = _run_subject(d, f"{MUTANT}:source", public, cases, expected, True, seed)  # the unmutated function
+    own_seconds = time.perf_counter() - start
+    budget = 1.0 + 5.0 * own_seconds  # a mutant 5× slower than the function is stuck in a loop: killed
+    if own.status != "pass":
+        return Result(d.id, d.notes, d.title, SOURCE, "error", len(cases), None, None,
+                      round(time.perf_counter() - start, 6), f"the public function itself fails its item's cases "
+                      f"(so its mutants cannot be judged): {own.detail}", kind=MUTANT)
     every = source_mutants.source_mutants(public)
+    if sample is None and (own_seconds > SLOW_S or d.monte_carlo is not None or d.images is not None):
+        sample = SLOW_SAMPLE  # a statistical or slow item: a spread sample, the JSON says how many
     chosen = every if sample is None or sample >= len(every) else [
         every[int(i * len(every) / sample)] for i in range(sample)]
     killed, survived, equivalent, wrongly_equivalent = 0, [], [], []
     for applied in chosen:
         key = applied.mutant.key
-        with applied.applied(), np.errstate(all="ignore"), warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # a mutant's overflow or 0/0 is its answer, not a message
-            judged = _run_subject(d, f"{MUTANT}:source", applied.subject, cases, expected, True, seed)
-        dies = judged.status != "pass"
+        try:
+            with applied.applied(), np.errstate(all="ignore"), warnings.catch_warnings(), \
+                    source_mutants.time_limit(budget):
+                warnings.simplefilter("ignore")  # a mutant's overflow or 0/0 is its answer, not a message
+                dies = _run_subject(d, f"{MUTANT}:source", applied.subject, cases, expected, True, seed).status != "pass"
+        except source_mutants.TooSlow:
+            dies = True
         if key in d.equivalent_source_mutants:
             (wrongly_equivalent if dies else equivalent).append(key)
         elif dies:

@@ -188,7 +188,8 @@ def mutants_of(function: Callable) -> list[SourceMutant]:
     if tree is None:
         return []
     name = f"{function.__module__}.{function.__qualname__}"
-    out = []
+    out: list[SourceMutant] = []
+    seen: dict[tuple[str, str], int] = {}
     for kind, node in sorted(_sites(tree), key=lambda s: (getattr(s[1], "lineno", 0), getattr(s[1], "col_offset", 0),
                                                           s[0])):
         fresh = _tree(function)
@@ -196,6 +197,9 @@ def mutants_of(function: Callable) -> list[SourceMutant]:
         replacement, before, after = _mutate(target, kind)
         if before == after:
             continue
+        seen[before, after] = seen.get((before, after), 0) + 1
+        if seen[before, after] > 1:  # the same change at another place: its key says which occurrence
+            after = f"{after} (occurrence {seen[before, after]})"
         mutated = _Replace(target, replacement).visit(fresh)
         ast.fix_missing_locations(mutated)
         out.append(SourceMutant(name, kind.replace("-reversed", ""), before, after, getattr(node, "lineno", 0),
@@ -232,6 +236,33 @@ def helpers(function: Callable) -> list[Callable]:
                     and f not in found and not f.__name__.lstrip("_").startswith(_CHECKS)):
                 found.append(f)
     return found
+
+
+class TooSlow(Exception):
+    """A mutant ran past its time budget (a loop whose exit condition the change broke): it is killed."""
+
+
+@contextlib.contextmanager
+def time_limit(seconds: float):
+    """Raise :class:`TooSlow` in the code run inside after ``seconds`` (a real-time timer; in the main thread
+    only — elsewhere nothing is limited)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "setitimer"):
+        yield
+        return
+
+    def expire(signum, frame):
+        raise TooSlow(f"ran past its {seconds:.3g} s budget")
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 @dataclass(frozen=True)

@@ -90,5 +90,10 @@ def log(q, *, precision: str = "float64") -> np.ndarray:
     small = (n <= reference.SERIES_BELOW * modulus) & (w > 0)
     ratio = dr.select(small, (1 - (n / w) * (n / w) / 3) / w, dr.atan2(n, w) / n)
     ok = dr.isfinite(modulus) & (modulus > 0) & ((n > 0) | (w > 0))
-    result = batch.result([dr.log(modulus), ratio * x, ratio * y, ratio * z], ok)
+    near = dr.abs(modulus - 1) < 0.5  # ln|q| = ½ log1p((q0 − 1)(q0 + 1) + ‖**q**‖²) there, as the reference
+    excess = (w - 1) * (w + 1) + x * x + y * y + z * z
+    u = 1 + excess  # log1p(e) = log(u) e/(u − 1), u = fl(1 + e) (Goldberg's trick: drjit has no log1p)
+    log1p = dr.select(u == 1, excess, dr.log(u) * excess / (u - 1))
+    log_modulus = dr.select(near, 0.5 * log1p, dr.log(modulus))
+    result = batch.result([log_modulus, ratio * x, ratio * y, ratio * z], ok)
     return reference.log(q) if result is None else result

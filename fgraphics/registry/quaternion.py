@@ -165,6 +165,27 @@ DERIVATIONS = (
         "sec-3.3.3-logarithm", "§3.3.3", "Quaternion logarithm ln q = ln|q| + ûθ", "implemented",
         reference=quaternion.log, cases=cases.log_cases, tolerance=_ROUNDING,
         fast=fast_quaternion.log, fast_tolerance=_FAST,
+        regimes=(Regime("just below the series switch", lambda c: np.any((cases.vector_ratio(c.inputs["q"]) > 5e-5)
+                                                                         & (cases.vector_ratio(c.inputs["q"]) <= 1e-4)),
+                        "a wrong coefficient of the series atan2(n, q0)/n ≈ (1 − (n/q0)²/3)/q0"),
+                 Regime("just above the series switch", lambda c: np.any((cases.vector_ratio(c.inputs["q"]) > 1e-4)
+                                                                         & (cases.vector_ratio(c.inputs["q"]) < 1e-3)),
+                        "the series used beyond its range"),
+                 Regime("a positive real (no vector part)", lambda c: np.any(cases.vector_ratio(c.inputs["q"]) == 0),
+                        "û = **q**/‖**q**‖ taken without its limit (0/0)"),
+                 Regime("|q| ≠ 1", lambda c: np.any(np.abs(np.linalg.norm(c.inputs["q"], axis=-1) - 1) > 1e-9),
+                        "ln|q| dropped"),
+                 Regime("q₀ < 0", lambda c: np.any(np.asarray(c.inputs["q"])[..., 0] < 0),
+                        "θ from atan(n/q0), which loses the second quadrant")),
+        equivalent_source_mutants={
+            "fgraphics.quaternion._log_vector: n <= SERIES_BELOW * modulus → n < SERIES_BELOW * modulus":
+                "the series and atan2(n, q0)/n agree to 2e-17 at the switch: which side takes n = 1e-4|q| is moot",
+            "fgraphics.quaternion._log_vector: SERIES_BELOW * modulus → SERIES_BELOW / modulus":
+                "atan2(n, q0)/n is accurate for every n > 0 (the series only avoids 0/0 at n = 0, which either "
+                "threshold sends to it): a different switch point gives the same ûθ",
+            "fgraphics.quaternion._log_vector: q0 > 0 → q0 >= 0":
+                "q0 = 0 with n ≤ 1e-4|q| is q = 0, refused before: the added case never occurs",
+        },
         oracles=(Oracle(_SCIPY, scipy_quaternion.log,
                         Tolerance(1e-9, "scipy.linalg.logm (inverse scaling and squaring): ~1e-12 relative, but "
                                         "absolute at θ → 0 (7.5e-4 relative at θ = 1e-12): compared absolutely below "

@@ -143,5 +143,19 @@ def log_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """Log of general quaternions away from 0 and the negative reals, where ln has no principal value: we raise,
     numpy-quaternion answers πi and scipy's logm is singular (both limits are tested in tests/test_quaternion.py)."""
     make = lambda label, q, rng: Case(label, {"q": q})  # noqa: E731
-    return [c for c in general_cases(make, n, seed, zero_undefined=True)
-            if c.name not in ("minus identity", "zero quaternion")]
+    out = [c for c in general_cases(make, n, seed, zero_undefined=True)
+           if c.name not in ("minus identity", "zero quaternion")]
+    u = np.array([2.0, -1.0, 2.0]) / 3.0
+    for size in (1.0, 50.0):  # either side of ln's series switch ‖**q**‖ ≤ 1e-4 |q|, where its term −(n/q0)²/3 shows
+        for ratio in (0.9e-4, 1.1e-4):
+            out.append(Case(f"‖**q**‖/|q| = {ratio:g} (the series switch is 1e-4), |q| = {size:g}",
+                            {"q": size * np.r_[np.sqrt(1 - ratio**2), ratio * u]}))
+    out.append(Case("a positive real, 3 (‖**q**‖ = 0)", {"q": np.array([3.0, 0, 0, 0])}))
+    return out
+
+
+def vector_ratio(q) -> np.ndarray:
+    """‖**q**‖/|q| of a quaternion (0 for q = 0), for the regimes either side of a series switch."""
+    q = np.asarray(q, dtype=np.float64)
+    norm = np.linalg.norm(q, axis=-1)
+    return np.linalg.norm(q[..., 1:], axis=-1) / np.where(norm > 0, norm, 1.0)
