@@ -417,7 +417,7 @@ def _run_source_mutants(d: Derivation, cases, expected, seed: int, sample: int |
                 dies = _run_subject(d, f"{MUTANT}:source", applied.subject, cases, expected, True, seed).status != "pass"
         except source_mutants.TooSlow:
             dies = True
-        if key in d.equivalent_source_mutants:
+        if source_mutants.declared(key, d.equivalent_source_mutants) is not None:
             (wrongly_equivalent if dies else equivalent).append(key)
         elif dies:
             killed += 1

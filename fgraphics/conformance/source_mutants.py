@@ -69,6 +69,19 @@ class SourceMutant:
         return f"{self.function}: {self.before} → {self.after}"
 
 
+def declared(key: str, equivalent: dict[str, str]) -> str | None:
+    """The reason ``equivalent`` gives for the mutant ``key``: an exact key, or a pattern in which "…" stands for
+    any text (``"fgraphics.curves.norm: … → abs(…)"``: abs of that norm, wherever it is written)."""
+    import re
+
+    if key in equivalent:
+        return equivalent[key]
+    for pattern, reason in equivalent.items():
+        if "…" in pattern and re.fullmatch(".*".join(re.escape(p) for p in pattern.split("…")), key, re.DOTALL):
+            return reason
+    return None
+
+
 def _skipped_nodes(tree: ast.AST) -> set[int]:
     """ids of nodes not to mutate: inside raise/assert, docstrings, f-strings, and calls into the validators."""
     skip: set[int] = set()
@@ -94,6 +107,8 @@ def _skipped_nodes(tree: ast.AST) -> set[int]:
                 and node.value.func.id in ("list", "tuple", "dict"))):
             skip.add(id(node))  # abs/max of a tuple is no formula: its parts are mutated instead
         elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.body:
+            for default in node.args.defaults + [d for d in node.args.kw_defaults if d is not None]:
+                mark(default)  # the mutant keeps the function's own defaults: a changed default is no change
             first = node.body[0]
             if isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant):
                 mark(first)
@@ -119,7 +134,7 @@ def _sites(tree: ast.AST) -> Iterator[tuple[str, ast.AST]]:
             yield "constant", node
         elif isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
             yield "negation", node
-        elif isinstance(node, ast.Return) and node.value is not None:
+        elif isinstance(node, ast.Return) and node.value is not None and not isinstance(node.value, ast.Constant):
             yield "abs", node
             yield "clamp", node
         elif isinstance(node, ast.Call) and len(node.args) == 2 and not node.keywords:

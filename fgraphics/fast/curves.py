@@ -19,7 +19,26 @@ __all__ = ["speed", "unit_tangent", "curvature", "torsion", "frenet_frame"]
 
 
 def _kernel(d1: np.ndarray, d2: np.ndarray | None = None, d3: np.ndarray | None = None) -> dict[str, np.ndarray]:
-    """Evaluate the closed forms for the given derivative arrays; returns numpy arrays shaped like the batch."""
+    """Evaluate the closed forms for the given derivative arrays; returns numpy arrays shaped like the batch.
+
+    Each derivative is scaled to size 1 first (the reference's :func:`~fgraphics.curves.scaled`, set-up only) and
+    the results given their units after (s′ → a s′, κ → (b/a²)κ, τ → (c/(ab))τ), so that 1e±150 curves, whose
+    ‖γ′ × γ″‖² is 1e±600, do not overflow or underflow the float64 kernels."""
+    (d1, a), (d2, b), (d3, c) = (reference.scaled(d) if d is not None else (None, None) for d in (d1, d2, d3))
+    out = _unscaled_kernel(d1, d2, d3)
+    if d2 is not None:
+        # ‖γ''⊥‖ = ‖γ' × γ''‖/s′, in γ″'s units (b): the reference's zero-curvature test on the same quantity
+        out["perp_norm"] = out.pop("c_norm") / out["speed"] * b
+        out["second_norm"] = out["second_norm"] * b
+        with np.errstate(over="ignore", under="ignore"):
+            out["kappa"] = out["kappa"] * (b / a) / a
+            if d3 is not None:
+                out["tau"] = out["tau"] * (c / a) / b
+    out["speed"] = out["speed"] * a
+    return out
+
+
+def _unscaled_kernel(d1, d2, d3) -> dict[str, np.ndarray]:
     import drjit as dr
 
     given = [d for d in (d1, d2, d3) if d is not None]
@@ -43,9 +62,8 @@ def _kernel(d1: np.ndarray, d2: np.ndarray | None = None, d3: np.ndarray | None 
 def _checked(k: dict, t, undefined: str, *, turning: bool) -> dict:
     reference.check_moving(k["speed"], t, undefined)
     if turning:
-        # ‖γ''⊥‖ = ‖γ' × γ''‖ / s': the reference's zero-curvature test on the same quantity
         with np.errstate(invalid="ignore", divide="ignore"):
-            perp_norm = reference.check_turning(k["c_norm"] / k["speed"], k["second_norm"], t, undefined)
+            perp_norm = reference.check_turning(k["perp_norm"], k["second_norm"], t, undefined)
         for name in ("N", "B"):
             k[name] = np.where(np.isnan(perp_norm)[..., None], np.nan, k[name])
         if "tau" in k:

@@ -227,9 +227,9 @@ class Derivation:
     no_oracle_reason : for an implemented item without an independent oracle: why none exists.
     equivalent_mutants : mutant name → why that wrong version of the reference cannot be told apart from it on
         this item (a sign flip of a quantity defined up to sign, say); every other standard mutant must fail.
-    equivalent_source_mutants : source mutant key (:attr:`fgraphics.conformance.source_mutants.SourceMutant.key`)
-        → why that change to the source computes the same quantity on the item's domain (every other source
-        mutant must be killed by the item's cases).
+    equivalent_source_mutants : source mutant key (:attr:`fgraphics.conformance.source_mutants.SourceMutant.key`,
+        or a pattern where "…" stands for any text) → why that change to the source computes the same quantity on
+        the item's domain (every other source mutant must be killed by the item's cases).
     monte_carlo : for an estimator: how a subject with the public estimator's signature is judged statistically.
     images : for a renderer: how a subject with the reference's signature is judged by its images' statistics.
     defining_property : for items with ``many_answers`` cases: ``defining_property(answer, case) -> error``, how far a

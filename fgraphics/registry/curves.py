@@ -22,6 +22,33 @@ def _sympy(function, value: float = 1e-10) -> Oracle:
 
 
 _FLOAT64 = Tolerance(1e-12, "the same formula in float64: rounding only")
+
+# Source mutants that compute the same quantity (fgraphics.conformance.source_mutants), with the reason. The
+# helpers `norm` and `scaled` guard a zero vector (divisor 1) and return magnitudes (≥ 0).
+_HELPERS = {
+    "fgraphics.curves.norm: … → abs(…)": "a norm is ≥ 0: abs of it is itself",
+    "fgraphics.curves.norm: … → __np.maximum(0.0, …)": "a norm is ≥ 0: max(0, ·) of it is itself",
+    "fgraphics.curves.norm: 1.0 → 2.0": "the divisor of a zero vector, whose norm is 0 whatever it is divided by",
+    "fgraphics.curves.scaled: 1.0 → 2.0": "the scale of a zero vector, which stays 0 whatever it is divided by",
+    "fgraphics.curves._scalar_speed: float(np.linalg.norm(value)) → abs(…)": "a speed is a norm, ≥ 0",
+    "fgraphics.curves._scalar_speed: float(np.linalg.norm(value)) → __np.maximum(0.0, …)": "a speed is a norm, ≥ 0",
+    "fgraphics.curves.speed: … → abs(…)": "a speed is a norm, ≥ 0",
+    "fgraphics.curves.speed: … → __np.maximum(0.0, …)": "a speed is a norm, ≥ 0",
+}
+_UNSIGNED_CURVATURE = {
+    "fgraphics.curves.curvature: … → abs(…)": "κ = ‖γ″⊥‖/s′² ≥ 0: the curvature of a space curve is unsigned",
+    "fgraphics.curves.curvature: … → __np.maximum(0.0, …)": "κ ≥ 0: the curvature of a space curve is unsigned",
+}
+_NORMAL_PART = {
+    "fgraphics.curves._normal_parts: gamma_second - … → gamma_second…": (
+        "γ″⊥ = γ″ − (γ″·T̂)T̂ only decides where κ = 0: with γ″ or γ″ + (γ″·T̂)T̂ in its place the refusal there "
+        "falls to the 0/0 of ‖γ′ × γ″‖, which returns NaN (the judge's other way of saying undefined)"),
+}
+_ZERO_VECTOR_REFUSED = {
+    "fgraphics.curves.scaled: m > 0 → m >= 0": "only a zero γ″ has m = 0: a zero-curvature point, refused",
+    "fgraphics.curves.norm: m > 0 → m >= 0": "only a zero vector has m = 0, and the frame is refused there (zero "
+                                             "speed, zero curvature)",
+}
 _FAST = Tolerance(1e-12, "drjit float64 kernels: rounding and fused multiply-adds only")
 
 D1, D12, D123 = ("gamma_prime",), ("gamma_prime", "gamma_second"), ("gamma_prime", "gamma_second", "gamma_third")
@@ -41,12 +68,14 @@ DERIVATIONS = (
     ),
     Derivation(
         "def-1.1.2", "Definition 1.1.2", "Velocity vector and speed", "implemented",
+        equivalent_source_mutants=_HELPERS,
         reference=curves.speed, cases=cases.pointwise_cases(D1, "nothing"), tolerance=_FLOAT64,
         fast=fast_curves.speed, fast_tolerance=_FAST, oracles=(_sympy(sympy_curves.speed),),
         equation=Equation(r"\mathbf{v}(t) = \gamma'(t),\quad \text{speed } s'(t) = \|\gamma'(t)\|"),
     ),
     Derivation(
         "sec-1.1.1-arc-length", "§1.1.1", "Arc length s(t) = ∫ ‖γ'‖ dt", "implemented",
+        equivalent_source_mutants={**_HELPERS, "fgraphics.curves.arc_length: 200 → 201": "scipy quad's subinterval limit: 200 are never used up on these smooth curves"},
         reference=curves.arc_length, cases=cases.arc_length_cases,
         tolerance=Tolerance(1e-10, "adaptive quadrature asked for 1e-12 relative accuracy"),
         oracles=(_sympy(sympy_curves.arc_length, 1e-10),),
@@ -78,6 +107,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "def-1.1.6", "Definition 1.1.6", "Signed curvature of a plane curve", "implemented",
+        equivalent_source_mutants={**_HELPERS, "fgraphics.curves._tangent_parts: gamma_prime / s_prime[..., None] → gamma_prime * s_prime[..., None]": "κₛ = (x′y″ − y′x″)/s′³ uses s′ but not T̂"},
         reference=curves.signed_curvature,
         functions=(curves.signed_curvature, curves.signed_unit_normal),
         cases=cases.pointwise_cases(D12, "speed", dim=2), tolerance=_FLOAT64,
@@ -90,12 +120,14 @@ DERIVATIONS = (
     ),
     Derivation(
         "def-1.1.7", "Definition 1.1.7", "Unit binormal (bi-tangent) vector", "implemented",
+        equivalent_source_mutants={**_HELPERS, **_NORMAL_PART, **_ZERO_VECTOR_REFUSED},
         reference=curves.binormal, cases=cases.pointwise_cases(D12, "turning"), tolerance=_FLOAT64,
         oracles=(_sympy(sympy_curves.binormal),),
         equation=Equation(B_HAT + r"(t) = " + T_HAT + r"(t) \times " + N_HAT + r"(t)", errata=("E1.1-7",)),
     ),
     Derivation(
         "def-1.1.8", "Definition 1.1.8", "Torsion", "implemented",
+        equivalent_source_mutants={**_HELPERS, **_NORMAL_PART},
         reference=curves.torsion, cases=cases.pointwise_cases(D123, "turning"), tolerance=_FLOAT64,
         fast=fast_curves.torsion, fast_tolerance=_FAST, oracles=(_sympy(sympy_curves.torsion),),
         equation=Equation(B_HAT + r"'(t) = -s'(t)\,\tau(t)\," + N_HAT + r"(t),\quad"
@@ -104,6 +136,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-1.1.3-curvature", "§1.1.3", "Curvature κ = ‖γ' × γ''‖ / ‖γ'‖³ (any dimension)", "implemented",
+        equivalent_source_mutants={**_HELPERS, **_UNSIGNED_CURVATURE},
         reference=curves.curvature, cases=cases.pointwise_cases(D12, "speed"), tolerance=_FLOAT64,
         fast=fast_curves.curvature, fast_tolerance=_FAST, oracles=(_sympy(sympy_curves.curvature),),
         equation=Equation(r"\kappa(t) = \frac{\|" + T_HAT + r"'(t)\|}{s'(t)}"
@@ -115,6 +148,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-1.1.3-frenet-serret", "§1.1.3", "Frenet–Serret frame and equations", "implemented",
+        equivalent_source_mutants={**_HELPERS, **_NORMAL_PART, "fgraphics.curves.norm: m > 0 → m >= 0": _ZERO_VECTOR_REFUSED["fgraphics.curves.norm: m > 0 → m >= 0"]},
         reference=curves.frenet_frame,
         functions=(curves.frenet_frame, curves.frenet_serret_matrix,
                    curves.frenet_serret_residual),
@@ -130,6 +164,7 @@ DERIVATIONS = (
     Derivation(
         "sec-1.1.3-frenet-serret-matrix", "§1.1.3", "Frenet–Serret matrix s'[[0, κ, 0], [−κ, 0, τ], [0, −τ, 0]]",
         "implemented",
+        equivalent_source_mutants={**_HELPERS, "fgraphics.curves.frenet_frame: np.cross(B, T) → np.cross(T, B)": "the matrix s′[[0, κ, 0], [−κ, 0, τ], [0, −τ, 0]] does not depend on the sign of N̂"},
         reference=curves.frenet_serret_matrix, cases=cases.pointwise_cases(D123, "turning"), tolerance=_FLOAT64,
         oracles=(_sympy(sympy_curves.frenet_serret_matrix),),
         equation=Equation(r"A = s'\begin{bmatrix} 0 & \kappa & 0 \\ -\kappa & 0 & \tau \\ 0 &"
@@ -137,6 +172,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-1.1.3-osculating-circle", "§1.1.3", "Osculating circle (centre γ + N̂/κ, radius 1/κ)", "implemented",
+        equivalent_source_mutants={**_HELPERS, **_UNSIGNED_CURVATURE},
         reference=curves.osculating_circle, cases=cases.pointwise_cases(("gamma",) + D12, "turning"),
         tolerance=_FLOAT64, oracles=(_sympy(sympy_curves.osculating_circle),),
         equation=Equation(r"\mathbf{c}(t) = \gamma(t) + \frac{1}{\kappa(t)}" + N_HAT

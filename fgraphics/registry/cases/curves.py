@@ -77,6 +77,11 @@ NAMED_3D = (
     TrigPolyCurve("twisted cubic (t, t², t³)", ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1))),
     TrigPolyCurve("Viviani (1 + cos t, sin t, 2 sin(t/2))", ((1, 0, 0),), ((1, 0, 0), (0, 0, 0)),
                   ((0, 1, 0), (0, 0, 2)), (1.0, 0.5)),
+    TrigPolyCurve("parabola (t, t², 0): γ‴ = 0", ((0, 0, 0), (1, 0, 0), (0, 1, 0))),
+    # scaled by 1e±250: ‖γ′‖³ and ‖γ′ × γ″‖² are 1e±750 and 1e±1000 there, so a formula not scaled first
+    # overflows or underflows
+    helix(2e250, 1e250),
+    helix(2e-250, 1e-250),
 )
 
 
@@ -85,6 +90,8 @@ NAMED_2D = (
     circle(2.0, dim=2, clockwise=True),
     TrigPolyCurve("ellipse(3, 1) in the plane", ((0, 0),), ((3, 0),), ((0, 1),), (1.0,)),
     TrigPolyCurve("cubic (t, t³)", ((0, 0), (1, 0), (0, 0), (0, 1))),
+    circle(2e-250, dim=2),
+    circle(2e250, dim=2, clockwise=True),
 )
 
 
@@ -109,6 +116,13 @@ def random_curve(rng: np.random.Generator, dim: int, index: int) -> TrigPolyCurv
     freq = tuple(float(w) for w in np.round(rng.uniform(0.5, 2.0, 2) * 8) / 8)
     return TrigPolyCurve(f"random curve #{index}", coeffs((4, dim), 1.0), coeffs((2, dim), 1.0),
                          coeffs((2, dim), 1.0), freq)
+
+
+def ordinary(curve: TrigPolyCurve) -> bool:
+    """Whether a curve's coefficients are of ordinary size (1e-100 to 1e100): the arc-length families keep to
+    these, as scipy's quadrature of the case data and sympy's numeric integrals overflow on the 1e±250 ones."""
+    sizes = [abs(c) for group in (curve.poly, curve.cos, curve.sin) for row in group for c in row if c]
+    return all(1e-100 < x < 1e100 for x in sizes)
 
 
 @dataclass(frozen=True)
@@ -178,9 +192,11 @@ def _intervals(n: int, seed: int, *, with_s: bool) -> list[Case]:
     out = []
     rng = np.random.default_rng(seed)
     for _name, sample, regularity in curve_samples(n, seed, 3):
-        if regularity != "regular" or np.ndim(sample.t):
+        if regularity != "regular" or np.ndim(sample.t) or not ordinary(sample.curve):
             continue
         a, b = sorted((float(sample.t), float(sample.t) + float(np.round(rng.uniform(0.5, 2.0), 3))))
+        if len(out) == 1 and not with_s:  # one interval run backwards: the length is signed, s(b, a) = −s(a, b)
+            a, b = b, a
         inputs = {"gamma_prime": functools.partial(sample.curve.derivative, order=1), "a": a, "b": b}
         if with_s:  # s(b) by scipy's adaptive quadrature of ‖γ'‖, not by the arc length under test
             length = quad(lambda t: float(np.linalg.norm(sample.curve.derivative(t, 1))), a, b, epsabs=0,
@@ -191,8 +207,12 @@ def _intervals(n: int, seed: int, *, with_s: bool) -> list[Case]:
 
 
 def arc_length_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    """γ' on an interval [a, b] of a regular curve (the arc length s(b))."""
-    return _intervals(n, seed, with_s=False)
+    """γ' on an interval [a, b] of a regular curve (the arc length s(b)), one run backwards (b < a: the length is
+    signed), and an empty one (a = b)."""
+    out = _intervals(n, seed, with_s=False)
+    first = out[0]
+    return out + [Case(f"{first.data.curve.name}, the empty interval a = b", {**first.inputs, "b": first.inputs["a"]},
+                       data=first.data)]
 
 
 def arc_length_inversion_cases(n: int = 20, seed: int = 0) -> list[Case]:
