@@ -3,9 +3,9 @@ domain, beside right ones that differ from the reference in what does not matter
 rotation, another formula that loses digits, options left out, another sampling map), written from the notes
 without fgraphics code (the renderers excepted, as in ``tests/gallery.py``).
 
-Each entry: ``(item id, function, right?, regime)``: for a wrong one, the name of the item's
+Each entry: ``(item id, function, right?, regime)``: for a wrong one, the name (or names) of the item's
 :class:`fgraphics.registry.Regime` where it is wrong — ``tests/test_gallery.py`` checks that the item declares
-it and that the smallest failing case lies in it; for a right one, None.
+them and that the smallest failing case lies in one; for a right one, None.
 """
 
 import math
@@ -81,6 +81,51 @@ def qlb_aligned_to_the_first_key(weights, rotations):
     R = np.where((R @ R[0] < 0)[:, None], -R, R)
     s = np.asarray(weights, dtype=float) @ R
     return s / np.linalg.norm(s, axis=-1, keepdims=True)
+
+
+# --------------------------------------------------------------------- §3.1 mean value coordinates of a cage
+
+
+def _mvc(cage, points, angle):
+    V = np.asarray(cage, float)
+    X = np.atleast_2d(np.asarray(points, float))
+    if len(V) < 3:
+        raise ValueError("a cage needs 3 vertices")
+    out = []
+    for x in X:
+        s = V - x
+        r = np.linalg.norm(s, axis=1)
+        if np.any(r == 0):  # at a vertex: that vertex's coordinate is 1
+            out.append((r == 0).astype(float))
+            continue
+        after = np.roll(s, -1, axis=0)
+        alpha = angle(s, after)  # the angle at x from vᵢ to vᵢ₊₁
+        on = np.isclose(np.abs(alpha), np.pi)
+        if np.any(on):  # on edge i: linear interpolation between its ends
+            i = int(np.argmax(on))
+            lam = np.zeros(len(V))
+            t = r[i] / (r[i] + r[(i + 1) % len(V)])
+            lam[i], lam[(i + 1) % len(V)] = 1 - t, t
+            out.append(lam)
+            continue
+        tan_half = np.tan(alpha / 2)
+        w = (np.roll(tan_half, 1) + tan_half) / r
+        out.append(w / w.sum())
+    return np.array(out).reshape(np.shape(points)[:-1] + (len(V),))
+
+
+def mean_value_coordinates_right(cage, points):
+    """λᵢ = wᵢ/Σw, wᵢ = (tan(αᵢ₋₁/2) + tan(αᵢ/2))/rᵢ with the *signed* angles αᵢ = atan2(sᵢ × sᵢ₊₁, sᵢ·sᵢ₊₁)."""
+    return _mvc(cage, points, lambda a, b: np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], np.sum(a * b, 1)))
+
+
+def mean_value_coordinates_by_arccos(cage, points):
+    """The angles by arccos(sᵢ·sᵢ₊₁/rᵢrᵢ₊₁), never negative: right where every αᵢ > 0 (a convex cage, x inside)."""
+    def angle(a, b):
+        c = np.sum(a * b, 1) / (np.linalg.norm(a, axis=1) * np.linalg.norm(b, axis=1))
+        return np.arccos(np.clip(c, -1, 1))
+
+    return _mvc(cage, points, angle)
 
 
 # ------------------------------------------------------------------------- §1.6 the angle defect's boundary
@@ -258,6 +303,9 @@ REGIME_GALLERY = (
     ("sec-3.5.2-qlb", qlb_aligned_to_the_first_key, True, None),
     ("sec-1.6.1-discrete-curvature", angle_defect_notes_rule, True, None),
     ("sec-1.6.1-discrete-curvature", angle_defect_two_pi_on_the_boundary, False, "an open mesh (boundary vertices)"),
+    ("sec-3.1-cage-deformation", mean_value_coordinates_right, True, None),
+    ("sec-3.1-cage-deformation", mean_value_coordinates_by_arccos, False,
+     ("a non-convex cage, points inside", "points outside the cage")),
     ("sec-4.1.1-sphere-irradiance", sphere_irradiance_through_the_cone, True, None),
     ("sec-4.1.1-sphere-irradiance", sphere_irradiance_to_the_tangent_point, False, None),
     ("sec-4.1.3-polygon-irradiance", polygon_irradiance_right, True, None),

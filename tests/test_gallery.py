@@ -35,10 +35,12 @@ def test_a_mistake_in_one_regime_is_caught_there(item, function, right, regime):
         assert r.status == "pass", r.detail
         return
     assert r.status == "fail", f"{function.__name__} ({function.__doc__.strip()}) was not caught: {r.detail}"
-    if regime is not None:  # the item declares the regime, and the smallest failing case lies in it
-        (declared,) = [g for g in d.regimes if g.name == regime]
+    if regime is not None:  # the item declares the regime(s), and the smallest failing case lies in one
+        names = (regime,) if isinstance(regime, str) else regime
+        declared = [g for g in d.regimes if g.name in names]
+        assert len(declared) == len(names), (names, [g.name for g in d.regimes])
         case = next(c for c in d.cases(5, 3) if c.name == r.counterexample["case"])
-        assert declared.holds(case), (regime, case.name)
+        assert any(g.holds(case) for g in declared), (names, case.name)
 
 
 def test_every_chapter_has_a_right_and_three_wrong_implementations():

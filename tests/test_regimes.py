@@ -15,6 +15,7 @@ REQUIRED = {
     "sec-4.2.1-importance-estimator": {"a sky not symmetric about n̂"},
     "sec-4.1.3-polygon-irradiance": {"receiver elsewhere, facing elsewhere"},
     "sec-1.6.1-discrete-curvature": {"an open mesh (boundary vertices)"},
+    "sec-3.1-cage-deformation": {"a non-convex cage, points inside", "points outside the cage"},
     "def-4.2.1": {"an emitter of unequal triangles"},
     "def-4.2.2": {"an emitter of unequal triangles"},
     "sec-4.2.2-path-tracing": {"an emitter of unequal triangles"},

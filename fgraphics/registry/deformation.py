@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from .. import animation, deformation, kinematics, splines
 from ..fast import deformation as fast_deformation
 from ..oracles import in_house
@@ -11,7 +13,7 @@ from ..oracles.scipy import deformation as scipy_deformation
 from ..oracles.scipy import splines as scipy_splines
 from . import readers
 from .cases import deformation as cases
-from .core import Case, Derivation, Oracle, Tolerance
+from .core import Case, Derivation, Oracle, Regime, Tolerance
 from .equations import Equation
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding; the same curve evaluated in another basis")
@@ -33,6 +35,15 @@ def _off_cage(case: Case) -> bool:
 
 def _scipy(function, value=1e-12, reason="float64 rounding; scipy's own construction"):
     return Oracle("scipy", function, Tolerance(value, reason), requires=("scipy.interpolate",))
+
+
+def _winding(case: Case) -> np.ndarray:
+    return cases.winding(case.inputs["cage"], case.inputs["points"])
+
+
+def _convex_inside(case: Case) -> bool:
+    """A convex cage with every point strictly inside (where the quadrature oracle's rays hit the cage once)."""
+    return cases.is_convex(case.inputs["cage"]) and bool(np.all(np.abs(_winding(case)) == 1))
 
 
 DERIVATIONS = (
@@ -95,7 +106,19 @@ DERIVATIONS = (
                oracles=(Oracle("quadrature", closed_form_deformation.mvc_quadrature,
                                Tolerance(1e-6, "the defining integral over 2·10⁵ directions by the midpoint rule: "
                                                "O(N⁻²) away from the cage, measured 4e-10"),
-                               domain=lambda c: not c.undefined and "edge" not in c.name),),
+                               domain=lambda c: not c.undefined and _convex_inside(c)),
+                        Oracle("hormann-floater", closed_form_deformation.mvc_hormann_floater,
+                               Tolerance(1e-12, "Hormann and Floater's area form: rounding (outside the cage λ "
+                                                "grows with the distance: relative to the largest)"),
+                               domain=lambda c: not c.undefined and not np.any(np.isnan(_winding(c))))),
+               regimes=(Regime("a convex cage, points inside", _convex_inside, "a formula right only there"),
+                        Regime("a non-convex cage, points inside", lambda c: not cases.is_convex(c.inputs["cage"])
+                               and np.all(np.abs(_winding(c)) == 1),
+                               "angles by arccos (never negative): right for convex cages only"),
+                        Regime("points outside the cage", lambda c: np.any(_winding(c) == 0),
+                               "angles by arccos, or weights clipped to [0, 1]"),
+                        Regime("a point on the cage", lambda c: np.any(np.isnan(_winding(c))),
+                               "the 0/0 at an edge or vertex not taken to its limit")),
                equation=Equation(r"\mathbf{x}' = \sum_i \lambda_i(\mathbf{x})\mathbf{c}'_i,\quad \lambda_i"
                                  r" = \frac{w_i}{\sum_j w_j},\quad w_i = \frac{\tan(\alpha_{i-1}/2) +"
                                  r" \tan(\alpha_i/2)}{\|\mathbf{c}_i - \mathbf{x}\|}")),

@@ -64,6 +64,26 @@ def mvc_3d_quadrature(case, near_order: int = 160, far_order: int = 48):
     return np.array(out).reshape(np.shape(case.inputs["points"])[:-1] + (len(V),))
 
 
+def mvc_hormann_floater(case):
+    """Mean value coordinates of any planar polygon by Hormann and Floater's trigonometry-free form (2006, ACM TOG
+    25(4), doi:10.1145/1183287.1183295): with sᵢ = vᵢ − x, rᵢ = ‖sᵢ‖, Aᵢ = det(sᵢ, sᵢ₊₁)/2 and
+    Bᵢ = det(sᵢ₋₁, sᵢ₊₁)/2, wᵢ = (rᵢ₋₁Aᵢ − rᵢBᵢ + rᵢ₊₁Aᵢ₋₁)/(Aᵢ₋₁Aᵢ) and λ = w/Σw. Valid for non-convex cages
+    and points outside, wherever no Aᵢ is 0 (x not on the line of an edge)."""
+    V = np.asarray(case.inputs["cage"], dtype=np.float64)
+    X = np.atleast_2d(np.asarray(case.inputs["points"], dtype=np.float64))
+    out = []
+    for x in X:
+        s = V - x
+        r = np.linalg.norm(s, axis=1)
+        after, before = np.roll(s, -1, axis=0), np.roll(s, 1, axis=0)
+        A = 0.5 * (s[:, 0] * after[:, 1] - s[:, 1] * after[:, 0])
+        B = 0.5 * (before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0])
+        A_before = np.roll(A, 1)
+        w = (np.roll(r, 1) * A - r * B + np.roll(r, -1) * A_before) / (A_before * A)
+        out.append(w / w.sum())
+    return np.array(out).reshape(np.shape(case.inputs["points"])[:-1] + (len(V),))
+
+
 def mvc_quadrature(case, samples: int = 200_000):
     """Mean value coordinates from their defining integral (convex cages): wᵢ ∝ ∫ φᵢ(θ) / r(θ) dθ over the circle
     of directions, r(θ) the distance to the cage along θ and φᵢ the hat function of vertex i at the hit point;

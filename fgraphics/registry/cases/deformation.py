@@ -134,14 +134,46 @@ def spring_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return out
 
 
+def is_convex(cage) -> bool:
+    """Whether a polygon turns the same way at every vertex (a convex cage)."""
+    P = np.asarray(cage, dtype=np.float64)
+    e, f = np.roll(P, -1, axis=0) - P, np.roll(P, -2, axis=0) - np.roll(P, -1, axis=0)
+    turn = e[:, 0] * f[:, 1] - e[:, 1] * f[:, 0]
+    return bool(np.all(turn >= 0) or np.all(turn <= 0))
+
+
+def winding(cage, points) -> np.ndarray:
+    """The winding number of the cage about each point (0 outside, ±1 inside), from the signed angles its edges
+    subtend; NaN for a point on the cage."""
+    P = np.asarray(cage, dtype=np.float64)
+    X = np.atleast_2d(np.asarray(points, dtype=np.float64))
+    a = P[None] - X[:, None]
+    b = np.roll(P, -1, axis=0)[None] - X[:, None]
+    cross = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    dot = np.sum(a * b, axis=-1)
+    on = np.any((np.abs(cross) <= 1e-12) & (dot <= 0), axis=-1)
+    total = np.sum(np.arctan2(cross, dot), axis=-1) / (2 * np.pi)
+    return np.where(on, np.nan, np.round(total))
+
+
 def mvc_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    """Convex cages (a pentagon, a random convex polygon) with points inside; a point on an edge and at a vertex;
-    a degenerate cage (undefined)."""
+    """Convex cages (a pentagon, a random convex polygon) with points inside; non-convex cages (an L, a star) with
+    points inside where some angle αᵢ is negative; points outside; a point on an edge and at a vertex; a
+    degenerate cage (undefined)."""
     rng = np.random.default_rng(seed)
     pentagon = np.array([[0.0, 0], [2, 0], [2, 1], [1, 2], [0, 1]])
-    out = [Case("pentagon, points inside", {"cage": pentagon, "points": rng.uniform([0.2, 0.2], [1.8, 0.9], (6, 2))}),
+    ell = np.array([[0.0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]])
+    star = np.array([[np.cos(t) * (1.0 if k % 2 == 0 else 0.4), np.sin(t) * (1.0 if k % 2 == 0 else 0.4)]
+                     for k, t in enumerate(np.linspace(0, 2 * np.pi, 10, endpoint=False))])
+    out = [Case("pentagon, points inside", {"cage": pentagon, "points": rng.uniform([0.2, 0.2], [1.8, 0.9], (6, 2))},
+),
            Case("pentagon, a point on an edge and one at a vertex",
-                {"cage": pentagon, "points": np.array([[1.0, 0.0], [2.0, 1.0]])})]
+                {"cage": pentagon, "points": np.array([[1.0, 0.0], [2.0, 1.0]])}),
+           Case("an L-shaped cage (non-convex), points inside both arms",
+                {"cage": ell, "points": np.array([[1.6, 0.4], [0.4, 1.6], [0.5, 0.5]])}),
+           Case("a five-pointed star (non-convex), points in its tips and core",
+                {"cage": star, "points": np.array([[0.0, 0.0], [0.75, 0.05], [-0.2, 0.55]])}),
+           Case("pentagon, points outside", {"cage": pentagon, "points": np.array([[3.0, -1.0], [-0.5, 2.5]])})]
     for i in range(max(3, n // 5)):
         angles = np.sort(rng.uniform(0, 2 * np.pi, 7))
         cage = np.stack([np.cos(angles), np.sin(angles)], -1) * rng.uniform(1, 2)
