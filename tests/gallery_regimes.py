@@ -128,6 +128,45 @@ def mean_value_coordinates_by_arccos(cage, points):
     return _mvc(cage, points, angle)
 
 
+# ------------------------------------------------------------------------------------------- §2.2.1 ICP
+
+
+def _icp(source, target, weights, trim, max_iterations):
+    from scipy.spatial import cKDTree
+    from scipy.spatial.transform import Rotation
+
+    P, Q = np.asarray(source, float), np.asarray(target, float)
+    tree, R, t = cKDTree(Q), np.eye(3), np.zeros(3)
+    size = float(np.max(np.ptp(Q, axis=0)))
+    for _ in range(max(max_iterations, 3000)):
+        X = P @ R.T + t
+        d, j = tree.query(X)
+        keep = d <= np.quantile(d, trim) if trim is not None else np.ones(len(d), bool)
+        x, y, dk = X[keep], Q[j[keep]], d[keep]
+        w = 1 - dk**2 / dk.max() ** 2 if weights == "notes" and dk.max() > 0 else np.ones(len(dk))
+        xb, yb = w @ x / w.sum(), w @ y / w.sum()
+        S = Rotation.align_vectors(y - yb, x - xb, weights=w)[0].as_matrix()
+        R, t, moved = S @ R, S @ (t - xb) + yb, np.max(np.abs(S - np.eye(3)))
+        if moved < 1e-15 and np.max(np.abs(S @ xb - xb)) < 1e-15 * size:
+            break
+    return R, t
+
+
+def icp_notes_loop(source, target, weights="notes", max_iterations=100, relative_tolerance=1e-10, trim=None):
+    """The notes' loop (nearest neighbours, the notes' weights, the trim quantile, the weighted Horn step) to its
+    fixed point, point-to-point only: no method=, max_distance= or target_normals= (judged without them)."""
+    if np.linalg.matrix_rank(np.asarray(source, float) - np.mean(source, axis=0)) < 2:
+        raise ValueError("collinear clouds")
+    return _icp(source, target, weights, trim, max_iterations)
+
+
+def icp_weights_ignored(source, target, weights="notes", max_iterations=100, relative_tolerance=1e-10, trim=None):
+    """The same loop with every weight 1 whatever ``weights`` says: right on exact copies, wrong on noisy ones."""
+    if np.linalg.matrix_rank(np.asarray(source, float) - np.mean(source, axis=0)) < 2:
+        raise ValueError("collinear clouds")
+    return _icp(source, target, "uniform", trim, max_iterations)
+
+
 # ------------------------------------------------------------------------- §1.6 the angle defect's boundary
 
 
@@ -301,6 +340,9 @@ REGIME_GALLERY = (
     ("def-3.3.7", power_of_the_canonical_twin, False, "unit q, q₀ < 0"),
     ("sec-3.3.2-quaternion-from-matrix", quaternion_from_matrix_other_sign, True, None),
     ("sec-3.5.2-qlb", qlb_aligned_to_the_first_key, True, None),
+    ("sec-2.2.1-icp", icp_notes_loop, True, None),
+    ("sec-2.2.1-icp", icp_weights_ignored, False,
+     ("a noisy copy, the notes' weights", "a partial, noisy copy, trimmed")),
     ("sec-1.6.1-discrete-curvature", angle_defect_notes_rule, True, None),
     ("sec-1.6.1-discrete-curvature", angle_defect_two_pi_on_the_boundary, False, "an open mesh (boundary vertices)"),
     ("sec-3.1-cage-deformation", mean_value_coordinates_right, True, None),

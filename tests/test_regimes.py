@@ -16,6 +16,7 @@ REQUIRED = {
     "sec-4.1.3-polygon-irradiance": {"receiver elsewhere, facing elsewhere"},
     "sec-1.6.1-discrete-curvature": {"an open mesh (boundary vertices)"},
     "sec-3.1-cage-deformation": {"a non-convex cage, points inside", "points outside the cage"},
+    "sec-2.2.1-icp": {"a noisy copy, the notes' weights", "a partial, noisy copy, trimmed"},
     "def-4.2.1": {"an emitter of unequal triangles"},
     "def-4.2.2": {"an emitter of unequal triangles"},
     "sec-4.2.2-path-tracing": {"an emitter of unequal triangles"},

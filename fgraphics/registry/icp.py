@@ -11,7 +11,7 @@ from ..oracles.libigl import icp as libigl_icp
 from ..oracles.scipy import icp as scipy_icp
 from . import readers
 from .cases import icp as cases
-from .core import Case, Derivation, Oracle, Tolerance
+from .core import Case, Derivation, Oracle, Regime, Tolerance
 from .equations import Equation
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of sums over the points and of a 4 × 4 eigen-solve")
@@ -62,6 +62,15 @@ def _meshes(case: Case) -> bool:
     return not case.undefined
 
 
+def _noisy(case: Case) -> bool:
+    """An ICP case whose answer is the loop's fixed point on noisy or partial clouds (not an exact copy)."""
+    return not case.undefined and bool(case.data and case.data.get("noisy"))
+
+
+def _exact_copies(case: Case) -> bool:
+    return not case.undefined and not _noisy(case)
+
+
 _ICP_ORACLE = Tolerance(1e-9, "each converges to the exact registration of an exact copy (E = 0); libigl samples "
                               "the source, point-to-plane: measured 2.0e-10 from it (the same at 60, 100 and 200 "
                               "iterations)")
@@ -108,7 +117,16 @@ DERIVATIONS = (
                                                     "over up to 500 iterations"),
         fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "Horn's step on columns sums in another order: rounding per "
                                                               "iteration; both converge to the exact registration"),
-        oracles=(Oracle("libigl", libigl_icp.icp, _ICP_ORACLE, ("igl",), domain=_meshes),),
+        oracles=(Oracle("libigl", libigl_icp.icp, _ICP_ORACLE, ("igl",), domain=_exact_copies),
+                 Oracle("scipy-weighted-icp", scipy_icp.weighted_icp,
+                        Tolerance(1e-10, "the notes' loop in scipy (cKDTree, weighted align_vectors) to a tighter stop "
+                                         "(the motion still by 1e-15): both reach the same fixed point, measured "
+                                         "1.1e-14"), ("scipy",), domain=_noisy)),
+        regimes=(Regime("an exact copy", _exact_copies, "a loop right only where E reaches 0"),
+                 Regime("a noisy copy, the notes' weights", lambda c: _noisy(c) and c.inputs.get("weights", "notes")
+                        == "notes" and c.inputs.get("trim") is None, "the notes' weights ignored (uniform)"),
+                 Regime("a partial, noisy copy, trimmed", lambda c: _noisy(c) and c.inputs.get("trim") is not None,
+                        "the trim quantile q taken as 1 − q, or no trimming")),
         equation=Equation(r"\mathbf{T}_{k+1} = \operatorname{argmin}_{\mathbf{T}} \sum_i w_i \|\mathbf{T}(\mathbf{p}_i) -"
                           r" \mathbf{q}_{c_k(i)}\|^2,\quad c_k(i) = \operatorname{argmin}_j \|\mathbf{T}_k(\mathbf{p}_i) -"
                           r" \mathbf{q}_j\|",

@@ -68,7 +68,9 @@ def horn_cases(n: int = 20, seed: int = 0) -> list[Case]:
 
 
 def icp_cases(n: int = 20, seed: int = 0) -> list[Case]:
-    """Exact moved copies of the bumpy torus (the registration is known: E = 0 at the truth), with each option."""
+    """Exact moved copies of the bumpy torus (the registration is known: E = 0 at the truth), with each option; a
+    noisy copy under either weighting and a partial copy trimmed (``data["noisy"]``: the answer is the loop's
+    fixed point, not the truth)."""
     rng = np.random.default_rng(seed)
     V, F = generate.bumpy_torus()
     out = []
@@ -84,6 +86,21 @@ def icp_cases(n: int = 20, seed: int = 0) -> list[Case]:
                 inputs["target_normals"] = normals.vertex_normals(Q, F)
             data = {"source": (V, F), "target": (Q, F), "truth": T}
             out.append(Case(f"bumpy torus, {label} #{i}", inputs, data=data))
+    # where the weights and the rejection decide the answer: a noisy target, and a partial overlap trimmed; each
+    # run to a tight stop (relative change 1e-15) so that the converged motion is the loop's fixed point
+    tight = {"max_iterations": 3000, "relative_tolerance": 1e-15}
+    T = random_motion(rng, np.radians(8), 0.2)
+    noisy = T(V) + rng.normal(scale=0.02, size=V.shape)
+    for weights in ("notes", "uniform"):
+        out.append(Case(f"bumpy torus onto a noisy copy (σ = 0.02), {weights} weights",
+                        {"source": V, "target": noisy, "weights": weights, **tight}, data={"truth": T, "noisy": True}))
+    T = random_motion(rng, np.radians(8), 0.2)
+    part = T(V)[V[:, 0] > -0.8]  # the target sees only part of the source, noisily
+    part = part + rng.normal(scale=0.01, size=part.shape)
+    for weights, trim in (("notes", 0.7), ("uniform", 0.6)):
+        out.append(Case(f"bumpy torus onto a part of it, trimmed to the closest {trim:.0%}, {weights} weights",
+                        {"source": V, "target": part, "weights": weights, "trim": trim, **tight},
+                        data={"truth": T, "noisy": True}))
     line = np.outer(np.linspace(-1, 1, 9), [1.0, 2.0, 0.5])
     out.append(Case("collinear clouds", {"source": line, "target": line + 0.1}, undefined=True))
     out.append(Case("no overlap within max_distance", {"source": V, "target": V + 100.0, "max_distance": 1.0},
