@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.fgraphics-installed
 
-.PHONY: setup llvm igl251 anchors test conformance conformance-record bench bench-record sweep-record docs clean
+.PHONY: setup llvm igl251 anchors test conformance conformance-record source-mutants bench bench-record sweep-record docs clean
 
 setup: $(STAMP) llvm igl251
 
@@ -46,8 +46,14 @@ conformance: setup
 	$(BIN)/fgraphics conformance --mutants --jobs 0 --json build/conformance.json --markdown build/conformance.md
 
 # the committed result that docs/libraries.md is generated from: run it, review, commit docs/conformance.json
+# (exit 1, a failing row such as a surviving source mutant, is recorded, not fatal; 2 and 3 are)
 conformance-record: setup
-	$(BIN)/fgraphics conformance --mutants --jobs 0 --quiet --json docs/conformance.json --libraries docs/libraries.md
+	$(BIN)/fgraphics conformance --mutants=all --jobs 0 --quiet --json docs/conformance.json --libraries docs/libraries.md; \
+	  test $$? -le 1
+
+# the source mutants alone, every item (about 10 minutes on 2 cores): killed, survived and declared equivalent
+source-mutants: setup
+	$(BIN)/fgraphics conformance --mutants=source --against mutant:source --jobs 0 --quiet --json build/source-mutants.json
 
 # the anchors the benchmarks time against (Open3D, which imports only with Debian's libusb-1.0-0)
 anchors: setup

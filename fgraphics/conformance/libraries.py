@@ -71,8 +71,9 @@ def markdown(items: Sequence[Derivation], results: dict) -> str:
             if o.kind != "oracle":
                 continue
             r = measured.get((d.id, o.name))
+            what = {"welch": "failing pixels", "z": "largest |z|"}.get(o.tolerance.measure, "max error")
             seen = "not run" if r is None else (
-                f"{r['status']}, max error {r['max_error']:.2g}" if r.get("max_error") is not None else r["status"])
+                f"{r['status']}, {what} {r['max_error']:.2g}" if r.get("max_error") is not None else r["status"])
             rows[library_of(o)].append(f"| `{d.id}` | {d.notes} | {_cell(d.title)} | {o.name} | "
                                        f"{_cell(_adapter(o))} | {o.tolerance.value:g} ({o.tolerance.measure}) | "
                                        f"{seen} |")
@@ -90,4 +91,30 @@ def markdown(items: Sequence[Derivation], results: dict) -> str:
         if notes:
             lines += ["Deviations we document:", ""] + [f"- {what} (shown in `{where}`)" for what, where in notes] + [""]
     lines += ["## Open3D", "", "A benchmark anchor only (ICP timings, `benchmarks/`); not an oracle.", ""]
-    return "\n".join(lines)
+    return "\n".join(lines + source_mutant_section(results))
+
+
+def source_mutant_section(results: dict) -> list[str]:
+    """The source mutants' score (``--mutants=source`` rows of the report), overall and per item, with each
+    item's first survivors; nothing when the report has none."""
+    rows = [r for r in results.get("results", []) if r.get("source_mutants")]
+    if not rows:
+        return []
+    counts = [r["source_mutants"] for r in rows]
+    killed = sum(c["killed"] for c in counts)
+    survived = sum(len(c["survived"]) for c in counts)
+    equivalent = sum(len(c["equivalent"]) for c in counts)
+    run = sum(c["sampled"] for c in counts)
+    lines = ["## Source mutants: can each item's cases tell a wrong formula?", "",
+             f"Every item's public function (and the helpers of its module it calls) with one change to its source "
+             f"(`fgraphics conformance --mutants=source`; fgraphics/conformance/source_mutants.py), run as a strict "
+             f"subject on the item's cases: {run} mutants of {sum(c['total'] for c in counts)} run, **{killed} "
+             f"killed, {survived} survived, {equivalent} declared equivalent** (score "
+             f"{killed / max(killed + survived, 1):.1%} of the non-equivalent). A survivor is a wrong formula that "
+             "every case of its item passes: it needs a case or a written equivalence (open work where listed).", "",
+             "| id | run | killed | survived | equivalent | first survivors |", "| --- | --- | --- | --- | --- | --- |"]
+    for r, c in zip(rows, counts):
+        first = "; ".join(f"`{_cell(k[:110])}`" for k in c["survived"][:2]) + (" …" if len(c["survived"]) > 2 else "")
+        lines.append(f"| `{r['id']}` | {c['sampled']} of {c['total']} | {c['killed']} | {len(c['survived'])} | "
+                     f"{len(c['equivalent'])} | {first} |")
+    return lines + [""]

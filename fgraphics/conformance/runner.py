@@ -13,6 +13,7 @@ import signal
 import time
 import traceback
 import warnings
+import zlib
 from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
@@ -405,8 +406,9 @@ def _run_source_mutants(d: Derivation, cases, expected, seed: int, sample: int |
     every = source_mutants.source_mutants(public)
     if sample is None and (own_seconds > SLOW_S or d.monte_carlo is not None or d.images is not None):
         sample = SLOW_SAMPLE  # a statistical or slow item: a spread sample, the JSON says how many
+    start_at = zlib.crc32(d.id.encode()) % max(len(every), 1)  # each item's sample starts somewhere else
     chosen = every if sample is None or sample >= len(every) else [
-        every[int(i * len(every) / sample)] for i in range(sample)]
+        every[(start_at + int(i * len(every) / sample)) % len(every)] for i in range(sample)]
     killed, survived, equivalent, wrongly_equivalent = 0, [], [], []
     for applied in chosen:
         key = applied.mutant.key

@@ -189,8 +189,10 @@ def signature(d) -> str:
         lines += [f"  an estimator: called with keyword arguments and rng= a fresh numpy Generator, {mc.runs} runs per "
                   "case; return the estimate,",
                   "  or (estimate, variance of the estimate) / an object with .value and .variance; judged by a t-test "
-                  f"of the runs' mean against the exact value and a one-sided χ² of the reported variance (α = "
-                  f"{mc.alpha:g} per item); raise ValueError for fewer than 2 samples."]
+                  "of the runs' mean against the exact value, a one-sided χ² of the reported variance and a "
+                  "one-sided F-test of the runs' spread against the item's own estimator's at the same n",
+                  f"  (noisier than it, or fewer samples than n, fails; α = {mc.alpha:g} per item); raise ValueError "
+                  "for fewer than 2 samples."]
         case = next(c for c in d.cases(1, 0) if not c.undefined)
         lines += [f"  example ({case.name}): arguments {describe(mc.arguments(case), 300)}, exact {mc.exact(case):.10g}",
                   f"  fgraphics conformance --id {d.id} --subject mymodule:{ref.__name__}"]
@@ -201,8 +203,9 @@ def signature(d) -> str:
                   f"seed= and spp/{im.runs} samples per pixel;",
                   "  return the (H, W, 3) mean image (or an object with .mean); judged by t-tests of the runs' channel "
                   "means over the image",
-                  f"  and its quadrants against the closed form or against reference renders (α = {im.alpha:g} per "
-                  "item); raise ValueError for spp = 0."]
+                  "  and its quadrants against the closed form or against reference renders, and by an F-test of "
+                  "their spread against the reference renders'",
+                  f"  (α = {im.alpha:g} per item); raise ValueError for spp = 0."]
         case = next(c for c in d.cases(1, 0) if not c.undefined)
         rest = {k: v for k, v in case.inputs.items() if k != "scene"}
         scene = case.inputs["scene"]
@@ -210,7 +213,9 @@ def signature(d) -> str:
                   f"triangles, {scene.camera.width} × {scene.camera.height} pixels>, {describe(rest, 300)}",
                   f"  fgraphics conformance --id {d.id} --subject mymodule:{ref.__name__}"]
         return "\n".join(lines)
-    lines += [f"  tolerance: {d.tolerance.value:g} ({d.tolerance.measure}) — {d.tolerance.reason}",
+    lines += [f"  tolerance: {d.tolerance.value:g} ({d.tolerance.measure}) — {d.tolerance.reason}"
+              + (" (times the case's conditioning)" if d.tolerance.conditioning else "")
+              + ("; judged up to sign" if d.tolerance.up_to_sign else ""),
               "  called with keyword arguments, or positionally in this order; a function of one point is called",
               "  element by element on a batch; raise ValueError (or return NaN) where the quantity is undefined."]
     example = None  # the first defined case, or better the first whose answer is not empty (a set of edges)

@@ -115,7 +115,9 @@ DERIVATIONS = (
         functions=(icp.icp, icp.correspondence_weights, fast_icp.icp),
         cases=cases.icp_cases, tolerance=Tolerance(1e-9, "the same iterations from the same start: rounding, amplified "
                                                     "over up to 500 iterations"),
-        fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "Horn's step on columns sums in another order: rounding per "
+        fast=_fast_icp_motion, fast_tolerance=Tolerance(1e-9, "Horn's step on columns sums in another order (the 4 × 4 "
+                                                              "eigenproblem, the set-up and the pair rule are the "
+                                                              "reference's, shared): rounding per "
                                                               "iteration; both converge to the exact registration"),
         oracles=(Oracle("libigl", libigl_icp.icp, _ICP_ORACLE, ("igl",), domain=_exact_copies),
                  Oracle("scipy-weighted-icp", scipy_icp.weighted_icp,

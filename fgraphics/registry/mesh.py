@@ -77,7 +77,10 @@ DERIVATIONS = (
                           laplacian.cotangent_laplace_beltrami,
                           fast_mesh.cotangent_laplacian),
                cases=cases.mesh_cases, tolerance=Tolerance(1e-11, "cotangents of thin triangles: rounding × cot"),
-               fast=_dense(fast_mesh.cotangent_laplacian), fast_tolerance=_FAST,
+               fast=_dense(fast_mesh.cotangent_laplacian),
+               fast_tolerance=Tolerance(1e-10, "drjit float64 half-cotangents per face in another order; the sparse "
+                                               "assembly is the reference's (assemble_stiffness, shared): this row "
+                                               "checks the per-face kernel"),
                oracles=(Oracle("libigl", libigl_mesh.cotmatrix, Tolerance(1e-11, "cotmatrix: the same weights, "
                                                                               "rounding"), ("igl",)),),
                equation=Equation(r"L_c f(v_i) = \frac{1}{2A(v_i)}\sum_{v_j \in \mathcal{N}(v_i)}"
@@ -106,7 +109,10 @@ DERIVATIONS = (
                regimes=(Regime("a closed mesh", lambda c: not _open(c), "a rule right only without a boundary (every rule agrees there)"),
                         Regime("an open mesh (boundary vertices)", lambda c: _open(c) and
                                c.inputs["boundary"] == "gauss-bonnet", "2π − Σθ at the boundary too (or π too much)")),
-               fast=fast_mesh.angle_defect, fast_tolerance=_FAST,
+               fast=fast_mesh.angle_defect,
+               fast_tolerance=Tolerance(1e-10, "drjit float64 angle sums per vertex in another order; the boundary "
+                                               "rule is the reference's (defect_from_angle_sums, shared): this row "
+                                               "checks the angle kernel"),
                oracles=(Oracle("libigl", libigl_mesh.angle_defect, Tolerance(1e-12, "gaussian_curvature (2π − Σθ "
                                                                                  "everywhere): rounding"),
                                ("igl",), domain=_interior_rule),

@@ -36,7 +36,10 @@ def _mirror(rho, wr):
     return tuple(brdf.sample_mirror(rho, wr))
 
 
-_SAME_SAMPLES = Tolerance(1e-12, "the same samples, drjit warps: rounding")
+#: the estimators' fast paths draw their directions by the drjit warps and then run the reference's own estimator
+#: loop (fgraphics.rendering.estimators.*_with): their rows are evidence of the warps, not of the loop
+_SAME_SAMPLES = Tolerance(1e-12, "the same samples, drjit warps: rounding (the estimator loop is the reference's, "
+                                 "shared: this row checks the warps)")
 _MC = Tolerance(1e-4, "Monte Carlo, N = 10⁶: each case's |exact − estimate| in units of the estimate's own standard "
                       "error √(σ²/N), two-sided at family-wise α = 1e-4 per item (Šidák over its cases)", measure="z")
 
@@ -275,7 +278,9 @@ DERIVATIONS = (
                functions=(integrators.irradiance_area_form,
                           integrators.geometry_term),
                cases=cases.area_form_cases, tolerance=Tolerance(1e-9, "adaptive quadrature, epsrel 1e-11"),
-               oracles=(Oracle("closed-form", closed_form_radiometry.area_form_parallelogram, Tolerance(1e-9, "dblquad of the area form, epsrel 1e-11"), ()),),
+               oracles=(Oracle("closed-form", closed_form_radiometry.area_form_parallelogram,
+                               Tolerance(1e-9, "Lambert's closed form against the reference's adaptive quadrature of "
+                                               "the area form (epsrel 1e-11): the quadrature's error"), ()),),
                equation=Equation(r"L_r(\mathbf{x}, \omega_r) = \int_A f_r\, L_e(\mathbf{y}, -\omega_i)"
                                  r" G(\mathbf{x}, \mathbf{y})\, dA(\mathbf{y}),\quad G ="
                                  r" \frac{\cos\theta_i\cos\theta_s}{\|\mathbf{x} - \mathbf{y}\|^2}"
@@ -312,7 +317,7 @@ DERIVATIONS = (
                "implemented", reference=cases.uniform_on_sky,
                functions=(estimators.estimate_uniform,
                           fast_estimators.estimate_uniform),
-               fast=cases.fast_uniform_on_sky, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
+               fast=cases.fast_uniform_on_sky, fast_tolerance=_SAME_SAMPLES,
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),
                regimes=_SKY_REGIMES,
                oracles=_closed(closed_form_rendering.diffuse_under_sky),
@@ -339,7 +344,7 @@ DERIVATIONS = (
                          "converges faster than N^-½."),)),
     Derivation("sec-4.2.1-importance-estimator", "§4.2.1", "Importance-sampled estimators (cosine, BRDF lobe)",
                "implemented", reference=cases.cosine_on_sky,
-               fast=cases.fast_cosine_on_sky, fast_tolerance=Tolerance(1e-12, "the same samples, drjit warps: rounding"),
+               fast=cases.fast_cosine_on_sky, fast_tolerance=_SAME_SAMPLES,
                functions=(estimators.estimate_cosine,
                           fast_estimators.estimate_cosine),
                cases=cases.estimator_cases, tolerance=Tolerance(1e-15, "the same samples from the same seed"),

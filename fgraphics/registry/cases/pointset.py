@@ -1,5 +1,6 @@
-"""Case families for §2.1.4 point set surfaces: samples of the unit sphere (exact closest points) and of an
-ellipsoid and a torus (with and without noise), with query points off the surface."""
+"""Case families for §2.1.4 point set surfaces: exact samples of the unit sphere (exact closest points) and of an
+ellipsoid and a torus, with query points off the surface (no case is noisy: the oracles compare with the analytic
+surface)."""
 
 import numpy as np
 
