@@ -83,6 +83,150 @@ def qlb_aligned_to_the_first_key(weights, rotations):
     return s / np.linalg.norm(s, axis=-1, keepdims=True)
 
 
+def quaternion_log_right(q):
+    """ln q = ln|q| + û atan2(‖**q**‖, q0), û θ → **q**/q0 as ‖**q**‖ → 0 (ValueError at 0 and the negative reals)."""
+    q = np.asarray(q, float)
+    norm, theta, u = _log_parts(q)
+    n = np.linalg.norm(q[..., 1:], axis=-1)
+    ratio = np.where(n > 0, theta / np.where(n > 0, n, 1.0), 1.0 / np.where(q[..., 0] > 0, q[..., 0], 1.0))
+    log_norm = 0.5 * np.log1p((q[..., 0] - 1) * (q[..., 0] + 1) + n * n)  # accurate near |q| = 1
+    return np.concatenate([np.where(np.abs(norm - 1) < 0.5, log_norm, np.log(norm))[..., None],
+                           q[..., 1:] * ratio[..., None]], -1)
+
+
+def quaternion_log_by_arccos(q):
+    """θ = arccos(q0/|q|), as the notes write it: loses half the digits as θ → 0."""
+    norm, _, u = _log_parts(q)
+    theta = np.arccos(np.clip(np.asarray(q, float)[..., 0] / norm, -1, 1))
+    return np.concatenate([np.log(norm)[..., None], u * theta[..., None]], -1)
+
+
+def quaternion_from_matrix_by_the_trace(R):
+    """q0 = ½√(1 + tr R), **q** = (R₃₂ − R₂₃, R₁₃ − R₃₁, R₂₁ − R₁₂)/(4q0): 0/0 at a half turn, digits lost near it."""
+    R = np.asarray(R, float)
+    q0 = 0.5 * np.sqrt(np.maximum(0, 1 + np.trace(R, axis1=-2, axis2=-1)))
+    v = np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]], -1)
+    return np.concatenate([q0[..., None], v / (4 * q0[..., None])], -1)
+
+
+def _slerp(r1, r2, tau, flip):
+    r1, r2, tau = np.asarray(r1, float), np.asarray(r2, float), np.asarray(tau, float)
+    if flip:
+        r2 = np.where(np.sum(r1 * r2, -1, keepdims=True) < 0, -r2, r2)
+    c = np.clip(np.sum(r1 * r2, -1), -1, 1)
+    phi = np.arccos(c)
+    s = np.sin(phi)
+    tiny = s < 1e-12
+    a = np.where(tiny, 1 - tau, np.sin((1 - tau) * phi) / np.where(tiny, 1, s))
+    b = np.where(tiny, tau, np.sin(tau * phi) / np.where(tiny, 1, s))
+    return a[..., None] * r1 + b[..., None] * r2
+
+
+def slerp_right(r1, r2, tau):
+    """sin((1 − τ)φ)/sin φ r₁ + sin(τφ)/sin φ r₂ with r₂ flipped to r₁'s hemisphere first (the shorter arc)."""
+    return _slerp(r1, r2, tau, flip=True)
+
+
+def slerp_the_long_way(r1, r2, tau):
+    """The same without the flip: right where r₁·r₂ > 0, the long way round where it is negative."""
+    return _slerp(r1, r2, tau, flip=False)
+
+
+# ---------------------------------------------------------------------------- §1.1 arc length, signed curvature
+
+
+def arc_length_right(gamma_prime, a, b):
+    """s = ∫ₐᵇ ‖γ′‖ dt (signed: b < a gives −s(b, a)), scipy's adaptive quadrature."""
+    from scipy.integrate import quad
+
+    return quad(lambda t: float(np.linalg.norm(gamma_prime(t))), a, b, epsabs=0, epsrel=1e-13, limit=200)[0]
+
+
+def arc_length_unsigned(gamma_prime, a, b):
+    """∫ over [min, max]: the length as a distance, positive whichever way the interval runs."""
+    return arc_length_right(gamma_prime, min(a, b), max(a, b))
+
+
+def signed_curvature_right(gamma_prime, gamma_second):
+    """κₛ = (x′y″ − y′x″)/(x′² + y′²)^{3/2}."""
+    d1, d2 = np.asarray(gamma_prime, float), np.asarray(gamma_second, float)
+    speed = np.hypot(d1[..., 0], d1[..., 1])
+    if np.any(speed == 0):
+        raise ValueError("zero speed")
+    return (d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0]) / speed**3
+
+
+def signed_curvature_unsigned(gamma_prime, gamma_second):
+    """|x′y″ − y′x″|/(x′² + y′²)^{3/2}: the sign dropped (right wherever the curve turns left)."""
+    return np.abs(signed_curvature_right(gamma_prime, gamma_second))
+
+
+def quaternion_inverse_right(q):
+    """q⁻¹ = q*/|q|² (ValueError at q = 0)."""
+    q = np.asarray(q, float)
+    n2 = np.sum(q * q, axis=-1, keepdims=True)
+    if np.any(n2 == 0):
+        raise ValueError("q = 0 has no inverse")
+    return q * np.array([1.0, -1, -1, -1]) / n2
+
+
+def quaternion_inverse_by_conjugate(q):
+    """q* alone: the inverse of a unit quaternion, not of any other."""
+    q = np.asarray(q, float)
+    if np.any(np.sum(q * q, axis=-1) == 0):
+        raise ValueError("q = 0 has no inverse")
+    return q * np.array([1.0, -1, -1, -1])
+
+
+def rotation_vector_right(q):
+    """θû = 2 ln q of the representative with q₀ ≥ 0: θ = 2 atan2(‖**q**‖, |q₀|) ∈ [0, π]."""
+    q = np.asarray(q, float)
+    q = np.where(q[..., :1] < 0, -q, q)
+    n = np.linalg.norm(q[..., 1:], axis=-1)
+    theta = 2 * np.arctan2(n, q[..., 0])
+    ratio = np.where(n > 0, theta / np.where(n > 0, n, 1.0), 2.0 / q[..., 0])
+    return q[..., 1:] * ratio[..., None]
+
+
+def rotation_vector_without_the_hemisphere(q):
+    """2 ln q of q as given: θ ∈ [0, 2π], past π for q₀ < 0 (the same rotation, the other rotation vector)."""
+    q = np.asarray(q, float)
+    n = np.linalg.norm(q[..., 1:], axis=-1)
+    theta = 2 * np.arctan2(n, q[..., 0])
+    ratio = np.where(n > 0, theta / np.where(n > 0, n, 1.0), 2.0 / np.where(q[..., 0] != 0, q[..., 0], 1.0))
+    return q[..., 1:] * ratio[..., None]
+
+
+def _kabsch(p, q, w):
+    p, q = np.asarray(p, float), np.asarray(q, float)
+    w = np.ones(len(p)) if w is None else np.asarray(w, float)
+    pb, qb = w @ p / w.sum(), w @ q / w.sum()
+    H = ((p - pb) * w[:, None]).T @ (q - qb)
+    U, S, Vt = np.linalg.svd(H)
+    if S[1] < 1e-9 * max(S[0], 1e-300):
+        raise ValueError("degenerate: collinear or coincident points")
+    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(Vt.T @ U.T))])
+    R = Vt.T @ D @ U.T
+    return R, qb - R @ pb
+
+
+def horn_weighted_kabsch(p, q, w=None):
+    """The weighted Kabsch solution: centroids and cross-covariance with wᵢ, SVD with the determinant fix (the same
+    minimiser of Σ wᵢ‖R pᵢ + t − qᵢ‖² as Horn's quaternion)."""
+    return _kabsch(p, q, w)
+
+
+def horn_weights_ignored(p, q, w=None):
+    """The same with every wᵢ = 1: right on unweighted pairs only."""
+    return _kabsch(p, q, None)
+
+
+def registration_error_weights_ignored(R, t, p, q, w=None):
+    """Σ ‖R pᵢ + t − qᵢ‖² whatever the weights."""
+    residual = np.asarray(p, float) @ np.asarray(R, float).T + t - np.asarray(q, float)
+    return float(np.sum(residual * residual))
+
+
 # --------------------------------------------------------------------- §3.1 mean value coordinates of a cage
 
 
@@ -339,6 +483,22 @@ REGIME_GALLERY = (
     ("def-3.3.7", power_without_modulus, False, "|q| ≠ 1"),
     ("def-3.3.7", power_of_the_canonical_twin, False, "unit q, q₀ < 0"),
     ("sec-3.3.2-quaternion-from-matrix", quaternion_from_matrix_other_sign, True, None),
+    ("sec-3.3.2-quaternion-from-matrix", quaternion_from_matrix_by_the_trace, False, "θ near π (tr R near −1)"),
+    ("def-3.3.4", quaternion_inverse_right, True, None),
+    ("def-3.3.4", quaternion_inverse_by_conjugate, False, "|q| ≠ 1"),
+    ("sec-3.3.3-rotation-vector", rotation_vector_right, True, None),
+    ("sec-3.3.3-rotation-vector", rotation_vector_without_the_hemisphere, False, "q₀ < 0"),
+    ("thm-2.2.1", horn_weighted_kabsch, True, None),
+    ("thm-2.2.1", horn_weights_ignored, False, "weighted pairs"),
+    ("def-2.2.1", registration_error_weights_ignored, False, "weighted pairs"),
+    ("sec-3.3.3-logarithm", quaternion_log_right, True, None),
+    ("sec-3.3.3-logarithm", quaternion_log_by_arccos, False, ("θ near 0", "just below the series switch")),
+    ("sec-3.5.2-slerp", slerp_right, True, None),
+    ("sec-3.5.2-slerp", slerp_the_long_way, False, "keys in opposite hemispheres (r₁·r₂ < 0)"),
+    ("sec-1.1.1-arc-length", arc_length_right, True, None),
+    ("sec-1.1.1-arc-length", arc_length_unsigned, False, "b < a (a signed length)"),
+    ("def-1.1.6", signed_curvature_right, True, None),
+    ("def-1.1.6", signed_curvature_unsigned, False, "turning right (κₛ < 0)"),
     ("sec-3.5.2-qlb", qlb_aligned_to_the_first_key, True, None),
     ("sec-2.2.1-icp", icp_notes_loop, True, None),
     ("sec-2.2.1-icp", icp_weights_ignored, False,

@@ -127,6 +127,7 @@ def _judge(
     failures: list[tuple[Case, str, str, str, float]] = []  # case, why, expected text, got text, error
     errors: list[str] = []
     answered_undefined: list[str] = []
+    extreme_failed: list[str] = []
     by_property: list[str] = []
     for case, exp, out in zip(cases, expected, got):
         if case.undefined:
@@ -156,7 +157,9 @@ def _judge(
             errors.append(f"{case.name}: the reference raised {exp.error!r}")
             continue
         if out.error is not None:
-            if blame:
+            if case.extreme and kind == SUBJECT and not strict:
+                extreme_failed.append(case.name)
+            elif blame:
                 failures.append((case, f"raised {type(out.error).__name__}: {_one_line(out.error)}",
                                  describe(exp.value), _one_line(out.error), np.inf, ""))
             else:
@@ -164,6 +167,9 @@ def _judge(
             continue
         err, why = _error(out.value, exp.value, tolerance)
         bound = limit * _conditioning(tolerance, case)
+        if case.extreme and kind == SUBJECT and not strict and not err <= bound:
+            extreme_failed.append(case.name)  # a textbook formula that overflows at 1e±250: said, not failed
+            continue
         worst = max(worst, err)
         if not err <= bound:
             failures.append((case, why or f"error {err:.3g} > tolerance {bound:g}", describe(exp.value),
@@ -176,6 +182,9 @@ def _judge(
     if by_property:
         extra += (f"; {len(by_property)} case(s) with many right answers judged by the defining property "
                   f"({', '.join(by_property[:3])})")
+    if extreme_failed:
+        extra += (f"; fails {len(extreme_failed)} case(s) at the edge of float64 ({', '.join(extreme_failed[:2])}): "
+                  "scale the inputs before squaring or cubing them — judged only with --strict")
     note = f"; {note}" if note else ""
     if errors:
         return Result(status="error", detail=f"{len(errors)} case(s) errored; first: {errors[0]}{note}", **base)

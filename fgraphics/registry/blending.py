@@ -15,7 +15,7 @@ from ..oracles.scipy import blending as scipy_blending
 from ..oracles.scipy import icp as scipy_icp
 from ..oracles.sympy import blending as sympy_blending
 from .cases import blending as cases
-from .core import Case, Derivation, Oracle, Tolerance, defined
+from .core import Case, Derivation, Oracle, Regime, Tolerance, defined
 from .equations import Equation
 
 _ROUNDING = Tolerance(1e-12, "float64 rounding of the same blend computed independently")
@@ -83,6 +83,11 @@ DERIVATIONS = (
         "sec-3.5.2-slerp", "§3.5.2", "Slerp (sin form and power form, shortest path)", "implemented",
         reference=blending.slerp, functions=(blending.slerp, blending.slerp_power),
         cases=cases.slerp_cases, tolerance=_ROUNDING, fast=fast_blending.slerp, fast_tolerance=_FAST,
+        regimes=(Regime("keys in one hemisphere (r₁·r₂ > 0)",
+                        lambda c: np.any(np.sum(c.inputs["r1"] * c.inputs["r2"], axis=-1) > 0), "a wrong weight"),
+                 Regime("keys in opposite hemispheres (r₁·r₂ < 0)",
+                        lambda c: np.any(np.sum(c.inputs["r1"] * c.inputs["r2"], axis=-1) < 0),
+                        "no flip of r₂: the long way round")),
         oracles=(_oracle("scipy", scipy_blending.slerp, _SCIPY),
                  _oracle("pytransform3d", pytransform3d_rotations.slerp, ("pytransform3d.rotations",)),
                  _oracle("numpy-quaternion", numpy_quaternion.slerp, _NPQ)),

@@ -82,7 +82,10 @@ class Case:
     under test passes by raising ``ValueError`` or returning non-finite values. ``many_answers`` marks an undefined
     case whose quantity has many right values (the rotation about the line through collinear points): the
     reference refuses to choose one, and a subject's answer there is judged by the derivation's
-    ``defining_property`` instead.
+    ``defining_property`` instead. ``extreme`` marks a case at the edge of float64 (a curve scaled by 1e±250,
+    where ‖γ′‖³ overflows unless the formula scales first): the reference, its fast path, the oracles and the
+    mutants are judged there as anywhere; a subject's failure there is reported apart and fails only with
+    ``--strict`` (a textbook formula is right, if not robust).
     """
 
     name: str
@@ -90,6 +93,7 @@ class Case:
     data: Any = None
     undefined: bool = False
     many_answers: bool = False
+    extreme: bool = False
 
 
 def defined(case: Case) -> bool:

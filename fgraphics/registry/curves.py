@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from .. import curves, symbolic
 from ..fast import curves as fast_curves
 from ..oracles.scipy import curves as scipy_curves
 from ..oracles.sympy import curves as sympy_curves
 from .cases import curves as cases
-from .core import Derivation, Oracle, Tolerance, every_case
+from .core import Case, Derivation, Oracle, Regime, Tolerance, every_case
 from .equations import B_HAT, N_HAT, T_HAT, Equation
 
 
@@ -53,6 +55,12 @@ _FAST = Tolerance(1e-12, "drjit float64 kernels: rounding and fused multiply-add
 
 D1, D12, D123 = ("gamma_prime",), ("gamma_prime", "gamma_second"), ("gamma_prime", "gamma_second", "gamma_third")
 
+def _turn(case: Case) -> np.ndarray:
+    """x′y″ − y′x″ of a plane curve's case: the sign of its signed curvature."""
+    d1, d2 = np.asarray(case.inputs["gamma_prime"]), np.asarray(case.inputs["gamma_second"])
+    return d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0]
+
+
 DERIVATIONS = (
     Derivation(
         "def-1.1.1", "Definition 1.1.1", "Parameterised curve and its derivatives (exact)", "implemented",
@@ -77,6 +85,10 @@ DERIVATIONS = (
         "sec-1.1.1-arc-length", "§1.1.1", "Arc length s(t) = ∫ ‖γ'‖ dt", "implemented",
         equivalent_source_mutants={**_HELPERS, "fgraphics.curves.arc_length: 200 → 201": "scipy quad's subinterval limit: 200 are never used up on these smooth curves"},
         reference=curves.arc_length, cases=cases.arc_length_cases,
+        regimes=(Regime("a < b", lambda c: c.inputs["a"] < c.inputs["b"], "a length of the wrong curve or interval"),
+                 Regime("b < a (a signed length)", lambda c: c.inputs["b"] < c.inputs["a"],
+                        "|∫| or sorted bounds: the length is signed, s(b, a) = −s(a, b)"),
+                 Regime("a = b", lambda c: c.inputs["b"] == c.inputs["a"], "the empty interval not 0")),
         tolerance=Tolerance(1e-10, "adaptive quadrature asked for 1e-12 relative accuracy"),
         oracles=(_sympy(sympy_curves.arc_length, 1e-10),),
         equation=Equation(r"s(t) = \int_a^t \|\gamma'(u)\|\, du,\quad s'(t) = \|\gamma'(t)\|"),
@@ -111,6 +123,8 @@ DERIVATIONS = (
         reference=curves.signed_curvature,
         functions=(curves.signed_curvature, curves.signed_unit_normal),
         cases=cases.pointwise_cases(D12, "speed", dim=2), tolerance=_FLOAT64,
+        regimes=(Regime("turning left (κₛ > 0)", lambda c: np.any(_turn(c) > 0), "a sign from the wrong cross product"),
+                 Regime("turning right (κₛ < 0)", lambda c: np.any(_turn(c) < 0), "|κ| for κₛ: the sign dropped")),
         oracles=(_sympy(sympy_curves.signed_curvature),),
         equation=Equation(T_HAT + r"'(t) = s'(t)\,\kappa_s(t)\," + N_HAT + r"(t)",
                           corrected=T_HAT + r"'(t) = s'(t)\,\kappa_s(t)\,\hat{\mathbf{N}}_s(t),\quad"

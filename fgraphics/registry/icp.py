@@ -81,6 +81,8 @@ DERIVATIONS = (
         "implemented", reference=icp.registration_error,
         functions=(icp.registration_error, icp.centroid),
         cases=cases.error_cases, tolerance=_ROUNDING,
+        regimes=(Regime("unweighted pairs", lambda c: c.inputs.get("w") is None, "a formula right only for wᵢ = 1"),
+                 Regime("weighted pairs", lambda c: c.inputs.get("w") is not None, "the weights wᵢ ignored")),
         oracles=(Oracle("scipy", scipy_icp.registration_error, _ROUNDING, ("scipy",)),),
         equation=Equation(r"d_g(P, Q) = \sum_{\mathbf{p}_i \in P}\sum_{\mathbf{q}_i \in Q} g(\mathbf{p}_i,"
                           r" \mathbf{q}_i)",
@@ -89,6 +91,10 @@ DERIVATIONS = (
     ),
     Derivation(
         "thm-2.2.1", "Theorem 2.2.1", "Horn's closed-form absolute orientation", "implemented",
+        regimes=(Regime("unweighted pairs", lambda c: c.inputs.get("w") is None, "a formula right only for wᵢ = 1"),
+                 Regime("weighted pairs", lambda c: c.inputs.get("w") is not None, "the weights wᵢ ignored"),
+                 Regime("a reflected target (det of the best orthogonal map −1)", lambda c: "reflected" in c.name,
+                        "the SVD's U Vᵀ without the determinant fix")),
         reference=_horn_motion, public=icp.horn, answer=readers.rigid_parts,
         functions=(icp.horn, icp.horn_matrix, icp.correspondence_matrices,
                    icp.optimal_quaternion, icp.lambda_from_cross_covariance,

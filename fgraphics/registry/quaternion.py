@@ -83,6 +83,8 @@ DERIVATIONS = (
         "def-3.3.4", "Definition 3.3.4", "Quaternion inverse", "implemented",
         reference=quaternion.inverse, cases=cases.invertible_quaternion_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_NPQ, numpy_quaternion.inverse, domain=every_case),),
+        regimes=(Regime("unit q", lambda c: not c.undefined and _unit(c), "q* for q⁻¹: right for unit q only"),
+                 Regime("|q| ≠ 1", lambda c: not c.undefined and not _unit(c), "q*/|q| instead of q*/|q|²")),
         equation=Equation(r"q^{-1} = \frac{q^*}{|q|^2}"),
     ),
     Derivation(
@@ -118,6 +120,11 @@ DERIVATIONS = (
         "sec-3.3.2-quaternion-from-matrix", "§3.3.2", "Unit quaternion of a rotation matrix (±q; ours has q0 ≥ 0)",
         "implemented", reference=quaternion.quaternion_from_matrix, cases=cases.matrix_cases, tolerance=_UP_TO_SIGN,
         equivalent_mutants={"sign": "−q is the same rotation as q: judged up to sign"},
+        regimes=(Regime("θ near π (tr R near −1)", lambda c: np.any(np.trace(c.inputs["R"], axis1=-2, axis2=-1)
+                                                                    < -0.99),
+                        "q0 = ½√(1 + tr R) and the rest divided by 4q0: 0/0 at a half turn"),
+                 Regime("θ away from π", lambda c: np.any(np.trace(c.inputs["R"], axis1=-2, axis2=-1) > 0),
+                        "a wrong sign or order in the off-diagonal differences")),
         oracles=(_oracle(_SCIPY, scipy_quaternion.quaternion_from_matrix, 1e-9,
                          "both pick q0 ≥ 0; at θ = π − 1e-9 either branch loses ~1e-9 to conditioning"),),
         equation=Equation(r"q_0 = \frac{1}{2}\sqrt{1 + \operatorname{tr} R},\quad"
@@ -142,6 +149,9 @@ DERIVATIONS = (
     Derivation(
         "sec-3.3.3-rotation-vector", "§3.3.3", "Rotation vector θû = 2 ln q (q0 ≥ 0)", "implemented",
         reference=quaternion.rotation_vector_from_quaternion, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
+        regimes=(Regime("q₀ ≥ 0", lambda c: np.any(np.asarray(c.inputs["q"])[..., 0] >= 0), "a wrong angle or axis"),
+                 Regime("q₀ < 0", lambda c: np.any(np.asarray(c.inputs["q"])[..., 0] < 0),
+                        "2 ln q without choosing q₀ ≥ 0 first: θ > π, the long way round")),
         oracles=(_oracle(_SCIPY, scipy_quaternion.rotation_vector),),
         equation=Equation(r"\theta\hat{\mathbf{u}} = 2\ln q,\quad \theta = 2\operatorname{atan2}"
                           r"(\|\mathbf{q}\|, q_0)"),
@@ -171,6 +181,9 @@ DERIVATIONS = (
                  Regime("just above the series switch", lambda c: np.any((cases.vector_ratio(c.inputs["q"]) > 1e-4)
                                                                          & (cases.vector_ratio(c.inputs["q"]) < 1e-3)),
                         "the series used beyond its range"),
+                 Regime("θ near 0", lambda c: np.any((cases.vector_ratio(c.inputs["q"]) > 0)
+                                                     & (cases.vector_ratio(c.inputs["q"]) < 1e-6)),
+                        "θ by arccos(q0/|q|), which loses half the digits there"),
                  Regime("a positive real (no vector part)", lambda c: np.any(cases.vector_ratio(c.inputs["q"]) == 0),
                         "û = **q**/‖**q**‖ taken without its limit (0/0)"),
                  Regime("|q| ≠ 1", lambda c: np.any(np.abs(np.linalg.norm(c.inputs["q"], axis=-1) - 1) > 1e-9),

@@ -180,6 +180,7 @@ def pointwise_cases(arguments: tuple[str, ...], needs: str, dim: int = 3):
                 {arg: sample.curve.derivative(sample.t, ORDER[arg]) for arg in arguments},
                 data=sample,
                 undefined=regularity in undefined_for,
+                extreme=not ordinary(sample.curve),
             )
             for name, sample, regularity in curve_samples(n, seed, dim)
         ]

@@ -45,6 +45,10 @@ def horn_cases(n: int = 20, seed: int = 0) -> list[Case]:
     out.append(Case("planar points", {"p": p, "q": random_motion(rng, np.pi, 1.0)(p)}))
     p = rng.normal(size=(30, 3)) + 1e3
     out.append(Case("cloud 1000 units from the origin", {"p": p, "q": random_motion(rng, np.pi, 5.0)(p)}))
+    p = rng.normal(size=(25, 3))
+    w = np.r_[np.full(5, 10.0), rng.uniform(0, 0.2, 20)]  # five heavy pairs decide; the noisy rest barely count
+    out.append(Case("noisy pairs, five of them heavy (weighted)", {"p": p, "q": random_motion(rng, np.pi, 2.0)(p)
+                                                                   + rng.normal(scale=0.3, size=p.shape), "w": w}))
     for i in range(n):
         m = int(rng.integers(3, 60))
         p = rng.normal(size=(m, 3)) * rng.uniform(0.1, 3.0, 3)
