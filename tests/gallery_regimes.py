@@ -402,6 +402,14 @@ def polygon_irradiance_receiver_at_the_origin(radiance, vertices, x, n):
     return _lambert(radiance, vertices, np.zeros(3), np.asarray(n, float))
 
 
+def point_source_irradiance_right(intensity, distance, cos_theta):
+    """The inverse square law H = I cos θ / d² (ValueError at d = 0)."""
+    d = np.asarray(distance, float)
+    if np.any(d <= 0):
+        raise ValueError("the receiver is at the source")
+    return np.asarray(intensity, float) * np.asarray(cos_theta, float) / (d * d)
+
+
 def diffuse_only_incident_side(rho, wi, wr):
     """ρ/π where ω_i is above the horizon: ω_r's side forgotten."""
     rho = np.asarray(rho, float)
@@ -515,6 +523,7 @@ REGIME_GALLERY = (
      "receiver elsewhere, facing elsewhere"),
     ("sec-4.1.3-polygon-irradiance", polygon_irradiance_receiver_at_the_origin, False,
      "receiver elsewhere, facing elsewhere"),
+    ("def-4.1.3", point_source_irradiance_right, True, None),
     ("def-4.1.6", diffuse_only_incident_side, False, "ω_r below, ω_i above"),
     ("sec-4.2.1-importance-estimator", cosine_estimator_polar_map, True, None),
     ("sec-4.2.1-importance-estimator", cosine_estimator_half_the_azimuths, False, "a sky not symmetric about n̂"),
