@@ -53,6 +53,7 @@ nav:
       - "4 Ray tracing": chapters/raytracing.md
   - "The command line": cli.md
   - "Fast paths": fast-paths.md
+  - "Monte Carlo judgements": monte-carlo.md
   - Benchmarks: benchmarks.md
   - "Items of the notes": items/index.md
   - Catalogue: catalogue.md
