@@ -480,6 +480,26 @@ def ambient_occlusion_uniform_without_cosine(visible, n, rng, sampling_kind="cos
     return _estimate(visible(np.stack([s * np.cos(phi), s * np.sin(phi), z], -1)).astype(float))
 
 
+def cosine_hemisphere_by_malley_polar(u):
+    """Malley's method by polar coordinates, r = √u₁, φ = 2πu₂, z = √(1 − u₁): cosine-distributed, though not the
+    reference's concentric map (the notes fix the density, not the map)."""
+    u = np.asarray(u, float)
+    if np.any((u < 0) | (u > 1)):
+        raise ValueError("u outside [0, 1]²")
+    r, phi = np.sqrt(u[..., 0]), 2 * np.pi * u[..., 1]
+    return np.stack([r * np.cos(phi), r * np.sin(phi), np.sqrt(np.maximum(0.0, 1 - u[..., 0]))], -1)
+
+
+def cosine_hemisphere_uniform_instead(u):
+    """z = u₁ (uniform on the hemisphere) where cos θ/π is asked for."""
+    u = np.asarray(u, float)
+    if np.any((u < 0) | (u > 1)):
+        raise ValueError("u outside [0, 1]²")
+    z, phi = u[..., 0], 2 * np.pi * u[..., 1]
+    s = np.sqrt(np.maximum(0.0, 1 - z * z))
+    return np.stack([s * np.cos(phi), s * np.sin(phi), z], -1)
+
+
 def render_with_noise(scene, integrator="path", spp=16, *, seed=0, **options):
     """The reference's image plus N(0, 1e3) per pixel: the right mean, no use as an image."""
     image = integrators.render(scene, integrator, spp, seed=10_007 * seed + 3, **options).mean
@@ -525,6 +545,8 @@ REGIME_GALLERY = (
      "receiver elsewhere, facing elsewhere"),
     ("def-4.1.3", point_source_irradiance_right, True, None),
     ("def-4.1.6", diffuse_only_incident_side, False, "ω_r below, ω_i above"),
+    ("sec-4.2.1-hemisphere-sampling", cosine_hemisphere_by_malley_polar, True, None),
+    ("sec-4.2.1-hemisphere-sampling", cosine_hemisphere_uniform_instead, False, None),
     ("sec-4.2.1-importance-estimator", cosine_estimator_polar_map, True, None),
     ("sec-4.2.1-importance-estimator", cosine_estimator_half_the_azimuths, False, "a sky not symmetric about n̂"),
     ("sec-4.2.1-uniform-estimator", uniform_estimator_with_noise, False, None),

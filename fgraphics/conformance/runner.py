@@ -19,7 +19,7 @@ from typing import Any, Callable, Iterable, Sequence
 import numpy as np
 
 from ..registry import Case, Derivation, Oracle, Tolerance
-from . import images, source_mutants, statistics
+from . import distribution, images, source_mutants, statistics
 from . import mutants as mutants_module
 from .compare import (
     UNDEFINED_EXCEPTIONS,
@@ -292,6 +292,8 @@ def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, s
         return statistics.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
     if d.images is not None:  # a renderer: judged by its images' statistics, called like the reference
         return images.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
+    if d.distribution is not None:  # a sampler: judged by the distribution of its directions
+        return distribution.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
     lacking = options_lacking(subject, d.subject_signature, {k: v for c in cases for k, v in c.inputs.items()})
     note = ""
     if lacking:  # judged on what it implements: the options its signature lacks held at their defaults
@@ -374,6 +376,8 @@ def _run_mutants(d: Derivation, cases, expected, seed: int) -> list[Result]:
         })
     if d.images is not None:
         rows += _run_judged_mutants(d, cases, seed, images.judge, images.mutants(d))
+    if d.distribution is not None:
+        rows += _run_judged_mutants(d, cases, seed, distribution.judge, distribution.mutants(d))
     return rows
 
 

@@ -213,6 +213,15 @@ def signature(d) -> str:
                   f"triangles, {scene.camera.width} × {scene.camera.height} pixels>, {describe(rest, 300)}",
                   f"  fgraphics conformance --id {d.id} --subject mymodule:{ref.__name__}"]
         return "\n".join(lines)
+    if d.distribution is not None:
+        spec = d.distribution
+        lines += [f"  a sampler: called once with a ({spec.samples}, 2) array u of uniform points; return the "
+                  f"({spec.samples}, 3) unit directions;",
+                  f"  judged by their distribution on the {spec.domain} (Pearson's χ² against the item's density, "
+                  f"α = {spec.alpha:g}), not by the map: the notes fix",
+                  "  the density, not how u becomes a direction; raise ValueError for u outside [0, 1]².",
+                  f"  fgraphics conformance --id {d.id} --subject mymodule:{ref.__name__}"]
+        return "\n".join(lines)
     lines += [f"  tolerance: {d.tolerance.value:g} ({d.tolerance.measure}) — {d.tolerance.reason}"
               + (" (times the case's conditioning)" if d.tolerance.conditioning else "")
               + ("; judged up to sign" if d.tolerance.up_to_sign else ""),

@@ -14,6 +14,7 @@ import re
 from .core import (
     Case,
     Derivation,
+    Distribution,
     Images,
     MonteCarlo,
     Oracle,
@@ -23,7 +24,7 @@ from .core import (
     planned,
 )
 
-__all__ = ["Case", "Derivation", "Images", "MonteCarlo", "Oracle", "Regime", "Tolerance", "derivations", "get",
+__all__ = ["Case", "Derivation", "Distribution", "Images", "MonteCarlo", "Oracle", "Regime", "Tolerance", "derivations", "get",
            "not_computational", "planned"]
 
 _CHAPTERS = ("curves", "surfaces", "implicit", "mesh", "pointset", "icp", "deformation", "quaternion",

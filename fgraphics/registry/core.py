@@ -210,6 +210,19 @@ class Images:
 
 
 @dataclass(frozen=True)
+class Distribution:
+    """How a sampler item judges a sampler written by someone else (``fgraphics.conformance.distribution``): by
+    the distribution of the directions it maps ``samples`` uniform points u to, not by its map, which the notes
+    leave free. ``pdf(w)`` is the item's density per steradian on ``domain`` ("hemisphere", z ≥ 0, or "sphere"),
+    a closed form written without fgraphics code; ``alpha`` the χ² test's level."""
+
+    pdf: Callable[[Any], Any]
+    domain: Literal["hemisphere", "sphere"]
+    samples: int = 200_000
+    alpha: float = 1e-3
+
+
+@dataclass(frozen=True)
 class Derivation:
     """One item of the notes (a numbered Definition or Theorem, or an unnumbered derivation of a section).
 
@@ -236,6 +249,8 @@ class Derivation:
         the item's domain (every other source mutant must be killed by the item's cases).
     monte_carlo : for an estimator: how a subject with the public estimator's signature is judged statistically.
     images : for a renderer: how a subject with the reference's signature is judged by its images' statistics.
+    distribution : for a sampler whose map the notes leave free: how a subject is judged by its directions'
+        distribution.
     defining_property : for items with ``many_answers`` cases: ``defining_property(answer, case) -> error``, how far a
         subject's answer is from satisfying the property that defines the right answers (E(T) at its minimum, for
         Horn's problem), compared with ``tolerance``; a right answer there passes with or without ``--strict``.
@@ -266,6 +281,7 @@ class Derivation:
     equivalent_source_mutants: dict[str, str] = field(default_factory=dict)
     monte_carlo: MonteCarlo | None = None
     images: Images | None = None
+    distribution: Distribution | None = None
     public: Callable | None = None
     answer: Callable[[Any, dict], Any] | None = None
     defining_property: Callable[[Any, Case], float] | None = None

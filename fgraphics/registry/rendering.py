@@ -24,7 +24,7 @@ from ..rendering import (
     validation,
 )
 from .cases import rendering as cases
-from .core import Case, Derivation, Images, MonteCarlo, Oracle, Regime, Tolerance
+from .core import Case, Derivation, Distribution, Images, MonteCarlo, Oracle, Regime, Tolerance
 from .equations import Equation
 
 _FAST = Tolerance(1e-12, "drjit float64: √(1 − ‖p‖²) near the horizon amplifies the rounding of ‖p‖²")
@@ -232,6 +232,7 @@ DERIVATIONS = (
                           sampling.stratified_samples, sampling.frame,
                           sampling.sample_lobe, sampling.lobe_pdf,
                           sampling.invert_lobe),
+               distribution=Distribution(lambda w: np.maximum(w[..., 2], 0.0) / np.pi, "hemisphere"),
                cases=cases.square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
                oracles=(Oracle("mitsuba", mitsuba_sampling.cosine_hemisphere, _FLOAT32, ("mitsuba",)),),
                equation=Equation(r"p(\omega) = \frac{1}{2\pi},\quad p(\omega) ="
@@ -243,6 +244,7 @@ DERIVATIONS = (
                           fast_sampling.sample_uniform_hemisphere,
                           sampling.uniform_hemisphere_pdf,
                           sampling.invert_uniform_hemisphere),
+               distribution=Distribution(lambda w: np.where(w[..., 2] >= 0, 1 / (2 * np.pi), 0.0), "hemisphere"),
                cases=cases.square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
                oracles=(Oracle("mitsuba", mitsuba_sampling.uniform_hemisphere, _FLOAT32, ("mitsuba",)),),
                equation=Equation(r"\omega = W(\xi),\ \xi \sim U[0, 1)^2,\quad p(\omega) ="
@@ -255,6 +257,7 @@ DERIVATIONS = (
                           fast_sampling.sample_uniform_sphere,
                           sampling.uniform_sphere_pdf,
                           sampling.invert_uniform_sphere),
+               distribution=Distribution(lambda w: np.full(w.shape[:-1], 1 / (4 * np.pi)), "sphere"),
                cases=cases.square_cases, tolerance=Tolerance(1e-15, "a few float64 operations"),
                oracles=(Oracle("mitsuba", mitsuba_sampling.uniform_sphere, _FLOAT32, ("mitsuba",)),),
                equation=Equation(r"\omega = W(\xi),\ \xi \sim U[0, 1)^2,\quad p(\omega) ="
