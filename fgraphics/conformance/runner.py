@@ -287,7 +287,8 @@ def _run_fast(d: Derivation, cases, expected) -> Result:
     return _judge(d, FAST, cases, expected, got, d.fast_tolerance, time.perf_counter() - start, kind="fast")
 
 
-def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, strict: bool, seed: int) -> Result:
+def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, strict: bool, seed: int, *,
+                 split_batches: bool = True) -> Result:
     if d.monte_carlo is not None:  # an estimator: judged by its statistics, called like the public estimator
         return statistics.judge(d, name, subject, cases, kind=SUBJECT, strict=strict, seed=seed)
     if d.images is not None:  # a renderer: judged by its images' statistics, called like the reference
@@ -311,7 +312,7 @@ def _run_subject(d: Derivation, name: str, subject: Callable, cases, expected, s
     for case, exp in zip(cases, expected):
         function = subject if d.answer is None else _reading(subject, d.answer, case.inputs)
         outcome, split = call_subject(function, d.subject_signature, case.inputs, exp,
-                                      lambda g, e: _error(g, e, d.tolerance)[1] is None)
+                                      lambda g, e: _error(g, e, d.tolerance)[1] is None, elementwise=split_batches)
         got.append(outcome)
         elementwise += split
     if elementwise:
@@ -429,7 +430,8 @@ def _run_source_mutants(d: Derivation, cases, expected, seed: int, sample: int |
             with applied.applied(), np.errstate(all="ignore"), warnings.catch_warnings(), \
                     source_mutants.time_limit(budget):
                 warnings.simplefilter("ignore")  # a mutant's overflow or 0/0 is its answer, not a message
-                dies = _run_subject(d, f"{MUTANT}:source", applied.subject, cases, expected, True, seed).status != "pass"
+                dies = _run_subject(d, f"{MUTANT}:source", applied.subject, cases, expected, True, seed,
+                                    split_batches=False).status != "pass"  # judged as the function it is
         except source_mutants.TooSlow:
             dies = True
         if source_mutants.declared(key, d.equivalent_source_mutants) is not None:

@@ -22,6 +22,11 @@ its own module it calls directly (the helpers that hold its formula). Nodes insi
 docstrings, strings and the input checks (calls into ``_validate``) are not mutated: they decide what is refused,
 which the undefined cases judge apart.
 
+Changes that cannot alter a value are not made (equivalent by construction, so they are no evidence either way):
+the arguments of a commutative call swapped (``dot``, ``max``, ``np.hypot``, ``np.broadcast_shapes``, …), a product
+turned into a quotient by a literal ±1 (``q * [1, −1, −1, −1]``), and an integer given positionally to a numpy
+function (an axis: ``np.sum(x, -1)``).
+
 A mutant is *killed* when its row fails (or it raises on every case), *survives* when it passes, and is
 *equivalent* when the registry says, in ``Derivation.equivalent_source_mutants`` (keyed by
 :attr:`SourceMutant.key`), why it computes the same quantity on the item's domain.
@@ -115,14 +120,53 @@ def _skipped_nodes(tree: ast.AST) -> set[int]:
     return skip
 
 
+#: calls whose two arguments commute: swapping them is no change
+_COMMUTATIVE = {"dot", "max", "min", "hypot", "maximum", "minimum", "broadcast_shapes", "add", "multiply",
+                "logical_and", "logical_or", "isclose", "allclose", "array_equal", "fmax", "fmin"}
+
+
+def _name(func: ast.AST) -> str:
+    return func.attr if isinstance(func, ast.Attribute) else func.id if isinstance(func, ast.Name) else ""
+
+
+def _unit_literal(node: ast.AST) -> bool:
+    """A literal ±1, or a literal list (in np.array or not) of them: dividing by it is multiplying by it."""
+    if isinstance(node, ast.Call) and _name(node.func) in ("array", "asarray") and node.args:
+        node = node.args[0]
+    if isinstance(node, (ast.List, ast.Tuple)):
+        return bool(node.elts) and all(_unit_literal(e) for e in node.elts)
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        node = node.operand
+    return isinstance(node, ast.Constant) and node.value in (1, 1.0) and not isinstance(node.value, bool)
+
+
+#: array methods whose integer arguments are shapes or axes
+_SHAPING = {"reshape", "transpose", "swapaxes", "moveaxis", "sum", "max", "min", "mean", "any", "all", "squeeze",
+            "prod", "cumsum", "argmax", "argmin", "repeat", "take"}
+
+
+def _axis_arguments(tree: ast.AST) -> set[int]:
+    """ids of integer constants given positionally to a numpy function (after its first argument): axes."""
+    out: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and (
+                (isinstance(node.func.value, ast.Name) and node.func.value.id == "np") or node.func.attr in _SHAPING):
+            for arg in node.args[1:]:
+                inner = arg.operand if isinstance(arg, ast.UnaryOp) else arg
+                if isinstance(inner, ast.Constant) and isinstance(inner.value, int):
+                    out.update({id(arg), id(inner)})
+    return out
+
+
 def _sites(tree: ast.AST) -> Iterator[tuple[str, ast.AST]]:
     """(kind, node) for every place a mutation applies."""
-    skip = _skipped_nodes(tree)
+    skip = _skipped_nodes(tree) | _axis_arguments(tree)
     for node in ast.walk(tree):
         if id(node) in skip:
             continue
         if isinstance(node, ast.BinOp) and type(node.op) in _OPERATORS:
-            yield "operator", node
+            if not (isinstance(node.op, (ast.Mult, ast.Div)) and _unit_literal(node.right)):
+                yield "operator", node
             if isinstance(node.op, (ast.Add, ast.Sub)):
                 yield "term", node
         elif isinstance(node, ast.Compare) and len(node.ops) == 1 and type(node.ops[0]) in _COMPARISONS:
@@ -139,7 +183,8 @@ def _sites(tree: ast.AST) -> Iterator[tuple[str, ast.AST]]:
             yield "clamp", node
         elif isinstance(node, ast.Call) and len(node.args) == 2 and not node.keywords:
             named = any(isinstance(a, ast.Constant) and isinstance(a.value, str) for a in node.args)
-            if ast.dump(node.args[0]) != ast.dump(node.args[1]) and not named:  # not (value, "its name")
+            if (ast.dump(node.args[0]) != ast.dump(node.args[1]) and not named  # not (value, "its name")
+                    and _name(node.func) not in _COMMUTATIVE):
                 yield "swap", node
 
 

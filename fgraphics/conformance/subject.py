@@ -139,14 +139,16 @@ def _elementwise(function, reference, inputs: dict, n: int) -> Any:
 
 
 def call_subject(function: Callable, reference: Callable, inputs: dict, expected: Outcome,
-                 same_shape: Callable[[Any, Any], bool]) -> tuple[Outcome, bool]:
+                 same_shape: Callable[[Any, Any], bool], *, elementwise: bool = True) -> tuple[Outcome, bool]:
     """Call a subject on one case: (outcome, whether it was called element by element).
 
     The batch call is tried first; when it raises or its answer has the wrong shape while the reference's answer
-    is a batch, the subject is called once per element, and that answer is kept if every call succeeds."""
+    is a batch, the subject is called once per element (unless ``elementwise`` is False), and that answer is kept
+    if every call succeeds."""
     args, kwargs = _arguments(function, reference, inputs)
     outcome = call(function, *args, **kwargs)
-    if expected.error is not None or (outcome.error is None and same_shape(outcome.value, expected.value)):
+    if not elementwise or expected.error is not None or (outcome.error is None
+                                                         and same_shape(outcome.value, expected.value)):
         return outcome, False
     n = _batch_size(expected.value)
     if n is None:

@@ -25,6 +25,9 @@ def special_unit_quaternions() -> dict[str, np.ndarray]:
         "half turn about z (q0 = 0)": np.array([0.0, 0.0, 0.0, 1.0]),
         "θ = 1e-12 about (1, 2, 2)/3": np.r_[c(5e-13), s(5e-13) * u],
         "θ = π − 1e-9": np.r_[c(0.5 * (np.pi - 1e-9)), s(0.5 * (np.pi - 1e-9)) * u],
+        "half turn about −z (q0 = 0, the other sign)": np.array([0.0, 0.0, 0.0, -1.0]),
+        "‖**q**‖ = 0.9e-4, just below ln's series switch": np.r_[np.sqrt(1 - 0.81e-8), 0.9e-4 * u],
+        "‖**q**‖ = 1.1e-4, just above it": np.r_[np.sqrt(1 - 1.21e-8), 1.1e-4 * u],
         "90° about x": np.array([c(np.pi / 4), s(np.pi / 4), 0.0, 0.0]),
         "antipodal 90° about x (q0 < 0)": -np.array([c(np.pi / 4), s(np.pi / 4), 0.0, 0.0]),
     }
@@ -77,10 +80,18 @@ def unit_quaternion_cases(n: int = 20, seed: int = 0) -> list[Case]:
     return unit_cases(_single_q, n, seed)
 
 
+def rotation_vector_cases(n: int = 20, seed: int = 0) -> list[Case]:
+    """:func:`unit_quaternion_cases` less the half turn about −z: at θ = π, πû and −πû are the same rotation and
+    either is right, so one half turn (about +z, whose answer both conventions share) is judged there."""
+    return [c for c in unit_quaternion_cases(n, seed) if "the other sign" not in c.name]
+
+
 def quaternion_cases(n: int = 20, seed: int = 0) -> list[Case]:
     """General quaternions (unit limits, random non-unit ones) and the zero quaternion, where the quantity is
-    defined (its conjugate, norm, exp)."""
-    return general_cases(_single_q, n, seed, zero_undefined=False)
+    defined (its conjugate, norm, exp); ‖**q**‖ = 4 and 6 (past π and 2π, where sin θ/θ is negative)."""
+    out = general_cases(_single_q, n, seed, zero_undefined=False)
+    u = np.array([2.0, 1.0, -2.0]) / 3.0
+    return out + [Case(f"‖**q**‖ = {n_} (sin θ/θ < 0)", {"q": np.r_[0.3, n_ * u]}) for n_ in (4.0, 6.0)]
 
 
 def invertible_quaternion_cases(n: int = 20, seed: int = 0) -> list[Case]:
