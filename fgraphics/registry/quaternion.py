@@ -131,7 +131,8 @@ DERIVATIONS = (
                                                                                                    "±q is returned does not matter"
                                                       for change in ("q != 0 → q == 0", "0 → 1", "0 → 1 (occurrence 2)",
                                                                      "first < 0 → first <= 0", "first < 0 → first > 0",
-                                                                     "-q → q")}, reference=quaternion.quaternion_from_matrix, cases=cases.matrix_cases, tolerance=_UP_TO_SIGN,
+                                                                     "-q → q")},
+        reference=quaternion.quaternion_from_matrix, cases=cases.matrix_cases, tolerance=_UP_TO_SIGN,
         equivalent_mutants={"sign": "−q is the same rotation as q: judged up to sign"},
         regimes=(Regime("θ near π (tr R near −1)", lambda c: np.any(np.trace(c.inputs["R"], axis1=-2, axis2=-1)
                                                                     < -0.99),
@@ -167,6 +168,9 @@ DERIVATIONS = (
         "sec-3.3.3-rotation-vector", "§3.3.3", "Rotation vector θû = 2 ln q (q0 ≥ 0)", "implemented",
         equivalent_source_mutants={"fgraphics.quaternion.canonical: first < 0 → first <= 0":
                                                    "the first non-zero component is never 0",
+                                               "fgraphics.quaternion.canonical: 0 → 1":
+                                                   "the sign chosen at q0 = 0 (θ = π, where ±πû are the same rotation "
+                                                   "and the item judges only the half turn both choices share)",
                                                "fgraphics.quaternion._log_vector: n <= SERIES_BELOW * modulus → n < SERIES_BELOW * modulus":
                                                    "the series and atan2(n, q0)/n agree to 2e-17 at the switch",
                                                "fgraphics.quaternion._log_vector: SERIES_BELOW * modulus → SERIES_BELOW / modulus":
