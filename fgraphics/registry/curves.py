@@ -54,6 +54,17 @@ _ZERO_VECTOR_REFUSED = {
 _FAST = Tolerance(1e-12, "drjit float64 kernels: rounding and fused multiply-adds only")
 
 D1, D12, D123 = ("gamma_prime",), ("gamma_prime", "gamma_second"), ("gamma_prime", "gamma_second", "gamma_third")
+_ARC_LENGTH_EQUIVALENT = {**_HELPERS, "fgraphics.curves.arc_length: 200 → 201":
+                          "scipy quad's subinterval limit: 200 are never used up on these smooth curves"}
+_SIGNED_CURVATURE_EQUIVALENT = {
+    **_HELPERS,
+    "fgraphics.curves._tangent_parts: gamma_prime / s_prime[..., None] → gamma_prime * s_prime[..., None]":
+        "κₛ = (x′y″ − y′x″)/s′³ uses s′ but not T̂"}
+_FRENET_MATRIX_EQUIVALENT = {**_HELPERS, "fgraphics.curves.frenet_frame: np.cross(B, T) → np.cross(T, B)":
+                             "the matrix s′[[0, κ, 0], [−κ, 0, τ], [0, −τ, 0]] does not depend on the sign of N̂"}
+_FRENET_FRAME_EQUIVALENT = {**_HELPERS, **_NORMAL_PART,
+                            "fgraphics.curves.norm: m > 0 → m >= 0": _ZERO_VECTOR_REFUSED["fgraphics.curves.norm: m > 0 → m >= 0"]}
+
 
 def _turn(case: Case) -> np.ndarray:
     """x′y″ − y′x″ of a plane curve's case: the sign of its signed curvature."""
@@ -83,7 +94,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-1.1.1-arc-length", "§1.1.1", "Arc length s(t) = ∫ ‖γ'‖ dt", "implemented",
-        equivalent_source_mutants={**_HELPERS, "fgraphics.curves.arc_length: 200 → 201": "scipy quad's subinterval limit: 200 are never used up on these smooth curves"},
+        equivalent_source_mutants=_ARC_LENGTH_EQUIVALENT,
         reference=curves.arc_length, cases=cases.arc_length_cases,
         regimes=(Regime("a < b", lambda c: c.inputs["a"] < c.inputs["b"], "a length of the wrong curve or interval"),
                  Regime("b < a (a signed length)", lambda c: c.inputs["b"] < c.inputs["a"],
@@ -119,7 +130,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "def-1.1.6", "Definition 1.1.6", "Signed curvature of a plane curve", "implemented",
-        equivalent_source_mutants={**_HELPERS, "fgraphics.curves._tangent_parts: gamma_prime / s_prime[..., None] → gamma_prime * s_prime[..., None]": "κₛ = (x′y″ − y′x″)/s′³ uses s′ but not T̂"},
+        equivalent_source_mutants=_SIGNED_CURVATURE_EQUIVALENT,
         reference=curves.signed_curvature,
         functions=(curves.signed_curvature, curves.signed_unit_normal),
         cases=cases.pointwise_cases(D12, "speed", dim=2), tolerance=_FLOAT64,
@@ -162,7 +173,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-1.1.3-frenet-serret", "§1.1.3", "Frenet–Serret frame and equations", "implemented",
-        equivalent_source_mutants={**_HELPERS, **_NORMAL_PART, "fgraphics.curves.norm: m > 0 → m >= 0": _ZERO_VECTOR_REFUSED["fgraphics.curves.norm: m > 0 → m >= 0"]},
+        equivalent_source_mutants=_FRENET_FRAME_EQUIVALENT,
         reference=curves.frenet_frame,
         functions=(curves.frenet_frame, curves.frenet_serret_matrix,
                    curves.frenet_serret_residual),
@@ -178,7 +189,7 @@ DERIVATIONS = (
     Derivation(
         "sec-1.1.3-frenet-serret-matrix", "§1.1.3", "Frenet–Serret matrix s'[[0, κ, 0], [−κ, 0, τ], [0, −τ, 0]]",
         "implemented",
-        equivalent_source_mutants={**_HELPERS, "fgraphics.curves.frenet_frame: np.cross(B, T) → np.cross(T, B)": "the matrix s′[[0, κ, 0], [−κ, 0, τ], [0, −τ, 0]] does not depend on the sign of N̂"},
+        equivalent_source_mutants=_FRENET_MATRIX_EQUIVALENT,
         reference=curves.frenet_serret_matrix, cases=cases.pointwise_cases(D123, "turning"), tolerance=_FLOAT64,
         oracles=(_sympy(sympy_curves.frenet_serret_matrix),),
         equation=Equation(r"A = s'\begin{bmatrix} 0 & \kappa & 0 \\ -\kappa & 0 & \tau \\ 0 &"

@@ -47,6 +47,42 @@ def _oracle(name, function, value=1e-12, reason="float64 rounding; same quantity
     return Oracle(name, function, Tolerance(value, reason), requires=requires[name], domain=domain)
 
 
+# Source mutants that compute the same quantity on an item's domain (fgraphics.conformance.source_mutants), with
+# the reason; every other mutant of these items is killed by their cases.
+_NORM_EQUIVALENT = {
+    "fgraphics.quaternion.norm: … → abs(…)": "a norm is ≥ 0",
+    "fgraphics.quaternion.norm: … → __np.maximum(0.0, …)": "a norm is ≥ 0",
+    "fgraphics.quaternion._q: v.vectors(q, name, 4) → abs(v.vectors(q, name, 4))":
+        "|q| does not depend on the signs of q's components",
+}
+_UNIT_EQUIVALENT = {
+    "fgraphics.quaternion.inverse: conjugate(q) / n / n → conjugate(q) / n * n": "the item's quaternions are unit: n = 1",
+    "fgraphics.quaternion.inverse: conjugate(q) / n → conjugate(q) * n": "the item's quaternions are unit: n = 1",
+}
+_SIGN_CHOICE_EQUIVALENT = {
+    f"fgraphics.quaternion.canonical: {change}": "judged up to sign: which of ±q is returned does not matter"
+    for change in ("q != 0 → q == 0", "0 → 1", "0 → 1 (occurrence 2)", "first < 0 → first <= 0",
+                   "first < 0 → first > 0", "-q → q")
+}
+_AXIS_GUARD_EQUIVALENT = {
+    "fgraphics.quaternion.quaternion_from_axis_angle: n > 0 → n >= 0":
+        "a zero axis is refused before: the guard only keeps 0/0 out of its division",
+    "fgraphics.quaternion.quaternion_from_axis_angle: 1.0 → 2.0": "the divisor of a zero axis, which is refused before",
+}
+_ROTATION_VECTOR_EQUIVALENT = {
+    "fgraphics.quaternion.canonical: first < 0 → first <= 0": "the first non-zero component is never 0",
+    "fgraphics.quaternion.canonical: 0 → 1": "the sign chosen at q0 = 0 (θ = π, where ±πû are the same rotation and "
+                                             "the item judges only the half turn both choices share)",
+    "fgraphics.quaternion._log_vector: n <= SERIES_BELOW * modulus → n < SERIES_BELOW * modulus":
+        "the series and atan2(n, q0)/n agree to 2e-17 at the switch",
+    "fgraphics.quaternion._log_vector: SERIES_BELOW * modulus → SERIES_BELOW / modulus":
+        "the item's quaternions are unit: modulus = 1",
+    "fgraphics.quaternion._log_vector: q0 > 0 → q0 >= 0": "q0 = 0 with n ≤ 1e-4 is the zero quaternion, refused before",
+    "fgraphics.quaternion._log_vector: n / q0 → n * q0": "for unit q in the series branch q0 = 1 − O(n²): the two "
+                                                          "differ by O(n⁴) ≤ 1e-16 in a term of size n²",
+}
+
+
 DERIVATIONS = (
     Derivation(
         "def-3.3.1", "Definition 3.3.1", "Quaternion and the Hamilton product", "implemented",
@@ -75,10 +111,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "def-3.3.3", "Definition 3.3.3", "Quaternion norm", "implemented",
-        equivalent_source_mutants={"fgraphics.quaternion.norm: … → abs(…)": "a norm is ≥ 0",
-                                   "fgraphics.quaternion.norm: … → __np.maximum(0.0, …)": "a norm is ≥ 0",
-                                   "fgraphics.quaternion._q: v.vectors(q, name, 4) → abs(v.vectors(q, name, 4))":
-                                       "|q| does not depend on the signs of q's components"},
+        equivalent_source_mutants=_NORM_EQUIVALENT,
         reference=quaternion.norm, functions=(quaternion.norm, quaternion.normalize),
         cases=cases.quaternion_cases, tolerance=_ROUNDING, oracles=(_oracle(_NPQ, numpy_quaternion.norm),),
         equation=Equation(r"|q| = \sqrt{q^* q} = \sqrt{q_0^2 + q_1^2 + q_2^2 + q_3^2}"),
@@ -94,10 +127,8 @@ DERIVATIONS = (
     Derivation(
         "sec-3.3.2-unit-inverse", "§3.3.1", "Inverse of a unit quaternion is its conjugate (rotation inverse)",
         "implemented",
-        equivalent_source_mutants={"fgraphics.quaternion.inverse: conjugate(q) / n / n → conjugate(q) / n * n":
-                                                "the item's quaternions are unit: n = 1",
-                                            "fgraphics.quaternion.inverse: conjugate(q) / n → conjugate(q) * n":
-                                                "the item's quaternions are unit: n = 1"}, reference=quaternion.inverse, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
+        equivalent_source_mutants=_UNIT_EQUIVALENT,
+        reference=quaternion.inverse, cases=cases.unit_quaternion_cases, tolerance=_ROUNDING,
         oracles=(_oracle(_SCIPY, scipy_quaternion.inverse),),
         equation=Equation(r"|\hat{q}| = 1 \Rightarrow \hat{q}^{-1} = \hat{q}^*,\quad L_{\hat{q}^*} ="
                           r" L_{\hat{q}}^{-1}"),
@@ -127,11 +158,7 @@ DERIVATIONS = (
     Derivation(
         "sec-3.3.2-quaternion-from-matrix", "§3.3.2", "Unit quaternion of a rotation matrix (±q; ours has q0 ≥ 0)",
         "implemented",
-        equivalent_source_mutants={f"fgraphics.quaternion.canonical: {change}": "judged up to sign: which of "
-                                                                                                   "±q is returned does not matter"
-                                                      for change in ("q != 0 → q == 0", "0 → 1", "0 → 1 (occurrence 2)",
-                                                                     "first < 0 → first <= 0", "first < 0 → first > 0",
-                                                                     "-q → q")},
+        equivalent_source_mutants=_SIGN_CHOICE_EQUIVALENT,
         reference=quaternion.quaternion_from_matrix, cases=cases.matrix_cases, tolerance=_UP_TO_SIGN,
         equivalent_mutants={"sign": "−q is the same rotation as q: judged up to sign"},
         regimes=(Regime("θ near π (tr R near −1)", lambda c: np.any(np.trace(c.inputs["R"], axis1=-2, axis2=-1)
@@ -148,10 +175,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "thm-3.3.1", "Theorem 3.3.1", "L_q rotates by θ about û for q = cos(θ/2) + û sin(θ/2)", "implemented",
-        equivalent_source_mutants={"fgraphics.quaternion.quaternion_from_axis_angle: n > 0 → n >= 0":
-                                   "a zero axis is refused before: the guard only keeps 0/0 out of its division",
-                               "fgraphics.quaternion.quaternion_from_axis_angle: 1.0 → 2.0":
-                                   "the divisor of a zero axis, which is refused before"},
+        equivalent_source_mutants=_AXIS_GUARD_EQUIVALENT,
         reference=quaternion.quaternion_from_axis_angle,
         functions=(quaternion.quaternion_from_axis_angle,
                    quaternion.axis_angle_from_quaternion,
@@ -166,20 +190,7 @@ DERIVATIONS = (
     ),
     Derivation(
         "sec-3.3.3-rotation-vector", "§3.3.3", "Rotation vector θû = 2 ln q (q0 ≥ 0)", "implemented",
-        equivalent_source_mutants={"fgraphics.quaternion.canonical: first < 0 → first <= 0":
-                                                   "the first non-zero component is never 0",
-                                               "fgraphics.quaternion.canonical: 0 → 1":
-                                                   "the sign chosen at q0 = 0 (θ = π, where ±πû are the same rotation "
-                                                   "and the item judges only the half turn both choices share)",
-                                               "fgraphics.quaternion._log_vector: n <= SERIES_BELOW * modulus → n < SERIES_BELOW * modulus":
-                                                   "the series and atan2(n, q0)/n agree to 2e-17 at the switch",
-                                               "fgraphics.quaternion._log_vector: SERIES_BELOW * modulus → SERIES_BELOW / modulus":
-                                                   "the item's quaternions are unit: modulus = 1",
-                                               "fgraphics.quaternion._log_vector: q0 > 0 → q0 >= 0":
-                                                   "q0 = 0 with n ≤ 1e-4 is the zero quaternion, refused before",
-                                               "fgraphics.quaternion._log_vector: n / q0 → n * q0":
-                                                   "for unit q in the series branch q0 = 1 − O(n²): the two differ by "
-                                                   "O(n⁴) ≤ 1e-16 in a term of size n²"},
+        equivalent_source_mutants=_ROTATION_VECTOR_EQUIVALENT,
         reference=quaternion.rotation_vector_from_quaternion, cases=cases.rotation_vector_cases, tolerance=_ROUNDING,
         regimes=(Regime("q₀ ≥ 0", lambda c: np.any(np.asarray(c.inputs["q"])[..., 0] >= 0), "a wrong angle or axis"),
                  Regime("q₀ < 0", lambda c: np.any(np.asarray(c.inputs["q"])[..., 0] < 0),
