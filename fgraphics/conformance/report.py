@@ -29,10 +29,14 @@ def summary(results: Sequence[Result]) -> str:
     by_kind = Counter(r.kind for r in results)
     passed = Counter(r.kind for r in results if r.status == "pass")
     parts = [f"{passed[k]}/{by_kind[k]} {label}" for k, label in KINDS.items() if k != "mutant" and by_kind[k]]
-    if by_kind["mutant"]:
+    if any(r.kind == "mutant" and r.source_mutants is None for r in results):
         scores = mutation_scores(results)
         parts.append(f"mutants killed {scores['killed']}/{scores['applicable'] - scores['equivalent']}"
                      f" (+{scores['equivalent']} equivalent)")
+    source = source_mutation_scores(results)
+    if source is not None:
+        parts.append(f"source mutants killed {source['killed']}/{source['killed'] + source['survived']}"
+                     f" (+{source['equivalent']} equivalent)")
     return text + (" — passing: " + ", ".join(parts) if parts else "")
 
 
@@ -41,7 +45,7 @@ def mutation_scores(results: Sequence[Result]) -> dict:
     rows: score = killed / (applicable − equivalent), 1.0 when nothing is left to kill."""
     per_item: dict[str, dict] = {}
     for r in results:
-        if r.kind != "mutant":
+        if r.kind != "mutant" or r.source_mutants is not None:  # the source mutants are scored apart
             continue
         item = per_item.setdefault(r.id, {"killed": 0, "survived": [], "equivalent": 0, "applicable": 0})
         item["applicable"] += 1
@@ -58,6 +62,19 @@ def mutation_scores(results: Sequence[Result]) -> dict:
     judged = total["applicable"] - total["equivalent"]
     return {"score": total["killed"] / judged if judged else 1.0, **total,
             "survived": sum(len(v["survived"]) for v in per_item.values()), "per_item": per_item}
+
+
+def source_mutation_scores(results: Sequence[Result]) -> dict | None:
+    """``{"score", "run", "total", "killed", "survived", "equivalent"}`` over the source-mutant rows (None when none
+    ran): score = killed / (killed + survived)."""
+    rows = [r.source_mutants for r in results if r.source_mutants is not None]
+    if not rows:
+        return None
+    killed = sum(c["killed"] for c in rows)
+    survived = sum(len(c["survived"]) for c in rows)
+    return {"score": killed / (killed + survived) if killed + survived else 1.0, "run": sum(c["sampled"] for c in rows),
+            "total": sum(c["total"] for c in rows), "killed": killed, "survived": survived,
+            "equivalent": sum(len(c["equivalent"]) for c in rows)}
 
 
 def provenance() -> dict:
@@ -86,12 +103,15 @@ def provenance() -> dict:
 def as_json(results: Sequence[Result]) -> dict:
     """``{"version", "results": [{"id", "notes", "title", "against", "status", "cases", "max_error",
     "tolerance", "seconds", "detail", "kind"}], "summary", "date", "machine", "commit"}``, and ``"mutation"`` when
-    mutants ran."""
+    output mutants ran, ``"source_mutation"`` when source mutants did."""
     data = {"version": __version__, "results": [r.as_json() for r in results]}
     kinds = sorted({r.kind for r in results})
     data["summary"] = {k: dict(Counter(r.status for r in results if r.kind == k)) for k in kinds}
-    if any(r.kind == "mutant" for r in results):
+    if any(r.kind == "mutant" and r.source_mutants is None for r in results):
         data["mutation"] = mutation_scores(results)
+    source = source_mutation_scores(results)
+    if source is not None:
+        data["source_mutation"] = source
     data.update(provenance())
     return data
 

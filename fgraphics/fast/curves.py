@@ -22,15 +22,15 @@ def _kernel(d1: np.ndarray, d2: np.ndarray | None = None, d3: np.ndarray | None 
     """Evaluate the closed forms for the given derivative arrays; returns numpy arrays shaped like the batch.
 
     Each derivative is scaled to size 1 first (the reference's :func:`~fgraphics.curves.scaled`, set-up only) and
-    the results given their units after (s′ → a s′, κ → (b/a²)κ, τ → (c/(ab))τ), so that 1e±150 curves, whose
-    ‖γ′ × γ″‖² is 1e±600, do not overflow or underflow the float64 kernels."""
+    the results given their units after (s′ → a s′, κ → (b/a²)κ, τ → (c/(ab))τ), so that 1e±250 curves, whose
+    ‖γ′ × γ″‖² is 1e±1000, do not overflow or underflow the float64 kernels."""
     (d1, a), (d2, b), (d3, c) = (reference.scaled(d) if d is not None else (None, None) for d in (d1, d2, d3))
     out = _unscaled_kernel(d1, d2, d3)
     if d2 is not None:
-        # ‖γ''⊥‖ = ‖γ' × γ''‖/s′, in γ″'s units (b): the reference's zero-curvature test on the same quantity
-        out["perp_norm"] = out.pop("c_norm") / out["speed"] * b
-        out["second_norm"] = out["second_norm"] * b
-        with np.errstate(over="ignore", under="ignore"):
+        with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
+            # ‖γ''⊥‖ = ‖γ' × γ''‖/s′ in γ″'s units (b), NaN at zero speed: the reference's zero-curvature test
+            out["perp_norm"] = out.pop("c_norm") / out["speed"] * b
+            out["second_norm"] = out["second_norm"] * b
             out["kappa"] = out["kappa"] * (b / a) / a
             if d3 is not None:
                 out["tau"] = out["tau"] * (c / a) / b
