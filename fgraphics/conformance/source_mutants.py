@@ -39,6 +39,7 @@ import contextlib
 import inspect
 import textwrap
 import types
+import warnings
 from dataclasses import dataclass
 from typing import Callable, Iterator
 
@@ -275,7 +276,10 @@ def compiled(function: Callable, mutant: SourceMutant) -> Callable:
     namespace["__np"] = numpy
     if function.__closure__:  # a closure's free variables become globals of the mutant
         namespace.update({n: c.cell_contents for n, c in zip(function.__code__.co_freevars, function.__closure__)})
-    exec(compile(mutant.source, f"<source mutant of {mutant.function}>", "exec"), namespace)  # noqa: S102
+    with warnings.catch_warnings():  # a dropped term can leave a constant subscripted: the mutant's error, later
+        warnings.simplefilter("ignore", SyntaxWarning)
+        code = compile(mutant.source, f"<source mutant of {mutant.function}>", "exec")
+    exec(code, namespace)  # noqa: S102 - the mutant of our own reference function, compiled above
     new = namespace[function.__name__]
     new.__defaults__, new.__kwdefaults__ = function.__defaults__, function.__kwdefaults__
     new.__signature__ = inspect.signature(function)
