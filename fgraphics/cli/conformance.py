@@ -20,7 +20,7 @@ examples:
       by keyword or position, point by point if it takes no batch, on the same cases; estimators are judged by
       a t-test of 32 runs against the exact value; on failure the smallest failing input is printed once.
   fgraphics conformance --id def-3.3.1 --mutants         wrong versions of the reference: each must fail
-  fgraphics conformance --id def-3.3.7 --mutants=source  the reference's source mutated: can the cases tell?
+  fgraphics conformance --id def-3.3.7 --mutants=source   the reference's source mutated: can the cases tell?
 every row has a kind: oracle (independent), in-house, fast, subject or mutant.
 the table's columns: id, against (the oracle, fast path, subject or mutant compared), kind, status, cases, max
   error (the row's largest error in the tolerance's measure: relative, absolute; for Monte Carlo rows judged

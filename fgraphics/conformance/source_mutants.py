@@ -278,10 +278,11 @@ def compiled(function: Callable, mutant: SourceMutant) -> Callable:
         namespace.update({n: c.cell_contents for n, c in zip(function.__code__.co_freevars, function.__closure__)})
     with warnings.catch_warnings():  # a dropped term can leave a constant subscripted: the mutant's error, later
         warnings.simplefilter("ignore", SyntaxWarning)
-        code = compile(mutant.source, f"<source mutant of {mutant.function}>", "exec")
-    exec(code, namespace)  # noqa: S102 - the mutant of our own reference function, compiled above
-    new = namespace[function.__name__]
-    new.__defaults__, new.__kwdefaults__ = function.__defaults__, function.__kwdefaults__
+        module = compile(mutant.source, f"<source mutant of {mutant.function}>", "exec")
+    # the function's code object, bound to the original's globals: nothing is run to define it
+    code = next(c for c in module.co_consts if isinstance(c, types.CodeType) and c.co_name == function.__name__)
+    new = types.FunctionType(code, namespace, function.__name__, function.__defaults__)
+    new.__kwdefaults__ = function.__kwdefaults__
     new.__signature__ = inspect.signature(function)
     return new
 
