@@ -280,6 +280,8 @@ def _icp(source, target, weights, trim, max_iterations):
     from scipy.spatial.transform import Rotation
 
     P, Q = np.asarray(source, float), np.asarray(target, float)
+    if np.linalg.matrix_rank(P - P.mean(axis=0)) < 2:
+        raise ValueError("collinear clouds")
     tree, R, t = cKDTree(Q), np.eye(3), np.zeros(3)
     size = float(np.max(np.ptp(Q, axis=0)))
     for _ in range(max(max_iterations, 3000)):
@@ -299,15 +301,11 @@ def _icp(source, target, weights, trim, max_iterations):
 def icp_notes_loop(source, target, weights="notes", max_iterations=100, relative_tolerance=1e-10, trim=None):
     """The notes' loop (nearest neighbours, the notes' weights, the trim quantile, the weighted Horn step) to its
     fixed point, point-to-point only: no method=, max_distance= or target_normals= (judged without them)."""
-    if np.linalg.matrix_rank(np.asarray(source, float) - np.mean(source, axis=0)) < 2:
-        raise ValueError("collinear clouds")
     return _icp(source, target, weights, trim, max_iterations)
 
 
 def icp_weights_ignored(source, target, weights="notes", max_iterations=100, relative_tolerance=1e-10, trim=None):
     """The same loop with every weight 1 whatever ``weights`` says: right on exact copies, wrong on noisy ones."""
-    if np.linalg.matrix_rank(np.asarray(source, float) - np.mean(source, axis=0)) < 2:
-        raise ValueError("collinear clouds")
     return _icp(source, target, "uniform", trim, max_iterations)
 
 
@@ -324,6 +322,11 @@ def _angle_sums(V, F):
     return sums
 
 
+def _refuse_degenerate_faces(V, F):
+    if np.any(np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1) == 0):
+        raise ValueError("degenerate face")
+
+
 def _boundary(F, n):
     edges = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
     unique, counts = np.unique(edges, axis=0, return_counts=True)
@@ -336,16 +339,14 @@ def angle_defect_notes_rule(V, F):
     """Θ = 2π − Σθ inside and π − Σθ on the boundary (Gauss–Bonnet): no boundary= option, the notes' rule only;
     ValueError on a degenerate face."""
     V, F = np.asarray(V, float), np.asarray(F)
-    if np.any(np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1) == 0):
-        raise ValueError("degenerate face")
+    _refuse_degenerate_faces(V, F)
     return np.where(_boundary(F, len(V)), np.pi, 2 * np.pi) - _angle_sums(V, F)
 
 
 def angle_defect_two_pi_on_the_boundary(V, F):
     """2π − Σθ everywhere: the interior rule at boundary vertices too (wrong on open meshes only)."""
     V, F = np.asarray(V, float), np.asarray(F)
-    if np.any(np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1) == 0):
-        raise ValueError("degenerate face")
+    _refuse_degenerate_faces(V, F)
     return 2 * np.pi - _angle_sums(V, F)
 
 
@@ -428,6 +429,13 @@ def _cosine_directions(n, rng, phi_range=2 * np.pi):
     return np.stack([r * np.cos(phi), r * np.sin(phi), np.sqrt(np.maximum(0, 1 - u[:, 0]))], -1)
 
 
+def _uniform_directions(n, rng):
+    """Uniform on the hemisphere: z = ξ₁, φ = 2πξ₂."""
+    z, phi = rng.uniform(size=n), 2 * np.pi * rng.uniform(size=n)
+    s = np.sqrt(np.maximum(0, 1 - z * z))
+    return np.stack([s * np.cos(phi), s * np.sin(phi), z], -1)
+
+
 def _estimate(g):
     return float(g.mean()), float(g.var(ddof=1) / len(g))
 
@@ -452,20 +460,16 @@ def uniform_estimator_with_noise(brdf, radiance, n, rng):
     """The uniform estimator plus N(0, 1e3): its mean is right, its variance 10¹¹ times too large."""
     if n < 2:
         raise ValueError("n ≥ 2")
-    z, phi = rng.uniform(size=n), 2 * np.pi * rng.uniform(size=n)
-    s = np.sqrt(np.maximum(0, 1 - z * z))
-    w = np.stack([s * np.cos(phi), s * np.sin(phi), z], -1)
-    return float(np.mean(2 * np.pi * brdf(w) * radiance(w) * z)) + rng.normal(0, 1e3)
+    w = _uniform_directions(n, rng)
+    return float(np.mean(2 * np.pi * brdf(w) * radiance(w) * w[:, 2])) + rng.normal(0, 1e3)
 
 
 def uniform_estimator_two_samples(brdf, radiance, n, rng):
     """The uniform estimator of 2 samples whatever n is."""
     if n < 2:
         raise ValueError("n ≥ 2")
-    z, phi = rng.uniform(size=2), 2 * np.pi * rng.uniform(size=2)
-    s = np.sqrt(1 - z * z)
-    w = np.stack([s * np.cos(phi), s * np.sin(phi), z], -1)
-    return _estimate(2 * np.pi * brdf(w) * radiance(w) * z)
+    w = _uniform_directions(2, rng)
+    return _estimate(2 * np.pi * brdf(w) * radiance(w) * w[:, 2])
 
 
 def ambient_occlusion_uniform_without_cosine(visible, n, rng, sampling_kind="cosine"):
@@ -475,9 +479,7 @@ def ambient_occlusion_uniform_without_cosine(visible, n, rng, sampling_kind="cos
         raise ValueError("n ≥ 2 and sampling_kind 'cosine' or 'uniform'")
     if sampling_kind == "cosine":
         return _estimate(visible(_cosine_directions(n, rng)).astype(float))
-    z, phi = rng.uniform(size=n), 2 * np.pi * rng.uniform(size=n)
-    s = np.sqrt(1 - z * z)
-    return _estimate(visible(np.stack([s * np.cos(phi), s * np.sin(phi), z], -1)).astype(float))
+    return _estimate(visible(_uniform_directions(n, rng)).astype(float))
 
 
 def cosine_hemisphere_by_malley_polar(u):

@@ -142,12 +142,16 @@ def z_score(got: Any, expected: Any) -> float:
     return gap / np.sqrt(variance) if variance > 0 else np.inf
 
 
+def sidak(alpha: float, k: int) -> float:
+    """The per-test level that keeps the chance of any false failure among ``k`` tests at ``alpha``."""
+    return 1.0 - (1.0 - alpha) ** (1.0 / max(k, 1))
+
+
 def z_bound(alpha: float, k: int) -> float:
     """The two-sided normal bound on |z| that keeps the chance of any of ``k`` cases failing at ``alpha``."""
     from scipy import stats as st
 
-    per_case = 1.0 - (1.0 - alpha) ** (1.0 / max(k, 1))
-    return float(st.norm.isf(per_case / 2))
+    return float(st.norm.isf(sidak(alpha, k) / 2))
 
 
 def reports_undefined(value: Any) -> bool:

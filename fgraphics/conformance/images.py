@@ -33,9 +33,8 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from ..registry import Case, Derivation
-from .compare import describe
+from .compare import describe, sidak
 from .results import row
-from .statistics import sidak
 from .subject import Outcome, call
 
 #: per-run summaries of an (H, W, 3) image with even sides: 3 channel means of the image and of each quadrant

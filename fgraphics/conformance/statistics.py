@@ -32,7 +32,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from ..registry import Case, Derivation, MonteCarlo
-from .compare import describe
+from .compare import describe, sidak
 from .results import row
 from .subject import Outcome, call
 
@@ -114,11 +114,6 @@ def verdict(outcomes: Sequence[Outcome], exact: float, mc: MonteCarlo, alpha: fl
                     f"(F = {F:.3g} on {len(values) - 1}, {len(ours) - 1} dof, p = {p_spread:.2g} < {alpha:.2g}): "
                     "fewer samples than n, or noise added"), stats
     return None, stats
-
-
-def sidak(alpha: float, k: int) -> float:
-    """The per-test level that keeps the chance of any false failure among ``k`` tests at ``alpha``."""
-    return 1.0 - (1.0 - alpha) ** (1.0 / max(k, 1))
 
 
 def judge(d: Derivation, name: str, function: Callable, cases: Sequence[Case], *, kind: str, strict: bool = False,

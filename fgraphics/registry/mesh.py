@@ -43,9 +43,7 @@ def _gauss_bonnet_rule(case: Case) -> bool:
 
 def _open(case: Case) -> bool:
     """Whether the case's mesh has a boundary (an edge in one face), from its faces alone."""
-    F = np.asarray(case.inputs["F"])
-    edges = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
-    return bool(np.any(np.unique(edges, axis=0, return_counts=True)[1] == 1))
+    return len(topology.boundary_vertices(case.inputs["F"])) > 0
 
 
 def _pymeshlab_rule(case: Case) -> bool:

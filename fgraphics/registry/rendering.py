@@ -96,9 +96,7 @@ def _unequal_emitters(case: Case) -> bool:
     """Whether the case's scene has emitting triangles of different areas (where choosing one uniformly instead
     of by area is biased)."""
     s = case.inputs["scene"]
-    emitting = np.any(np.asarray(s.emission)[np.asarray(s.shape)] > 0, axis=-1)
-    t = np.asarray(s.triangles)[emitting]
-    areas = np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=-1)
+    areas = s.areas[s.emitters]
     return bool(len(areas) and np.ptp(areas) > 1e-9 * areas.max())
 
 
